@@ -1,0 +1,2 @@
+//! Command-line program (in progress).
+fn main() {}

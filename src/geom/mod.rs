@@ -1,0 +1,14 @@
+//! Geometry kernel: vectors, exact predicates, floating-point constructions, boxes.
+//!
+//! Everything that decides a combinatorial question (which side, inside a sphere or not) goes
+//! through [`predicates`], which wraps Shewchuk's adaptive exact arithmetic from the `robust`
+//! crate. Constructions (circumcenters, intersection points) are plain `f64` and live in
+//! [`construct`]; their results are never fed back into a predicate that decides topology of the
+//! tetrahedralization.
+
+pub mod aabb;
+pub mod construct;
+pub mod predicates;
+
+pub use aabb::Aabb;
+pub use glam::DVec3;

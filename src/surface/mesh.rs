@@ -1,0 +1,194 @@
+//! The input surface G as the refinement sees it: a closed, consistently oriented triangle
+//! mesh with adjacency and components.
+//!
+//! Polygons with more than three vertices are fan- or ear-triangulated by validation
+//! (`surface::validate`); each triangle remembers its polygon. The VCell count
+//! `#v - #e + #g` of the paper (section 2.2) is evaluated on the triangulation: every triangle,
+//! edge and vertex meets a convex Voronoi cell in a convex (hence contractible) piece, so the
+//! alternating count over the triangulation equals the Euler characteristic of `W = G ∩ V_q`,
+//! which is what the paper's count over polygons computes for convex polygons.
+//!
+//! Orientation convention: every component is oriented so that its signed volume is positive,
+//! i.e. triangle normals `(b - a) × (c - a)` point out of the bounded region. (The paper orients
+//! normals inward; only the convention differs.)
+
+use crate::geom::{Aabb, DVec3};
+use std::collections::HashMap;
+
+/// A closed, oriented 2-manifold triangle mesh (see the module docs for the conventions).
+#[derive(Clone, Debug)]
+pub struct Surface {
+    /// Vertex positions; every vertex is used by some triangle.
+    pub positions: Vec<DVec3>,
+    /// Triangles as vertex ids, oriented outward (positive signed volume per component).
+    pub triangles: Vec<[u32; 3]>,
+    /// For each triangle, the index of the input polygon it came from.
+    pub triangle_polygon: Vec<u32>,
+    /// Number of input polygons.
+    pub polygon_count: usize,
+    /// Unique undirected edges of the triangulation, each as `[lo, hi]` with `lo < hi`.
+    pub edges: Vec<[u32; 2]>,
+    /// For triangle `t`, `triangle_edges[t][k]` is the edge joining `triangles[t][k]` and
+    /// `triangles[t][(k + 1) % 3]`.
+    pub triangle_edges: Vec<[u32; 3]>,
+    /// The two triangles sharing each edge.
+    pub edge_triangles: Vec<[u32; 2]>,
+    /// Connected component of each triangle, `0..component_count`.
+    pub triangle_component: Vec<u32>,
+    /// Connected component of each vertex.
+    pub vertex_component: Vec<u32>,
+    /// Number of connected components.
+    pub component_count: usize,
+    /// Bounding box of all positions.
+    pub bbox: Aabb,
+}
+
+impl Surface {
+    /// Builds adjacency and components for triangles that already form a closed, consistently
+    /// oriented 2-manifold (as `surface::validate` guarantees). Panics in debug builds when an
+    /// edge does not have exactly two triangles; use validation for untrusted input.
+    pub fn from_oriented_triangles(
+        positions: Vec<DVec3>,
+        triangles: Vec<[u32; 3]>,
+        triangle_polygon: Vec<u32>,
+        polygon_count: usize,
+    ) -> Surface {
+        let mut edge_id: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 2);
+        let mut edges = Vec::with_capacity(triangles.len() * 3 / 2);
+        let mut edge_triangles: Vec<[u32; 2]> = Vec::with_capacity(triangles.len() * 3 / 2);
+        let mut triangle_edges = Vec::with_capacity(triangles.len());
+        for (t, tri) in triangles.iter().enumerate() {
+            let mut te = [0u32; 3];
+            for k in 0..3 {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                let key = (a.min(b), a.max(b));
+                let id = *edge_id.entry(key).or_insert_with(|| {
+                    edges.push([key.0, key.1]);
+                    edge_triangles.push([u32::MAX, u32::MAX]);
+                    (edges.len() - 1) as u32
+                });
+                let slot = &mut edge_triangles[id as usize];
+                if slot[0] == u32::MAX {
+                    slot[0] = t as u32;
+                } else {
+                    debug_assert_eq!(slot[1], u32::MAX, "non-manifold edge {key:?}");
+                    slot[1] = t as u32;
+                }
+                te[k] = id;
+            }
+            triangle_edges.push(te);
+        }
+        debug_assert!(
+            edge_triangles.iter().all(|s| s[1] != u32::MAX),
+            "open surface passed to Surface::from_oriented_triangles"
+        );
+        // Components by flood fill over edge adjacency.
+        let mut triangle_component = vec![u32::MAX; triangles.len()];
+        let mut component_count = 0usize;
+        let mut stack = Vec::new();
+        for seed in 0..triangles.len() {
+            if triangle_component[seed] != u32::MAX {
+                continue;
+            }
+            triangle_component[seed] = component_count as u32;
+            stack.push(seed);
+            while let Some(t) = stack.pop() {
+                for &e in &triangle_edges[t] {
+                    for &n in &edge_triangles[e as usize] {
+                        if n != u32::MAX && triangle_component[n as usize] == u32::MAX {
+                            triangle_component[n as usize] = component_count as u32;
+                            stack.push(n as usize);
+                        }
+                    }
+                }
+            }
+            component_count += 1;
+        }
+        let mut vertex_component = vec![u32::MAX; positions.len()];
+        for (t, tri) in triangles.iter().enumerate() {
+            for &v in tri {
+                vertex_component[v as usize] = triangle_component[t];
+            }
+        }
+        let bbox = Aabb::from_points(positions.iter().copied());
+        Surface {
+            positions,
+            triangles,
+            triangle_polygon,
+            polygon_count,
+            edges,
+            triangle_edges,
+            edge_triangles,
+            triangle_component,
+            vertex_component,
+            component_count,
+            bbox,
+        }
+    }
+
+    /// The three corner positions of triangle `t`.
+    #[inline]
+    pub fn corners(&self, t: usize) -> [DVec3; 3] {
+        let [a, b, c] = self.triangles[t];
+        [
+            self.positions[a as usize],
+            self.positions[b as usize],
+            self.positions[c as usize],
+        ]
+    }
+
+    /// Unit outward normal of triangle `t`.
+    #[inline]
+    pub fn triangle_normal(&self, t: usize) -> DVec3 {
+        let [a, b, c] = self.corners(t);
+        (b - a).cross(c - a).normalize_or_zero()
+    }
+
+    /// Euler characteristic `V - E + F` of the triangulation.
+    pub fn euler_characteristic(&self) -> i64 {
+        self.positions.len() as i64 - self.edges.len() as i64 + self.triangles.len() as i64
+    }
+
+    /// Checks the invariants the rest of the crate relies on: indices in range, every edge
+    /// shared by exactly two triangles traversing it in opposite directions, components
+    /// numbered densely, every vertex used.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.positions.len() as u32;
+        for (t, tri) in self.triangles.iter().enumerate() {
+            if tri.iter().any(|&v| v >= n) {
+                return Err(format!("triangle {t} has a vertex out of range"));
+            }
+        }
+        for (e, [a, b]) in self.edges.iter().enumerate() {
+            let [t0, t1] = self.edge_triangles[e];
+            if t0 == u32::MAX || t1 == u32::MAX {
+                return Err(format!("edge {e} ({a}, {b}) has fewer than two triangles"));
+            }
+            let dir = |t: u32| {
+                let tri = self.triangles[t as usize];
+                (0..3).find_map(|k| {
+                    let (p, q) = (tri[k], tri[(k + 1) % 3]);
+                    if (p, q) == (*a, *b) {
+                        Some(true)
+                    } else if (p, q) == (*b, *a) {
+                        Some(false)
+                    } else {
+                        None
+                    }
+                })
+            };
+            match (dir(t0), dir(t1)) {
+                (Some(x), Some(y)) if x != y => {}
+                _ => return Err(format!("edge {e} ({a}, {b}) is not consistently oriented")),
+            }
+        }
+        if self
+            .vertex_component
+            .iter()
+            .any(|&c| c as usize >= self.component_count)
+        {
+            return Err("a vertex is unused or has no component".into());
+        }
+        Ok(())
+    }
+}
