@@ -1,0 +1,99 @@
+//! Traversals of the [`Bvh`]: every triangle whose (enlarged) box meets a segment, or a box
+//! and a caller's convex test.
+//!
+//! Iterative depth-first traversal with a fixed stack of [`MAX_DEPTH`] entries: no allocation
+//! per query. Segment–box tests use the slab method with precomputed reciprocals; an axis on
+//! which the segment does not move is tested directly (avoids `0 * inf = NaN`). These tests only
+//! cull; the exact classification happens per triangle in `intersect`.
+
+use super::bvh_build::{Bvh, MAX_DEPTH};
+use crate::geom::{Aabb, DVec3};
+
+/// The segment `a + t (b - a)`, `t ∈ [0, 1]`, prepared for slab tests.
+struct SlabSegment {
+    origin: DVec3,
+    inv: DVec3,
+    flat: [bool; 3],
+}
+
+impl SlabSegment {
+    fn new(a: DVec3, b: DVec3) -> SlabSegment {
+        let d = b - a;
+        SlabSegment {
+            origin: a,
+            inv: DVec3::ONE / d,
+            flat: [d.x == 0.0, d.y == 0.0, d.z == 0.0],
+        }
+    }
+
+    /// True when the segment meets the closed box.
+    #[inline]
+    fn meets(&self, bbox: &Aabb) -> bool {
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for k in 0..3 {
+            let o = self.origin[k];
+            if self.flat[k] {
+                if o < bbox.min[k] || o > bbox.max[k] {
+                    return false;
+                }
+                continue;
+            }
+            let (a, b) = (
+                (bbox.min[k] - o) * self.inv[k],
+                (bbox.max[k] - o) * self.inv[k],
+            );
+            t0 = t0.max(a.min(b));
+            t1 = t1.min(a.max(b));
+        }
+        t0 <= t1
+    }
+}
+
+impl Bvh {
+    /// Calls `visit(leaf_index)` for every triangle whose box meets the closed segment `[a, b]`;
+    /// `leaf_index` indexes [`Bvh::order`] and [`Bvh::leaf_corners`].
+    pub fn for_each_on_segment(&self, a: DVec3, b: DVec3, mut visit: impl FnMut(usize)) {
+        let seg = SlabSegment::new(a, b);
+        self.traverse(|bbox| seg.meets(bbox), &mut visit);
+    }
+
+    /// Calls `visit(leaf_index)` for every triangle whose box overlaps `query` and for which
+    /// `keep(box)` holds for the boxes of all its ancestors and its own. `keep` must be
+    /// conservative: false only when nothing in the box can matter.
+    pub fn for_each_in_box(
+        &self,
+        query: &Aabb,
+        keep: impl Fn(&Aabb) -> bool,
+        mut visit: impl FnMut(usize),
+    ) {
+        self.traverse(|bbox| bbox.overlaps(query) && keep(bbox), &mut visit);
+    }
+
+    /// Depth-first traversal of the nodes accepted by `accept`, visiting the triangles of the
+    /// accepted leaves (each leaf's triangles are tested with their own boxes).
+    #[inline]
+    fn traverse(&self, accept: impl Fn(&Aabb) -> bool, visit: &mut impl FnMut(usize)) {
+        if self.nodes.is_empty() || !accept(&self.nodes[0].bbox) {
+            return;
+        }
+        let mut stack = [0u32; MAX_DEPTH];
+        let mut len = 1usize;
+        while len > 0 {
+            len -= 1;
+            let node = &self.nodes[stack[len] as usize];
+            if node.is_leaf() {
+                let start = node.first as usize;
+                for i in start..start + node.count as usize {
+                    visit(i);
+                }
+                continue;
+            }
+            for child in [node.first, node.first + 1] {
+                if accept(&self.nodes[child as usize].bbox) {
+                    stack[len] = child;
+                    len += 1;
+                }
+            }
+        }
+    }
+}
