@@ -1,0 +1,49 @@
+//! Wavefront OBJ reading and writing, with errors that name the line.
+//!
+//! Only geometry matters here: `v` lines give positions and `f` lines give polygons of any
+//! size, in the `v`, `v/vt`, `v//vn` and `v/vt/vn` forms, with 1-based or negative (relative)
+//! indices as in the OBJ specification (Wavefront *Advanced Visualizer* manual, appendix B1).
+//! Everything else that a well-formed file may contain (`vt`, `vn`, `o`, `g`, `s`, `usemtl`,
+//! `mtllib`, `l`, ...) is skipped. Comments (`#`), CRLF line ends, blank lines and `\` line
+//! continuation are understood.
+//!
+//! The reader checks syntax only; whether the polygons make a usable surface is decided by
+//! `surface::validate`, which names faces by the line numbers recorded here. A positive index
+//! beyond the vertex count is therefore kept (validation reports it as `IndexOutOfRange` with
+//! its line), while index 0 and relative indices before the first vertex cannot be stored
+//! and are syntax errors.
+
+mod parse;
+mod write;
+
+pub use parse::{parse_obj, parse_obj_bytes};
+pub use write::{write_obj, write_obj_triangles};
+
+use crate::surface::PolygonMesh;
+use std::fmt;
+
+/// A mesh read from OBJ text, with the source line of every face.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ObjMesh {
+    /// Positions and polygons (0-based indices).
+    pub mesh: PolygonMesh,
+    /// The 1-based line of each face, for error messages.
+    pub face_lines: Vec<u32>,
+}
+
+/// A syntax error in OBJ text: the 1-based line and what is wrong there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjError {
+    /// 1-based line number (of the first physical line of a continued line).
+    pub line: u32,
+    /// What is wrong, e.g. `bad number "1.2.3" in vertex coordinates`.
+    pub message: String,
+}
+
+impl fmt::Display for ObjError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "line {}: {}", self.line, self.message)
+    }
+}
+
+impl std::error::Error for ObjError {}

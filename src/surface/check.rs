@@ -1,0 +1,325 @@
+//! The checks of input validation, in their fixed order, shared by `validate` (which stops at
+//! the first problem) and `inspect` (which goes on and reports every problem).
+//!
+//! Order: face buffer layout, empty mesh, non-finite coordinates, (welding), per face: index
+//! out of range, fewer than 3 distinct vertices, zero area; (triangulation), non-manifold
+//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation).
+//! Faces with an index out of range or too few vertices are left out of everything after
+//! the face checks; zero-area faces stay in (they still link their neighbours).
+//!
+//! Faces that welding collapses: a face with three or more distinct vertices as given that
+//! has fewer than three after welding is a sliver between copies of one point (marching
+//! cubes emits these where the surface passes through a grid point; `two_spheres.obj` has 32).
+//! It has zero area and covers no point of G that its neighbours do not, so it is dropped and
+//! counted (`Checked::collapsed`) rather than refused. Faces with fewer than three distinct
+//! vertices as given are `TooFewVertices`.
+//!
+//! Zero area: a polygon's area is half the length of its Newell normal `N`; the polygon is
+//! taken to have zero area when `|N| <= 1e-12 · L²`, `L` its longest side. For a triangle
+//! this means a height below about `1e-12` of its longest side: exactly collinear corners and
+//! rounding-level slivers, far below anything a mesher or scanner produces on purpose (the
+//! skinniest marching-cubes triangles of the test meshes are many orders of magnitude above).
+
+use super::input_error::{FacePlace, InputError};
+use super::orient::{orient, Orientation};
+use super::topology::Topology;
+use super::triangulate::{newell_normal, triangulate_polygon};
+use super::validate::ValidateOptions;
+use super::weld::{no_weld, weld_exact};
+use super::PolygonMesh;
+use std::collections::BTreeMap;
+
+/// Relative threshold of the zero-area test (see the module docs).
+pub const ZERO_AREA_RELATIVE: f64 = 1e-12;
+
+/// Whether to stop at the first problem.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Mode {
+    FirstProblem,
+    #[allow(dead_code)] // used by `inspect`, which is on its way
+    AllProblems,
+}
+
+/// Everything the checks computed. Vertex ids are input ids; welded vertices are replaced by
+/// their representative (the first vertex at the same position).
+#[derive(Default)]
+pub(crate) struct Checked {
+    pub problems: Vec<InputError>,
+    pub welded: usize,
+    /// Faces dropped because welding merged their corners (see the module docs).
+    pub collapsed: usize,
+    /// Representatives that no kept face uses.
+    pub unused: usize,
+    /// Whether each input vertex is a representative used by a kept face.
+    pub used: Vec<bool>,
+    /// Histogram of face sizes as given.
+    pub polygon_sizes: BTreeMap<u32, usize>,
+    /// Triangles of the kept faces, flipped as orientation decided (when it ran).
+    pub triangles: Vec<[u32; 3]>,
+    pub triangle_polygon: Vec<u32>,
+    pub topology: Topology,
+    pub reoriented_faces: usize,
+    pub reoriented_components: usize,
+}
+
+struct Context<'a> {
+    mesh: &'a PolygonMesh,
+    face_lines: Option<&'a [u32]>,
+    mode: Mode,
+}
+
+impl Context<'_> {
+    fn place(&self, face: usize) -> FacePlace {
+        let line = self.face_lines.and_then(|l| l.get(face).copied());
+        FacePlace {
+            face: face + 1,
+            line,
+        }
+    }
+
+    fn stop(&self, checked: &Checked) -> bool {
+        self.mode == Mode::FirstProblem && !checked.problems.is_empty()
+    }
+}
+
+/// Runs the checks (see the module docs).
+pub(crate) fn check(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    opts: &ValidateOptions,
+    mode: Mode,
+) -> Checked {
+    let cx = Context {
+        mesh,
+        face_lines,
+        mode,
+    };
+    let mut checked = Checked::default();
+    check_buffers(&cx, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    let representative = if opts.weld {
+        let (map, welded) = weld_exact(&mesh.positions);
+        checked.welded = welded;
+        map
+    } else {
+        no_weld(mesh.positions.len())
+    };
+    check_faces(&cx, &representative, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    checked.topology = Topology::of(&checked.triangles, mesh.positions.len());
+    check_topology(&cx, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    let orientation = orient(&mesh.positions, &checked.triangles, &checked.topology);
+    apply_orientation(&cx, orientation, &mut checked);
+    checked
+}
+
+/// Layout, emptiness, finiteness.
+fn check_buffers(cx: &Context, checked: &mut Checked) {
+    let mesh = cx.mesh;
+    if !mesh.layout_is_consistent() {
+        checked.problems.push(InputError::FaceLayout {
+            sizes_total: mesh.face_sizes.iter().map(|&s| s as u64).sum(),
+            indices: mesh.face_indices.len(),
+        });
+    }
+    if mesh.positions.is_empty() || mesh.face_count() == 0 {
+        checked.problems.push(InputError::Empty {
+            vertices: mesh.positions.len(),
+            faces: mesh.face_count(),
+        });
+    }
+    let mut bad = mesh
+        .positions
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| !p.is_finite());
+    if let Some((first, _)) = bad.next() {
+        checked.problems.push(InputError::NonFiniteCoordinate {
+            vertex: first + 1,
+            count: 1 + bad.count(),
+        });
+    }
+}
+
+/// The first occurrence and the number of occurrences of one kind of face problem.
+#[derive(Default)]
+struct Tally<T> {
+    first: Option<T>,
+    count: usize,
+}
+
+impl<T> Tally<T> {
+    fn add(&mut self, what: impl FnOnce() -> T) {
+        if self.first.is_none() {
+            self.first = Some(what());
+        }
+        self.count += 1;
+    }
+}
+
+/// Index range, distinct corners and area of each face; triangulates the kept ones.
+fn check_faces(cx: &Context, representative: &[u32], checked: &mut Checked) {
+    let positions = &cx.mesh.positions;
+    let mut out_of_range = Tally::<(usize, u64)>::default();
+    let mut too_few = Tally::<(usize, usize)>::default();
+    let mut zero_area = Tally::<usize>::default();
+    let mut corners = Vec::new();
+    let mut triangles = Vec::new();
+    checked.used = vec![false; positions.len()];
+    for (f, face) in cx.mesh.faces().enumerate() {
+        *checked.polygon_sizes.entry(face.len() as u32).or_default() += 1;
+        if let Some(&bad) = face.iter().find(|&&v| v as usize >= positions.len()) {
+            out_of_range.add(|| (f, bad as u64 + 1));
+            continue;
+        }
+        distinct_corners(face, representative, &mut corners);
+        if corners.len() < 3 {
+            if collapsed_by_welding(face, representative) {
+                checked.collapsed += 1;
+            } else {
+                too_few.add(|| (f, corners.len()));
+            }
+            continue;
+        }
+        if has_zero_area(positions, &corners) {
+            zero_area.add(|| f);
+        }
+        triangles.clear();
+        triangulate_polygon(positions, &corners, &mut triangles);
+        for &tri in &triangles {
+            // A corner repeated further apart than neighbours gives a degenerate triangle.
+            if tri[0] != tri[1] && tri[1] != tri[2] && tri[2] != tri[0] {
+                checked.triangles.push(tri);
+                checked.triangle_polygon.push(f as u32);
+            }
+        }
+        for &v in &corners {
+            checked.used[v as usize] = true;
+        }
+    }
+    let is_representative = |v: usize| representative[v] as usize == v;
+    checked.unused = (0..positions.len())
+        .filter(|&v| is_representative(v) && !checked.used[v])
+        .count();
+    if let Some((f, index)) = out_of_range.first {
+        checked.problems.push(InputError::IndexOutOfRange {
+            at: cx.place(f),
+            index,
+            vertex_count: positions.len(),
+            count: out_of_range.count,
+        });
+    }
+    if let Some((f, distinct)) = too_few.first {
+        let (at, count) = (cx.place(f), too_few.count);
+        checked.problems.push(InputError::TooFewVertices {
+            at,
+            distinct,
+            count,
+        });
+    }
+    if let Some(f) = zero_area.first {
+        let (at, count) = (cx.place(f), zero_area.count);
+        checked
+            .problems
+            .push(InputError::ZeroAreaFace { at, count });
+    }
+}
+
+/// True when `face` has three distinct vertices as given, so that only welding (merging
+/// copies of one point) took it below three.
+#[cold]
+fn collapsed_by_welding(face: &[u32], representative: &[u32]) -> bool {
+    let welded_somewhere = face.iter().any(|&v| representative[v as usize] != v);
+    let mut as_given = Vec::with_capacity(face.len());
+    distinct_corners(face, &no_weld(representative.len()), &mut as_given);
+    welded_somewhere && as_given.len() >= 3
+}
+
+/// The face's corners mapped to their representatives, with cyclically consecutive repeats
+/// removed (`a a b c` and `a b c a` are the triangle `a b c`).
+fn distinct_corners(face: &[u32], representative: &[u32], out: &mut Vec<u32>) {
+    out.clear();
+    for &v in face {
+        let r = representative[v as usize];
+        if out.last() != Some(&r) {
+            out.push(r);
+        }
+    }
+    while out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+}
+
+fn has_zero_area(positions: &[glam::DVec3], corners: &[u32]) -> bool {
+    let n = corners.len();
+    let longest_squared = (0..n)
+        .map(|k| {
+            let (a, b) = (corners[k], corners[(k + 1) % n]);
+            positions[a as usize].distance_squared(positions[b as usize])
+        })
+        .fold(0.0, f64::max);
+    newell_normal(positions, corners).length() <= ZERO_AREA_RELATIVE * longest_squared
+}
+
+/// Non-manifold edges and vertices, boundary edges.
+fn check_topology(cx: &Context, checked: &mut Checked) {
+    let topo = &checked.topology;
+    let polygon_of = |t: u32| checked.triangle_polygon[t as usize] as usize;
+    let mut problems = Vec::new();
+    if let Some(&e) = topo.nonmanifold_edges.first() {
+        let [a, b] = topo.edges[e as usize];
+        let uses = topo.uses_of(e as usize);
+        problems.push(InputError::NonManifoldEdge {
+            vertices: [a as usize + 1, b as usize + 1],
+            faces: uses.len(),
+            at: cx.place(polygon_of(uses[0].triangle)),
+            count: topo.nonmanifold_edges.len(),
+        });
+    }
+    if let Some(&(v, fans)) = topo.nonmanifold_vertices.first() {
+        problems.push(InputError::NonManifoldVertex {
+            vertex: v as usize + 1,
+            fans: fans as usize,
+            count: topo.nonmanifold_vertices.len(),
+        });
+    }
+    if let Some(&e) = topo.boundary_edges.first() {
+        let [a, b] = topo.edges[e as usize];
+        problems.push(InputError::BoundaryEdges {
+            edges: topo.boundary_edges.len(),
+            loops: topo.loop_count,
+            vertices: [a as usize + 1, b as usize + 1],
+            at: cx.place(polygon_of(topo.uses_of(e as usize)[0].triangle)),
+        });
+    }
+    checked.problems.extend(problems);
+}
+
+/// Records non-orientable pieces and applies the flips.
+fn apply_orientation(cx: &Context, orientation: Orientation, checked: &mut Checked) {
+    if let Some(&t) = orientation.conflicts.first() {
+        checked.problems.push(InputError::NonOrientable {
+            component: checked.topology.triangle_component[t as usize] as usize + 1,
+            at: cx.place(checked.triangle_polygon[t as usize] as usize),
+            count: orientation.conflicts.len(),
+        });
+    }
+    let mut polygon_flipped = vec![false; cx.mesh.face_count()];
+    let mut component_flipped = vec![false; checked.topology.component_count];
+    for (t, tri) in checked.triangles.iter_mut().enumerate() {
+        if orientation.flip[t] {
+            tri.swap(1, 2);
+            polygon_flipped[checked.triangle_polygon[t] as usize] = true;
+            component_flipped[checked.topology.triangle_component[t] as usize] = true;
+        }
+    }
+    checked.reoriented_faces = polygon_flipped.iter().filter(|&&f| f).count();
+    checked.reoriented_components = component_flipped.iter().filter(|&&f| f).count();
+}

@@ -1,0 +1,92 @@
+//! Input validation: from a polygon mesh as read to the closed, oriented triangle mesh
+//! [`Surface`] the remesher needs, or a typed [`InputError`] that says what is wrong and where.
+//!
+//! The checks run once, here at the boundary, in the order of `surface::check`; the first
+//! problem found is returned (`surface::inspect` reports all of them instead). Exactly
+//! coincident vertices are welded first unless [`ValidateOptions::weld`] is off; vertices no
+//! face uses are dropped; polygons are triangulated (`surface::triangulate`); each component
+//! is oriented consistently and then outward (`surface::orient`).
+
+use super::check::{check, Checked, Mode};
+use super::input_error::InputError;
+use super::{PolygonMesh, Surface};
+
+/// Choices of validation.
+#[derive(Clone, Debug)]
+pub struct ValidateOptions {
+    /// Merge exactly coincident vertices before checking (default true): texture seams make
+    /// exporters repeat vertices, which would otherwise read as boundary edges.
+    pub weld: bool,
+}
+
+impl Default for ValidateOptions {
+    fn default() -> Self {
+        ValidateOptions { weld: true }
+    }
+}
+
+/// A validated input and what validation changed to get it.
+#[derive(Clone, Debug)]
+pub struct Validated {
+    /// Closed, oriented (positive volume per component), triangulated.
+    pub surface: Surface,
+    /// Exactly coincident vertices merged into an earlier one.
+    pub welded_vertices: usize,
+    /// Faces dropped because welding merged their corners to fewer than three (zero-area
+    /// slivers between copies of one point; see `surface::check`).
+    pub collapsed_faces: usize,
+    /// Vertices no face uses (dropped).
+    pub unused_vertices: usize,
+    /// Input faces whose orientation was reversed.
+    pub reoriented_faces: usize,
+    /// Components in which some face was reversed.
+    pub reoriented_components: usize,
+    /// For each vertex of `surface`, the 0-based input vertex it came from.
+    pub input_vertex: Vec<u32>,
+}
+
+/// Checks `mesh` and builds its [`Surface`], or returns the first problem found.
+/// `face_lines[f]` is the OBJ line of face `f`, used in messages when given.
+pub fn validate(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    opts: &ValidateOptions,
+) -> Result<Validated, InputError> {
+    let mut checked = check(mesh, face_lines, opts, Mode::FirstProblem);
+    if !checked.problems.is_empty() {
+        return Err(checked.problems.swap_remove(0));
+    }
+    Ok(build(mesh, checked))
+}
+
+/// Renumbers the used vertices densely (in input order) and builds the surface.
+fn build(mesh: &PolygonMesh, checked: Checked) -> Validated {
+    let mut new_id = vec![u32::MAX; mesh.positions.len()];
+    let mut positions = Vec::new();
+    let mut input_vertex = Vec::new();
+    for (v, _) in checked.used.iter().enumerate().filter(|(_, &used)| used) {
+        new_id[v] = positions.len() as u32;
+        positions.push(mesh.positions[v]);
+        input_vertex.push(v as u32);
+    }
+    let triangles = checked
+        .triangles
+        .iter()
+        .map(|tri| tri.map(|v| new_id[v as usize]))
+        .collect();
+    let surface = Surface::from_oriented_triangles(
+        positions,
+        triangles,
+        checked.triangle_polygon,
+        mesh.face_count(),
+    );
+    Validated {
+        surface,
+        welded_vertices: checked.welded,
+        collapsed_faces: checked.collapsed,
+        unused_vertices: checked.unused,
+        reoriented_faces: checked.reoriented_faces,
+        reoriented_components: checked.reoriented_components,
+        input_vertex,
+    }
+}
