@@ -36,7 +36,6 @@ pub const ZERO_AREA_RELATIVE: f64 = 1e-12;
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Mode {
     FirstProblem,
-    #[allow(dead_code)] // used by `inspect`, which is on its way
     AllProblems,
 }
 

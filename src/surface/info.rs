@@ -1,0 +1,208 @@
+//! `inspect`: everything `remesh info` reports about a polygon mesh, remeshable or not.
+//!
+//! The figures come from the same checks as `validate` (`surface::check`), run to the end
+//! instead of stopping at the first problem. Topology is that of the triangulated faces that
+//! survive the face checks (faces with an index out of range or fewer than three distinct
+//! vertices are left out; zero-area faces stay in): per component `χ = V - E + F` and
+//! `genus = (2 - χ - b) / 2` with `b` its boundary loops (the genus of the closed surface
+//! obtained by capping the holes; a half-integer or negative value means the component is not
+//! a manifold surface). Totals are sums over components, except `eulerCharacteristic`, which
+//! counts each vertex once even when components share it.
+
+use super::check::{check, Checked, Mode};
+use super::validate::ValidateOptions;
+use super::PolygonMesh;
+use crate::geom::Aabb;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// What `remesh info` prints; field names (camelCase in JSON) are stable.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct MeshInfo {
+    /// Vertices as read.
+    pub vertices: usize,
+    /// Vertices the triangulated surface uses (after welding).
+    pub surface_vertices: usize,
+    /// Faces (polygons) as read.
+    pub polygons: usize,
+    /// Triangles after triangulating the usable polygons.
+    pub triangles: usize,
+    /// Number of polygons of each size (JSON: object with the sizes as keys).
+    pub polygon_sizes: BTreeMap<u32, usize>,
+    /// Connected components (linked through shared edges).
+    pub components: usize,
+    /// `V - E + F` of the triangulated surface.
+    pub euler_characteristic: i64,
+    /// Sum of the components' genera.
+    pub genus: f64,
+    /// Figures of each component, in order of their first face.
+    pub per_component: Vec<ComponentInfo>,
+    /// Bounding box of the finite input vertices (`None` when there is none).
+    pub bbox: Option<BoxInfo>,
+    /// Length of the bounding box diagonal (0 without a box).
+    pub diagonal: f64,
+    /// Exactly coincident vertices merged (0 with welding off).
+    pub welded_vertices: usize,
+    /// Faces dropped because welding merged their corners.
+    pub collapsed_faces: usize,
+    /// Vertices no usable face uses.
+    pub unused_vertices: usize,
+    /// Faces whose orientation was reversed to make components consistent and outward.
+    pub reoriented_faces: usize,
+    /// Components in which some face was reversed.
+    pub reoriented_components: usize,
+    /// No boundary edges (and at least one face).
+    pub closed: bool,
+    /// No non-manifold edges or vertices.
+    pub manifold: bool,
+    /// Edges used by one triangle.
+    pub boundary_edges: usize,
+    /// Loops the boundary edges form.
+    pub boundary_loops: usize,
+    /// Edges used by three or more triangles.
+    pub non_manifold_edges: usize,
+    /// Vertices whose triangles form more than one fan.
+    pub non_manifold_vertices: usize,
+    /// True when `validate` accepts the mesh (no problems).
+    pub remeshable: bool,
+    /// Every problem found, one per kind, in validation order.
+    pub problems: Vec<Problem>,
+}
+
+/// Figures of one connected component.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ComponentInfo {
+    /// Vertices of its triangles.
+    pub vertices: usize,
+    /// Edges of its triangles.
+    pub edges: usize,
+    /// Its triangles.
+    pub triangles: usize,
+    /// Its boundary loops.
+    pub boundary_loops: usize,
+    /// `V - E + F`.
+    pub euler: i64,
+    /// `(2 - euler - boundary_loops) / 2`.
+    pub genus: f64,
+}
+
+/// An axis-aligned box as two corners.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BoxInfo {
+    /// Lower corner `[x, y, z]`.
+    pub min: [f64; 3],
+    /// Upper corner `[x, y, z]`.
+    pub max: [f64; 3],
+}
+
+/// One problem: the stable `InputError::code()` and the message.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Problem {
+    /// Stable code, e.g. `"BoundaryEdges"`.
+    pub code: String,
+    /// What and where, e.g. `"open surface: 42 boundary edges in 4 loops, ..."`.
+    pub message: String,
+}
+
+/// Describes `mesh` (see the module docs); never fails.
+pub fn inspect(mesh: &PolygonMesh, face_lines: Option<&[u32]>, opts: &ValidateOptions) -> MeshInfo {
+    let checked = check(mesh, face_lines, opts, Mode::AllProblems);
+    let per_component = component_figures(&checked);
+    let surface_vertices = count_used(&checked.triangles, mesh.positions.len());
+    let topo = &checked.topology;
+    let euler = surface_vertices as i64 - topo.edges.len() as i64 + checked.triangles.len() as i64;
+    let bbox = Aabb::from_points(mesh.positions.iter().copied().filter(|p| p.is_finite()));
+    MeshInfo {
+        vertices: mesh.positions.len(),
+        surface_vertices,
+        polygons: mesh.face_count(),
+        triangles: checked.triangles.len(),
+        polygon_sizes: checked.polygon_sizes.clone(),
+        components: topo.component_count,
+        euler_characteristic: euler,
+        genus: per_component.iter().map(|c| c.genus).sum(),
+        per_component,
+        bbox: (!bbox.is_empty()).then(|| BoxInfo {
+            min: bbox.min.to_array(),
+            max: bbox.max.to_array(),
+        }),
+        diagonal: bbox.diagonal(),
+        welded_vertices: checked.welded,
+        collapsed_faces: checked.collapsed,
+        unused_vertices: checked.unused,
+        reoriented_faces: checked.reoriented_faces,
+        reoriented_components: checked.reoriented_components,
+        closed: topo.boundary_edges.is_empty() && !checked.triangles.is_empty(),
+        manifold: topo.nonmanifold_edges.is_empty() && topo.nonmanifold_vertices.is_empty(),
+        boundary_edges: topo.boundary_edges.len(),
+        boundary_loops: topo.loop_count,
+        non_manifold_edges: topo.nonmanifold_edges.len(),
+        non_manifold_vertices: topo.nonmanifold_vertices.len(),
+        remeshable: checked.problems.is_empty(),
+        problems: checked
+            .problems
+            .iter()
+            .map(|p| Problem {
+                code: p.code().to_string(),
+                message: p.to_string(),
+            })
+            .collect(),
+    }
+}
+
+fn count_used(triangles: &[[u32; 3]], vertex_count: usize) -> usize {
+    let mut used = vec![false; vertex_count];
+    triangles
+        .iter()
+        .flatten()
+        .for_each(|&v| used[v as usize] = true);
+    used.iter().filter(|&&u| u).count()
+}
+
+/// Vertices, edges, triangles and loops counted per component.
+fn component_figures(checked: &Checked) -> Vec<ComponentInfo> {
+    let topo = &checked.topology;
+    let component_of_use = |e: usize| topo.triangle_component[topo.uses_of(e)[0].triangle as usize];
+    let mut figures = vec![[0usize; 4]; topo.component_count]; // V, E, F, loops
+    for &c in &topo.triangle_component {
+        figures[c as usize][2] += 1;
+    }
+    for e in 0..topo.edges.len() {
+        figures[component_of_use(e) as usize][1] += 1;
+    }
+    // A vertex shared by two components (they touch at a point) counts in both.
+    let mut vertex_component: Vec<(u32, u32)> = checked
+        .triangles
+        .iter()
+        .zip(&topo.triangle_component)
+        .flat_map(|(tri, &c)| tri.map(|v| (c, v)))
+        .collect();
+    vertex_component.sort_unstable();
+    vertex_component.dedup();
+    for &(c, _) in &vertex_component {
+        figures[c as usize][0] += 1;
+    }
+    let mut loop_component = vec![u32::MAX; topo.loop_count];
+    for (i, &e) in topo.boundary_edges.iter().enumerate() {
+        loop_component[topo.boundary_edge_loop[i] as usize] = component_of_use(e as usize);
+    }
+    for &c in &loop_component {
+        figures[c as usize][3] += 1;
+    }
+    figures
+        .iter()
+        .map(|&[v, e, f, loops]| {
+            let euler = v as i64 - e as i64 + f as i64;
+            ComponentInfo {
+                vertices: v,
+                edges: e,
+                triangles: f,
+                boundary_loops: loops,
+                euler,
+                genus: (2 - euler - loops as i64) as f64 / 2.0,
+            }
+        })
+        .collect()
+}

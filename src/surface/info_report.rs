@@ -1,0 +1,85 @@
+//! The plain-text form of [`MeshInfo`] that `remesh info` prints without `--json`.
+
+use super::info::MeshInfo;
+use std::fmt;
+
+impl fmt::Display for MeshInfo {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let sizes: Vec<String> = self
+            .polygon_sizes
+            .iter()
+            .map(|(size, count)| format!("{size}-gons: {count}"))
+            .collect();
+        writeln!(
+            f,
+            "vertices:        {} ({} on the surface)",
+            self.vertices, self.surface_vertices
+        )?;
+        writeln!(
+            f,
+            "polygons:        {} ({})",
+            self.polygons,
+            sizes.join(", ")
+        )?;
+        writeln!(f, "triangles:       {}", self.triangles)?;
+        writeln!(
+            f,
+            "welding:         {} vertices welded, {} faces collapsed, {} unused vertices",
+            self.welded_vertices, self.collapsed_faces, self.unused_vertices
+        )?;
+        writeln!(f, "components:      {}", self.components)?;
+        writeln!(
+            f,
+            "euler / genus:   {} / {}",
+            self.euler_characteristic, self.genus
+        )?;
+        for (i, c) in self.per_component.iter().enumerate() {
+            writeln!(
+                f,
+                "  component {}: {} vertices, {} triangles, {} boundary loops, euler {}, genus {}",
+                i + 1,
+                c.vertices,
+                c.triangles,
+                c.boundary_loops,
+                c.euler,
+                c.genus
+            )?;
+        }
+        if let Some(b) = &self.bbox {
+            writeln!(f, "bounding box:    {:?} .. {:?}", b.min, b.max)?;
+        }
+        writeln!(f, "diagonal:        {}", self.diagonal)?;
+        writeln!(
+            f,
+            "closed:          {} ({} boundary edges in {} loops)",
+            yes_no(self.closed),
+            self.boundary_edges,
+            self.boundary_loops
+        )?;
+        writeln!(
+            f,
+            "manifold:        {} ({} non-manifold edges, {} non-manifold vertices)",
+            yes_no(self.manifold),
+            self.non_manifold_edges,
+            self.non_manifold_vertices
+        )?;
+        writeln!(
+            f,
+            "reoriented:      {} faces in {} components",
+            self.reoriented_faces, self.reoriented_components
+        )?;
+        writeln!(f, "remeshable:      {}", yes_no(self.remeshable))?;
+        for p in &self.problems {
+            writeln!(f, "problem {}: {}", p.code, p.message)?;
+        }
+        Ok(())
+    }
+}
+
+fn yes_no(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
