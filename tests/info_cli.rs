@@ -1,0 +1,145 @@
+//! The `remesh` program: `info` output and exit codes, usage errors, the remesh stub.
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::process::{Command, Output};
+
+fn remesh(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_remesh"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn data(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn info_on_a_closed_mesh_exits_0_with_the_figures() {
+    let out = remesh(&["info", &data("quad_torus.obj")]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for line in [
+        "polygons:        4608 (4-gons: 4608)",
+        "triangles:       9216",
+        "remeshable:      yes",
+    ] {
+        assert!(text.contains(line), "{text}");
+    }
+}
+
+#[test]
+fn info_json_has_the_documented_fields_and_exits_1_when_not_remeshable() {
+    let out = remesh(&["info", "--no-weld", "--json", &data("suzanne.obj")]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON");
+    let documented = include_str!("../docs/cli.md");
+    let fields = json.as_object().unwrap();
+    for (name, _) in fields {
+        assert!(
+            documented.contains(&format!("`{name}`")),
+            "{name} is not in docs/cli.md"
+        );
+    }
+    assert_eq!(json["vertices"], 507);
+    assert_eq!(json["polygonSizes"]["4"], 468);
+    assert_eq!(json["nonManifoldEdges"], 1);
+    assert_eq!(json["boundaryLoops"], 4);
+    assert_eq!(json["remeshable"], false);
+    assert_eq!(json["perComponent"].as_array().unwrap().len(), 3);
+    let codes: Vec<&str> = json["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["code"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        codes,
+        ["NonManifoldEdge", "NonManifoldVertex", "BoundaryEdges"]
+    );
+}
+
+#[test]
+fn welding_is_on_unless_turned_off() {
+    let welded = remesh(&["info", "--json", &data("two_spheres.obj")]);
+    assert_eq!(welded.status.code(), Some(0), "{}", stdout(&welded));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&welded)).unwrap();
+    assert_eq!(
+        (
+            json["weldedVertices"].as_u64(),
+            json["collapsedFaces"].as_u64()
+        ),
+        (Some(16), Some(32))
+    );
+    let apart = remesh(&["info", "--no-weld", &data("two_spheres.obj")]);
+    assert_eq!(apart.status.code(), Some(1));
+    assert!(stdout(&apart).contains("problem ZeroAreaFace: face 1470 (line 10423)"));
+}
+
+#[test]
+fn unreadable_input_exits_2_naming_file_and_line() {
+    let missing = remesh(&["info", "/nonexistent/x.obj"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(stderr(&missing).contains("cannot read /nonexistent/x.obj"));
+    let path = std::env::temp_dir().join(format!("remesh-bad-{}.obj", std::process::id()));
+    std::fs::write(&path, "v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n").unwrap();
+    let bad = remesh(&["info", path.to_str().unwrap()]);
+    std::fs::remove_file(&path).ok();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        stderr(&bad).contains("line 3: bad number \"zero\""),
+        "{}",
+        stderr(&bad)
+    );
+}
+
+#[test]
+fn usage_errors_exit_2_and_help_exits_0() {
+    for args in [
+        &[][..],
+        &["info"],
+        &["info", "a.obj", "b.obj"],
+        &["info", "--frobnicate", "a.obj"],
+    ] {
+        let out = remesh(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&out).contains("usage:"), "{args:?}");
+    }
+    let help = remesh(&["--help"]);
+    assert_eq!(help.status.code(), Some(0));
+    assert!(stdout(&help).contains("remesh info INPUT.obj"));
+}
+
+#[test]
+fn the_remesh_command_parses_its_options_and_is_not_implemented_yet() {
+    let input = data("bunny.obj");
+    let ok = remesh(&[
+        &input,
+        "-o",
+        "/tmp/out.obj",
+        "--lambda",
+        "0.2",
+        "--max-vertices",
+        "1000",
+        "--phase",
+        "topology",
+    ]);
+    assert_eq!(ok.status.code(), Some(3));
+    assert!(stderr(&ok).contains("not implemented yet"));
+    for bad in [
+        &[&input[..]][..],
+        &[&input, "-o"],
+        &[&input, "-o", "x", "--lambda", "big"],
+        &[&input, "-o", "x", "--phase", "all"],
+    ] {
+        assert_eq!(remesh(bad).status.code(), Some(2), "{bad:?}");
+    }
+}
