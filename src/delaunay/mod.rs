@@ -1,1 +1,229 @@
-//! (in progress)
+//! Exact incremental 3D Delaunay tetrahedralization with its Voronoi dual.
+//!
+//! Bowyer–Watson insertion (Bowyer 1981, Watson 1981) as in CGAL's `Delaunay_triangulation_3`
+//! and geogram's `Delaunay_3d`:
+//!
+//! 1. *Locate*: a remembering stochastic visibility walk (Devillers, Pion, Teillaud, *Walking in
+//!    a triangulation*, 2002) from a hint finds a tetrahedron containing the new point `p`, or a
+//!    hull facet that sees `p`.
+//! 2. *Cavity*: a search across faces collects the tetrahedra whose circumsphere contains `p`
+//!    (exact `insphere` with symbolic perturbation, see [`perturb`](self)); it is connected and
+//!    star-shaped from `p`.
+//! 3. *Star*: each boundary facet of the cavity is joined to `p`; the new tetrahedra are glued
+//!    to each other through a small hash of the boundary edges.
+//!
+//! An infinite vertex ([`INFINITE`], id 0) closes the hull: every hull facet carries a
+//! tetrahedron with the infinite vertex, so the hull needs no special case, Voronoi edges of hull
+//! facets are rays and Voronoi cells of hull vertices are unbounded. Finite tetrahedra are
+//! positively oriented in the sense of [`crate::geom::predicates::orient3d`]; an infinite one is
+//! oriented as if the infinite vertex were a point far beyond its hull facet.
+//!
+//! Building from many points sorts them first (BRIO rounds, Amenta–Choi–Rote 2003, each in
+//! Hilbert order) so that each walk is short.
+//!
+//! **Fewer than 3 dimensions.** Until four non-coplanar points have arrived, points are only
+//! buffered (with duplicate detection): they get their vertex ids, no tetrahedra exist and
+//! their insertion reports are empty. The point that first makes the set 3-dimensional builds
+//! the structure from all buffered points; its report lists every alive tetrahedron as created
+//! and every other finite vertex as boundary.
+//!
+//! Module layout: `tds` (topology only), `perturb` (the tie-breaking predicates), `locate`,
+//! `insert`, `dual` (Voronoi queries), `check` (validators), `sort` (spatial sort).
+
+mod check;
+mod dual;
+mod flat;
+mod insert;
+mod locate;
+mod perturb;
+mod sort;
+mod tds;
+
+pub use dual::VoronoiEdge;
+pub use sort::spatial_order;
+
+use glam::DVec3;
+use std::collections::HashMap;
+use std::fmt;
+use tds::Tds;
+
+/// A vertex handle; 0 is the infinite vertex, finite vertices are `1..=num_vertices()`.
+pub type VertexId = u32;
+/// A tetrahedron handle: a slot index. Dead slots are reused by later insertions.
+pub type TetId = u32;
+/// The infinite vertex.
+pub const INFINITE: VertexId = 0;
+/// "No tetrahedron" (returned while the point set has fewer than 3 dimensions).
+pub const NO_TET: TetId = u32::MAX;
+
+/// Why a point was not inserted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InsertError {
+    /// The point equals the existing vertex.
+    Duplicate(VertexId),
+    /// A coordinate is NaN or infinite.
+    NonFinite,
+}
+
+impl fmt::Display for InsertError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InsertError::Duplicate(v) => write!(f, "point duplicates vertex {v}"),
+            InsertError::NonFinite => write!(f, "point has a non-finite coordinate"),
+        }
+    }
+}
+
+impl std::error::Error for InsertError {}
+
+/// What one insertion changed (reusable: see [`Delaunay::insert_into`]).
+#[derive(Clone, Debug, Default)]
+pub struct Insertion {
+    /// The new vertex.
+    pub vertex: VertexId,
+    /// Tetrahedra destroyed (their slots may be reused in `created`).
+    pub removed: Vec<TetId>,
+    /// Tetrahedra created, all incident to `vertex`.
+    pub created: Vec<TetId>,
+    /// Finite vertices on the cavity boundary, each once: exactly the old vertices whose
+    /// Voronoi cell changed.
+    pub boundary: Vec<VertexId>,
+}
+
+impl Insertion {
+    fn clear(&mut self) {
+        self.removed.clear();
+        self.created.clear();
+        self.boundary.clear();
+    }
+}
+
+/// The Delaunay tetrahedralization of a growing point set, with its Voronoi dual.
+#[derive(Clone, Debug)]
+pub struct Delaunay {
+    /// Positions by vertex id; entry 0 (the infinite vertex) is unused.
+    points: Vec<DVec3>,
+    /// Some alive tetrahedron incident to each vertex (`NO_TET` while buffered).
+    vertex_tet: Vec<TetId>,
+    tds: Tds,
+    /// Points buffered while the set spans fewer than 3 dimensions (see the module doc).
+    flat: Option<Flat>,
+    /// Scratch buffers of insertion, reused.
+    work: insert::Work,
+    /// Where the next walk starts without a hint.
+    last: TetId,
+    /// State of the walk's random face choice.
+    rng: u64,
+}
+
+/// The buffered points of a set of dimension < 3.
+#[derive(Clone, Debug, Default)]
+struct Flat {
+    /// Exact coordinates (bit patterns) of the buffered points, for duplicate detection.
+    seen: HashMap<[u64; 3], VertexId>,
+    /// Affinely independent buffered points found so far (at most 3).
+    basis: Vec<VertexId>,
+}
+
+impl Default for Delaunay {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Delaunay {
+    /// An empty tetrahedralization.
+    pub fn new() -> Self {
+        Self::with_capacity(0)
+    }
+
+    /// An empty tetrahedralization with room for about `vertices` vertices.
+    pub fn with_capacity(vertices: usize) -> Self {
+        let mut points = Vec::with_capacity(vertices + 1);
+        points.push(DVec3::ZERO);
+        let mut vertex_tet = Vec::with_capacity(vertices + 1);
+        vertex_tet.push(NO_TET);
+        Delaunay {
+            points,
+            vertex_tet,
+            tds: Tds::with_capacity(vertices.saturating_mul(7)),
+            flat: Some(Flat::default()),
+            work: insert::Work::default(),
+            last: NO_TET,
+            rng: 0x9e37_79b9_7f4a_7c15,
+        }
+    }
+
+    /// True once four non-coplanar points exist and the tetrahedra are built.
+    pub fn is_3d(&self) -> bool {
+        self.flat.is_none()
+    }
+
+    /// Number of finite vertices.
+    pub fn num_vertices(&self) -> usize {
+        self.points.len() - 1
+    }
+
+    /// Number of alive tetrahedra, infinite ones included.
+    pub fn num_tets(&self) -> usize {
+        self.tds.alive
+    }
+
+    /// Number of alive tetrahedra without the infinite vertex.
+    pub fn num_finite_tets(&self) -> usize {
+        self.tds.alive - self.tds.infinite
+    }
+
+    /// Position of the finite vertex `v` (panics when `v` is out of range).
+    pub fn position(&self, v: VertexId) -> DVec3 {
+        debug_assert!(v != INFINITE, "the infinite vertex has no position");
+        self.points[v as usize]
+    }
+
+    /// The four vertices of `t` (vertex `i` is opposite neighbour `i`).
+    pub fn tet_vertices(&self, t: TetId) -> [VertexId; 4] {
+        self.tds.verts[t as usize]
+    }
+
+    /// The four neighbours of `t`; neighbour `i` is opposite vertex `i`.
+    pub fn tet_neighbors(&self, t: TetId) -> [TetId; 4] {
+        self.tds.adj[t as usize].map(|c| c >> 2)
+    }
+
+    /// False for dead slots and ids out of range.
+    pub fn is_alive(&self, t: TetId) -> bool {
+        self.tds.is_alive(t)
+    }
+
+    /// True when `t` has the infinite vertex.
+    pub fn is_infinite(&self, t: TetId) -> bool {
+        self.tds.verts[t as usize].contains(&INFINITE)
+    }
+
+    /// The alive tetrahedra, in increasing slot order.
+    pub fn tets(&self) -> impl Iterator<Item = TetId> + '_ {
+        self.tds.iter()
+    }
+
+    /// Some alive tetrahedron incident to `v` ([`NO_TET`] before the set is 3-dimensional).
+    pub fn vertex_tet(&self, v: VertexId) -> TetId {
+        self.vertex_tet[v as usize]
+    }
+
+    /// Index of the neighbour slot of `n = tet_neighbors(t)[i]` that points back to `t`.
+    pub fn mirror_index(&self, t: TetId, i: usize) -> usize {
+        (self.tds.corner(t, i) & 3) as usize
+    }
+
+    /// The facet of `t` opposite vertex `i`, ordered so that its normal `(b - a) × (c - a)`
+    /// points out of `t` (away from vertex `i`).
+    pub fn facet_vertices(&self, t: TetId, i: usize) -> [VertexId; 3] {
+        self.tds.facet(t, i)
+    }
+
+    /// Positions of the four vertices of the finite tetrahedron `t`.
+    #[inline]
+    fn tet_points(&self, t: TetId) -> [DVec3; 4] {
+        self.tds.verts[t as usize].map(|v| self.points[v as usize])
+    }
+}

@@ -1,0 +1,167 @@
+//! The Voronoi diagram as the dual of the tetrahedralization.
+//!
+//! Voronoi vertex = circumcenter of a finite tetrahedron (computed on demand relative to its
+//! first vertex, see [`crate::geom::construct`]); Voronoi edge = dual of a facet (the segment
+//! between the circumcenters of its two tetrahedra, or, for a hull facet, the ray from the
+//! finite circumcenter along the outward facet normal); Voronoi facet = dual of an edge (the
+//! polygon of the circumcenters of the tetrahedra around it, unbounded when one of them is
+//! infinite); Voronoi cell of `v` = dual of `v` (cut out by the bisectors with its Delaunay
+//! neighbours, with the circumcenters of its incident tetrahedra as vertices, unbounded iff
+//! `v` is on the hull).
+
+use super::tds::is_even_permutation;
+use super::{Delaunay, TetId, VertexId, INFINITE, NO_TET};
+use crate::geom::construct::{tet_circumcenter, tri_normal};
+use glam::DVec3;
+use std::collections::HashSet;
+
+/// The Voronoi edge dual to a Delaunay facet.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum VoronoiEdge {
+    /// Between the circumcenters of the two finite tetrahedra sharing the facet (in the order
+    /// `t`, neighbour of `t`).
+    Segment(DVec3, DVec3),
+    /// A hull facet: from the finite tetrahedron's circumcenter, `dir` = unit facet normal
+    /// pointing away from the finite tetrahedron (out of the hull).
+    Ray {
+        /// The finite tetrahedron's circumcenter.
+        origin: DVec3,
+        /// Unit outward normal of the hull facet.
+        dir: DVec3,
+    },
+}
+
+/// Sizes of neighbourhoods below which a linear duplicate check beats hashing.
+const LINEAR_LIMIT: usize = 48;
+
+impl Delaunay {
+    /// Circumcenter of the finite tetrahedron `t` (`DVec3::INFINITY` for an infinite one).
+    pub fn circumcenter(&self, t: TetId) -> DVec3 {
+        if self.is_infinite(t) {
+            return DVec3::INFINITY;
+        }
+        let [a, b, c, d] = self.tet_points(t);
+        tet_circumcenter(a, b, c, d)
+    }
+
+    /// The Voronoi edge dual to the facet of `t` opposite vertex `i`. The facet's vertices must
+    /// be finite; for a facet with the infinite vertex the result is a ray with infinite origin
+    /// and zero direction.
+    pub fn facet_dual(&self, t: TetId, i: usize) -> VoronoiEdge {
+        let n = self.tds.neighbor(t, i);
+        let (t_inf, n_inf) = (self.is_infinite(t), self.is_infinite(n));
+        match (t_inf, n_inf) {
+            (false, false) => VoronoiEdge::Segment(self.circumcenter(t), self.circumcenter(n)),
+            (false, true) => {
+                let [a, b, c] = self.facet_vertices(t, i).map(|v| self.position(v));
+                VoronoiEdge::Ray {
+                    origin: self.circumcenter(t),
+                    dir: tri_normal(a, b, c).normalize(),
+                }
+            }
+            (true, false) if self.tds.verts[t as usize][i] == INFINITE => {
+                self.facet_dual(n, self.mirror_index(t, i))
+            }
+            _ => VoronoiEdge::Ray {
+                origin: DVec3::INFINITY,
+                dir: DVec3::ZERO,
+            },
+        }
+    }
+
+    /// All alive tetrahedra incident to `v`, cleared then appended (the vertices of the
+    /// Voronoi cell of `v`; infinite ones mean it is unbounded).
+    pub fn incident_tets(&self, v: VertexId, out: &mut Vec<TetId>) {
+        out.clear();
+        let start = self.vertex_tet[v as usize];
+        if start == NO_TET {
+            return;
+        }
+        let mut seen: HashSet<TetId> = HashSet::new();
+        out.push(start);
+        let mut next = 0;
+        while next < out.len() {
+            let t = out[next];
+            next += 1;
+            for (i, &u) in self.tds.verts[t as usize].iter().enumerate() {
+                if u == v {
+                    continue;
+                }
+                let n = self.tds.neighbor(t, i);
+                let known = if out.len() < LINEAR_LIMIT {
+                    out.contains(&n)
+                } else {
+                    if seen.is_empty() {
+                        seen.extend(out.iter().copied());
+                    }
+                    !seen.insert(n)
+                };
+                if !known {
+                    out.push(n);
+                }
+            }
+        }
+    }
+
+    /// The finite Delaunay neighbours of `v` (the sites whose bisectors bound its Voronoi
+    /// cell), cleared then appended, in increasing order.
+    pub fn vertex_neighbors(&self, v: VertexId, out: &mut Vec<VertexId>) {
+        let mut tets = Vec::new();
+        self.incident_tets(v, &mut tets);
+        out.clear();
+        for t in tets {
+            out.extend(
+                self.tds.verts[t as usize]
+                    .iter()
+                    .filter(|&&u| u != v && u != INFINITE),
+            );
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
+
+    /// True when `v` is on the convex hull (its Voronoi cell is unbounded).
+    pub fn is_hull_vertex(&self, v: VertexId) -> bool {
+        let mut tets = Vec::new();
+        self.incident_tets(v, &mut tets);
+        tets.iter().any(|&t| self.is_infinite(t))
+    }
+
+    /// The tetrahedra around the edge `(a, b)` of `t`, in cyclic order starting at `t`, turning
+    /// positively (right-hand rule) about the direction `a → b`. Their circumcenters are the
+    /// vertices of the Voronoi facet dual to the edge; an infinite one means it is unbounded.
+    /// Cleared then appended; empty when `a` or `b` is not a vertex of `t`.
+    pub fn edge_ring(&self, t: TetId, a: VertexId, b: VertexId, out: &mut Vec<TetId>) {
+        out.clear();
+        let (Some(ia), Some(ib)) = (self.tds.index_of(t, a), self.tds.index_of(t, b)) else {
+            return;
+        };
+        if ia == ib {
+            return;
+        }
+        let mut rest = (0..4).filter(|&k| k != ia && k != ib);
+        let (k, l) = (rest.next().unwrap_or(0), rest.next().unwrap_or(0));
+        let v = self.tds.verts[t as usize];
+        // The tetrahedron (a, b, end, start), positively oriented, spans the angle from
+        // `start` to `end` about a → b; the next one is across the face opposite `start`.
+        let (mut end, mut start) = if is_even_permutation([ia, ib, k, l]) {
+            (v[k], v[l])
+        } else {
+            (v[l], v[k])
+        };
+        let mut cur = t;
+        loop {
+            out.push(cur);
+            let i = self.tds.index_of(cur, start).unwrap_or(0);
+            cur = self.tds.neighbor(cur, i);
+            if cur == t || out.len() > self.tds.alive {
+                return;
+            }
+            let new = self.tds.verts[cur as usize]
+                .into_iter()
+                .find(|&u| u != a && u != b && u != end)
+                .unwrap_or(INFINITE);
+            (start, end) = (end, new);
+        }
+    }
+}

@@ -1,0 +1,271 @@
+//! Bowyer–Watson insertion: locate, dig the cavity, star its boundary from the new vertex.
+//!
+//! The cavity is the set of tetrahedra in conflict with `p` (perturbed `insphere`, see
+//! `perturb`), grown by a depth-first search across faces from the located tetrahedron; every
+//! face from a cavity tetrahedron to a non-conflicting one is a boundary facet. Each boundary
+//! facet joined to `p` is a new tetrahedron that keeps the vertex order of the cavity
+//! tetrahedron it came from (with `p` in place of the vertex it replaces: `p` is on the same
+//! side of the facet), hence positively oriented. The new tetrahedra are glued to each other
+//! across the faces through `p`, which correspond one-to-one to the edges of the cavity
+//! boundary: an edge seen a second time in a small open-addressing hash table gives the pair.
+//! All work is O(size of the cavity) and reuses the buffers of [`Work`].
+
+use super::perturb::{insphere_perturbed, orient_replacing};
+use super::tds::Tds;
+use super::{Delaunay, Insertion, InsertError, TetId, VertexId, INFINITE, NO_TET};
+use crate::geom::predicates::Sign;
+use glam::DVec3;
+
+/// A boundary facet of the cavity, already turned into the new tetrahedron it becomes.
+#[derive(Clone, Copy, Debug)]
+struct Facet {
+    /// Vertices of the new tetrahedron (the new vertex at `apex`).
+    verts: [VertexId; 4],
+    /// Index of the new vertex.
+    apex: usize,
+    /// Corner of the tetrahedron outside the cavity, across the facet.
+    outer: u32,
+}
+
+/// Scratch buffers of insertion, kept between insertions so that none allocates once warm.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Work {
+    /// Per slot: `epoch` when in the cavity, `epoch + 1` when tested and not in conflict.
+    tet_mark: Vec<u32>,
+    /// Per vertex: `epoch` when already reported on the boundary.
+    vertex_mark: Vec<u32>,
+    epoch: u32,
+    stack: Vec<TetId>,
+    cavity: Vec<TetId>,
+    facets: Vec<Facet>,
+    created: Vec<TetId>,
+    /// Open-addressing table of boundary edges: key `(min << 32) | max` (never 0), corner.
+    edges: Vec<(u64, u32)>,
+    used: Vec<usize>,
+}
+
+impl Work {
+    /// Starts a new insertion: fresh marks sized for `tets` slots and `vertices` vertices.
+    fn begin(&mut self, tets: usize, vertices: usize) {
+        if self.epoch >= u32::MAX - 4 {
+            self.tet_mark.iter_mut().for_each(|m| *m = 0);
+            self.vertex_mark.iter_mut().for_each(|m| *m = 0);
+            self.epoch = 0;
+        }
+        self.epoch += 2;
+        if self.tet_mark.len() < tets {
+            self.tet_mark.resize(tets.max(2 * self.tet_mark.len()), 0);
+        }
+        if self.vertex_mark.len() < vertices {
+            self.vertex_mark
+                .resize(vertices.max(2 * self.vertex_mark.len()), 0);
+        }
+        self.stack.clear();
+        self.cavity.clear();
+        self.facets.clear();
+        self.created.clear();
+    }
+}
+
+/// Does `p` conflict with tetrahedron `t` (see `perturb` for the infinite case)?
+#[inline]
+pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bool {
+    let v = tds.verts[t as usize];
+    let q = v.map(|x| points[x as usize]);
+    match v.iter().position(|&x| x == INFINITE) {
+        None => insphere_perturbed(q, p) == Sign::Positive,
+        Some(k) => match orient_replacing(q, k, p) {
+            Sign::Positive => true,
+            Sign::Negative => false,
+            Sign::Zero => {
+                let n = tds.neighbor(t, k);
+                let r = tds.verts[n as usize].map(|x| points[x as usize]);
+                insphere_perturbed(r, p) == Sign::Positive
+            }
+        },
+    }
+}
+
+impl Delaunay {
+    /// Inserts `p`; `hint` is a tetrahedron near `p` (or `None`: start where the last insertion
+    /// ended). Reports what changed.
+    pub fn insert(&mut self, p: DVec3, hint: Option<TetId>) -> Result<Insertion, InsertError> {
+        let mut out = Insertion::default();
+        self.insert_into(p, hint, &mut out)?;
+        Ok(out)
+    }
+
+    /// As [`Delaunay::insert`], reusing the buffers of `out` (cleared first).
+    pub fn insert_into(
+        &mut self,
+        p: DVec3,
+        hint: Option<TetId>,
+        out: &mut Insertion,
+    ) -> Result<(), InsertError> {
+        out.clear();
+        self.insert_point(p, hint, Some(out)).map(|_| ())
+    }
+
+    /// Bulk build: spatial sort ([`super::spatial_order`]) then insertion; returns, for each
+    /// input point in input order, its vertex id or the error.
+    pub fn from_points(points: &[DVec3]) -> (Self, Vec<Result<VertexId, InsertError>>) {
+        let mut dt = Delaunay::with_capacity(points.len());
+        let mut result = vec![Err(InsertError::NonFinite); points.len()];
+        for i in super::spatial_order(points) {
+            result[i] = dt.insert_point(points[i], None, None);
+        }
+        (dt, result)
+    }
+
+    /// Insertion with an optional report.
+    pub(super) fn insert_point(
+        &mut self,
+        p: DVec3,
+        hint: Option<TetId>,
+        report: Option<&mut Insertion>,
+    ) -> Result<VertexId, InsertError> {
+        if !p.is_finite() {
+            return Err(InsertError::NonFinite);
+        }
+        // -0.0 becomes +0.0, so that equal points have equal bits (duplicates, lexicographic
+        // order of the perturbation).
+        let p = p + DVec3::ZERO;
+        if !self.is_3d() {
+            return self.insert_flat(p, report);
+        }
+        let mut rng = self.rng;
+        let t = self.walk(p, self.start_tet(hint), &mut rng);
+        self.rng = rng;
+        if let Some(&v) = self.tds.verts[t as usize]
+            .iter()
+            .find(|&&v| v != INFINITE && self.points[v as usize] == p)
+        {
+            return Err(InsertError::Duplicate(v));
+        }
+        let v = self.points.len() as VertexId;
+        self.points.push(p);
+        self.vertex_tet.push(NO_TET);
+        self.insert_located(v, t, report);
+        Ok(v)
+    }
+
+    /// Inserts the already stored vertex `v` whose position is in conflict with `t`.
+    pub(super) fn insert_located(&mut self, v: VertexId, t: TetId, report: Option<&mut Insertion>) {
+        self.dig_cavity(v, t);
+        self.star(v);
+        if let Some(out) = report {
+            self.report(v, out);
+        }
+    }
+
+    /// Collects the cavity of `v` from `t0` and its boundary facets.
+    fn dig_cavity(&mut self, v: VertexId, t0: TetId) {
+        let p = self.points[v as usize];
+        let w = &mut self.work;
+        w.begin(self.tds.verts.len(), self.points.len());
+        let (inside, outside) = (w.epoch, w.epoch + 1);
+        w.tet_mark[t0 as usize] = inside;
+        w.cavity.push(t0);
+        w.stack.push(t0);
+        while let Some(c) = w.stack.pop() {
+            for i in 0..4 {
+                let corner = self.tds.corner(c, i);
+                let n = corner >> 2;
+                let mark = w.tet_mark[n as usize];
+                if mark == inside {
+                    continue;
+                }
+                if mark != outside && in_conflict(&self.tds, &self.points, n, p) {
+                    w.tet_mark[n as usize] = inside;
+                    w.cavity.push(n);
+                    w.stack.push(n);
+                    continue;
+                }
+                w.tet_mark[n as usize] = outside;
+                let mut verts = self.tds.verts[c as usize];
+                verts[i] = v;
+                w.facets.push(Facet {
+                    verts,
+                    apex: i,
+                    outer: corner,
+                });
+            }
+        }
+    }
+
+    /// Replaces the cavity by the star of `v` over its boundary facets.
+    fn star(&mut self, v: VertexId) {
+        let w = &mut self.work;
+        for &c in &w.cavity {
+            self.tds.kill(c);
+        }
+        for f in &w.facets {
+            let t = self.tds.create(f.verts);
+            let (n, j) = (f.outer >> 2, (f.outer & 3) as usize);
+            self.tds.link(t, f.apex, n, j);
+            for u in f.verts {
+                self.vertex_tet[u as usize] = t;
+            }
+            w.created.push(t);
+        }
+        glue(&mut self.tds, w);
+        self.last = w.created[0];
+        debug_assert!(self.vertex_tet[v as usize] != NO_TET);
+    }
+
+    /// Fills `out` from the last insertion's buffers.
+    fn report(&mut self, v: VertexId, out: &mut Insertion) {
+        let w = &mut self.work;
+        out.vertex = v;
+        out.removed.extend_from_slice(&w.cavity);
+        out.created.extend_from_slice(&w.created);
+        for f in &w.facets {
+            for (k, &u) in f.verts.iter().enumerate() {
+                if k != f.apex && u != INFINITE && w.vertex_mark[u as usize] != w.epoch {
+                    w.vertex_mark[u as usize] = w.epoch;
+                    out.boundary.push(u);
+                }
+            }
+        }
+    }
+}
+
+/// Glues the new tetrahedra of `w.created` to each other across their faces through the apex.
+fn glue(tds: &mut Tds, w: &mut Work) {
+    let need = (4 * w.facets.len()).next_power_of_two().max(64);
+    if w.edges.len() < need {
+        w.edges = vec![(0, 0); need];
+    }
+    let mask = w.edges.len() - 1;
+    let shift = 64 - w.edges.len().trailing_zeros();
+    for (f, &t) in w.facets.iter().zip(&w.created) {
+        for j in 0..4 {
+            if j == f.apex {
+                continue;
+            }
+            // The face opposite j holds the apex and the edge {a, b} of the boundary facet.
+            let others = [0, 1, 2, 3].into_iter().filter(|&k| k != j && k != f.apex);
+            let mut ab = others.map(|k| f.verts[k]);
+            let (a, b) = (ab.next().unwrap_or(0), ab.next().unwrap_or(0));
+            let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+            let mut slot = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> shift) as usize;
+            loop {
+                let (k, corner) = w.edges[slot];
+                if k == key {
+                    tds.link(t, j, corner >> 2, (corner & 3) as usize);
+                    break;
+                }
+                if k == 0 {
+                    w.edges[slot] = (key, 4 * t + j as u32);
+                    w.used.push(slot);
+                    break;
+                }
+                slot = (slot + 1) & mask;
+            }
+        }
+    }
+    for &s in &w.used {
+        w.edges[s] = (0, 0);
+    }
+    w.used.clear();
+}
