@@ -19,7 +19,10 @@ fn build_both_ways(points: &[DVec3], batch: usize, brute: bool) -> Delaunay {
     }
     let inserted = ids.iter().filter(|i| i.is_some()).count();
     assert_eq!(one.num_vertices(), inserted);
-    assert_eq!(bulk.num_vertices(), results.iter().filter(|r| r.is_ok()).count());
+    assert_eq!(
+        bulk.num_vertices(),
+        results.iter().filter(|r| r.is_ok()).count()
+    );
     assert_eq!(geometric_tets(&one), geometric_tets(&bulk));
     assert!(one.num_finite_tets() > 0);
     bulk
@@ -159,7 +162,10 @@ fn non_finite_points_are_rejected() {
     assert_eq!(dt.num_vertices(), 20);
     dt.check_brute_force().unwrap();
     let mut one = Delaunay::new();
-    assert_eq!(one.insert(DVec3::NAN, None).err(), Some(InsertError::NonFinite));
+    assert_eq!(
+        one.insert(DVec3::NAN, None).err(),
+        Some(InsertError::NonFinite)
+    );
     assert_eq!(one.num_vertices(), 0);
 }
 

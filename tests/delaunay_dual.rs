@@ -12,7 +12,9 @@ const TOL: f64 = 1e-9;
 /// Sites nearest to `x`, within tolerance, in increasing order.
 fn nearest_sites(dt: &Delaunay, x: DVec3) -> Vec<VertexId> {
     let n = dt.num_vertices() as VertexId;
-    let best = (1..=n).map(|v| dt.position(v).distance(x)).fold(f64::INFINITY, f64::min);
+    let best = (1..=n)
+        .map(|v| dt.position(v).distance(x))
+        .fold(f64::INFINITY, f64::min);
     (1..=n)
         .filter(|&v| dt.position(v).distance(x) <= best * (1.0 + TOL) + TOL)
         .collect()
@@ -22,7 +24,10 @@ fn nearest_sites(dt: &Delaunay, x: DVec3) -> Vec<VertexId> {
 fn assert_voronoi_point(dt: &Delaunay, x: DVec3, sites: &[VertexId]) {
     let near = nearest_sites(dt, x);
     for s in sites {
-        assert!(near.contains(s), "site {s} not among nearest {near:?} of {x}");
+        assert!(
+            near.contains(s),
+            "site {s} not among nearest {near:?} of {x}"
+        );
     }
 }
 

@@ -90,9 +90,13 @@ fn hints_from_nearest_vertex_seed_24() {
     for _ in 0..500 {
         let p = r.in_cube();
         let near = dt.nearest_vertex(p, None);
-        dt.insert_into(p, Some(dt.vertex_tet(near)), &mut rep).unwrap();
+        dt.insert_into(p, Some(dt.vertex_tet(near)), &mut rep)
+            .unwrap();
         assert!(rep.created.iter().all(|&t| dt.is_alive(t)));
-        assert!(rep.removed.iter().all(|&t| !dt.is_alive(t) || rep.created.contains(&t)));
+        assert!(rep
+            .removed
+            .iter()
+            .all(|&t| !dt.is_alive(t) || rep.created.contains(&t)));
     }
     dt.check().unwrap();
     // A dead hint falls back to a live start.

@@ -62,7 +62,9 @@ impl Delaunay {
             let v = self.tet_vertices(t);
             for u in 1..self.points.len() as VertexId {
                 if !v.contains(&u) && in_conflict(&self.tds, &self.points, t, self.position(u)) {
-                    return Err(format!("vertex {u} is inside the circumsphere of tet {t} {v:?}"));
+                    return Err(format!(
+                        "vertex {u} is inside the circumsphere of tet {t} {v:?}"
+                    ));
                 }
             }
         }
@@ -77,18 +79,24 @@ impl Delaunay {
             return Err(format!("tet {t} face {i}: neighbour {n} is not alive"));
         }
         if self.tds.corner(n, j) != 4 * t + i as u32 {
-            return Err(format!("tet {t} face {i}: neighbour {n} face {j} does not point back"));
+            return Err(format!(
+                "tet {t} face {i}: neighbour {n} face {j} does not point back"
+            ));
         }
         let mut f = self.facet_vertices(t, i);
         let mut g = self.facet_vertices(n, j);
         f.sort_unstable();
         g.sort_unstable();
         if f != g {
-            return Err(format!("tet {t} face {i} {f:?} differs from tet {n} face {j} {g:?}"));
+            return Err(format!(
+                "tet {t} face {i} {f:?} differs from tet {n} face {j} {g:?}"
+            ));
         }
         let w = self.tet_vertices(n)[j];
         if w != INFINITE && in_conflict(&self.tds, &self.points, t, self.position(w)) {
-            return Err(format!("facet ({t}, {i}) is not locally Delaunay: vertex {w} of {n}"));
+            return Err(format!(
+                "facet ({t}, {i}) is not locally Delaunay: vertex {w} of {n}"
+            ));
         }
         Ok(())
     }
@@ -109,7 +117,9 @@ impl Delaunay {
                 if w == INFINITE
                     || orient_replacing(self.tet_points(t), k, self.position(w)) != Sign::Negative
                 {
-                    return Err(format!("infinite tet {t} {v:?} is inconsistent with tet {n}"));
+                    return Err(format!(
+                        "infinite tet {t} {v:?} is inconsistent with tet {n}"
+                    ));
                 }
             }
         }
@@ -121,7 +131,9 @@ impl Delaunay {
         for v in 1..self.points.len() as VertexId {
             let t = self.vertex_tet[v as usize];
             if t == NO_TET || !self.is_alive(t) || !self.tet_vertices(t).contains(&v) {
-                return Err(format!("vertex {v}: vertex_tet {t} is not an alive incident tet"));
+                return Err(format!(
+                    "vertex {v}: vertex_tet {t} is not an alive incident tet"
+                ));
             }
         }
         Ok(())

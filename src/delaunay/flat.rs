@@ -16,9 +16,8 @@ use glam::DVec3;
 
 /// True when `a`, `b`, `c` lie on one line (exact).
 fn collinear(a: DVec3, b: DVec3, c: DVec3) -> bool {
-    let zero = |i: usize, j: usize| {
-        orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]]) == Sign::Zero
-    };
+    let zero =
+        |i: usize, j: usize| orient2d([a[i], a[j]], [b[i], b[j]], [c[i], c[j]]) == Sign::Zero;
     zero(0, 1) && zero(1, 2) && zero(2, 0)
 }
 
@@ -77,10 +76,10 @@ impl Delaunay {
         }
         let finite = [a, b, c, d];
         let mut tets: Vec<TetId> = vec![self.tds.create(finite)];
-        for i in 0..4 {
+        for row in FACET {
             // `∞ f0 f1 f2` is an odd permutation of `f0 f1 f2 v_i`: with a point beyond the
             // outward facet in place of `∞` it is positively oriented.
-            let f = FACET[i].map(|k| finite[k]);
+            let f = row.map(|k| finite[k]);
             tets.push(self.tds.create([INFINITE, f[0], f[1], f[2]]));
         }
         self.link_by_faces(&tets);

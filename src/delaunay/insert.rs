@@ -12,7 +12,7 @@
 
 use super::perturb::{insphere_perturbed, orient_replacing};
 use super::tds::Tds;
-use super::{Delaunay, Insertion, InsertError, TetId, VertexId, INFINITE, NO_TET};
+use super::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE, NO_TET};
 use crate::geom::predicates::Sign;
 use glam::DVec3;
 

@@ -21,7 +21,9 @@ const SMALLEST_ROUND: usize = 256;
 /// Indices of the finite points of `points` in BRIO order with Hilbert-sorted rounds;
 /// non-finite points are left out. Deterministic (fixed shuffle seed).
 pub fn spatial_order(points: &[DVec3]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..points.len()).filter(|&i| points[i].is_finite()).collect();
+    let mut order: Vec<usize> = (0..points.len())
+        .filter(|&i| points[i].is_finite())
+        .collect();
     shuffle(&mut order, 0x5eed_1234_abcd_9876);
     let (lo, hi) = bounds(points, &order);
     let scale = DVec3::splat(((1u32 << BITS) - 1) as f64) / (hi - lo).max(DVec3::splat(1e-300));

@@ -78,9 +78,7 @@ impl Tds {
     /// True when `t` is a slot in use.
     #[inline]
     pub fn is_alive(&self, t: TetId) -> bool {
-        self.verts
-            .get(t as usize)
-            .is_some_and(|v| v[0] != DEAD)
+        self.verts.get(t as usize).is_some_and(|v| v[0] != DEAD)
     }
 
     /// Neighbour of `t` opposite vertex `i`.

@@ -70,7 +70,14 @@ pub fn lattice(seed: u64, k: usize) -> Vec<DVec3> {
 /// 24 exactly cospherical points: the signed permutations of (0, 1, 2), all with |p|² = 5.
 pub fn cospherical(seed: u64) -> Vec<DVec3> {
     let mut p = Vec::new();
-    let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+    let perms = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
     let base = [0.0, 1.0, 2.0];
     for perm in perms {
         for s in 0..8 {
@@ -146,7 +153,8 @@ pub fn build_one_by_one(points: &[DVec3], batch: usize) -> (Delaunay, Vec<Option
     for (i, &p) in points.iter().enumerate() {
         ids.push(dt.insert(p, None).ok().map(|r| r.vertex));
         if (i + 1) % batch == 0 {
-            dt.check().unwrap_or_else(|e| panic!("after {} points: {e}", i + 1));
+            dt.check()
+                .unwrap_or_else(|e| panic!("after {} points: {e}", i + 1));
         }
     }
     dt.check().unwrap();
