@@ -9,6 +9,17 @@
 use super::bvh_build::{Bvh, MAX_DEPTH};
 use crate::geom::{Aabb, DVec3};
 
+/// Where a box lies relative to a query region (see [`Bvh::for_each_classified`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Region {
+    /// Nothing in the box can meet the region.
+    Outside,
+    /// The box may meet the region in part.
+    Partial,
+    /// The whole box lies in the region.
+    Inside,
+}
+
 /// The segment `a + t (b - a)`, `t ∈ [0, 1]`, prepared for slab tests.
 struct SlabSegment {
     origin: DVec3,
@@ -67,6 +78,51 @@ impl Bvh {
         mut visit: impl FnMut(usize),
     ) {
         self.traverse(|bbox| bbox.overlaps(query) && keep(bbox), &mut visit);
+    }
+
+    /// Like [`Bvh::for_each_in_box`] with a three-way test: `classify(box)` says whether a
+    /// node can be skipped, must be looked into, or lies wholly inside the caller's region;
+    /// below a wholly-inside node no more tests are made and `visit(leaf_index, true)` is
+    /// called for all its triangles (`false` for triangles of partial leaves).
+    pub fn for_each_classified(
+        &self,
+        classify: impl Fn(&Aabb) -> Region,
+        mut visit: impl FnMut(usize, bool),
+    ) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [(0u32, false); MAX_DEPTH];
+        let mut len = 0usize;
+        match classify(&self.nodes[0].bbox) {
+            Region::Outside => return,
+            Region::Partial => stack[0] = (0, false),
+            Region::Inside => stack[0] = (0, true),
+        }
+        len += 1;
+        while len > 0 {
+            len -= 1;
+            let (id, inside) = stack[len];
+            let node = &self.nodes[id as usize];
+            if node.is_leaf() {
+                let start = node.first as usize;
+                for i in start..start + node.count as usize {
+                    visit(i, inside);
+                }
+                continue;
+            }
+            for child in [node.first, node.first + 1] {
+                let class = if inside {
+                    Region::Inside
+                } else {
+                    classify(&self.nodes[child as usize].bbox)
+                };
+                if class != Region::Outside {
+                    stack[len] = (child, class == Region::Inside);
+                    len += 1;
+                }
+            }
+        }
     }
 
     /// Depth-first traversal of the nodes accepted by `accept`, visiting the triangles of the

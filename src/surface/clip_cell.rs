@@ -22,6 +22,7 @@
 //! (two pieces of `W` that share a point share a vertex or edge of G meeting `V`, and a vertex
 //! in `V` makes all its edges meet `V`).
 
+use super::bvh_queries::Region;
 use super::oracle::{CellClip, ClipScratch, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
@@ -50,6 +51,18 @@ impl HalfSpace {
         self.normal.dot(x - self.point)
     }
 
+    /// True when the whole closed box lies inside (`<= 0` at its furthest corner).
+    #[inline]
+    pub fn contains_box(&self, b: &Aabb) -> bool {
+        let n = self.normal;
+        let furthest = DVec3::new(
+            if n.x >= 0.0 { b.max.x } else { b.min.x },
+            if n.y >= 0.0 { b.max.y } else { b.min.y },
+            if n.z >= 0.0 { b.max.z } else { b.min.z },
+        );
+        self.value(furthest) <= 0.0
+    }
+
     /// True when the whole closed box lies strictly outside.
     #[inline]
     pub fn excludes_box(&self, b: &Aabb) -> bool {
@@ -75,30 +88,6 @@ pub(crate) fn crossing(inside: DVec3, vi: f64, outside: DVec3, vo: f64) -> DVec3
 #[inline]
 pub(crate) fn inside_all(planes: &[HalfSpace], x: DVec3) -> bool {
     planes.iter().all(|h| h.value(x) <= 0.0)
-}
-
-/// True when the segment `[p, q]` meets every halfspace's intersection (parametric clip).
-pub(crate) fn segment_meets(planes: &[HalfSpace], p: DVec3, q: DVec3) -> bool {
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for h in planes {
-        let (vp, vq) = (h.value(p), h.value(q));
-        match (vp > 0.0, vq > 0.0) {
-            (true, true) => return false,
-            (false, false) => {}
-            (p_out, _) => {
-                let t = (vp / (vp - vq)).clamp(0.0, 1.0);
-                if p_out {
-                    t0 = t0.max(t);
-                } else {
-                    t1 = t1.min(t);
-                }
-                if t0 > t1 {
-                    return false;
-                }
-            }
-        }
-    }
-    true
 }
 
 /// Clips the convex polygon in `poly` by all `planes` (Sutherland–Hodgman), using `next` as
@@ -130,6 +119,50 @@ pub(crate) fn clip_polygon(planes: &[HalfSpace], poly: &mut Vec<DVec3>, next: &m
 struct TriangleClip {
     meets: bool,
     edge_meets: [bool; 3],
+    corner_in: [bool; 3],
+}
+
+impl TriangleClip {
+    const OUTSIDE: TriangleClip = TriangleClip {
+        meets: false,
+        edge_meets: [false; 3],
+        corner_in: [false; 3],
+    };
+}
+
+/// Keeps `x` (of triangle `t`) when it is further from `site` than the best so far.
+#[inline]
+fn consider(x: DVec3, t: u32, site: DVec3, best: &mut f64, furthest: &mut Option<(DVec3, u32)>) {
+    let d = (x - site).length();
+    if d > *best {
+        *best = d;
+        *furthest = Some((x, t));
+    }
+}
+
+/// The parametric clip of the edge from corner `p` to corner `q` of a triangle, from the
+/// corners' precomputed plane values (`values[i][k]`: plane `i`, corner `k`).
+fn segment_meets_values(values: &[[f64; 3]], p: usize, q: usize) -> bool {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for v in values {
+        let (vp, vq) = (v[p], v[q]);
+        match (vp > 0.0, vq > 0.0) {
+            (true, true) => return false,
+            (false, false) => {}
+            (p_out, _) => {
+                let t = (vp / (vp - vq)).clamp(0.0, 1.0);
+                if p_out {
+                    t0 = t0.max(t);
+                } else {
+                    t1 = t1.min(t);
+                }
+                if t0 > t1 {
+                    return false;
+                }
+            }
+        }
+    }
+    true
 }
 
 impl SurfaceOracle {
@@ -147,10 +180,9 @@ impl SurfaceOracle {
         candidates.clear();
         let query = cell_box.expand(1e-9 * self.bounds.diagonal());
         let planes = std::mem::take(&mut scratch.planes);
-        self.bvh.for_each_in_box(
-            &query,
-            |b| !planes.iter().any(|h| h.excludes_box(b)),
-            |i| candidates.push(self.bvh.order[i]),
+        self.bvh.for_each_classified(
+            |b| cell_region(&planes, &query, b),
+            |i, inside| candidates.push(self.bvh.order[i] << 1 | inside as u32),
         );
         scratch.planes = planes;
         candidates.sort_unstable();
@@ -167,19 +199,27 @@ impl SurfaceOracle {
         scratch: &mut ClipScratch,
     ) -> CellClip {
         set_planes(scratch, site, neighbors);
-        let all: Vec<u32> = (0..self.surface.triangles.len() as u32).collect();
+        let all: Vec<u32> = (0..self.surface.triangles.len() as u32)
+            .map(|t| t << 1)
+            .collect();
         self.clip_candidates(site, &all, scratch)
     }
 
-    /// Clips the sorted candidate triangles and assembles the answer.
+    /// Clips the sorted candidate triangles (`id << 1 | wholly inside`) and assembles the
+    /// answer.
     fn clip_candidates(&self, site: DVec3, cands: &[u32], scratch: &mut ClipScratch) -> CellClip {
         let mut out = CellClip::default();
         let mut best = -1.0f64;
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
-        for &t in cands {
-            let clip = self.clip_triangle(t, site, scratch, &mut best, &mut out.furthest);
+        for &code in cands {
+            let t = code >> 1;
+            let clip = if code & 1 == 1 {
+                self.inside_triangle(t, site, &mut best, &mut out.furthest)
+            } else {
+                self.clip_triangle(t, site, scratch, &mut best, &mut out.furthest)
+            };
             scratch.flags.push(clip.meets as u8);
             if !clip.meets {
                 continue;
@@ -188,9 +228,7 @@ impl SurfaceOracle {
             let s = &self.surface;
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
-                if self.vertex_triangle[v as usize] == t
-                    && inside_all(&scratch.planes, s.positions[v as usize])
-                {
+                if clip.corner_in[k] && self.vertex_triangle[v as usize] == t {
                     out.vertices += 1;
                 }
                 let e = s.triangle_edges[t as usize][k];
@@ -208,7 +246,10 @@ impl SurfaceOracle {
         out
     }
 
-    /// Clips triangle `t` by the planes in `scratch`, updating the furthest point.
+    /// Clips triangle `t` by the planes in `scratch`, updating the furthest point. The values
+    /// of the three corners against every plane are computed once; a triangle inside every
+    /// halfspace or outside one of them needs no clipping, and only the planes that cut the
+    /// triangle are used by Sutherland–Hodgman.
     fn clip_triangle(
         &self,
         t: u32,
@@ -220,35 +261,81 @@ impl SurfaceOracle {
         let s = &self.surface;
         let c = s.corners(t as usize);
         let tri = s.triangles[t as usize];
-        let mut edge_meets = [false; 3];
+        let values = &mut scratch.values;
+        values.clear();
+        let cut = &mut scratch.cut_planes;
+        cut.clear();
+        let mut corner_in = [true; 3];
+        for h in &scratch.planes {
+            let v = c.map(|x| h.value(x));
+            let out = v.map(|x| x > 0.0);
+            if out == [true; 3] {
+                return TriangleClip::OUTSIDE;
+            }
+            for k in 0..3 {
+                corner_in[k] &= !out[k];
+            }
+            if out != [false; 3] {
+                cut.push(*h);
+            }
+            values.push(v);
+        }
+        let mut edge_meets = [true; 3];
+        if cut.is_empty() {
+            for &x in &c {
+                consider(x, t, site, best, furthest);
+            }
+            return TriangleClip {
+                meets: true,
+                edge_meets,
+                corner_in,
+            };
+        }
         for (k, meets) in edge_meets.iter_mut().enumerate() {
             // Canonical direction lo -> hi so both triangles of the edge agree.
-            let (p, q) = (tri[k], tri[(k + 1) % 3]);
-            let (p, q) = (p.min(q), p.max(q));
-            let (p, q) = (s.positions[p as usize], s.positions[q as usize]);
-            *meets = inside_all(&scratch.planes, p)
-                || inside_all(&scratch.planes, q)
-                || segment_meets(&scratch.planes, p, q);
+            let j = (k + 1) % 3;
+            let (p, q) = if tri[k] < tri[j] { (k, j) } else { (j, k) };
+            *meets = corner_in[p] || corner_in[q] || segment_meets_values(values, p, q);
         }
         scratch.poly.clear();
         scratch.poly.extend_from_slice(&c);
-        clip_polygon(&scratch.planes, &mut scratch.poly, &mut scratch.poly_next);
+        clip_polygon(
+            &scratch.cut_planes,
+            &mut scratch.poly,
+            &mut scratch.poly_next,
+        );
         for &x in &scratch.poly {
-            let d = (x - site).length();
-            if d > *best {
-                *best = d;
-                *furthest = Some((x, t));
-            }
+            consider(x, t, site, best, furthest);
         }
         TriangleClip {
             meets: !scratch.poly.is_empty() || edge_meets.iter().any(|&m| m),
             edge_meets,
+            corner_in,
+        }
+    }
+
+    /// A triangle in a BVH node wholly inside the cell (the node box, enlarged at build, keeps
+    /// such triangles well away from every bisector, so per-corner tests would agree).
+    fn inside_triangle(
+        &self,
+        t: u32,
+        site: DVec3,
+        best: &mut f64,
+        furthest: &mut Option<(DVec3, u32)>,
+    ) -> TriangleClip {
+        for x in self.surface.corners(t as usize) {
+            consider(x, t, site, best, furthest);
+        }
+        TriangleClip {
+            meets: true,
+            edge_meets: [true; 3],
+            corner_in: [true; 3],
         }
     }
 
     /// Unions triangle `t` with its neighbours across the edges of `t` that meet the cell.
     fn join_across_edges(&self, t: u32, clip: &TriangleClip, cands: &[u32], parent: &mut [u32]) {
-        let Ok(me) = cands.binary_search(&t) else {
+        let Ok(me) = cands.binary_search_by_key(&t, |c| c >> 1) else {
             return;
         };
         for k in 0..3 {
@@ -258,11 +345,22 @@ impl SurfaceOracle {
             let e = self.surface.triangle_edges[t as usize][k];
             let [t0, t1] = self.surface.edge_triangles[e as usize];
             let other = if t0 == t { t1 } else { t0 };
-            if let Ok(j) = cands.binary_search(&other) {
+            if let Ok(j) = cands.binary_search_by_key(&other, |c| c >> 1) {
                 let (ra, rb) = (find(parent, me as u32), find(parent, j as u32));
                 parent[ra as usize] = rb;
             }
         }
+    }
+}
+
+/// Where a BVH box lies relative to the cell (cut to the query box).
+fn cell_region(planes: &[HalfSpace], query: &Aabb, b: &Aabb) -> Region {
+    if !b.overlaps(query) || planes.iter().any(|h| h.excludes_box(b)) {
+        Region::Outside
+    } else if planes.iter().all(|h| h.contains_box(b)) {
+        Region::Inside
+    } else {
+        Region::Partial
     }
 }
 

@@ -115,6 +115,8 @@ pub struct FacetClip {
 #[derive(Clone, Debug, Default)]
 pub struct ClipScratch {
     pub(crate) planes: Vec<super::clip_cell::HalfSpace>,
+    pub(crate) cut_planes: Vec<super::clip_cell::HalfSpace>,
+    pub(crate) values: Vec<[f64; 3]>,
     pub(crate) candidates: Vec<u32>,
     pub(crate) poly: Vec<DVec3>,
     pub(crate) poly_next: Vec<DVec3>,
