@@ -88,6 +88,8 @@ fn invalid_utf8_names_its_line() {
     let e = parse_obj_bytes(bytes).unwrap_err();
     assert_eq!(e.line, 3, "{e}");
     assert!(e.message.contains("UTF-8"), "{e}");
+    let with_bom = parse_obj_bytes(b"\xef\xbb\xbfv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    assert_eq!(with_bom.mesh.face_indices, vec![0, 1, 2]);
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -3,9 +3,10 @@
 //! Only geometry matters here: `v` lines give positions and `f` lines give polygons of any
 //! size, in the `v`, `v/vt`, `v//vn` and `v/vt/vn` forms, with 1-based or negative (relative)
 //! indices as in the OBJ specification (Wavefront *Advanced Visualizer* manual, appendix B1).
-//! Everything else that a well-formed file may contain (`vt`, `vn`, `o`, `g`, `s`, `usemtl`,
-//! `mtllib`, `l`, ...) is skipped. Comments (`#`), CRLF line ends, blank lines and `\` line
-//! continuation are understood.
+//! Every other statement (`vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, `l`, free-form
+//! geometry, vendor extensions: any line whose first word starts with a letter) is skipped; a
+//! line starting with anything else is an error. Comments (`#`), CRLF line ends, blank lines,
+//! a leading byte order mark and `\` line continuation are understood.
 //!
 //! The reader checks syntax only; whether the polygons make a usable surface is decided by
 //! `surface::validate`, which names faces by the line numbers recorded here. A positive index

@@ -4,48 +4,6 @@ use super::{ObjError, ObjMesh};
 use crate::geom::DVec3;
 use std::borrow::Cow;
 
-/// Statements that carry no geometry we use; they are skipped without a look at their
-/// arguments (the OBJ specification's keywords plus common extensions).
-const SKIPPED: &[&str] = &[
-    "vt",
-    "vn",
-    "vp",
-    "o",
-    "g",
-    "s",
-    "mg",
-    "usemtl",
-    "mtllib",
-    "l",
-    "p",
-    "cstype",
-    "deg",
-    "bmat",
-    "step",
-    "curv",
-    "curv2",
-    "surf",
-    "parm",
-    "trim",
-    "hole",
-    "scrv",
-    "sp",
-    "end",
-    "con",
-    "bevel",
-    "c_interp",
-    "d_interp",
-    "lod",
-    "shadow_obj",
-    "trace_obj",
-    "ctech",
-    "stech",
-    "maplib",
-    "usemap",
-    "call",
-    "csh",
-];
-
 /// Reads OBJ text (see the module docs of `obj` for what is understood).
 pub fn parse_obj(text: &str) -> Result<ObjMesh, ObjError> {
     parse_obj_bytes(text.as_bytes())
@@ -54,6 +12,8 @@ pub fn parse_obj(text: &str) -> Result<ObjMesh, ObjError> {
 /// Reads OBJ bytes; a line that is not valid UTF-8 is an error naming that line.
 pub fn parse_obj_bytes(bytes: &[u8]) -> Result<ObjMesh, ObjError> {
     let mut reader = Reader::default();
+    // Some Windows tools start text files with a UTF-8 byte order mark.
+    let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
     let mut lines = LogicalLines {
         rest: bytes,
         next_line: 1,
@@ -146,7 +106,8 @@ impl Reader {
         match keyword {
             "v" => self.vertex(words),
             "f" | "fo" => self.face(line, words),
-            k if SKIPPED.contains(&k) => Ok(()),
+            // `vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, `l`, free-form geometry and
+            // vendor extensions: nothing the surface needs.
             k if k.starts_with(|c: char| c.is_ascii_alphabetic()) => Ok(()),
             k => Err(format!(
                 "unknown statement {:?} (expected a keyword such as v or f)",
