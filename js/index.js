@@ -1,9 +1,10 @@
 // Entry point for browsers and bundlers (vite, webpack 5): `await init()` fetches and
 // instantiates the .wasm next to this file (bundlers emit it as an asset), then the
-// functions of api.js are ready.
-import initWasm from './delaunay_remesh.js';
+// functions are ready.
+import initWasm, * as core from './delaunay_remesh.js';
+import { createApi } from './api.js';
 
-export * from './api.js';
+export const { DEFAULT_LAMBDA, parseObj, toObj, inspect, remesh, version } = createApi(core);
 
 /**
  * Loads the WebAssembly module. Call (and await) once before any other function.

@@ -2,11 +2,12 @@
 // instantiates it synchronously at import, so Node never fetches a file: URL and
 // `await init()` is optional here.
 import { readFileSync } from 'node:fs';
-import { initSync } from './delaunay_remesh.js';
+import * as core from './delaunay_remesh.js';
+import { createApi } from './api.js';
 
-export * from './api.js';
+core.initSync({ module: readFileSync(new URL('./delaunay_remesh_bg.wasm', import.meta.url)) });
 
-initSync({ module: readFileSync(new URL('./delaunay_remesh_bg.wasm', import.meta.url)) });
+export const { DEFAULT_LAMBDA, parseObj, toObj, inspect, remesh, version } = createApi(core);
 
 /** Does nothing in Node (the module is loaded at import); kept so code runs unchanged in both. */
 export default async function init() {}

@@ -3,7 +3,7 @@
 //   1. a Node ES-module script (project/node_smoke.mjs) imports it and uses the API,
 //   2. vite builds a small page (project/index.html + page.js) that imports it, and headless
 //      Chromium runs the built page.
-// Both scripts run the same checks (project/checks.mjs) and report { ok, checks, failures }.
+// Both scripts run the same checks (project/checks.js) and report { ok, checks, failures }.
 // Needs `npm run build` first (pkg/), chromium on PATH, and the repo's node_modules (vite,
 // playwright-core).
 import { test, before, after } from 'node:test';
@@ -29,7 +29,7 @@ before(() => {
     assert.ok(tarball, 'npm pack made no tarball');
     project = join(work, 'project');
     cpSync(join(here, 'project'), project, { recursive: true });
-    for (const name of ['spot_quadrangulated.obj']) {
+    for (const name of ['suzanne.obj']) {
         cpSync(join(repo, 'tests/data', name), join(project, name));
     }
     writeFileSync(
@@ -47,10 +47,12 @@ after(() => {
     if (work && !process.env.KEEP_NPM_TEST_DIR) rmSync(work, { recursive: true, force: true });
 });
 
-function assertAllChecksPassed(result) {
-    assert.deepEqual(result.failures, [], `failed checks: ${JSON.stringify(result.failures)}`);
-    assert.ok(result.checks > 0, 'no check ran');
+function assertAllChecksPassed(result, t) {
+    assert.deepEqual(result.failures, [], `failed checks:\n${result.failures.join('\n')}`);
+    assert.ok(result.checks >= 30, `only ${result.checks} checks ran`);
     assert.equal(result.ok, true);
+    t.diagnostic(`${result.checks} checks passed${
+        result.skipped.length ? `; skipped: ${result.skipped.join(', ')}` : ''}`);
 }
 
 test('the tarball holds the files package.json names, and only those', () => {
@@ -65,12 +67,12 @@ test('the tarball holds the files package.json names, and only those', () => {
     assert.deepEqual(files, expected);
 });
 
-test('a Node ES-module script imports the package and uses it', async () => {
+test('a Node ES-module script imports the package and uses it', async (t) => {
     const { stdout } = await promisify(execFile)('node', ['node_smoke.mjs'], { cwd: project });
-    assertAllChecksPassed(JSON.parse(stdout.trim().split('\n').pop()));
+    assertAllChecksPassed(JSON.parse(stdout.trim().split('\n').pop()), t);
 });
 
-test('a vite build of a small page imports the package; the page works in headless Chromium', async () => {
+test('a vite build of a small page imports the package; the page works in headless Chromium', async (t) => {
     const { build } = await import('vite');
     const outDir = join(work, 'dist');
     await build({ root: project, logLevel: 'warn', build: { outDir, emptyOutDir: true } });
@@ -94,7 +96,7 @@ test('a vite build of a small page imports the package; the page works in headle
         const handle = await page.waitForFunction(() => window.__result, null, { timeout: 60_000 });
         const result = await handle.jsonValue();
         assert.deepEqual(errors, []);
-        assertAllChecksPassed(result);
+        assertAllChecksPassed(result, t);
     } finally {
         await browser.close();
         server.close();

@@ -1,0 +1,343 @@
+// Checks of the public JavaScript API, run three ways over the same code:
+//   - in headless Chromium by wasm-bindgen-test (tests/wasm_api_js.rs), over js/api.js and the
+//     Rust exports,
+//   - in Node, by a script importing the packed and installed package (node_smoke.mjs),
+//   - in headless Chromium again, by a vite-built page importing the installed package (page.js).
+// This file imports nothing (wasm-bindgen copies it alone into its test bundle).
+//
+// run(api, fixtures) -> { ok, checks, failures: [string], skipped: [string] }
+//   api:      the module's exports (parseObj, toObj, inspect, remesh, version, DEFAULT_LAMBDA)
+//   fixtures: { suzanne: text of tests/data/suzanne.obj }
+
+// A unit cube as six outward quads.
+const CUBE_VERTICES = [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1];
+const CUBE_QUADS = [
+    [0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3],
+];
+const CUBE_TRIANGLES = CUBE_QUADS.flatMap(([a, b, c, d]) => [a, b, c, a, c, d]);
+
+// A tetrahedron, outward.
+const TET_VERTICES = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
+const TET = [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3];
+
+// The 6-vertex real projective plane: closed, every edge twice, but not orientable.
+const RP2_VERTICES = [
+    0.1, 0.2, 0.3, 1.7, 0.1, 0.4, 0.9, 1.6, 0.2, 0.3, 0.8, 1.9, 1.4, 1.3, 1.1, 0.2, 1.5, 0.7,
+];
+const RP2 = [
+    [1, 2, 3], [1, 3, 4], [1, 4, 5], [1, 5, 6], [1, 6, 2],
+    [2, 3, 5], [3, 4, 6], [4, 5, 2], [5, 6, 3], [6, 2, 4],
+].flatMap((t) => t.map((v) => v - 1));
+
+// Two tetrahedra sharing only vertex 0: every edge is manifold, vertex 0 is not.
+const BOWTIE_VERTICES = [...TET_VERTICES, -1, 0, 0, 0, -1, 0, 0, 0, -1];
+const BOWTIE = [...TET, 0, 4, 5, 0, 6, 4, 0, 5, 6, 4, 6, 5];
+
+// Each input error, as { code, vertices, faces } for inspect (problems) and remesh (thrown).
+const BAD_INPUTS = [
+    { code: 'Empty', vertices: [], faces: [] },
+    { code: 'FaceLayout', vertices: TET_VERTICES, faces: { indices: TET, sizes: [3, 3, 3, 4] } },
+    {
+        code: 'NonFiniteCoordinate',
+        vertices: [...TET_VERTICES.slice(0, 11), Number.NaN],
+        faces: TET,
+    },
+    { code: 'IndexOutOfRange', vertices: TET_VERTICES, faces: [...TET.slice(0, 11), 9] },
+    { code: 'TooFewVertices', vertices: TET_VERTICES, faces: [...TET, 0, 1, 1] },
+    {
+        code: 'ZeroAreaFace',
+        // Vertex 3 on the segment 0-1: faces (0,1,3) has zero area.
+        vertices: [0, 0, 0, 2, 0, 0, 0, 1, 0, 1, 0, 0],
+        faces: TET,
+    },
+    { code: 'NonManifoldEdge', vertices: [...TET_VERTICES, 1, 1, 1], faces: [...TET, 0, 1, 4] },
+    { code: 'NonManifoldVertex', vertices: BOWTIE_VERTICES, faces: BOWTIE },
+    { code: 'BoundaryEdges', vertices: CUBE_VERTICES, faces: CUBE_QUADS.slice(1) },
+    { code: 'NonOrientable', vertices: RP2_VERTICES, faces: RP2 },
+];
+
+// The directed edges of a triangle list, each `a,b`, counted.
+function directedEdges(faces) {
+    const edges = new Map();
+    for (let t = 0; t < faces.length; t += 3) {
+        for (let i = 0; i < 3; i++) {
+            const key = `${faces[t + i]},${faces[t + ((i + 1) % 3)]}`;
+            edges.set(key, (edges.get(key) ?? 0) + 1);
+        }
+    }
+    return edges;
+}
+
+// A closed, consistently oriented triangle mesh: every directed edge once, its reverse once.
+function closedOriented(faces) {
+    const edges = directedEdges(faces);
+    for (const [key, count] of edges) {
+        const [a, b] = key.split(',');
+        if (a === b) return `degenerate edge ${key}`;
+        if (count !== 1) return `edge ${key} used ${count} times in one direction`;
+        if (!edges.has(`${b},${a}`)) return `edge ${key} has no opposite (boundary)`;
+    }
+    return null;
+}
+
+function euler(vertexCount, faces) {
+    return vertexCount - directedEdges(faces).size / 2 + faces.length / 3;
+}
+
+function sameNumbers(a, b) {
+    if (a.length !== b.length) return false;
+    for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return false;
+    return true;
+}
+
+function thrownBy(fn) {
+    try {
+        fn();
+    } catch (e) {
+        return e;
+    }
+    return null;
+}
+
+function expectError(fn, code) {
+    const e = thrownBy(fn);
+    if (e === null) throw new Error(`expected an error with code ${code}, nothing was thrown`);
+    if (!(e instanceof Error)) throw new Error(`thrown value is not an Error: ${String(e)}`);
+    if (e.code !== code) throw new Error(`expected code ${code}, got ${e.code}: ${e.message}`);
+    if (typeof e.message !== 'string' || e.message.length < 10) {
+        throw new Error(`message too short: ${JSON.stringify(e.message)}`);
+    }
+    return e;
+}
+
+function assert(condition, what) {
+    if (!condition) throw new Error(what);
+}
+
+export function run(api, fixtures) {
+    const failures = [];
+    const skipped = [];
+    let checks = 0;
+    const check = (name, fn) => {
+        checks += 1;
+        try {
+            fn();
+        } catch (e) {
+            failures.push(`${name}: ${e && e.message}`);
+        }
+    };
+
+    check('version is a semver string', () => assert(/^\d+\.\d+\.\d+/.test(api.version()), api.version()));
+    check('DEFAULT_LAMBDA is the paper\'s 0.02', () => assert(api.DEFAULT_LAMBDA === 0.02, 'not 0.02'));
+
+    // Every input shape gives the same inspection.
+    const shapes = {
+        'number[] + polygon arrays': [CUBE_VERTICES, CUBE_QUADS],
+        'Float32Array + { indices, sizes }': [
+            new Float32Array(CUBE_VERTICES),
+            { indices: new Uint32Array(CUBE_QUADS.flat()), sizes: new Uint32Array([4, 4, 4, 4, 4, 4]) },
+        ],
+        'Float64Array + { indices, sizes: number[] }': [
+            new Float64Array(CUBE_VERTICES),
+            { indices: CUBE_QUADS.flat(), sizes: [4, 4, 4, 4, 4, 4] },
+        ],
+    };
+    for (const [shape, [vertices, faces]] of Object.entries(shapes)) {
+        check(`inspect, ${shape}: the cube of quads`, () => {
+            const info = api.inspect(vertices, faces);
+            assert(info.remeshable === true, `not remeshable: ${JSON.stringify(info.problems)}`);
+            assert(info.vertices === 8 && info.polygons === 6 && info.triangles === 12,
+                `counts ${info.vertices}/${info.polygons}/${info.triangles}`);
+            assert(info.eulerCharacteristic === 2 && info.genus === 0 && info.components === 1,
+                `chi ${info.eulerCharacteristic} genus ${info.genus}`);
+            assert(info.polygonSizes[4] === 6, `polygonSizes ${JSON.stringify(info.polygonSizes)}`);
+            assert(Array.isArray(info.problems) && info.problems.length === 0, 'problems');
+            assert(Math.abs(info.diagonal - Math.sqrt(3)) < 1e-12, `diagonal ${info.diagonal}`);
+        });
+    }
+    const triangleShapes = {
+        'flat Uint32Array triangles': new Uint32Array(CUBE_TRIANGLES),
+        'flat number[] triangles': CUBE_TRIANGLES,
+        'triangle arrays': CUBE_QUADS.flatMap(([a, b, c, d]) => [[a, b, c], [a, c, d]]),
+        '{ indices } without sizes': { indices: CUBE_TRIANGLES },
+    };
+    for (const [shape, faces] of Object.entries(triangleShapes)) {
+        check(`inspect, ${shape}: the triangulated cube`, () => {
+            const info = api.inspect(new Float64Array(CUBE_VERTICES), faces);
+            assert(info.remeshable && info.polygons === 12 && info.triangles === 12,
+                `${info.polygons} polygons, remeshable ${info.remeshable}`);
+            assert(info.polygonSizes[3] === 12, 'sizes');
+        });
+    }
+
+    // Each input problem is found by inspect (which never throws for a bad mesh).
+    for (const bad of BAD_INPUTS) {
+        check(`inspect finds ${bad.code}`, () => {
+            const info = api.inspect(bad.vertices, bad.faces);
+            assert(info.remeshable === false, 'remeshable');
+            const codes = info.problems.map((p) => p.code);
+            assert(codes.includes(bad.code), `problems ${codes.join(', ')}`);
+        });
+    }
+
+    // Shapes the wrapper refuses, with their codes.
+    const refused = [
+        ['vertices as a string', 'InvalidVertices', () => api.inspect('1 2 3', TET)],
+        ['a vertex that is not a number', 'InvalidVertices', () => api.inspect([0, 0, '0', ...TET_VERTICES.slice(3)], TET)],
+        ['7 coordinates', 'VertexLayout', () => api.inspect([...TET_VERTICES, 5], TET)],
+        ['faces as a number', 'InvalidFaces', () => api.inspect(TET_VERTICES, 3)],
+        ['a negative index', 'InvalidFaces', () => api.inspect(TET_VERTICES, [...TET.slice(0, 11), -1])],
+        ['a fractional index', 'InvalidFaces', () => api.inspect(TET_VERTICES, [...TET.slice(0, 11), 1.5])],
+        ['flat triangles of 11 indices', 'InvalidFaces', () => api.inspect(TET_VERTICES, TET.slice(0, 11))],
+        ['a polygon that is not an array', 'InvalidFaces', () => api.inspect(TET_VERTICES, [[0, 1, 2], 7])],
+        ['an unknown option', 'InvalidOptions', () => api.inspect(TET_VERTICES, TET, { wled: false })],
+        ['parseObj of a number', 'InvalidInput', () => api.parseObj(42)],
+        ['toObj of nothing', 'InvalidInput', () => api.toObj(undefined)],
+    ];
+    for (const [what, code, fn] of refused) check(`refuses ${what} (${code})`, () => expectError(fn, code));
+
+    // OBJ reading and writing.
+    const obj = fixtures.suzanne;
+    check('parseObj(string) keeps polygons and lines (suzanne)', () => {
+        const mesh = api.parseObj(obj);
+        assert(mesh.vertices instanceof Float64Array && mesh.vertices.length === 507 * 3,
+            `vertices ${mesh.vertices.length}`);
+        assert(mesh.faces.indices instanceof Uint32Array && mesh.faces.sizes.length === 500, 'faces');
+        const quads = mesh.faces.sizes.filter((s) => s === 4).length;
+        assert(quads === 468, `${quads} quads`);
+        assert(mesh.faceLines.length === 500 && mesh.faceLines.every((l, i, a) => i === 0 || l > a[i - 1]),
+            'face lines increasing');
+    });
+    check('parseObj(Uint8Array) and (ArrayBuffer) equal parseObj(string)', () => {
+        const a = api.parseObj(obj);
+        const bytes = new TextEncoder().encode(obj);
+        for (const b of [api.parseObj(bytes), api.parseObj(bytes.buffer)]) {
+            assert(sameNumbers(a.vertices, b.vertices) && sameNumbers(a.faces.indices, b.faces.indices), 'differ');
+        }
+    });
+    check('parseObj error: code ObjSyntax, the line, and a message naming it', () => {
+        const e = expectError(() => api.parseObj('v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n'), 'ObjSyntax');
+        assert(e.line === 3, `line ${e.line}`);
+        assert(e.message.includes('3'), e.message);
+    });
+    check('toObj -> parseObj round trip is exact (suzanne)', () => {
+        const a = api.parseObj(obj);
+        const b = api.parseObj(api.toObj(a));
+        assert(sameNumbers(a.vertices, b.vertices), 'vertices differ');
+        assert(sameNumbers(a.faces.indices, b.faces.indices) && sameNumbers(a.faces.sizes, b.faces.sizes),
+            'faces differ');
+    });
+    check('inspect(suzanne) with faceLines: open, non-manifold, 3 components', () => {
+        const mesh = api.parseObj(obj);
+        const info = api.inspect(mesh.vertices, mesh.faces, { faceLines: mesh.faceLines, weld: false });
+        const codes = info.problems.map((p) => p.code);
+        assert(!info.remeshable && codes.includes('BoundaryEdges') && codes.includes('NonManifoldEdge'),
+            codes.join(','));
+        assert(info.components === 3 && info.boundaryLoops === 4, `${info.components} ${info.boundaryLoops}`);
+        assert(info.problems.some((p) => /line \d+/.test(p.message)), 'no message names a line');
+    });
+
+    // remesh, when this build has it.
+    const available = thrownBy(() => api.remesh(TET_VERTICES, TET, 0.5, { maxVertices: 8 }));
+    if (available && available.code === 'Unavailable') {
+        skipped.push('remesh (not in this build)');
+    } else {
+        remeshChecks(api, check);
+    }
+    return { ok: failures.length === 0, checks, failures, skipped };
+}
+
+function checkOutput(out, what) {
+    assert(out.vertices instanceof Float32Array || out.vertices instanceof Float64Array, `${what}: vertices type`);
+    assert(out.faces instanceof Uint32Array && out.faces.length % 3 === 0 && out.faces.length > 0,
+        `${what}: faces`);
+    const n = out.vertices.length / 3;
+    assert(Number.isInteger(n) && out.faces.every((v) => v < n), `${what}: index out of range`);
+    assert(out.vertices.every(Number.isFinite), `${what}: non-finite vertex`);
+    assert(out.report.outputVertices === n, `${what}: report.outputVertices ${out.report.outputVertices} != ${n}`);
+    assert(out.report.outputTriangles === out.faces.length / 3, `${what}: report.outputTriangles`);
+    const problem = closedOriented(out.faces);
+    assert(problem === null, `${what}: ${problem}`);
+}
+
+function remeshChecks(api, check) {
+    const shapes = {
+        'number[] + quads': [CUBE_VERTICES, CUBE_QUADS],
+        'Float32Array + flat triangles': [new Float32Array(CUBE_VERTICES), new Uint32Array(CUBE_TRIANGLES)],
+        'Float64Array + { indices, sizes }': [
+            new Float64Array(CUBE_VERTICES),
+            { indices: new Uint32Array(CUBE_QUADS.flat()), sizes: new Uint32Array(6).fill(4) },
+        ],
+    };
+    const counts = [];
+    for (const [shape, [vertices, faces]] of Object.entries(shapes)) {
+        check(`remesh, ${shape}: closed, oriented, genus 0 output`, () => {
+            const out = api.remesh(vertices, faces, 0.2, { maxVertices: 5000 });
+            checkOutput(out, shape);
+            assert(out.vertices instanceof Float32Array, 'default output is Float32Array');
+            assert(euler(out.vertices.length / 3, out.faces) === 2, 'Euler characteristic is not 2');
+            const r = out.report;
+            assert(typeof r.converged === 'boolean' && typeof r.stopReason === 'string', 'converged/stopReason');
+            assert(r.inputVertices === 8 && r.topology.preserved === true, 'report.inputVertices/topology');
+            assert(r.quality.minAngleDeg > 0 && r.quality.minAngleDeg <= 60, `minAngle ${r.quality.minAngleDeg}`);
+            assert(typeof r.insertions === 'object' && typeof r.phaseSeconds === 'object', 'insertions/phaseSeconds');
+            counts.push(out.report.outputVertices);
+        });
+    }
+    check('remesh: the shapes of one mesh give one result', () => {
+        assert(counts.length === 3 && counts.every((c) => c === counts[0]), `vertex counts ${counts}`);
+    });
+    check('remesh { float64: true } returns Float64Array vertices', () => {
+        const out = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { maxVertices: 5000, float64: true });
+        assert(out.vertices instanceof Float64Array, 'not Float64Array');
+        checkOutput(out, 'float64');
+    });
+    check('remesh onProgress: called with { phase, vertices, inserted }', () => {
+        const calls = [];
+        api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05, { onProgress: (p) => { calls.push(p); } });
+        assert(calls.length > 0, 'never called');
+        for (const p of calls) {
+            assert(['manifold', 'topology', 'geometry'].includes(p.phase), `phase ${p.phase}`);
+            assert(Number.isInteger(p.vertices) && Number.isInteger(p.inserted), 'counts');
+        }
+        for (let i = 1; i < calls.length; i++) {
+            assert(calls[i].vertices >= calls[i - 1].vertices - 0, 'vertex count went down');
+        }
+    });
+    check('remesh onProgress returning false stops early: converged false', () => {
+        let calls = 0;
+        const full = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05);
+        const out = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05, { onProgress: () => (calls++, false) });
+        assert(calls === 1, `called ${calls} times after returning false`);
+        assert(out.report.converged === false, 'converged after an early stop');
+        assert(out.report.outputVertices < full.report.outputVertices, 'early stop did not stop early');
+    });
+    check('remesh onProgress that throws: the exception comes out of remesh', () => {
+        const boom = new Error('boom');
+        const e = thrownBy(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05, { onProgress: () => { throw boom; } }));
+        assert(e === boom, `got ${e}`);
+    });
+    check('remesh { phase: "manifold" } stops after MfldRecov', () => {
+        const out = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05, { phase: 'manifold' });
+        const full = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05);
+        assert(out.report.outputVertices <= full.report.outputVertices, 'manifold phase has more vertices');
+    });
+    check('remesh { maxVertices } bounds the output', () => {
+        const out = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.01, { maxVertices: 60 });
+        assert(out.report.outputVertices <= 60, `${out.report.outputVertices} vertices`);
+        assert(out.report.converged === false, 'converged under a cap that small');
+    });
+    for (const bad of BAD_INPUTS) {
+        check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
+    }
+    const badParams = [
+        ['InvalidLambda', -1, {}], ['InvalidLambda', 'fine', {}], ['InvalidLambda', Number.NaN, {}],
+        ['InvalidMaxVertices', 0.02, { maxVertices: 1.5 }], ['InvalidMaxVertices', 0.02, { maxVertices: 0 }],
+        ['InvalidMaxRadius', 0.02, { maxRadius: -1 }], ['InvalidOptions', 0.02, { phase: 'all' }],
+        ['InvalidOptions', 0.02, { onProgress: 5 }], ['InvalidOptions', 0.02, { maxVerts: 5 }],
+    ];
+    for (const [code, lambda, options] of badParams) {
+        check(`remesh(lambda ${String(lambda)}, ${JSON.stringify(options)}) throws ${code}`,
+            () => expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, lambda, options), code));
+    }
+}

@@ -1,0 +1,83 @@
+//! The JavaScript API as users call it, in headless Chromium: the package's real wrapper
+//! (`js/api.js`) over this crate's wasm exports, driven by the shared JS checks
+//! (`tests/npm/project/checks.js`, also run by the npm package test in Node and in a
+//! vite-built page): every input shape, every error code, OBJ round trips, and (when the
+//! remesher is built) remesh output invariants, progress and early stop.
+#![cfg(target_arch = "wasm32")]
+
+use delaunay_remesh::wasm;
+use js_sys::{Float64Array, Object, Reflect, Uint32Array, Uint8Array};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+#[wasm_bindgen(module = "/js/api.js")]
+extern "C" {
+    #[wasm_bindgen(js_name = createApi)]
+    fn create_api(core: &JsValue) -> JsValue;
+}
+
+#[wasm_bindgen(module = "/tests/npm/project/checks.js")]
+extern "C" {
+    fn run(api: &JsValue, fixtures: &JsValue) -> JsValue;
+}
+
+fn f64s(v: &JsValue) -> Vec<f64> {
+    Float64Array::new(v).to_vec()
+}
+
+fn u32s(v: &JsValue) -> Vec<u32> {
+    Uint32Array::new(v).to_vec()
+}
+
+fn set(object: &Object, name: &str, value: JsValue) {
+    Reflect::set(object, &name.into(), &value).unwrap();
+}
+
+/// The wasm-bindgen exports as `js/index.js` sees them, rebuilt from the Rust functions.
+fn core() -> JsValue {
+    let core = Object::new();
+    type Res<T> = Result<T, JsValue>;
+    let parse = |bytes: JsValue| -> Res<JsValue> { wasm::parse_obj(&Uint8Array::new(&bytes).to_vec()) };
+    set(&core, "parseObj", Closure::<dyn Fn(JsValue) -> Res<JsValue>>::new(parse).into_js_value());
+    let write = |p: JsValue, i: JsValue, s: JsValue| -> Res<String> {
+        wasm::write_obj_text(&f64s(&p), &u32s(&i), &u32s(&s))
+    };
+    set(&core, "writeObj", Closure::<dyn Fn(JsValue, JsValue, JsValue) -> Res<String>>::new(write).into_js_value());
+    let inspect = |p: JsValue, i: JsValue, s: JsValue, lines: JsValue, weld: bool| -> Res<JsValue> {
+        let lines = (!lines.is_undefined() && !lines.is_null()).then(|| u32s(&lines));
+        wasm::inspect(&f64s(&p), &u32s(&i), &u32s(&s), lines, weld)
+    };
+    set(
+        &core,
+        "inspect",
+        Closure::<dyn Fn(JsValue, JsValue, JsValue, JsValue, bool) -> Res<JsValue>>::new(inspect).into_js_value(),
+    );
+    set(&core, "version", Closure::<dyn Fn() -> String>::new(wasm::version).into_js_value());
+    set(
+        &core,
+        "takePanicMessage",
+        Closure::<dyn Fn() -> Option<String>>::new(wasm::take_panic_message).into_js_value(),
+    );
+    add_remesh(&core);
+    core.into()
+}
+
+/// No remesher in this build yet: the checks skip remesh.
+fn add_remesh(_core: &Object) {}
+
+#[wasm_bindgen_test]
+fn the_js_api_passes_the_shared_checks() {
+    let api = create_api(&core());
+    let fixtures = Object::new();
+    set(&fixtures, "suzanne", include_str!("data/suzanne.obj").into());
+    let result = run(&api, &fixtures.into());
+    let failures: Vec<String> = js_sys::Array::from(&Reflect::get(&result, &"failures".into()).unwrap())
+        .iter()
+        .filter_map(|f| f.as_string())
+        .collect();
+    let checks = Reflect::get(&result, &"checks".into()).unwrap().as_f64().unwrap();
+    assert!(failures.is_empty(), "{} of {checks} checks failed:\n{}", failures.len(), failures.join("\n"));
+    assert!(checks >= 30.0, "only {checks} checks ran");
+}
