@@ -39,22 +39,37 @@ fn set(object: &Object, name: &str, value: JsValue) {
 fn core() -> JsValue {
     let core = Object::new();
     type Res<T> = Result<T, JsValue>;
-    let parse = |bytes: JsValue| -> Res<JsValue> { wasm::parse_obj(&Uint8Array::new(&bytes).to_vec()) };
-    set(&core, "parseObj", Closure::<dyn Fn(JsValue) -> Res<JsValue>>::new(parse).into_js_value());
+    let parse =
+        |bytes: JsValue| -> Res<JsValue> { wasm::parse_obj(&Uint8Array::new(&bytes).to_vec()) };
+    set(
+        &core,
+        "parseObj",
+        Closure::<dyn Fn(JsValue) -> Res<JsValue>>::new(parse).into_js_value(),
+    );
     let write = |p: JsValue, i: JsValue, s: JsValue| -> Res<String> {
         wasm::write_obj_text(&f64s(&p), &u32s(&i), &u32s(&s))
     };
-    set(&core, "writeObj", Closure::<dyn Fn(JsValue, JsValue, JsValue) -> Res<String>>::new(write).into_js_value());
-    let inspect = |p: JsValue, i: JsValue, s: JsValue, lines: JsValue, weld: bool| -> Res<JsValue> {
-        let lines = (!lines.is_undefined() && !lines.is_null()).then(|| u32s(&lines));
-        wasm::inspect(&f64s(&p), &u32s(&i), &u32s(&s), lines, weld)
-    };
+    set(
+        &core,
+        "writeObj",
+        Closure::<dyn Fn(JsValue, JsValue, JsValue) -> Res<String>>::new(write).into_js_value(),
+    );
+    let inspect =
+        |p: JsValue, i: JsValue, s: JsValue, lines: JsValue, weld: bool| -> Res<JsValue> {
+            let lines = (!lines.is_undefined() && !lines.is_null()).then(|| u32s(&lines));
+            wasm::inspect(&f64s(&p), &u32s(&i), &u32s(&s), lines, weld)
+        };
     set(
         &core,
         "inspect",
-        Closure::<dyn Fn(JsValue, JsValue, JsValue, JsValue, bool) -> Res<JsValue>>::new(inspect).into_js_value(),
+        Closure::<dyn Fn(JsValue, JsValue, JsValue, JsValue, bool) -> Res<JsValue>>::new(inspect)
+            .into_js_value(),
     );
-    set(&core, "version", Closure::<dyn Fn() -> String>::new(wasm::version).into_js_value());
+    set(
+        &core,
+        "version",
+        Closure::<dyn Fn() -> String>::new(wasm::version).into_js_value(),
+    );
     set(
         &core,
         "takePanicMessage",
@@ -71,13 +86,26 @@ fn add_remesh(_core: &Object) {}
 fn the_js_api_passes_the_shared_checks() {
     let api = create_api(&core());
     let fixtures = Object::new();
-    set(&fixtures, "suzanne", include_str!("data/suzanne.obj").into());
+    set(
+        &fixtures,
+        "suzanne",
+        include_str!("data/suzanne.obj").into(),
+    );
     let result = run(&api, &fixtures.into());
-    let failures: Vec<String> = js_sys::Array::from(&Reflect::get(&result, &"failures".into()).unwrap())
-        .iter()
-        .filter_map(|f| f.as_string())
-        .collect();
-    let checks = Reflect::get(&result, &"checks".into()).unwrap().as_f64().unwrap();
-    assert!(failures.is_empty(), "{} of {checks} checks failed:\n{}", failures.len(), failures.join("\n"));
+    let failures: Vec<String> =
+        js_sys::Array::from(&Reflect::get(&result, &"failures".into()).unwrap())
+            .iter()
+            .filter_map(|f| f.as_string())
+            .collect();
+    let checks = Reflect::get(&result, &"checks".into())
+        .unwrap()
+        .as_f64()
+        .unwrap();
+    assert!(
+        failures.is_empty(),
+        "{} of {checks} checks failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     assert!(checks >= 30.0, "only {checks} checks ran");
 }

@@ -65,7 +65,10 @@ pub fn u32_array(values: &[u32]) -> JsValue {
 /// that key conversion; the records are small. Error code `"Internal"` if it fails (a bug).
 pub fn to_plain<T: serde::Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
     let internal = |e: &dyn std::fmt::Display| {
-        js_error("Internal", &format!("could not convert a result to JS: {e}"))
+        js_error(
+            "Internal",
+            &format!("could not convert a result to JS: {e}"),
+        )
     };
     let json = serde_json::to_value(value).map_err(|e| internal(&e))?;
     let serializer = serde_wasm_bindgen::Serializer::json_compatible();

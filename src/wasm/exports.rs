@@ -1,5 +1,7 @@
 //! The exported functions, one per crate entry point (see the module docs of `wasm`).
-use super::arrays::{flat_positions, object, polygon_mesh, positions_from_flat, to_plain, u32_array};
+use super::arrays::{
+    flat_positions, object, polygon_mesh, positions_from_flat, to_plain, u32_array,
+};
 use super::error::obj_error;
 use crate::obj::{parse_obj_bytes, write_obj};
 use crate::surface::{inspect as inspect_mesh, ValidateOptions};
