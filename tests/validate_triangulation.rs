@@ -31,12 +31,13 @@ fn shoelace(points: &[[f64; 2]]) -> f64 {
 /// Checks that `triangles` tile the polygon `face`: `n - 2` of them, all turning like the
 /// polygon (normal along its Newell normal) and adding up to its area. Triangles with one
 /// orientation whose areas add up to the polygon's cannot overlap, so together they cover it.
-fn assert_tiles(positions: &[DVec3], face: &[u32], area: f64, triangles: &[[u32; 3]]) {
-    assert_eq!(triangles.len(), face.len() - 2);
-    let normal = newell_normal(positions, face).normalize();
+fn assert_tiles(positions: &[DVec3], corners: &[u32], area: f64, triangles: &[[u32; 3]]) {
+    assert_eq!(triangles.len(), corners.len() - 2);
+    let face: std::collections::HashSet<u32> = corners.iter().copied().collect();
+    let normal = newell_normal(positions, corners).normalize();
     let mut total = 0.0;
     for &[a, b, c] in triangles {
-        assert!([a, b, c].iter().all(|v| face.contains(v)));
+        assert!([a, b, c].iter().all(|v| face.contains(v)), "{a} {b} {c}");
         let (pa, pb, pc) = (
             positions[a as usize],
             positions[b as usize],
@@ -123,4 +124,24 @@ fn concave_quad_takes_the_diagonal_inside() {
     assert!(uses_bd || uses_ac);
     let (ac, bd) = (square[0].distance(square[2]), square[1].distance(square[3]));
     assert_eq!(uses_ac, ac <= bd, "{triangles:?}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn large_polygons_are_tiled() {
+    // A 20000-corner cylinder cap and a 4000-corner star with every other corner reflex.
+    for (n, inner) in [(20_000usize, 1.0), (4_000, 0.6)] {
+        let points: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let t = i as f64 / n as f64 * std::f64::consts::TAU;
+                let r = if i % 2 == 1 { inner } else { 1.0 };
+                [r * t.cos(), r * t.sin()]
+            })
+            .collect();
+        let positions: Vec<DVec3> = points.iter().map(|p| DVec3::new(p[0], 5.0, p[1])).collect();
+        let face: Vec<u32> = (0..n as u32).collect();
+        let mut triangles = Vec::new();
+        triangulate_polygon(&positions, &face, &mut triangles);
+        assert_tiles(&positions, &face, shoelace(&points), &triangles);
+    }
 }

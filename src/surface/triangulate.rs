@@ -73,52 +73,127 @@ fn split_quad(positions: &[DVec3], [a, b, c, d]: [u32; 4]) -> [[u32; 3]; 2] {
 
 /// Ear clipping in the best-fit plane, with a fan for what cannot be clipped.
 fn clip_ears(positions: &[DVec3], face: &[u32], out: &mut Vec<[u32; 3]>) {
-    let plane = project_to_plane(positions, face);
-    let Some(points) = plane else {
+    let Some(points) = project_to_plane(positions, face) else {
         fan(face, out);
         return;
     };
-    // `left[i]` are the polygon positions (0..n) still to be triangulated, in order.
-    let mut left: Vec<usize> = (0..face.len()).collect();
+    let mut clipper = EarClipper::new(points);
     let mut at = 0usize;
     let mut since_last_ear = 0usize;
-    while left.len() > 3 {
-        let m = left.len();
-        let (i, j, k) = (left[(at + m - 1) % m], left[at % m], left[(at + 1) % m]);
-        if is_ear(&points, &left, i, j, k) {
+    while clipper.remaining > 3 {
+        if let Some([i, j, k]) = clipper.ear_at(at) {
             out.push([face[i], face[j], face[k]]);
-            left.remove(at % m);
+            clipper.clip(j);
             since_last_ear = 0;
-            at %= m - 1;
+            at = k;
         } else {
-            at = (at + 1) % m;
+            at = clipper.next[at];
             since_last_ear += 1;
-            if since_last_ear > m {
-                let rest: Vec<u32> = left.iter().map(|&i| face[i]).collect();
+            if since_last_ear > clipper.remaining {
+                let rest = clipper
+                    .corners_from(at)
+                    .map(|i| face[i])
+                    .collect::<Vec<u32>>();
                 fan(&rest, out);
                 return;
             }
         }
     }
-    out.push([face[left[0]], face[left[1]], face[left[2]]]);
+    let [i, j, k] = clipper.corner(at);
+    out.push([face[i], face[j], face[k]]);
 }
 
-/// Corner `j` between `i` and `k` is an ear when it turns left (counter-clockwise in the plane
-/// oriented by the Newell normal) and no other remaining corner lies in the closed triangle.
-fn is_ear(points: &[[f64; 2]], left: &[usize], i: usize, j: usize, k: usize) -> bool {
-    let (a, b, c) = (points[i], points[j], points[k]);
-    if orient2d(a, b, c) != Sign::Positive {
-        return false;
+/// The state of ear clipping: the corners still to be triangulated (a doubly linked ring of
+/// polygon positions) and which of them are not convex. Only non-convex corners can lie
+/// inside an ear of a simple polygon (Eberly, *Triangulation by Ear Clipping*, 2002), so only
+/// they are tested, which keeps convex and nearly convex polygons (caps of cylinders with
+/// thousands of corners) near linear time.
+struct EarClipper {
+    points: Vec<[f64; 2]>,
+    next: Vec<usize>,
+    prev: Vec<usize>,
+    remaining: usize,
+    /// Whether the corner at a polygon position does not turn strictly left.
+    non_convex: Vec<bool>,
+    /// The remaining polygon positions with `non_convex` set.
+    non_convex_list: Vec<usize>,
+}
+
+impl EarClipper {
+    fn new(points: Vec<[f64; 2]>) -> EarClipper {
+        let n = points.len();
+        let mut clipper = EarClipper {
+            points,
+            next: (0..n).map(|i| (i + 1) % n).collect(),
+            prev: (0..n).map(|i| (i + n - 1) % n).collect(),
+            remaining: n,
+            non_convex: vec![false; n],
+            non_convex_list: Vec::new(),
+        };
+        for j in 0..n {
+            clipper.non_convex[j] = !clipper.turns_left(j);
+        }
+        clipper.non_convex_list = (0..n).filter(|&j| clipper.non_convex[j]).collect();
+        clipper
     }
-    left.iter()
-        .filter(|&&q| q != i && q != j && q != k)
-        .all(|&q| {
-            let p = points[q];
-            let inside = orient2d(a, b, p) != Sign::Negative
+
+    /// Corner `j` with its two remaining neighbours.
+    fn corner(&self, j: usize) -> [usize; 3] {
+        [self.prev[j], j, self.next[j]]
+    }
+
+    /// The remaining corners in order, starting at `j`.
+    fn corners_from(&self, j: usize) -> impl Iterator<Item = usize> + '_ {
+        std::iter::successors(Some(j), |&i| Some(self.next[i])).take(self.remaining)
+    }
+
+    fn turns_left(&self, j: usize) -> bool {
+        let [i, j, k] = self.corner(j);
+        orient2d(self.points[i], self.points[j], self.points[k]) == Sign::Positive
+    }
+
+    /// Corner `j` with its neighbours when it is an ear: it turns left (counter-clockwise in
+    /// the plane oriented by the Newell normal) and no other remaining non-convex corner lies
+    /// in the closed triangle.
+    fn ear_at(&self, j: usize) -> Option<[usize; 3]> {
+        let [i, j, k] = self.corner(j);
+        if self.non_convex[j] {
+            return None;
+        }
+        let (a, b, c) = (self.points[i], self.points[j], self.points[k]);
+        let blocked = self.non_convex_list.iter().any(|&q| {
+            let p = self.points[q];
+            q != i
+                && q != k
+                && orient2d(a, b, p) != Sign::Negative
                 && orient2d(b, c, p) != Sign::Negative
-                && orient2d(c, a, p) != Sign::Negative;
-            !inside
-        })
+                && orient2d(c, a, p) != Sign::Negative
+        });
+        (!blocked).then_some([i, j, k])
+    }
+
+    /// Removes the ear at corner `j` and updates the convexity of its neighbours.
+    fn clip(&mut self, j: usize) {
+        let [i, _, k] = self.corner(j);
+        self.next[i] = k;
+        self.prev[k] = i;
+        self.remaining -= 1;
+        let mut changed = false;
+        for q in [i, k] {
+            let non_convex = !self.turns_left(q);
+            if non_convex != self.non_convex[q] {
+                self.non_convex[q] = non_convex;
+                changed = true;
+                if non_convex {
+                    self.non_convex_list.push(q);
+                }
+            }
+        }
+        if changed {
+            let flags = &self.non_convex;
+            self.non_convex_list.retain(|&q| flags[q]);
+        }
+    }
 }
 
 /// The corners in coordinates `(u, v)` of the plane through the centroid orthogonal to the
