@@ -50,6 +50,8 @@ pub struct Bvh {
     pub order: Vec<u32>,
     /// `leaf_corners[i]` are the corners of triangle `order[i]`.
     pub leaf_corners: Vec<[DVec3; 3]>,
+    /// The absolute margin every box was enlarged by.
+    pub margin: f64,
 }
 
 struct Item {
@@ -72,7 +74,10 @@ impl Bvh {
                 }
             })
             .collect();
-        let mut bvh = Bvh::default();
+        let mut bvh = Bvh {
+            margin,
+            ..Bvh::default()
+        };
         if items.is_empty() {
             return bvh;
         }
