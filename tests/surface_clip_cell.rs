@@ -102,6 +102,19 @@ fn clip_cell_matches_brute_force_seed_21() {
                 assert!((p - site).length() <= fast.furthest_dist + 1e-12 * diag);
             }
             assert!(fast.triangles >= fast.components && fast.edges + 1 >= fast.vertices);
+            // Euler characteristic of a compact orientable surface: χ = 2c - 2g - b, g >= 0.
+            let twice_genus =
+                2 * fast.components as i64 - fast.boundary_cycles as i64 - fast.euler();
+            assert!(
+                twice_genus >= 0 && twice_genus % 2 == 0,
+                "{name} {i}: {fast:?}"
+            );
+            if fast.euler() == 1 && fast.components == 1 {
+                assert_eq!(
+                    fast.boundary_cycles, 1,
+                    "{name} {i}: a disk has one boundary"
+                );
+            }
         }
     }
 }
@@ -160,14 +173,22 @@ fn cell_cut_by_a_thin_tube_is_an_annulus() {
     ];
     let mut scratch = ClipScratch::default();
     let w = o.clip_cell(site, &neighbors, o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.components), (0, 1), "{w:?}");
+    assert_eq!(
+        (w.euler(), w.components, w.boundary_cycles),
+        (0, 1, 2),
+        "{w:?}"
+    );
     let brute = o.clip_cell_brute(site, &neighbors, &mut scratch);
     assert!(same(&w, &brute));
     // Tightened to one side of the tube the band becomes a disk.
     let mut one_side = neighbors.clone();
     one_side.push(DVec3::new(0.96, 0.0, 0.0));
     let w = o.clip_cell(site, &one_side, o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.components), (1, 1), "{w:?}");
+    assert_eq!(
+        (w.euler(), w.components, w.boundary_cycles),
+        (1, 1, 1),
+        "{w:?}"
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -180,12 +201,16 @@ fn unbounded_cells_with_few_neighbours() {
     // One neighbour: the closed northern hemisphere, a disk.
     let w = o.clip_cell(north, &[south], o.bounds(), &mut scratch);
     assert_eq!((w.euler(), w.components, w.empty), (1, 1, false), "{w:?}");
+    assert_eq!(w.boundary_cycles, 1);
     let ring = o.surface().positions.iter().filter(|p| p.z >= 0.0).count();
     assert_eq!(w.vertices, ring);
     assert!((w.furthest_dist - 2f64.sqrt()).abs() < 1e-12);
     // No neighbour: all of G (a sphere).
     let w = o.clip_cell(north, &[], o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.triangles), (2, o.surface().triangles.len()));
+    assert_eq!(
+        (w.euler(), w.triangles, w.boundary_cycles),
+        (2, o.surface().triangles.len(), 0)
+    );
     assert_eq!(w.furthest.unwrap().0, south);
     // A cell that misses G.
     let w = o.clip_cell(

@@ -23,6 +23,7 @@
 //! in `V` makes all its edges meet `V`).
 
 use super::bvh_queries::Region;
+use super::cell_boundary::boundary_pieces;
 use super::oracle::{CellClip, ClipScratch, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
@@ -213,6 +214,7 @@ impl SurfaceOracle {
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
+        scratch.boundary.clear();
         for &code in cands {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
@@ -241,6 +243,7 @@ impl SurfaceOracle {
         out.components = (0..cands.len())
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
             .count();
+        out.boundary_cycles = scratch.boundary.cycles();
         out.empty = out.triangles == 0;
         out.furthest_dist = best.max(0.0);
         out
@@ -265,6 +268,7 @@ impl SurfaceOracle {
         values.clear();
         let cut = &mut scratch.cut_planes;
         cut.clear();
+        scratch.cut_index.clear();
         let mut corner_in = [true; 3];
         for h in &scratch.planes {
             let v = c.map(|x| h.value(x));
@@ -277,6 +281,7 @@ impl SurfaceOracle {
             }
             if out != [false; 3] {
                 cut.push(*h);
+                scratch.cut_index.push(values.len());
             }
             values.push(v);
         }
@@ -297,6 +302,15 @@ impl SurfaceOracle {
             let (p, q) = if tri[k] < tri[j] { (k, j) } else { (j, k) };
             *meets = corner_in[p] || corner_in[q] || segment_meets_values(values, p, q);
         }
+        boundary_pieces(
+            t,
+            &c,
+            &s.triangle_edges[t as usize],
+            &scratch.planes,
+            &scratch.values,
+            &scratch.cut_index,
+            &mut scratch.boundary,
+        );
         scratch.poly.clear();
         scratch.poly.extend_from_slice(&c);
         clip_polygon(
@@ -364,15 +378,15 @@ fn cell_region(planes: &[HalfSpace], query: &Aabb, b: &Aabb) -> Region {
     }
 }
 
-/// The bisector halfspaces of `site` against every neighbour (coincident ones skipped).
-fn set_planes(scratch: &mut ClipScratch, site: DVec3, neighbors: &[DVec3]) {
+/// The bisector halfspaces of `site` against every neighbour; coincident neighbours (and the
+/// site itself) are skipped, so no two planes are equal.
+pub(crate) fn set_planes(scratch: &mut ClipScratch, site: DVec3, neighbors: &[DVec3]) {
     scratch.planes.clear();
-    scratch.planes.extend(
-        neighbors
-            .iter()
-            .filter(|&&n| n != site)
-            .map(|&n| HalfSpace::bisector(site, n)),
-    );
+    for (k, &n) in neighbors.iter().enumerate() {
+        if n != site && !neighbors[..k].contains(&n) {
+            scratch.planes.push(HalfSpace::bisector(site, n));
+        }
+    }
 }
 
 /// Union–find root with path halving.

@@ -19,7 +19,7 @@
 //! its edge, so both triangles of the edge get the same point (a vertex exactly on the plane
 //! gives the vertex itself). Nodes are in `F` iff all the halfspaces hold (closed).
 
-use super::clip_cell::{crossing, find, inside_all, HalfSpace};
+use super::clip_cell::{crossing, find, inside_all, set_planes, HalfSpace};
 use super::oracle::{ClipScratch, FacetClip, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
@@ -43,7 +43,8 @@ impl SurfaceOracle {
         facet_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> FacetClip {
-        set_facet_planes(scratch, q, others);
+        set_planes(scratch, q, others);
+        scratch.planes.retain(|h| h.normal != p - q);
         let plane = HalfSpace::bisector(q, p);
         let flipped = HalfSpace::bisector(p, q);
         let query = facet_box.expand(1e-9 * self.bounds.diagonal());
@@ -73,7 +74,8 @@ impl SurfaceOracle {
         others: &[DVec3],
         scratch: &mut ClipScratch,
     ) -> FacetClip {
-        set_facet_planes(scratch, q, others);
+        set_planes(scratch, q, others);
+        scratch.planes.retain(|h| h.normal != p - q);
         let plane = HalfSpace::bisector(q, p);
         let mut segments = Vec::new();
         for t in 0..self.surface.triangles.len() as u32 {
@@ -228,15 +230,4 @@ fn clip_segment(seg: &FacetSegment, planes: &[HalfSpace]) -> Option<(DVec3, DVec
         }
     }
     (t0 <= t1).then(|| (p + (q - p) * t0, p + (q - p) * t1))
-}
-
-/// The halfspaces `|x - q| <= |x - r|` of the other vertices around the edge.
-fn set_facet_planes(scratch: &mut ClipScratch, q: DVec3, others: &[DVec3]) {
-    scratch.planes.clear();
-    scratch.planes.extend(
-        others
-            .iter()
-            .filter(|&&r| r != q)
-            .map(|&r| HalfSpace::bisector(q, r)),
-    );
 }

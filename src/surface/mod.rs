@@ -7,6 +7,7 @@ pub mod mesh;
 pub mod bvh_build;
 pub mod bvh_queries;
 pub mod bvh_validation;
+mod cell_boundary;
 pub mod clip_cell;
 pub mod clip_facet;
 pub mod intersect;

@@ -84,7 +84,7 @@ pub struct CellClip {
     pub triangles: usize,
     /// Connected components of `W`.
     pub components: usize,
-    /// Boundary cycles of `W` (not computed yet: always 0).
+    /// Boundary cycles of `W` (closed curves of `G ∩ ∂V`; see `cell_boundary`).
     pub boundary_cycles: usize,
 }
 
@@ -117,6 +117,8 @@ pub struct ClipScratch {
     pub(crate) planes: Vec<super::clip_cell::HalfSpace>,
     pub(crate) cut_planes: Vec<super::clip_cell::HalfSpace>,
     pub(crate) values: Vec<[f64; 3]>,
+    pub(crate) cut_index: Vec<usize>,
+    pub(crate) boundary: super::cell_boundary::BoundaryGraph,
     pub(crate) candidates: Vec<u32>,
     pub(crate) poly: Vec<DVec3>,
     pub(crate) poly_next: Vec<DVec3>,

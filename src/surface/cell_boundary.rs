@@ -1,0 +1,137 @@
+//! The boundary cycles of `W = G ∩ V` (a diagnostic of `clip_cell`): how many closed curves
+//! bound the part of G inside a Voronoi cell. With the components `c` and the Euler
+//! characteristic `χ = #v - #e + #g`, the genus of W follows from `χ = 2c - 2g - b`; Lemma 11 of
+//! Dey, Li and Ray (IMR 2005) is about cells whose W has two or more boundaries.
+//!
+//! Math. Since G is closed, `∂W = G ∩ ∂V`, a union of curves in the facets of V. In a triangle
+//! `t` cut by the bisector plane `i`, the zero set of `h_i` is a segment between two crossings
+//! of `t`'s edges; clipped by the other halfspaces it is a piece of `∂W`. A piece ends either on
+//! an edge `e` of G (node `(e, i)`, shared with the piece of plane `i` in the other triangle of
+//! `e`) or where plane `j` cut it inside `t` (node `(t, {i, j})`: the point where the Voronoi
+//! edge of planes `i` and `j` pierces `t`, shared with the piece of plane `j` in `t`). Each node
+//! joins two pieces, so the pieces form closed curves; the count is the number of components of
+//! this graph (union–find over pieces, joined at equal node keys).
+//!
+//! Consistency: crossings use the same tie-break as `clip_facet` (a corner with `h_i <= 0` is
+//! inside), computed from the inside end of the edge, so both triangles of an edge produce the
+//! same point and the same key. Near a Voronoi vertex lying on G the binding plane of a clipped
+//! end may differ between the two pieces in floating point; the count is then an upper bound.
+
+use super::clip_cell::{crossing, find, HalfSpace};
+use crate::geom::DVec3;
+
+/// A node of the boundary graph: `(kind, id, plane i, plane j)` packed in one key.
+type NodeKey = u128;
+
+#[inline]
+fn edge_node(e: u32, i: usize) -> NodeKey {
+    (e as u128) << 64 | (i as u128) << 32 | u32::MAX as u128
+}
+
+#[inline]
+fn pierce_node(t: u32, i: usize, j: usize) -> NodeKey {
+    1u128 << 127 | (t as u128) << 64 | (i.min(j) as u128) << 32 | i.max(j) as u128
+}
+
+/// The pieces of `∂W` found so far: the two end keys of each, tagged with its number.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct BoundaryGraph {
+    nodes: Vec<(NodeKey, u32)>,
+    pieces: u32,
+    parent: Vec<u32>,
+}
+
+impl BoundaryGraph {
+    /// Forgets all pieces (keeps the buffers).
+    pub(crate) fn clear(&mut self) {
+        self.nodes.clear();
+        self.pieces = 0;
+    }
+
+    /// The number of closed curves formed by the pieces (components of the graph).
+    pub(crate) fn cycles(&mut self) -> usize {
+        let parent = &mut self.parent;
+        parent.clear();
+        parent.extend(0..self.pieces);
+        self.nodes.sort_unstable();
+        for pair in self.nodes.windows(2) {
+            if pair[0].0 == pair[1].0 {
+                let (a, b) = (find(parent, pair[0].1), find(parent, pair[1].1));
+                parent[a as usize] = b;
+            }
+        }
+        (0..self.pieces).filter(|&x| find(parent, x) == x).count()
+    }
+}
+
+/// Adds to `graph` every boundary piece of triangle `t`: `corners`, its `edges` (edge `k`
+/// joins corners `k` and `k + 1`), `values[i][k]` = `h_i(corner k)`, and `cut` the indices of
+/// the planes cutting `t`.
+pub(crate) fn boundary_pieces(
+    t: u32,
+    corners: &[DVec3; 3],
+    edges: &[u32; 3],
+    planes: &[HalfSpace],
+    values: &[[f64; 3]],
+    cut: &[usize],
+    graph: &mut BoundaryGraph,
+) {
+    for &i in cut {
+        let v = values[i];
+        let mut ends = [(DVec3::ZERO, 0u128); 2];
+        let mut n = 0;
+        for k in 0..3 {
+            let j = (k + 1) % 3;
+            if (v[k] > 0.0) == (v[j] > 0.0) {
+                continue;
+            }
+            let (lo, hi) = if v[k] > 0.0 { (j, k) } else { (k, j) };
+            if n < 2 {
+                ends[n] = (
+                    crossing(corners[lo], v[lo], corners[hi], v[hi]),
+                    edge_node(edges[k], i),
+                );
+            }
+            n += 1;
+        }
+        if n != 2 {
+            continue;
+        }
+        if let Some([a, b]) = clip_piece(t, i, ends, planes) {
+            graph.nodes.push((a, graph.pieces));
+            graph.nodes.push((b, graph.pieces));
+            graph.pieces += 1;
+        }
+    }
+}
+
+/// Clips the piece of plane `i` by the other planes, replacing a clipped end's key by the key
+/// of the plane that bound it; `None` when nothing is left.
+fn clip_piece(
+    t: u32,
+    i: usize,
+    ends: [(DVec3, NodeKey); 2],
+    planes: &[HalfSpace],
+) -> Option<[NodeKey; 2]> {
+    let [(p, mut key0), (q, mut key1)] = ends;
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (j, h) in planes.iter().enumerate() {
+        if j == i {
+            continue;
+        }
+        let (vp, vq) = (h.value(p), h.value(q));
+        match (vp > 0.0, vq > 0.0) {
+            (true, true) => return None,
+            (false, false) => {}
+            (p_out, _) => {
+                let s = (vp / (vp - vq)).clamp(0.0, 1.0);
+                if p_out && s > t0 {
+                    (t0, key0) = (s, pierce_node(t, i, j));
+                } else if !p_out && s < t1 {
+                    (t1, key1) = (s, pierce_node(t, i, j));
+                }
+            }
+        }
+    }
+    (t0 <= t1).then_some([key0, key1])
+}
