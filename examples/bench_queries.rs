@@ -152,16 +152,28 @@ fn bench_cells(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
     );
 }
 
-/// The shortest of five timed runs, in seconds (the machine is shared; the minimum is the
-/// least disturbed run).
+/// The shortest of five timed runs, in seconds of CPU time of this thread (the machine is
+/// shared: wall time would count the time other processes hold the CPU; the minimum is the
+/// least disturbed run). Falls back to wall time where `/proc` is missing.
 fn best_of(mut run: impl FnMut()) -> f64 {
     (0..5)
         .map(|_| {
-            let start = Instant::now();
+            let (wall, cpu) = (Instant::now(), cpu_seconds());
             run();
-            start.elapsed().as_secs_f64()
+            match (cpu, cpu_seconds()) {
+                (Some(a), Some(b)) if b > a => b - a,
+                _ => wall.elapsed().as_secs_f64(),
+            }
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// User + system CPU time of the calling thread, from `/proc/thread-self/schedstat`
+/// (nanoseconds on the CPU, first field).
+fn cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
 }
 
 /// Bounding box of `{ |x - site| <= |x - n| for all n } ∩ bounds` by brute force over plane

@@ -13,12 +13,12 @@
 //! this graph (union–find over pieces, joined at equal node keys).
 //!
 //! Consistency: crossings use the same tie-break as `clip_facet` (a corner with `h_i <= 0` is
-//! inside), computed from the inside end of the edge, so both triangles of an edge produce the
-//! same point and the same key. Near a Voronoi vertex lying on G the binding plane of a clipped
-//! end may differ between the two pieces in floating point; the count is then an upper bound.
+//! inside) and every value along a piece is interpolated from the corner values, so both
+//! triangles of an edge compute the same numbers for their edge node. Near a Voronoi vertex
+//! lying on G the binding plane of a clipped end may differ between the two pieces in floating
+//! point; the count is then an upper bound.
 
-use super::clip_cell::{crossing, find, HalfSpace};
-use crate::geom::DVec3;
+use super::clip_cell::find;
 
 /// A node of the boundary graph: `(kind, id, plane i, plane j)` packed in one key.
 type NodeKey = u128;
@@ -64,21 +64,23 @@ impl BoundaryGraph {
     }
 }
 
-/// Adds to `graph` every boundary piece of triangle `t`: `corners`, its `edges` (edge `k`
+/// Adds to `graph` every boundary piece of triangle `t`: `edges` are its edges (edge `k`
 /// joins corners `k` and `k + 1`), `values[i][k]` = `h_i(corner k)`, and `cut` the indices of
-/// the planes cutting `t`.
+/// the planes cutting `t`. Only cutting planes can clip a piece: a plane with all three corners
+/// inside contains the triangle. The values of plane `j` at a crossing are interpolated from the
+/// corner values (exactly what both triangles of the edge compute, and never positive when both
+/// corner values are not), so the two pieces meeting at an edge node agree.
 pub(crate) fn boundary_pieces(
     t: u32,
-    corners: &[DVec3; 3],
     edges: &[u32; 3],
-    planes: &[HalfSpace],
     values: &[[f64; 3]],
     cut: &[usize],
     graph: &mut BoundaryGraph,
 ) {
     for &i in cut {
         let v = values[i];
-        let mut ends = [(DVec3::ZERO, 0u128); 2];
+        // Each end: (corner lo, corner hi, parameter from lo, node key).
+        let mut ends = [(0usize, 0usize, 0.0f64, 0u128); 2];
         let mut n = 0;
         for k in 0..3 {
             let j = (k + 1) % 3;
@@ -87,17 +89,15 @@ pub(crate) fn boundary_pieces(
             }
             let (lo, hi) = if v[k] > 0.0 { (j, k) } else { (k, j) };
             if n < 2 {
-                ends[n] = (
-                    crossing(corners[lo], v[lo], corners[hi], v[hi]),
-                    edge_node(edges[k], i),
-                );
+                let s = (v[lo] / (v[lo] - v[hi])).clamp(0.0, 1.0);
+                ends[n] = (lo, hi, s, edge_node(edges[k], i));
             }
             n += 1;
         }
         if n != 2 {
             continue;
         }
-        if let Some([a, b]) = clip_piece(t, i, ends, planes) {
+        if let Some([a, b]) = clip_piece(t, i, ends, values, cut) {
             graph.nodes.push((a, graph.pieces));
             graph.nodes.push((b, graph.pieces));
             graph.pieces += 1;
@@ -105,21 +105,26 @@ pub(crate) fn boundary_pieces(
     }
 }
 
-/// Clips the piece of plane `i` by the other planes, replacing a clipped end's key by the key
-/// of the plane that bound it; `None` when nothing is left.
+/// Clips the piece of plane `i` by the other cutting planes, replacing a clipped end's key by
+/// the key of the plane that bound it; `None` when nothing is left.
 fn clip_piece(
     t: u32,
     i: usize,
-    ends: [(DVec3, NodeKey); 2],
-    planes: &[HalfSpace],
+    ends: [(usize, usize, f64, NodeKey); 2],
+    values: &[[f64; 3]],
+    cut: &[usize],
 ) -> Option<[NodeKey; 2]> {
-    let [(p, mut key0), (q, mut key1)] = ends;
+    let value = |j: usize, (lo, hi, s, _): (usize, usize, f64, NodeKey)| {
+        let v = values[j];
+        v[lo] + s * (v[hi] - v[lo])
+    };
+    let (mut key0, mut key1) = (ends[0].3, ends[1].3);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (j, h) in planes.iter().enumerate() {
+    for &j in cut {
         if j == i {
             continue;
         }
-        let (vp, vq) = (h.value(p), h.value(q));
+        let (vp, vq) = (value(j, ends[0]), value(j, ends[1]));
         match (vp > 0.0, vq > 0.0) {
             (true, true) => return None,
             (false, false) => {}

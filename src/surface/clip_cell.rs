@@ -304,9 +304,7 @@ impl SurfaceOracle {
         }
         boundary_pieces(
             t,
-            &c,
             &s.triangle_edges[t as usize],
-            &scratch.planes,
             &scratch.values,
             &scratch.cut_index,
             &mut scratch.boundary,
