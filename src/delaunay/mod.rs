@@ -227,3 +227,4 @@ impl Delaunay {
         self.tds.verts[t as usize].map(|v| self.points[v as usize])
     }
 }
+
