@@ -59,7 +59,7 @@ impl Delaunay {
                     dir: tri_normal(a, b, c).normalize(),
                 }
             }
-            (true, false) if self.tds.verts[t as usize][i] == INFINITE => {
+            (true, false) if self.tds.v(t)[i] == INFINITE => {
                 self.facet_dual(n, self.mirror_index(t, i))
             }
             _ => VoronoiEdge::Ray {
@@ -83,7 +83,7 @@ impl Delaunay {
         while next < out.len() {
             let t = out[next];
             next += 1;
-            for (i, &u) in self.tds.verts[t as usize].iter().enumerate() {
+            for (i, &u) in self.tds.v(t).iter().enumerate() {
                 if u == v {
                     continue;
                 }
@@ -110,11 +110,7 @@ impl Delaunay {
         self.incident_tets(v, &mut tets);
         out.clear();
         for t in tets {
-            out.extend(
-                self.tds.verts[t as usize]
-                    .iter()
-                    .filter(|&&u| u != v && u != INFINITE),
-            );
+            out.extend(self.tds.v(t).iter().filter(|&&u| u != v && u != INFINITE));
         }
         out.sort_unstable();
         out.dedup();
@@ -141,7 +137,7 @@ impl Delaunay {
         }
         let mut rest = (0..4).filter(|&k| k != ia && k != ib);
         let (k, l) = (rest.next().unwrap_or(0), rest.next().unwrap_or(0));
-        let v = self.tds.verts[t as usize];
+        let v = self.tds.v(t);
         // The tetrahedron (a, b, end, start), positively oriented, spans the angle from
         // `start` to `end` about a → b; the next one is across the face opposite `start`.
         let (mut end, mut start) = if is_even_permutation([ia, ib, k, l]) {
@@ -157,7 +153,9 @@ impl Delaunay {
             if cur == t || out.len() > self.tds.alive {
                 return;
             }
-            let new = self.tds.verts[cur as usize]
+            let new = self
+                .tds
+                .v(cur)
                 .into_iter()
                 .find(|&u| u != a && u != b && u != end)
                 .unwrap_or(INFINITE);

@@ -84,7 +84,7 @@ impl Delaunay {
         }
         self.link_by_faces(&tets);
         for &t in &tets {
-            for u in self.tds.verts[t as usize] {
+            for u in self.tds.v(t) {
                 self.vertex_tet[u as usize] = t;
             }
         }

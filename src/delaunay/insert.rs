@@ -11,7 +11,7 @@
 //! All work is O(size of the cavity) and reuses the buffers of [`Work`].
 
 use super::perturb::{insphere_perturbed, orient_replacing};
-use super::tds::Tds;
+use super::tds::{Tds, CAVITY_BIT};
 use super::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE, NO_TET};
 use crate::geom::predicates::Sign;
 use glam::DVec3;
@@ -30,8 +30,6 @@ struct Facet {
 /// Scratch buffers of insertion, kept between insertions so that none allocates once warm.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Work {
-    /// Per slot: `epoch` when in the cavity, `epoch + 1` when tested and not in conflict.
-    tet_mark: Vec<u32>,
     /// Per vertex: `epoch` when already reported on the boundary.
     vertex_mark: Vec<u32>,
     epoch: u32,
@@ -45,17 +43,13 @@ pub(super) struct Work {
 }
 
 impl Work {
-    /// Starts a new insertion: fresh marks sized for `tets` slots and `vertices` vertices.
-    fn begin(&mut self, tets: usize, vertices: usize) {
-        if self.epoch >= u32::MAX - 4 {
-            self.tet_mark.iter_mut().for_each(|m| *m = 0);
+    /// Starts a new insertion: fresh vertex marks sized for `vertices` vertices.
+    fn begin(&mut self, vertices: usize) {
+        if self.epoch == u32::MAX {
             self.vertex_mark.iter_mut().for_each(|m| *m = 0);
             self.epoch = 0;
         }
-        self.epoch += 2;
-        if self.tet_mark.len() < tets {
-            self.tet_mark.resize(tets.max(2 * self.tet_mark.len()), 0);
-        }
+        self.epoch += 1;
         if self.vertex_mark.len() < vertices {
             self.vertex_mark
                 .resize(vertices.max(2 * self.vertex_mark.len()), 0);
@@ -70,7 +64,15 @@ impl Work {
 /// Does `p` conflict with tetrahedron `t` (see `perturb` for the infinite case)?
 #[inline]
 pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bool {
-    let v = tds.verts[t as usize];
+    conflicts(tds, points, t, tds.v(t), p)
+}
+
+/// [`in_conflict`] with the vertices `v` of `t` already loaded.
+#[inline]
+fn conflicts(tds: &Tds, points: &[DVec3], t: TetId, mut v: [VertexId; 4], p: DVec3) -> bool {
+    // The fourth vertex may carry the cavity mark (a finite neighbour read below may be in
+    // the cavity).
+    v[3] &= !CAVITY_BIT;
     let q = v.map(|x| points[x as usize]);
     match v.iter().position(|&x| x == INFINITE) {
         None => insphere_perturbed(q, p) == Sign::Positive,
@@ -79,7 +81,9 @@ pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bo
             Sign::Negative => false,
             Sign::Zero => {
                 let n = tds.neighbor(t, k);
-                let r = tds.verts[n as usize].map(|x| points[x as usize]);
+                let mut r = tds.v(n);
+                r[3] &= !CAVITY_BIT;
+                let r = r.map(|x| points[x as usize]);
                 insphere_perturbed(r, p) == Sign::Positive
             }
         },
@@ -136,7 +140,9 @@ impl Delaunay {
         let mut rng = self.rng;
         let t = self.walk(p, self.start_tet(hint), &mut rng);
         self.rng = rng;
-        if let Some(&v) = self.tds.verts[t as usize]
+        if let Some(&v) = self
+            .tds
+            .v(t)
             .iter()
             .find(|&&v| v != INFINITE && self.points[v as usize] == p)
         {
@@ -162,27 +168,31 @@ impl Delaunay {
     fn dig_cavity(&mut self, v: VertexId, t0: TetId) {
         let p = self.points[v as usize];
         let w = &mut self.work;
-        w.begin(self.tds.verts.len(), self.points.len());
-        let (inside, outside) = (w.epoch, w.epoch + 1);
-        w.tet_mark[t0 as usize] = inside;
+        w.begin(self.points.len());
+        self.tds.mark_cavity(t0);
         w.cavity.push(t0);
         w.stack.push(t0);
         while let Some(c) = w.stack.pop() {
+            // Load the four neighbours at once so that their cache misses overlap.
+            let corners = self.tds.adj_of(c);
+            let around = corners.map(|x| self.tds.v(x >> 2));
             for i in 0..4 {
-                let corner = self.tds.corner(c, i);
+                let corner = corners[i];
                 let n = corner >> 2;
-                let mark = w.tet_mark[n as usize];
-                if mark == inside {
+                // Neighbours of one tetrahedron are distinct, so `around` is not stale.
+                if around[i][3] & CAVITY_BIT != 0 {
                     continue;
                 }
-                if mark != outside && in_conflict(&self.tds, &self.points, n, p) {
-                    w.tet_mark[n as usize] = inside;
+                // A tetrahedron outside next to two cavity faces is tested twice: rarer and
+                // cheaper than a mark array's cache miss on every test.
+                if conflicts(&self.tds, &self.points, n, around[i], p) {
+                    self.tds.mark_cavity(n);
                     w.cavity.push(n);
                     w.stack.push(n);
                     continue;
                 }
-                w.tet_mark[n as usize] = outside;
-                let mut verts = self.tds.verts[c as usize];
+                let mut verts = self.tds.v(c);
+                verts[3] &= !CAVITY_BIT;
                 verts[i] = v;
                 w.facets.push(Facet {
                     verts,

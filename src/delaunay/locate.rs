@@ -62,7 +62,7 @@ impl Delaunay {
                 if orient_replacing(v, i, p) == Sign::Negative {
                     previous = t;
                     t = n;
-                    if self.tds.verts[n as usize].contains(&INFINITE) {
+                    if self.tds.v(n).contains(&INFINITE) {
                         return n;
                     }
                     continue 'walk;

@@ -182,12 +182,12 @@ impl Delaunay {
 
     /// The four vertices of `t` (vertex `i` is opposite neighbour `i`).
     pub fn tet_vertices(&self, t: TetId) -> [VertexId; 4] {
-        self.tds.verts[t as usize]
+        self.tds.v(t)
     }
 
     /// The four neighbours of `t`; neighbour `i` is opposite vertex `i`.
     pub fn tet_neighbors(&self, t: TetId) -> [TetId; 4] {
-        self.tds.adj[t as usize].map(|c| c >> 2)
+        self.tds.adj_of(t).map(|c| c >> 2)
     }
 
     /// False for dead slots and ids out of range.
@@ -197,7 +197,7 @@ impl Delaunay {
 
     /// True when `t` has the infinite vertex.
     pub fn is_infinite(&self, t: TetId) -> bool {
-        self.tds.verts[t as usize].contains(&INFINITE)
+        self.tds.v(t).contains(&INFINITE)
     }
 
     /// The alive tetrahedra, in increasing slot order.
@@ -224,7 +224,6 @@ impl Delaunay {
     /// Positions of the four vertices of the finite tetrahedron `t`.
     #[inline]
     fn tet_points(&self, t: TetId) -> [DVec3; 4] {
-        self.tds.verts[t as usize].map(|v| self.points[v as usize])
+        self.tds.v(t).map(|v| self.points[v as usize])
     }
 }
-

@@ -24,7 +24,7 @@
 //! the plane in the facet's circumcircle, and the perturbation above restricted to the plane
 //! does not depend on the fourth vertex), as geogram and CGAL do.
 
-use crate::geom::predicates::{insphere, orient3d, Sign};
+use crate::geom::predicates::{insphere_filtered, orient3d, orient3d_filtered, Sign};
 use glam::DVec3;
 use std::cmp::Ordering;
 
@@ -40,7 +40,7 @@ fn lex(a: DVec3, b: DVec3) -> Ordering {
 /// `Positive` inside, `Negative` outside; `Zero` only for repeated points.
 #[inline]
 pub fn insphere_perturbed(t: [DVec3; 4], e: DVec3) -> Sign {
-    let s = insphere(t[0], t[1], t[2], t[3], e);
+    let s = insphere_filtered(t[0], t[1], t[2], t[3], e);
     if s != Sign::Zero {
         return s;
     }
@@ -75,5 +75,5 @@ fn insphere_tie(t: [DVec3; 4], e: DVec3) -> Sign {
 pub fn orient_replacing(t: [DVec3; 4], k: usize, p: DVec3) -> Sign {
     let mut q = t;
     q[k] = p;
-    orient3d(q[0], q[1], q[2], q[3])
+    orient3d_filtered(q[0], q[1], q[2], q[3])
 }

@@ -9,6 +9,12 @@
 //! Local facet table: the facet opposite vertex `i` is `FACET[i]`, ordered so that for a
 //! positively oriented tetrahedron its normal `(b - a) × (c - a)` points away from vertex `i`
 //! (each row together with `i` is an even permutation of `0 1 2 3`).
+//!
+//! Memory: a slot is one 32-byte record (vertices and corners together, aligned so that a
+//! slot never straddles a cache line), because insertion is bound by memory latency: the
+//! cavity search reads both halves of every tetrahedron it meets. During a cavity search the
+//! top bit of the fourth vertex (`CAVITY_BIT`) marks the tetrahedra already taken; vertex ids
+//! stay below 2^31.
 
 use super::{TetId, VertexId, INFINITE};
 
@@ -18,13 +24,24 @@ pub(crate) const DEAD: VertexId = u32::MAX;
 /// The facet opposite vertex `i`, outward oriented (see the module doc).
 pub(crate) const FACET: [[usize; 3]; 4] = [[1, 3, 2], [0, 2, 3], [0, 3, 1], [0, 1, 2]];
 
+/// Marks a tetrahedron of the current cavity (top bit of its fourth vertex).
+pub(crate) const CAVITY_BIT: u32 = 1 << 31;
+
+/// One slot: vertex ids (`[DEAD, ..]` when free) and neighbour corners.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(32))]
+pub(crate) struct Slot {
+    /// Vertex ids.
+    pub v: [VertexId; 4],
+    /// Neighbour corners (`4 * tet + mirror face`).
+    pub a: [u32; 4],
+}
+
 /// Tetrahedra as vertex quadruples and neighbour corners.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Tds {
-    /// Vertex ids per slot; `[DEAD, ..]` for a free slot.
-    pub verts: Vec<[VertexId; 4]>,
-    /// Neighbour corners per slot (`4 * tet + mirror face`).
-    pub adj: Vec<[u32; 4]>,
+    /// The slots.
+    pub slots: Vec<Slot>,
     /// Free slots, reused last-in first-out.
     free: Vec<TetId>,
     /// Alive slots.
@@ -37,10 +54,27 @@ impl Tds {
     /// Room for about `tets` tetrahedra.
     pub fn with_capacity(tets: usize) -> Tds {
         Tds {
-            verts: Vec::with_capacity(tets),
-            adj: Vec::with_capacity(tets),
+            slots: Vec::with_capacity(tets),
             ..Tds::default()
         }
+    }
+
+    /// Vertices of slot `t`.
+    #[inline]
+    pub fn v(&self, t: TetId) -> [VertexId; 4] {
+        self.slots[t as usize].v
+    }
+
+    /// Neighbour corners of slot `t`.
+    #[inline]
+    pub fn adj_of(&self, t: TetId) -> [u32; 4] {
+        self.slots[t as usize].a
+    }
+
+    /// Marks `t` as a cavity tetrahedron (cleared when the slot is reused).
+    #[inline]
+    pub fn mark_cavity(&mut self, t: TetId) {
+        self.slots[t as usize].v[3] |= CAVITY_BIT;
     }
 
     /// A slot for a new tetrahedron with vertices `v`; its neighbours are unset.
@@ -52,13 +86,15 @@ impl Tds {
         }
         match self.free.pop() {
             Some(t) => {
-                self.verts[t as usize] = v;
+                self.slots[t as usize].v = v;
                 t
             }
             None => {
-                self.verts.push(v);
-                self.adj.push([u32::MAX; 4]);
-                (self.verts.len() - 1) as TetId
+                self.slots.push(Slot {
+                    v,
+                    a: [u32::MAX; 4],
+                });
+                (self.slots.len() - 1) as TetId
             }
         }
     }
@@ -66,7 +102,8 @@ impl Tds {
     /// Frees slot `t`.
     #[inline]
     pub fn kill(&mut self, t: TetId) {
-        let v = &mut self.verts[t as usize];
+        let v = &mut self.slots[t as usize].v;
+        v[3] &= !CAVITY_BIT;
         self.alive -= 1;
         if v.contains(&INFINITE) {
             self.infinite -= 1;
@@ -78,32 +115,32 @@ impl Tds {
     /// True when `t` is a slot in use.
     #[inline]
     pub fn is_alive(&self, t: TetId) -> bool {
-        self.verts.get(t as usize).is_some_and(|v| v[0] != DEAD)
+        self.slots.get(t as usize).is_some_and(|s| s.v[0] != DEAD)
     }
 
     /// Neighbour of `t` opposite vertex `i`.
     #[inline]
     pub fn neighbor(&self, t: TetId, i: usize) -> TetId {
-        self.adj[t as usize][i] >> 2
+        self.slots[t as usize].a[i] >> 2
     }
 
     /// Corner (`4 * tet + face`) across face `i` of `t`.
     #[inline]
     pub fn corner(&self, t: TetId, i: usize) -> u32 {
-        self.adj[t as usize][i]
+        self.slots[t as usize].a[i]
     }
 
     /// Makes face `i` of `t` and face `j` of `n` neighbours of each other.
     #[inline]
     pub fn link(&mut self, t: TetId, i: usize, n: TetId, j: usize) {
-        self.adj[t as usize][i] = 4 * n + j as u32;
-        self.adj[n as usize][j] = 4 * t + i as u32;
+        self.slots[t as usize].a[i] = 4 * n + j as u32;
+        self.slots[n as usize].a[j] = 4 * t + i as u32;
     }
 
     /// Index of `v` in `t` (`None` when `v` is not a vertex of `t`).
     #[inline]
     pub fn index_of(&self, t: TetId, v: VertexId) -> Option<usize> {
-        self.verts[t as usize].iter().position(|&w| w == v)
+        self.slots[t as usize].v.iter().position(|&w| w == v)
     }
 
     /// Index of the infinite vertex in `t`, if any.
@@ -115,16 +152,16 @@ impl Tds {
     /// The facet of `t` opposite vertex `i`, outward oriented.
     #[inline]
     pub fn facet(&self, t: TetId, i: usize) -> [VertexId; 3] {
-        let v = self.verts[t as usize];
+        let v = self.slots[t as usize].v;
         FACET[i].map(|k| v[k])
     }
 
     /// Alive slots in increasing order.
     pub fn iter(&self) -> impl Iterator<Item = TetId> + '_ {
-        self.verts
+        self.slots
             .iter()
             .enumerate()
-            .filter(|(_, v)| v[0] != DEAD)
+            .filter(|(_, s)| s.v[0] != DEAD)
             .map(|(t, _)| t as TetId)
     }
 }

@@ -92,6 +92,80 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Sign {
     ))
 }
 
+/// Half an ulp of 1.0 (Shewchuk's `epsilon`).
+const HALF_ULP: f64 = f64::EPSILON / 2.0;
+/// Twice Shewchuk's first-stage error bound coefficient of `orient3d`, `(7 + 56ε)ε`: the margin
+/// costs nothing measurable and guards the filter against an analysis slip.
+const ORIENT3D_FILTER: f64 = 2.0 * (7.0 + 56.0 * HALF_ULP) * HALF_ULP;
+/// Twice Shewchuk's first-stage error bound coefficient of `insphere`, `(16 + 224ε)ε`.
+const INSPHERE_FILTER: f64 = 2.0 * (16.0 + 224.0 * HALF_ULP) * HALF_ULP;
+/// Below this error bound the filters defer to the exact predicates (underflow would void the
+/// bound).
+const FILTER_FLOOR: f64 = 1e-200;
+
+/// Same result as [`orient3d`], faster: an inlined floating-point filter (Shewchuk's first
+/// stage, determinant against permanent times error bound) answers the clear cases, the exact
+/// adaptive predicate the rest.
+#[inline]
+pub fn orient3d_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
+    let (ad, bd, cd) = (a - d, b - d, c - d);
+    let (bc, cb) = (bd.x * cd.y, cd.x * bd.y);
+    let (ca, ac) = (cd.x * ad.y, ad.x * cd.y);
+    let (ab, ba) = (ad.x * bd.y, bd.x * ad.y);
+    let det = ad.z * (bc - cb) + bd.z * (ca - ac) + cd.z * (ab - ba);
+    let permanent = (bc.abs() + cb.abs()) * ad.z.abs()
+        + (ca.abs() + ac.abs()) * bd.z.abs()
+        + (ab.abs() + ba.abs()) * cd.z.abs();
+    let bound = ORIENT3D_FILTER * permanent;
+    if det.abs() > bound && bound > FILTER_FLOOR {
+        return Sign::of(det);
+    }
+    orient3d(a, b, c, d)
+}
+
+/// Same result as [`insphere`], faster: an inlined floating-point filter (Shewchuk's first
+/// stage) answers the clear cases, the exact adaptive predicate the rest.
+#[inline]
+pub fn insphere_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Sign {
+    let (ae, be, ce, de) = (a - e, b - e, c - e, d - e);
+    let (aexbey, bexaey) = (ae.x * be.y, be.x * ae.y);
+    let (bexcey, cexbey) = (be.x * ce.y, ce.x * be.y);
+    let (cexdey, dexcey) = (ce.x * de.y, de.x * ce.y);
+    let (dexaey, aexdey) = (de.x * ae.y, ae.x * de.y);
+    let (aexcey, cexaey) = (ae.x * ce.y, ce.x * ae.y);
+    let (bexdey, dexbey) = (be.x * de.y, de.x * be.y);
+    let (ab, bc, cd, da) = (
+        aexbey - bexaey,
+        bexcey - cexbey,
+        cexdey - dexcey,
+        dexaey - aexdey,
+    );
+    let (ac, bd) = (aexcey - cexaey, bexdey - dexbey);
+    let abc = ae.z * bc - be.z * ac + ce.z * ab;
+    let bcd = be.z * cd - ce.z * bd + de.z * bc;
+    let cda = ce.z * da + de.z * ac + ae.z * cd;
+    let dab = de.z * ab + ae.z * bd + be.z * da;
+    let (alift, blift) = (ae.length_squared(), be.length_squared());
+    let (clift, dlift) = (ce.length_squared(), de.length_squared());
+    let det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+    let (az, bz, cz, dz) = (ae.z.abs(), be.z.abs(), ce.z.abs(), de.z.abs());
+    let pab = aexbey.abs() + bexaey.abs();
+    let pbc = bexcey.abs() + cexbey.abs();
+    let pcd = cexdey.abs() + dexcey.abs();
+    let pda = dexaey.abs() + aexdey.abs();
+    let pac = aexcey.abs() + cexaey.abs();
+    let pbd = bexdey.abs() + dexbey.abs();
+    let permanent = (pcd * bz + pbd * cz + pbc * dz) * alift
+        + (pda * cz + pac * dz + pcd * az) * blift
+        + (pab * dz + pbd * az + pda * bz) * clift
+        + (pbc * az + pac * bz + pab * cz) * dlift;
+    let bound = INSPHERE_FILTER * permanent;
+    if det.abs() > bound && bound > FILTER_FLOOR {
+        return Sign::of(det);
+    }
+    insphere(a, b, c, d, e)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,5 +187,38 @@ mod tests {
         assert_eq!(insphere(a, b, c, d, DVec3::splat(2.0)), Sign::Negative);
         assert_eq!(insphere(a, b, c, d, x + y + z), Sign::Zero);
         assert_eq!(orient2d([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]), Sign::Positive);
+    }
+
+    /// Points near or on a common sphere / plane, where the filters must defer.
+    #[test]
+    fn filtered_predicates_agree_with_exact_ones() {
+        let mut state = 7u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for round in 0..20_000 {
+            let mut p: Vec<DVec3> = (0..5).map(|_| DVec3::new(unit(), unit(), unit())).collect();
+            if round % 2 == 0 {
+                // Cospherical up to rounding: on the unit sphere, or on a lattice.
+                p.iter_mut().for_each(|q| *q = (*q - 0.5).normalize());
+            }
+            if round % 3 == 0 {
+                p.iter_mut().for_each(|q| *q = (*q * 4.0).round());
+            }
+            if round % 5 == 0 {
+                p[3] = p[0] + (p[1] - p[0]) * 0.5 + (p[2] - p[0]) * 0.25;
+            }
+            assert_eq!(
+                orient3d_filtered(p[0], p[1], p[2], p[3]),
+                orient3d(p[0], p[1], p[2], p[3])
+            );
+            assert_eq!(
+                insphere_filtered(p[0], p[1], p[2], p[3], p[4]),
+                insphere(p[0], p[1], p[2], p[3], p[4])
+            );
+        }
     }
 }
