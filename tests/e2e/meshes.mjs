@@ -1,0 +1,58 @@
+// Small OBJ fixtures made on the fly for the page tests, and a checker for OBJ files the page
+// writes (independent of the package: plain text parsing and edge counting).
+
+/** A torus of m × n quads (major radius 1, minor 0.4): closed, genus 1, χ = 0. */
+export function quadTorusObj(m = 24, n = 12) {
+  const lines = [`# quad torus ${m}x${n}`];
+  for (let i = 0; i < m; i++) {
+    for (let j = 0; j < n; j++) {
+      const u = (2 * Math.PI * i) / m;
+      const v = (2 * Math.PI * j) / n;
+      const r = 1 + 0.4 * Math.cos(v);
+      lines.push(`v ${(r * Math.cos(u)).toFixed(6)} ${(r * Math.sin(u)).toFixed(6)} ${(0.4 * Math.sin(v)).toFixed(6)}`);
+    }
+  }
+  const id = (i, j) => (i % m) * n + (j % n) + 1;
+  for (let i = 0; i < m; i++) {
+    for (let j = 0; j < n; j++) lines.push(`f ${id(i, j)} ${id(i + 1, j)} ${id(i + 1, j + 1)} ${id(i, j + 1)}`);
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+/** A unit cube with its top face missing: an open surface (4 boundary edges). */
+export function openCubeObj() {
+  const v = [];
+  for (let k = 0; k < 8; k++) v.push(`v ${k & 1} ${(k >> 1) & 1} ${(k >> 2) & 1}`);
+  const faces = ['1 3 4 2', '1 2 6 5', '2 4 8 6', '4 3 7 8', '3 1 5 7']; // no top 5 6 8 7
+  return `${v.join('\n')}\n${faces.map((f) => `f ${f}`).join('\n')}\n`;
+}
+
+/** Parses OBJ text (v and f lines) and checks it is a closed, oriented triangle 2-manifold. */
+export function checkClosedTriangleObj(text) {
+  const vertices = [];
+  const triangles = [];
+  for (const line of text.split('\n')) {
+    const [tag, ...rest] = line.trim().split(/\s+/);
+    if (tag === 'v') vertices.push(rest.slice(0, 3).map(Number));
+    if (tag === 'f') triangles.push(rest.map((s) => parseInt(s, 10) - 1));
+  }
+  const problems = [];
+  if (vertices.some((p) => p.length !== 3 || p.some((x) => !Number.isFinite(x)))) problems.push('bad vertex');
+  const directed = new Map();
+  for (const t of triangles) {
+    if (t.length !== 3) problems.push(`face of ${t.length} corners`);
+    if (t.some((i) => !(i >= 0 && i < vertices.length))) problems.push(`index out of range in ${t}`);
+    for (let k = 0; k < 3; k++) {
+      const key = `${t[k]},${t[(k + 1) % 3]}`;
+      directed.set(key, (directed.get(key) ?? 0) + 1);
+    }
+  }
+  let edges = 0;
+  for (const [key, uses] of directed) {
+    const [a, b] = key.split(',');
+    // Closed and consistently oriented: each directed edge once, and its reverse once.
+    if (uses !== 1 || directed.get(`${b},${a}`) !== 1) problems.push(`edge ${key} used ${uses}×`);
+    edges += 0.5;
+  }
+  return { vertices: vertices.length, faces: triangles.length, euler: vertices.length - edges + triangles.length, problems };
+}

@@ -1,0 +1,235 @@
+// End-to-end tests of the page (issue 7): a vite build of www/ served locally, driven in Debian's
+// headless Chromium by playwright-core. The tests share one tab and run in order, as a person
+// would use the page: default model, quad mesh by file input and by drop, λ changes, bad input,
+// cancel, download. UI-only steps use a small quad torus and a coarse λ to stay fast.
+import assert from 'node:assert/strict';
+import { mkdir, readFile, rm } from 'node:fs/promises';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import { ROOT, buildPage, launch, serve } from './harness.mjs';
+import { checkClosedTriangleObj, openCubeObj, quadTorusObj } from './meshes.mjs';
+
+const RUN_TIMEOUT = 120_000;
+const COARSE = '0.05';
+let server, browser, page, built;
+const pageErrors = [];
+
+before(async () => {
+  built = await buildPage();
+  server = await serve(built);
+  browser = await launch();
+  page = await browser.context.newPage();
+  page.on('pageerror', (error) => pageErrors.push(error.message));
+  await page.goto(server.url);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+  if (built) await rm(built, { recursive: true, force: true });
+});
+
+const status = () => page.getByTestId('status').textContent();
+
+/** Waits until the status says `done` or `error: …` and returns it. */
+async function settled() {
+  await page.waitForFunction(
+    () => /^(done|error: )/.test(document.querySelector('[data-testid=status]').textContent),
+    null,
+    { timeout: RUN_TIMEOUT },
+  );
+  return status();
+}
+
+/** The stats table as { rowName: [input, output] } (numbers without thousands separators) and its text. */
+async function stats() {
+  return page.getByTestId('stats').evaluate((panel) => {
+    const rows = {};
+    for (const tr of panel.querySelectorAll('tbody tr')) {
+      const [name, ...cells] = [...tr.children].map((c) => c.textContent.trim());
+      rows[name] = cells.map((c) => (/^-?[\d,]+(\.\d+)?$/.test(c) ? Number(c.replaceAll(',', '')) : c));
+    }
+    return { rows, text: panel.innerText };
+  });
+}
+
+/** Whether a canvas shows a model: polls, since views redraw on the next animation frame. */
+async function drawn(testid, share = 0.02) {
+  for (let attempt = 0; attempt < 20; attempt++) {
+    if ((await drawnShare(testid)) > share) return true;
+    await page.waitForTimeout(100);
+  }
+  return false;
+}
+
+/** Share of a canvas' pixels that differ from its background (the top-left pixel). */
+function drawnShare(testid) {
+  return page.getByTestId(testid).evaluate((canvas) => {
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+    let differing = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const d = Math.abs(data[i] - data[0]) + Math.abs(data[i + 1] - data[1]) + Math.abs(data[i + 2] - data[2]);
+      if (d > 24) differing++;
+    }
+    return differing / (data.length / 4);
+  });
+}
+
+async function setLambda(value) {
+  await page.getByTestId('lambda').fill(value);
+}
+
+async function remeshAt(value) {
+  await setLambda(value);
+  await page.getByTestId('remesh').click();
+  return settled();
+}
+
+function torusFile(name = 'quad_torus_24x12.obj') {
+  return { name, mimeType: 'text/plain', buffer: Buffer.from(quadTorusObj(24, 12)) };
+}
+
+/** The stats of a successful run of a closed genus-g input: counts agree and topology is kept. */
+function assertPreserved(s, { vertices, faces, genus }) {
+  assert.equal(s.rows.vertices[0], vertices, s.text);
+  assert.equal(s.rows.faces[0], faces, s.text);
+  assert.equal(s.rows.genus[0], genus, s.text);
+  assert.equal(s.rows.genus[1], genus, s.text);
+  assert.equal(s.rows.components[1], s.rows.components[0], s.text);
+  assert.equal(s.rows['Euler characteristic'][1], 2 - 2 * genus, s.text);
+  // A closed triangle mesh has F = 2V − 2χ.
+  assert.equal(s.rows.faces[1], 2 * s.rows.vertices[1] - 2 * (2 - 2 * genus), s.text);
+  assert.match(s.text, /Topology preserved: yes/);
+}
+
+describe('the page', () => {
+  test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async () => {
+    assert.equal(await settled(), 'done');
+    assert.equal(await page.getByTestId('lambda').inputValue(), '0.02');
+    const s = await stats();
+    assert.equal(s.rows.vertices[0], 1839, s.text);
+    assert.match(s.text, /Topology preserved: yes/);
+    assert.equal(s.rows.genus[1], 0, s.text);
+    assert.ok(await drawn('input-view', 0.05), 'the input view shows the model');
+    assert.ok(await drawn('output-view', 0.05), 'the output view shows the result');
+  });
+
+  test('loads a quad mesh through the file input and remeshes it', async () => {
+    await setLambda(COARSE);
+    await page.getByTestId('file-input').setInputFiles(torusFile());
+    assert.equal(await settled(), 'done');
+    const s = await stats();
+    assertPreserved(s, { vertices: 288, faces: 288, genus: 1 });
+    assert.match(await page.locator('#input-caption').textContent(), /quad_torus_24x12\.obj/);
+  });
+
+  test('loads a quad mesh dropped onto the page', async () => {
+    await page.evaluate((text) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([text], 'dropped_torus.obj', { type: 'text/plain' }));
+      document.body.dispatchEvent(new DragEvent('dragenter', { bubbles: true, dataTransfer: transfer }));
+      document.body.dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
+    }, quadTorusObj(30, 10));
+    assert.equal(await settled(), 'done');
+    assertPreserved(await stats(), { vertices: 300, faces: 300, genus: 1 });
+    assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
+    assert.equal(await page.locator('#drop-overlay').isVisible(), false);
+  });
+
+  test('a smaller λ typed with the keyboard gives a finer mesh', async () => {
+    const coarse = (await stats()).rows.vertices[1];
+    const field = page.getByRole('spinbutton', { name: 'λ value' });
+    await field.focus();
+    await field.fill('0.02');
+    await field.press('Enter');
+    assert.equal(await settled(), 'done');
+    const s = await stats();
+    assert.match(s.text, /Topology preserved: yes/);
+    assert.ok(s.rows.vertices[1] > coarse, `λ = 0.02 gives ${s.rows.vertices[1]} vertices, λ = ${COARSE} gave ${coarse}`);
+    assert.equal(Number(await page.locator('#lambda-slider').inputValue()).toFixed(2), Math.log10(0.02).toFixed(2));
+  });
+
+  test('controls are labelled', async () => {
+    for (const name of ['Remesh', 'Cancel', 'Download OBJ', 'Fit view']) {
+      assert.equal(await page.getByRole('button', { name }).count(), 1, name);
+    }
+    for (const name of ['λ value', 'max vertices']) assert.equal(await page.getByRole('spinbutton', { name }).count(), 1);
+    for (const name of ['wireframe', 'colour by smallest angle']) assert.equal(await page.getByRole('checkbox', { name }).count(), 1);
+    assert.equal(await page.getByRole('slider', { name: 'λ (log scale)' }).count(), 1);
+  });
+
+  test('an open mesh gives a clear error and the previous result stays', async () => {
+    await remeshAt(COARSE);
+    const before = await stats();
+    await page.getByTestId('file-input').setInputFiles({ name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) });
+    const text = await settled();
+    assert.match(text, /^error: .*open_cube\.obj.*(boundary|open)/i);
+    assert.match(await page.getByRole('alert').textContent(), /(boundary|open)/i);
+    assert.deepEqual((await stats()).rows, before.rows);
+    assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
+    assert.ok(await drawn('output-view'));
+  });
+
+  test('a malformed OBJ names its line and keeps the previous result', async () => {
+    const before = await stats();
+    const bad = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 oops\nf 1 2 3\n';
+    await page.getByTestId('file-input').setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from(bad) });
+    assert.match(await settled(), /^error: broken\.obj: .*line 4/i);
+    assert.deepEqual((await stats()).rows, before.rows);
+  });
+
+  test('an invalid λ is refused with a message', async () => {
+    const before = await stats();
+    assert.match(await remeshAt('-1'), /^error: .*(λ|lambda)/i);
+    assert.deepEqual((await stats()).rows, before.rows);
+  });
+
+  test('a long run can be cancelled and the previous result stays', async () => {
+    await setLambda(COARSE);
+    await page.getByTestId('remesh').click();
+    assert.equal(await settled(), 'done');
+    const before = await stats();
+    await page.getByTestId('max-vertices').fill('5000000');
+    await setLambda('0.001');
+    await page.getByTestId('remesh').click();
+    await page.waitForFunction(() => /vertices/.test(document.querySelector('[data-testid=status]').textContent), null, {
+      timeout: 30_000,
+    });
+    assert.equal(await page.getByTestId('cancel').isEnabled(), true);
+    await page.getByTestId('cancel').click();
+    assert.match(await status(), /cancelled/);
+    assert.deepEqual((await stats()).rows, before.rows);
+    assert.equal(await page.getByTestId('download').isEnabled(), true);
+    // The restarted worker takes the next job.
+    await page.getByTestId('max-vertices').fill('200000');
+    assert.equal(await remeshAt(COARSE), 'done');
+    assert.deepEqual((await stats()).rows, before.rows, 'the same λ gives the same mesh again');
+  });
+
+  test('downloads the output as an OBJ named after the input', async () => {
+    const s = await stats();
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
+    assert.equal(download.suggestedFilename(), 'dropped_torus-remeshed.obj');
+    const obj = checkClosedTriangleObj(await readFile(await download.path(), 'utf8'));
+    assert.deepEqual(obj.problems.slice(0, 5), []);
+    assert.equal(obj.vertices, s.rows.vertices[1]);
+    assert.equal(obj.faces, s.rows.faces[1]);
+    assert.equal(obj.euler, s.rows['Euler characteristic'][1]);
+  });
+
+  test('colour mode shows the legend; a screenshot is saved', async () => {
+    await page.getByRole('checkbox', { name: 'colour by smallest angle' }).check();
+    assert.equal(await page.locator('#legend').isVisible(), true);
+    assert.ok(await drawn('output-view'));
+    await page.getByRole('checkbox', { name: 'colour by smallest angle' }).uncheck();
+    const dir = join(ROOT, 'test-results');
+    await mkdir(dir, { recursive: true });
+    await page.screenshot({ path: join(dir, 'page.png'), fullPage: true });
+    assert.deepEqual(pageErrors, []);
+  });
+});

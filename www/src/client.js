@@ -1,0 +1,68 @@
+// The page's side of the worker protocol (see worker.js): one job at a time, each a Promise;
+// progress reaches a callback; cancel() terminates the worker (the only way to stop a
+// synchronous wasm call) and starts a fresh one, so the next job runs at once.
+export class RemeshClient {
+  constructor() {
+    this.jobId = 0;
+    this.current = null;
+    this.start();
+  }
+
+  start() {
+    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    this.worker.onmessage = ({ data }) => this.receive(data);
+    this.worker.onerror = (event) => {
+      event.preventDefault();
+      this.finish(null, Object.assign(new Error(event.message || 'the worker failed to start'), { code: 'Worker' }));
+    };
+  }
+
+  get busy() {
+    return this.current !== null;
+  }
+
+  /** Parses and validates OBJ bytes; resolves to `{ vertices, faces, description }`. */
+  load(name, bytes) {
+    return this.send({ type: 'load', name, bytes }, [bytes]);
+  }
+
+  /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */
+  remesh(vertices, faces, lambda, maxVertices, onProgress) {
+    // Copies, not transfers: the page keeps the input for the next run.
+    const message = { type: 'remesh', vertices, faces, lambda, maxVertices };
+    return this.send(message, [], onProgress);
+  }
+
+  /** Stops the running job; its Promise rejects with code 'Cancelled'. */
+  cancel() {
+    if (!this.current) return;
+    this.worker.terminate();
+    this.finish(null, Object.assign(new Error('cancelled'), { code: 'Cancelled' }));
+    this.start();
+  }
+
+  send(message, transfer, onProgress = () => {}) {
+    if (this.current) return Promise.reject(Object.assign(new Error('another job is still running'), { code: 'Busy' }));
+    const job = ++this.jobId;
+    return new Promise((resolve, reject) => {
+      this.current = { job, resolve, reject, onProgress };
+      this.worker.postMessage({ ...message, job }, transfer);
+    });
+  }
+
+  receive(data) {
+    const current = this.current;
+    if (!current || data.job !== current.job) return; // an answer of a cancelled job
+    if (data.type === 'progress') current.onProgress(data);
+    else if (data.type === 'error') this.finish(null, Object.assign(new Error(data.message), { code: data.code }));
+    else this.finish(data, null);
+  }
+
+  finish(result, error) {
+    const current = this.current;
+    this.current = null;
+    if (!current) return;
+    if (error) current.reject(error);
+    else current.resolve(result);
+  }
+}

@@ -1,0 +1,251 @@
+// The page: loads a model (example, file picker or drop), shows it, remeshes it in a worker,
+// shows the result beside it with stats, and lets the user download it. State lives here; the
+// views, the worker protocol, the figures and the panel are in their own modules.
+import { RemeshClient } from './client.js';
+import { drawHistogram } from './histogram.js';
+import { humanize, statsHtml } from './stats.js';
+import { Viewer } from './viewer.js';
+
+const EXAMPLES = [
+  { id: 'bunny', name: 'bunny.obj', label: 'Bunny (scanned)', url: new URL('../models/bunny.obj', import.meta.url) },
+  {
+    id: 'spot', name: 'spot_quadrangulated.obj', label: 'Spot (quads)',
+    url: new URL('../models/spot_quadrangulated.obj', import.meta.url),
+  },
+  { id: 'genus2', name: 'genus2.obj', label: 'Genus 2', url: new URL('../models/genus2.obj', import.meta.url) },
+];
+const PHASES = ['manifold', 'topology', 'geometry'];
+// Error codes of the input itself: after such a failure the page goes back to the previous model.
+const INPUT_ERRORS = new Set(['Empty', 'NonFiniteCoordinate', 'IndexOutOfRange', 'TooFewVertices', 'ZeroAreaFace',
+  'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh']);
+
+const $ = (id) => document.getElementById(id);
+const ui = {
+  status: $('status'), progress: $('progress'), error: $('error'), stats: $('stats'),
+  lambda: $('lambda'), slider: $('lambda-slider'), maxVertices: $('max-vertices'),
+  remesh: $('remesh'), cancel: $('cancel'), download: $('download'), fit: $('fit'),
+  wireframe: $('wireframe'), angleColours: $('angle-colours'), legend: $('legend'),
+  fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
+  inputCaption: $('input-caption'), outputCaption: $('output-caption'),
+};
+const viewer = new Viewer($('input-view'), $('output-view'));
+const client = new RemeshClient();
+const state = { input: null, output: null, previous: null, serial: 0 };
+
+function setStatus(text) {
+  ui.status.textContent = text;
+}
+
+function showError(message) {
+  setStatus(`error: ${message}`);
+  ui.error.textContent = message;
+  ui.error.hidden = false;
+}
+
+function clearError() {
+  ui.error.hidden = true;
+  ui.error.textContent = '';
+}
+
+function setRunning(running) {
+  ui.remesh.disabled = running || !state.input;
+  ui.cancel.disabled = !running;
+  ui.download.disabled = running || !state.output;
+  if (!running) ui.progress.value = 0;
+}
+
+function refreshPanel() {
+  ui.stats.innerHTML = statsHtml(state.input, state.output);
+  drawHistogram(ui.histogram, state.input?.description.histogram, state.output?.description.histogram);
+  ui.inputCaption.textContent = state.input ? `Input — ${state.input.name}` : 'Input';
+  ui.outputCaption.textContent = state.output ? `Output — λ = ${state.output.lambda}` : 'Output';
+}
+
+function showInput(input) {
+  state.input = input;
+  viewer.setMesh(0, { positions: input.vertices, faces: input.faces, minAngles: input.description.minAngles });
+  viewer.fit();
+  refreshPanel();
+}
+
+function showOutput(output) {
+  state.output = output;
+  if (output) {
+    viewer.setMesh(1, { positions: output.vertices, faces: output.faces, minAngles: output.description.minAngles });
+  } else {
+    viewer.clearMesh(1);
+  }
+  refreshPanel();
+}
+
+/** Loads OBJ bytes; on success shows the model and remeshes it, on failure keeps what was shown. */
+async function loadModel(name, bytes) {
+  client.cancel();
+  clearError();
+  setStatus(`loading ${name}`);
+  setRunning(true);
+  let loaded;
+  try {
+    loaded = await client.load(name, bytes);
+  } catch (error) {
+    setRunning(false);
+    if (error.code !== 'Cancelled') showError(`${name}: ${error.message}`);
+    return;
+  }
+  state.previous = { input: state.input, output: state.output };
+  showInput({ name, serial: ++state.serial, ...loaded });
+  await runRemesh();
+}
+
+async function runRemesh() {
+  if (!state.input) return;
+  client.cancel();
+  clearError();
+  const input = state.input;
+  const lambda = Number(ui.lambda.value);
+  const maxVertices = Number(ui.maxVertices.value);
+  setRunning(true);
+  setStatus(`remeshing ${input.name} at λ = ${lambda}`);
+  const onProgress = ({ phase, vertices, inserted }) => {
+    const step = Math.max(0, PHASES.indexOf(String(phase).toLowerCase()));
+    ui.progress.value = step + 1;
+    setStatus(`${humanize(phase)} phase · ${vertices.toLocaleString('en')} vertices · ${inserted.toLocaleString('en')} inserted`);
+  };
+  try {
+    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress);
+    state.previous = null;
+    showOutput({ ...result, lambda, inputName: input.name, inputSerial: input.serial });
+    setRunning(false);
+    setStatus('done');
+  } catch (error) {
+    setRunning(false);
+    if (error.code === 'Cancelled') return;
+    if (INPUT_ERRORS.has(error.code) && state.previous) restorePrevious();
+    showError(`${input.name}: ${error.message}`);
+  }
+}
+
+/** After a new model failed its first run for a reason of its own, show the one before again. */
+function restorePrevious() {
+  const { input, output } = state.previous;
+  state.previous = null;
+  if (input) showInput(input);
+  else viewer.clearMesh(0);
+  showOutput(output);
+}
+
+function cancelRun() {
+  if (!client.busy) return;
+  client.cancel();
+  if (state.previous) restorePrevious();
+  setRunning(false);
+  setStatus(state.output ? 'cancelled; showing the previous result' : 'cancelled');
+}
+
+function download() {
+  const output = state.output;
+  if (!output) return;
+  const base = output.inputName.replace(/\.obj$/i, '') || 'mesh';
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(new Blob([output.obj], { type: 'text/plain' }));
+  link.download = `${base}-remeshed.obj`;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+}
+
+async function loadFile(file) {
+  await loadModel(file.name, await file.arrayBuffer());
+}
+
+async function loadExample(example) {
+  clearError();
+  setStatus(`fetching ${example.label}`);
+  try {
+    const response = await fetch(example.url);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    await loadModel(example.name, await response.arrayBuffer());
+  } catch (error) {
+    showError(`could not fetch ${example.label}: ${error.message}`);
+  }
+}
+
+// λ: the slider works on log10 λ, the number field on λ itself; each follows the other.
+function syncLambdaFromSlider() {
+  ui.lambda.value = Number((10 ** Number(ui.slider.value)).toPrecision(2));
+}
+function syncSliderFromLambda() {
+  const lambda = Number(ui.lambda.value);
+  if (lambda > 0) ui.slider.value = Math.log10(lambda);
+}
+
+function wireControls() {
+  ui.slider.addEventListener('input', syncLambdaFromSlider);
+  ui.lambda.addEventListener('input', syncSliderFromLambda);
+  for (const field of [ui.lambda, ui.maxVertices]) {
+    field.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') runRemesh();
+    });
+  }
+  ui.remesh.addEventListener('click', runRemesh);
+  ui.cancel.addEventListener('click', cancelRun);
+  ui.download.addEventListener('click', download);
+  ui.fit.addEventListener('click', () => viewer.fit());
+  ui.wireframe.addEventListener('change', () => viewer.setWireframe(ui.wireframe.checked));
+  ui.angleColours.addEventListener('change', () => {
+    viewer.setAngleColours(ui.angleColours.checked);
+    ui.legend.hidden = !ui.angleColours.checked;
+  });
+  document.addEventListener('keydown', (event) => {
+    if (event.key === 'Escape') cancelRun();
+  });
+  ui.fileInput.addEventListener('change', () => {
+    const [file] = ui.fileInput.files;
+    if (file) loadFile(file);
+    ui.fileInput.value = '';
+  });
+  const examples = $('examples');
+  for (const example of EXAMPLES) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.textContent = example.label;
+    button.dataset.testid = `example-${example.id}`;
+    button.addEventListener('click', () => loadExample(example));
+    examples.append(button);
+  }
+}
+
+// Drop anywhere: the overlay shows while a file is dragged over the window.
+function wireDrop() {
+  let depth = 0;
+  const hasFiles = (event) => [...(event.dataTransfer?.types ?? [])].includes('Files');
+  window.addEventListener('dragenter', (event) => {
+    if (!hasFiles(event)) return;
+    depth++;
+    ui.overlay.hidden = false;
+  });
+  window.addEventListener('dragleave', () => {
+    depth = Math.max(0, depth - 1);
+    if (depth === 0) ui.overlay.hidden = true;
+  });
+  window.addEventListener('dragover', (event) => event.preventDefault());
+  window.addEventListener('drop', (event) => {
+    event.preventDefault();
+    depth = 0;
+    ui.overlay.hidden = true;
+    const [file] = event.dataTransfer?.files ?? [];
+    if (file) loadFile(file);
+  });
+}
+
+wireControls();
+wireDrop();
+syncSliderFromLambda();
+refreshPanel();
+const requested = new URLSearchParams(location.search);
+if (requested.has('lambda')) {
+  ui.lambda.value = requested.get('lambda');
+  syncSliderFromLambda();
+}
+loadExample(EXAMPLES.find((e) => e.id === requested.get('example')) ?? EXAMPLES[0]);

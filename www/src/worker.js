@@ -1,0 +1,89 @@
+// The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
+// Protocol (every message carries the `job` id it answers):
+//   in:  { type: 'load', job, name, bytes: ArrayBuffer }            parse + validate an OBJ
+//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
+//   out: { type: 'loaded', job, vertices, faces, description }     buffers transferred
+//        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
+//        { type: 'result', job, vertices, faces, report, description, obj, seconds }
+//        { type: 'error', job, code, message }
+// Like three-mesh-bvh's worker, it refuses a second job while one runs (code 'Busy'); the page
+// cancels a run by terminating the worker and starting a fresh one.
+import init, { parseObj, inspect, remesh, toObj } from 'delaunay-remesh';
+import { describeMesh, normalizeFaces } from './quality.js';
+import { validationProblem } from './validation.js';
+
+const PROGRESS_MS = 50;
+// A browser tab holds a few million vertices comfortably; beyond that, say so instead of stalling.
+const MAX_INPUT_VERTICES = 2_000_000;
+let ready = null;
+let busy = false;
+
+self.onmessage = async ({ data }) => {
+  if (busy) {
+    post({ type: 'error', job: data.job, code: 'Busy', message: 'another job is still running' });
+    return;
+  }
+  busy = true;
+  try {
+    ready ??= init();
+    await ready;
+    if (data.type === 'load') load(data);
+    else if (data.type === 'remesh') run(data);
+    else throw Object.assign(new Error(`unknown request ${data.type}`), { code: 'BadRequest' });
+  } catch (error) {
+    post({ type: 'error', job: data.job, code: error?.code ?? 'Error', message: messageOf(error) });
+  } finally {
+    busy = false;
+  }
+};
+
+function load({ job, bytes }) {
+  const parsed = parseObj(new Uint8Array(bytes));
+  const vertices = Float64Array.from(parsed.vertices);
+  if (vertices.length / 3 > MAX_INPUT_VERTICES) {
+    const count = (vertices.length / 3).toLocaleString('en');
+    const message = `too many vertices: ${count} (the page takes at most ${MAX_INPUT_VERTICES.toLocaleString('en')})`;
+    throw Object.assign(new Error(message), { code: 'TooManyVertices' });
+  }
+  const faces = normalizeFaces(parsed.faces);
+  const problem = validationProblem(inspect(vertices, faces));
+  if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
+  const description = describeMesh(vertices, faces);
+  post({ type: 'loaded', job, vertices, faces, description }, transfers(vertices, faces, description));
+}
+
+function run({ job, vertices, faces, lambda, maxVertices }) {
+  const started = performance.now();
+  let lastProgress = 0;
+  const onProgress = ({ phase, vertices: count, inserted }) => {
+    const now = performance.now();
+    if (now - lastProgress >= PROGRESS_MS) {
+      lastProgress = now;
+      post({ type: 'progress', job, phase, vertices: count, inserted });
+    }
+    return true;
+  };
+  const out = remesh(vertices, faces, lambda, { maxVertices, onProgress });
+  const seconds = (performance.now() - started) / 1000;
+  const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
+  const outVertices = Float32Array.from(out.vertices);
+  const description = describeMesh(outVertices, outFaces);
+  const obj = toObj({ vertices: out.vertices, faces: out.faces });
+  post(
+    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, seconds },
+    transfers(outVertices, outFaces, description),
+  );
+}
+
+function transfers(vertices, faces, description) {
+  return [vertices.buffer, faces.indices.buffer, faces.sizes.buffer, description.minAngles.buffer];
+}
+
+function messageOf(error) {
+  if (error instanceof Error) return error.message;
+  return String(error);
+}
+
+function post(message, transfer = []) {
+  self.postMessage(message, transfer);
+}
