@@ -94,11 +94,17 @@ async function loadModel(name, bytes) {
   }
   state.previous = { input: state.input, output: state.output };
   showInput({ name, serial: ++state.serial, ...loaded });
-  await runRemesh();
+  if (loaded.canRemesh) {
+    await runRemesh();
+  } else {
+    setRunning(false);
+    ui.remesh.disabled = true;
+    setStatus('loaded; this build of the package has no remesh function yet');
+  }
 }
 
 async function runRemesh() {
-  if (!state.input) return;
+  if (!state.input?.canRemesh) return;
   client.cancel();
   clearError();
   const input = state.input;

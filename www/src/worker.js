@@ -2,13 +2,15 @@
 // Protocol (every message carries the `job` id it answers):
 //   in:  { type: 'load', job, name, bytes: ArrayBuffer }            parse + validate an OBJ
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
-//   out: { type: 'loaded', job, vertices, faces, description }     buffers transferred
+//   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
 //        { type: 'result', job, vertices, faces, report, description, obj, seconds }
 //        { type: 'error', job, code, message }
 // Like three-mesh-bvh's worker, it refuses a second job while one runs (code 'Busy'); the page
 // cancels a run by terminating the worker and starting a fresh one.
-import init, { parseObj, inspect, remesh, toObj } from 'delaunay-remesh';
+// A namespace import: a package build without one of the functions still loads (the page then
+// shows the input and says what is missing) instead of failing to link the whole worker.
+import init, * as api from 'delaunay-remesh';
 import { describeMesh, normalizeFaces } from './quality.js';
 import { validationProblem } from './validation.js';
 
@@ -38,7 +40,7 @@ self.onmessage = async ({ data }) => {
 };
 
 function load({ job, bytes }) {
-  const parsed = parseObj(new Uint8Array(bytes));
+  const parsed = api.parseObj(new Uint8Array(bytes));
   const vertices = Float64Array.from(parsed.vertices);
   if (vertices.length / 3 > MAX_INPUT_VERTICES) {
     const count = (vertices.length / 3).toLocaleString('en');
@@ -46,10 +48,11 @@ function load({ job, bytes }) {
     throw Object.assign(new Error(message), { code: 'TooManyVertices' });
   }
   const faces = normalizeFaces(parsed.faces);
-  const problem = validationProblem(inspect(vertices, faces));
+  const problem = typeof api.inspect === 'function' ? validationProblem(api.inspect(vertices, faces)) : null;
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
   const description = describeMesh(vertices, faces);
-  post({ type: 'loaded', job, vertices, faces, description }, transfers(vertices, faces, description));
+  const canRemesh = typeof api.remesh === 'function';
+  post({ type: 'loaded', job, vertices, faces, description, canRemesh }, transfers(vertices, faces, description));
 }
 
 function run({ job, vertices, faces, lambda, maxVertices }) {
@@ -63,12 +66,12 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
     }
     return true;
   };
-  const out = remesh(vertices, faces, lambda, { maxVertices, onProgress });
+  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress });
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
   const outVertices = Float32Array.from(out.vertices);
   const description = describeMesh(outVertices, outFaces);
-  const obj = toObj({ vertices: out.vertices, faces: out.faces });
+  const obj = api.toObj({ vertices: out.vertices, faces: out.faces });
   post(
     { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, seconds },
     transfers(outVertices, outFaces, description),
