@@ -48,7 +48,7 @@ function clearError() {
 }
 
 function setRunning(running) {
-  ui.remesh.disabled = running || !state.input;
+  ui.remesh.disabled = running || !state.input?.canRemesh;
   ui.cancel.disabled = !running;
   ui.download.disabled = running || !state.output;
   if (!running) ui.progress.value = 0;
@@ -98,7 +98,6 @@ async function loadModel(name, bytes) {
     await runRemesh();
   } else {
     setRunning(false);
-    ui.remesh.disabled = true;
     setStatus('loaded; this build of the package has no remesh function yet');
   }
 }
@@ -112,10 +111,13 @@ async function runRemesh() {
   const maxVertices = Number(ui.maxVertices.value);
   setRunning(true);
   setStatus(`remeshing ${input.name} at λ = ${lambda}`);
+  const started = performance.now();
   const onProgress = ({ phase, vertices, inserted }) => {
     const step = Math.max(0, PHASES.indexOf(String(phase).toLowerCase()));
+    const seconds = ((performance.now() - started) / 1000).toFixed(1);
     ui.progress.value = step + 1;
-    setStatus(`${humanize(phase)} phase · ${vertices.toLocaleString('en')} vertices · ${inserted.toLocaleString('en')} inserted`);
+    setStatus(`${humanize(phase)} phase (${step + 1}/3) · ${vertices.toLocaleString('en')} vertices · `
+      + `${inserted.toLocaleString('en')} inserted · ${seconds} s`);
   };
   try {
     const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress);
@@ -124,8 +126,13 @@ async function runRemesh() {
     setRunning(false);
     setStatus('done');
   } catch (error) {
+    if (error.code === 'Unavailable') input.canRemesh = false;
     setRunning(false);
     if (error.code === 'Cancelled') return;
+    if (error.code === 'Unavailable') {
+      setStatus('loaded; this build of the package has no remesh function yet');
+      return;
+    }
     if (INPUT_ERRORS.has(error.code) && state.previous) restorePrevious();
     showError(`${input.name}: ${error.message}`);
   }

@@ -48,11 +48,21 @@ function load({ job, bytes }) {
     throw Object.assign(new Error(message), { code: 'TooManyVertices' });
   }
   const faces = normalizeFaces(parsed.faces);
-  const problem = typeof api.inspect === 'function' ? validationProblem(api.inspect(vertices, faces)) : null;
+  // With the OBJ line of each face, the problems name lines of the file.
+  const options = parsed.faceLines ? { faceLines: parsed.faceLines } : undefined;
+  const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
+  const problem = validationProblem(info);
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
-  const description = describeMesh(vertices, faces);
+  const description = { ...describeMesh(vertices, faces), ...topologyOf(info) };
   const canRemesh = typeof api.remesh === 'function';
   post({ type: 'loaded', job, vertices, faces, description, canRemesh }, transfers(vertices, faces, description));
+}
+
+/** The package's own count of components, χ and genus (after welding), when it gave one. */
+function topologyOf(info) {
+  if (!info) return {};
+  const figures = { components: info.components, euler: info.eulerCharacteristic, genus: info.genus };
+  return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
 function run({ job, vertices, faces, lambda, maxVertices }) {
