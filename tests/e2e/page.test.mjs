@@ -34,13 +34,24 @@ after(async () => {
 
 const status = () => page.getByTestId('status').textContent();
 
-/** Waits until the status says `done` or `error: …` and returns it. */
-async function settled() {
+const settledCount = () => page.getByTestId('status').evaluate((s) => Number(s.dataset.settled ?? 0));
+
+/** Runs `action`, then waits for the page's next settled status (done, error, …) and returns it. */
+async function settledAfter(action) {
+  const before = await settledCount();
+  await action();
   await page.waitForFunction(
-    () => /^(done|error: |loaded; )/.test(document.querySelector('[data-testid=status]').textContent),
-    null,
+    (n) => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > n,
+    before,
     { timeout: RUN_TIMEOUT },
   );
+  return status();
+}
+
+/** Waits until the status has settled at least once (the page's first run) and returns it. */
+async function settled() {
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > 0,
+    null, { timeout: RUN_TIMEOUT });
   return status();
 }
 
@@ -95,8 +106,7 @@ function needsRemesh(t) {
 
 async function remeshAt(value) {
   await setLambda(value);
-  await page.getByTestId('remesh').click();
-  return settled();
+  return settledAfter(() => page.getByTestId('remesh').click());
 }
 
 function torusFile(name = 'quad_torus_24x12.obj') {
@@ -134,21 +144,21 @@ describe('the page', () => {
 
   test('loads a quad mesh through the file input and remeshes it', async () => {
     await setLambda(COARSE);
-    await page.getByTestId('file-input').setInputFiles(torusFile());
-    assert.equal(await settled(), hasRemesh ? 'done' : 'loaded; this build of the package has no remesh function yet');
+    const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
+    assert.equal(text, hasRemesh ? 'done' : 'loaded; this build of the package has no remesh function yet');
     const s = await stats();
     assertPreserved(s, { vertices: 288, faces: 288, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /quad_torus_24x12\.obj/);
   });
 
   test('loads a quad mesh dropped onto the page', async () => {
-    await page.evaluate((text) => {
+    const text = await settledAfter(() => page.evaluate((obj) => {
       const transfer = new DataTransfer();
-      transfer.items.add(new File([text], 'dropped_torus.obj', { type: 'text/plain' }));
+      transfer.items.add(new File([obj], 'dropped_torus.obj', { type: 'text/plain' }));
       document.body.dispatchEvent(new DragEvent('dragenter', { bubbles: true, dataTransfer: transfer }));
       document.body.dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
-    }, quadTorusObj(30, 10));
-    assert.match(await settled(), hasRemesh ? /^done$/ : /^loaded; /);
+    }, quadTorusObj(30, 10)));
+    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
     assertPreserved(await stats(), { vertices: 300, faces: 300, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
     assert.equal(await page.locator('#drop-overlay').isVisible(), false);
@@ -160,8 +170,7 @@ describe('the page', () => {
     const field = page.getByRole('spinbutton', { name: 'λ value' });
     await field.focus();
     await field.fill('0.02');
-    await field.press('Enter');
-    assert.equal(await settled(), 'done');
+    assert.equal(await settledAfter(() => field.press('Enter')), 'done');
     const s = await stats();
     assert.match(s.text, /Topology preserved: yes/);
     assert.ok(s.rows.vertices[1] > coarse, `λ = 0.02 gives ${s.rows.vertices[1]} vertices, λ = ${COARSE} gave ${coarse}`);
@@ -180,8 +189,8 @@ describe('the page', () => {
   test('an open mesh gives a clear error and the previous result stays', async () => {
     if (hasRemesh) await remeshAt(COARSE);
     const before = await stats();
-    await page.getByTestId('file-input').setInputFiles({ name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) });
-    const text = await settled();
+    const cube = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
+    const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(cube));
     assert.match(text, /^error: .*open_cube\.obj.*(boundary|open)/i);
     assert.match(await page.getByRole('alert').textContent(), /(boundary|open)/i);
     assert.deepEqual((await stats()).rows, before.rows);
@@ -192,8 +201,8 @@ describe('the page', () => {
   test('a malformed OBJ names its line and keeps the previous result', async () => {
     const before = await stats();
     const bad = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 oops\nf 1 2 3\n';
-    await page.getByTestId('file-input').setInputFiles({ name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from(bad) });
-    assert.match(await settled(), /^error: broken\.obj: .*line 4/i);
+    const file = { name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from(bad) };
+    assert.match(await settledAfter(() => page.getByTestId('file-input').setInputFiles(file)), /^error: broken\.obj: .*line 4/i);
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
@@ -206,9 +215,7 @@ describe('the page', () => {
 
   test('a long run can be cancelled and the previous result stays', async (t) => {
     if (needsRemesh(t)) return;
-    await setLambda(COARSE);
-    await page.getByTestId('remesh').click();
-    assert.equal(await settled(), 'done');
+    assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
     await page.getByTestId('max-vertices').fill('5000000');
     await setLambda('0.001');
@@ -217,8 +224,7 @@ describe('the page', () => {
       timeout: 30_000,
     });
     assert.equal(await page.getByTestId('cancel').isEnabled(), true);
-    await page.getByTestId('cancel').click();
-    assert.match(await status(), /cancelled/);
+    assert.match(await settledAfter(() => page.getByTestId('cancel').click()), /^cancelled/);
     assert.deepEqual((await stats()).rows, before.rows);
     assert.equal(await page.getByTestId('download').isEnabled(), true);
     // The restarted worker takes the next job.

@@ -1,20 +1,31 @@
 // The page's side of the worker protocol (see worker.js): one job at a time, each a Promise;
 // progress reaches a callback; cancel() terminates the worker (the only way to stop a
-// synchronous wasm call) and starts a fresh one, so the next job runs at once.
+// synchronous wasm call). A worker is started on demand, so after a cancel, a trap or a failed
+// start the next job gets a fresh one.
 export class RemeshClient {
   constructor() {
     this.jobId = 0;
     this.current = null;
-    this.start();
+    this.worker = null;
+    this.ensureWorker(); // start loading the wasm before the first job
   }
 
-  start() {
-    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-    this.worker.onmessage = ({ data }) => this.receive(data);
-    this.worker.onerror = (event) => {
+  ensureWorker() {
+    if (this.worker) return this.worker;
+    const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    worker.onmessage = ({ data }) => this.receive(data);
+    worker.onerror = (event) => {
       event.preventDefault();
-      this.finish(null, Object.assign(new Error(event.message || 'the worker failed to start'), { code: 'Worker' }));
+      this.discard(worker);
+      this.finish(null, Object.assign(new Error(event.message || 'the worker failed'), { code: 'Worker' }));
     };
+    this.worker = worker;
+    return worker;
+  }
+
+  discard(worker = this.worker) {
+    worker?.terminate();
+    if (this.worker === worker) this.worker = null;
   }
 
   get busy() {
@@ -36,9 +47,9 @@ export class RemeshClient {
   /** Stops the running job; its Promise rejects with code 'Cancelled'. */
   cancel() {
     if (!this.current) return;
-    this.worker.terminate();
+    this.discard();
     this.finish(null, Object.assign(new Error('cancelled'), { code: 'Cancelled' }));
-    this.start();
+    this.ensureWorker();
   }
 
   send(message, transfer, onProgress = () => {}) {
@@ -46,7 +57,7 @@ export class RemeshClient {
     const job = ++this.jobId;
     return new Promise((resolve, reject) => {
       this.current = { job, resolve, reject, onProgress };
-      this.worker.postMessage({ ...message, job }, transfer);
+      this.ensureWorker().postMessage({ ...message, job }, transfer);
     });
   }
 
@@ -54,8 +65,13 @@ export class RemeshClient {
     const current = this.current;
     if (!current || data.job !== current.job) return; // an answer of a cancelled job
     if (data.type === 'progress') current.onProgress(data);
-    else if (data.type === 'error') this.finish(null, Object.assign(new Error(data.message), { code: data.code }));
-    else this.finish(data, null);
+    else if (data.type === 'error') {
+      this.finish(null, Object.assign(new Error(data.message), { code: data.code }));
+      // After a trap the wasm instance may be broken: the next job gets a fresh one.
+      if (data.code === 'Panic') this.discard();
+    } else {
+      this.finish(data, null);
+    }
   }
 
   finish(result, error) {

@@ -32,8 +32,12 @@ const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
 const state = { input: null, output: null, previous: null, serial: 0 };
 
+// Status texts that end a step: "done", "error: …", "loaded; …" (no remesher), "cancelled…".
+// Each ending bumps data-settled, so a test can wait for the next one, not the previous.
+const SETTLED = /^(done|error: |loaded; |cancelled)/;
 function setStatus(text) {
   ui.status.textContent = text;
+  if (SETTLED.test(text)) ui.status.dataset.settled = String(Number(ui.status.dataset.settled ?? 0) + 1);
 }
 
 function showError(message) {

@@ -17,7 +17,9 @@ import { validationProblem } from './validation.js';
 const PROGRESS_MS = 50;
 // A browser tab holds a few million vertices comfortably; beyond that, say so instead of stalling.
 const MAX_INPUT_VERTICES = 2_000_000;
-let ready = null;
+// Instantiate the wasm as soon as the worker starts, so the first job does not wait for it.
+const ready = init();
+ready.catch(() => {}); // reported to the first job that awaits it
 let busy = false;
 
 self.onmessage = async ({ data }) => {
@@ -27,7 +29,6 @@ self.onmessage = async ({ data }) => {
   }
   busy = true;
   try {
-    ready ??= init();
     await ready;
     if (data.type === 'load') load(data);
     else if (data.type === 'remesh') run(data);
