@@ -12,7 +12,7 @@ export const DEFAULT_LAMBDA = 0.02;
 
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
-    'maxVertices', 'maxRadius', 'phase', 'weld', 'onProgress', 'float64', 'faceLines',
+    'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'onProgress', 'float64',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 
@@ -235,6 +235,12 @@ function remeshParams(lambda, opts) {
         }
         params.stopAfter = opts.phase;
     }
+    if (opts.sizeFloor !== undefined) {
+        if (typeof opts.sizeFloor !== 'number') {
+            throw fail('InvalidSizeFloor', `sizeFloor must be a number, got ${typeof opts.sizeFloor}`);
+        }
+        params.sizeFloor = opts.sizeFloor;
+    }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {
         throw fail('InvalidOptions', 'onProgress must be a function');
@@ -254,9 +260,7 @@ function remesh(core, call, vertices, faces, lambda, options) {
     if (typeof core.remesh !== 'function') {
         throw fail('Unavailable', 'this build of delaunay-remesh has no remesher yet');
     }
-    const result = call(() => core.remesh(
-        positions, indices, sizes, faceLinesOf(opts), params, opts.onProgress ?? null,
-    ));
+    const result = call(() => core.remesh(positions, indices, sizes, params, opts.onProgress ?? null));
     return {
         vertices: opts.float64 ? result.positions : new Float32Array(result.positions),
         faces: result.triangles,

@@ -1,7 +1,401 @@
-/** Loads the WebAssembly module; await it once before calling anything else (a no-op in Node). */
+// Type declarations of the `delaunay-remesh` package.
+//
+// Layouts: vertex positions are flat `x, y, z` triples; triangles are flat index triples
+// (0-based); polygons are either an array of index arrays or flat `indices` with one entry of
+// `sizes` per face. Output buffers drop straight into a three.js `BufferGeometry`
+// (`position` attribute and index).
+
+/**
+ * Loads the WebAssembly module. In browsers and bundlers, `await init()` once before any other
+ * call (it fetches the `.wasm` next to the module, or from `wasm` when given). In Node the
+ * module is loaded at import and `init()` does nothing.
+ */
 export default function init(
     wasm?: RequestInfo | URL | Response | BufferSource | WebAssembly.Module,
 ): Promise<void>;
 
+/** The default density parameter λ = 0.02 (the paper's setting). */
+export const DEFAULT_LAMBDA: number;
+
 /** The package version, e.g. `"0.1.0"`. */
 export function version(): string;
+
+/** Flat `x, y, z` vertex positions. */
+export type Vertices = Float32Array | Float64Array | ArrayLike<number>;
+
+/** Faces in one of the accepted shapes. */
+export type Faces =
+    /** Flat triangles: 3 vertex indices per triangle. */
+    | Uint32Array
+    | number[]
+    /** Polygons of any size, each an array of vertex indices. */
+    | ArrayLike<number>[]
+    /** Flat polygons: the indices of all faces one after the other, and each face's size
+     * (without `sizes`: triangles). */
+    | FlatPolygons;
+
+/** Polygons as flat buffers (what {@link parseObj} returns). */
+export interface FlatPolygons {
+    /** Vertex indices (0-based) of all faces, face after face. */
+    indices: Uint32Array | ArrayLike<number>;
+    /** Number of vertices of each face; they add up to `indices.length`. */
+    sizes?: Uint32Array | ArrayLike<number>;
+}
+
+/** A mesh in any accepted shape, as {@link toObj} takes it. */
+export interface MeshInput {
+    vertices: Vertices;
+    faces: Faces;
+}
+
+/** A mesh read from OBJ text. */
+export interface ParsedObj {
+    /** Flat `x, y, z` positions, in file order, exactly as written. */
+    vertices: Float64Array;
+    /** The faces, polygons kept. */
+    faces: { indices: Uint32Array; sizes: Uint32Array };
+    /** The 1-based line of each face in the file (pass it to `inspect` for messages naming lines). */
+    faceLines: Uint32Array;
+}
+
+/**
+ * Reads Wavefront OBJ (`v` and `f` lines; polygons of any size; `v`, `v/vt`, `v//vn`,
+ * `v/vt/vn` corners; negative indices; comments; CRLF). Other statements are skipped.
+ * @throws {RemeshError} code `"ObjSyntax"` (with `line`) for an unreadable line,
+ *   `"InvalidInput"` when `input` is not a string, Uint8Array or ArrayBuffer.
+ */
+export function parseObj(input: string | Uint8Array | ArrayBuffer): ParsedObj;
+
+/**
+ * OBJ text of a mesh in any accepted shape (the result of `parseObj` or `remesh` included).
+ * Coordinates are written in shortest round-trip form: reading them back is exact.
+ */
+export function toObj(mesh: MeshInput): string;
+
+/** Options of {@link inspect}. */
+export interface InspectOptions {
+    /** Merge exactly coincident vertices first (default true; texture seams repeat vertices). */
+    weld?: boolean;
+    /** The OBJ line of each face (`parseObj(...).faceLines`), for messages that name lines. */
+    faceLines?: Uint32Array | ArrayLike<number>;
+}
+
+/** One problem found by {@link inspect}. */
+export interface Problem {
+    /** Stable code, one of {@link InputErrorCode}. */
+    code: InputErrorCode;
+    /** What and where, e.g. `"open surface: 42 boundary edges in 4 loops, ..."`. */
+    message: string;
+}
+
+/** Figures of one connected component. */
+export interface ComponentInfo {
+    /** Vertices of its triangles. */
+    vertices: number;
+    /** Edges of its triangles. */
+    edges: number;
+    /** Its triangles. */
+    triangles: number;
+    /** Its boundary loops. */
+    boundaryLoops: number;
+    /** `V - E + F`. */
+    euler: number;
+    /** `(2 - euler - boundaryLoops) / 2`. */
+    genus: number;
+}
+
+/** What `remesh info` reports about a mesh (the same fields as its `--json` output). */
+export interface MeshInfo {
+    /** Vertices as given. */
+    vertices: number;
+    /** Vertices the triangulated surface uses (after welding). */
+    surfaceVertices: number;
+    /** Faces (polygons) as given. */
+    polygons: number;
+    /** Triangles after triangulating the usable polygons. */
+    triangles: number;
+    /** Number of polygons of each size, keyed by the size (`{ "3": 32, "4": 468 }`). */
+    polygonSizes: Record<string, number>;
+    /** Connected components (linked through shared edges). */
+    components: number;
+    /** `V - E + F` of the triangulated surface. */
+    eulerCharacteristic: number;
+    /** Sum of the components' genera. */
+    genus: number;
+    /** Figures of each component, in order of their first face. */
+    perComponent: ComponentInfo[];
+    /** Bounding box of the finite vertices, or null when there is none. */
+    bbox: { min: [number, number, number]; max: [number, number, number] } | null;
+    /** Length of the bounding box diagonal (0 without a box). */
+    diagonal: number;
+    /** Exactly coincident vertices merged (0 with welding off). */
+    weldedVertices: number;
+    /** Faces dropped because welding merged their corners. */
+    collapsedFaces: number;
+    /** Vertices no usable face uses. */
+    unusedVertices: number;
+    /** Faces whose orientation was reversed to make components consistent and outward. */
+    reorientedFaces: number;
+    /** Components in which some face was reversed. */
+    reorientedComponents: number;
+    /** No boundary edges (and at least one face). */
+    closed: boolean;
+    /** No non-manifold edges or vertices. */
+    manifold: boolean;
+    /** Edges used by one triangle. */
+    boundaryEdges: number;
+    /** Loops the boundary edges form. */
+    boundaryLoops: number;
+    /** Edges used by three or more triangles. */
+    nonManifoldEdges: number;
+    /** Vertices whose triangles form more than one fan. */
+    nonManifoldVertices: number;
+    /** True when `remesh` accepts the mesh (no problems). */
+    remeshable: boolean;
+    /** Every problem found, one per kind, in validation order. */
+    problems: Problem[];
+}
+
+/**
+ * Describes a mesh, remeshable or not: counts, polygon sizes, components, Euler
+ * characteristic and genus, bounding box, welding, and every problem found. Never throws for
+ * a bad mesh, only for input of the wrong shape (`"InvalidVertices"`, `"InvalidFaces"`,
+ * `"VertexLayout"`, `"InvalidOptions"`).
+ */
+export function inspect(vertices: Vertices, faces: Faces, options?: InspectOptions): MeshInfo;
+
+/** The three phases of the algorithm (MfldRecov, TopoRecov, GeomRecov). */
+export type Phase = 'manifold' | 'topology' | 'geometry';
+
+/** What `onProgress` receives. */
+export interface Progress {
+    /** The phase running. */
+    phase: Phase;
+    /** Samples so far. */
+    vertices: number;
+    /** Refinement insertions so far (not counting the initial sample). */
+    inserted: number;
+}
+
+/** Options of {@link remesh}. */
+export interface RemeshOptions {
+    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8. */
+    maxVertices?: number;
+    /** Absolute cap on the circumradius of output triangles (a uniform size bound on top of the graded one). */
+    maxRadius?: number | null;
+    /** Stop after this phase (the paper's intermediate meshes). Default `"geometry"` (all). */
+    phase?: Phase;
+    /** Merge exactly coincident input vertices first (default true). */
+    weld?: boolean;
+    /** Size floor as a fraction of the bounding-box diagonal: smaller bad elements are left as they are. Default 1e-4. */
+    sizeFloor?: number;
+    /** Called regularly during the run; return `false` to stop early (the result then has `converged: false`). An exception it throws stops the run and is rethrown by `remesh`. */
+    onProgress?: (progress: Progress) => boolean | void;
+    /** Return vertices as a Float64Array instead of a Float32Array. */
+    float64?: boolean;
+}
+
+/** Insertions per test of the paper. */
+export interface Insertions {
+    /** Initial samples (farthest-point sampling of the input's vertices per component). */
+    initial: number;
+    /** VEdge: a Voronoi edge met the surface tangentially or at least twice. */
+    vedge: number;
+    /** Disk: an umbrella was not a topological disk. */
+    disk: number;
+    /** FCycle: a Voronoi facet met the surface in a closed cycle. */
+    fcycle: number;
+    /** VCell: `#v - #e + #g != 1` for the surface inside a Voronoi cell. */
+    vcell: number;
+    /** GeomRecov (i): radius-edge ratio above `1 + 8λ`. */
+    radiusEdge: number;
+    /** GeomRecov (ii): `r(t) / h_q` above `12λ`. */
+    poleRatio: number;
+    /** The optional absolute size cap (`maxRadius`). */
+    maxRadius: number;
+}
+
+/** Bad elements that were left as they are. */
+export interface Skipped {
+    /** The element was below the size floor. */
+    belowSizeFloor: number;
+    /** The point to insert coincided (within a tiny tolerance) with an existing sample. */
+    tooClose: number;
+    /** The test had no point to insert. */
+    noPoint: number;
+    /** Samples at which a test still fails at the end. */
+    leftBad: number;
+    /** Those samples per test, as `[testName, count]` pairs. */
+    leftBadByTest: [string, number][];
+    /** The position of one such sample, or null. */
+    example: [number, number, number] | null;
+}
+
+/** Seconds spent per phase. */
+export interface PhaseSeconds {
+    /** Validation of the input and building the surface index. */
+    setup: number;
+    /** MfldRecov. */
+    manifold: number;
+    /** TopoRecov. */
+    topology: number;
+    /** GeomRecov. */
+    geometry: number;
+    /** Extracting and measuring the output. */
+    output: number;
+    /** Everything. */
+    total: number;
+}
+
+/** Quality of the output triangles. */
+export interface Quality {
+    /** Number of triangles measured. */
+    triangles: number;
+    /** Smallest interior angle, degrees. */
+    minAngleDeg: number;
+    /** Largest interior angle, degrees. */
+    maxAngleDeg: number;
+    /** Mean of the smallest angle of each triangle, degrees. */
+    meanMinAngleDeg: number;
+    /** Largest radius-edge ratio (circumradius / shortest edge). */
+    maxRadiusEdge: number;
+    /** Largest `r(t) / h_q` (GeomRecov (ii)); 0 when not computed. */
+    maxPoleRatio: number;
+    /** Share of triangles whose smallest angle is below 30°. */
+    below30Fraction: number;
+}
+
+/** Topological figures of a triangle mesh. */
+export interface Topology {
+    /** Vertices used by triangles. */
+    vertices: number;
+    /** Distinct undirected edges. */
+    edges: number;
+    /** Triangles. */
+    triangles: number;
+    /** Connected components. */
+    components: number;
+    /** `V - E + F`. */
+    euler: number;
+    /** `(2 · components - euler) / 2` (the total genus of a closed orientable surface). */
+    genus: number;
+    /** Every edge has exactly two triangles. */
+    closed: boolean;
+    /** No edge has more than two triangles and every vertex has a single fan. */
+    manifold: boolean;
+    /** Every edge with two triangles is traversed in opposite directions by them. */
+    oriented: boolean;
+}
+
+/** What a run did: counts, insertions per test, times, convergence, quality, topology. */
+export interface Report {
+    /** λ used. */
+    lambda: number;
+    /** Input vertices after welding. */
+    inputVertices: number;
+    /** Input triangles after triangulating polygons. */
+    inputTriangles: number;
+    /** Exactly coincident input vertices that were welded. */
+    weldedVertices: number;
+    /** Input components that were re-oriented. */
+    reorientedComponents: number;
+    /** Samples in the Delaunay tetrahedralization at the end. */
+    samples: number;
+    /** Output vertices. */
+    outputVertices: number;
+    /** Output triangles. */
+    outputTriangles: number;
+    /** Insertions per test. */
+    insertions: Insertions;
+    /** Elements left bad. */
+    skipped: Skipped;
+    /** Seconds per phase. */
+    phaseSeconds: PhaseSeconds;
+    /** The last phase that ran. */
+    lastPhase: Phase;
+    /** True when every test of every phase that ran passes on the output. */
+    converged: boolean;
+    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "cancelled", or "bad elements left (see skipped)". */
+    stopReason: string;
+    /** Quality of the output triangles. */
+    quality: Quality;
+    /** Topology of input and output. */
+    topology: {
+        /** The input surface. */
+        input: Topology;
+        /** The output mesh. */
+        output: Topology;
+        /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
+        preserved: boolean;
+    };
+}
+
+/** The remeshed surface. */
+export interface RemeshResult<V extends Float32Array | Float64Array = Float32Array> {
+    /** Flat `x, y, z` positions of the output vertices (all on the input surface). */
+    vertices: V;
+    /** Flat triangles (3 indices each), oriented like the input (outward). */
+    faces: Uint32Array;
+    /** What happened. */
+    report: Report;
+}
+
+/**
+ * Remeshes a closed polygonal surface (one or more components) into an isotropic, graded
+ * triangle mesh by Delaunay refinement (Dey, Li, Ray 2005). `lambda` (default 0.02) sets the
+ * density: output triangles have radius-edge ratio at most `1 + 8λ` and size graded by the
+ * local feature size. Running out of budget is not an error: `report.converged` says so.
+ * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
+ *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
+ *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidOptions"`), or input of the wrong
+ *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
+ */
+export function remesh(
+    vertices: Vertices,
+    faces: Faces,
+    lambda?: number,
+    options?: RemeshOptions & { float64?: false },
+): RemeshResult<Float32Array>;
+export function remesh(
+    vertices: Vertices,
+    faces: Faces,
+    lambda: number | undefined,
+    options: RemeshOptions & { float64: true },
+): RemeshResult<Float64Array>;
+
+/** Why an input mesh cannot be remeshed. */
+export type InputErrorCode =
+    | 'Empty'
+    | 'FaceLayout'
+    | 'NonFiniteCoordinate'
+    | 'IndexOutOfRange'
+    | 'TooFewVertices'
+    | 'ZeroAreaFace'
+    | 'NonManifoldEdge'
+    | 'NonManifoldVertex'
+    | 'BoundaryEdges'
+    | 'NonOrientable';
+
+/** Every `code` an error of this package may carry. */
+export type ErrorCode =
+    | InputErrorCode
+    | 'ObjSyntax'
+    | 'InvalidInput'
+    | 'InvalidVertices'
+    | 'InvalidFaces'
+    | 'VertexLayout'
+    | 'InvalidOptions'
+    | 'InvalidLambda'
+    | 'InvalidMaxVertices'
+    | 'InvalidMaxRadius'
+    | 'InvalidSizeFloor'
+    | 'Panic'
+    | 'Internal';
+
+/** The errors this package throws: plain `Error`s with a stable `code`. */
+export interface RemeshError extends Error {
+    /** Stable machine-readable code. */
+    code: ErrorCode;
+    /** For `"ObjSyntax"`: the 1-based line of the file. */
+    line?: number;
+}

@@ -123,7 +123,7 @@ fi
 if wanted package; then
     begin package "tests/npm: the packed package in a fresh project (Node + vite + Chromium)"
     node --test --test-reporter=spec tests/npm/ 2>&1 | tee "$logs/package.log"
-    end "$(grep -E '^ℹ (pass|fail) ' "$logs/package.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ')"
+    end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/package.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
 fi
 
 if wanted e2e; then
@@ -131,7 +131,7 @@ if wanted e2e; then
         || compgen -G "tests/e2e/**/*.test.*" >/dev/null; then
         begin e2e "node --test tests/e2e/ (the page)"
         node --test --test-reporter=spec tests/e2e/ 2>&1 | tee "$logs/e2e.log"
-        end "$(grep -E '^ℹ (pass|fail) ' "$logs/e2e.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ')"
+        end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/e2e.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
     else
         echo
         echo "== e2e: no tests in tests/e2e/ yet"

@@ -9,12 +9,12 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, execFile } from 'node:child_process';
-import { cpSync, mkdtempSync, readdirSync, rmSync, writeFileSync, readFileSync } from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, readdirSync, rmSync, writeFileSync, readFileSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join, extname, resolve } from 'node:path';
 import { promisify } from 'node:util';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 const repo = resolve(here, '../..');
@@ -29,7 +29,7 @@ before(() => {
     assert.ok(tarball, 'npm pack made no tarball');
     project = join(work, 'project');
     cpSync(join(here, 'project'), project, { recursive: true });
-    for (const name of ['suzanne.obj']) {
+    for (const name of ['suzanne.obj', 'spot.obj']) {
         cpSync(join(repo, 'tests/data', name), join(project, name));
     }
     writeFileSync(
@@ -79,7 +79,13 @@ test('a vite build of a small page imports the package; the page works in headle
     const emitted = readdirSync(join(outDir, 'assets'));
     assert.ok(emitted.some((f) => f.endsWith('.wasm')), `vite emitted no .wasm: ${emitted}`);
 
-    const server = await serveStatic(outDir);
+    const result = await inBrowser(await serveStatic(outDir), () => window.__result);
+    assertAllChecksPassed(result, t);
+});
+
+// Opens the server's page in headless Chromium; waits for `ready()` to be truthy in the page
+// and returns its value. Page errors fail the test.
+async function inBrowser(server, ready) {
     const { chromium } = await import('playwright-core');
     const browser = await chromium.launch({
         executablePath: execFileSync('sh', ['-c', 'command -v chromium'], { encoding: 'utf8' }).trim(),
@@ -93,15 +99,15 @@ test('a vite build of a small page imports the package; the page works in headle
         const errors = [];
         page.on('pageerror', (e) => errors.push(String(e)));
         await page.goto(`http://127.0.0.1:${server.address().port}/`);
-        const handle = await page.waitForFunction(() => window.__result, null, { timeout: 60_000 });
-        const result = await handle.jsonValue();
+        const handle = await page.waitForFunction(ready, null, { timeout: 120_000 });
+        const value = await handle.jsonValue();
         assert.deepEqual(errors, []);
-        assertAllChecksPassed(result, t);
+        return value;
     } finally {
         await browser.close();
         server.close();
     }
-});
+}
 
 const mime = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.obj': 'text/plain' };
 

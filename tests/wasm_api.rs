@@ -1,0 +1,104 @@
+//! The wasm exports themselves (what `js/api.js` calls), in headless Chromium: typed arrays in
+//! and out, plain-object reports, and errors that are real JS `Error`s with a `code`.
+//! The input shapes and every error code through the public wrapper are in `wasm_api_js.rs`.
+#![cfg(target_arch = "wasm32")]
+
+use delaunay_remesh::wasm;
+use js_sys::{Float64Array, Object, Reflect, Uint32Array};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const CUBE: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n\
+f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 3 4 8 7\nf 2 3 7 6\nf 1 5 8 4\n";
+
+fn get(object: &JsValue, key: &str) -> JsValue {
+    Reflect::get(object, &key.into()).unwrap()
+}
+
+/// The `code` of an error, after checking that it is a JS `Error` with a message.
+fn code_of(error: JsValue) -> String {
+    let error: js_sys::Error = error.dyn_into().expect("errors are JS Error objects");
+    assert!(
+        error.message().length() > 10,
+        "message too short: {:?}",
+        error.message()
+    );
+    get(&error, "code")
+        .as_string()
+        .expect("errors carry a string code")
+}
+
+#[wasm_bindgen_test]
+fn parse_obj_gives_typed_arrays_and_face_lines() {
+    let parsed = wasm::parse_obj(CUBE.as_bytes()).unwrap();
+    let positions: Float64Array = get(&parsed, "positions").dyn_into().unwrap();
+    let indices: Uint32Array = get(&parsed, "faceIndices").dyn_into().unwrap();
+    let sizes: Uint32Array = get(&parsed, "faceSizes").dyn_into().unwrap();
+    let lines: Uint32Array = get(&parsed, "faceLines").dyn_into().unwrap();
+    assert_eq!(positions.length(), 24);
+    assert_eq!(positions.get_index(3), 1.0);
+    assert_eq!(indices.to_vec()[..4], [0, 3, 2, 1]);
+    assert_eq!(sizes.to_vec(), vec![4; 6]);
+    assert_eq!(lines.to_vec(), vec![9, 10, 11, 12, 13, 14]);
+}
+
+#[wasm_bindgen_test]
+fn write_obj_round_trips_through_parse_obj() {
+    let parsed = wasm::parse_obj(CUBE.as_bytes()).unwrap();
+    let positions = Float64Array::new(&get(&parsed, "positions")).to_vec();
+    let indices = Uint32Array::new(&get(&parsed, "faceIndices")).to_vec();
+    let sizes = Uint32Array::new(&get(&parsed, "faceSizes")).to_vec();
+    let text = wasm::write_obj_text(&positions, &indices, &sizes).unwrap();
+    let again = wasm::parse_obj(text.as_bytes()).unwrap();
+    assert_eq!(
+        Float64Array::new(&get(&again, "positions")).to_vec(),
+        positions
+    );
+    assert_eq!(
+        Uint32Array::new(&get(&again, "faceIndices")).to_vec(),
+        indices
+    );
+}
+
+#[wasm_bindgen_test]
+fn inspect_returns_a_plain_object_with_the_info_fields() {
+    let parsed = wasm::parse_obj(CUBE.as_bytes()).unwrap();
+    let positions = Float64Array::new(&get(&parsed, "positions")).to_vec();
+    let indices = Uint32Array::new(&get(&parsed, "faceIndices")).to_vec();
+    let sizes = Uint32Array::new(&get(&parsed, "faceSizes")).to_vec();
+    let info = wasm::inspect(&positions, &indices, &sizes, None, true).unwrap();
+    let prototype = Object::get_prototype_of(&info);
+    assert!(
+        Object::get_prototype_of(&prototype).is_null(),
+        "not a plain object"
+    );
+    assert_eq!(get(&info, "remeshable"), JsValue::TRUE);
+    assert_eq!(get(&info, "eulerCharacteristic").as_f64(), Some(2.0));
+    // The polygon-size histogram is an object keyed by size, as in the CLI's JSON.
+    assert_eq!(get(&get(&info, "polygonSizes"), "4").as_f64(), Some(6.0));
+    assert!(get(&info, "bbox").is_object());
+    assert!(js_sys::Array::is_array(&get(&info, "problems")));
+}
+
+#[wasm_bindgen_test]
+fn errors_are_js_errors_with_codes() {
+    let bad_obj = wasm::parse_obj(b"v 0 0 0\nf 1 2 x\n").unwrap_err();
+    assert_eq!(get(&bad_obj, "line").as_f64(), Some(2.0));
+    assert_eq!(code_of(bad_obj), "ObjSyntax");
+    let seven = [0.0; 7];
+    assert_eq!(
+        code_of(wasm::inspect(&seven, &[], &[], None, true).unwrap_err()),
+        "VertexLayout"
+    );
+    assert_eq!(
+        code_of(wasm::write_obj_text(&seven, &[], &[]).unwrap_err()),
+        "VertexLayout"
+    );
+}
+
+#[wasm_bindgen_test]
+fn no_panic_message_without_a_panic() {
+    assert_eq!(wasm::take_panic_message(), None);
+}
