@@ -246,3 +246,72 @@ fn vertices_on_a_bisector_belong_to_both_cells() {
         (1, 1, 1, 1)
     );
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn sites_on_faces_edges_and_vertices_with_bisectors_through_g() {
+    // Sites at exact points of the box surface (in a face, on a ridge, at a corner, at a grid
+    // vertex); neighbours one unit away along the axes put the bisectors exactly through
+    // vertices and edges of G.
+    let (p, t) = grid_cube(4);
+    let o = SurfaceOracle::new(surface(p, t));
+    let mut scratch = ClipScratch::default();
+    let axes = [
+        DVec3::X,
+        -DVec3::X,
+        DVec3::Y,
+        -DVec3::Y,
+        DVec3::Z,
+        -DVec3::Z,
+    ];
+    for site in [
+        DVec3::new(1.5, 1.0, 0.0),
+        DVec3::new(1.5, 1.5, 0.0),
+        DVec3::new(0.0, 1.5, 0.0),
+        DVec3::new(0.0, 2.0, 0.0),
+        DVec3::ZERO,
+        DVec3::new(2.0, 2.0, 4.0),
+        DVec3::new(4.0, 0.5, 3.5),
+    ] {
+        let neighbors: Vec<DVec3> = axes.iter().map(|&d| site + d).collect();
+        let cell_box = brute_cell_box(site, &neighbors, o.bounds()).unwrap();
+        let w = o.clip_cell(site, &neighbors, cell_box, &mut scratch);
+        let brute = o.clip_cell_brute(site, &neighbors, &mut scratch);
+        assert!(same(&w, &brute), "{site}: {w:?} vs {brute:?}");
+        assert_eq!((w.euler(), w.components), (1, 1), "{site}: {w:?}");
+        // Voronoi edges through edges of G here: the boundary count is only an upper bound.
+        assert!(w.boundary_cycles >= 1, "{site}: {w:?}");
+        // The counts include exactly the vertices of G in the closed cell.
+        let inner = o
+            .surface()
+            .positions
+            .iter()
+            .filter(|p| (**p - site).abs().max_element() <= 0.5)
+            .count();
+        assert_eq!(w.vertices, inner, "{site}");
+        // Each neighbour's cell (against the site) shares the vertices on the bisector.
+        for &n in &neighbors {
+            let mut theirs: Vec<DVec3> = axes.iter().map(|&d| n + d).collect();
+            theirs.retain(|&x| x != site);
+            theirs.push(site);
+            let v = o.clip_cell(n, &theirs, o.bounds(), &mut scratch);
+            let shared = o
+                .surface()
+                .positions
+                .iter()
+                .filter(|p| {
+                    (**p - site).abs().max_element() <= 0.5 && (**p - n).abs().max_element() <= 0.5
+                })
+                .count();
+            let union = o
+                .surface()
+                .positions
+                .iter()
+                .filter(|p| {
+                    (**p - site).abs().max_element() <= 0.5 || (**p - n).abs().max_element() <= 0.5
+                })
+                .count();
+            assert_eq!(w.vertices + v.vertices, union + shared, "{site} / {n}");
+        }
+    }
+}

@@ -133,3 +133,26 @@ fn bisector_through_vertices_and_edges_of_g() {
     );
     assert!(f.empty && f.pieces == 0 && f.furthest.is_none());
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn facet_lying_along_edges_of_g() {
+    // q on an edge of the bottom face, p one unit along x: F is the square x = 2,
+    // |y - 1| <= 0.5, |z| <= 0.5, which meets G along the grid line x = 2 of the bottom face.
+    let (p, t) = grid_cube(4);
+    let o = SurfaceOracle::new(surface(p, t));
+    let mut scratch = ClipScratch::default();
+    let q = DVec3::new(1.5, 1.0, 0.0);
+    let p = q + DVec3::X;
+    let others: Vec<DVec3> = [DVec3::Y, -DVec3::Y, DVec3::Z, -DVec3::Z]
+        .iter()
+        .map(|&d| q + d)
+        .collect();
+    let f = o.clip_facet(q, p, &others, o.bounds(), &mut scratch);
+    let b = o.clip_facet_brute(q, p, &others, &mut scratch);
+    assert!(same(&f, &b), "{f:?} vs {b:?}");
+    assert_eq!((f.pieces, f.cycles), (1, 0), "{f:?}");
+    let (x, _) = f.furthest.unwrap();
+    assert!(((x - q).length() - 0.5f64.sqrt()).abs() < 1e-15, "{x}");
+    assert_eq!((x.x, x.z), (2.0, 0.0));
+}

@@ -14,9 +14,12 @@
 //!
 //! Consistency: crossings use the same tie-break as `clip_facet` (a corner with `h_i <= 0` is
 //! inside) and every value along a piece is interpolated from the corner values, so both
-//! triangles of an edge compute the same numbers for their edge node. Near a Voronoi vertex
-//! lying on G the binding plane of a clipped end may differ between the two pieces in floating
-//! point; the count is then an upper bound.
+//! triangles of an edge compute the same numbers for their edge node. Keys are combinatorial and
+//! name one point each, so two different curves are never merged; but where a Voronoi edge
+//! passes (within rounding) through an edge or vertex of G, or a Voronoi vertex lies on G, the
+//! two pieces meeting there may name their common end differently and a curve is split: the
+//! count is then an upper bound (seen on the exact lattice cases of `tests/surface_clip_cell.rs`).
+//! `#v`, `#e`, `#g` and the components do not depend on it.
 
 use super::clip_cell::find;
 

@@ -168,6 +168,8 @@ fn segment_meets_values(values: &[[f64; 3]], p: usize, q: usize) -> bool {
 
 impl SurfaceOracle {
     /// `W = G ∩ V` for the cell of `site` against `neighbors` (see the module docs).
+    /// Non-finite neighbours are ignored (they bound nothing); a non-finite site gives an empty
+    /// answer.
     /// `cell_box` must contain `V ∩ bounds()` (pass `bounds()` for an unbounded cell).
     pub fn clip_cell(
         &self,
@@ -176,6 +178,12 @@ impl SurfaceOracle {
         cell_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> CellClip {
+        if !site.is_finite() {
+            return CellClip {
+                empty: true,
+                ..CellClip::default()
+            };
+        }
         set_planes(scratch, site, neighbors);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
@@ -376,12 +384,12 @@ fn cell_region(planes: &[HalfSpace], query: &Aabb, b: &Aabb) -> Region {
     }
 }
 
-/// The bisector halfspaces of `site` against every neighbour; coincident neighbours (and the
-/// site itself) are skipped, so no two planes are equal.
+/// The bisector halfspaces of `site` against every neighbour; coincident or non-finite
+/// neighbours (and the site itself) are skipped, so no two planes are equal and none is NaN.
 pub(crate) fn set_planes(scratch: &mut ClipScratch, site: DVec3, neighbors: &[DVec3]) {
     scratch.planes.clear();
     for (k, &n) in neighbors.iter().enumerate() {
-        if n != site && !neighbors[..k].contains(&n) {
+        if n != site && n.is_finite() && !neighbors[..k].contains(&n) {
             scratch.planes.push(HalfSpace::bisector(site, n));
         }
     }

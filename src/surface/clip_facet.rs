@@ -35,6 +35,8 @@ pub(crate) struct FacetSegment {
 impl SurfaceOracle {
     /// `F ∩ G` for the facet of `(q, p)` cut by the bisectors against `others` (module docs).
     /// `facet_box` must contain `F ∩ bounds()` (pass `bounds()` for an unbounded facet).
+    /// Non-finite `others` are ignored; a non-finite or degenerate edge (`q == p`) gives an
+    /// empty answer.
     pub fn clip_facet(
         &self,
         q: DVec3,
@@ -43,6 +45,12 @@ impl SurfaceOracle {
         facet_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> FacetClip {
+        if !q.is_finite() || !p.is_finite() || q == p {
+            return FacetClip {
+                empty: true,
+                ..FacetClip::default()
+            };
+        }
         set_planes(scratch, q, others);
         scratch.planes.retain(|h| h.normal != p - q);
         let plane = HalfSpace::bisector(q, p);

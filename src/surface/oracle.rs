@@ -84,7 +84,8 @@ pub struct CellClip {
     pub triangles: usize,
     /// Connected components of `W`.
     pub components: usize,
-    /// Boundary cycles of `W` (closed curves of `G ∩ ∂V`; see `cell_boundary`).
+    /// Boundary cycles of `W` (closed curves of `G ∩ ∂V`), a diagnostic: exact for generic
+    /// positions, an upper bound where a Voronoi edge passes through an edge or vertex of G.
     pub boundary_cycles: usize,
 }
 
