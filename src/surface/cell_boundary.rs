@@ -21,7 +21,7 @@
 //! count is then an upper bound (seen on the exact lattice cases of `tests/surface_clip_cell.rs`).
 //! `#v`, `#e`, `#g` and the components do not depend on it.
 
-use super::clip_cell::find;
+use super::halfspace::find;
 
 /// A node of the boundary graph: `(kind, id, plane i, plane j)` packed in one key.
 type NodeKey = u128;

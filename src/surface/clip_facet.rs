@@ -19,7 +19,7 @@
 //! its edge, so both triangles of the edge get the same point (a vertex exactly on the plane
 //! gives the vertex itself). Nodes are in `F` iff all the halfspaces hold (closed).
 
-use super::clip_cell::{crossing, find, inside_all, set_planes, HalfSpace};
+use super::halfspace::{crossing, find, inside_all, set_planes, HalfSpace};
 use super::oracle::{ClipScratch, FacetClip, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 

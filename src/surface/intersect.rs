@@ -32,16 +32,15 @@
 //! at all; callers filter hits with `t` below an epsilon. A degenerate segment (`a == b`) has no
 //! hits.
 
+use super::coplanar::{absorb_overlaps, coplanar_overlap};
+use super::hit_kind::face_point;
 use super::oracle::{Feature, Hit, HitKind, SurfaceOracle};
-use crate::geom::predicates::{orient2d, orient3d, Sign};
+use crate::geom::predicates::{orient3d, Sign};
 use crate::geom::DVec3;
-
-/// Parameter tolerance within which a point hit belongs to a coplanar overlap interval.
-const OVERLAP_SLACK: f64 = 1e-9;
 
 /// Which part of a triangle (local indices) the line of a segment meets.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Local {
+pub(crate) enum Local {
     Face,
     /// Local edge `k` joins corners `k` and `k + 1`.
     Edge(usize),
@@ -50,7 +49,7 @@ enum Local {
 
 /// The contact of a segment with one triangle.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Contact {
+pub(crate) enum Contact {
     None,
     Point {
         at: Local,
@@ -97,53 +96,6 @@ fn triangle_contact(a: DVec3, b: DVec3, p: &[DVec3; 3]) -> Contact {
         at,
         at_start: sa == Sign::Zero,
         at_end: sb == Sign::Zero,
-    }
-}
-
-/// The parameter interval of `[a, b]` inside the triangle `p` whose plane contains it, or
-/// `Contact::None`. Dropping the dominant normal axis projects exactly; signs are exact.
-fn coplanar_overlap(a: DVec3, b: DVec3, p: &[DVec3; 3]) -> Contact {
-    let n = (p[1] - p[0]).cross(p[2] - p[0]).abs();
-    let (i, j) = if n.x >= n.y && n.x >= n.z {
-        (1, 2)
-    } else if n.y >= n.z {
-        (2, 0)
-    } else {
-        (0, 1)
-    };
-    let flat = |v: DVec3| [v[i], v[j]];
-    let mut q = [flat(p[0]), flat(p[1]), flat(p[2])];
-    match orient2d(q[0], q[1], q[2]) {
-        Sign::Zero => return Contact::None,
-        Sign::Negative => q.swap(1, 2),
-        Sign::Positive => {}
-    }
-    let (fa, fb) = (flat(a), flat(b));
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for k in 0..3 {
-        let (u, v) = (q[k], q[(k + 1) % 3]);
-        let (sa, sb) = (orient2d(u, v, fa), orient2d(u, v, fb));
-        let a_out = sa == Sign::Negative;
-        let b_out = sb == Sign::Negative;
-        if a_out && b_out {
-            return Contact::None;
-        }
-        if a_out == b_out {
-            continue;
-        }
-        let cross = |w: [f64; 2]| (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]);
-        let (va, vb) = (cross(fa), cross(fb));
-        let t = (va / (va - vb)).clamp(0.0, 1.0);
-        if a_out {
-            t0 = t0.max(t);
-        } else {
-            t1 = t1.min(t);
-        }
-    }
-    if t0 <= t1 {
-        Contact::Coplanar(t0, t1)
-    } else {
-        Contact::None
     }
 }
 
@@ -288,141 +240,4 @@ impl SurfaceOracle {
             kind,
         }
     }
-
-    /// The point where the line `a + t d` meets the line of edge `e` (they are coplanar).
-    fn edge_point(&self, a: DVec3, d: DVec3, e: u32) -> DVec3 {
-        let [lo, hi] = self.surface.edges[e as usize];
-        let p = self.surface.positions[lo as usize];
-        let u = self.surface.positions[hi as usize] - p;
-        let r = d.cross(u);
-        let s = ((p - a).cross(d)).dot(r) / r.length_squared();
-        p + s.clamp(0.0, 1.0) * u
-    }
-
-    /// Crossing iff the segment passes both planes at edge `e` in the same direction.
-    fn edge_kind(&self, a: DVec3, b: DVec3, e: u32) -> HitKind {
-        let mut dirs = [Sign::Zero; 2];
-        for (k, &t) in self.surface.edge_triangles[e as usize].iter().enumerate() {
-            let p = self.surface.corners(t as usize);
-            let sa = orient3d(p[0], p[1], p[2], a);
-            let sb = orient3d(p[0], p[1], p[2], b);
-            dirs[k] = if sb != Sign::Zero { sb } else { sa.flip() };
-        }
-        if dirs[0] != Sign::Zero && dirs[0] == dirs[1] {
-            HitKind::Crossing
-        } else {
-            HitKind::Touch
-        }
-    }
-
-    /// Crossing iff the link of `v` projected along `ab` winds around `v` (module docs).
-    fn vertex_kind(&self, a: DVec3, b: DVec3, v: u32) -> HitKind {
-        let d = (b - a).normalize();
-        let origin = self.surface.positions[v as usize];
-        let project = |p: DVec3| {
-            let w = p - origin;
-            w - w.dot(d) * d
-        };
-        let mut turn = 0.0f64;
-        let mut coplanar = false;
-        self.for_each_link_edge(v, |t, x, y| {
-            let p = self.surface.corners(t as usize);
-            if orient3d(p[0], p[1], p[2], a) == Sign::Zero
-                && orient3d(p[0], p[1], p[2], b) == Sign::Zero
-            {
-                coplanar = true;
-            }
-            let (px, py) = (
-                self.surface.positions[x as usize],
-                self.surface.positions[y as usize],
-            );
-            let sign = match orient3d(a, b, px, py) {
-                Sign::Positive => 1.0,
-                Sign::Negative => -1.0,
-                Sign::Zero => 0.0,
-            };
-            let (u, w) = (project(px), project(py));
-            turn += sign * u.cross(w).length().atan2(u.dot(w));
-        });
-        if !coplanar && turn.abs() > std::f64::consts::PI {
-            HitKind::Crossing
-        } else {
-            HitKind::Touch
-        }
-    }
-
-    /// Calls `visit(triangle, x, y)` for the triangles around vertex `v` in order, where
-    /// `x -> y` is the link edge of `v` in that triangle.
-    pub(crate) fn for_each_link_edge(&self, v: u32, mut visit: impl FnMut(u32, u32, u32)) {
-        let s = &self.surface;
-        let start = self.vertex_triangle[v as usize];
-        let mut t = start;
-        // A closed manifold fan has at most as many triangles as G; the bound guards bad input.
-        for _ in 0..s.triangles.len() {
-            let tri = s.triangles[t as usize];
-            let k = tri.iter().position(|&w| w == v).unwrap_or(0);
-            let (x, y) = (tri[(k + 1) % 3], tri[(k + 2) % 3]);
-            visit(t, x, y);
-            // Edge k + 2 joins y and v; the next triangle around v lies across it.
-            let e = s.triangle_edges[t as usize][(k + 2) % 3];
-            let [t0, t1] = s.edge_triangles[e as usize];
-            t = if t0 == t { t1 } else { t0 };
-            if t == start {
-                break;
-            }
-        }
-    }
-}
-
-/// The crossing point of the line `ab` with the triangle `p`, from Plücker barycentrics.
-fn face_point(a: DVec3, b: DVec3, p: &[DVec3; 3]) -> DVec3 {
-    let d = b - a;
-    let vol = |x: DVec3, y: DVec3| d.dot((x - a).cross(y - a));
-    let w = [vol(p[1], p[2]), vol(p[2], p[0]), vol(p[0], p[1])];
-    let sum = w[0] + w[1] + w[2];
-    if sum == 0.0 || !sum.is_finite() {
-        return (p[0] + p[1] + p[2]) / 3.0;
-    }
-    // Same-sign weights (guaranteed in sign by the exact test; clamp rounding noise).
-    let w = w.map(|x| (x / sum).max(0.0));
-    let total = w[0] + w[1] + w[2];
-    (w[0] * p[0] + w[1] * p[1] + w[2] * p[2]) / total
-}
-
-/// Merges overlapping coplanar intervals, drops the point hits inside them, and adds one
-/// `Touch` hit per merged interval at its midpoint.
-fn absorb_overlaps(a: DVec3, b: DVec3, overlaps: &mut [(f64, f64, u32)], out: &mut Vec<Hit>) {
-    overlaps.sort_unstable_by(|p, q| p.0.total_cmp(&q.0).then(p.2.cmp(&q.2)));
-    let mut merged: Vec<(f64, f64)> = Vec::new();
-    for &(t0, t1, _) in overlaps.iter() {
-        match merged.last_mut() {
-            Some(last) if t0 <= last.1 + OVERLAP_SLACK => last.1 = last.1.max(t1),
-            _ => merged.push((t0, t1)),
-        }
-    }
-    out.retain(|h| {
-        !merged
-            .iter()
-            .any(|&(t0, t1)| h.t >= t0 - OVERLAP_SLACK && h.t <= t1 + OVERLAP_SLACK)
-    });
-    for (t0, t1) in merged {
-        let t = 0.5 * (t0 + t1);
-        // The triangle whose own interval contains the midpoint (closest one otherwise).
-        let tri = overlaps
-            .iter()
-            .min_by(|p, q| gap(t, p).total_cmp(&gap(t, q)).then(p.2.cmp(&q.2)))
-            .map_or(0, |o| o.2);
-        out.push(Hit {
-            t,
-            point: a + t * (b - a),
-            triangle: tri,
-            feature: Feature::Face(tri),
-            kind: HitKind::Touch,
-        });
-    }
-}
-
-/// Distance from `t` to the interval of an overlap.
-fn gap(t: f64, o: &(f64, f64, u32)) -> f64 {
-    (o.0 - t).max(t - o.1).max(0.0)
 }

@@ -10,6 +10,9 @@ pub mod bvh_validation;
 mod cell_boundary;
 pub mod clip_cell;
 pub mod clip_facet;
+mod coplanar;
+pub mod halfspace;
+mod hit_kind;
 pub mod intersect;
 pub mod oracle;
 

@@ -115,8 +115,8 @@ pub struct FacetClip {
 /// Reusable buffers for the clipping queries; `Default` and cheap to keep per thread.
 #[derive(Clone, Debug, Default)]
 pub struct ClipScratch {
-    pub(crate) planes: Vec<super::clip_cell::HalfSpace>,
-    pub(crate) cut_planes: Vec<super::clip_cell::HalfSpace>,
+    pub(crate) planes: Vec<super::halfspace::HalfSpace>,
+    pub(crate) cut_planes: Vec<super::halfspace::HalfSpace>,
     pub(crate) values: Vec<[f64; 3]>,
     pub(crate) cut_index: Vec<usize>,
     pub(crate) boundary: super::cell_boundary::BoundaryGraph,
