@@ -128,15 +128,18 @@ export function angleHistogram(minAngles, width = 3, top = minAngles.some((a) =>
   return bins.map((c) => (minAngles.length ? c / minAngles.length : 0));
 }
 
-/** Smallest angle and share of faces whose smallest angle is below 30°. */
+/** Smallest angle, mean smallest angle and share of faces whose smallest angle is below 30°. */
 export function angleSummary(minAngles) {
   let smallest = Infinity;
   let below = 0;
+  let sum = 0;
   for (const a of minAngles) {
     if (a < smallest) smallest = a;
     if (a < 30) below++;
+    sum += a;
   }
-  return { minAngleDeg: smallest, below30Fraction: minAngles.length ? below / minAngles.length : 0 };
+  const n = minAngles.length;
+  return { minAngleDeg: smallest, meanMinAngleDeg: n ? sum / n : NaN, below30Fraction: n ? below / n : 0 };
 }
 
 /** Everything the stats panel and the colour mode need about one mesh. */

@@ -19,13 +19,17 @@ function column(description, topology, quality) {
     count(t.euler),
     Number.isFinite(t.genus) ? String(t.genus) : '—',
     degrees(q.minAngleDeg),
+    degrees(q.meanMinAngleDeg),
     fixed(q.maxRadiusEdge ?? d.maxRadiusEdge, 2),
     percent(q.below30Fraction),
   ];
 }
 
 const ROWS = ['vertices', 'faces', 'components', 'Euler characteristic', 'genus', 'min angle',
-  'max radius-edge ratio', 'faces below 30°'];
+  'mean smallest angle', 'max radius-edge ratio', 'faces below 30°'];
+// The paper's names of the tests, for the insertion counts.
+const TEST_NAMES = { initial: 'initial', vedge: 'VEdge', disk: 'Disk', fcycle: 'FCycle', vcell: 'VCell',
+  radiusEdge: 'radius-edge', poleRatio: 'pole ratio', maxRadius: 'max radius' };
 
 /** HTML of the panel. `input`: { name, description }; `output`: worker result or null. */
 export function statsHtml(input, output) {
@@ -47,19 +51,37 @@ function runLines(output, sameInput) {
   const preserved = report.topology?.preserved;
   const word = preserved === true ? 'yes' : preserved === false ? 'no' : '—';
   lines.push(`<p>Topology preserved: <span class="${word}">${word}</span></p>`);
-  lines.push(`<p>λ = ${output.lambda}, time: ${fixed(output.seconds, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
+  const total = report.phaseSeconds?.total ?? output.seconds;
+  lines.push(`<p>λ = ${output.lambda}, time: ${fixed(total, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
   const converged = report.converged === true ? 'yes' : report.converged === false ? 'no' : '—';
-  const reason = report.stopReason ? ` (${escape(humanize(report.stopReason))})` : '';
+  const reason = report.stopReason ? ` (${escape(report.stopReason)}${leftBad(report.skipped)})` : '';
   lines.push(`<p>Converged: <span class="${converged}">${converged}</span>${reason}</p>`);
+  const insertions = countsOf(report.insertions);
+  if (insertions) lines.push(`<p>Insertions: ${insertions}</p>`);
   return lines.join('');
 }
 
 function phaseTimes(phaseSeconds) {
   if (!phaseSeconds || typeof phaseSeconds !== 'object') return '';
   const parts = Object.entries(phaseSeconds)
-    .filter(([, s]) => Number.isFinite(s))
+    .filter(([phase, s]) => phase !== 'total' && Number.isFinite(s))
     .map(([phase, s]) => `${humanize(phase)} ${s.toFixed(2)} s`);
   return parts.length ? ` (${parts.join(', ')})` : '';
+}
+
+function countsOf(insertions) {
+  if (!insertions || typeof insertions !== 'object') return '';
+  return Object.entries(insertions)
+    .filter(([, n]) => Number.isFinite(n))
+    .map(([test, n]) => `${TEST_NAMES[test] ?? humanize(test)} ${count(n)}`)
+    .join(', ');
+}
+
+// Which tests still failed at the end, when the run left bad elements: "; left bad: Disk 2".
+function leftBad(skipped) {
+  const byTest = skipped?.leftBadByTest;
+  if (!Array.isArray(byTest) || byTest.length === 0) return '';
+  return `; left bad: ${byTest.map(([test, n]) => `${escape(test)} ${count(n)}`).join(', ')}`;
 }
 
 /** "maxVertices" → "max vertices". */
