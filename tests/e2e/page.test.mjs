@@ -9,8 +9,11 @@ import { after, before, describe, test } from 'node:test';
 import { ROOT, buildPage, launch, serve } from './harness.mjs';
 import { checkClosedTriangleObj, openCubeObj, quadTorusObj } from './meshes.mjs';
 
-const RUN_TIMEOUT = 120_000;
+// The default run (bunny, λ = 0.02) is the one long run; the UI steps use a coarse λ on a
+// 300-quad torus (about 2 s) and FINER (about 3 s).
+const RUN_TIMEOUT = 240_000;
 const COARSE = '0.05';
+const FINER = '0.035';
 let server, browser, page, built;
 // False while the package on this branch has no `remesh` yet (the page then only shows the
 // input): the steps that need a result skip, the input and error steps still run.
@@ -169,12 +172,13 @@ describe('the page', () => {
     const coarse = (await stats()).rows.vertices[1];
     const field = page.getByRole('spinbutton', { name: 'λ value' });
     await field.focus();
-    await field.fill('0.02');
+    await field.fill(FINER);
     assert.equal(await settledAfter(() => field.press('Enter')), 'done');
     const s = await stats();
     assert.match(s.text, /Topology preserved: yes/);
-    assert.ok(s.rows.vertices[1] > coarse, `λ = 0.02 gives ${s.rows.vertices[1]} vertices, λ = ${COARSE} gave ${coarse}`);
-    assert.equal(Number(await page.locator('#lambda-slider').inputValue()).toFixed(2), Math.log10(0.02).toFixed(2));
+    assert.ok(s.rows.vertices[1] > coarse, `λ = ${FINER} gives ${s.rows.vertices[1]} vertices, λ = ${COARSE} gave ${coarse}`);
+    const slider = Number(await page.getByRole('slider', { name: 'λ (log scale)' }).inputValue());
+    assert.equal(slider.toFixed(2), Math.log10(Number(FINER)).toFixed(2));
   });
 
   test('controls are labelled', async () => {

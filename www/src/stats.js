@@ -27,7 +27,8 @@ function column(description, topology, quality) {
 
 const ROWS = ['vertices', 'faces', 'components', 'Euler characteristic', 'genus', 'min angle',
   'mean smallest angle', 'max radius-edge ratio', 'faces below 30°'];
-// The paper's names of the tests, for the insertion counts.
+const PHASE_ORDER = ['setup', 'manifold', 'topology', 'geometry', 'output'];
+// The paper's names of the tests, for the insertion counts, in the paper's order.
 const TEST_NAMES = { initial: 'initial', vedge: 'VEdge', disk: 'Disk', fcycle: 'FCycle', vcell: 'VCell',
   radiusEdge: 'radius-edge', poleRatio: 'pole ratio', maxRadius: 'max radius' };
 
@@ -61,9 +62,16 @@ function runLines(output, sameInput) {
   return lines.join('');
 }
 
+// Known keys first, in the order of the run (the report's objects may come sorted by name).
+function ordered(record, known) {
+  const keys = Object.keys(record);
+  return [...known.filter((k) => keys.includes(k)), ...keys.filter((k) => !known.includes(k))]
+    .map((k) => [k, record[k]]);
+}
+
 function phaseTimes(phaseSeconds) {
   if (!phaseSeconds || typeof phaseSeconds !== 'object') return '';
-  const parts = Object.entries(phaseSeconds)
+  const parts = ordered(phaseSeconds, PHASE_ORDER)
     .filter(([phase, s]) => phase !== 'total' && Number.isFinite(s))
     .map(([phase, s]) => `${humanize(phase)} ${s.toFixed(2)} s`);
   return parts.length ? ` (${parts.join(', ')})` : '';
@@ -71,7 +79,7 @@ function phaseTimes(phaseSeconds) {
 
 function countsOf(insertions) {
   if (!insertions || typeof insertions !== 'object') return '';
-  return Object.entries(insertions)
+  return ordered(insertions, Object.keys(TEST_NAMES))
     .filter(([, n]) => Number.isFinite(n))
     .map(([test, n]) => `${TEST_NAMES[test] ?? humanize(test)} ${count(n)}`)
     .join(', ');

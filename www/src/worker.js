@@ -77,7 +77,8 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
     }
     return true;
   };
-  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress });
+  // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
+  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress, float64: true });
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
   const outVertices = Float32Array.from(out.vertices);
