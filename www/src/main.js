@@ -62,7 +62,7 @@ function refreshPanel() {
   ui.stats.innerHTML = statsHtml(state.input, state.output);
   drawHistogram(ui.histogram, state.input?.description.histogram, state.output?.description.histogram);
   ui.inputCaption.textContent = state.input ? `Input — ${state.input.name}` : 'Input';
-  ui.outputCaption.textContent = state.output ? `Output — λ = ${state.output.lambda}` : 'Output';
+  ui.outputCaption.textContent = state.output ? `Output — λ = ${state.output.lambda}` : 'Output (none yet)';
 }
 
 function showInput(input) {
@@ -119,7 +119,7 @@ async function runRemesh() {
   const onProgress = ({ phase, vertices, inserted }) => {
     const step = Math.max(0, PHASES.indexOf(String(phase).toLowerCase()));
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
-    ui.progress.value = step + 1;
+    ui.progress.value = step + 0.5; // within phase step + 1 of 3
     setStatus(`${humanize(phase)} phase (${step + 1}/3) · ${vertices.toLocaleString('en')} vertices · `
       + `${inserted.toLocaleString('en')} inserted · ${seconds} s`);
   };
