@@ -109,6 +109,79 @@ async function inBrowser(server, ready) {
     }
 }
 
+test('the TypeScript declarations accept the documented calls and reject wrong ones', async () => {
+    const tsc = join(repo, 'node_modules/typescript/bin/tsc');
+    for (const resolution of ['nodenext', 'bundler']) {
+        const module = resolution === 'bundler' ? 'esnext' : 'nodenext';
+        await promisify(execFile)('node', [tsc, '-p', 'tsconfig.json', '--module', module,
+            '--moduleResolution', resolution], { cwd: project }).catch((e) => {
+            assert.fail(`tsc (${resolution}) failed:\n${e.stdout}${e.stderr}`);
+        });
+    }
+});
+
+// The package README's examples, as a user would paste them.
+function readmeExample(heading) {
+    const readme = readFileSync(join(project, 'node_modules/delaunay-remesh/README.md'), 'utf8');
+    const section = readme.slice(readme.indexOf(`## ${heading}`));
+    const match = /```js\n([\s\S]*?)```/.exec(section);
+    assert.ok(match, `no js example under "## ${heading}"`);
+    return match[1];
+}
+
+async function hasRemesher() {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    try {
+        api.remesh([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3], 0.5);
+    } catch (e) {
+        if (e.code === 'Unavailable') return false;
+    }
+    return true;
+}
+
+test("the README's Node example runs on an OBJ file", async (t) => {
+    if (!(await hasRemesher())) return t.skip('no remesher in this build');
+    writeFileSync(join(project, 'remesh-file.mjs'), readmeExample('Node'));
+    const run = promisify(execFile);
+    const { stdout } = await run('node', ['remesh-file.mjs', 'spot.obj', 'out.obj', '0.05'], { cwd: project });
+    t.diagnostic(stdout.trim());
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const out = api.parseObj(readFileSync(join(project, 'out.obj')));
+    const info = api.inspect(out.vertices, out.faces);
+    assert.ok(info.remeshable, `output not closed and manifold: ${JSON.stringify(info.problems)}`);
+    assert.equal(info.eulerCharacteristic, 2);
+    // An open input: the example reports the problems and exits 1.
+    await assert.rejects(run('node', ['remesh-file.mjs', 'suzanne.obj', 'bad.obj'], { cwd: project }),
+        (e) => e.code === 1 && /BoundaryEdges/.test(e.stderr));
+});
+
+test("the README's three.js example works in a vite-built page", async (t) => {
+    if (!(await hasRemesher())) return t.skip('no remesher in this build');
+    const dir = join(work, 'three-app');
+    cpSync(project, dir, { recursive: true, filter: (f) => !f.endsWith('.obj') });
+    mkdirSync(join(dir, 'public'), { recursive: true });
+    cpSync(join(repo, 'tests/data/spot.obj'), join(dir, 'public/bunny.obj'));
+    writeFileSync(join(dir, 'index.html'),
+        '<!doctype html><html><body><script type="module" src="./example.js"></script></body></html>');
+    writeFileSync(join(dir, 'example.js'), [
+        'const scene = new THREE.Scene();',
+        readmeExample('three.js'),
+        'window.__result = { positions: geometry.attributes.position.count, indices: geometry.index.count,',
+        '    vertices: report.outputVertices, triangles: report.outputTriangles, meshes: scene.children.length };',
+    ].join('\n'));
+    const { build } = await import('vite');
+    const outDir = join(work, 'three-dist');
+    await build({
+        root: dir, logLevel: 'warn',
+        resolve: { alias: { three: join(repo, 'node_modules/three') } },
+        build: { outDir, emptyOutDir: true, target: 'es2022' },
+    });
+    const result = await inBrowser(await serveStatic(outDir), () => window.__result);
+    assert.equal(result.positions, result.vertices);
+    assert.equal(result.indices, 3 * result.triangles);
+    assert.equal(result.meshes, 1);
+});
+
 const mime = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.obj': 'text/plain' };
 
 function serveStatic(dir) {

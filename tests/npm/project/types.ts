@@ -1,0 +1,47 @@
+// Type-checked (not run) by the package test with `tsc --strict`: the declarations accept
+// every documented call and reject wrong ones (`@ts-expect-error` fails if no error).
+import init, {
+    DEFAULT_LAMBDA, inspect, parseObj, remesh, toObj, version,
+    type MeshInfo, type Progress, type RemeshError, type Report,
+} from 'delaunay-remesh';
+
+export async function typesOfTheApi(text: string, bytes: Uint8Array): Promise<number> {
+    await init();
+    const v: string = version();
+    const parsed = parseObj(text);
+    const fromBytes = parseObj(bytes);
+    const line: number = parsed.faceLines[0] + fromBytes.faceLines.length;
+    const info: MeshInfo = inspect(parsed.vertices, parsed.faces, { faceLines: parsed.faceLines });
+    const problems: string[] = info.problems.map((p) => `${p.code}: ${p.message}`);
+    const quads = inspect([0, 0, 0, 1, 0, 0, 1, 1, 0], [[0, 1, 2]]);
+    const flat = inspect(new Float32Array(9), new Uint32Array([0, 1, 2]));
+
+    const out = remesh(parsed.vertices, parsed.faces, DEFAULT_LAMBDA, {
+        maxVertices: 10_000,
+        phase: 'topology',
+        onProgress: (p: Progress) => p.vertices < 5000,
+    });
+    const positions: Float32Array = out.vertices;
+    const faces: Uint32Array = out.faces;
+    const report: Report = out.report;
+    const exact: Float64Array = remesh(parsed.vertices, parsed.faces, 0.05, { float64: true }).vertices;
+    const minAngle: number = report.quality.minAngleDeg + report.topology.output.genus;
+    const preserved: boolean = report.topology.preserved && report.converged;
+    const obj: string = toObj(out) + toObj({ vertices: [0, 0, 0], faces: { indices: [0, 0, 0] } });
+    try {
+        remesh([], []);
+    } catch (e) {
+        const error = e as RemeshError;
+        if (error.code === 'BoundaryEdges' || error.code === 'ObjSyntax') return error.line ?? 0;
+    }
+    // @ts-expect-error lambda is a number
+    remesh(parsed.vertices, parsed.faces, '0.02');
+    // @ts-expect-error unknown phase
+    remesh(parsed.vertices, parsed.faces, 0.02, { phase: 'all' });
+    // @ts-expect-error vertices are numbers
+    inspect(['a'], [0, 1, 2]);
+    // @ts-expect-error float64 output is not a Float32Array
+    const wrong: Float32Array = remesh(parsed.vertices, parsed.faces, 0.02, { float64: true }).vertices;
+    return v.length + line + problems.length + quads.triangles + flat.triangles + positions.length
+        + faces.length + exact.length + minAngle + Number(preserved) + obj.length + wrong.length;
+}
