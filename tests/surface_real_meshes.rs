@@ -74,6 +74,7 @@ fn real_meshes_all_queries_match_brute_force_seed_51() {
                 (0.0, Feature::Vertex(v as u32))
             );
         }
+        check_lines_through_vertices(name, &o, &mut rng, 60);
         for i in 0..12 {
             // Sites alternately inside a triangle and at a vertex of G; neighbours on G.
             let site = if i % 2 == 0 {

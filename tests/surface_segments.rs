@@ -291,3 +291,12 @@ fn segment_ending_exactly_on_g() {
         );
     }
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn lines_through_vertices_cross_or_touch_consistently_seed_15() {
+    let mut rng = Rng(15);
+    for (name, o) in test_surfaces() {
+        check_lines_through_vertices(name, &o, &mut rng, 300);
+    }
+}

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use delaunay_remesh::geom::{Aabb, DVec3};
-use delaunay_remesh::surface::{Surface, SurfaceOracle};
+use delaunay_remesh::surface::{Feature, HitKind, Surface, SurfaceOracle};
 use glam::DMat3;
 
 /// splitmix64: a small deterministic PRNG (fixed seeds in the test names).
@@ -268,4 +268,45 @@ pub fn brute_cell_box(site: DVec3, others: &[DVec3], bounds: Aabb) -> Option<Aab
         }
     }
     (!b.is_empty()).then(|| b.expand(1e-6 * scale))
+}
+
+/// Checks the kind of the hit at a vertex of G on lines through it: the segment from a random
+/// point `x` to a vertex `v` ends with a hit at `v`, and the number of crossings up to and
+/// including it has the parity of (side of `x`) != (side just beyond `v`), both sides from the
+/// generalized winding number (independent of the exact predicates).
+pub fn check_lines_through_vertices(name: &str, o: &SurfaceOracle, rng: &mut Rng, count: usize) {
+    let s = o.surface();
+    let diag = s.bbox.diagonal();
+    let (mut checked, mut touches) = (0, 0);
+    for i in 0..count {
+        let v = rng.below(s.positions.len());
+        let end = s.positions[v];
+        let x = end + rng.direction() * rng.range(0.02, 0.2) * diag;
+        let mut h = Vec::new();
+        o.segment_hits(x, end, &mut h);
+        let last = h.last().expect("the vertex itself");
+        assert_eq!(
+            (last.t, last.feature, last.point),
+            (1.0, Feature::Vertex(v as u32), end),
+            "{name} {i}"
+        );
+        let beyond = end + (end - x) * 1e-5;
+        let (wx, wy) = (winding_number(s, x), winding_number(s, beyond));
+        if (wx - wx.round()).abs() > 0.1 || (wy - wy.round()).abs() > 0.1 {
+            continue;
+        }
+        let crossings = h.iter().filter(|h| h.kind == HitKind::Crossing).count();
+        assert_eq!(
+            crossings % 2 == 1,
+            wx.round() != wy.round(),
+            "{name} {i}: {x} -> vertex {v}: {h:?}"
+        );
+        touches += (last.kind == HitKind::Touch) as usize;
+        checked += 1;
+    }
+    assert!(checked > count / 2, "{name}: only {checked} lines checked");
+    assert!(
+        touches > 0 && touches < checked,
+        "{name}: {touches} touches of {checked}"
+    );
 }
