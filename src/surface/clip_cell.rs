@@ -294,9 +294,18 @@ impl SurfaceOracle {
 
 /// Where a BVH box lies relative to the cell (cut to the query box).
 fn cell_region(planes: &[HalfSpace], query: &Aabb, b: &Aabb) -> Region {
-    if !b.overlaps(query) || planes.iter().any(|h| h.excludes_box(b)) {
-        Region::Outside
-    } else if planes.iter().all(|h| h.contains_box(b)) {
+    if !b.overlaps(query) {
+        return Region::Outside;
+    }
+    let mut inside = true;
+    for h in planes {
+        let (lo, hi) = h.box_range(b);
+        if lo > 0.0 {
+            return Region::Outside;
+        }
+        inside &= hi <= 0.0;
+    }
+    if inside {
         Region::Inside
     } else {
         Region::Partial

@@ -54,7 +54,6 @@ impl SurfaceOracle {
         set_planes(scratch, q, others);
         scratch.planes.retain(|h| h.normal != p - q);
         let plane = HalfSpace::bisector(q, p);
-        let flipped = HalfSpace::bisector(p, q);
         let query = facet_box.expand(1e-9 * self.bounds.diagonal());
         let mut segments = std::mem::take(&mut scratch.segments);
         segments.clear();
@@ -62,9 +61,8 @@ impl SurfaceOracle {
         self.bvh.for_each_in_box(
             &query,
             |b| {
-                !plane.excludes_box(b)
-                    && !flipped.excludes_box(b)
-                    && !planes.iter().any(|h| h.excludes_box(b))
+                let (lo, hi) = plane.box_range(b);
+                lo <= 0.0 && hi >= 0.0 && planes.iter().all(|h| h.box_range(b).0 <= 0.0)
             },
             |i| self.push_segment(self.bvh.order[i], &plane, &planes, &mut segments),
         );

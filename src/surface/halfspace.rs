@@ -36,28 +36,14 @@ impl HalfSpace {
         self.normal.dot(x - self.point)
     }
 
-    /// True when the whole closed box lies inside (`<= 0` at its furthest corner).
+    /// The range `[min, max]` of the value over the closed box: centre value minus/plus the
+    /// half-extents weighted by `|normal|` (one pass, no corner selection). Rounding is far below
+    /// the margin by which BVH boxes are enlarged, so tests on it stay conservative.
     #[inline]
-    pub fn contains_box(&self, b: &Aabb) -> bool {
-        let n = self.normal;
-        let furthest = DVec3::new(
-            if n.x >= 0.0 { b.max.x } else { b.min.x },
-            if n.y >= 0.0 { b.max.y } else { b.min.y },
-            if n.z >= 0.0 { b.max.z } else { b.min.z },
-        );
-        self.value(furthest) <= 0.0
-    }
-
-    /// True when the whole closed box lies strictly outside.
-    #[inline]
-    pub fn excludes_box(&self, b: &Aabb) -> bool {
-        let n = self.normal;
-        let nearest = DVec3::new(
-            if n.x >= 0.0 { b.min.x } else { b.max.x },
-            if n.y >= 0.0 { b.min.y } else { b.max.y },
-            if n.z >= 0.0 { b.min.z } else { b.max.z },
-        );
-        self.value(nearest) > 0.0
+    pub fn box_range(&self, b: &Aabb) -> (f64, f64) {
+        let center = self.value(b.center());
+        let radius = self.normal.abs().dot((b.max - b.min) * 0.5);
+        (center - radius, center + radius)
     }
 }
 
