@@ -3,6 +3,8 @@
 //! the diagonal near the surface; cells with 15 neighbours on G at that scale).
 //!
 //! `cargo run --release --example bench_queries -- /work/shared/meshes/mc_genus2.obj`
+//!
+//! Figures measured on the shared 2-core machine are in `docs/queries.md`.
 
 use delaunay_remesh::geom::{Aabb, DVec3};
 use delaunay_remesh::obj::parse_obj;
