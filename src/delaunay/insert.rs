@@ -33,7 +33,6 @@ pub(super) struct Work {
     /// Per vertex: `epoch` when already reported on the boundary.
     vertex_mark: Vec<u32>,
     epoch: u32,
-    stack: Vec<TetId>,
     cavity: Vec<TetId>,
     facets: Vec<Facet>,
     created: Vec<TetId>,
@@ -54,7 +53,6 @@ impl Work {
             self.vertex_mark
                 .resize(vertices.max(2 * self.vertex_mark.len()), 0);
         }
-        self.stack.clear();
         self.cavity.clear();
         self.facets.clear();
         self.created.clear();
@@ -171,8 +169,10 @@ impl Delaunay {
         w.begin(self.points.len());
         self.tds.mark_cavity(t0);
         w.cavity.push(t0);
-        w.stack.push(t0);
-        while let Some(c) = w.stack.pop() {
+        // Breadth first, with the cavity list itself as the queue.
+        let mut next = 0;
+        while let Some(&c) = w.cavity.get(next) {
+            next += 1;
             // Load the four neighbours at once so that their cache misses overlap.
             let corners = self.tds.adj_of(c);
             let around = corners.map(|x| self.tds.v(x >> 2));
@@ -188,7 +188,6 @@ impl Delaunay {
                 if conflicts(&self.tds, &self.points, n, around[i], p) {
                     self.tds.mark_cavity(n);
                     w.cavity.push(n);
-                    w.stack.push(n);
                     continue;
                 }
                 let mut verts = self.tds.v(c);
@@ -240,6 +239,29 @@ impl Delaunay {
     }
 }
 
+/// `OTHER_TWO[i][j]`: the two indices of `0..4` other than `i` and `j` (`i != j`).
+const OTHER_TWO: [[[usize; 2]; 4]; 4] = {
+    let mut table = [[[0; 2]; 4]; 4];
+    let mut i = 0;
+    while i < 4 {
+        let mut j = 0;
+        while j < 4 {
+            let mut n = 0;
+            let mut k = 0;
+            while k < 4 {
+                if k != i && k != j && n < 2 {
+                    table[i][j][n] = k;
+                    n += 1;
+                }
+                k += 1;
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    table
+};
+
 /// Glues the new tetrahedra of `w.created` to each other across their faces through the apex.
 fn glue(tds: &mut Tds, w: &mut Work) {
     let need = (4 * w.facets.len()).next_power_of_two().max(64);
@@ -254,9 +276,8 @@ fn glue(tds: &mut Tds, w: &mut Work) {
                 continue;
             }
             // The face opposite j holds the apex and the edge {a, b} of the boundary facet.
-            let others = [0, 1, 2, 3].into_iter().filter(|&k| k != j && k != f.apex);
-            let mut ab = others.map(|k| f.verts[k]);
-            let (a, b) = (ab.next().unwrap_or(0), ab.next().unwrap_or(0));
+            let [k, l] = OTHER_TWO[f.apex][j];
+            let (a, b) = (f.verts[k], f.verts[l]);
             let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
             let mut slot = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> shift) as usize;
             loop {

@@ -120,6 +120,13 @@ pub fn orient3d_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
     if det.abs() > bound && bound > FILTER_FLOOR {
         return Sign::of(det);
     }
+    orient3d_exact(a, b, c, d)
+}
+
+/// The exact fallback, kept out of line so that the filter inlines into its callers.
+#[cold]
+#[inline(never)]
+fn orient3d_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
     orient3d(a, b, c, d)
 }
 
@@ -148,21 +155,37 @@ pub fn insphere_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Si
     let (alift, blift) = (ae.length_squared(), be.length_squared());
     let (clift, dlift) = (ce.length_squared(), de.length_squared());
     let det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
-    let (az, bz, cz, dz) = (ae.z.abs(), be.z.abs(), ce.z.abs(), de.z.abs());
-    let pab = aexbey.abs() + bexaey.abs();
-    let pbc = bexcey.abs() + cexbey.abs();
-    let pcd = cexdey.abs() + dexcey.abs();
-    let pda = dexaey.abs() + aexdey.abs();
-    let pac = aexcey.abs() + cexaey.abs();
-    let pbd = bexdey.abs() + dexbey.abs();
-    let permanent = (pcd * bz + pbd * cz + pbc * dz) * alift
-        + (pda * cz + pac * dz + pcd * az) * blift
-        + (pab * dz + pbd * az + pda * bz) * clift
-        + (pbc * az + pac * bz + pab * cz) * dlift;
+    // Semi-static bound: Shewchuk's permanent is at most 24 mx my mz (mx² + my² + mz²) with
+    // m the largest absolute difference per axis (each 2x2 minor's permanent is at most
+    // 2 mx my, each of the four 3x3 ones 6 mx my mz, each lift mx² + my² + mz²); the factor
+    // 1.0001 covers the rounding of this product. Cheaper than the permanent itself.
+    let max_abs =
+        |a: f64, b: f64, c: f64, d: f64| larger(larger(a.abs(), b.abs()), larger(c.abs(), d.abs()));
+    let mx = max_abs(ae.x, be.x, ce.x, de.x);
+    let my = max_abs(ae.y, be.y, ce.y, de.y);
+    let mz = max_abs(ae.z, be.z, ce.z, de.z);
+    let permanent = 24.0001 * (mx * my * mz) * (mx * mx + my * my + mz * mz);
     let bound = INSPHERE_FILTER * permanent;
     if det.abs() > bound && bound > FILTER_FLOOR {
         return Sign::of(det);
     }
+    insphere_exact(a, b, c, d, e)
+}
+
+/// The larger of two numbers that are not NaN (one `maxsd`, unlike `f64::max`).
+#[inline]
+fn larger(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The exact fallback, kept out of line so that the filter inlines into its callers.
+#[cold]
+#[inline(never)]
+fn insphere_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Sign {
     insphere(a, b, c, d, e)
 }
 
