@@ -271,12 +271,11 @@ fn glue(tds: &mut Tds, w: &mut Work) {
     let mask = w.edges.len() - 1;
     let shift = 64 - w.edges.len().trailing_zeros();
     for (f, &t) in w.facets.iter().zip(&w.created) {
-        for j in 0..4 {
+        for (j, &[k, l]) in OTHER_TWO[f.apex].iter().enumerate() {
             if j == f.apex {
                 continue;
             }
             // The face opposite j holds the apex and the edge {a, b} of the boundary facet.
-            let [k, l] = OTHER_TWO[f.apex][j];
             let (a, b) = (f.verts[k], f.verts[l]);
             let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
             let mut slot = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> shift) as usize;
