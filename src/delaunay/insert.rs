@@ -36,9 +36,10 @@ pub(super) struct Work {
     cavity: Vec<TetId>,
     facets: Vec<Facet>,
     created: Vec<TetId>,
-    /// Open-addressing table of boundary edges: key `(min << 32) | max` (never 0), corner.
-    edges: Vec<(u64, u32)>,
-    used: Vec<usize>,
+    /// Open-addressing table of the boundary edges of this insertion: key `(min << 32) | max`,
+    /// corner of the first new face seen through the edge, `epoch` of the insertion (entries
+    /// of older epochs are empty, so the table needs no clearing).
+    edges: Vec<(u64, u32, u32)>,
 }
 
 impl Work {
@@ -46,6 +47,7 @@ impl Work {
     fn begin(&mut self, vertices: usize) {
         if self.epoch == u32::MAX {
             self.vertex_mark.iter_mut().for_each(|m| *m = 0);
+            self.edges.iter_mut().for_each(|e| *e = (0, 0, 0));
             self.epoch = 0;
         }
         self.epoch += 1;
@@ -56,6 +58,38 @@ impl Work {
         self.cavity.clear();
         self.facets.clear();
         self.created.clear();
+    }
+}
+
+impl Work {
+    /// Grows the edge table to at least four slots per boundary facet (load at most 3/8).
+    fn size_edge_table(&mut self) {
+        let need = (4 * self.facets.len()).next_power_of_two().max(64);
+        if self.edges.len() < need {
+            self.edges = vec![(0, 0, 0); need];
+        }
+    }
+
+    /// The new face through the boundary edge `a b`: the first time the edge is seen, records
+    /// `corner` and returns `None`; the second time (each boundary edge has exactly two
+    /// boundary facets) returns the recorded corner.
+    #[inline]
+    fn match_edge(&mut self, a: VertexId, b: VertexId, corner: u32) -> Option<u32> {
+        let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+        let mask = self.edges.len() - 1;
+        let shift = 64 - self.edges.len().trailing_zeros();
+        let mut slot = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> shift) as usize;
+        loop {
+            let (k, c, stamp) = self.edges[slot];
+            if stamp != self.epoch {
+                self.edges[slot] = (key, corner, self.epoch);
+                return None;
+            }
+            if k == key {
+                return Some(c);
+            }
+            slot = (slot + 1) & mask;
+        }
     }
 }
 
@@ -202,13 +236,17 @@ impl Delaunay {
         }
     }
 
-    /// Replaces the cavity by the star of `v` over its boundary facets.
+    /// Replaces the cavity by the star of `v` over its boundary facets, gluing each new
+    /// tetrahedron to the outside across its boundary facet and to the other new ones across
+    /// its faces through `v` (see [`Work::match_edge`]).
     fn star(&mut self, v: VertexId) {
         let w = &mut self.work;
         for &c in &w.cavity {
             self.tds.kill(c);
         }
-        for f in &w.facets {
+        w.size_edge_table();
+        for fi in 0..w.facets.len() {
+            let f = w.facets[fi];
             let t = self.tds.create(f.verts);
             let (n, j) = (f.outer >> 2, (f.outer & 3) as usize);
             self.tds.link(t, f.apex, n, j);
@@ -216,8 +254,12 @@ impl Delaunay {
                 self.vertex_tet[u as usize] = t;
             }
             w.created.push(t);
+            for &[j, k, l] in &SIDES[f.apex] {
+                if let Some(corner) = w.match_edge(f.verts[k], f.verts[l], 4 * t + j as u32) {
+                    self.tds.link(t, j, corner >> 2, (corner & 3) as usize);
+                }
+            }
         }
-        glue(&mut self.tds, w);
         self.last = w.created[0];
         debug_assert!(self.vertex_tet[v as usize] != NO_TET);
     }
@@ -239,63 +281,30 @@ impl Delaunay {
     }
 }
 
-/// `OTHER_TWO[i][j]`: the two indices of `0..4` other than `i` and `j` (`i != j`).
-const OTHER_TWO: [[[usize; 2]; 4]; 4] = {
-    let mut table = [[[0; 2]; 4]; 4];
-    let mut i = 0;
-    while i < 4 {
-        let mut j = 0;
-        while j < 4 {
-            let mut n = 0;
-            let mut k = 0;
-            while k < 4 {
-                if k != i && k != j && n < 2 {
-                    table[i][j][n] = k;
-                    n += 1;
-                }
-                k += 1;
-            }
-            j += 1;
-        }
-        i += 1;
-    }
-    table
-};
+/// `SIDES[i]`: for a new tetrahedron with its apex at index `i`, each face through the apex
+/// as `[j, k, l]`: the face opposite `j`, holding the apex and the boundary edge `k l`.
+const SIDES: [[[usize; 3]; 3]; 4] = [
+    [[1, 2, 3], [2, 1, 3], [3, 1, 2]],
+    [[0, 2, 3], [2, 0, 3], [3, 0, 2]],
+    [[0, 1, 3], [1, 0, 3], [3, 0, 1]],
+    [[0, 1, 2], [1, 0, 2], [2, 0, 1]],
+];
 
-/// Glues the new tetrahedra of `w.created` to each other across their faces through the apex.
-fn glue(tds: &mut Tds, w: &mut Work) {
-    let need = (4 * w.facets.len()).next_power_of_two().max(64);
-    if w.edges.len() < need {
-        w.edges = vec![(0, 0); need];
-    }
-    let mask = w.edges.len() - 1;
-    let shift = 64 - w.edges.len().trailing_zeros();
-    for (f, &t) in w.facets.iter().zip(&w.created) {
-        for (j, &[k, l]) in OTHER_TWO[f.apex].iter().enumerate() {
-            if j == f.apex {
-                continue;
+#[cfg(test)]
+mod tests {
+    use super::SIDES;
+
+    #[test]
+    fn sides_are_the_faces_through_the_apex() {
+        for (i, sides) in SIDES.iter().enumerate() {
+            for &[j, k, l] in sides {
+                let mut all = [i, j, k, l];
+                all.sort_unstable();
+                assert_eq!(all, [0, 1, 2, 3]);
             }
-            // The face opposite j holds the apex and the edge {a, b} of the boundary facet.
-            let (a, b) = (f.verts[k], f.verts[l]);
-            let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-            let mut slot = (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> shift) as usize;
-            loop {
-                let (k, corner) = w.edges[slot];
-                if k == key {
-                    tds.link(t, j, corner >> 2, (corner & 3) as usize);
-                    break;
-                }
-                if k == 0 {
-                    w.edges[slot] = (key, 4 * t + j as u32);
-                    w.used.push(slot);
-                    break;
-                }
-                slot = (slot + 1) & mask;
-            }
+            let mut js: Vec<usize> = sides.iter().map(|s| s[0]).collect();
+            js.sort_unstable();
+            assert!(!js.contains(&i) && js.windows(2).all(|w| w[0] != w[1]));
         }
     }
-    for &s in &w.used {
-        w.edges[s] = (0, 0);
-    }
-    w.used.clear();
 }

@@ -38,7 +38,7 @@ fn lex(a: DVec3, b: DVec3) -> Ordering {
 
 /// Perturbed in-sphere test of `e` against the positively oriented tetrahedron `t`:
 /// `Positive` inside, `Negative` outside; `Zero` only for repeated points.
-#[inline]
+#[inline(always)]
 pub fn insphere_perturbed(t: [DVec3; 4], e: DVec3) -> Sign {
     let s = insphere_filtered(t[0], t[1], t[2], t[3], e);
     if s != Sign::Zero {

@@ -106,7 +106,7 @@ const FILTER_FLOOR: f64 = 1e-200;
 /// Same result as [`orient3d`], faster: an inlined floating-point filter (Shewchuk's first
 /// stage, determinant against permanent times error bound) answers the clear cases, the exact
 /// adaptive predicate the rest.
-#[inline]
+#[inline(always)]
 pub fn orient3d_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
     let (ad, bd, cd) = (a - d, b - d, c - d);
     let (bc, cb) = (bd.x * cd.y, cd.x * bd.y);
@@ -132,7 +132,7 @@ fn orient3d_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> Sign {
 
 /// Same result as [`insphere`], faster: an inlined floating-point filter (Shewchuk's first
 /// stage) answers the clear cases, the exact adaptive predicate the rest.
-#[inline]
+#[inline(always)]
 pub fn insphere_filtered(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Sign {
     let (ae, be, ce, de) = (a - e, b - e, c - e, d - e);
     let (aexbey, bexaey) = (ae.x * be.y, be.x * ae.y);
