@@ -8,6 +8,7 @@
 use delaunay_remesh::wasm;
 use js_sys::{Float64Array, Object, Reflect, Uint32Array, Uint8Array};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
 
 wasm_bindgen_test_configure!(run_in_browser);
@@ -108,4 +109,22 @@ fn the_js_api_passes_the_shared_checks() {
         failures.join("\n")
     );
     assert!(checks >= 30.0, "only {checks} checks ran");
+}
+
+/// A trap of the wasm instance (what a panic becomes) reaches the caller as an `Error` with
+/// code `"Panic"` and the panic message the hook kept, not as a bare `RuntimeError`.
+#[wasm_bindgen_test]
+fn a_trap_becomes_an_error_with_code_panic_and_the_message() {
+    let core = Object::new();
+    let trap = js_sys::Function::new_no_args("throw new WebAssembly.RuntimeError('unreachable')");
+    set(&core, "parseObj", trap.into());
+    let message = js_sys::Function::new_no_args("return 'panicked at src/x.rs:1:1: oops'");
+    set(&core, "takePanicMessage", message.into());
+    let api = create_api(&core.into());
+    let parse = js_sys::Function::from(Reflect::get(&api, &"parseObj".into()).unwrap());
+    let error = parse.call1(&JsValue::NULL, &"v 0 0 0".into()).unwrap_err();
+    let error: js_sys::Error = error.dyn_into().expect("an Error");
+    assert_eq!(Reflect::get(&error, &"code".into()).unwrap(), "Panic");
+    let text = String::from(error.message());
+    assert!(text.contains("oops") && text.contains("bug"), "{text}");
 }

@@ -33,6 +33,30 @@ const RP2 = [
 const BOWTIE_VERTICES = [...TET_VERTICES, -1, 0, 0, 0, -1, 0, 0, 0, -1];
 const BOWTIE = [...TET, 0, 4, 5, 0, 6, 4, 0, 5, 6, 4, 6, 5];
 
+// A UV sphere of radius 1: `rings` latitude bands, `segments` longitude steps; outward.
+function uvSphere(rings, segments) {
+    const vertices = [0, 0, 1];
+    for (let r = 1; r < rings; r++) {
+        const theta = (Math.PI * r) / rings;
+        for (let s = 0; s < segments; s++) {
+            const phi = (2 * Math.PI * s) / segments;
+            vertices.push(Math.sin(theta) * Math.cos(phi), Math.sin(theta) * Math.sin(phi), Math.cos(theta));
+        }
+    }
+    vertices.push(0, 0, -1);
+    const south = vertices.length / 3 - 1;
+    const at = (r, s) => 1 + (r - 1) * segments + (s % segments);
+    const faces = [];
+    for (let s = 0; s < segments; s++) {
+        faces.push(0, at(1, s), at(1, s + 1));
+        for (let r = 1; r < rings - 1; r++) {
+            faces.push(at(r, s), at(r + 1, s), at(r + 1, s + 1), at(r, s), at(r + 1, s + 1), at(r, s + 1));
+        }
+        faces.push(south, at(rings - 1, s + 1), at(rings - 1, s));
+    }
+    return { vertices, faces };
+}
+
 // Each input error, as { code, vertices, faces } for inspect (problems) and remesh (thrown).
 const BAD_INPUTS = [
     { code: 'Empty', vertices: [], faces: [] },
@@ -322,10 +346,26 @@ function remeshChecks(api, check) {
         const full = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.05);
         assert(out.report.outputVertices <= full.report.outputVertices, 'manifold phase has more vertices');
     });
-    check('remesh { maxVertices } bounds the output', () => {
-        const out = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.01, { maxVertices: 60 });
-        assert(out.report.outputVertices <= 60, `${out.report.outputVertices} vertices`);
-        assert(out.report.converged === false, 'converged under a cap that small');
+    check('remesh of a UV sphere: closed, genus 0, the sphere\'s size', () => {
+        const sphere = uvSphere(8, 16);
+        assert(api.inspect(sphere.vertices, sphere.faces).remeshable, 'test sphere not remeshable');
+        const out = api.remesh(sphere.vertices, sphere.faces, 0.05, { float64: true });
+        checkOutput(out, 'sphere');
+        assert(euler(out.vertices.length / 3, out.faces) === 2, 'Euler characteristic is not 2');
+        for (let i = 0; i < out.vertices.length; i += 3) {
+            const r = Math.hypot(out.vertices[i], out.vertices[i + 1], out.vertices[i + 2]);
+            assert(r <= 1 + 1e-9 && r > 0.85, `vertex at radius ${r}`);
+        }
+    });
+    check('remesh { maxVertices } bounds the output and reports no convergence', () => {
+        const sphere = uvSphere(8, 16);
+        const full = api.remesh(sphere.vertices, sphere.faces, 0.02);
+        assert(full.report.outputVertices >= 40, `the full run has only ${full.report.outputVertices} vertices`);
+        const cap = Math.floor(full.report.outputVertices / 2);
+        const out = api.remesh(sphere.vertices, sphere.faces, 0.02, { maxVertices: cap });
+        assert(out.report.samples <= cap && out.report.outputVertices <= cap,
+            `${out.report.samples} samples under a cap of ${cap}`);
+        assert(out.report.converged === false, `converged under a cap of ${cap}`);
     });
     for (const bad of BAD_INPUTS) {
         check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
