@@ -14,6 +14,7 @@ import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { join, extname, resolve } from 'node:path';
 import { promisify } from 'node:util';
+import { gzipSync } from 'node:zlib';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
@@ -65,6 +66,13 @@ test('the tarball holds the files package.json names, and only those', () => {
     assert.ok(shipped.includes('delaunay_remesh_bg.wasm') && shipped.includes('index.d.ts'));
     const expected = [...shipped, 'package.json'].sort();
     assert.deepEqual(files, expected);
+});
+
+test('the .wasm stays under 300 KB gzipped (the package size goal)', (t) => {
+    const wasm = readFileSync(join(pkgDir, 'delaunay_remesh_bg.wasm'));
+    const gzipped = gzipSync(wasm, { level: 9 }).length;
+    t.diagnostic(`wasm ${(wasm.length / 1024).toFixed(0)} KiB raw, ${(gzipped / 1024).toFixed(0)} KiB gzipped`);
+    assert.ok(gzipped < 300 * 1024, `${gzipped} bytes gzipped`);
 });
 
 test('a Node ES-module script imports the package and uses it', async (t) => {
