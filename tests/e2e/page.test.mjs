@@ -259,4 +259,14 @@ describe('the page', () => {
     await page.screenshot({ path: join(dir, 'page.png'), fullPage: true });
     assert.deepEqual(pageErrors, []);
   });
+
+  test('a model with more vertices than the page takes is refused', async () => {
+    // The default model (bunny, 1,839 vertices) over a lowered limit; then a small one is fine.
+    await page.goto(`${server.url}?maxInputVertices=1000&lambda=${COARSE}`);
+    assert.match(await settled(), /^error: bunny\.obj: too many vertices: 1,839 \(the page takes at most 1,000\)/);
+    assert.equal(await page.locator('#input-caption').textContent(), 'Input');
+    const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
+    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
+    assert.equal((await stats()).rows.vertices[0], 288);
+  });
 });

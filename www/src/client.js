@@ -32,9 +32,9 @@ export class RemeshClient {
     return this.current !== null;
   }
 
-  /** Parses and validates OBJ bytes; resolves to `{ vertices, faces, description }`. */
-  load(name, bytes) {
-    return this.send({ type: 'load', name, bytes }, [bytes]);
+  /** Parses and validates OBJ bytes; resolves to `{ vertices, faces, description, canRemesh }`. */
+  load(name, bytes, maxInputVertices) {
+    return this.send({ type: 'load', name, bytes, maxInputVertices }, [bytes]);
   }
 
   /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */

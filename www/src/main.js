@@ -19,6 +19,11 @@ const PHASES = ['manifold', 'topology', 'geometry'];
 const INPUT_ERRORS = new Set(['Empty', 'NonFiniteCoordinate', 'IndexOutOfRange', 'TooFewVertices', 'ZeroAreaFace',
   'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh']);
 
+// A browser tab holds a few million vertices comfortably; beyond that the page says so instead
+// of stalling (`?maxInputVertices=N` lowers the limit, e.g. for tests).
+const requested = new URLSearchParams(location.search);
+const MAX_INPUT_VERTICES = Number(requested.get('maxInputVertices')) || 2_000_000;
+
 const $ = (id) => document.getElementById(id);
 const ui = {
   status: $('status'), progress: $('progress'), error: $('error'), stats: $('stats'),
@@ -90,7 +95,7 @@ async function loadModel(name, bytes) {
   setRunning(true);
   let loaded;
   try {
-    loaded = await client.load(name, bytes);
+    loaded = await client.load(name, bytes, MAX_INPUT_VERTICES);
   } catch (error) {
     setRunning(false);
     if (error.code !== 'Cancelled') showError(`${name}: ${error.message}`);
@@ -260,7 +265,6 @@ wireControls();
 wireDrop();
 syncSliderFromLambda();
 refreshPanel();
-const requested = new URLSearchParams(location.search);
 if (requested.has('lambda')) {
   ui.lambda.value = requested.get('lambda');
   syncSliderFromLambda();

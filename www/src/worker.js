@@ -1,6 +1,6 @@
 // The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
 // Protocol (every message carries the `job` id it answers):
-//   in:  { type: 'load', job, name, bytes: ArrayBuffer }            parse + validate an OBJ
+//   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate an OBJ
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
 //   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
@@ -15,8 +15,6 @@ import { describeMesh, normalizeFaces } from './quality.js';
 import { validationProblem } from './validation.js';
 
 const PROGRESS_MS = 50;
-// A browser tab holds a few million vertices comfortably; beyond that, say so instead of stalling.
-const MAX_INPUT_VERTICES = 2_000_000;
 // Instantiate the wasm as soon as the worker starts, so the first job does not wait for it.
 const ready = init();
 ready.catch(() => {}); // reported to the first job that awaits it
@@ -40,12 +38,12 @@ self.onmessage = async ({ data }) => {
   }
 };
 
-function load({ job, bytes }) {
+function load({ job, bytes, maxInputVertices }) {
   const parsed = api.parseObj(new Uint8Array(bytes));
   const vertices = Float64Array.from(parsed.vertices);
-  if (vertices.length / 3 > MAX_INPUT_VERTICES) {
+  if (vertices.length / 3 > maxInputVertices) {
     const count = (vertices.length / 3).toLocaleString('en');
-    const message = `too many vertices: ${count} (the page takes at most ${MAX_INPUT_VERTICES.toLocaleString('en')})`;
+    const message = `too many vertices: ${count} (the page takes at most ${maxInputVertices.toLocaleString('en')})`;
     throw Object.assign(new Error(message), { code: 'TooManyVertices' });
   }
   const faces = normalizeFaces(parsed.faces);
