@@ -6,7 +6,7 @@ const OUTPUT = '#2f6fdb';
 export function drawHistogram(canvas, input, output, binWidth = 3) {
   const ctx = canvas.getContext('2d');
   const { width, height } = canvas;
-  const pad = { left: 34, right: 8, top: 8, bottom: 22 };
+  const pad = { left: 34, right: 16, top: 8, bottom: 22 };
   const w = width - pad.left - pad.right;
   const h = height - pad.top - pad.bottom;
   ctx.clearRect(0, 0, width, height);

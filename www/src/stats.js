@@ -55,7 +55,8 @@ function runLines(output, sameInput) {
   const total = report.phaseSeconds?.total ?? output.seconds;
   lines.push(`<p>λ = ${output.lambda}, time: ${fixed(total, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
   const converged = report.converged === true ? 'yes' : report.converged === false ? 'no' : '—';
-  const reason = report.stopReason ? ` (${escape(report.stopReason)}${leftBad(report.skipped)})` : '';
+  const stopped = report.stopReason && report.stopReason !== 'converged';
+  const reason = stopped ? ` (${escape(report.stopReason)}${leftBad(report.skipped)})` : '';
   lines.push(`<p>Converged: <span class="${converged}">${converged}</span>${reason}</p>`);
   const insertions = countsOf(report.insertions);
   if (insertions) lines.push(`<p>Insertions: ${insertions}</p>`);
