@@ -102,6 +102,19 @@ fn clip_cell_matches_brute_force_seed_21() {
                 assert!((p - site).length() <= fast.furthest_dist + 1e-12 * diag);
             }
             assert!(fast.triangles >= fast.components && fast.edges + 1 >= fast.vertices);
+            // Euler characteristic of a compact orientable surface: χ = 2c - 2g - b, g >= 0.
+            let twice_genus =
+                2 * fast.components as i64 - fast.boundary_cycles as i64 - fast.euler();
+            assert!(
+                twice_genus >= 0 && twice_genus % 2 == 0,
+                "{name} {i}: {fast:?}"
+            );
+            if fast.euler() == 1 && fast.components == 1 {
+                assert_eq!(
+                    fast.boundary_cycles, 1,
+                    "{name} {i}: a disk has one boundary"
+                );
+            }
         }
     }
 }
@@ -160,14 +173,22 @@ fn cell_cut_by_a_thin_tube_is_an_annulus() {
     ];
     let mut scratch = ClipScratch::default();
     let w = o.clip_cell(site, &neighbors, o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.components), (0, 1), "{w:?}");
+    assert_eq!(
+        (w.euler(), w.components, w.boundary_cycles),
+        (0, 1, 2),
+        "{w:?}"
+    );
     let brute = o.clip_cell_brute(site, &neighbors, &mut scratch);
     assert!(same(&w, &brute));
     // Tightened to one side of the tube the band becomes a disk.
     let mut one_side = neighbors.clone();
     one_side.push(DVec3::new(0.96, 0.0, 0.0));
     let w = o.clip_cell(site, &one_side, o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.components), (1, 1), "{w:?}");
+    assert_eq!(
+        (w.euler(), w.components, w.boundary_cycles),
+        (1, 1, 1),
+        "{w:?}"
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -180,12 +201,16 @@ fn unbounded_cells_with_few_neighbours() {
     // One neighbour: the closed northern hemisphere, a disk.
     let w = o.clip_cell(north, &[south], o.bounds(), &mut scratch);
     assert_eq!((w.euler(), w.components, w.empty), (1, 1, false), "{w:?}");
+    assert_eq!(w.boundary_cycles, 1);
     let ring = o.surface().positions.iter().filter(|p| p.z >= 0.0).count();
     assert_eq!(w.vertices, ring);
     assert!((w.furthest_dist - 2f64.sqrt()).abs() < 1e-12);
     // No neighbour: all of G (a sphere).
     let w = o.clip_cell(north, &[], o.bounds(), &mut scratch);
-    assert_eq!((w.euler(), w.triangles), (2, o.surface().triangles.len()));
+    assert_eq!(
+        (w.euler(), w.triangles, w.boundary_cycles),
+        (2, o.surface().triangles.len(), 0)
+    );
     assert_eq!(w.furthest.unwrap().0, south);
     // A cell that misses G.
     let w = o.clip_cell(
@@ -220,4 +245,73 @@ fn vertices_on_a_bisector_belong_to_both_cells() {
         (wq.euler(), wr.euler(), wq.components, wr.components),
         (1, 1, 1, 1)
     );
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn sites_on_faces_edges_and_vertices_with_bisectors_through_g() {
+    // Sites at exact points of the box surface (in a face, on a ridge, at a corner, at a grid
+    // vertex); neighbours one unit away along the axes put the bisectors exactly through
+    // vertices and edges of G.
+    let (p, t) = grid_cube(4);
+    let o = SurfaceOracle::new(surface(p, t));
+    let mut scratch = ClipScratch::default();
+    let axes = [
+        DVec3::X,
+        -DVec3::X,
+        DVec3::Y,
+        -DVec3::Y,
+        DVec3::Z,
+        -DVec3::Z,
+    ];
+    for site in [
+        DVec3::new(1.5, 1.0, 0.0),
+        DVec3::new(1.5, 1.5, 0.0),
+        DVec3::new(0.0, 1.5, 0.0),
+        DVec3::new(0.0, 2.0, 0.0),
+        DVec3::ZERO,
+        DVec3::new(2.0, 2.0, 4.0),
+        DVec3::new(4.0, 0.5, 3.5),
+    ] {
+        let neighbors: Vec<DVec3> = axes.iter().map(|&d| site + d).collect();
+        let cell_box = brute_cell_box(site, &neighbors, o.bounds()).unwrap();
+        let w = o.clip_cell(site, &neighbors, cell_box, &mut scratch);
+        let brute = o.clip_cell_brute(site, &neighbors, &mut scratch);
+        assert!(same(&w, &brute), "{site}: {w:?} vs {brute:?}");
+        assert_eq!((w.euler(), w.components), (1, 1), "{site}: {w:?}");
+        // Voronoi edges through edges of G here: the boundary count is only an upper bound.
+        assert!(w.boundary_cycles >= 1, "{site}: {w:?}");
+        // The counts include exactly the vertices of G in the closed cell.
+        let inner = o
+            .surface()
+            .positions
+            .iter()
+            .filter(|p| (**p - site).abs().max_element() <= 0.5)
+            .count();
+        assert_eq!(w.vertices, inner, "{site}");
+        // Each neighbour's cell (against the site) shares the vertices on the bisector.
+        for &n in &neighbors {
+            let mut theirs: Vec<DVec3> = axes.iter().map(|&d| n + d).collect();
+            theirs.retain(|&x| x != site);
+            theirs.push(site);
+            let v = o.clip_cell(n, &theirs, o.bounds(), &mut scratch);
+            let shared = o
+                .surface()
+                .positions
+                .iter()
+                .filter(|p| {
+                    (**p - site).abs().max_element() <= 0.5 && (**p - n).abs().max_element() <= 0.5
+                })
+                .count();
+            let union = o
+                .surface()
+                .positions
+                .iter()
+                .filter(|p| {
+                    (**p - site).abs().max_element() <= 0.5 || (**p - n).abs().max_element() <= 0.5
+                })
+                .count();
+            assert_eq!(w.vertices + v.vertices, union + shared, "{site} / {n}");
+        }
+    }
 }

@@ -7,8 +7,12 @@ pub mod mesh;
 pub mod bvh_build;
 pub mod bvh_queries;
 pub mod bvh_validation;
+mod cell_boundary;
 pub mod clip_cell;
 pub mod clip_facet;
+mod coplanar;
+pub mod halfspace;
+mod hit_kind;
 pub mod intersect;
 pub mod oracle;
 

@@ -84,7 +84,8 @@ pub struct CellClip {
     pub triangles: usize,
     /// Connected components of `W`.
     pub components: usize,
-    /// Boundary cycles of `W` (not computed yet: always 0).
+    /// Boundary cycles of `W` (closed curves of `G ∩ ∂V`), a diagnostic: exact for generic
+    /// positions, an upper bound where a Voronoi edge passes through an edge or vertex of G.
     pub boundary_cycles: usize,
 }
 
@@ -114,9 +115,11 @@ pub struct FacetClip {
 /// Reusable buffers for the clipping queries; `Default` and cheap to keep per thread.
 #[derive(Clone, Debug, Default)]
 pub struct ClipScratch {
-    pub(crate) planes: Vec<super::clip_cell::HalfSpace>,
-    pub(crate) cut_planes: Vec<super::clip_cell::HalfSpace>,
+    pub(crate) planes: Vec<super::halfspace::HalfSpace>,
+    pub(crate) cut_planes: Vec<super::halfspace::HalfSpace>,
     pub(crate) values: Vec<[f64; 3]>,
+    pub(crate) cut_index: Vec<usize>,
+    pub(crate) boundary: super::cell_boundary::BoundaryGraph,
     pub(crate) candidates: Vec<u32>,
     pub(crate) poly: Vec<DVec3>,
     pub(crate) poly_next: Vec<DVec3>,
