@@ -12,6 +12,7 @@
 //! `obj`, `quality`, the CLI and the wasm layer use only public APIs.
 #![warn(missing_docs)]
 
+mod api;
 pub mod delaunay;
 pub mod geom;
 pub mod obj;
@@ -19,6 +20,9 @@ pub mod quality;
 pub mod refine;
 pub mod restricted;
 pub mod surface;
+
+pub use api::{remesh, Error};
+pub use refine::{Params, Phase, Progress, Remeshed, Report};
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

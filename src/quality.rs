@@ -1,1 +1,227 @@
-//! (in progress)
+//! Figures of a triangle mesh: angles, radius-edge ratios, and topology (closed, manifold,
+//! oriented, components, Euler characteristic, genus).
+//!
+//! The radius-edge ratio `ρ(t) = R(t) / ℓ(t)` (circumradius over shortest edge) is the quality
+//! measure of Delaunay refinement (Dey–Li–Ray section 3); it relates to the smallest angle
+//! `θ_min` by `ρ = 1 / (2 sin θ_min)`, so `ρ ≤ 1 + 8λ = 1.16` (λ = 0.02) means
+//! `θ_min ≥ 25.5°`.
+
+use crate::geom::construct::{tri_angles, tri_circumradius};
+use crate::geom::DVec3;
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// Shape figures of a set of triangles.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Quality {
+    /// Number of triangles measured.
+    pub triangles: usize,
+    /// Smallest interior angle, degrees.
+    pub min_angle_deg: f64,
+    /// Largest interior angle, degrees.
+    pub max_angle_deg: f64,
+    /// Mean of the smallest angle of each triangle, degrees.
+    pub mean_min_angle_deg: f64,
+    /// Largest radius-edge ratio.
+    pub max_radius_edge: f64,
+    /// Largest `r(t) / h_q` over triangles and their vertices (GeomRecov (ii)); 0 when not
+    /// computed.
+    pub max_pole_ratio: f64,
+    /// Share of triangles whose smallest angle is below 30°.
+    pub below30_fraction: f64,
+}
+
+/// Topological figures of a triangle mesh.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Topology {
+    /// Vertices used by triangles.
+    pub vertices: usize,
+    /// Distinct undirected edges.
+    pub edges: usize,
+    /// Triangles.
+    pub triangles: usize,
+    /// Connected components (through shared edges and vertices).
+    pub components: usize,
+    /// `V - E + F`.
+    pub euler: i64,
+    /// `(2 · components - euler) / 2` (the total genus for a closed orientable surface).
+    pub genus: f64,
+    /// Every edge has exactly two triangles.
+    pub closed: bool,
+    /// No edge has more than two triangles and every vertex has a single fan of triangles.
+    pub manifold: bool,
+    /// Every edge with two triangles is traversed in opposite directions by them.
+    pub oriented: bool,
+}
+
+impl Topology {
+    /// True when both are closed oriented manifolds with equal components and Euler
+    /// characteristic (hence homeomorphic, by the classification of surfaces).
+    pub fn same_surface_as(&self, o: &Topology) -> bool {
+        self.closed
+            && self.manifold
+            && self.oriented
+            && o.closed
+            && o.manifold
+            && o.oriented
+            && self.components == o.components
+            && self.euler == o.euler
+    }
+}
+
+/// Angles and radius-edge ratios of `triangles`.
+pub fn quality(positions: &[DVec3], triangles: &[[u32; 3]]) -> Quality {
+    let mut q = Quality {
+        triangles: triangles.len(),
+        min_angle_deg: if triangles.is_empty() { 0.0 } else { 180.0 },
+        ..Quality::default()
+    };
+    let mut below = 0usize;
+    let mut sum_min = 0.0;
+    for t in triangles {
+        let [a, b, c] = t.map(|v| positions[v as usize]);
+        let angles = tri_angles(a, b, c).map(f64::to_degrees);
+        let (lo, hi) = angles
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        q.min_angle_deg = q.min_angle_deg.min(lo);
+        q.max_angle_deg = q.max_angle_deg.max(hi);
+        sum_min += lo;
+        if lo < 30.0 {
+            below += 1;
+        }
+        let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
+        let rho = tri_circumradius(a, b, c) / shortest;
+        q.max_radius_edge = q.max_radius_edge.max(if rho.is_finite() { rho } else { f64::MAX });
+    }
+    if !triangles.is_empty() {
+        q.below30_fraction = below as f64 / triangles.len() as f64;
+        q.mean_min_angle_deg = sum_min / triangles.len() as f64;
+    }
+    q
+}
+
+/// Topology of the triangle mesh on `vertex_count` vertices (unused vertices are not counted).
+pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
+    // Directed edge counts: (lo, hi) -> (forward uses, backward uses).
+    let mut edges: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(triangles.len() * 2);
+    let mut parent: Vec<u32> = (0..vertex_count as u32).collect();
+    let mut used = vec![false; vertex_count];
+    for t in triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            used[a as usize] = true;
+            let e = edges.entry((a.min(b), a.max(b))).or_insert((0, 0));
+            if a < b {
+                e.0 += 1;
+            } else {
+                e.1 += 1;
+            }
+            union(&mut parent, a, b);
+        }
+    }
+    let vertices = used.iter().filter(|&&u| u).count();
+    let components = (0..vertex_count as u32)
+        .filter(|&v| used[v as usize] && find(&mut parent, v) == v)
+        .count();
+    let closed = edges.values().all(|&(f, b)| f + b == 2);
+    let oriented = edges.values().all(|&(f, b)| f + b != 2 || (f == 1 && b == 1));
+    let manifold = edges.values().all(|&(f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
+    let euler = vertices as i64 - edges.len() as i64 + triangles.len() as i64;
+    Topology {
+        vertices,
+        edges: edges.len(),
+        triangles: triangles.len(),
+        components,
+        euler,
+        genus: (2 * components as i64 - euler) as f64 / 2.0,
+        closed,
+        manifold,
+        oriented,
+    }
+}
+
+/// True when the triangles around every vertex are connected through shared edges (one fan).
+fn single_fans(vertex_count: usize, triangles: &[[u32; 3]]) -> bool {
+    let mut around: Vec<Vec<u32>> = vec![Vec::new(); vertex_count];
+    for (i, t) in triangles.iter().enumerate() {
+        for &v in t {
+            around[v as usize].push(i as u32);
+        }
+    }
+    around.iter().enumerate().all(|(v, ts)| {
+        if ts.len() <= 1 {
+            return true;
+        }
+        // Union the triangles around v that share an edge through v.
+        let others = |t: u32| {
+            let tri = triangles[t as usize];
+            tri.iter().copied().filter(|&x| x != v as u32).collect::<Vec<_>>()
+        };
+        let mut parent: Vec<u32> = (0..ts.len() as u32).collect();
+        for i in 0..ts.len() {
+            let oi = others(ts[i]);
+            for j in i + 1..ts.len() {
+                if others(ts[j]).iter().any(|x| oi.contains(x)) {
+                    union(&mut parent, i as u32, j as u32);
+                }
+            }
+        }
+        let root = find(&mut parent, 0);
+        (1..ts.len() as u32).all(|i| find(&mut parent, i) == root)
+    })
+}
+
+fn find(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        parent[x as usize] = parent[parent[x as usize] as usize];
+        x = parent[x as usize];
+    }
+    x
+}
+
+fn union(parent: &mut [u32], a: u32, b: u32) {
+    let (ra, rb) = (find(parent, a), find(parent, b));
+    if ra != rb {
+        parent[ra.max(rb) as usize] = ra.min(rb);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tetrahedron() -> (Vec<DVec3>, Vec<[u32; 3]>) {
+        let p = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z];
+        (p, vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    }
+
+    #[test]
+    fn closed_tetrahedron_is_a_sphere() {
+        let (p, t) = tetrahedron();
+        let topo = topology(p.len(), &t);
+        assert!(topo.closed && topo.manifold && topo.oriented);
+        assert_eq!((topo.components, topo.euler, topo.genus), (1, 2, 0.0));
+        assert!(topo.same_surface_as(&topo));
+        let q = quality(&p, &t);
+        assert!((q.min_angle_deg - 45.0).abs() < 1e-9 && (q.max_angle_deg - 90.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn open_flipped_and_pinched_are_detected() {
+        let (p, mut t) = tetrahedron();
+        t.pop();
+        assert!(!topology(p.len(), &t).closed);
+        let (p, mut t) = tetrahedron();
+        t[0] = [0, 1, 2];
+        assert!(!topology(p.len(), &t).oriented);
+        // Two tetrahedra sharing only vertex 0: closed, but vertex 0 has two fans.
+        let (mut p, mut t) = tetrahedron();
+        p.extend([-DVec3::X, -DVec3::Y, -DVec3::Z]);
+        t.extend([[0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);
+        let topo = topology(p.len(), &t);
+        assert!(topo.closed && !topo.manifold);
+    }
+}

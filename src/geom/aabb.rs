@@ -41,6 +41,15 @@ impl Aabb {
         }
     }
 
+    /// The common part of both boxes (possibly empty).
+    #[inline]
+    pub fn intersection(self, o: Aabb) -> Aabb {
+        Aabb {
+            min: self.min.max(o.min),
+            max: self.max.min(o.max),
+        }
+    }
+
     /// True when the box contains no point.
     #[inline]
     pub fn is_empty(&self) -> bool {

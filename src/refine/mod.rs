@@ -1,1 +1,137 @@
-//! (in progress)
+//! Delaunay refinement of a polygonal surface: MfldRecov, TopoRecov and GeomRecov of Dey, Li
+//! and Ray, *Polygonal Surface Remeshing with Delaunay Refinement* (IMR 2005), sections 2–3.
+//!
+//! # Algorithm
+//! A sample Q of points on G grows by insertion into `Del Q` ([`crate::delaunay`]). After each
+//! insertion only the changed places are re-examined ([`queues`]): the facets of the new
+//! tetrahedra get their duals intersected with G ([`crate::restricted::duals`]), and the new
+//! sample and the samples on the cavity boundary are queued for the tests, which run highest
+//! class first — VEdge, Disk ([`topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
+//! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). The output T is the set of
+//! restricted triangles ([`output`]).
+//!
+//! # Quality guarantees
+//! When the run converges (`report.converged`): T is the restricted Delaunay triangulation of Q,
+//! every triangle's dual Voronoi edge meets G exactly once, every triangle has radius-edge
+//! ratio at most `1 + 8λ` and `r(t) ≤ 12λ h_q` at each of its vertices, and (Theorem 1 of the
+//! paper, via the topological ball property) T is homeomorphic to G. The report says whether
+//! the output's components and Euler characteristic match the input's.
+//!
+//! # General limitations
+//! The paper proves termination only when G is `(δ, μ)`-flat with respect to a smooth surface
+//! (section 6). Real models have creases and corners; there refinement may go on forever, so
+//! every run is bounded: by `Params::max_vertices`, and by a size floor below which a bad element
+//! is left as it is. A run that hits a bound is *not an error*: it returns its mesh with
+//! `converged: false` and says which test kept failing and where.
+//!
+//! # Stability
+//! All Delaunay decisions use exact predicates with symbolic perturbation; the same input and
+//! parameters give the same output on every platform.
+
+pub mod clock;
+pub mod driver;
+pub mod geometry;
+pub mod initial;
+pub mod output;
+pub mod params;
+pub mod queues;
+pub mod report;
+pub mod state;
+pub mod topology;
+pub mod verify;
+
+pub use params::{ParamError, Params, Phase};
+pub use report::Report;
+
+use crate::geom::DVec3;
+use crate::quality::{quality, topology};
+use crate::restricted::poles::PoleScratch;
+use crate::surface::SurfaceOracle;
+use serde::Serialize;
+
+/// Progress of a run, passed to the caller's callback.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Progress {
+    /// The phase running.
+    pub phase: Phase,
+    /// Samples so far.
+    pub vertices: usize,
+    /// Refinement insertions so far (not counting the initial sample).
+    pub inserted: usize,
+}
+
+/// The output mesh T and the report.
+#[derive(Clone, Debug)]
+pub struct Remeshed {
+    /// Output vertices (all on G).
+    pub positions: Vec<DVec3>,
+    /// Output triangles, oriented like G (outward).
+    pub triangles: Vec<[u32; 3]>,
+    /// What happened.
+    pub report: Report,
+}
+
+/// Remeshes the validated surface in `oracle` (see the module docs). `on_progress` is called
+/// regularly; returning `false` stops the run, which then returns what it has with
+/// `converged: false`.
+pub fn remesh_surface(
+    oracle: &SurfaceOracle,
+    params: &Params,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Remeshed, ParamError> {
+    params.validate()?;
+    let start = clock::now();
+    let surface = oracle.surface();
+    let mut report = Report {
+        lambda: params.lambda,
+        input_vertices: surface.positions.len(),
+        input_triangles: surface.triangles.len(),
+        ..Report::default()
+    };
+    let r = driver::run(oracle, params, on_progress, &mut report);
+    let out_start = clock::now();
+    let (positions, triangles, samples) = output::extract(&r);
+    report.samples = r.dt.num_vertices();
+    report.output_vertices = positions.len();
+    report.output_triangles = triangles.len();
+    report.insertions = r.insertions.clone();
+    report.skipped = r.skipped.clone();
+    report.quality = quality(&positions, &triangles);
+    if report.last_phase == Phase::Geometry.name() {
+        report.quality.max_pole_ratio = max_pole_ratio(r, &positions, &triangles, &samples);
+    }
+    report.topology.input = topology(surface.positions.len(), &surface.triangles);
+    report.topology.output = topology(positions.len(), &triangles);
+    report.topology.preserved = report
+        .topology
+        .output
+        .same_surface_as(&report.topology.input);
+    report.phase_seconds.output = clock::now() - out_start;
+    report.phase_seconds.total = clock::now() - start;
+    Ok(Remeshed {
+        positions,
+        triangles,
+        report,
+    })
+}
+
+/// `max r(t) / h_q` over output triangles and their vertices.
+fn max_pole_ratio(
+    mut r: state::Refiner,
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    samples: &[u32],
+) -> f64 {
+    let mut scratch = PoleScratch::default();
+    let mut worst = 0.0f64;
+    for t in triangles {
+        let [a, b, c] = t.map(|v| positions[v as usize]);
+        let radius = crate::geom::construct::tri_circumradius(a, b, c);
+        for &v in t {
+            let h = geometry::pole_distance(&mut r, samples[v as usize], &mut scratch);
+            worst = worst.max(radius / h);
+        }
+    }
+    worst
+}

@@ -1,0 +1,189 @@
+//! The driver: MfldRecov, then TopoRecov, then GeomRecov, each a loop that pops the most urgent
+//! sample from the queues, runs its test and inserts what the test asks for — bounded by the
+//! vertex budget, the size floor and the caller's progress callback.
+
+use super::geometry::{geometry, Criterion};
+use super::initial::initial_sample;
+use super::params::{Params, Phase};
+use super::queues::Test;
+use super::report::Report;
+use super::state::{Outcome, Refiner, Refusal};
+use super::topology::{disk, fcycle, vcell, vedge};
+use super::{clock, Progress};
+use crate::restricted::poles::PoleScratch;
+use crate::surface::SurfaceOracle;
+
+/// How a phase loop ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum End {
+    /// All active queues are empty.
+    Done,
+    /// The vertex budget is exhausted.
+    Budget,
+    /// The progress callback asked to stop.
+    Cancelled,
+}
+
+/// Runs the algorithm on `oracle`'s surface; fills `report` (insertions, skips, phase times,
+/// stop reason) and returns the final state.
+pub fn run<'a>(
+    oracle: &'a SurfaceOracle,
+    params: &Params,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    report: &mut Report,
+) -> Refiner<'a> {
+    let diag = oracle.surface().bbox.diagonal();
+    let mut r = Refiner::new(oracle, params.size_floor * diag);
+    let surface = oracle.surface();
+    let mut vertex_triangle = vec![0u32; surface.positions.len()];
+    for (t, tri) in surface.triangles.iter().enumerate() {
+        for &v in tri {
+            vertex_triangle[v as usize] = t as u32;
+        }
+    }
+    for v in initial_sample(surface) {
+        if r.insert(surface.positions[v as usize], vertex_triangle[v as usize], None).is_ok() {
+            r.insertions.initial += 1;
+        }
+    }
+    let mut end = End::Done;
+    let mut last = Phase::Manifold;
+    let mut inserted = 0usize;
+    for (phase, active) in [(Phase::Manifold, 2), (Phase::Topology, 4), (Phase::Geometry, 5)] {
+        if phase > params.stop_after {
+            break;
+        }
+        last = phase;
+        let start = clock::now();
+        end = phase_loop(&mut r, params, phase, active, on_progress, &mut inserted);
+        let secs = clock::now() - start;
+        match phase {
+            Phase::Manifold => report.phase_seconds.manifold = secs,
+            Phase::Topology => report.phase_seconds.topology = secs,
+            Phase::Geometry => report.phase_seconds.geometry = secs,
+        }
+        if end != End::Done {
+            break;
+        }
+    }
+    report.last_phase = last.name().into();
+    summarize_left_bad(&mut r);
+    let skipped = r.skipped.left_bad;
+    (report.converged, report.stop_reason) = match end {
+        End::Budget => (false, "max vertices reached".into()),
+        End::Cancelled => (false, "cancelled".into()),
+        End::Done if skipped > 0 => (false, "bad elements left (see skipped)".into()),
+        End::Done if last < Phase::Geometry => (true, format!("stopped after {}", last.name())),
+        End::Done => (true, "converged".into()),
+    };
+    r
+}
+
+fn phase_loop(
+    r: &mut Refiner,
+    params: &Params,
+    phase: Phase,
+    active: usize,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    inserted: &mut usize,
+) -> End {
+    let mut facets = Vec::new();
+    let mut link = Vec::new();
+    let mut poles = PoleScratch::default();
+    if !on_progress(&progress(r, phase, *inserted)) {
+        return End::Cancelled;
+    }
+    while let Some((test, q)) = r.queues.pop(active) {
+        let (outcome, criterion) = match test {
+            Test::VEdge => (vedge(r, q, &mut facets), None),
+            Test::Disk => (disk(r, q, &mut facets, &mut link), None),
+            Test::FCycle => (fcycle(r, q), None),
+            Test::VCell => (vcell(r, q), None),
+            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles),
+        };
+        let (point, triangle, size) = match outcome {
+            Outcome::Pass => continue,
+            Outcome::NoPoint => {
+                r.skipped.no_point += 1;
+                note_skip(r, q, test);
+                continue;
+            }
+            Outcome::Insert {
+                point,
+                triangle,
+                size,
+            } => (point, triangle, size),
+        };
+        if r.dt.num_vertices() >= params.max_vertices {
+            // Put the sample back so the state still says what was left to do.
+            r.queues.push_all(q);
+            return End::Budget;
+        }
+        let result = if size < r.floor {
+            Err(Refusal::BelowFloor)
+        } else {
+            r.insert(point, triangle, Some(q))
+        };
+        match result {
+            Ok(_) => {
+                count(r, test, criterion);
+                *inserted += 1;
+                if *inserted % 64 == 0 && !on_progress(&progress(r, phase, *inserted)) {
+                    return End::Cancelled;
+                }
+            }
+            Err(Refusal::BelowFloor) => {
+                r.skipped.below_size_floor += 1;
+                note_skip(r, q, test);
+            }
+            Err(Refusal::TooClose) => {
+                r.skipped.too_close += 1;
+                note_skip(r, q, test);
+            }
+        }
+    }
+    End::Done
+}
+
+fn progress(r: &Refiner, phase: Phase, inserted: usize) -> Progress {
+    Progress {
+        phase,
+        vertices: r.dt.num_vertices(),
+        inserted,
+    }
+}
+
+fn count(r: &mut Refiner, test: Test, criterion: Option<Criterion>) {
+    let ins = &mut r.insertions;
+    match test {
+        Test::VEdge => ins.vedge += 1,
+        Test::Disk => ins.disk += 1,
+        Test::FCycle => ins.fcycle += 1,
+        Test::VCell => ins.vcell += 1,
+        Test::Geometry => {
+            if let Some(c) = criterion {
+                c.count(ins)
+            }
+        }
+    }
+}
+
+fn note_skip(r: &mut Refiner, q: crate::delaunay::VertexId, test: Test) {
+    r.left_bad[q as usize] = Some(test);
+}
+
+fn summarize_left_bad(r: &mut Refiner) {
+    let mut by: Vec<(String, usize)> = Vec::new();
+    for (v, t) in r.left_bad.iter().enumerate() {
+        let Some(t) = t else { continue };
+        r.skipped.left_bad += 1;
+        if r.skipped.example.is_none() {
+            r.skipped.example = Some(r.dt.position(v as u32).to_array());
+        }
+        match by.iter_mut().find(|(n, _)| n == t.name()) {
+            Some((_, k)) => *k += 1,
+            None => by.push((t.name().into(), 1)),
+        }
+    }
+    r.skipped.left_bad_by_test = by;
+}

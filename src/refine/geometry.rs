@@ -1,0 +1,86 @@
+//! The geometry tests of GeomRecov (Dey–Li–Ray section 3), at one sample `q`: for every
+//! restricted triangle `t` of the umbrella `Δt_q`, with circumradius `r(t)` and shortest edge
+//! `ℓ(t)`, insert `c = dual(t) ∩ G` when
+//!
+//! 1. `ρ(t) = r(t) / ℓ(t) > 1 + 8λ` (radius-edge ratio, step 3(i)), or
+//! 2. `r(t) / h_q > 12λ` with `h_q` the distance to the nearer pole (step 3(ii)), or
+//! 3. `r(t)` exceeds the optional absolute cap.
+//!
+//! Topology is restored before the next geometry test runs: the queues of the topology tests
+//! have priority (see `refine::queues`).
+
+use super::params::Params;
+use super::report::Insertions;
+use super::state::{Outcome, Refiner};
+use crate::delaunay::VertexId;
+use crate::geom::construct::tri_circumradius;
+use crate::restricted::poles::{poles, PoleScratch};
+use crate::restricted::umbrella::umbrella;
+use crate::restricted::DualHit;
+
+/// Which geometry criterion fired.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Criterion {
+    /// Radius-edge ratio.
+    RadiusEdge,
+    /// Circumradius over pole distance.
+    PoleRatio,
+    /// Absolute size cap.
+    MaxRadius,
+}
+
+impl Criterion {
+    /// Counts an insertion for this criterion.
+    pub fn count(self, ins: &mut Insertions) {
+        match self {
+            Criterion::RadiusEdge => ins.radius_edge += 1,
+            Criterion::PoleRatio => ins.pole_ratio += 1,
+            Criterion::MaxRadius => ins.max_radius += 1,
+        }
+    }
+}
+
+/// `h_q`, cached until the cell of `q` changes.
+pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) -> f64 {
+    let cached = r.pole_h[q as usize];
+    if !cached.is_nan() {
+        return cached;
+    }
+    let h = poles(&r.dt, r.oracle, q, r.normal(q), scratch).h();
+    r.pole_h[q as usize] = h;
+    h
+}
+
+/// The GeomRecov test at `q`.
+pub fn geometry(
+    r: &mut Refiner,
+    params: &Params,
+    q: VertexId,
+    facets: &mut Vec<DualHit>,
+    scratch: &mut PoleScratch,
+) -> (Outcome, Option<Criterion>) {
+    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    let mut h = None;
+    for f in facets.iter() {
+        let [a, b, c] = f.vertices.map(|v| r.position(v));
+        let radius = tri_circumradius(a, b, c);
+        let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
+        let fired = if radius > params.radius_edge_bound() * shortest {
+            Some(Criterion::RadiusEdge)
+        } else if params.max_radius.is_some_and(|m| radius > m) {
+            Some(Criterion::MaxRadius)
+        } else {
+            let hq = *h.get_or_insert_with(|| pole_distance(r, q, scratch));
+            (radius > params.pole_ratio_bound() * hq).then_some(Criterion::PoleRatio)
+        };
+        if let Some(c) = fired {
+            let out = Outcome::Insert {
+                point: f.point,
+                triangle: f.triangle,
+                size: radius,
+            };
+            return (out, Some(c));
+        }
+    }
+    (Outcome::Pass, None)
+}

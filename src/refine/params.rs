@@ -1,0 +1,148 @@
+//! Parameters of a remeshing run, with their defaults and validation.
+
+use serde::{Deserialize, Serialize};
+
+/// The phases of the algorithm, in the order they run (Dey–Li–Ray sections 2.1, 2.2 and 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Phase {
+    /// MfldRecov: VEdge and Disk; the output is a 2-manifold.
+    Manifold,
+    /// TopoRecov: VEdge, Disk, FCycle, VCell; the output is homeomorphic to G.
+    Topology,
+    /// GeomRecov: the radius-edge and pole-ratio criteria, topology restored after each insertion.
+    Geometry,
+}
+
+impl Phase {
+    /// The lower-case name used by the CLI and JavaScript (`"manifold"`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Manifold => "manifold",
+            Phase::Topology => "topology",
+            Phase::Geometry => "geometry",
+        }
+    }
+
+    /// Parses [`Phase::name`].
+    pub fn from_name(s: &str) -> Option<Phase> {
+        match s {
+            "manifold" => Some(Phase::Manifold),
+            "topology" => Some(Phase::Topology),
+            "geometry" => Some(Phase::Geometry),
+            _ => None,
+        }
+    }
+}
+
+/// What a run may do. `Params::default()` is the paper's setting (`λ = 0.02`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct Params {
+    /// The density parameter λ: triangles end with radius-edge ratio at most `1 + 8λ` and
+    /// circumradius at most `12λ h_q`. Accepted range `[0.001, 1]`; default `0.02` (the paper's).
+    pub lambda: f64,
+    /// Hard bound on the number of samples; the run stops (not converged) when reached.
+    /// Default 1,000,000; at least 8.
+    pub max_vertices: usize,
+    /// Optional absolute cap on the circumradius of output triangles (a uniform size bound on top
+    /// of the graded one).
+    pub max_radius: Option<f64>,
+    /// Stop after this phase (the paper's intermediate meshes). Default: geometry (all).
+    pub stop_after: Phase,
+    /// Weld exactly coincident input vertices before validation. Default true.
+    pub weld: bool,
+    /// Size floor, as a fraction of G's bounding-box diagonal: a bad element smaller than this
+    /// (a refinement point this close to its sample, or a triangle of smaller circumradius) is left
+    /// as it is and the run reports that it did not converge. Default `1e-4`; range `(0, 0.1]`.
+    pub size_floor: f64,
+}
+
+impl Default for Params {
+    fn default() -> Params {
+        Params {
+            lambda: 0.02,
+            max_vertices: 1_000_000,
+            max_radius: None,
+            stop_after: Phase::Geometry,
+            weld: true,
+            size_floor: 1e-4,
+        }
+    }
+}
+
+/// A parameter outside its accepted range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"` or
+    /// `"InvalidSizeFloor"`.
+    pub code: &'static str,
+    /// What is wrong, naming the value.
+    pub message: String,
+}
+
+impl Params {
+    /// Checks every field against its documented range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let err = |code, message: String| Err(ParamError { code, message });
+        if !(self.lambda.is_finite() && (0.001..=1.0).contains(&self.lambda)) {
+            return err(
+                "InvalidLambda",
+                format!("lambda must be a number in [0.001, 1], got {}", self.lambda),
+            );
+        }
+        if self.max_vertices < 8 || self.max_vertices > 50_000_000 {
+            return err(
+                "InvalidMaxVertices",
+                format!(
+                    "maxVertices must be between 8 and 50000000, got {}",
+                    self.max_vertices
+                ),
+            );
+        }
+        if let Some(r) = self.max_radius {
+            if !(r.is_finite() && r > 0.0) {
+                return err(
+                    "InvalidMaxRadius",
+                    format!("maxRadius must be a positive number, got {r}"),
+                );
+            }
+        }
+        if !(self.size_floor.is_finite() && self.size_floor > 0.0 && self.size_floor <= 0.1) {
+            return err(
+                "InvalidSizeFloor",
+                format!("sizeFloor must be in (0, 0.1], got {}", self.size_floor),
+            );
+        }
+        Ok(())
+    }
+
+    /// The radius-edge bound `1 + 8λ` (GeomRecov step 3(i)).
+    pub fn radius_edge_bound(&self) -> f64 {
+        1.0 + 8.0 * self.lambda
+    }
+
+    /// The pole-ratio bound `12λ` on `r(t) / h_q` (GeomRecov step 3(ii)).
+    pub fn pole_ratio_bound(&self) -> f64 {
+        12.0 * self.lambda
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges() {
+        assert!(Params::default().validate().is_ok());
+        let bad = |p: Params| p.validate().unwrap_err().code;
+        for l in [0.0, -1.0, f64::NAN, 2.0, f64::INFINITY] {
+            assert_eq!(bad(Params { lambda: l, ..Params::default() }), "InvalidLambda");
+        }
+        assert_eq!(bad(Params { max_vertices: 3, ..Params::default() }), "InvalidMaxVertices");
+        assert_eq!(bad(Params { max_radius: Some(0.0), ..Params::default() }), "InvalidMaxRadius");
+        assert_eq!(bad(Params { size_floor: 0.0, ..Params::default() }), "InvalidSizeFloor");
+        assert!((Params::default().radius_edge_bound() - 1.16).abs() < 1e-12);
+        assert_eq!(Phase::from_name("topology"), Some(Phase::Topology));
+    }
+}

@@ -1,0 +1,119 @@
+//! The report of a run: what was inserted and why, how long each phase took, whether the
+//! refinement converged, and the quality and topology of the output.
+//!
+//! Field names are serialised in camelCase; they are part of the CLI's `--json` output and of
+//! the JavaScript API and stay stable.
+
+use crate::quality::{Quality, Topology};
+use serde::Serialize;
+
+/// Insertions per test of the paper.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Insertions {
+    /// Initial samples (farthest-point sampling of G's vertices per component).
+    pub initial: usize,
+    /// VEdge: a Voronoi edge met G tangentially or at least twice.
+    pub vedge: usize,
+    /// Disk: an umbrella was not a topological disk.
+    pub disk: usize,
+    /// FCycle: a Voronoi facet met G in a closed cycle.
+    pub fcycle: usize,
+    /// VCell: `#v - #e + #g != 1` for `G ∩ V_q`.
+    pub vcell: usize,
+    /// GeomRecov (i): radius-edge ratio above `1 + 8λ`.
+    pub radius_edge: usize,
+    /// GeomRecov (ii): `r(t) / h_q` above `12λ`.
+    pub pole_ratio: usize,
+    /// The optional absolute size cap.
+    pub max_radius: usize,
+}
+
+/// Bad elements that were left as they are.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Skipped {
+    /// The element was below the size floor.
+    pub below_size_floor: usize,
+    /// The point to insert coincided (within a tiny tolerance) with an existing sample.
+    pub too_close: usize,
+    /// The test had no point to insert (an empty intersection where one was expected).
+    pub no_point: usize,
+    /// Samples at which a test still fails at the end (their element was left bad and their
+    /// cell did not change since).
+    pub left_bad: usize,
+    /// Those samples per test, by the paper's test name.
+    pub left_bad_by_test: Vec<(String, usize)>,
+    /// Where: the position of one such sample.
+    pub example: Option<[f64; 3]>,
+}
+
+/// Seconds spent per phase.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PhaseSeconds {
+    /// Validation of the input and building the surface index.
+    pub setup: f64,
+    /// MfldRecov.
+    pub manifold: f64,
+    /// TopoRecov.
+    pub topology: f64,
+    /// GeomRecov.
+    pub geometry: f64,
+    /// Extracting and measuring the output.
+    pub output: f64,
+    /// Everything.
+    pub total: f64,
+}
+
+/// Input and output topology side by side.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct TopologyReport {
+    /// The input surface G.
+    pub input: Topology,
+    /// The output T.
+    pub output: Topology,
+    /// Output is a closed, oriented 2-manifold with the input's components and Euler
+    /// characteristic.
+    pub preserved: bool,
+}
+
+/// Everything a run reports.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Report {
+    /// λ used.
+    pub lambda: f64,
+    /// Input vertices after welding.
+    pub input_vertices: usize,
+    /// Input triangles after triangulating polygons.
+    pub input_triangles: usize,
+    /// Exactly coincident input vertices that were welded.
+    pub welded_vertices: usize,
+    /// Input components that were re-oriented.
+    pub reoriented_components: usize,
+    /// Samples in the Delaunay tetrahedralization at the end.
+    pub samples: usize,
+    /// Output vertices.
+    pub output_vertices: usize,
+    /// Output triangles.
+    pub output_triangles: usize,
+    /// Insertions per test.
+    pub insertions: Insertions,
+    /// Elements left bad.
+    pub skipped: Skipped,
+    /// Seconds per phase.
+    pub phase_seconds: PhaseSeconds,
+    /// The last phase that ran ("manifold", "topology", "geometry").
+    pub last_phase: String,
+    /// True when every test of every phase that ran passes on the output.
+    pub converged: bool,
+    /// Why the run ended: "converged", "stopped after <phase>", "max vertices reached",
+    /// "cancelled", or "bad elements left (see skipped)".
+    pub stop_reason: String,
+    /// Quality of the output triangles.
+    pub quality: Quality,
+    /// Topology of input and output.
+    pub topology: TopologyReport,
+}

@@ -1,0 +1,233 @@
+//! The refinement state: the tetrahedralization of the sample Q, the dual table, the queues, and
+//! the one operation that changes them — inserting a point of G.
+
+use super::queues::{Queues, Test};
+use super::report::{Insertions, Skipped};
+use crate::delaunay::{Delaunay, Insertion, InsertError, TetId, VertexId, INFINITE};
+use crate::geom::{Aabb, DVec3};
+use crate::restricted::DualTable;
+use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
+
+/// What a test asks for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// The test passes at this sample.
+    Pass,
+    /// Insert `point` (on G, in `triangle`); `size` is the size of the bad element (the distance
+    /// of the point from the sample, or the circumradius of the bad triangle), compared with the
+    /// size floor.
+    Insert {
+        /// The point of G to insert.
+        point: DVec3,
+        /// A triangle of G containing it.
+        triangle: u32,
+        /// Size of the bad element.
+        size: f64,
+    },
+    /// The test fails but found no point to insert.
+    NoPoint,
+}
+
+/// Why an insertion did not happen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Refusal {
+    /// The element is below the size floor.
+    BelowFloor,
+    /// The point coincides with an existing sample.
+    TooClose,
+}
+
+/// Everything the refinement works on.
+pub struct Refiner<'a> {
+    /// The input surface and its queries.
+    pub oracle: &'a SurfaceOracle,
+    /// `Del Q`.
+    pub dt: Delaunay,
+    /// Dual intersections of every facet.
+    pub duals: DualTable,
+    /// Samples whose cells changed, per test.
+    pub queues: Queues,
+    /// A triangle of G containing each sample, by vertex id (index 0, the infinite vertex, unused).
+    pub sample_triangle: Vec<u32>,
+    /// Cached `G ∩ V_q` per sample; `None` once the cell changed.
+    pub cells: Vec<Option<CellClip>>,
+    /// Cached pole distance `h_q` per sample; NaN once the cell changed.
+    pub pole_h: Vec<f64>,
+    /// Insertions per test.
+    pub insertions: Insertions,
+    /// Elements left bad.
+    pub skipped: Skipped,
+    /// Per sample, the test that was left failing there (cleared when its cell changes).
+    pub left_bad: Vec<Option<Test>>,
+    /// Elements smaller than this are left bad.
+    pub floor: f64,
+    /// Points closer than this to a sample are not inserted.
+    pub close: f64,
+    insertion: Insertion,
+    clip_scratch: ClipScratch,
+    /// Scratch: tetrahedra.
+    pub tets: Vec<TetId>,
+    /// Scratch: vertices.
+    pub verts: Vec<VertexId>,
+    /// Scratch: points.
+    pub points: Vec<DVec3>,
+}
+
+impl<'a> Refiner<'a> {
+    /// An empty sample on `oracle`'s surface with the given size floor (absolute).
+    pub fn new(oracle: &'a SurfaceOracle, floor: f64) -> Refiner<'a> {
+        let diag = oracle.surface().bbox.diagonal().max(f64::MIN_POSITIVE);
+        Refiner {
+            oracle,
+            dt: Delaunay::new(),
+            duals: DualTable::new(),
+            queues: Queues::default(),
+            sample_triangle: vec![u32::MAX],
+            cells: vec![None],
+            pole_h: vec![f64::NAN],
+            insertions: Insertions::default(),
+            skipped: Skipped::default(),
+            left_bad: vec![None],
+            floor,
+            close: diag * 1e-9,
+            insertion: Insertion::default(),
+            clip_scratch: ClipScratch::default(),
+            tets: Vec::new(),
+            verts: Vec::new(),
+            points: Vec::new(),
+        }
+    }
+
+    /// Position of sample `v`.
+    #[inline]
+    pub fn position(&self, v: VertexId) -> DVec3 {
+        self.dt.position(v)
+    }
+
+    /// Unit normal of G at sample `v` (of the triangle it was sampled on).
+    pub fn normal(&self, v: VertexId) -> DVec3 {
+        self.oracle
+            .surface()
+            .triangle_normal(self.sample_triangle[v as usize] as usize)
+    }
+
+    /// Inserts `point` (in G's triangle `triangle`) near sample `near`, updating the dual table
+    /// and queueing every sample whose cell changed. Refuses points that coincide with a sample.
+    pub fn insert(&mut self, point: DVec3, triangle: u32, near: Option<VertexId>) -> Result<VertexId, Refusal> {
+        let hint = near.map(|v| self.dt.vertex_tet(v));
+        if self.dt.num_vertices() > 0 {
+            let nearest = self.dt.nearest_vertex(point, hint);
+            if (self.dt.position(nearest) - point).length() <= self.close {
+                return Err(Refusal::TooClose);
+            }
+        }
+        match self.dt.insert_into(point, hint, &mut self.insertion) {
+            Ok(()) => {}
+            Err(InsertError::Duplicate(_)) | Err(InsertError::NonFinite) => {
+                return Err(Refusal::TooClose)
+            }
+        }
+        let v = self.insertion.vertex;
+        self.duals.forget_removed(&self.insertion.removed);
+        self.duals.add_created(&self.dt, self.oracle, &self.insertion.created);
+        let need = v as usize + 1;
+        if self.sample_triangle.len() < need {
+            self.sample_triangle.resize(need, u32::MAX);
+            self.cells.resize(need, None);
+            self.pole_h.resize(need, f64::NAN);
+            self.left_bad.resize(need, None);
+        }
+        self.sample_triangle[v as usize] = triangle;
+        self.changed(v);
+        for k in 0..self.insertion.boundary.len() {
+            let b = self.insertion.boundary[k];
+            if b != INFINITE {
+                self.changed(b);
+            }
+        }
+        Ok(v)
+    }
+
+    fn changed(&mut self, v: VertexId) {
+        self.cells[v as usize] = None;
+        self.pole_h[v as usize] = f64::NAN;
+        self.left_bad[v as usize] = None;
+        self.queues.push_all(v);
+    }
+
+    /// `G ∩ V_q`, cached until the cell changes.
+    pub fn cell(&mut self, q: VertexId) -> CellClip {
+        if let Some(c) = &self.cells[q as usize] {
+            return c.clone();
+        }
+        let site = self.dt.position(q);
+        self.dt.vertex_neighbors(q, &mut self.verts);
+        self.points.clear();
+        self.points.extend(self.verts.iter().map(|&v| self.dt.position(v)));
+        let bounds = self.oracle.bounds();
+        let cell_box = self.vertex_cell_box(q, bounds);
+        let clip = self
+            .oracle
+            .clip_cell(site, &self.points, cell_box, &mut self.clip_scratch);
+        self.cells[q as usize] = Some(clip.clone());
+        clip
+    }
+
+    /// A box containing `V_q ∩ bounds`: the box of the cell's Voronoi vertices, or `bounds` for
+    /// an unbounded cell.
+    fn vertex_cell_box(&mut self, q: VertexId, bounds: Aabb) -> Aabb {
+        self.dt.incident_tets(q, &mut self.tets);
+        let mut b = Aabb::EMPTY.include(self.dt.position(q));
+        for &t in &self.tets {
+            if self.dt.is_infinite(t) {
+                return bounds;
+            }
+            let c = self.dt.circumcenter(t);
+            if !c.is_finite() {
+                return bounds;
+            }
+            b = b.include(c);
+        }
+        b.intersection(bounds)
+    }
+
+    /// `F ∩ G` for the Voronoi facet dual to the Delaunay edge `(q, p)`, whose ring of
+    /// tetrahedra starts at `t` (a tetrahedron containing both).
+    pub fn facet(&mut self, t: TetId, q: VertexId, p: VertexId) -> crate::surface::FacetClip {
+        let mut ring = std::mem::take(&mut self.tets);
+        self.dt.edge_ring(t, q, p, &mut ring);
+        let bounds = self.oracle.bounds();
+        let mut fbox = Aabb::EMPTY;
+        let mut unbounded = false;
+        self.points.clear();
+        for &r in &ring {
+            for v in self.dt.tet_vertices(r) {
+                if v == INFINITE {
+                    unbounded = true;
+                } else if v != q && v != p {
+                    let pos = self.dt.position(v);
+                    if !self.points.contains(&pos) {
+                        self.points.push(pos);
+                    }
+                }
+            }
+            if !self.dt.is_infinite(r) {
+                let c = self.dt.circumcenter(r);
+                if c.is_finite() {
+                    fbox = fbox.include(c);
+                } else {
+                    unbounded = true;
+                }
+            }
+        }
+        self.tets = ring;
+        let fbox = if unbounded {
+            bounds
+        } else {
+            fbox.intersection(bounds)
+        };
+        let (qp, pp) = (self.dt.position(q), self.dt.position(p));
+        self.oracle
+            .clip_facet(qp, pp, &self.points, fbox, &mut self.clip_scratch)
+    }
+}

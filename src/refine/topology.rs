@@ -1,0 +1,105 @@
+//! The topology tests of MfldRecov and TopoRecov (Dey–Li–Ray sections 2.1 and 2.2): VEdge,
+//! Disk, FCycle and VCell, each evaluated at one sample `q`.
+//!
+//! - **VEdge**: a Voronoi edge of `V_q` (the dual of a facet through `q`) meets G tangentially or
+//!   at two or more points: insert the intersection furthest from `q` (Lemma 9 bounds its
+//!   distance from below).
+//! - **Disk**: the umbrella `Δt_q` is not a topological disk: insert the point of `G ∩ V_q`
+//!   furthest from `q` (Lemmas 10, 11, 13).
+//! - **FCycle**: a Voronoi facet `F ⊂ V_q` meets G in a closed cycle: insert the point of the
+//!   cycle furthest from `q` (Lemma 12).
+//! - **VCell**: `#v - #e + #g ≠ 1` for `W = G ∩ V_q`: insert the point of W furthest from `q`
+//!   (Lemma 14).
+//!
+//! FCycle is only evaluated facet by facet when it can fail: a cycle of `F ∩ G` inside a facet
+//! of `V_q` is a whole boundary component of `W` that meets no Voronoi edge. When the clip of
+//! the cell reports that `W` is connected with a single boundary cycle, and Disk passed (so that
+//! cycle meets Voronoi edges: the umbrella is a non-empty disk), no facet can hold a cycle and
+//! the per-facet clipping is skipped. The order of the tests is unchanged.
+
+use super::state::{Outcome, Refiner};
+use crate::delaunay::{VertexId, INFINITE};
+use crate::restricted::umbrella::{is_disk, umbrella};
+use crate::restricted::DualHit;
+
+/// VEdge at `q`.
+pub fn vedge(r: &mut Refiner, q: VertexId, facets: &mut Vec<DualHit>) -> Outcome {
+    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    let site = r.position(q);
+    match facets.iter().find(|f| !f.is_simple()) {
+        Some(f) => Outcome::Insert {
+            point: f.point,
+            triangle: f.triangle,
+            size: (f.point - site).length(),
+        },
+        None => Outcome::Pass,
+    }
+}
+
+/// Disk at `q`.
+pub fn disk(
+    r: &mut Refiner,
+    q: VertexId,
+    facets: &mut Vec<DualHit>,
+    link: &mut Vec<(VertexId, VertexId)>,
+) -> Outcome {
+    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    if is_disk(q, facets, link) {
+        return Outcome::Pass;
+    }
+    furthest_of_cell(r, q)
+}
+
+/// FCycle at `q`.
+pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
+    let cell = r.cell(q);
+    if cell.empty || (cell.components == 1 && cell.boundary_cycles == 1) {
+        return Outcome::Pass;
+    }
+    // One tetrahedron per Delaunay edge (q, p).
+    let mut edges: Vec<(u32, VertexId)> = Vec::new();
+    r.dt.incident_tets(q, &mut r.tets);
+    for &t in &r.tets {
+        for p in r.dt.tet_vertices(t) {
+            if p != q && p != INFINITE && !edges.iter().any(|&(_, x)| x == p) {
+                edges.push((t, p));
+            }
+        }
+    }
+    let site = r.position(q);
+    for (t, p) in edges {
+        let clip = r.facet(t, q, p);
+        if clip.cycles > 0 {
+            return match clip.furthest_on_cycle.or(clip.furthest) {
+                Some((point, triangle)) => Outcome::Insert {
+                    point,
+                    triangle,
+                    size: (point - site).length(),
+                },
+                None => Outcome::NoPoint,
+            };
+        }
+    }
+    Outcome::Pass
+}
+
+/// VCell at `q`.
+pub fn vcell(r: &mut Refiner, q: VertexId) -> Outcome {
+    let cell = r.cell(q);
+    if cell.euler() == 1 {
+        return Outcome::Pass;
+    }
+    furthest_of_cell(r, q)
+}
+
+fn furthest_of_cell(r: &mut Refiner, q: VertexId) -> Outcome {
+    let cell = r.cell(q);
+    match cell.furthest {
+        Some((point, triangle)) => Outcome::Insert {
+            point,
+            triangle,
+            size: cell.furthest_dist,
+        },
+        None => Outcome::NoPoint,
+    }
+}
