@@ -2,7 +2,7 @@
 //! the JavaScript layer call.
 
 use crate::refine::{self, clock, Params, Progress, Remeshed};
-use crate::surface::validate::{validate, InputError, ValidateOptions};
+use crate::surface::{validate, InputError, ValidateOptions};
 use crate::surface::{PolygonMesh, SurfaceOracle};
 use std::fmt;
 

@@ -5,7 +5,7 @@ use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::obj::parse_obj;
 use delaunay_remesh::refine::verify::verify;
 use delaunay_remesh::refine::{remesh_surface, Params, Remeshed};
-use delaunay_remesh::surface::validate::{validate, ValidateOptions};
+use delaunay_remesh::surface::{validate, ValidateOptions};
 use delaunay_remesh::surface::SurfaceOracle;
 
 /// Parses and validates an OBJ text into the oracle the remesher works on.
