@@ -8,9 +8,10 @@
 //! ```
 //!
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
-//! input or bad usage, 3 not implemented yet. See `docs/cli.md`.
+//! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
-use delaunay_remesh::obj::{parse_obj_bytes, ObjMesh};
+use delaunay_remesh::obj::{parse_obj_bytes, write_obj_triangles, ObjMesh};
+use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use delaunay_remesh::surface::{inspect, ValidateOptions};
 use std::process::ExitCode;
 
@@ -103,14 +104,9 @@ fn load(path: &str) -> Result<ObjMesh, String> {
     parse_obj_bytes(&bytes).map_err(|e| format!("{path}: {e}"))
 }
 
-// ---------------------------------------------------------------------------------------
-// NOT IMPLEMENTED YET (the lead's part): the remeshing command. Parsing of its arguments is
-// in place; `run_remesh` prints a notice and exits 3 until the refinement lands.
-// ---------------------------------------------------------------------------------------
 
 /// Arguments of `remesh INPUT.obj -o OUTPUT.obj ...`.
 #[derive(Debug)]
-#[allow(dead_code)] // read by the remeshing pipeline once it exists
 struct RemeshArgs {
     input: String,
     output: String,
@@ -167,12 +163,119 @@ fn number<T: std::str::FromStr>(text: &str, name: &str) -> Result<T, String> {
         .map_err(|_| format!("{name}: bad number {text:?}"))
 }
 
-/// `remesh INPUT.obj -o OUTPUT.obj ...`: NOT IMPLEMENTED YET, exits 3.
+/// `remesh INPUT.obj -o OUTPUT.obj ...`: load, remesh, save, report. Exit 0 when converged,
+/// 4 when the mesh was written but refinement did not converge, 1 for an input that cannot be
+/// remeshed, 2 for bad usage or unreadable input.
 fn run_remesh(args: &[String]) -> ExitCode {
-    let _args = match parse_remesh_args(args) {
+    let args = match parse_remesh_args(args) {
         Ok(a) => a,
         Err(message) => return usage_error(&message),
     };
-    eprintln!("remesh: remeshing is not implemented yet");
-    ExitCode::from(3)
+    let obj = match load(&args.input) {
+        Ok(obj) => obj,
+        Err(message) => {
+            eprintln!("remesh: {message}");
+            return ExitCode::from(EXIT_USAGE);
+        }
+    };
+    let defaults = Params::default();
+    let params = Params {
+        lambda: args.lambda.unwrap_or(defaults.lambda),
+        max_vertices: args.max_vertices.unwrap_or(defaults.max_vertices),
+        stop_after: args
+            .phase
+            .as_deref()
+            .and_then(Phase::from_name)
+            .unwrap_or(Phase::Geometry),
+        weld: args.weld,
+        ..defaults
+    };
+    let quiet = args.json;
+    let mut last_print = 0usize;
+    let result = remesh(&obj.mesh, &params, &mut |p| {
+        if !quiet && p.vertices >= last_print + 10_000 {
+            last_print = p.vertices;
+            eprintln!("remesh: {} phase, {} samples", p.phase.name(), p.vertices);
+        }
+        true
+    });
+    let out = match result {
+        Ok(out) => out,
+        Err(e @ Error::InvalidParameter { .. }) => return usage_error(&e.to_string()),
+        Err(Error::Input(e)) => {
+            // Name the OBJ line of the face when the error is about one.
+            eprintln!("remesh: {}: {e}", args.input);
+            return ExitCode::from(1);
+        }
+    };
+    let text = write_obj_triangles(&out.positions, &out.triangles);
+    if let Err(e) = std::fs::write(&args.output, text) {
+        eprintln!("remesh: cannot write {}: {e}", args.output);
+        return ExitCode::from(EXIT_USAGE);
+    }
+    let r = &out.report;
+    if args.json {
+        match serde_json::to_string_pretty(r) {
+            Ok(text) => println!("{text}"),
+            Err(e) => eprintln!("remesh: cannot write JSON: {e}"),
+        }
+    } else {
+        print_report(&args.input, &args.output, r);
+    }
+    if r.converged {
+        ExitCode::SUCCESS
+    } else {
+        eprintln!(
+            "remesh: warning: refinement did not converge ({}); the mesh was written anyway",
+            r.stop_reason
+        );
+        ExitCode::from(4)
+    }
+}
+
+fn print_report(input: &str, output: &str, r: &Report) {
+    let q = &r.quality;
+    let t = &r.topology;
+    println!("{input} -> {output}");
+    println!(
+        "  input   {} vertices, {} triangles, {} components, euler {}",
+        r.input_vertices, r.input_triangles, t.input.components, t.input.euler
+    );
+    println!(
+        "  output  {} vertices, {} triangles, {} components, euler {}, closed {}, manifold {}, topology preserved {}",
+        r.output_vertices,
+        r.output_triangles,
+        t.output.components,
+        t.output.euler,
+        t.output.closed,
+        t.output.manifold,
+        t.preserved
+    );
+    println!(
+        "  quality min angle {:.2}°, max angle {:.2}°, max radius-edge {:.4} (bound {:.4}), max r/h {:.4} (bound {:.4}), {:.2}% below 30°",
+        q.min_angle_deg,
+        q.max_angle_deg,
+        q.max_radius_edge,
+        1.0 + 8.0 * r.lambda,
+        q.max_pole_ratio,
+        12.0 * r.lambda,
+        100.0 * q.below30_fraction
+    );
+    let i = &r.insertions;
+    println!(
+        "  inserted initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}",
+        i.initial, i.vedge, i.disk, i.fcycle, i.vcell, i.radius_edge, i.pole_ratio, i.max_radius
+    );
+    let s = &r.phase_seconds;
+    println!(
+        "  seconds setup {:.3}, manifold {:.3}, topology {:.3}, geometry {:.3}, output {:.3}, total {:.3}",
+        s.setup, s.manifold, s.topology, s.geometry, s.output, s.total
+    );
+    println!("  {} ({})", if r.converged { "converged" } else { "NOT converged" }, r.stop_reason);
+    if r.skipped.left_bad > 0 {
+        println!(
+            "  left bad at {} samples: {:?}, e.g. at {:?}",
+            r.skipped.left_bad, r.skipped.left_bad_by_test, r.skipped.example
+        );
+    }
 }

@@ -6,6 +6,15 @@
 //! 2. `r(t) / h_q > 12λ` with `h_q` the distance to the nearer pole (step 3(ii)), or
 //! 3. `r(t)` exceeds the optional absolute cap.
 //!
+//! **Resolution floor of criterion 2.** G is piecewise flat: every concave edge of G is a crease
+//! where the medial axis of G itself touches the surface. Once the sample is much denser than
+//! G's facets, `Vor Q` starts to see those creases, `h_q` shrinks with the sampling, and
+//! criterion 2 would refine towards every concave edge without end. The paper excludes this by
+//! assumption (G `(δ, μ)`-flat with `√(6δ) < λ / (1 + 8λ)`: the features of the smooth surface
+//! are far larger than G's facets). We make it explicit: criterion 2 does not fire for a triangle
+//! whose circumradius is below `Params::resolution_floor` times the mean edge length of the
+//! facet of G that contains `q`, i.e. `h_q` is read as `max(h_q, floor / 12λ)`.
+//!
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
@@ -61,6 +70,13 @@ pub fn geometry(
 ) -> (Outcome, Option<Criterion>) {
     umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
     let mut h = None;
+    // Lower bound of h_q from the ends of the umbrella's duals (Voronoi vertices of V_q on
+    // either side of G): a triangle below 12λ of it passes without the exact poles.
+    let (outer, inner) = facets.iter().fold((0.0f64, 0.0f64), |(o, i), f| {
+        (o.max(f.outer_end), i.max(f.inner_end))
+    });
+    let h_lower = outer.min(inner);
+    let resolution = params.resolution_floor * r.input_edge(q);
     for f in facets.iter() {
         let [a, b, c] = f.vertices.map(|v| r.position(v));
         let radius = tri_circumradius(a, b, c);
@@ -69,6 +85,8 @@ pub fn geometry(
             Some(Criterion::RadiusEdge)
         } else if params.max_radius.is_some_and(|m| radius > m) {
             Some(Criterion::MaxRadius)
+        } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
+            None
         } else {
             let hq = *h.get_or_insert_with(|| pole_distance(r, q, scratch));
             (radius > params.pole_ratio_bound() * hq).then_some(Criterion::PoleRatio)

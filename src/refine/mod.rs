@@ -99,7 +99,8 @@ pub fn remesh_surface(
     report.skipped = r.skipped.clone();
     report.quality = quality(&positions, &triangles);
     if report.last_phase == Phase::Geometry.name() {
-        report.quality.max_pole_ratio = max_pole_ratio(r, &positions, &triangles, &samples);
+        report.quality.max_pole_ratio =
+            max_pole_ratio(r, params, &positions, &triangles, &samples);
     }
     report.topology.input = topology(surface.positions.len(), &surface.triangles);
     report.topology.output = topology(positions.len(), &triangles);
@@ -116,9 +117,11 @@ pub fn remesh_surface(
     })
 }
 
-/// `max r(t) / h_q` over output triangles and their vertices.
+/// `max r(t) / h_q` over output triangles and their vertices, with `h_q` read through the
+/// resolution floor (see [`geometry`]).
 fn max_pole_ratio(
     mut r: state::Refiner,
+    params: &Params,
     positions: &[DVec3],
     triangles: &[[u32; 3]],
     samples: &[u32],
@@ -129,8 +132,10 @@ fn max_pole_ratio(
         let [a, b, c] = t.map(|v| positions[v as usize]);
         let radius = crate::geom::construct::tri_circumradius(a, b, c);
         for &v in t {
-            let h = geometry::pole_distance(&mut r, samples[v as usize], &mut scratch);
-            worst = worst.max(radius / h);
+            let q = samples[v as usize];
+            let h = geometry::pole_distance(&mut r, q, &mut scratch);
+            let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
+            worst = worst.max(radius / h.max(floor));
         }
     }
     worst

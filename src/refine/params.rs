@@ -56,6 +56,10 @@ pub struct Params {
     /// (a refinement point this close to its sample, or a triangle of smaller circumradius) is left
     /// as it is and the run reports that it did not converge. Default `1e-4`; range `(0, 0.1]`.
     pub size_floor: f64,
+    /// Resolution floor of the pole criterion, as a fraction of the local edge length of G:
+    /// triangles smaller than this are not refined for `r(t) / h_q` (see `refine::geometry`).
+    /// Default `0.5`; range `[0, 10]`.
+    pub resolution_floor: f64,
 }
 
 impl Default for Params {
@@ -67,6 +71,7 @@ impl Default for Params {
             stop_after: Phase::Geometry,
             weld: true,
             size_floor: 1e-4,
+            resolution_floor: 0.5,
         }
     }
 }
@@ -74,8 +79,8 @@ impl Default for Params {
 /// A parameter outside its accepted range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
-    /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"` or
-    /// `"InvalidSizeFloor"`.
+    /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
+    /// `"InvalidSizeFloor"` or `"InvalidResolutionFloor"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -112,6 +117,12 @@ impl Params {
             return err(
                 "InvalidSizeFloor",
                 format!("sizeFloor must be in (0, 0.1], got {}", self.size_floor),
+            );
+        }
+        if !(self.resolution_floor.is_finite() && (0.0..=10.0).contains(&self.resolution_floor)) {
+            return err(
+                "InvalidResolutionFloor",
+                format!("resolutionFloor must be in [0, 10], got {}", self.resolution_floor),
             );
         }
         Ok(())

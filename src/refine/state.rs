@@ -63,6 +63,8 @@ pub struct Refiner<'a> {
     pub floor: f64,
     /// Points closer than this to a sample are not inserted.
     pub close: f64,
+    /// Mean edge length of each triangle of G.
+    pub triangle_scale: Vec<f64>,
     insertion: Insertion,
     clip_scratch: ClipScratch,
     /// Scratch: tetrahedra.
@@ -90,6 +92,12 @@ impl<'a> Refiner<'a> {
             left_bad: vec![None],
             floor,
             close: diag * 1e-9,
+            triangle_scale: (0..oracle.surface().triangles.len())
+                .map(|t| {
+                    let [a, b, c] = oracle.surface().corners(t);
+                    ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0
+                })
+                .collect(),
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
             tets: Vec::new(),
@@ -109,6 +117,11 @@ impl<'a> Refiner<'a> {
         self.oracle
             .surface()
             .triangle_normal(self.sample_triangle[v as usize] as usize)
+    }
+
+    /// Mean edge length of the triangle of G that sample `v` lies in.
+    pub fn input_edge(&self, v: VertexId) -> f64 {
+        self.triangle_scale[self.sample_triangle[v as usize] as usize]
     }
 
     /// Inserts `point` (in G's triangle `triangle`) near sample `near`, updating the dual table

@@ -13,9 +13,11 @@
 //!
 //! FCycle is only evaluated facet by facet when it can fail: a cycle of `F ∩ G` inside a facet
 //! of `V_q` is a whole boundary component of `W` that meets no Voronoi edge. When the clip of
-//! the cell reports that `W` is connected with a single boundary cycle, and Disk passed (so that
-//! cycle meets Voronoi edges: the umbrella is a non-empty disk), no facet can hold a cycle and
-//! the per-facet clipping is skipped. The order of the tests is unchanged.
+//! the cell reports that `W` is connected with Euler characteristic 1, W is a disk (for a
+//! connected orientable surface `χ = 2 - 2g - b = 1` forces `g = 0`, `b = 1`); since Disk passed
+//! at `q` before (its queue has priority), the umbrella is a non-empty disk, so W's single
+//! boundary cycle meets Voronoi edges and no facet can hold a cycle: the per-facet clipping is
+//! skipped. The order of the tests is unchanged.
 
 use super::state::{Outcome, Refiner};
 use crate::delaunay::{VertexId, INFINITE};
@@ -53,7 +55,8 @@ pub fn disk(
 /// FCycle at `q`.
 pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
     let cell = r.cell(q);
-    if cell.empty || (cell.components == 1 && cell.boundary_cycles == 1) {
+    // A connected W with Euler characteristic 1 is a disk (2 - 2g - b = 1 forces g = 0, b = 1).
+    if cell.empty || (cell.components == 1 && cell.euler() == 1) {
         return Outcome::Pass;
     }
     // One tetrahedron per Delaunay edge (q, p).

@@ -35,6 +35,13 @@ pub struct DualHit {
     pub point: DVec3,
     /// A triangle of G containing `point` (for its normal).
     pub triangle: u32,
+    /// Distance from the facet's vertices to the end of the dual on the outer side of G at
+    /// `point` (the side G's normal points to); infinite for a ray. The ends are Voronoi
+    /// vertices of the cells of all three vertices, so these bound their pole distances from
+    /// below (see `restricted::poles`).
+    pub outer_end: f64,
+    /// The same for the end on the inner side.
+    pub inner_end: f64,
 }
 
 impl DualHit {
@@ -174,6 +181,7 @@ impl DualTable {
                 }
             }
         };
+        let ends = (s0, s1);
         let Some((s0, s1)) = clip(oracle.bounds(), center, n, s0, s1) else {
             return NONE;
         };
@@ -181,7 +189,16 @@ impl DualTable {
         oracle.segment_hits(center + s0 * n, center + s1 * n, &mut hits);
         let rec = summarize(v, a, &hits);
         self.hits = hits;
-        let Some(rec) = rec else { return NONE };
+        let Some(mut rec) = rec else { return NONE };
+        let (s0, s1) = ends;
+        let radius2 = (a - center).length_squared();
+        let dist = |s: f64| (radius2 + s * s).sqrt();
+        let g = oracle.surface().triangle_normal(rec.triangle as usize);
+        (rec.outer_end, rec.inner_end) = if g.dot(n) >= 0.0 {
+            (dist(s1), dist(s0))
+        } else {
+            (dist(s0), dist(s1))
+        };
         let id = match self.free.pop() {
             Some(id) => {
                 self.records[id as usize] = rec;
@@ -226,5 +243,7 @@ fn summarize(vertices: [VertexId; 3], site: DVec3, hits: &[Hit]) -> Option<DualH
         touch,
         point: far.point,
         triangle: far.triangle,
+        outer_end: 0.0,
+        inner_end: 0.0,
     })
 }
