@@ -83,9 +83,9 @@ pub fn quality(positions: &[DVec3], triangles: &[[u32; 3]]) -> Quality {
     for t in triangles {
         let [a, b, c] = t.map(|v| positions[v as usize]);
         let angles = tri_angles(a, b, c).map(f64::to_degrees);
-        let (lo, hi) = angles
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        let (lo, hi) = angles.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| {
+            (lo.min(x), hi.max(x))
+        });
         q.min_angle_deg = q.min_angle_deg.min(lo);
         q.max_angle_deg = q.max_angle_deg.max(hi);
         sum_min += lo;
@@ -94,7 +94,9 @@ pub fn quality(positions: &[DVec3], triangles: &[[u32; 3]]) -> Quality {
         }
         let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
         let rho = tri_circumradius(a, b, c) / shortest;
-        q.max_radius_edge = q.max_radius_edge.max(if rho.is_finite() { rho } else { f64::MAX });
+        q.max_radius_edge = q
+            .max_radius_edge
+            .max(if rho.is_finite() { rho } else { f64::MAX });
     }
     if !triangles.is_empty() {
         q.below30_fraction = below as f64 / triangles.len() as f64;
@@ -127,7 +129,9 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
         .filter(|&v| used[v as usize] && find(&mut parent, v) == v)
         .count();
     let closed = edges.values().all(|&(f, b)| f + b == 2);
-    let oriented = edges.values().all(|&(f, b)| f + b != 2 || (f == 1 && b == 1));
+    let oriented = edges
+        .values()
+        .all(|&(f, b)| f + b != 2 || (f == 1 && b == 1));
     let manifold = edges.values().all(|&(f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
     let euler = vertices as i64 - edges.len() as i64 + triangles.len() as i64;
     Topology {
@@ -158,13 +162,16 @@ fn single_fans(vertex_count: usize, triangles: &[[u32; 3]]) -> bool {
         // Union the triangles around v that share an edge through v.
         let others = |t: u32| {
             let tri = triangles[t as usize];
-            tri.iter().copied().filter(|&x| x != v as u32).collect::<Vec<_>>()
+            tri.iter()
+                .copied()
+                .filter(|&x| x != v as u32)
+                .collect::<Vec<_>>()
         };
         let mut parent: Vec<u32> = (0..ts.len() as u32).collect();
-        for i in 0..ts.len() {
-            let oi = others(ts[i]);
-            for j in i + 1..ts.len() {
-                if others(ts[j]).iter().any(|x| oi.contains(x)) {
+        for (i, &ti) in ts.iter().enumerate() {
+            let oi = others(ti);
+            for (j, &tj) in ts.iter().enumerate().skip(i + 1) {
+                if others(tj).iter().any(|x| oi.contains(x)) {
                     union(&mut parent, i as u32, j as u32);
                 }
             }

@@ -17,7 +17,10 @@ fn vertex_budget_stops_the_run_and_says_so() {
     assert!(!out.report.converged);
     assert_eq!(out.report.stop_reason, "max vertices reached");
     assert!(out.report.samples <= 300);
-    assert!(out.report.output_triangles > 0, "a stopped run still returns its mesh");
+    assert!(
+        out.report.output_triangles > 0,
+        "a stopped run still returns its mesh"
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -62,10 +65,34 @@ fn size_cap_bounds_every_circumradius() {
 fn bad_parameters_are_typed_errors() {
     let g = oracle(include_str!("data/spot.obj"));
     for (p, code) in [
-        (Params { lambda: 0.0, ..Params::default() }, "InvalidLambda"),
-        (Params { lambda: f64::NAN, ..Params::default() }, "InvalidLambda"),
-        (Params { max_vertices: 2, ..Params::default() }, "InvalidMaxVertices"),
-        (Params { max_radius: Some(-1.0), ..Params::default() }, "InvalidMaxRadius"),
+        (
+            Params {
+                lambda: 0.0,
+                ..Params::default()
+            },
+            "InvalidLambda",
+        ),
+        (
+            Params {
+                lambda: f64::NAN,
+                ..Params::default()
+            },
+            "InvalidLambda",
+        ),
+        (
+            Params {
+                max_vertices: 2,
+                ..Params::default()
+            },
+            "InvalidMaxVertices",
+        ),
+        (
+            Params {
+                max_radius: Some(-1.0),
+                ..Params::default()
+            },
+            "InvalidMaxRadius",
+        ),
     ] {
         let e = remesh_surface(&g, &p, &mut |_| true).unwrap_err();
         assert_eq!(e.code, code);

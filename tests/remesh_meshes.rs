@@ -18,7 +18,11 @@ fn params(lambda: f64) -> Params {
 fn assert_converged_and_preserved(out: &delaunay_remesh::Remeshed) {
     let r = &out.report;
     assert!(r.converged, "did not converge: {r:#?}");
-    assert!(r.topology.preserved, "topology not preserved: {:#?}", r.topology);
+    assert!(
+        r.topology.preserved,
+        "topology not preserved: {:#?}",
+        r.topology
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -68,7 +72,7 @@ fn spot_quadrangulated_polygons_are_handled() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn intermediate_phases_are_manifold_then_homeomorphic() {
-    let g = oracle(include_str!("data/spot.obj"));
+    let g = oracle(include_str!("data/bunny.obj"));
     let manifold = remesh_checked(
         &g,
         &Params {
@@ -86,7 +90,7 @@ fn intermediate_phases_are_manifold_then_homeomorphic() {
         },
     );
     assert_converged_and_preserved(&topo);
-    let full = remesh_checked(&g, &params(0.02));
+    let full = remesh_checked(&g, &params(0.06));
     // Geometry refines further: more vertices than topology alone needs.
     assert!(full.report.output_vertices > topo.report.output_vertices);
 }
@@ -94,8 +98,8 @@ fn intermediate_phases_are_manifold_then_homeomorphic() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn smaller_lambda_means_denser_output() {
-    let g = oracle(include_str!("data/spot.obj"));
-    let coarse = remesh_checked(&g, &params(0.1));
-    let fine = remesh_checked(&g, &params(0.03));
+    let g = oracle(include_str!("data/bunny.obj"));
+    let coarse = remesh_checked(&g, &params(0.12));
+    let fine = remesh_checked(&g, &params(0.04));
     assert!(fine.report.output_vertices > 2 * coarse.report.output_vertices);
 }

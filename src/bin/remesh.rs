@@ -11,8 +11,8 @@
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
 use delaunay_remesh::obj::{parse_obj_bytes, write_obj_triangles, ObjMesh};
-use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use delaunay_remesh::surface::{inspect, ValidateOptions};
+use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
 const USAGE: &str = "\
@@ -103,7 +103,6 @@ fn load(path: &str) -> Result<ObjMesh, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))?;
     parse_obj_bytes(&bytes).map_err(|e| format!("{path}: {e}"))
 }
-
 
 /// Arguments of `remesh INPUT.obj -o OUTPUT.obj ...`.
 #[derive(Debug)]
@@ -271,7 +270,15 @@ fn print_report(input: &str, output: &str, r: &Report) {
         "  seconds setup {:.3}, manifold {:.3}, topology {:.3}, geometry {:.3}, output {:.3}, total {:.3}",
         s.setup, s.manifold, s.topology, s.geometry, s.output, s.total
     );
-    println!("  {} ({})", if r.converged { "converged" } else { "NOT converged" }, r.stop_reason);
+    println!(
+        "  {} ({})",
+        if r.converged {
+            "converged"
+        } else {
+            "NOT converged"
+        },
+        r.stop_reason
+    );
     if r.skipped.left_bad > 0 {
         println!(
             "  left bad at {} samples: {:?}, e.g. at {:?}",

@@ -42,14 +42,24 @@ pub fn run<'a>(
         }
     }
     for v in initial_sample(surface) {
-        if r.insert(surface.positions[v as usize], vertex_triangle[v as usize], None).is_ok() {
+        if r.insert(
+            surface.positions[v as usize],
+            vertex_triangle[v as usize],
+            None,
+        )
+        .is_ok()
+        {
             r.insertions.initial += 1;
         }
     }
     let mut end = End::Done;
     let mut last = Phase::Manifold;
     let mut inserted = 0usize;
-    for (phase, active) in [(Phase::Manifold, 2), (Phase::Topology, 4), (Phase::Geometry, 5)] {
+    for (phase, active) in [
+        (Phase::Manifold, 2),
+        (Phase::Topology, 4),
+        (Phase::Geometry, 5),
+    ] {
         if phase > params.stop_after {
             break;
         }

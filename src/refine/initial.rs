@@ -56,7 +56,8 @@ fn farthest_points(positions: &[DVec3], verts: &[u32], k: usize) -> Vec<u32> {
         let next = verts[i];
         chosen.push(next);
         for (j, &v) in verts.iter().enumerate() {
-            dist[j] = dist[j].min((positions[v as usize] - positions[next as usize]).length_squared());
+            dist[j] =
+                dist[j].min((positions[v as usize] - positions[next as usize]).length_squared());
         }
     }
     chosen

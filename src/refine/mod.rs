@@ -99,8 +99,7 @@ pub fn remesh_surface(
     report.skipped = r.skipped.clone();
     report.quality = quality(&positions, &triangles);
     if report.last_phase == Phase::Geometry.name() {
-        report.quality.max_pole_ratio =
-            max_pole_ratio(r, params, &positions, &triangles, &samples);
+        report.quality.max_pole_ratio = max_pole_ratio(r, params, &positions, &triangles, &samples);
     }
     report.topology.input = topology(surface.positions.len(), &surface.triangles);
     report.topology.output = topology(positions.len(), &triangles);

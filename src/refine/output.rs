@@ -24,7 +24,11 @@ pub fn extract(r: &Refiner) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
         let (pa, pb, pc) = (r.position(a), r.position(b), r.position(c));
         let n = (pb - pa).cross(pc - pa);
         let g = surface.triangle_normal(f.triangle as usize);
-        let tri = if n.dot(g) >= 0.0 { [a, b, c] } else { [a, c, b] };
+        let tri = if n.dot(g) >= 0.0 {
+            [a, b, c]
+        } else {
+            [a, c, b]
+        };
         triangles.push(tri.map(|v| {
             let slot = &mut index[v as usize];
             if *slot == u32::MAX {

@@ -122,7 +122,10 @@ impl Params {
         if !(self.resolution_floor.is_finite() && (0.0..=10.0).contains(&self.resolution_floor)) {
             return err(
                 "InvalidResolutionFloor",
-                format!("resolutionFloor must be in [0, 10], got {}", self.resolution_floor),
+                format!(
+                    "resolutionFloor must be in [0, 10], got {}",
+                    self.resolution_floor
+                ),
             );
         }
         Ok(())
@@ -148,11 +151,35 @@ mod tests {
         assert!(Params::default().validate().is_ok());
         let bad = |p: Params| p.validate().unwrap_err().code;
         for l in [0.0, -1.0, f64::NAN, 2.0, f64::INFINITY] {
-            assert_eq!(bad(Params { lambda: l, ..Params::default() }), "InvalidLambda");
+            assert_eq!(
+                bad(Params {
+                    lambda: l,
+                    ..Params::default()
+                }),
+                "InvalidLambda"
+            );
         }
-        assert_eq!(bad(Params { max_vertices: 3, ..Params::default() }), "InvalidMaxVertices");
-        assert_eq!(bad(Params { max_radius: Some(0.0), ..Params::default() }), "InvalidMaxRadius");
-        assert_eq!(bad(Params { size_floor: 0.0, ..Params::default() }), "InvalidSizeFloor");
+        assert_eq!(
+            bad(Params {
+                max_vertices: 3,
+                ..Params::default()
+            }),
+            "InvalidMaxVertices"
+        );
+        assert_eq!(
+            bad(Params {
+                max_radius: Some(0.0),
+                ..Params::default()
+            }),
+            "InvalidMaxRadius"
+        );
+        assert_eq!(
+            bad(Params {
+                size_floor: 0.0,
+                ..Params::default()
+            }),
+            "InvalidSizeFloor"
+        );
         assert!((Params::default().radius_edge_bound() - 1.16).abs() < 1e-12);
         assert_eq!(Phase::from_name("topology"), Some(Phase::Topology));
     }

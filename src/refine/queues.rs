@@ -29,7 +29,13 @@ pub enum Test {
 
 impl Test {
     /// All tests in priority order.
-    pub const ALL: [Test; 5] = [Test::VEdge, Test::Disk, Test::FCycle, Test::VCell, Test::Geometry];
+    pub const ALL: [Test; 5] = [
+        Test::VEdge,
+        Test::Disk,
+        Test::FCycle,
+        Test::VCell,
+        Test::Geometry,
+    ];
 
     /// The paper's name of the test.
     pub fn name(self) -> &'static str {

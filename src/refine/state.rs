@@ -3,7 +3,7 @@
 
 use super::queues::{Queues, Test};
 use super::report::{Insertions, Skipped};
-use crate::delaunay::{Delaunay, Insertion, InsertError, TetId, VertexId, INFINITE};
+use crate::delaunay::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
 use crate::restricted::DualTable;
 use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
@@ -126,7 +126,12 @@ impl<'a> Refiner<'a> {
 
     /// Inserts `point` (in G's triangle `triangle`) near sample `near`, updating the dual table
     /// and queueing every sample whose cell changed. Refuses points that coincide with a sample.
-    pub fn insert(&mut self, point: DVec3, triangle: u32, near: Option<VertexId>) -> Result<VertexId, Refusal> {
+    pub fn insert(
+        &mut self,
+        point: DVec3,
+        triangle: u32,
+        near: Option<VertexId>,
+    ) -> Result<VertexId, Refusal> {
         let hint = near.map(|v| self.dt.vertex_tet(v));
         if self.dt.num_vertices() > 0 {
             let nearest = self.dt.nearest_vertex(point, hint);
@@ -142,7 +147,8 @@ impl<'a> Refiner<'a> {
         }
         let v = self.insertion.vertex;
         self.duals.forget_removed(&self.insertion.removed);
-        self.duals.add_created(&self.dt, self.oracle, &self.insertion.created);
+        self.duals
+            .add_created(&self.dt, self.oracle, &self.insertion.created);
         let need = v as usize + 1;
         if self.sample_triangle.len() < need {
             self.sample_triangle.resize(need, u32::MAX);
@@ -176,7 +182,8 @@ impl<'a> Refiner<'a> {
         let site = self.dt.position(q);
         self.dt.vertex_neighbors(q, &mut self.verts);
         self.points.clear();
-        self.points.extend(self.verts.iter().map(|&v| self.dt.position(v)));
+        self.points
+            .extend(self.verts.iter().map(|&v| self.dt.position(v)));
         let bounds = self.oracle.bounds();
         let cell_box = self.vertex_cell_box(q, bounds);
         let clip = self

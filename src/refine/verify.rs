@@ -48,12 +48,19 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     if !report.converged {
         return Ok(());
     }
-    let input = topology(oracle.surface().positions.len(), &oracle.surface().triangles);
+    let input = topology(
+        oracle.surface().positions.len(),
+        &oracle.surface().triangles,
+    );
     if !(topo.closed && topo.manifold && topo.oriented) {
-        return Err(format!("output is not a closed oriented manifold: {topo:?}"));
+        return Err(format!(
+            "output is not a closed oriented manifold: {topo:?}"
+        ));
     }
     if params.stop_after >= Phase::Topology && !topo.same_surface_as(&input) {
-        return Err(format!("output topology {topo:?} differs from input {input:?}"));
+        return Err(format!(
+            "output topology {topo:?} differs from input {input:?}"
+        ));
     }
     let scratch = restricted_from_scratch(oracle, &out.positions)?;
     let mut ours: Vec<[u32; 3]> = out

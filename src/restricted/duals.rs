@@ -123,8 +123,7 @@ impl DualTable {
         for &t in created {
             let verts = dt.tet_vertices(t);
             let nbrs = dt.tet_neighbors(t);
-            for i in 0..4 {
-                let n = nbrs[i];
+            for (i, &n) in nbrs.iter().enumerate() {
                 // A facet shared by two created tetrahedra is computed from the smaller id.
                 if self.stamp.get(n as usize) == Some(&self.current) && n < t {
                     continue;
@@ -199,7 +198,7 @@ impl DualTable {
         } else {
             (dist(s0), dist(s1))
         };
-        let id = match self.free.pop() {
+        match self.free.pop() {
             Some(id) => {
                 self.records[id as usize] = rec;
                 self.live[id as usize] = true;
@@ -210,8 +209,7 @@ impl DualTable {
                 self.live.push(true);
                 (self.records.len() - 1) as u32
             }
-        };
-        id
+        }
     }
 }
 
@@ -233,7 +231,10 @@ fn summarize(vertices: [VertexId; 3], site: DVec3, hits: &[Hit]) -> Option<DualH
     let far = hits
         .iter()
         .max_by(|x, y| {
-            let (dx, dy) = ((x.point - site).length_squared(), (y.point - site).length_squared());
+            let (dx, dy) = (
+                (x.point - site).length_squared(),
+                (y.point - site).length_squared(),
+            );
             dx.total_cmp(&dy)
         })
         .expect("non-empty");

@@ -72,7 +72,8 @@ pub fn link_is_cycle(edges: &[(VertexId, VertexId)]) -> bool {
     let mut prev_edge = 0usize;
     let mut steps = 1usize;
     while cur != start {
-        let Some(next) = (0..n).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))
+        let Some(next) =
+            (0..n).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))
         else {
             return false;
         };
@@ -99,10 +100,24 @@ mod tests {
         assert!(link_is_cycle(&[(1, 2), (2, 3), (3, 1)]));
         assert!(link_is_cycle(&[(1, 2), (3, 4), (2, 3), (4, 1)]));
         // Two disjoint triangles (a pinched umbrella).
-        assert!(!link_is_cycle(&[(1, 2), (2, 3), (3, 1), (4, 5), (5, 6), (6, 4)]));
+        assert!(!link_is_cycle(&[
+            (1, 2),
+            (2, 3),
+            (3, 1),
+            (4, 5),
+            (5, 6),
+            (6, 4)
+        ]));
         // An open path, a vertex of degree 3, too few edges.
         assert!(!link_is_cycle(&[(1, 2), (2, 3), (3, 4)]));
-        assert!(!link_is_cycle(&[(1, 2), (2, 3), (3, 1), (1, 4), (4, 5), (5, 1)]));
+        assert!(!link_is_cycle(&[
+            (1, 2),
+            (2, 3),
+            (3, 1),
+            (1, 4),
+            (4, 5),
+            (5, 1)
+        ]));
         assert!(!link_is_cycle(&[(1, 2), (2, 1)]));
         assert!(!link_is_cycle(&[]));
     }
