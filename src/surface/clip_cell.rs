@@ -20,68 +20,52 @@
 //!
 //! Components: union–find over the triangles meeting `V`, joined across the edges meeting `V`
 //! (two pieces of `W` that share a point share a vertex or edge of G meeting `V`, and a vertex
-//! in `V` makes all its edges meet `V`).
+//! in `V` makes all its edges meet `V`). Boundary cycles: see `cell_boundary`.
+//!
+//! Speed: candidates come from the BVH, skipping nodes outside one halfspace; below a node
+//! wholly inside all halfspaces (its box enlarged at build, so its triangles are well inside)
+//! triangles are taken whole without tests. For the others the corners' plane values are
+//! computed once, and only the planes that cut the triangle clip it.
+//!
+//! See also: `halfspace` (the clipping kit and tie rule), `clip_facet`.
 
+use super::bvh_queries::Region;
+use super::cell_boundary::boundary_pieces;
+use super::halfspace::{clip_polygon, find, set_planes, HalfSpace};
 use super::oracle::{CellClip, ClipScratch, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
-/// A closed halfspace `normal · (x - point) <= 0`.
-#[derive(Clone, Copy, Debug)]
-pub struct HalfSpace {
-    /// Outward normal (pointing away from the kept side).
-    pub normal: DVec3,
-    /// A point on the boundary plane.
-    pub point: DVec3,
+/// What one triangle contributes to the answer.
+struct TriangleClip {
+    meets: bool,
+    edge_meets: [bool; 3],
+    corner_in: [bool; 3],
 }
 
-impl HalfSpace {
-    /// The halfspace of points at least as close to `site` as to `other`.
-    #[inline]
-    pub fn bisector(site: DVec3, other: DVec3) -> HalfSpace {
-        HalfSpace {
-            normal: other - site,
-            point: (site + other) * 0.5,
-        }
-    }
-
-    /// Signed value: `<= 0` inside.
-    #[inline]
-    pub fn value(&self, x: DVec3) -> f64 {
-        self.normal.dot(x - self.point)
-    }
-
-    /// True when the whole closed box lies strictly outside.
-    #[inline]
-    pub fn excludes_box(&self, b: &Aabb) -> bool {
-        let n = self.normal;
-        let nearest = DVec3::new(
-            if n.x >= 0.0 { b.min.x } else { b.max.x },
-            if n.y >= 0.0 { b.min.y } else { b.max.y },
-            if n.z >= 0.0 { b.min.z } else { b.max.z },
-        );
-        self.value(nearest) > 0.0
-    }
+impl TriangleClip {
+    const OUTSIDE: TriangleClip = TriangleClip {
+        meets: false,
+        edge_meets: [false; 3],
+        corner_in: [false; 3],
+    };
 }
 
-/// The point where the segment from `inside` (value `vi <= 0`) to `outside` (`vo > 0`) crosses
-/// the plane; always computed from the inside end, so both directions give the same point.
+/// Keeps `x` (of triangle `t`) when it is further from `site` than the best so far.
 #[inline]
-pub(crate) fn crossing(inside: DVec3, vi: f64, outside: DVec3, vo: f64) -> DVec3 {
-    let t = (vi / (vi - vo)).clamp(0.0, 1.0);
-    inside + (outside - inside) * t
+fn consider(x: DVec3, t: u32, site: DVec3, best: &mut f64, furthest: &mut Option<(DVec3, u32)>) {
+    let d = (x - site).length();
+    if d > *best {
+        *best = d;
+        *furthest = Some((x, t));
+    }
 }
 
-/// True when `x` lies in every halfspace.
-#[inline]
-pub(crate) fn inside_all(planes: &[HalfSpace], x: DVec3) -> bool {
-    planes.iter().all(|h| h.value(x) <= 0.0)
-}
-
-/// True when the segment `[p, q]` meets every halfspace's intersection (parametric clip).
-pub(crate) fn segment_meets(planes: &[HalfSpace], p: DVec3, q: DVec3) -> bool {
+/// The parametric clip of the edge from corner `p` to corner `q` of a triangle, from the
+/// corners' precomputed plane values (`values[i][k]`: plane `i`, corner `k`).
+fn segment_meets_values(values: &[[f64; 3]], p: usize, q: usize) -> bool {
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for h in planes {
-        let (vp, vq) = (h.value(p), h.value(q));
+    for v in values {
+        let (vp, vq) = (v[p], v[q]);
         match (vp > 0.0, vq > 0.0) {
             (true, true) => return false,
             (false, false) => {}
@@ -101,39 +85,10 @@ pub(crate) fn segment_meets(planes: &[HalfSpace], p: DVec3, q: DVec3) -> bool {
     true
 }
 
-/// Clips the convex polygon in `poly` by all `planes` (Sutherland–Hodgman), using `next` as
-/// the second buffer. The result is left in `poly` (possibly empty).
-pub(crate) fn clip_polygon(planes: &[HalfSpace], poly: &mut Vec<DVec3>, next: &mut Vec<DVec3>) {
-    for h in planes {
-        if poly.is_empty() {
-            return;
-        }
-        next.clear();
-        let n = poly.len();
-        for i in 0..n {
-            let (p, q) = (poly[i], poly[(i + 1) % n]);
-            let (vp, vq) = (h.value(p), h.value(q));
-            if vp <= 0.0 {
-                next.push(p);
-                if vq > 0.0 {
-                    next.push(crossing(p, vp, q, vq));
-                }
-            } else if vq <= 0.0 {
-                next.push(crossing(q, vq, p, vp));
-            }
-        }
-        std::mem::swap(poly, next);
-    }
-}
-
-/// What one triangle contributes to the answer.
-struct TriangleClip {
-    meets: bool,
-    edge_meets: [bool; 3],
-}
-
 impl SurfaceOracle {
     /// `W = G ∩ V` for the cell of `site` against `neighbors` (see the module docs).
+    /// Non-finite neighbours are ignored (they bound nothing); a non-finite site gives an empty
+    /// answer.
     /// `cell_box` must contain `V ∩ bounds()` (pass `bounds()` for an unbounded cell).
     pub fn clip_cell(
         &self,
@@ -142,15 +97,20 @@ impl SurfaceOracle {
         cell_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> CellClip {
+        if !site.is_finite() {
+            return CellClip {
+                empty: true,
+                ..CellClip::default()
+            };
+        }
         set_planes(scratch, site, neighbors);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
         let query = cell_box.expand(1e-9 * self.bounds.diagonal());
         let planes = std::mem::take(&mut scratch.planes);
-        self.bvh.for_each_in_box(
-            &query,
-            |b| !planes.iter().any(|h| h.excludes_box(b)),
-            |i| candidates.push(self.bvh.order[i]),
+        self.bvh.for_each_classified(
+            |b| cell_region(&planes, &query, b),
+            |i, inside| candidates.push(self.bvh.order[i] << 1 | inside as u32),
         );
         scratch.planes = planes;
         candidates.sort_unstable();
@@ -167,19 +127,28 @@ impl SurfaceOracle {
         scratch: &mut ClipScratch,
     ) -> CellClip {
         set_planes(scratch, site, neighbors);
-        let all: Vec<u32> = (0..self.surface.triangles.len() as u32).collect();
+        let all: Vec<u32> = (0..self.surface.triangles.len() as u32)
+            .map(|t| t << 1)
+            .collect();
         self.clip_candidates(site, &all, scratch)
     }
 
-    /// Clips the sorted candidate triangles and assembles the answer.
+    /// Clips the sorted candidate triangles (`id << 1 | wholly inside`) and assembles the
+    /// answer.
     fn clip_candidates(&self, site: DVec3, cands: &[u32], scratch: &mut ClipScratch) -> CellClip {
         let mut out = CellClip::default();
         let mut best = -1.0f64;
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
-        for &t in cands {
-            let clip = self.clip_triangle(t, site, scratch, &mut best, &mut out.furthest);
+        scratch.boundary.clear();
+        for &code in cands {
+            let t = code >> 1;
+            let clip = if code & 1 == 1 {
+                self.inside_triangle(t, site, &mut best, &mut out.furthest)
+            } else {
+                self.clip_triangle(t, site, scratch, &mut best, &mut out.furthest)
+            };
             scratch.flags.push(clip.meets as u8);
             if !clip.meets {
                 continue;
@@ -188,9 +157,7 @@ impl SurfaceOracle {
             let s = &self.surface;
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
-                if self.vertex_triangle[v as usize] == t
-                    && inside_all(&scratch.planes, s.positions[v as usize])
-                {
+                if clip.corner_in[k] && self.vertex_triangle[v as usize] == t {
                     out.vertices += 1;
                 }
                 let e = s.triangle_edges[t as usize][k];
@@ -203,12 +170,16 @@ impl SurfaceOracle {
         out.components = (0..cands.len())
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
             .count();
+        out.boundary_cycles = scratch.boundary.cycles();
         out.empty = out.triangles == 0;
         out.furthest_dist = best.max(0.0);
         out
     }
 
-    /// Clips triangle `t` by the planes in `scratch`, updating the furthest point.
+    /// Clips triangle `t` by the planes in `scratch`, updating the furthest point. The values
+    /// of the three corners against every plane are computed once; a triangle inside every
+    /// halfspace or outside one of them needs no clipping, and only the planes that cut the
+    /// triangle are used by Sutherland–Hodgman.
     fn clip_triangle(
         &self,
         t: u32,
@@ -220,35 +191,90 @@ impl SurfaceOracle {
         let s = &self.surface;
         let c = s.corners(t as usize);
         let tri = s.triangles[t as usize];
-        let mut edge_meets = [false; 3];
+        let values = &mut scratch.values;
+        values.clear();
+        let cut = &mut scratch.cut_planes;
+        cut.clear();
+        scratch.cut_index.clear();
+        let mut corner_in = [true; 3];
+        for h in &scratch.planes {
+            let v = c.map(|x| h.value(x));
+            let out = v.map(|x| x > 0.0);
+            if out == [true; 3] {
+                return TriangleClip::OUTSIDE;
+            }
+            for k in 0..3 {
+                corner_in[k] &= !out[k];
+            }
+            if out != [false; 3] {
+                cut.push(*h);
+                scratch.cut_index.push(values.len());
+            }
+            values.push(v);
+        }
+        let mut edge_meets = [true; 3];
+        if cut.is_empty() {
+            for &x in &c {
+                consider(x, t, site, best, furthest);
+            }
+            return TriangleClip {
+                meets: true,
+                edge_meets,
+                corner_in,
+            };
+        }
         for (k, meets) in edge_meets.iter_mut().enumerate() {
             // Canonical direction lo -> hi so both triangles of the edge agree.
-            let (p, q) = (tri[k], tri[(k + 1) % 3]);
-            let (p, q) = (p.min(q), p.max(q));
-            let (p, q) = (s.positions[p as usize], s.positions[q as usize]);
-            *meets = inside_all(&scratch.planes, p)
-                || inside_all(&scratch.planes, q)
-                || segment_meets(&scratch.planes, p, q);
+            let j = (k + 1) % 3;
+            let (p, q) = if tri[k] < tri[j] { (k, j) } else { (j, k) };
+            *meets = corner_in[p] || corner_in[q] || segment_meets_values(values, p, q);
         }
+        boundary_pieces(
+            t,
+            &s.triangle_edges[t as usize],
+            &scratch.values,
+            &scratch.cut_index,
+            &mut scratch.boundary,
+        );
         scratch.poly.clear();
         scratch.poly.extend_from_slice(&c);
-        clip_polygon(&scratch.planes, &mut scratch.poly, &mut scratch.poly_next);
+        clip_polygon(
+            &scratch.cut_planes,
+            &mut scratch.poly,
+            &mut scratch.poly_next,
+        );
         for &x in &scratch.poly {
-            let d = (x - site).length();
-            if d > *best {
-                *best = d;
-                *furthest = Some((x, t));
-            }
+            consider(x, t, site, best, furthest);
         }
         TriangleClip {
             meets: !scratch.poly.is_empty() || edge_meets.iter().any(|&m| m),
             edge_meets,
+            corner_in,
+        }
+    }
+
+    /// A triangle in a BVH node wholly inside the cell (the node box, enlarged at build, keeps
+    /// such triangles well away from every bisector, so per-corner tests would agree).
+    fn inside_triangle(
+        &self,
+        t: u32,
+        site: DVec3,
+        best: &mut f64,
+        furthest: &mut Option<(DVec3, u32)>,
+    ) -> TriangleClip {
+        for x in self.surface.corners(t as usize) {
+            consider(x, t, site, best, furthest);
+        }
+        TriangleClip {
+            meets: true,
+            edge_meets: [true; 3],
+            corner_in: [true; 3],
         }
     }
 
     /// Unions triangle `t` with its neighbours across the edges of `t` that meet the cell.
     fn join_across_edges(&self, t: u32, clip: &TriangleClip, cands: &[u32], parent: &mut [u32]) {
-        let Ok(me) = cands.binary_search(&t) else {
+        let Ok(me) = cands.binary_search_by_key(&t, |c| c >> 1) else {
             return;
         };
         for k in 0..3 {
@@ -258,7 +284,7 @@ impl SurfaceOracle {
             let e = self.surface.triangle_edges[t as usize][k];
             let [t0, t1] = self.surface.edge_triangles[e as usize];
             let other = if t0 == t { t1 } else { t0 };
-            if let Ok(j) = cands.binary_search(&other) {
+            if let Ok(j) = cands.binary_search_by_key(&other, |c| c >> 1) {
                 let (ra, rb) = (find(parent, me as u32), find(parent, j as u32));
                 parent[ra as usize] = rb;
             }
@@ -266,23 +292,13 @@ impl SurfaceOracle {
     }
 }
 
-/// The bisector halfspaces of `site` against every neighbour (coincident ones skipped).
-fn set_planes(scratch: &mut ClipScratch, site: DVec3, neighbors: &[DVec3]) {
-    scratch.planes.clear();
-    scratch.planes.extend(
-        neighbors
-            .iter()
-            .filter(|&&n| n != site)
-            .map(|&n| HalfSpace::bisector(site, n)),
-    );
-}
-
-/// Union–find root with path halving.
-pub(crate) fn find(parent: &mut [u32], mut x: u32) -> u32 {
-    while parent[x as usize] != x {
-        let up = parent[parent[x as usize] as usize];
-        parent[x as usize] = up;
-        x = up;
+/// Where a BVH box lies relative to the cell (cut to the query box).
+fn cell_region(planes: &[HalfSpace], query: &Aabb, b: &Aabb) -> Region {
+    if !b.overlaps(query) || planes.iter().any(|h| h.excludes_box(b)) {
+        Region::Outside
+    } else if planes.iter().all(|h| h.contains_box(b)) {
+        Region::Inside
+    } else {
+        Region::Partial
     }
-    x
 }
