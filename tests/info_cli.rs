@@ -117,29 +117,3 @@ fn usage_errors_exit_2_and_help_exits_0() {
     assert_eq!(help.status.code(), Some(0));
     assert!(stdout(&help).contains("remesh info INPUT.obj"));
 }
-
-#[test]
-fn the_remesh_command_parses_its_options_and_is_not_implemented_yet() {
-    let input = data("bunny.obj");
-    let ok = remesh(&[
-        &input,
-        "-o",
-        "/tmp/out.obj",
-        "--lambda",
-        "0.2",
-        "--max-vertices",
-        "1000",
-        "--phase",
-        "topology",
-    ]);
-    assert_eq!(ok.status.code(), Some(3));
-    assert!(stderr(&ok).contains("not implemented yet"));
-    for bad in [
-        &[&input[..]][..],
-        &[&input, "-o"],
-        &[&input, "-o", "x", "--lambda", "big"],
-        &[&input, "-o", "x", "--phase", "all"],
-    ] {
-        assert_eq!(remesh(bad).status.code(), Some(2), "{bad:?}");
-    }
-}

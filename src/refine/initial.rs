@@ -8,6 +8,7 @@
 //! argument needs (section 6: the initial sample is trivially λ-sparse because its points are far
 //! apart relative to the local feature size).
 
+use crate::geom::predicates::{orient3d, Sign};
 use crate::geom::DVec3;
 use crate::surface::Surface;
 
@@ -24,7 +25,37 @@ pub fn initial_sample(surface: &Surface) -> Vec<u32> {
     for verts in &by_component {
         chosen.extend(farthest_points(&surface.positions, verts, PER_COMPONENT));
     }
+    ensure_full_dimension(&surface.positions, &mut chosen);
     chosen
+}
+
+/// Farthest-point samples can all lie in one plane (the outer equator of a torus): then add the
+/// vertex of G furthest from that plane, so that the tetrahedralization is three-dimensional
+/// from the start. (A closed surface is never planar, so such a vertex exists.)
+fn ensure_full_dimension(positions: &[DVec3], chosen: &mut Vec<u32>) {
+    let p = |i: usize| positions[chosen[i] as usize];
+    let Some(b) = (1..chosen.len()).find(|&i| p(i) != p(0)) else {
+        return;
+    };
+    let Some(c) = (1..chosen.len()).find(|&i| (p(b) - p(0)).cross(p(i) - p(0)) != DVec3::ZERO)
+    else {
+        return;
+    };
+    let (a, b, c) = (p(0), p(b), p(c));
+    let flat = chosen
+        .iter()
+        .all(|&v| orient3d(a, b, c, positions[v as usize]) == Sign::Zero);
+    if !flat {
+        return;
+    }
+    let n = (b - a).cross(c - a);
+    let far = (0..positions.len())
+        .max_by(|&x, &y| {
+            let d = |v: usize| (positions[v] - a).dot(n).abs();
+            d(x).total_cmp(&d(y))
+        })
+        .expect("non-empty");
+    chosen.push(far as u32);
 }
 
 fn farthest_points(positions: &[DVec3], verts: &[u32], k: usize) -> Vec<u32> {

@@ -1,0 +1,112 @@
+//! The `remesh INPUT.obj -o OUTPUT.obj` command end to end (native only: spawns the binary).
+#![cfg(not(target_arch = "wasm32"))]
+
+use delaunay_remesh::obj::parse_obj;
+use delaunay_remesh::quality::topology;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_remesh"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn data(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn temp(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("remesh-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+#[test]
+fn remeshes_a_quad_mesh_and_writes_a_closed_obj_with_a_json_report() {
+    let out_path = temp("spotq.obj");
+    let out = run(&[
+        &data("spot_quadrangulated.obj"),
+        "-o",
+        &out_path,
+        "--lambda",
+        "0.1",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON report");
+    assert_eq!(report["converged"], true);
+    assert_eq!(report["topology"]["preserved"], true);
+    let text = std::fs::read_to_string(&out_path).unwrap();
+    let mesh = parse_obj(&text).unwrap().mesh;
+    assert!(mesh.face_sizes.iter().all(|&s| s == 3));
+    assert_eq!(
+        mesh.face_sizes.len() as u64,
+        report["outputTriangles"].as_u64().unwrap()
+    );
+    let tris: Vec<[u32; 3]> = mesh
+        .face_indices
+        .chunks(3)
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
+    let topo = topology(mesh.positions.len(), &tris);
+    assert!(topo.closed && topo.manifold && topo.oriented && topo.euler == 2);
+}
+
+#[test]
+fn a_run_out_of_budget_still_writes_its_mesh_and_exits_4() {
+    let out_path = temp("budget.obj");
+    let out = run(&[&data("bunny.obj"), "-o", &out_path, "--max-vertices", "200"]);
+    assert_eq!(out.status.code(), Some(4));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("did not converge") && stderr.contains("max vertices"),
+        "{stderr}"
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("NOT converged"));
+    assert!(std::fs::metadata(&out_path).unwrap().len() > 0);
+}
+
+#[test]
+fn phases_and_bad_arguments() {
+    let out_path = temp("phase.obj");
+    let out = run(&[
+        &data("bunny.obj"),
+        "-o",
+        &out_path,
+        "--phase",
+        "topology",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["lastPhase"], "topology");
+    assert_eq!(report["insertions"]["radiusEdge"], 0);
+    let input = data("bunny.obj");
+    for bad in [
+        &[&input[..]][..],
+        &[&input, "-o"],
+        &[&input, "-o", "x", "--lambda", "big"],
+        &[&input, "-o", "x", "--phase", "all"],
+        &[&input, "-o", "x", "--lambda", "7"],
+    ] {
+        let out = run(bad);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+    }
+    let lam = run(&[&input, "-o", "x", "--lambda", "7"]);
+    assert!(String::from_utf8_lossy(&lam.stderr).contains("lambda must be"));
+}
+
+#[test]
+fn an_open_mesh_is_refused_with_its_reason() {
+    let out = run(&[&data("suzanne.obj"), "-o", &temp("suz.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("suzanne.obj"), "{stderr}");
+    assert!(stderr.to_lowercase().contains("edge"), "{stderr}");
+}
