@@ -138,6 +138,16 @@ fn bench_cells(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
         triangles as f64 / count as f64,
         100.0 * euler_ones as f64 / count as f64
     );
+    let secs = best_of(|| {
+        for (site, neighbors, _) in &cells {
+            oracle.clip_cell(*site, neighbors, oracle.bounds(), &mut scratch);
+        }
+    });
+    println!(
+        "clip_cell with cell_box = bounds() (as for unbounded cells): {:.0} calls/s ({:.1} us/call)",
+        count as f64 / secs,
+        secs * 1e6 / count as f64
+    );
     let mut pieces = 0;
     let secs = best_of(|| {
         pieces = 0;
