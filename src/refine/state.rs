@@ -180,35 +180,43 @@ impl<'a> Refiner<'a> {
             return c.clone();
         }
         let site = self.dt.position(q);
-        self.dt.vertex_neighbors(q, &mut self.verts);
+        let bounds = self.oracle.bounds();
+        // One pass over the incident tetrahedra gives both the neighbours (the bisector
+        // planes) and the box of the cell's Voronoi vertices.
+        self.dt.incident_tets(q, &mut self.tets);
+        self.verts.clear();
+        let mut cell_box = Aabb::EMPTY.include(site);
+        let mut unbounded = false;
+        for &t in &self.tets {
+            let vs = self.dt.tet_vertices(t);
+            self.verts
+                .extend(vs.iter().filter(|&&v| v != q && v != INFINITE));
+            if vs.contains(&INFINITE) {
+                unbounded = true;
+            } else {
+                let c = self.dt.circumcenter(t);
+                if c.is_finite() {
+                    cell_box = cell_box.include(c);
+                } else {
+                    unbounded = true;
+                }
+            }
+        }
+        self.verts.sort_unstable();
+        self.verts.dedup();
         self.points.clear();
         self.points
             .extend(self.verts.iter().map(|&v| self.dt.position(v)));
-        let bounds = self.oracle.bounds();
-        let cell_box = self.vertex_cell_box(q, bounds);
+        let cell_box = if unbounded {
+            bounds
+        } else {
+            cell_box.intersection(bounds)
+        };
         let clip = self
             .oracle
             .clip_cell(site, &self.points, cell_box, &mut self.clip_scratch);
         self.cells[q as usize] = Some(clip.clone());
         clip
-    }
-
-    /// A box containing `V_q ∩ bounds`: the box of the cell's Voronoi vertices, or `bounds` for
-    /// an unbounded cell.
-    fn vertex_cell_box(&mut self, q: VertexId, bounds: Aabb) -> Aabb {
-        self.dt.incident_tets(q, &mut self.tets);
-        let mut b = Aabb::EMPTY.include(self.dt.position(q));
-        for &t in &self.tets {
-            if self.dt.is_infinite(t) {
-                return bounds;
-            }
-            let c = self.dt.circumcenter(t);
-            if !c.is_finite() {
-                return bounds;
-            }
-            b = b.include(c);
-        }
-        b.intersection(bounds)
     }
 
     /// `F ∩ G` for the Voronoi facet dual to the Delaunay edge `(q, p)`, whose ring of
