@@ -249,6 +249,24 @@ describe('the page', () => {
     assert.equal(obj.euler, s.rows['Euler characteristic'][1]);
   });
 
+  test('orbiting the input view moves the output view too; the wireframe toggles', async () => {
+    const snapshot = (testid) => page.getByTestId(testid).evaluate((canvas) => canvas.toDataURL());
+    const before = await snapshot('output-view');
+    const box = await page.getByTestId('input-view').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 150, box.y + box.height / 2 + 40, { steps: 10 });
+    await page.mouse.up();
+    await page.waitForTimeout(200);
+    const orbited = await snapshot('output-view');
+    assert.notEqual(orbited, before, 'the output view follows the input view');
+    await page.getByRole('checkbox', { name: 'wireframe' }).uncheck();
+    await page.waitForTimeout(200);
+    assert.notEqual(await snapshot('output-view'), orbited, 'the wireframe is gone');
+    await page.getByRole('checkbox', { name: 'wireframe' }).check();
+    await page.getByRole('button', { name: 'Fit view' }).click();
+  });
+
   test('colour mode shows the legend; a screenshot is saved', async () => {
     await page.getByRole('checkbox', { name: 'colour by smallest angle' }).check();
     assert.equal(await page.locator('#legend').isVisible(), true);
