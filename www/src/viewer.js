@@ -94,11 +94,12 @@ export class Viewer {
     this.requestRender();
   }
 
-  /** Points the shared camera at the bounding sphere of whatever is shown. */
+  /** Points the shared camera at the bounding sphere of the input (or, without one, the output). */
   fit() {
-    const box = new THREE.Box3();
-    for (const view of this.views) if (view.mesh) box.expandByObject(view.mesh.surface);
-    if (box.isEmpty()) return;
+    // Not the union: the output shown may still be that of the previous, differently sized model.
+    const shown = this.views.find((view) => view.mesh);
+    if (!shown) return;
+    const box = new THREE.Box3().setFromObject(shown.mesh.surface);
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const radius = Math.max(sphere.radius, 1e-9);
     const fov = (this.camera.fov * Math.PI) / 180;
