@@ -257,9 +257,6 @@ function remesh(core, call, vertices, faces, lambda, options) {
     const params = remeshParams(lambda, opts);
     const positions = normaliseVertices(vertices);
     const { indices, sizes } = normaliseFaces(faces);
-    if (typeof core.remesh !== 'function') {
-        throw fail('Unavailable', 'this build of delaunay-remesh has no remesher yet');
-    }
     const result = call(() => core.remesh(positions, indices, sizes, params, opts.onProgress ?? null));
     return {
         vertices: opts.float64 ? result.positions : new Float32Array(result.positions),

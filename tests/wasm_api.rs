@@ -102,3 +102,106 @@ fn errors_are_js_errors_with_codes() {
 fn no_panic_message_without_a_panic() {
     assert_eq!(wasm::take_panic_message(), None);
 }
+
+/// The cube's flat buffers.
+fn cube() -> (Vec<f64>, Vec<u32>, Vec<u32>) {
+    let parsed = wasm::parse_obj(CUBE.as_bytes()).unwrap();
+    (
+        Float64Array::new(&get(&parsed, "positions")).to_vec(),
+        Uint32Array::new(&get(&parsed, "faceIndices")).to_vec(),
+        Uint32Array::new(&get(&parsed, "faceSizes")).to_vec(),
+    )
+}
+
+fn params(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn remesh_returns_typed_arrays_and_a_plain_report() {
+    let (p, i, s) = cube();
+    let out = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.2}"#), None).unwrap();
+    let positions: Float64Array = get(&out, "positions").dyn_into().unwrap();
+    let triangles: Uint32Array = get(&out, "triangles").dyn_into().unwrap();
+    let report = get(&out, "report");
+    assert_eq!(
+        get(&report, "outputVertices").as_f64(),
+        Some(f64::from(positions.length() / 3))
+    );
+    assert_eq!(
+        get(&report, "outputTriangles").as_f64(),
+        Some(f64::from(triangles.length() / 3))
+    );
+    assert_eq!(get(&report, "lambda").as_f64(), Some(0.2));
+    assert_eq!(get(&get(&report, "topology"), "preserved"), JsValue::TRUE);
+    // Default parameters when none are given.
+    let default = wasm::remesh(&p, &i, &s, JsValue::UNDEFINED, None).unwrap();
+    assert_eq!(get(&get(&default, "report"), "lambda").as_f64(), Some(0.02));
+}
+
+#[wasm_bindgen_test]
+fn progress_reaches_the_callback_and_false_stops_the_run() {
+    let (p, i, s) = cube();
+    let seen = js_sys::Array::new();
+    let make_recorder =
+        js_sys::Function::new_with_args("seen", "return (p) => { seen.push(p); return true; };");
+    let record: js_sys::Function = make_recorder
+        .call1(&JsValue::NULL, &seen)
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    let full = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.05}"#), Some(record)).unwrap();
+    assert!(seen.length() > 0, "the callback was never called");
+    let first = seen.get(0);
+    assert!(get(&first, "phase").as_string().is_some());
+    assert!(get(&first, "vertices").as_f64().unwrap() >= 1.0);
+
+    let stop = js_sys::Function::new_no_args("return false;");
+    let stopped = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.05}"#), Some(stop)).unwrap();
+    let report = get(&stopped, "report");
+    assert_eq!(get(&report, "converged"), JsValue::FALSE);
+    let vertices = |out: &JsValue| get(&get(out, "report"), "outputVertices").as_f64().unwrap();
+    assert!(vertices(&stopped) < vertices(&full));
+}
+
+#[wasm_bindgen_test]
+fn an_exception_in_the_callback_stops_the_run_and_is_rethrown() {
+    let (p, i, s) = cube();
+    let throw = js_sys::Function::new_no_args("throw new RangeError('from the callback');");
+    let error = wasm::remesh(&p, &i, &s, JsValue::UNDEFINED, Some(throw)).unwrap_err();
+    assert!(error.is_instance_of::<js_sys::RangeError>(), "{error:?}");
+}
+
+#[wasm_bindgen_test]
+fn remesh_errors_carry_the_crate_codes() {
+    let (p, i, s) = cube();
+    let open = &i[4..];
+    let open_sizes = &s[1..];
+    let code = |r: Result<JsValue, JsValue>| code_of(r.unwrap_err());
+    assert_eq!(
+        code(wasm::remesh(&p, open, open_sizes, JsValue::UNDEFINED, None)),
+        "BoundaryEdges"
+    );
+    assert_eq!(
+        code(wasm::remesh(&p, &i, &s, params(r#"{"lambda": -1}"#), None)),
+        "InvalidLambda"
+    );
+    assert_eq!(
+        code(wasm::remesh(&p, &i, &s, params(r#"{"lambda": "x"}"#), None)),
+        "InvalidOptions"
+    );
+    assert_eq!(
+        code(wasm::remesh(
+            &p,
+            &i,
+            &s,
+            params(r#"{"stopAfter": "all"}"#),
+            None
+        )),
+        "InvalidOptions"
+    );
+    assert_eq!(
+        code(wasm::remesh(&p[..7], &i, &s, JsValue::UNDEFINED, None)),
+        "VertexLayout"
+    );
+}

@@ -1,8 +1,8 @@
 //! The JavaScript API as users call it, in headless Chromium: the package's real wrapper
 //! (`js/api.js`) over this crate's wasm exports, driven by the shared JS checks
 //! (`tests/npm/project/checks.js`, also run by the npm package test in Node and in a
-//! vite-built page): every input shape, every error code, OBJ round trips, and (when the
-//! remesher is built) remesh output invariants, progress and early stop.
+//! vite-built page): every input shape, every error code, OBJ round trips, remesh output
+//! invariants, progress and early stop.
 #![cfg(target_arch = "wasm32")]
 
 use delaunay_remesh::wasm;
@@ -80,8 +80,21 @@ fn core() -> JsValue {
     core.into()
 }
 
-/// No remesher in this build yet: the checks skip remesh.
-fn add_remesh(_core: &Object) {}
+/// `remesh` as wasm-bindgen exports it: the progress callback is any function or nothing.
+fn add_remesh(core: &Object) {
+    type Res<T> = Result<T, JsValue>;
+    let remesh =
+        |p: JsValue, i: JsValue, s: JsValue, params: JsValue, progress: JsValue| -> Res<JsValue> {
+            let progress = progress.dyn_into::<js_sys::Function>().ok();
+            wasm::remesh(&f64s(&p), &u32s(&i), &u32s(&s), params, progress)
+        };
+    type Remesh = dyn Fn(JsValue, JsValue, JsValue, JsValue, JsValue) -> Res<JsValue>;
+    set(
+        core,
+        "remesh",
+        Closure::<Remesh>::new(remesh).into_js_value(),
+    );
+}
 
 #[wasm_bindgen_test]
 fn the_js_api_passes_the_shared_checks() {
@@ -108,7 +121,7 @@ fn the_js_api_passes_the_shared_checks() {
         failures.len(),
         failures.join("\n")
     );
-    assert!(checks >= 30.0, "only {checks} checks ran");
+    assert!(checks >= 60.0, "only {checks} checks ran");
 }
 
 /// A trap of the wasm instance (what a panic becomes) reaches the caller as an `Error` with

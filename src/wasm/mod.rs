@@ -15,8 +15,10 @@
 pub mod arrays;
 pub mod error;
 mod exports;
+mod remesh;
 
 pub use exports::*;
+pub use remesh::remesh;
 
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;

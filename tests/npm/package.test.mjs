@@ -50,10 +50,9 @@ after(() => {
 
 function assertAllChecksPassed(result, t) {
     assert.deepEqual(result.failures, [], `failed checks:\n${result.failures.join('\n')}`);
-    assert.ok(result.checks >= 30, `only ${result.checks} checks ran`);
+    assert.ok(result.checks >= 60, `only ${result.checks} checks ran`);
     assert.equal(result.ok, true);
-    t.diagnostic(`${result.checks} checks passed${
-        result.skipped.length ? `; skipped: ${result.skipped.join(', ')}` : ''}`);
+    t.diagnostic(`${result.checks} checks passed`);
 }
 
 test('the tarball holds the files package.json names, and only those', () => {
@@ -137,18 +136,7 @@ function readmeExample(heading) {
     return match[1];
 }
 
-async function hasRemesher() {
-    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
-    try {
-        api.remesh([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3], 0.5);
-    } catch (e) {
-        if (e.code === 'Unavailable') return false;
-    }
-    return true;
-}
-
 test("the README's Node example runs on an OBJ file", async (t) => {
-    if (!(await hasRemesher())) return t.skip('no remesher in this build');
     writeFileSync(join(project, 'remesh-file.mjs'), readmeExample('Node'));
     const run = promisify(execFile);
     const { stdout } = await run('node', ['remesh-file.mjs', 'spot.obj', 'out.obj', '0.05'], { cwd: project });
@@ -164,7 +152,6 @@ test("the README's Node example runs on an OBJ file", async (t) => {
 });
 
 test("the README's three.js example works in a vite-built page", async (t) => {
-    if (!(await hasRemesher())) return t.skip('no remesher in this build');
     const dir = join(work, 'three-app');
     cpSync(project, dir, { recursive: true, filter: (f) => !f.endsWith('.obj') });
     mkdirSync(join(dir, 'public'), { recursive: true });

@@ -5,7 +5,7 @@
 //   - in headless Chromium again, by a vite-built page importing the installed package (page.js).
 // This file imports nothing (wasm-bindgen copies it alone into its test bundle).
 //
-// run(api, fixtures) -> { ok, checks, failures: [string], skipped: [string] }
+// run(api, fixtures) -> { ok, checks, failures: [string] }
 //   api:      the module's exports (parseObj, toObj, inspect, remesh, version, DEFAULT_LAMBDA)
 //   fixtures: { suzanne: text of tests/data/suzanne.obj }
 
@@ -140,7 +140,6 @@ function assert(condition, what) {
 
 export function run(api, fixtures) {
     const failures = [];
-    const skipped = [];
     let checks = 0;
     const check = (name, fn) => {
         checks += 1;
@@ -261,14 +260,8 @@ export function run(api, fixtures) {
         assert(info.problems.some((p) => /line \d+/.test(p.message)), 'no message names a line');
     });
 
-    // remesh, when this build has it.
-    const available = thrownBy(() => api.remesh(TET_VERTICES, TET, 0.5, { maxVertices: 8 }));
-    if (available && available.code === 'Unavailable') {
-        skipped.push('remesh (not in this build)');
-    } else {
-        remeshChecks(api, check);
-    }
-    return { ok: failures.length === 0, checks, failures, skipped };
+    remeshChecks(api, check);
+    return { ok: failures.length === 0, checks, failures };
 }
 
 function checkOutput(out, what) {

@@ -7,6 +7,6 @@ try {
     await init();
     window.__result = run(api, { suzanne });
 } catch (e) {
-    window.__result = { ok: false, checks: 0, failures: [`init: ${e && e.message}`], skipped: [] };
+    window.__result = { ok: false, checks: 0, failures: [`init: ${e && e.message}`] };
 }
 document.getElementById('out').textContent = JSON.stringify(window.__result, null, 2);
