@@ -64,6 +64,51 @@ fn main() {
     let mut rng = Rng(2026);
     bench_segments(&oracle, &mut rng, diag);
     bench_cells(&oracle, &mut rng, diag);
+    bench_delaunay_cells(&oracle, &mut rng, 20_000);
+}
+
+/// Cells as the refinement asks for them: `n` random samples on G, their Delaunay
+/// tetrahedralization, and for every sample its Delaunay neighbours with the box of its Voronoi
+/// vertices (`bounds()` when the cell is unbounded).
+fn bench_delaunay_cells(oracle: &SurfaceOracle, rng: &mut Rng, n: usize) {
+    use delaunay_remesh::delaunay::Delaunay;
+    let samples: Vec<DVec3> = (0..n).map(|_| rng.point_on(oracle)).collect();
+    let (dt, ids) = Delaunay::from_points(&samples);
+    let (mut verts, mut tets) = (Vec::new(), Vec::new());
+    let mut cells = Vec::new();
+    for v in ids.into_iter().flatten() {
+        dt.vertex_neighbors(v, &mut verts);
+        let neighbors: Vec<DVec3> = verts.iter().map(|&w| dt.position(w)).collect();
+        dt.incident_tets(v, &mut tets);
+        let mut b = Aabb::EMPTY.include(dt.position(v));
+        for &t in &tets {
+            let c = dt.circumcenter(t);
+            if dt.is_infinite(t) || !c.is_finite() {
+                b = oracle.bounds();
+                break;
+            }
+            b = b.include(c);
+        }
+        cells.push((dt.position(v), neighbors, b));
+    }
+    let unbounded = cells.iter().filter(|c| c.2 == oracle.bounds()).count();
+    let mut scratch = ClipScratch::default();
+    let mut triangles = 0;
+    let secs = best_of(|| {
+        triangles = 0;
+        for (site, neighbors, b) in &cells {
+            triangles += oracle
+                .clip_cell(*site, neighbors, *b, &mut scratch)
+                .triangles;
+        }
+    });
+    println!(
+        "clip_cell on the Delaunay cells of {n} random samples: {:.0} calls/s ({:.1} us/call, \
+         {:.1} triangles of G per cell, {unbounded} unbounded cells)",
+        cells.len() as f64 / secs,
+        secs * 1e6 / cells.len() as f64,
+        triangles as f64 / cells.len() as f64
+    );
 }
 
 fn bench_segments(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
