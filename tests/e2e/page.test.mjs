@@ -15,9 +15,6 @@ const RUN_TIMEOUT = 240_000;
 const COARSE = '0.05';
 const FINER = '0.035';
 let server, browser, page, built;
-// False while the package on this branch has no `remesh` yet (the page then only shows the
-// input): the steps that need a result skip, the input and error steps still run.
-let hasRemesh = true;
 const pageErrors = [];
 
 before(async () => {
@@ -101,12 +98,6 @@ async function setLambda(value) {
   await page.getByTestId('lambda').fill(value);
 }
 
-/** Skips the rest of a test that needs a remeshing result when the package cannot remesh yet. */
-function needsRemesh(t) {
-  if (!hasRemesh) t.skip('the package has no remesh function yet');
-  return !hasRemesh;
-}
-
 async function remeshAt(value) {
   await setLambda(value);
   return settledAfter(() => page.getByTestId('remesh').click());
@@ -121,7 +112,6 @@ function assertPreserved(s, { vertices, faces, genus }) {
   assert.equal(s.rows.vertices[0], vertices, s.text);
   assert.equal(s.rows.faces[0], faces, s.text);
   assert.equal(s.rows.genus[0], genus, s.text);
-  if (!hasRemesh) return;
   assert.equal(s.rows.genus[1], genus, s.text);
   assert.equal(s.rows.components[1], s.rows.components[0], s.text);
   assert.equal(s.rows['Euler characteristic'][1], 2 - 2 * genus, s.text);
@@ -131,15 +121,12 @@ function assertPreserved(s, { vertices, faces, genus }) {
 }
 
 describe('the page', () => {
-  test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async (t) => {
-    const first = await settled();
-    hasRemesh = !first.startsWith('loaded; ');
+  test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async () => {
+    assert.equal(await settled(), 'done');
     assert.equal(await page.getByTestId('lambda').inputValue(), '0.02');
     const s = await stats();
     assert.equal(s.rows.vertices[0], 1839, s.text);
     assert.ok(await drawn('input-view', 0.05), 'the input view shows the model');
-    if (needsRemesh(t)) return;
-    assert.equal(first, 'done');
     assert.match(s.text, /Topology preserved: yes/);
     assert.equal(s.rows.genus[1], 0, s.text);
     assert.ok(await drawn('output-view', 0.05), 'the output view shows the result');
@@ -148,7 +135,7 @@ describe('the page', () => {
   test('loads a quad mesh through the file input and remeshes it', async () => {
     await setLambda(COARSE);
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
-    assert.equal(text, hasRemesh ? 'done' : 'loaded; this build of the package has no remesh function yet');
+    assert.equal(text, 'done');
     const s = await stats();
     assertPreserved(s, { vertices: 288, faces: 288, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /quad_torus_24x12\.obj/);
@@ -161,14 +148,13 @@ describe('the page', () => {
       document.body.dispatchEvent(new DragEvent('dragenter', { bubbles: true, dataTransfer: transfer }));
       document.body.dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
     }, quadTorusObj(30, 10)));
-    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
+    assert.equal(text, 'done');
     assertPreserved(await stats(), { vertices: 300, faces: 300, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
     assert.equal(await page.locator('#drop-overlay').isVisible(), false);
   });
 
-  test('a smaller λ typed with the keyboard gives a finer mesh', async (t) => {
-    if (needsRemesh(t)) return;
+  test('a smaller λ typed with the keyboard gives a finer mesh', async () => {
     const coarse = (await stats()).rows.vertices[1];
     const field = page.getByRole('spinbutton', { name: 'λ value' });
     await field.focus();
@@ -191,7 +177,7 @@ describe('the page', () => {
   });
 
   test('an open mesh gives a clear error and the previous result stays', async () => {
-    if (hasRemesh) await remeshAt(COARSE);
+    assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
     const cube = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(cube));
@@ -199,7 +185,7 @@ describe('the page', () => {
     assert.match(await page.getByRole('alert').textContent(), /(boundary|open)/i);
     assert.deepEqual((await stats()).rows, before.rows);
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
-    assert.ok(await drawn(hasRemesh ? 'output-view' : 'input-view'));
+    assert.ok(await drawn('output-view'));
   });
 
   test('a malformed OBJ names its line and keeps the previous result', async () => {
@@ -210,15 +196,13 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
-  test('an invalid λ is refused with a message', async (t) => {
-    if (needsRemesh(t)) return;
+  test('an invalid λ is refused with a message', async () => {
     const before = await stats();
     assert.match(await remeshAt('-1'), /^error: .*(λ|lambda)/i);
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
-  test('a long run can be cancelled and the previous result stays', async (t) => {
-    if (needsRemesh(t)) return;
+  test('a long run can be cancelled and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
     await page.getByTestId('max-vertices').fill('5000000');
@@ -237,8 +221,7 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows, 'the same λ gives the same mesh again');
   });
 
-  test('downloads the output as an OBJ named after the input', async (t) => {
-    if (needsRemesh(t)) return;
+  test('downloads the output as an OBJ named after the input', async () => {
     const s = await stats();
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
     assert.equal(download.suggestedFilename(), 'dropped_torus-remeshed.obj');
@@ -270,7 +253,7 @@ describe('the page', () => {
   test('colour mode shows the legend; a screenshot is saved', async () => {
     await page.getByRole('checkbox', { name: 'colour by smallest angle' }).check();
     assert.equal(await page.locator('#legend').isVisible(), true);
-    assert.ok(await drawn(hasRemesh ? 'output-view' : 'input-view'));
+    assert.ok(await drawn('output-view'));
     await page.getByRole('checkbox', { name: 'colour by smallest angle' }).uncheck();
     const dir = join(ROOT, 'test-results');
     await mkdir(dir, { recursive: true });
@@ -284,7 +267,7 @@ describe('the page', () => {
     assert.match(await settled(), /^error: bunny\.obj: too many vertices: 1,839 \(the page takes at most 1,000\)/);
     assert.equal(await page.locator('#input-caption').textContent(), 'Input');
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
-    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
+    assert.equal(text, 'done');
     assert.equal((await stats()).rows.vertices[0], 288);
   });
 });
