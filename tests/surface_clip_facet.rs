@@ -156,3 +156,42 @@ fn facet_lying_along_edges_of_g() {
     assert!(((x - q).length() - 0.5f64.sqrt()).abs() < 1e-15, "{x}");
     assert_eq!((x.x, x.z), (2.0, 0.0));
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn degenerate_and_non_finite_inputs_give_empty_answers() {
+    let (p, t) = uv_sphere(DVec3::ZERO, 1.0, 8, 12);
+    let o = SurfaceOracle::new(surface(p, t));
+    let mut scratch = ClipScratch::default();
+    let nan = DVec3::splat(f64::NAN);
+    let mut hits = Vec::new();
+    for (a, b) in [
+        (nan, DVec3::ZERO),
+        (DVec3::X, DVec3::X),
+        (DVec3::ZERO, DVec3::INFINITY),
+    ] {
+        o.segment_hits(a, b, &mut hits);
+        assert!(hits.is_empty(), "{a} -> {b}");
+    }
+    o.ray_hits(DVec3::ZERO, DVec3::ZERO, &mut hits);
+    assert!(hits.is_empty());
+    o.ray_hits(nan, DVec3::X, &mut hits);
+    assert!(hits.is_empty());
+    assert!(
+        o.clip_cell(nan, &[DVec3::X], o.bounds(), &mut scratch)
+            .empty
+    );
+    // A non-finite neighbour bounds nothing: the cell against it alone is all of G.
+    let w = o.clip_cell(DVec3::Z, &[nan, DVec3::INFINITY], o.bounds(), &mut scratch);
+    assert_eq!((w.euler(), w.triangles), (2, o.surface().triangles.len()));
+    assert!(
+        o.clip_facet(DVec3::Z, DVec3::Z, &[], o.bounds(), &mut scratch)
+            .empty
+    );
+    assert!(
+        o.clip_facet(nan, DVec3::Z, &[], o.bounds(), &mut scratch)
+            .empty
+    );
+    let f = o.clip_facet(DVec3::Z, -DVec3::Z, &[nan], o.bounds(), &mut scratch);
+    assert_eq!((f.pieces, f.cycles), (1, 1), "the equator");
+}
