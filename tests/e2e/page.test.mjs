@@ -176,6 +176,29 @@ describe('the page', () => {
     assert.equal(await page.getByRole('slider', { name: 'λ (log scale)' }).count(), 1);
   });
 
+  test('every control is reachable with the Tab key', async () => {
+    await page.locator('body').focus();
+    const reached = new Set();
+    for (let i = 0; i < 30; i++) {
+      await page.keyboard.press('Tab');
+      reached.add(await page.evaluate(() => document.activeElement?.dataset.testid ?? document.activeElement?.id));
+    }
+    for (const id of ['file-input', 'example-bunny', 'lambda-slider', 'lambda', 'max-vertices', 'remesh', 'wireframe',
+      'angle-colours', 'fit', 'download', 'input-view', 'output-view']) {
+      assert.ok(reached.has(id), `${id} is not reached by Tab (reached: ${[...reached].join(', ')})`);
+    }
+  });
+
+  test('a narrow window stacks the two views', async () => {
+    await page.setViewportSize({ width: 700, height: 900 });
+    await page.waitForTimeout(200);
+    const input = await page.getByTestId('input-view').boundingBox();
+    const output = await page.getByTestId('output-view').boundingBox();
+    assert.ok(output.y >= input.y + input.height - 1, `input ${JSON.stringify(input)}, output ${JSON.stringify(output)}`);
+    assert.ok(await drawn('output-view'), 'the output view redraws at its new size');
+    await page.setViewportSize({ width: 1280, height: 860 });
+  });
+
   test('an open mesh gives a clear error and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
