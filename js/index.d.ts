@@ -104,6 +104,14 @@ export interface ComponentInfo {
     genus: number;
 }
 
+/** An axis-aligned box as two corners. */
+export interface BoxInfo {
+    /** Lower corner `[x, y, z]`. */
+    min: [number, number, number];
+    /** Upper corner `[x, y, z]`. */
+    max: [number, number, number];
+}
+
 /** What `remesh info` reports about a mesh (the same fields as its `--json` output). */
 export interface MeshInfo {
     /** Vertices as given. */
@@ -125,7 +133,7 @@ export interface MeshInfo {
     /** Figures of each component, in order of their first face. */
     perComponent: ComponentInfo[];
     /** Bounding box of the finite vertices, or null when there is none. */
-    bbox: { min: [number, number, number]; max: [number, number, number] } | null;
+    bbox: BoxInfo | null;
     /** Length of the bounding box diagonal (0 without a box). */
     diagonal: number;
     /** Exactly coincident vertices merged (0 with welding off). */

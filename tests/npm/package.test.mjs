@@ -127,6 +127,24 @@ test('the TypeScript declarations accept the documented calls and reject wrong o
     }
 });
 
+test('every field of a real report and mesh info is declared in index.d.ts', async () => {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const declarations = readFileSync(join(project, 'node_modules/delaunay-remesh/index.d.ts'), 'utf8');
+    const declared = new Set([...declarations.matchAll(/^\s*(\w+)\??:/gm)].map((m) => m[1]));
+    const fields = (o) => Object.entries(o).flatMap(([k, v]) =>
+        (v && typeof v === 'object' && !Array.isArray(v) && !/^\d+$/.test(Object.keys(v)[0] ?? '')
+            ? [k, ...fields(v)] : [k]));
+    const cube = [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1];
+    const quads = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]];
+    const report = api.remesh(cube, quads, 0.1).report;
+    const info = api.inspect(cube, quads);
+    const progress = [];
+    api.remesh(cube, quads, 0.1, { onProgress: (p) => { progress.push(p); } });
+    const missing = [...fields(report), ...fields(info), ...fields(progress[0])]
+        .filter((k) => !/^\d+$/.test(k) && !declared.has(k));
+    assert.deepEqual([...new Set(missing)], [], 'fields without a declaration');
+});
+
 // The package README's examples, as a user would paste them.
 function readmeExample(heading) {
     const readme = readFileSync(join(project, 'node_modules/delaunay-remesh/README.md'), 'utf8');
