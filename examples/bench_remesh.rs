@@ -24,7 +24,10 @@ fn main() {
     while let Some(flag) = it.next() {
         let value: f64 = it.next().and_then(|v| v.parse().ok()).expect("a number");
         runs.push(match flag.as_str() {
-            "--lambda" => Params { lambda: value, ..Params::default() },
+            "--lambda" => Params {
+                lambda: value,
+                ..Params::default()
+            },
             "--max-radius" => Params {
                 lambda: 0.2,
                 max_radius: Some(value),
