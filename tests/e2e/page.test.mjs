@@ -15,9 +15,6 @@ const RUN_TIMEOUT = 240_000;
 const COARSE = '0.05';
 const FINER = '0.035';
 let server, browser, page, built;
-// False while the package on this branch has no `remesh` yet (the page then only shows the
-// input): the steps that need a result skip, the input and error steps still run.
-let hasRemesh = true;
 const pageErrors = [];
 
 before(async () => {
@@ -101,12 +98,6 @@ async function setLambda(value) {
   await page.getByTestId('lambda').fill(value);
 }
 
-/** Skips the rest of a test that needs a remeshing result when the package cannot remesh yet. */
-function needsRemesh(t) {
-  if (!hasRemesh) t.skip('the package has no remesh function yet');
-  return !hasRemesh;
-}
-
 async function remeshAt(value) {
   await setLambda(value);
   return settledAfter(() => page.getByTestId('remesh').click());
@@ -121,7 +112,6 @@ function assertPreserved(s, { vertices, faces, genus }) {
   assert.equal(s.rows.vertices[0], vertices, s.text);
   assert.equal(s.rows.faces[0], faces, s.text);
   assert.equal(s.rows.genus[0], genus, s.text);
-  if (!hasRemesh) return;
   assert.equal(s.rows.genus[1], genus, s.text);
   assert.equal(s.rows.components[1], s.rows.components[0], s.text);
   assert.equal(s.rows['Euler characteristic'][1], 2 - 2 * genus, s.text);
@@ -131,15 +121,12 @@ function assertPreserved(s, { vertices, faces, genus }) {
 }
 
 describe('the page', () => {
-  test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async (t) => {
-    const first = await settled();
-    hasRemesh = !first.startsWith('loaded; ');
+  test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async () => {
+    assert.equal(await settled(), 'done');
     assert.equal(await page.getByTestId('lambda').inputValue(), '0.02');
     const s = await stats();
     assert.equal(s.rows.vertices[0], 1839, s.text);
     assert.ok(await drawn('input-view', 0.05), 'the input view shows the model');
-    if (needsRemesh(t)) return;
-    assert.equal(first, 'done');
     assert.match(s.text, /Topology preserved: yes/);
     assert.equal(s.rows.genus[1], 0, s.text);
     assert.ok(await drawn('output-view', 0.05), 'the output view shows the result');
@@ -148,7 +135,7 @@ describe('the page', () => {
   test('loads a quad mesh through the file input and remeshes it', async () => {
     await setLambda(COARSE);
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
-    assert.equal(text, hasRemesh ? 'done' : 'loaded; this build of the package has no remesh function yet');
+    assert.equal(text, 'done');
     const s = await stats();
     assertPreserved(s, { vertices: 288, faces: 288, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /quad_torus_24x12\.obj/);
@@ -161,14 +148,13 @@ describe('the page', () => {
       document.body.dispatchEvent(new DragEvent('dragenter', { bubbles: true, dataTransfer: transfer }));
       document.body.dispatchEvent(new DragEvent('drop', { bubbles: true, cancelable: true, dataTransfer: transfer }));
     }, quadTorusObj(30, 10)));
-    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
+    assert.equal(text, 'done');
     assertPreserved(await stats(), { vertices: 300, faces: 300, genus: 1 });
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
     assert.equal(await page.locator('#drop-overlay').isVisible(), false);
   });
 
-  test('a smaller λ typed with the keyboard gives a finer mesh', async (t) => {
-    if (needsRemesh(t)) return;
+  test('a smaller λ typed with the keyboard gives a finer mesh', async () => {
     const coarse = (await stats()).rows.vertices[1];
     const field = page.getByRole('spinbutton', { name: 'λ value' });
     await field.focus();
@@ -190,8 +176,31 @@ describe('the page', () => {
     assert.equal(await page.getByRole('slider', { name: 'λ (log scale)' }).count(), 1);
   });
 
+  test('every control is reachable with the Tab key', async () => {
+    await page.locator('body').focus();
+    const reached = new Set();
+    for (let i = 0; i < 30; i++) {
+      await page.keyboard.press('Tab');
+      reached.add(await page.evaluate(() => document.activeElement?.dataset.testid ?? document.activeElement?.id));
+    }
+    for (const id of ['file-input', 'example-bunny', 'lambda-slider', 'lambda', 'max-vertices', 'remesh', 'wireframe',
+      'angle-colours', 'fit', 'download', 'input-view', 'output-view']) {
+      assert.ok(reached.has(id), `${id} is not reached by Tab (reached: ${[...reached].join(', ')})`);
+    }
+  });
+
+  test('a narrow window stacks the two views', async () => {
+    await page.setViewportSize({ width: 700, height: 900 });
+    await page.waitForTimeout(200);
+    const input = await page.getByTestId('input-view').boundingBox();
+    const output = await page.getByTestId('output-view').boundingBox();
+    assert.ok(output.y >= input.y + input.height - 1, `input ${JSON.stringify(input)}, output ${JSON.stringify(output)}`);
+    assert.ok(await drawn('output-view'), 'the output view redraws at its new size');
+    await page.setViewportSize({ width: 1280, height: 860 });
+  });
+
   test('an open mesh gives a clear error and the previous result stays', async () => {
-    if (hasRemesh) await remeshAt(COARSE);
+    assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
     const cube = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(cube));
@@ -199,7 +208,7 @@ describe('the page', () => {
     assert.match(await page.getByRole('alert').textContent(), /(boundary|open)/i);
     assert.deepEqual((await stats()).rows, before.rows);
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
-    assert.ok(await drawn(hasRemesh ? 'output-view' : 'input-view'));
+    assert.ok(await drawn('output-view'));
   });
 
   test('a malformed OBJ names its line and keeps the previous result', async () => {
@@ -210,15 +219,13 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
-  test('an invalid λ is refused with a message', async (t) => {
-    if (needsRemesh(t)) return;
+  test('an invalid λ is refused with a message', async () => {
     const before = await stats();
     assert.match(await remeshAt('-1'), /^error: .*(λ|lambda)/i);
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
-  test('a long run can be cancelled and the previous result stays', async (t) => {
-    if (needsRemesh(t)) return;
+  test('a long run can be cancelled and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
     await page.getByTestId('max-vertices').fill('5000000');
@@ -237,8 +244,7 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows, 'the same λ gives the same mesh again');
   });
 
-  test('downloads the output as an OBJ named after the input', async (t) => {
-    if (needsRemesh(t)) return;
+  test('downloads the output as an OBJ named after the input', async () => {
     const s = await stats();
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
     assert.equal(download.suggestedFilename(), 'dropped_torus-remeshed.obj');
@@ -249,10 +255,28 @@ describe('the page', () => {
     assert.equal(obj.euler, s.rows['Euler characteristic'][1]);
   });
 
+  test('orbiting the input view moves the output view too; the wireframe toggles', async () => {
+    const snapshot = (testid) => page.getByTestId(testid).evaluate((canvas) => canvas.toDataURL());
+    const before = await snapshot('output-view');
+    const box = await page.getByTestId('input-view').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 150, box.y + box.height / 2 + 40, { steps: 10 });
+    await page.mouse.up();
+    await page.waitForTimeout(200);
+    const orbited = await snapshot('output-view');
+    assert.notEqual(orbited, before, 'the output view follows the input view');
+    await page.getByRole('checkbox', { name: 'wireframe' }).uncheck();
+    await page.waitForTimeout(200);
+    assert.notEqual(await snapshot('output-view'), orbited, 'the wireframe is gone');
+    await page.getByRole('checkbox', { name: 'wireframe' }).check();
+    await page.getByRole('button', { name: 'Fit view' }).click();
+  });
+
   test('colour mode shows the legend; a screenshot is saved', async () => {
     await page.getByRole('checkbox', { name: 'colour by smallest angle' }).check();
     assert.equal(await page.locator('#legend').isVisible(), true);
-    assert.ok(await drawn(hasRemesh ? 'output-view' : 'input-view'));
+    assert.ok(await drawn('output-view'));
     await page.getByRole('checkbox', { name: 'colour by smallest angle' }).uncheck();
     const dir = join(ROOT, 'test-results');
     await mkdir(dir, { recursive: true });
@@ -266,7 +290,7 @@ describe('the page', () => {
     assert.match(await settled(), /^error: bunny\.obj: too many vertices: 1,839 \(the page takes at most 1,000\)/);
     assert.equal(await page.locator('#input-caption').textContent(), 'Input');
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));
-    assert.match(text, hasRemesh ? /^done$/ : /^loaded; /);
+    assert.equal(text, 'done');
     assert.equal((await stats()).rows.vertices[0], 288);
   });
 });
