@@ -2,7 +2,8 @@
 //! cell and facet clips per second, for query sizes typical of refinement (segments of 1-5% of
 //! the diagonal near the surface; cells with 15 neighbours on G at that scale).
 //!
-//! `cargo run --release --example bench_queries -- /work/shared/meshes/mc_genus2.obj`
+//! `cargo run --release --example bench_queries -- /work/shared/meshes/mc_genus2.obj [SECTION]`
+//! (SECTION: `segments`, `cells` or `delaunay`; all by default)
 //!
 //! Figures measured on the shared 2-core machine are in `docs/queries.md`.
 
@@ -62,9 +63,17 @@ fn main() {
     println!("{path}: {n} triangles, BVH build {:.1} ms", build * 1e3);
     let diag = oracle.surface().bbox.diagonal();
     let mut rng = Rng(2026);
-    bench_segments(&oracle, &mut rng, diag);
-    bench_cells(&oracle, &mut rng, diag);
-    bench_delaunay_cells(&oracle, &mut rng, 20_000);
+    // Optional second argument: run one section only (segments, cells or delaunay).
+    let only = std::env::args().nth(2).unwrap_or_default();
+    if only.is_empty() || only == "segments" {
+        bench_segments(&oracle, &mut rng, diag);
+    }
+    if only.is_empty() || only == "cells" {
+        bench_cells(&oracle, &mut rng, diag);
+    }
+    if only.is_empty() || only == "delaunay" {
+        bench_delaunay_cells(&oracle, &mut rng, 20_000);
+    }
 }
 
 /// Cells as the refinement asks for them: `n` random samples on G, their Delaunay
