@@ -68,7 +68,8 @@ pub fn geometry(
     facets: &mut Vec<DualHit>,
     scratch: &mut PoleScratch,
 ) -> (Outcome, Option<Criterion>) {
-    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    r.star(q);
+    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
     let mut h = None;
     // Lower bound of h_q from the ends of the umbrella's duals (Voronoi vertices of V_q on
     // either side of G): a triangle below 12λ of it passes without the exact poles.

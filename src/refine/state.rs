@@ -51,6 +51,10 @@ pub struct Refiner<'a> {
     pub sample_triangle: Vec<u32>,
     /// Cached `G ∩ V_q` per sample; `None` once the cell changed.
     pub cells: Vec<Option<CellClip>>,
+    /// Per sample, a superset of the triangles of G meeting its cell: those that met it when it
+    /// was last clipped (cells only shrink), or for a new sample the union of its Delaunay
+    /// neighbours' sets (its cell lies in their old cells). `None` until known.
+    pub meeting: Vec<Option<Vec<u32>>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
     /// Insertions per test.
@@ -67,6 +71,8 @@ pub struct Refiner<'a> {
     pub triangle_scale: Vec<f64>,
     insertion: Insertion,
     clip_scratch: ClipScratch,
+    stamp: Vec<u32>,
+    current_stamp: u32,
     /// Scratch: tetrahedra.
     pub tets: Vec<TetId>,
     /// Scratch: vertices.
@@ -86,6 +92,7 @@ impl<'a> Refiner<'a> {
             queues: Queues::default(),
             sample_triangle: vec![u32::MAX],
             cells: vec![None],
+            meeting: vec![None],
             pole_h: vec![f64::NAN],
             insertions: Insertions::default(),
             skipped: Skipped::default(),
@@ -100,6 +107,8 @@ impl<'a> Refiner<'a> {
                 .collect(),
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
+            stamp: Vec::new(),
+            current_stamp: 0,
             tets: Vec::new(),
             verts: Vec::new(),
             points: Vec::new(),
@@ -117,6 +126,43 @@ impl<'a> Refiner<'a> {
         self.oracle
             .surface()
             .triangle_normal(self.sample_triangle[v as usize] as usize)
+    }
+
+    /// Fills `self.tets` with the tetrahedra incident to `q`: a walk over the facets through
+    /// `q` with a visit stamp per tetrahedron slot (linear in the size of the star; the
+    /// refinement asks this several times per changed sample).
+    pub fn star(&mut self, q: VertexId) {
+        self.current_stamp = self.current_stamp.wrapping_add(1);
+        if self.current_stamp == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.current_stamp = 1;
+        }
+        let mark = self.current_stamp;
+        self.tets.clear();
+        let start = self.dt.vertex_tet(q);
+        self.visit(start, mark);
+        let mut next = 0;
+        while next < self.tets.len() {
+            let t = self.tets[next];
+            next += 1;
+            let (vs, ns) = (self.dt.tet_vertices(t), self.dt.tet_neighbors(t));
+            for i in 0..4 {
+                if vs[i] != q {
+                    self.visit(ns[i], mark);
+                }
+            }
+        }
+    }
+
+    fn visit(&mut self, t: TetId, mark: u32) {
+        let i = t as usize;
+        if self.stamp.len() <= i {
+            self.stamp.resize(i + 1 + i / 2, 0);
+        }
+        if self.stamp[i] != mark {
+            self.stamp[i] = mark;
+            self.tets.push(t);
+        }
     }
 
     /// Mean edge length of the triangle of G that sample `v` lies in.
@@ -153,10 +199,12 @@ impl<'a> Refiner<'a> {
         if self.sample_triangle.len() < need {
             self.sample_triangle.resize(need, u32::MAX);
             self.cells.resize(need, None);
+            self.meeting.resize(need, None);
             self.pole_h.resize(need, f64::NAN);
             self.left_bad.resize(need, None);
         }
         self.sample_triangle[v as usize] = triangle;
+        self.meeting[v as usize] = self.union_of_boundary_meetings();
         self.changed(v);
         for k in 0..self.insertion.boundary.len() {
             let b = self.insertion.boundary[k];
@@ -165,6 +213,24 @@ impl<'a> Refiner<'a> {
             }
         }
         Ok(v)
+    }
+
+    /// The union of the boundary samples' meeting sets, if all are known (and there is a
+    /// boundary: the first points of a still flat tetrahedralization have none).
+    fn union_of_boundary_meetings(&self) -> Option<Vec<u32>> {
+        if self.insertion.boundary.iter().all(|&b| b == INFINITE) {
+            return None;
+        }
+        let mut all = Vec::new();
+        for &b in &self.insertion.boundary {
+            if b == INFINITE {
+                continue;
+            }
+            all.extend_from_slice(self.meeting.get(b as usize)?.as_ref()?);
+        }
+        all.sort_unstable();
+        all.dedup();
+        Some(all)
     }
 
     fn changed(&mut self, v: VertexId) {
@@ -183,7 +249,7 @@ impl<'a> Refiner<'a> {
         let bounds = self.oracle.bounds();
         // One pass over the incident tetrahedra gives both the neighbours (the bisector
         // planes) and the box of the cell's Voronoi vertices.
-        self.dt.incident_tets(q, &mut self.tets);
+        self.star(q);
         self.verts.clear();
         let mut cell_box = Aabb::EMPTY.include(site);
         let mut unbounded = false;
@@ -212,9 +278,32 @@ impl<'a> Refiner<'a> {
         } else {
             cell_box.intersection(bounds)
         };
-        let clip = self
-            .oracle
-            .clip_cell(site, &self.points, cell_box, &mut self.clip_scratch);
+        let mut meeting = self.meeting[q as usize].take();
+        let clip = match &mut meeting {
+            Some(list) => {
+                let candidates = std::mem::take(list);
+                self.oracle.clip_cell_among(
+                    site,
+                    &self.points,
+                    &candidates,
+                    &mut self.clip_scratch,
+                    list,
+                )
+            }
+            None => {
+                let mut list = Vec::new();
+                let clip = self.oracle.clip_cell_tracked(
+                    site,
+                    &self.points,
+                    cell_box,
+                    &mut self.clip_scratch,
+                    &mut list,
+                );
+                meeting = Some(list);
+                clip
+            }
+        };
+        self.meeting[q as usize] = meeting;
         self.cells[q as usize] = Some(clip.clone());
         clip
     }

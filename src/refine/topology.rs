@@ -26,7 +26,8 @@ use crate::restricted::DualHit;
 
 /// VEdge at `q`.
 pub fn vedge(r: &mut Refiner, q: VertexId, facets: &mut Vec<DualHit>) -> Outcome {
-    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    r.star(q);
+    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
     let site = r.position(q);
     match facets.iter().find(|f| !f.is_simple()) {
         Some(f) => Outcome::Insert {
@@ -45,7 +46,8 @@ pub fn disk(
     facets: &mut Vec<DualHit>,
     link: &mut Vec<(VertexId, VertexId)>,
 ) -> Outcome {
-    umbrella(&r.dt, &r.duals, q, &mut r.tets, facets);
+    r.star(q);
+    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
     if is_disk(q, facets, link) {
         return Outcome::Pass;
     }
@@ -61,7 +63,7 @@ pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
     }
     // One tetrahedron per Delaunay edge (q, p).
     let mut edges: Vec<(u32, VertexId)> = Vec::new();
-    r.dt.incident_tets(q, &mut r.tets);
+    r.star(q);
     for &t in &r.tets {
         for p in r.dt.tet_vertices(t) {
             if p != q && p != INFINITE && !edges.iter().any(|&(_, x)| x == p) {

@@ -10,18 +10,17 @@
 use super::duals::{DualHit, DualTable};
 use crate::delaunay::{Delaunay, TetId, VertexId};
 
-/// Collects the restricted facets incident to `q` (each once) into `out`, using `tets` as scratch
-/// for the incident tetrahedra.
+/// Collects the restricted facets incident to `q` (each once) into `out`, given the tetrahedra
+/// incident to `q`.
 pub fn umbrella(
     dt: &Delaunay,
     table: &DualTable,
     q: VertexId,
-    tets: &mut Vec<TetId>,
+    tets: &[TetId],
     out: &mut Vec<DualHit>,
 ) {
     out.clear();
-    dt.incident_tets(q, tets);
-    for &t in tets.iter() {
+    for &t in tets {
         let verts = dt.tet_vertices(t);
         let nbrs = dt.tet_neighbors(t);
         for i in 0..4 {

@@ -119,6 +119,68 @@ impl SurfaceOracle {
         clip
     }
 
+    /// [`SurfaceOracle::clip_cell`] over the given candidate triangles only (sorted ids), which
+    /// must include every triangle meeting the cell — for instance the triangles that met a
+    /// cell containing this one (Voronoi cells only shrink as points are inserted, and a new
+    /// point's cell lies in the old cells of its Delaunay neighbours). Puts the triangles that
+    /// meet the cell into `meeting` (cleared first), ready for the next call.
+    pub fn clip_cell_among(
+        &self,
+        site: DVec3,
+        neighbors: &[DVec3],
+        candidates: &[u32],
+        scratch: &mut ClipScratch,
+        meeting: &mut Vec<u32>,
+    ) -> CellClip {
+        meeting.clear();
+        if !site.is_finite() {
+            return CellClip {
+                empty: true,
+                ..CellClip::default()
+            };
+        }
+        set_planes(scratch, site, neighbors);
+        let mut codes = std::mem::take(&mut scratch.candidates);
+        codes.clear();
+        codes.extend(candidates.iter().map(|&t| t << 1));
+        let clip = self.clip_candidates(site, &codes, scratch);
+        meeting.extend(
+            codes
+                .iter()
+                .zip(&scratch.flags)
+                .filter(|(_, &f)| f == 1)
+                .map(|(&c, _)| c >> 1),
+        );
+        scratch.candidates = codes;
+        clip
+    }
+
+    /// [`SurfaceOracle::clip_cell`], also putting the triangles that meet the cell into
+    /// `meeting` (cleared first; sorted), for later [`SurfaceOracle::clip_cell_among`] calls.
+    pub fn clip_cell_tracked(
+        &self,
+        site: DVec3,
+        neighbors: &[DVec3],
+        cell_box: Aabb,
+        scratch: &mut ClipScratch,
+        meeting: &mut Vec<u32>,
+    ) -> CellClip {
+        meeting.clear();
+        let clip = self.clip_cell(site, neighbors, cell_box, scratch);
+        if !site.is_finite() {
+            return clip;
+        }
+        meeting.extend(
+            scratch
+                .candidates
+                .iter()
+                .zip(&scratch.flags)
+                .filter(|(_, &f)| f == 1)
+                .map(|(&c, _)| c >> 1),
+        );
+        clip
+    }
+
     /// [`SurfaceOracle::clip_cell`] over all triangles without the BVH (for tests).
     pub fn clip_cell_brute(
         &self,
