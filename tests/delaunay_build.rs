@@ -3,7 +3,7 @@
 
 mod delaunay_util;
 
-use delaunay_remesh::delaunay::{Delaunay, InsertError};
+use delaunay_remesh::delaunay::{Delaunay, InsertError, MAX_COORDINATE};
 use delaunay_remesh::geom::DVec3;
 use delaunay_util::*;
 
@@ -167,6 +167,15 @@ fn non_finite_points_are_rejected() {
         Some(InsertError::NonFinite)
     );
     assert_eq!(one.num_vertices(), 0);
+    // Beyond the range where the predicates are exact, before and after the set is 3D.
+    let huge = DVec3::new(0.0, 2.0 * MAX_COORDINATE, 0.0);
+    assert_eq!(one.insert(huge, None).err(), Some(InsertError::NonFinite));
+    let mut dt = dt;
+    assert_eq!(dt.insert(huge, None).err(), Some(InsertError::NonFinite));
+    let edge = DVec3::new(MAX_COORDINATE, -MAX_COORDINATE, MAX_COORDINATE);
+    assert!(dt.insert(edge, None).is_ok());
+    dt.check_brute_force().unwrap();
+    assert!(InsertError::NonFinite.to_string().contains("finite"));
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -93,7 +93,7 @@ impl Delaunay {
         for v in rest.collect::<Vec<_>>() {
             let mut rng = self.rng;
             let p = self.points[v as usize];
-            let t = self.walk(p, self.last, &mut rng);
+            let t = self.walk(p, self.last, &mut rng).unwrap_or_else(|t| t);
             self.rng = rng;
             self.insert_located(v, t, None);
         }

@@ -93,6 +93,17 @@ impl Work {
     }
 }
 
+/// Largest coordinate magnitude accepted: the degree-5 in-sphere determinant of differences of
+/// such coordinates stays below `f64::MAX`, so Shewchuk's predicates stay exact.
+pub const MAX_COORDINATE: f64 = 1e60;
+
+/// Finite and within [`MAX_COORDINATE`] (otherwise the insertion reports
+/// [`InsertError::NonFinite`]).
+#[inline]
+fn is_in_range(p: DVec3) -> bool {
+    p.is_finite() && p.abs().max_element() <= MAX_COORDINATE
+}
+
 /// Does `p` conflict with tetrahedron `t` (see `perturb` for the infinite case)?
 #[inline]
 pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bool {
@@ -160,7 +171,7 @@ impl Delaunay {
         hint: Option<TetId>,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, InsertError> {
-        if !p.is_finite() {
+        if !is_in_range(p) {
             return Err(InsertError::NonFinite);
         }
         // -0.0 becomes +0.0, so that equal points have equal bits (duplicates, lexicographic
@@ -170,8 +181,9 @@ impl Delaunay {
             return self.insert_flat(p, report);
         }
         let mut rng = self.rng;
-        let t = self.walk(p, self.start_tet(hint), &mut rng);
+        let walked = self.walk(p, self.start_tet(hint), &mut rng);
         self.rng = rng;
+        let mut t = walked.unwrap_or_else(|t| t);
         if let Some(&v) = self
             .tds
             .v(t)
@@ -179,6 +191,15 @@ impl Delaunay {
             .find(|&&v| v != INFINITE && self.points[v as usize] == p)
         {
             return Err(InsertError::Duplicate(v));
+        }
+        if walked.is_err() && !in_conflict(&self.tds, &self.points, t, p) {
+            // Only reachable when the walk was cut short by inconsistent predicates (see
+            // `is_in_range`); a scan keeps the structure valid instead of corrupting it.
+            t = self
+                .tds
+                .iter()
+                .find(|&s| in_conflict(&self.tds, &self.points, s, p))
+                .ok_or(InsertError::NonFinite)?;
         }
         let v = self.points.len() as VertexId;
         self.points.push(p);
@@ -260,7 +281,7 @@ impl Delaunay {
                 }
             }
         }
-        self.last = w.created[0];
+        self.last = w.created.first().copied().unwrap_or(self.last);
         debug_assert!(self.vertex_tet[v as usize] != NO_TET);
     }
 

@@ -27,6 +27,7 @@ impl Delaunay {
         }
         let mut rng = self.rng;
         self.walk(p, self.start_tet(hint), &mut rng)
+            .unwrap_or_else(|t| t)
     }
 
     /// The walk's start: the hint when it is alive, else the last created tetrahedron.
@@ -38,16 +39,25 @@ impl Delaunay {
         }
     }
 
-    /// The visibility walk from `t` (alive) to `p`; see the module doc.
-    pub(super) fn walk(&self, p: DVec3, mut t: TetId, rng: &mut u64) -> TetId {
+    /// The visibility walk from `t` (alive) to `p`; see the module doc. `Err` with the last
+    /// tetrahedron when the walk was cut short (only with inconsistent predicates).
+    pub(super) fn walk(&self, p: DVec3, mut t: TetId, rng: &mut u64) -> Result<TetId, TetId> {
         if let Some(k) = self.tds.infinite_index(t) {
             if orient_replacing(self.tet_points(t), k, p) == Sign::Positive {
-                return t;
+                return Ok(t);
             }
             t = self.tds.neighbor(t, k);
         }
         let mut previous = NO_TET;
+        // A visibility walk in a Delaunay triangulation never meets a tetrahedron twice
+        // (Edelsbrunner's acyclicity theorem), so more steps than tetrahedra would mean
+        // inconsistent predicates: stop rather than loop (the caller checks the result).
+        let mut steps = 0;
         'walk: loop {
+            steps += 1;
+            if steps > self.tds.alive + 16 {
+                return Err(t);
+            }
             let v = self.tet_points(t);
             *rng ^= *rng << 13;
             *rng ^= *rng >> 7;
@@ -63,12 +73,12 @@ impl Delaunay {
                     previous = t;
                     t = n;
                     if self.tds.v(n).contains(&INFINITE) {
-                        return n;
+                        return Ok(n);
                     }
                     continue 'walk;
                 }
             }
-            return t;
+            return Ok(t);
         }
     }
 

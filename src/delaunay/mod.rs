@@ -40,6 +40,7 @@ mod sort;
 mod tds;
 
 pub use dual::VoronoiEdge;
+pub use insert::MAX_COORDINATE;
 pub use sort::spatial_order;
 
 use glam::DVec3;
@@ -61,7 +62,8 @@ pub const NO_TET: TetId = u32::MAX;
 pub enum InsertError {
     /// The point equals the existing vertex.
     Duplicate(VertexId),
-    /// A coordinate is NaN or infinite.
+    /// A coordinate is NaN, infinite, or beyond ±[`MAX_COORDINATE`] (where the exact
+    /// predicates would overflow).
     NonFinite,
 }
 
@@ -69,7 +71,10 @@ impl fmt::Display for InsertError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             InsertError::Duplicate(v) => write!(f, "point duplicates vertex {v}"),
-            InsertError::NonFinite => write!(f, "point has a non-finite coordinate"),
+            InsertError::NonFinite => write!(
+                f,
+                "point has a coordinate that is not finite or beyond ±{MAX_COORDINATE:e}"
+            ),
         }
     }
 }

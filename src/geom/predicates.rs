@@ -5,6 +5,11 @@
 //! are exact for every finite `f64` input. This is the only module that calls `robust`, so the
 //! sign conventions are stated once, here.
 //!
+//! [`orient3d_filtered`] and [`insphere_filtered`] give the same signs faster: an inlined
+//! floating-point stage (Shewchuk's first-stage error bounds, with a factor 2 of margin; for
+//! `insphere` a semi-static bound from the largest coordinate differences) answers when the
+//! determinant is clearly away from zero and defers to the exact predicate otherwise.
+//!
 //! Ties (`Sign::Zero`) are returned as they are; the Delaunay code resolves them by symbolic
 //! perturbation (see `delaunay::perturb`).
 
