@@ -15,8 +15,10 @@ export function buildSurface(positions, faces, minAngles, baseColour) {
     corners[3 * c] = positions[3 * v];
     corners[3 * c + 1] = positions[3 * v + 1];
     corners[3 * c + 2] = positions[3 * v + 2];
-    const [r, g, b] = angleColour(minAngles[faceOf[Math.floor(c / 3)]]);
-    colours.set([r, g, b], 3 * c);
+  }
+  for (let t = 0; t < faceOf.length; t++) {
+    const colour = angleColour(minAngles[faceOf[t]]);
+    for (let k = 0; k < 3; k++) colours.set(colour, 9 * t + 3 * k);
   }
   const geometry = new THREE.BufferGeometry();
   geometry.setAttribute('position', new THREE.BufferAttribute(corners, 3));
