@@ -2,7 +2,10 @@
 //! cell and facet clips per second, for query sizes typical of refinement (segments of 1-5% of
 //! the diagonal near the surface; cells with 15 neighbours on G at that scale).
 //!
-//! `cargo run --release --example bench_queries -- /work/shared/meshes/mc_genus2.obj`
+//! `cargo run --release --example bench_queries -- /work/shared/meshes/mc_genus2.obj [SECTION]`
+//! (SECTION: `segments`, `cells` or `delaunay`; all by default)
+//!
+//! Figures measured on the shared 2-core machine are in `docs/queries.md`.
 
 use delaunay_remesh::geom::{Aabb, DVec3};
 use delaunay_remesh::obj::parse_obj;
@@ -60,8 +63,61 @@ fn main() {
     println!("{path}: {n} triangles, BVH build {:.1} ms", build * 1e3);
     let diag = oracle.surface().bbox.diagonal();
     let mut rng = Rng(2026);
-    bench_segments(&oracle, &mut rng, diag);
-    bench_cells(&oracle, &mut rng, diag);
+    // Optional second argument: run one section only (segments, cells or delaunay).
+    let only = std::env::args().nth(2).unwrap_or_default();
+    if only.is_empty() || only == "segments" {
+        bench_segments(&oracle, &mut rng, diag);
+    }
+    if only.is_empty() || only == "cells" {
+        bench_cells(&oracle, &mut rng, diag);
+    }
+    if only.is_empty() || only == "delaunay" {
+        bench_delaunay_cells(&oracle, &mut rng, 20_000);
+    }
+}
+
+/// Cells as the refinement asks for them: `n` random samples on G, their Delaunay
+/// tetrahedralization, and for every sample its Delaunay neighbours with the box of its Voronoi
+/// vertices (`bounds()` when the cell is unbounded).
+fn bench_delaunay_cells(oracle: &SurfaceOracle, rng: &mut Rng, n: usize) {
+    use delaunay_remesh::delaunay::Delaunay;
+    let samples: Vec<DVec3> = (0..n).map(|_| rng.point_on(oracle)).collect();
+    let (dt, ids) = Delaunay::from_points(&samples);
+    let (mut verts, mut tets) = (Vec::new(), Vec::new());
+    let mut cells = Vec::new();
+    for v in ids.into_iter().flatten() {
+        dt.vertex_neighbors(v, &mut verts);
+        let neighbors: Vec<DVec3> = verts.iter().map(|&w| dt.position(w)).collect();
+        dt.incident_tets(v, &mut tets);
+        let mut b = Aabb::EMPTY.include(dt.position(v));
+        for &t in &tets {
+            let c = dt.circumcenter(t);
+            if dt.is_infinite(t) || !c.is_finite() {
+                b = oracle.bounds();
+                break;
+            }
+            b = b.include(c);
+        }
+        cells.push((dt.position(v), neighbors, b));
+    }
+    let unbounded = cells.iter().filter(|c| c.2 == oracle.bounds()).count();
+    let mut scratch = ClipScratch::default();
+    let mut triangles = 0;
+    let secs = best_of(|| {
+        triangles = 0;
+        for (site, neighbors, b) in &cells {
+            triangles += oracle
+                .clip_cell(*site, neighbors, *b, &mut scratch)
+                .triangles;
+        }
+    });
+    println!(
+        "clip_cell on the Delaunay cells of {n} random samples: {:.0} calls/s ({:.1} us/call, \
+         {:.1} triangles of G per cell, {unbounded} unbounded cells)",
+        cells.len() as f64 / secs,
+        secs * 1e6 / cells.len() as f64,
+        triangles as f64 / cells.len() as f64
+    );
 }
 
 fn bench_segments(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
@@ -135,6 +191,16 @@ fn bench_cells(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
         secs * 1e6 / count as f64,
         triangles as f64 / count as f64,
         100.0 * euler_ones as f64 / count as f64
+    );
+    let secs = best_of(|| {
+        for (site, neighbors, _) in &cells {
+            oracle.clip_cell(*site, neighbors, oracle.bounds(), &mut scratch);
+        }
+    });
+    println!(
+        "clip_cell with cell_box = bounds() (as for unbounded cells): {:.0} calls/s ({:.1} us/call)",
+        count as f64 / secs,
+        secs * 1e6 / count as f64
     );
     let mut pieces = 0;
     let secs = best_of(|| {

@@ -50,10 +50,9 @@ after(() => {
 
 function assertAllChecksPassed(result, t) {
     assert.deepEqual(result.failures, [], `failed checks:\n${result.failures.join('\n')}`);
-    assert.ok(result.checks >= 30, `only ${result.checks} checks ran`);
+    assert.ok(result.checks >= 60, `only ${result.checks} checks ran`);
     assert.equal(result.ok, true);
-    t.diagnostic(`${result.checks} checks passed${
-        result.skipped.length ? `; skipped: ${result.skipped.join(', ')}` : ''}`);
+    t.diagnostic(`${result.checks} checks passed`);
 }
 
 test('the tarball holds the files package.json names, and only those', () => {
@@ -128,6 +127,24 @@ test('the TypeScript declarations accept the documented calls and reject wrong o
     }
 });
 
+test('every field of a real report and mesh info is declared in index.d.ts', async () => {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const declarations = readFileSync(join(project, 'node_modules/delaunay-remesh/index.d.ts'), 'utf8');
+    const declared = new Set([...declarations.matchAll(/^\s*(\w+)\??:/gm)].map((m) => m[1]));
+    const fields = (o) => Object.entries(o).flatMap(([k, v]) =>
+        (v && typeof v === 'object' && !Array.isArray(v) && !/^\d+$/.test(Object.keys(v)[0] ?? '')
+            ? [k, ...fields(v)] : [k]));
+    const cube = [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1];
+    const quads = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]];
+    const report = api.remesh(cube, quads, 0.1).report;
+    const info = api.inspect(cube, quads);
+    const progress = [];
+    api.remesh(cube, quads, 0.1, { onProgress: (p) => { progress.push(p); } });
+    const missing = [...fields(report), ...fields(info), ...fields(progress[0])]
+        .filter((k) => !/^\d+$/.test(k) && !declared.has(k));
+    assert.deepEqual([...new Set(missing)], [], 'fields without a declaration');
+});
+
 // The package README's examples, as a user would paste them.
 function readmeExample(heading) {
     const readme = readFileSync(join(project, 'node_modules/delaunay-remesh/README.md'), 'utf8');
@@ -137,18 +154,7 @@ function readmeExample(heading) {
     return match[1];
 }
 
-async function hasRemesher() {
-    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
-    try {
-        api.remesh([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1], [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3], 0.5);
-    } catch (e) {
-        if (e.code === 'Unavailable') return false;
-    }
-    return true;
-}
-
 test("the README's Node example runs on an OBJ file", async (t) => {
-    if (!(await hasRemesher())) return t.skip('no remesher in this build');
     writeFileSync(join(project, 'remesh-file.mjs'), readmeExample('Node'));
     const run = promisify(execFile);
     const { stdout } = await run('node', ['remesh-file.mjs', 'spot.obj', 'out.obj', '0.05'], { cwd: project });
@@ -164,7 +170,6 @@ test("the README's Node example runs on an OBJ file", async (t) => {
 });
 
 test("the README's three.js example works in a vite-built page", async (t) => {
-    if (!(await hasRemesher())) return t.skip('no remesher in this build');
     const dir = join(work, 'three-app');
     cpSync(project, dir, { recursive: true, filter: (f) => !f.endsWith('.obj') });
     mkdirSync(join(dir, 'public'), { recursive: true });
