@@ -68,9 +68,9 @@ impl BoundaryGraph {
 }
 
 /// Adds to `graph` every boundary piece of triangle `t`: `edges` are its edges (edge `k`
-/// joins corners `k` and `k + 1`), `values[i][k]` = `h_i(corner k)`, and `cut` the indices of
-/// the planes cutting `t`. Only cutting planes can clip a piece: a plane with all three corners
-/// inside contains the triangle. The values of plane `j` at a crossing are interpolated from the
+/// joins corners `k` and `k + 1`), `cut` the ids of the planes cutting `t` (ascending) and
+/// `values[a][k]` = `h_i(corner k)` for plane `i = cut[a]`. Only cutting planes can clip a
+/// piece: a plane with all three corners inside contains the triangle. The values of plane `j` at a crossing are interpolated from the
 /// corner values (exactly what both triangles of the edge compute, and never positive when both
 /// corner values are not), so the two pieces meeting at an edge node agree.
 pub(crate) fn boundary_pieces(
@@ -80,8 +80,8 @@ pub(crate) fn boundary_pieces(
     cut: &[usize],
     graph: &mut BoundaryGraph,
 ) {
-    for &i in cut {
-        let v = values[i];
+    for (a, &i) in cut.iter().enumerate() {
+        let v = values[a];
         // Each end: (corner lo, corner hi, parameter from lo, node key).
         let mut ends = [(0usize, 0usize, 0.0f64, 0u128); 2];
         let mut n = 0;
@@ -117,17 +117,17 @@ fn clip_piece(
     values: &[[f64; 3]],
     cut: &[usize],
 ) -> Option<[NodeKey; 2]> {
-    let value = |j: usize, (lo, hi, s, _): (usize, usize, f64, NodeKey)| {
-        let v = values[j];
+    let value = |b: usize, (lo, hi, s, _): (usize, usize, f64, NodeKey)| {
+        let v = values[b];
         v[lo] + s * (v[hi] - v[lo])
     };
     let (mut key0, mut key1) = (ends[0].3, ends[1].3);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for &j in cut {
+    for (b, &j) in cut.iter().enumerate() {
         if j == i {
             continue;
         }
-        let (vp, vq) = (value(j, ends[0]), value(j, ends[1]));
+        let (vp, vq) = (value(b, ends[0]), value(b, ends[1]));
         match (vp > 0.0, vq > 0.0) {
             (true, true) => return None,
             (false, false) => {}

@@ -114,7 +114,7 @@ impl SurfaceOracle {
         );
         scratch.planes = planes;
         candidates.sort_unstable();
-        let clip = self.clip_candidates(site, &candidates, scratch);
+        let clip = self.clip_candidates(site, &candidates, scratch, true);
         scratch.candidates = candidates;
         clip
     }
@@ -143,7 +143,7 @@ impl SurfaceOracle {
         let mut codes = std::mem::take(&mut scratch.candidates);
         codes.clear();
         codes.extend(candidates.iter().map(|&t| t << 1));
-        let clip = self.clip_candidates(site, &codes, scratch);
+        let clip = self.clip_candidates(site, &codes, scratch, true);
         meeting.extend(
             codes
                 .iter()
@@ -192,22 +192,35 @@ impl SurfaceOracle {
         let all: Vec<u32> = (0..self.surface.triangles.len() as u32)
             .map(|t| t << 1)
             .collect();
-        self.clip_candidates(site, &all, scratch)
+        self.clip_candidates(site, &all, scratch, false)
     }
 
     /// Clips the sorted candidate triangles (`id << 1 | wholly inside`) and assembles the
-    /// answer.
-    fn clip_candidates(&self, site: DVec3, cands: &[u32], scratch: &mut ClipScratch) -> CellClip {
+    /// answer. `cached`: evaluate the planes once per vertex of G (`PlaneCache`) rather than
+    /// once per triangle corner; both give the same values and so the same answer (the
+    /// per-triangle evaluation is the brute-force reference).
+    fn clip_candidates(
+        &self,
+        site: DVec3,
+        cands: &[u32],
+        scratch: &mut ClipScratch,
+        cached: bool,
+    ) -> CellClip {
         let mut out = CellClip::default();
         let mut best = -1.0f64;
+        let s = &self.surface;
+        let cached = cached && scratch.cache.reset(&scratch.planes, s.positions.len());
+        scratch.index.reset(s.triangles.len(), cands);
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
         scratch.boundary.clear();
-        for &code in cands {
+        for (i, &code) in cands.iter().enumerate() {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
                 self.inside_triangle(t, site, &mut best, &mut out.furthest)
+            } else if cached {
+                self.clip_triangle_cached(t, site, scratch, &mut best, &mut out.furthest)
             } else {
                 self.clip_triangle(t, site, scratch, &mut best, &mut out.furthest)
             };
@@ -216,7 +229,6 @@ impl SurfaceOracle {
                 continue;
             }
             out.triangles += 1;
-            let s = &self.surface;
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
                 if clip.corner_in[k] && self.vertex_triangle[v as usize] == t {
@@ -227,7 +239,7 @@ impl SurfaceOracle {
                     out.edges += 1;
                 }
             }
-            self.join_across_edges(t, &clip, cands, &mut scratch.parent);
+            self.join_across_edges(t, i as u32, &clip, scratch);
         }
         out.components = (0..cands.len())
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
@@ -250,16 +262,12 @@ impl SurfaceOracle {
         best: &mut f64,
         furthest: &mut Option<(DVec3, u32)>,
     ) -> TriangleClip {
-        let s = &self.surface;
-        let c = s.corners(t as usize);
-        let tri = s.triangles[t as usize];
-        let values = &mut scratch.values;
-        values.clear();
-        let cut = &mut scratch.cut_planes;
-        cut.clear();
+        let c = self.surface.corners(t as usize);
+        scratch.values.clear();
+        scratch.cut_planes.clear();
         scratch.cut_index.clear();
         let mut corner_in = [true; 3];
-        for h in &scratch.planes {
+        for (i, h) in scratch.planes.iter().enumerate() {
             let v = c.map(|x| h.value(x));
             let out = v.map(|x| x > 0.0);
             if out == [true; 3] {
@@ -269,13 +277,67 @@ impl SurfaceOracle {
                 corner_in[k] &= !out[k];
             }
             if out != [false; 3] {
-                cut.push(*h);
-                scratch.cut_index.push(values.len());
+                scratch.cut_planes.push(*h);
+                scratch.cut_index.push(i);
+                scratch.values.push(v);
             }
-            values.push(v);
         }
+        self.finish_clip(t, c, corner_in, site, scratch, best, furthest)
+    }
+
+    /// [`SurfaceOracle::clip_triangle`] from the per-vertex plane values of `scratch.cache`:
+    /// the outside masks of the corners decide "outside one plane", "inside all" and the
+    /// cutting planes (ascending, as the per-triangle loop finds them) with a few bit
+    /// operations.
+    fn clip_triangle_cached(
+        &self,
+        t: u32,
+        site: DVec3,
+        scratch: &mut ClipScratch,
+        best: &mut f64,
+        furthest: &mut Option<(DVec3, u32)>,
+    ) -> TriangleClip {
+        let c = self.surface.corners(t as usize);
+        let tri = self.surface.triangles[t as usize];
+        let cache = &mut scratch.cache;
+        let slots = [0, 1, 2].map(|k| cache.slot(tri[k], c[k]));
+        let masks = slots.map(|slot| cache.mask(slot));
+        if masks[0] & masks[1] & masks[2] != 0 {
+            return TriangleClip::OUTSIDE;
+        }
+        let corner_in = masks.map(|m| m == 0);
+        scratch.values.clear();
+        scratch.cut_planes.clear();
+        scratch.cut_index.clear();
+        let mut cut = masks[0] | masks[1] | masks[2];
+        while cut != 0 {
+            let i = cut.trailing_zeros() as usize;
+            cut &= cut - 1;
+            scratch.cut_planes.push(scratch.planes[i]);
+            scratch.cut_index.push(i);
+            scratch.values.push(slots.map(|slot| cache.value(slot, i)));
+        }
+        self.finish_clip(t, c, corner_in, site, scratch, best, furthest)
+    }
+
+    /// The rest of a triangle clip once the cutting planes (`scratch.cut_planes`, their ids
+    /// `cut_index` and corner values `values`) are known: edges meeting the cell, boundary
+    /// pieces, the clipped polygon and its furthest vertex.
+    #[allow(clippy::too_many_arguments)]
+    fn finish_clip(
+        &self,
+        t: u32,
+        c: [DVec3; 3],
+        corner_in: [bool; 3],
+        site: DVec3,
+        scratch: &mut ClipScratch,
+        best: &mut f64,
+        furthest: &mut Option<(DVec3, u32)>,
+    ) -> TriangleClip {
+        let s = &self.surface;
+        let tri = s.triangles[t as usize];
         let mut edge_meets = [true; 3];
-        if cut.is_empty() {
+        if scratch.cut_planes.is_empty() {
             for &x in &c {
                 consider(x, t, site, best, furthest);
             }
@@ -289,7 +351,7 @@ impl SurfaceOracle {
             // Canonical direction lo -> hi so both triangles of the edge agree.
             let j = (k + 1) % 3;
             let (p, q) = if tri[k] < tri[j] { (k, j) } else { (j, k) };
-            *meets = corner_in[p] || corner_in[q] || segment_meets_values(values, p, q);
+            *meets = corner_in[p] || corner_in[q] || segment_meets_values(&scratch.values, p, q);
         }
         boundary_pieces(
             t,
@@ -334,11 +396,9 @@ impl SurfaceOracle {
         }
     }
 
-    /// Unions triangle `t` with its neighbours across the edges of `t` that meet the cell.
-    fn join_across_edges(&self, t: u32, clip: &TriangleClip, cands: &[u32], parent: &mut [u32]) {
-        let Ok(me) = cands.binary_search_by_key(&t, |c| c >> 1) else {
-            return;
-        };
+    /// Unions triangle `t` (candidate `me`) with its neighbours across the edges of `t` that
+    /// meet the cell.
+    fn join_across_edges(&self, t: u32, me: u32, clip: &TriangleClip, scratch: &mut ClipScratch) {
         for k in 0..3 {
             if !clip.edge_meets[k] {
                 continue;
@@ -346,8 +406,9 @@ impl SurfaceOracle {
             let e = self.surface.triangle_edges[t as usize][k];
             let [t0, t1] = self.surface.edge_triangles[e as usize];
             let other = if t0 == t { t1 } else { t0 };
-            if let Ok(j) = cands.binary_search_by_key(&other, |c| c >> 1) {
-                let (ra, rb) = (find(parent, me as u32), find(parent, j as u32));
+            if let Some(j) = scratch.index.get(other) {
+                let parent = &mut scratch.parent;
+                let (ra, rb) = (find(parent, me), find(parent, j));
                 parent[ra as usize] = rb;
             }
         }

@@ -106,3 +106,132 @@ pub(crate) fn find(parent: &mut [u32], mut x: u32) -> u32 {
     }
     x
 }
+
+/// The values of the current bisector planes at the vertices of G, computed once per vertex
+/// and call (adjacent candidate triangles share most corners) from struct-of-arrays planes, so
+/// the per-vertex loop over planes vectorises. Each value is the exact `f64` expression of
+/// [`HalfSpace::value`] (same operands, same order), so every decision taken from the cache is
+/// the one the per-triangle evaluation would take. Holds at most [`PlaneCache::MAX_PLANES`]
+/// planes (one bit per plane in a vertex's outside mask); callers fall back beyond that.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PlaneCache {
+    /// Plane normals and points, coordinate by coordinate.
+    normal: [Vec<f64>; 3],
+    point: [Vec<f64>; 3],
+    /// Per vertex of G: the call stamp when its slot was filled, and the slot.
+    stamp_of: Vec<u32>,
+    slot_of: Vec<u32>,
+    stamp: u32,
+    /// Per slot: the plane values (`planes` consecutive entries) and the outside mask.
+    values: Vec<f64>,
+    masks: Vec<u64>,
+}
+
+impl PlaneCache {
+    /// The most planes the cache handles (bits of an outside mask).
+    pub(crate) const MAX_PLANES: usize = 64;
+
+    /// Starts a call with `planes` over a surface of `vertices` vertices: forgets every cached
+    /// vertex (by a new stamp). Returns false when there are too many planes to cache.
+    pub(crate) fn reset(&mut self, planes: &[HalfSpace], vertices: usize) -> bool {
+        if planes.len() > Self::MAX_PLANES {
+            return false;
+        }
+        for k in 0..3 {
+            self.normal[k].clear();
+            self.normal[k].extend(planes.iter().map(|h| h.normal[k]));
+            self.point[k].clear();
+            self.point[k].extend(planes.iter().map(|h| h.point[k]));
+        }
+        if self.stamp_of.len() != vertices {
+            self.stamp_of.clear();
+            self.stamp_of.resize(vertices, 0);
+            self.slot_of.resize(vertices, 0);
+            self.stamp = 0;
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.stamp_of.fill(0);
+            self.stamp = 1;
+        }
+        self.values.clear();
+        self.masks.clear();
+        true
+    }
+
+    /// The slot of vertex `v` at `x`, computing its plane values on first use in this call.
+    #[inline]
+    pub(crate) fn slot(&mut self, v: u32, x: DVec3) -> usize {
+        let v = v as usize;
+        if self.stamp_of[v] == self.stamp {
+            return self.slot_of[v] as usize;
+        }
+        let slot = self.masks.len();
+        self.stamp_of[v] = self.stamp;
+        self.slot_of[v] = slot as u32;
+        let [nx, ny, nz] = &self.normal;
+        let [px, py, pz] = &self.point;
+        let n = nx.len();
+        let start = self.values.len();
+        // Same expression as `HalfSpace::value`: normal · (x - point), summed x, y, z.
+        self.values.extend(
+            (0..n).map(|i| (nx[i] * (x.x - px[i]) + ny[i] * (x.y - py[i])) + nz[i] * (x.z - pz[i])),
+        );
+        let mask = self.values[start..]
+            .iter()
+            .enumerate()
+            .fold(0u64, |m, (i, &value)| m | ((value > 0.0) as u64) << i);
+        self.masks.push(mask);
+        slot
+    }
+
+    /// The outside mask of a slot: bit `i` set iff the vertex is strictly outside plane `i`.
+    #[inline]
+    pub(crate) fn mask(&self, slot: usize) -> u64 {
+        self.masks[slot]
+    }
+
+    /// The value of plane `i` at the vertex in `slot`.
+    #[inline]
+    pub(crate) fn value(&self, slot: usize, i: usize) -> f64 {
+        self.values[slot * self.normal[0].len() + i]
+    }
+}
+
+/// A map from triangle id to its position in the current candidate list, reset per call by a
+/// stamp (replaces a binary search per lookup; no clearing of the per-triangle arrays).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct StampedIndex {
+    stamp_of: Vec<u32>,
+    index_of: Vec<u32>,
+    stamp: u32,
+}
+
+impl StampedIndex {
+    /// Indexes the candidate codes (`id << 1 | flag`, ids `< len`) by position.
+    pub(crate) fn reset(&mut self, len: usize, codes: &[u32]) {
+        if self.stamp_of.len() != len {
+            self.stamp_of.clear();
+            self.stamp_of.resize(len, 0);
+            self.index_of.resize(len, 0);
+            self.stamp = 0;
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.stamp_of.fill(0);
+            self.stamp = 1;
+        }
+        for (i, &code) in codes.iter().enumerate() {
+            let t = (code >> 1) as usize;
+            self.stamp_of[t] = self.stamp;
+            self.index_of[t] = i as u32;
+        }
+    }
+
+    /// The position of triangle `t` in the list, if it is in it.
+    #[inline]
+    pub(crate) fn get(&self, t: u32) -> Option<u32> {
+        let t = t as usize;
+        (self.stamp_of[t] == self.stamp).then(|| self.index_of[t])
+    }
+}

@@ -128,6 +128,8 @@ pub struct ClipScratch {
     pub(crate) facet_nodes: Vec<(u32, DVec3)>,
     pub(crate) parent: Vec<u32>,
     pub(crate) flags: Vec<u8>,
+    pub(crate) cache: super::halfspace::PlaneCache,
+    pub(crate) index: super::halfspace::StampedIndex,
 }
 
 /// Everything the refinement asks of G. Built once; immutable; `Sync`.
