@@ -70,9 +70,10 @@ impl BoundaryGraph {
 /// Adds to `graph` every boundary piece of triangle `t`: `edges` are its edges (edge `k`
 /// joins corners `k` and `k + 1`), `cut` the ids of the planes cutting `t` (ascending) and
 /// `values[a][k]` = `h_i(corner k)` for plane `i = cut[a]`. Only cutting planes can clip a
-/// piece: a plane with all three corners inside contains the triangle. The values of plane `j` at a crossing are interpolated from the
-/// corner values (exactly what both triangles of the edge compute, and never positive when both
-/// corner values are not), so the two pieces meeting at an edge node agree.
+/// piece: a plane with all three corners inside contains the triangle. The values of plane `j`
+/// at a crossing are interpolated from the corner values (exactly what both triangles of the
+/// edge compute, and never positive when both corner values are not), so the two pieces
+/// meeting at an edge node agree.
 pub(crate) fn boundary_pieces(
     t: u32,
     edges: &[u32; 3],
