@@ -3,7 +3,7 @@
 #
 #   setup      scripts/setup.sh (installs what is missing; about a second when nothing is)
 #   fmt        cargo fmt --check
-#   clippy     native --all-targets, and wasm32 --lib --tests, both -D warnings
+#   clippy     native --all-targets, and wasm32 --lib plus the wasm-only test files, -D warnings
 #   native     cargo test (lib, integration tests, CLI tests, doc tests)
 #   wasm       the same integration tests compiled to wasm32, run by wasm-bindgen-test in headless
 #              Chromium (WASM_BINDGEN_USE_BROWSER=1); fails if no test ran or the browser was not used
@@ -67,8 +67,16 @@ fi
 if wanted clippy; then
     begin clippy "cargo clippy, native and wasm32, -D warnings"
     cargo clippy --all-targets -- -D warnings
-    cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings
-    end
+    # For wasm32: the library, and the wasm-only test files (the others are linted natively;
+    # linting all of them again for wasm32 costs about 2 minutes on a fresh machine).
+    wasm_only=()
+    for file in tests/*.rs; do
+        if grep -q '^#!\[cfg(target_arch = "wasm32")\]' "$file"; then
+            wasm_only+=(--test "$(basename "$file" .rs)")
+        fi
+    done
+    cargo clippy --lib "${wasm_only[@]}" --target wasm32-unknown-unknown -- -D warnings
+    end "wasm32: lib + $((${#wasm_only[@]} / 2)) wasm-only test files"
 fi
 
 # Sums the passed/failed counts of every `test result:` line in a log.
