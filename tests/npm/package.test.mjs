@@ -2,7 +2,8 @@
 // throw-away project in a temp dir; then
 //   1. a Node ES-module script (project/node_smoke.mjs) imports it and uses the API,
 //   2. vite builds a small page (project/index.html + page.js) that imports it, and headless
-//      Chromium runs the built page.
+//      Chromium runs the built page; webpack 5 builds the same page, and Chromium runs it too,
+//   3. tsc --strict checks index.d.ts against project/types.ts; the README's examples run.
 // Both scripts run the same checks (project/checks.js) and report { ok, checks, failures }.
 // Needs `npm run build` first (pkg/), chromium on PATH, and the repo's node_modules (vite,
 // playwright-core).
@@ -115,6 +116,27 @@ async function inBrowser(server, ready) {
         server.close();
     }
 }
+
+test('a webpack 5 build of the same page imports the package; it works in headless Chromium', async (t) => {
+    const { default: webpack } = await import('webpack');
+    const outDir = join(work, 'webpack-dist');
+    const stats = await promisify(webpack)({
+        mode: 'production',
+        context: project,
+        entry: './page.js',
+        output: { path: outDir, filename: 'main.js' },
+        // page.js imports the OBJ text as `./suzanne.obj?raw` (vite's syntax); the same here.
+        module: { rules: [{ resourceQuery: /raw/, type: 'asset/source' }] },
+        performance: { hints: false },
+    });
+    assert.ok(!stats.hasErrors(), stats.toString({ all: false, errors: true }));
+    const emitted = readdirSync(outDir);
+    assert.ok(emitted.some((f) => f.endsWith('.wasm')), `webpack emitted no .wasm: ${emitted}`);
+    writeFileSync(join(outDir, 'index.html'),
+        '<!doctype html><html><body><pre id="out"></pre><script src="main.js"></script></body></html>');
+    const result = await inBrowser(await serveStatic(outDir), () => window.__result);
+    assertAllChecksPassed(result, t);
+});
 
 test('the TypeScript declarations accept the documented calls and reject wrong ones', async () => {
     const tsc = join(repo, 'node_modules/typescript/bin/tsc');
