@@ -104,6 +104,22 @@ function closedOriented(faces) {
     return null;
 }
 
+// The largest circumradius (abc / 4·area) of a triangle list.
+function maxCircumradius(vertices, faces) {
+    const p = (i) => [vertices[3 * i], vertices[3 * i + 1], vertices[3 * i + 2]];
+    const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    const len = (a) => Math.hypot(a[0], a[1], a[2]);
+    let worst = 0;
+    for (let t = 0; t < faces.length; t += 3) {
+        const [a, b, c] = [p(faces[t]), p(faces[t + 1]), p(faces[t + 2])];
+        const [u, v] = [sub(b, a), sub(c, a)];
+        const cross = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+        const area = len(cross) / 2;
+        worst = Math.max(worst, (len(u) * len(v) * len(sub(c, b))) / (4 * area));
+    }
+    return worst;
+}
+
 function euler(vertexCount, faces) {
     return vertexCount - directedEdges(faces).size / 2 + faces.length / 3;
 }
@@ -359,6 +375,32 @@ function remeshChecks(api, check) {
         assert(out.report.samples <= cap && out.report.outputVertices <= cap,
             `${out.report.samples} samples under a cap of ${cap}`);
         assert(out.report.converged === false, `converged under a cap of ${cap}`);
+    });
+    check('remesh { maxRadius }: more vertices, and no triangle circumradius above the cap', () => {
+        const sphere = uvSphere(8, 16);
+        const graded = api.remesh(sphere.vertices, sphere.faces, 0.05);
+        const cap = 0.15;
+        const out = api.remesh(sphere.vertices, sphere.faces, 0.05, { maxRadius: cap, float64: true });
+        checkOutput(out, 'maxRadius');
+        assert(out.report.outputVertices > graded.report.outputVertices,
+            `${out.report.outputVertices} vertices with the cap, ${graded.report.outputVertices} without`);
+        if (out.report.converged) {
+            const worst = maxCircumradius(out.vertices, out.faces);
+            assert(worst <= cap * (1 + 1e-6), `circumradius ${worst} above the cap ${cap}`);
+        }
+    });
+    check('remesh { weld }: a cube with split corners is welded by default, open without welding', () => {
+        // Each quad with four vertices of its own, as exporters write texture seams.
+        const vertices = CUBE_QUADS.flatMap((q) => q.flatMap((v) => CUBE_VERTICES.slice(3 * v, 3 * v + 3)));
+        const faces = CUBE_QUADS.map((_, f) => [4 * f, 4 * f + 1, 4 * f + 2, 4 * f + 3]);
+        const out = api.remesh(vertices, faces, 0.2);
+        assert(out.report.weldedVertices === 16, `welded ${out.report.weldedVertices}`);
+        expectError(() => api.remesh(vertices, faces, 0.2, { weld: false }), 'BoundaryEdges');
+    });
+    check('remesh sizeFloor is passed on and range-checked', () => {
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { sizeFloor: 'x' }), 'InvalidSizeFloor');
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { sizeFloor: 0 }), 'InvalidSizeFloor');
+        checkOutput(api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { sizeFloor: 0.01 }), 'sizeFloor');
     });
     for (const bad of BAD_INPUTS) {
         check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
