@@ -22,6 +22,8 @@ export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
 
 run_start=$SECONDS
+total_passed=0
+total_failed=0
 declare -a summary=()
 current=""
 
@@ -90,12 +92,21 @@ count_results() {
          END { printf "%d %d\n", passed, failed }' "$1"
 }
 
+# Adds the pass/fail counts of a node --test log to the totals.
+add_node_counts() {
+    local passed failed
+    passed=$(awk '/^ℹ pass / { print $3 }' "$1" | tail -n1)
+    failed=$(awk '/^ℹ fail / { print $3 }' "$1" | tail -n1)
+    total_passed=$((total_passed + ${passed:-0})) total_failed=$((total_failed + ${failed:-0}))
+}
+
 logs="$(mktemp -d "${TMPDIR:-/tmp}/delaunay-remesh-test.XXXXXX")"
 
 if wanted native; then
     begin native "cargo test (native)"
     cargo test 2>&1 | tee "$logs/native.log"
     read -r passed failed < <(count_results "$logs/native.log")
+    total_passed=$((total_passed + passed)) total_failed=$((total_failed + failed))
     end "$passed passed, $failed failed"
 fi
 
@@ -119,6 +130,7 @@ if wanted wasm; then
         echo "no wasm test ran"
         exit 1
     fi
+    total_passed=$((total_passed + passed)) total_failed=$((total_failed + failed))
     end "$passed passed, $failed failed in headless Chromium"
 fi
 
@@ -131,6 +143,7 @@ fi
 if wanted package; then
     begin package "tests/npm: the packed package in a fresh project (Node + vite + Chromium)"
     node --test --test-reporter=spec tests/npm/ 2>&1 | tee "$logs/package.log"
+    add_node_counts "$logs/package.log"
     end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/package.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
 fi
 
@@ -139,6 +152,7 @@ if wanted e2e; then
         || compgen -G "tests/e2e/**/*.test.*" >/dev/null; then
         begin e2e "node --test tests/e2e/ (the page)"
         node --test --test-reporter=spec tests/e2e/ 2>&1 | tee "$logs/e2e.log"
+        add_node_counts "$logs/e2e.log"
         end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/e2e.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
     else
         echo
@@ -152,3 +166,4 @@ echo
 echo "== summary"
 for line in "${summary[@]}"; do echo "   $line"; done
 echo "== npm test: all stages passed in $((SECONDS - run_start)) s"
+echo "total: $total_passed passed, $total_failed failed"
