@@ -3,7 +3,7 @@
 #
 #   setup      scripts/setup.sh (installs what is missing; about a second when nothing is)
 #   fmt        cargo fmt --check
-#   clippy     native --all-targets, and wasm32 --lib --tests, both -D warnings
+#   clippy     native --all-targets, and wasm32 --lib plus the wasm-only test files, -D warnings
 #   native     cargo test (lib, integration tests, CLI tests, doc tests)
 #   wasm       the same integration tests compiled to wasm32, run by wasm-bindgen-test in headless
 #              Chromium (WASM_BINDGEN_USE_BROWSER=1); fails if no test ran or the browser was not used
@@ -22,6 +22,8 @@ export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
 
 run_start=$SECONDS
+total_passed=0
+total_failed=0
 declare -a summary=()
 current=""
 
@@ -67,8 +69,16 @@ fi
 if wanted clippy; then
     begin clippy "cargo clippy, native and wasm32, -D warnings"
     cargo clippy --all-targets -- -D warnings
-    cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings
-    end
+    # For wasm32: the library, and the wasm-only test files (the others are linted natively;
+    # linting all of them again for wasm32 costs about 2 minutes on a fresh machine).
+    wasm_only=()
+    for file in tests/*.rs; do
+        if grep -q '^#!\[cfg(target_arch = "wasm32")\]' "$file"; then
+            wasm_only+=(--test "$(basename "$file" .rs)")
+        fi
+    done
+    cargo clippy --lib "${wasm_only[@]}" --target wasm32-unknown-unknown -- -D warnings
+    end "wasm32: lib + $((${#wasm_only[@]} / 2)) wasm-only test files"
 fi
 
 # Sums the passed/failed counts of every `test result:` line in a log.
@@ -82,12 +92,21 @@ count_results() {
          END { printf "%d %d\n", passed, failed }' "$1"
 }
 
+# Adds the pass/fail counts of a node --test log to the totals.
+add_node_counts() {
+    local passed failed
+    passed=$(awk '/^ℹ pass / { print $3 }' "$1" | tail -n1)
+    failed=$(awk '/^ℹ fail / { print $3 }' "$1" | tail -n1)
+    total_passed=$((total_passed + ${passed:-0})) total_failed=$((total_failed + ${failed:-0}))
+}
+
 logs="$(mktemp -d "${TMPDIR:-/tmp}/delaunay-remesh-test.XXXXXX")"
 
 if wanted native; then
     begin native "cargo test (native)"
     cargo test 2>&1 | tee "$logs/native.log"
     read -r passed failed < <(count_results "$logs/native.log")
+    total_passed=$((total_passed + passed)) total_failed=$((total_failed + failed))
     end "$passed passed, $failed failed"
 fi
 
@@ -111,6 +130,7 @@ if wanted wasm; then
         echo "no wasm test ran"
         exit 1
     fi
+    total_passed=$((total_passed + passed)) total_failed=$((total_failed + failed))
     end "$passed passed, $failed failed in headless Chromium"
 fi
 
@@ -123,6 +143,7 @@ fi
 if wanted package; then
     begin package "tests/npm: the packed package in a fresh project (Node + vite + Chromium)"
     node --test --test-reporter=spec tests/npm/ 2>&1 | tee "$logs/package.log"
+    add_node_counts "$logs/package.log"
     end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/package.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
 fi
 
@@ -131,6 +152,7 @@ if wanted e2e; then
         || compgen -G "tests/e2e/**/*.test.*" >/dev/null; then
         begin e2e "node --test tests/e2e/ (the page)"
         node --test --test-reporter=spec tests/e2e/ 2>&1 | tee "$logs/e2e.log"
+        add_node_counts "$logs/e2e.log"
         end "$(grep -E '^ℹ (pass|fail|skipped) ' "$logs/e2e.log" | tr -d 'ℹ' | paste -sd, | tr -s ' ' | sed 's/^ //')"
     else
         echo
@@ -144,3 +166,4 @@ echo
 echo "== summary"
 for line in "${summary[@]}"; do echo "   $line"; done
 echo "== npm test: all stages passed in $((SECONDS - run_start)) s"
+echo "total: $total_passed passed, $total_failed failed"
