@@ -4,7 +4,8 @@
 //! node stores the index of its first child and the second child follows it, a leaf stores a
 //! range of the permuted triangle order (at most [`LEAF_SIZE`] triangles). Leaves also keep
 //! the corners of their triangles contiguously (`leaf_corners`) so a query touches one cache
-//! line per triangle instead of chasing three vertex ids.
+//! line per triangle instead of chasing three vertex ids, and each triangle's own enlarged box
+//! (`leaf_boxes`), which segment queries test before the exact predicates.
 //!
 //! Build: the triangles of a node are split at the median of their centroids along the
 //! longest axis of the centroid box (`select_nth_unstable`, linear per level), so the tree is
@@ -52,6 +53,8 @@ pub struct Bvh {
     pub leaf_corners: Vec<[DVec3; 3]>,
     /// The absolute margin every box was enlarged by.
     pub margin: f64,
+    /// `leaf_boxes[i]`: the box of triangle `order[i]`, enlarged by the margin.
+    pub(crate) leaf_boxes: Vec<Aabb>,
 }
 
 struct Item {
@@ -93,6 +96,15 @@ impl Bvh {
             .order
             .iter()
             .map(|&t| surface.corners(t as usize))
+            .collect();
+        let margin = DVec3::splat(margin);
+        bvh.leaf_boxes = bvh
+            .leaf_corners
+            .iter()
+            .map(|&[p, q, r]| Aabb {
+                min: p.min(q).min(r) - margin,
+                max: p.max(q).max(r) + margin,
+            })
             .collect();
         bvh
     }

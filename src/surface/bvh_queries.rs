@@ -3,8 +3,9 @@
 //!
 //! Iterative depth-first traversal with a fixed stack of [`MAX_DEPTH`] entries: no allocation
 //! per query. Segment–box tests use the slab method with precomputed reciprocals; an axis on
-//! which the segment does not move is tested directly (avoids `0 * inf = NaN`). These tests only
-//! cull; the exact classification happens per triangle in `intersect`.
+//! which the segment does not move (or moves so little that the reciprocal is infinite) is tested
+//! directly (avoids `0 * inf = NaN`, so plain comparisons replace NaN-aware `min`/`max`). These
+//! tests only cull; the exact classification happens per triangle in `intersect`.
 
 use super::bvh_build::{Bvh, MAX_DEPTH};
 use crate::geom::{Aabb, DVec3};
@@ -30,14 +31,18 @@ struct SlabSegment {
 impl SlabSegment {
     fn new(a: DVec3, b: DVec3) -> SlabSegment {
         let d = b - a;
+        let inv = DVec3::ONE / d;
+        // An axis along which the segment moves less than `1 / f64::MAX` (so `inv` is infinite)
+        // is tested as flat: its move is far below the box margin.
         SlabSegment {
             origin: a,
-            inv: DVec3::ONE / d,
-            flat: [d.x == 0.0, d.y == 0.0, d.z == 0.0],
+            inv,
+            flat: [0, 1, 2].map(|k| !inv[k].is_finite()),
         }
     }
 
-    /// True when the segment meets the closed box.
+    /// True when the segment meets the closed box. Every product is finite (no `0 * inf`), so
+    /// plain comparisons (one `minsd`/`maxsd` each, no NaN handling) suffice.
     #[inline]
     fn meets(&self, bbox: &Aabb) -> bool {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
@@ -49,12 +54,11 @@ impl SlabSegment {
                 }
                 continue;
             }
-            let (a, b) = (
-                (bbox.min[k] - o) * self.inv[k],
-                (bbox.max[k] - o) * self.inv[k],
-            );
-            t0 = t0.max(a.min(b));
-            t1 = t1.min(a.max(b));
+            let a = (bbox.min[k] - o) * self.inv[k];
+            let b = (bbox.max[k] - o) * self.inv[k];
+            let (near, far) = if a < b { (a, b) } else { (b, a) };
+            t0 = if near > t0 { near } else { t0 };
+            t1 = if far < t1 { far } else { t1 };
         }
         t0 <= t1
     }
@@ -66,17 +70,11 @@ impl Bvh {
     /// `leaf_index` indexes [`Bvh::order`] and [`Bvh::leaf_corners`].
     pub fn for_each_on_segment(&self, a: DVec3, b: DVec3, mut visit: impl FnMut(usize)) {
         let seg = SlabSegment::new(a, b);
-        // Leaves hold several triangles; testing each one's own (equally enlarged) box first is
-        // cheaper than the exact predicates it saves (measured: about 10% fewer
+        // Leaves hold several triangles; testing each one's own (equally enlarged, precomputed)
+        // box first is cheaper than the exact predicates it saves (measured: about 10% fewer
         // microseconds per query on mc_genus2).
-        let margin = DVec3::splat(self.margin);
         self.traverse(|bbox| seg.meets(bbox), &mut |i| {
-            let [p, q, r] = self.leaf_corners[i];
-            let own = Aabb {
-                min: p.min(q).min(r) - margin,
-                max: p.max(q).max(r) + margin,
-            };
-            if seg.meets(&own) {
+            if seg.meets(&self.leaf_boxes[i]) {
                 visit(i)
             }
         });

@@ -2,7 +2,8 @@
 //! vertex) and kind (crossing or touch). VEdge of Dey, Li and Ray (IMR 2005, section 2.1)
 //! needs every intersection and must recognise a tangential contact.
 //!
-//! Classification is decided by exact signs only (`geom::predicates::orient3d`), so a
+//! Classification is decided by exact signs only (`geom::predicates::orient3d_filtered`: the
+//! exact `orient3d` sign, answered by an inlined floating-point filter when it is certain), so a
 //! geometric point gets one answer from every triangle that contains it:
 //!
 //! - the segment `[a, b]` reaches the plane of triangle `p0 p1 p2` iff `orient(p, a)` and
@@ -35,7 +36,7 @@
 use super::coplanar::{absorb_overlaps, coplanar_overlap};
 use super::hit_kind::face_point;
 use super::oracle::{Feature, Hit, HitKind, SurfaceOracle};
-use crate::geom::predicates::{orient3d, Sign};
+use crate::geom::predicates::{orient3d_filtered as orient3d, Sign};
 use crate::geom::DVec3;
 
 /// Which part of a triangle (local indices) the line of a segment meets.
