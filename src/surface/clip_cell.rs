@@ -364,8 +364,10 @@ impl SurfaceOracle {
         scratch.poly.extend_from_slice(&c);
         clip_polygon(
             &scratch.cut_planes,
+            scratch.values[0],
             &mut scratch.poly,
             &mut scratch.poly_next,
+            &mut scratch.poly_values,
         );
         for &x in &scratch.poly {
             consider(x, t, site, best, furthest);

@@ -61,18 +61,33 @@ pub(crate) fn inside_all(planes: &[HalfSpace], x: DVec3) -> bool {
     planes.iter().all(|h| h.value(x) <= 0.0)
 }
 
-/// Clips the convex polygon in `poly` by all `planes` (Sutherland–Hodgman), using `next` as
-/// the second buffer. The result is left in `poly` (possibly empty).
-pub(crate) fn clip_polygon(planes: &[HalfSpace], poly: &mut Vec<DVec3>, next: &mut Vec<DVec3>) {
-    for h in planes {
+/// Clips the triangle in `poly` by all `planes` (Sutherland–Hodgman), using `next` and `vals`
+/// as buffers; `first` holds the values of `planes[0]` at the three corners (already known to
+/// the caller, and equal to what `value` gives). Each polygon vertex is evaluated once per
+/// plane. The result is left in `poly` (possibly empty).
+pub(crate) fn clip_polygon(
+    planes: &[HalfSpace],
+    first: [f64; 3],
+    poly: &mut Vec<DVec3>,
+    next: &mut Vec<DVec3>,
+    vals: &mut Vec<f64>,
+) {
+    vals.clear();
+    vals.extend_from_slice(&first);
+    for (i, h) in planes.iter().enumerate() {
         if poly.is_empty() {
             return;
+        }
+        if i > 0 {
+            vals.clear();
+            vals.extend(poly.iter().map(|&p| h.value(p)));
         }
         next.clear();
         let n = poly.len();
         for i in 0..n {
-            let (p, q) = (poly[i], poly[(i + 1) % n]);
-            let (vp, vq) = (h.value(p), h.value(q));
+            let j = if i + 1 == n { 0 } else { i + 1 };
+            let (p, q) = (poly[i], poly[j]);
+            let (vp, vq) = (vals[i], vals[j]);
             if vp <= 0.0 {
                 next.push(p);
                 if vq > 0.0 {

@@ -123,6 +123,7 @@ pub struct ClipScratch {
     pub(crate) candidates: Vec<u32>,
     pub(crate) poly: Vec<DVec3>,
     pub(crate) poly_next: Vec<DVec3>,
+    pub(crate) poly_values: Vec<f64>,
     pub(crate) edge_state: Vec<(u32, u32)>,
     pub(crate) segments: Vec<super::clip_facet::FacetSegment>,
     pub(crate) facet_nodes: Vec<(u32, DVec3)>,
