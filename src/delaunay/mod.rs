@@ -27,6 +27,17 @@
 //! the structure from all buffered points; its report lists every alive tetrahedron as created
 //! and every other finite vertex as boundary.
 //!
+//! **Limits.** Coordinates beyond ±[`MAX_COORDINATE`] (1e60) are rejected as
+//! [`InsertError::NonFinite`]: beyond, the degree-5 in-sphere determinant overflows. Shewchuk's
+//! predicates also need their products not to underflow, so point sets whose coordinate
+//! differences are all below about 1e-60 are outside the exact range (not checked). Handles
+//! are `u32`; tetrahedron slots must stay below 2^30 (corners pack a face index in 2 bits) and
+//! vertex ids below 2^31 (the cavity mark uses the top bit), far beyond what memory allows.
+//!
+//! **Cost.** Random points in Hilbert/BRIO order: about 45 perturbed in-sphere tests and six
+//! walk steps per insertion; nearly cospherical input (points rounded onto a sphere) or exact
+//! lattices fall back to the exact predicates often and run 5-10 times slower.
+//!
 //! Module layout: `tds` (topology only), `perturb` (the tie-breaking predicates), `locate`,
 //! `insert`, `dual` (Voronoi queries), `check` (validators), `sort` (spatial sort).
 
