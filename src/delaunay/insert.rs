@@ -1,7 +1,7 @@
 //! Bowyer–Watson insertion: locate, dig the cavity, star its boundary from the new vertex.
 //!
 //! The cavity is the set of tetrahedra in conflict with `p` (perturbed `insphere`, see
-//! `perturb`), grown by a depth-first search across faces from the located tetrahedron; every
+//! `perturb`), grown by a breadth-first search across faces from the located tetrahedron; every
 //! face from a cavity tetrahedron to a non-conflicting one is a boundary facet. Each boundary
 //! facet joined to `p` is a new tetrahedron that keeps the vertex order of the cavity
 //! tetrahedron it came from (with `p` in place of the vertex it replaces: `p` is on the same
@@ -32,9 +32,13 @@ struct Facet {
 pub(super) struct Work {
     /// Per vertex: `epoch` when already reported on the boundary.
     vertex_mark: Vec<u32>,
+    /// Number of the current insertion.
     epoch: u32,
+    /// Tetrahedra of the cavity, in search order (also the search queue).
     cavity: Vec<TetId>,
+    /// Boundary facets of the cavity.
     facets: Vec<Facet>,
+    /// The new tetrahedra, one per boundary facet, in the same order.
     created: Vec<TetId>,
     /// Open-addressing table of the boundary edges of this insertion: key `(min << 32) | max`,
     /// corner of the first new face seen through the edge, `epoch` of the insertion (entries
@@ -59,9 +63,7 @@ impl Work {
         self.facets.clear();
         self.created.clear();
     }
-}
 
-impl Work {
     /// Grows the edge table to at least four slots per boundary facet (load at most 3/8).
     fn size_edge_table(&mut self) {
         let need = (4 * self.facets.len()).next_power_of_two().max(64);
