@@ -37,7 +37,7 @@ say "wasm-opt -O3 (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{p
 # The features rustc enables by default for wasm32-unknown-unknown; wasm-opt must keep them.
 node_modules/.bin/wasm-opt -O3 \
     --enable-bulk-memory --enable-mutable-globals --enable-nontrapping-float-to-int \
-    --enable-sign-ext --enable-reference-types --enable-multivalue \
+    --enable-sign-ext --enable-reference-types --enable-multivalue --enable-simd \
     "$out/delaunay_remesh_bg.wasm" -o "$out/delaunay_remesh_bg.wasm"
 
 say "JS wrapper, types, README, package.json"
