@@ -214,7 +214,7 @@ impl SurfaceOracle {
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
-        scratch.boundary.clear();
+        scratch.boundary.clear(s.edges.len());
         for (i, &code) in cands.iter().enumerate() {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
@@ -354,7 +354,6 @@ impl SurfaceOracle {
             *meets = corner_in[p] || corner_in[q] || segment_meets_values(&scratch.values, p, q);
         }
         boundary_pieces(
-            t,
             &s.triangle_edges[t as usize],
             &scratch.values,
             &scratch.cut_index,
