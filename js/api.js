@@ -12,7 +12,8 @@ export const DEFAULT_LAMBDA = 0.02;
 
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
-    'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'onProgress', 'float64',
+    'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
+    'float64',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 
@@ -240,6 +241,13 @@ function remeshParams(lambda, opts) {
             throw fail('InvalidSizeFloor', `sizeFloor must be a number, got ${typeof opts.sizeFloor}`);
         }
         params.sizeFloor = opts.sizeFloor;
+    }
+    if (opts.resolutionFloor !== undefined) {
+        if (typeof opts.resolutionFloor !== 'number') {
+            throw fail('InvalidResolutionFloor',
+                `resolutionFloor must be a number, got ${typeof opts.resolutionFloor}`);
+        }
+        params.resolutionFloor = opts.resolutionFloor;
     }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {

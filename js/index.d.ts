@@ -197,6 +197,8 @@ export interface RemeshOptions {
     weld?: boolean;
     /** Size floor as a fraction of the bounding-box diagonal: smaller bad elements are left as they are. Default 1e-4. */
     sizeFloor?: number;
+    /** Resolution floor of the pole criterion r(t)/h_q, as a fraction of the local edge length of the input: smaller triangles are not refined for it (G is piecewise flat; below its own facets the Voronoi poles see its creases, not the shape). Default 0.5; range [0, 10]. */
+    resolutionFloor?: number;
     /** Called regularly during the run; return `false` to stop early (the result then has `converged: false`). An exception it throws stops the run and is rethrown by `remesh`. */
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
@@ -355,7 +357,7 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  * local feature size. Running out of budget is not an error: `report.converged` says so.
  * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
  *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
- *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidOptions"`), or input of the wrong
+ *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidOptions"`), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
  */
 export function remesh(
@@ -397,6 +399,7 @@ export type ErrorCode =
     | 'InvalidMaxVertices'
     | 'InvalidMaxRadius'
     | 'InvalidSizeFloor'
+    | 'InvalidResolutionFloor'
     | 'Panic'
     | 'Internal';
 

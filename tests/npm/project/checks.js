@@ -402,6 +402,11 @@ function remeshChecks(api, check) {
         expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { sizeFloor: 0 }), 'InvalidSizeFloor');
         checkOutput(api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { sizeFloor: 0.01 }), 'sizeFloor');
     });
+    check('remesh resolutionFloor is passed on and range-checked', () => {
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: 'x' }), 'InvalidResolutionFloor');
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: -1 }), 'InvalidResolutionFloor');
+        checkOutput(api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: 1 }), 'resolutionFloor');
+    });
     for (const bad of BAD_INPUTS) {
         check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
     }
