@@ -202,6 +202,36 @@ fn bench_cells(oracle: &SurfaceOracle, rng: &mut Rng, diag: f64) {
         count as f64 / secs,
         secs * 1e6 / count as f64
     );
+    // As the refinement asks: candidates are the triangles meeting an older, larger cell of
+    // the same site (here: the cell against its first 12 neighbours only).
+    let mut meeting = Vec::new();
+    let candidates: Vec<Vec<u32>> = cells
+        .iter()
+        .map(|(site, neighbors, _)| {
+            let bounds = oracle.bounds();
+            oracle.clip_cell_tracked(*site, &neighbors[..12], bounds, &mut scratch, &mut meeting);
+            meeting.clone()
+        })
+        .collect();
+    let passes = 4;
+    let (mut among, mut meets) = (0, 0);
+    let secs = best_of(|| {
+        (among, meets) = (0, 0);
+        for _ in 0..passes {
+            for ((site, neighbors, _), cands) in cells.iter().zip(&candidates) {
+                let w = oracle.clip_cell_among(*site, neighbors, cands, &mut scratch, &mut meeting);
+                among += cands.len();
+                meets += w.triangles;
+            }
+        }
+    }) / passes as f64;
+    println!(
+        "clip_cell_among: {:.0} calls/s ({:.2} us/call, {:.1} candidates, {:.1} meeting per cell)",
+        count as f64 / secs,
+        secs * 1e6 / count as f64,
+        among as f64 / (passes * count) as f64,
+        meets as f64 / (passes * count) as f64
+    );
     let mut pieces = 0;
     let secs = best_of(|| {
         pieces = 0;

@@ -155,8 +155,8 @@ pub(crate) fn boundary_pieces(
     graph.pierces.clear();
     for (a, &i) in cut.iter().enumerate() {
         let v = values[a];
-        // Each end: (corner lo, corner hi, parameter from lo, node key).
-        let mut ends = [(0usize, 0usize, 0.0f64, Node::Edge(0, 0)); 2];
+        // Each end: (corner lo, corner hi, node key).
+        let mut ends = [(0usize, 0usize, Node::Edge(0, 0)); 2];
         let mut n = 0;
         for k in 0..3 {
             let j = (k + 1) % 3;
@@ -165,33 +165,38 @@ pub(crate) fn boundary_pieces(
             }
             let (lo, hi) = if v[k] > 0.0 { (j, k) } else { (k, j) };
             if n < 2 {
-                let s = (v[lo] / (v[lo] - v[hi])).clamp(0.0, 1.0);
-                ends[n] = (lo, hi, s, edge_node(edges[k], i));
+                ends[n] = (lo, hi, edge_node(edges[k], i));
             }
             n += 1;
         }
         if n != 2 {
             continue;
         }
-        if let Some(ends) = clip_piece(i, ends, values, cut) {
+        if let Some(ends) = clip_piece(i, ends, v, values, cut) {
             graph.add_piece(ends);
         }
     }
 }
 
-/// Clips the piece of plane `i` by the other cutting planes, replacing a clipped end's key by
-/// the key of the plane that bound it; `None` when nothing is left.
+/// Clips the piece of plane `i` (corner values `v`) by the other cutting planes, replacing a
+/// clipped end's key by the key of the plane that bound it; `None` when nothing is left. The
+/// ends' parameters (divisions) are only computed when another plane cuts the triangle.
 fn clip_piece(
     i: usize,
-    ends: [(usize, usize, f64, Node); 2],
+    ends: [(usize, usize, Node); 2],
+    v: [f64; 3],
     values: &[[f64; 3]],
     cut: &[usize],
 ) -> Option<[Node; 2]> {
-    let value = |b: usize, (lo, hi, s, _): (usize, usize, f64, Node)| {
+    let (mut key0, mut key1) = (ends[0].2, ends[1].2);
+    if cut.len() == 1 {
+        return Some([key0, key1]);
+    }
+    let ends = ends.map(|(lo, hi, _)| (lo, hi, (v[lo] / (v[lo] - v[hi])).clamp(0.0, 1.0)));
+    let value = |b: usize, (lo, hi, s): (usize, usize, f64)| {
         let v = values[b];
         v[lo] + s * (v[hi] - v[lo])
     };
-    let (mut key0, mut key1) = (ends[0].3, ends[1].3);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
     for (b, &j) in cut.iter().enumerate() {
         if j == i {

@@ -50,12 +50,22 @@ impl TriangleClip {
     };
 }
 
-/// Keeps `x` (of triangle `t`) when it is further from `site` than the best so far.
+/// The furthest distance so far and its square (`[-1, -1]` before any point).
+type Best = [f64; 2];
+
+/// Keeps `x` (of triangle `t`) when it is further from `site` than the best so far. The
+/// distance is `sqrt` of the squared length (as `length()` computes it); since a correctly
+/// rounded `sqrt` is monotone, a squared length not above the best one cannot win, and its
+/// `sqrt` is skipped.
 #[inline]
-fn consider(x: DVec3, t: u32, site: DVec3, best: &mut f64, furthest: &mut Option<(DVec3, u32)>) {
-    let d = (x - site).length();
-    if d > *best {
-        *best = d;
+fn consider(x: DVec3, t: u32, site: DVec3, best: &mut Best, furthest: &mut Option<(DVec3, u32)>) {
+    let d2 = (x - site).length_squared();
+    if d2 <= best[1] {
+        return;
+    }
+    let d = d2.sqrt();
+    if d > best[0] {
+        *best = [d, d2];
         *furthest = Some((x, t));
     }
 }
@@ -207,7 +217,7 @@ impl SurfaceOracle {
         cached: bool,
     ) -> CellClip {
         let mut out = CellClip::default();
-        let mut best = -1.0f64;
+        let mut best: Best = [-1.0, -1.0];
         let s = &self.surface;
         let cached = cached && scratch.cache.reset(&scratch.planes, s.positions.len());
         scratch.index.reset(s.triangles.len(), cands);
@@ -246,7 +256,7 @@ impl SurfaceOracle {
             .count();
         out.boundary_cycles = scratch.boundary.cycles();
         out.empty = out.triangles == 0;
-        out.furthest_dist = best.max(0.0);
+        out.furthest_dist = best[0].max(0.0);
         out
     }
 
@@ -259,7 +269,7 @@ impl SurfaceOracle {
         t: u32,
         site: DVec3,
         scratch: &mut ClipScratch,
-        best: &mut f64,
+        best: &mut Best,
         furthest: &mut Option<(DVec3, u32)>,
     ) -> TriangleClip {
         let c = self.surface.corners(t as usize);
@@ -294,7 +304,7 @@ impl SurfaceOracle {
         t: u32,
         site: DVec3,
         scratch: &mut ClipScratch,
-        best: &mut f64,
+        best: &mut Best,
         furthest: &mut Option<(DVec3, u32)>,
     ) -> TriangleClip {
         let c = self.surface.corners(t as usize);
@@ -331,7 +341,7 @@ impl SurfaceOracle {
         corner_in: [bool; 3],
         site: DVec3,
         scratch: &mut ClipScratch,
-        best: &mut f64,
+        best: &mut Best,
         furthest: &mut Option<(DVec3, u32)>,
     ) -> TriangleClip {
         let s = &self.surface;
@@ -384,7 +394,7 @@ impl SurfaceOracle {
         &self,
         t: u32,
         site: DVec3,
-        best: &mut f64,
+        best: &mut Best,
         furthest: &mut Option<(DVec3, u32)>,
     ) -> TriangleClip {
         for x in self.surface.corners(t as usize) {
