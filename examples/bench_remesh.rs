@@ -47,7 +47,7 @@ fn main() {
             "{{\"mesh\":{:?},\"lambda\":{},\"maxRadius\":{},\"outputVertices\":{},\"outputTriangles\":{},\
              \"seconds\":{:.3},\"manifold\":{:.3},\"topology\":{:.3},\"geometry\":{:.3},\
              \"verticesPerSecond\":{:.0},\"converged\":{},\"preserved\":{},\"minAngleDeg\":{:.2},\
-             \"maxRadiusEdge\":{:.4},\"below30\":{:.4}}}",
+             \"maxRadiusEdge\":{:.4},\"below30\":{:.4},\"hausdorffRelative\":{:.5}}}",
             path,
             params.lambda,
             params.max_radius.map_or("null".into(), |m| m.to_string()),
@@ -62,7 +62,8 @@ fn main() {
             r.topology.preserved,
             r.quality.min_angle_deg,
             r.quality.max_radius_edge,
-            r.quality.below30_fraction
+            r.quality.below30_fraction,
+            r.quality.hausdorff_relative.unwrap_or(f64::NAN)
         );
     }
 }

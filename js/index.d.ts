@@ -273,6 +273,8 @@ export interface Quality {
     maxPoleRatio: number;
     /** Share of triangles whose smallest angle is below 30°. */
     below30Fraction: number;
+    /** Two-sided Hausdorff distance estimate between input and output, relative to the input's bounding-box diagonal (samples at triangle centroids, edge midpoints and input vertices); `null` when the output is not a closed oriented manifold. */
+    hausdorffRelative: number | null;
 }
 
 /** Topological figures of a triangle mesh. */

@@ -30,6 +30,9 @@ pub struct Quality {
     pub max_pole_ratio: f64,
     /// Share of triangles whose smallest angle is below 30°.
     pub below30_fraction: f64,
+    /// Two-sided Hausdorff distance estimate to the input, relative to its bounding-box
+    /// diagonal (see `refine::distance`); `None` when not measured.
+    pub hausdorff_relative: Option<f64>,
 }
 
 /// Topological figures of a triangle mesh.

@@ -32,6 +32,12 @@ fn spot_coarse_converges_with_bounds() {
     let out = remesh_checked(&g, &params(0.08));
     assert_converged_and_preserved(&out);
     assert!(out.report.quality.max_radius_edge <= 1.0 + 8.0 * 0.08 + 1e-9);
+    let h = out
+        .report
+        .quality
+        .hausdorff_relative
+        .expect("measured for a closed output");
+    assert!(h > 0.0 && h < 0.2, "Hausdorff distance {h} of the diagonal");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -102,4 +108,6 @@ fn smaller_lambda_means_denser_output() {
     let coarse = remesh_checked(&g, &params(0.12));
     let fine = remesh_checked(&g, &params(0.04));
     assert!(fine.report.output_vertices > 2 * coarse.report.output_vertices);
+    let h = |r: &delaunay_remesh::Remeshed| r.report.quality.hausdorff_relative.unwrap();
+    assert!(h(&fine) < h(&coarse), "{} !< {}", h(&fine), h(&coarse));
 }

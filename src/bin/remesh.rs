@@ -251,14 +251,16 @@ fn print_report(input: &str, output: &str, r: &Report) {
         t.preserved
     );
     println!(
-        "  quality min angle {:.2}°, max angle {:.2}°, max radius-edge {:.4} (bound {:.4}), max r/h {:.4} (bound {:.4}), {:.2}% below 30°",
+        "  quality min angle {:.2}°, max angle {:.2}°, max radius-edge {:.4} (bound {:.4}), max r/h {:.4} (bound {:.4}), {:.2}% below 30°, Hausdorff {}",
         q.min_angle_deg,
         q.max_angle_deg,
         q.max_radius_edge,
         1.0 + 8.0 * r.lambda,
         q.max_pole_ratio,
         12.0 * r.lambda,
-        100.0 * q.below30_fraction
+        100.0 * q.below30_fraction,
+        q.hausdorff_relative
+            .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
     );
     let i = &r.insertions;
     println!(

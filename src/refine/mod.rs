@@ -29,6 +29,7 @@
 //! parameters give the same output on every platform.
 
 pub mod clock;
+pub mod distance;
 pub mod driver;
 pub mod geometry;
 pub mod initial;
@@ -103,6 +104,11 @@ pub fn remesh_surface(
     }
     report.topology.input = topology(surface.positions.len(), &surface.triangles);
     report.topology.output = topology(positions.len(), &triangles);
+    let out_topo = &report.topology.output;
+    if out_topo.closed && out_topo.manifold && out_topo.oriented {
+        report.quality.hausdorff_relative =
+            distance::hausdorff_relative(oracle, &positions, &triangles);
+    }
     report.topology.preserved = report
         .topology
         .output
