@@ -154,14 +154,8 @@ impl SurfaceOracle {
         codes.clear();
         codes.extend(candidates.iter().map(|&t| t << 1));
         let clip = self.clip_candidates(site, &codes, scratch, true);
-        meeting.extend(
-            codes
-                .iter()
-                .zip(&scratch.flags)
-                .filter(|(_, &f)| f == 1)
-                .map(|(&c, _)| c >> 1),
-        );
         scratch.candidates = codes;
+        collect_meeting(scratch, meeting);
         clip
     }
 
@@ -177,17 +171,9 @@ impl SurfaceOracle {
     ) -> CellClip {
         meeting.clear();
         let clip = self.clip_cell(site, neighbors, cell_box, scratch);
-        if !site.is_finite() {
-            return clip;
+        if site.is_finite() {
+            collect_meeting(scratch, meeting);
         }
-        meeting.extend(
-            scratch
-                .candidates
-                .iter()
-                .zip(&scratch.flags)
-                .filter(|(_, &f)| f == 1)
-                .map(|(&c, _)| c >> 1),
-        );
         clip
     }
 
@@ -424,6 +410,18 @@ impl SurfaceOracle {
             }
         }
     }
+}
+
+/// The triangles of the last clip's candidates (`id << 1 | inside` codes) that met the cell.
+fn collect_meeting(scratch: &ClipScratch, meeting: &mut Vec<u32>) {
+    meeting.extend(
+        scratch
+            .candidates
+            .iter()
+            .zip(&scratch.flags)
+            .filter(|(_, &f)| f == 1)
+            .map(|(&c, _)| c >> 1),
+    );
 }
 
 /// Where a BVH box lies relative to the cell (cut to the query box).
