@@ -118,6 +118,8 @@ function assertPreserved(s, { vertices, faces, genus }) {
   // A closed triangle mesh has F = 2V − 2χ.
   assert.equal(s.rows.faces[1], 2 * s.rows.vertices[1] - 2 * (2 - 2 * genus), s.text);
   assert.match(s.text, /Topology preserved: yes/);
+  const distance = s.text.match(/Hausdorff estimate\): ([0-9.]+)% of the box diagonal/);
+  assert.ok(distance && Number(distance[1]) > 0 && Number(distance[1]) < 20, s.text);
 }
 
 describe('the page', () => {

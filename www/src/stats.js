@@ -52,6 +52,10 @@ function runLines(output, sameInput) {
   const preserved = report.topology?.preserved;
   const word = preserved === true ? 'yes' : preserved === false ? 'no' : '—';
   lines.push(`<p>Topology preserved: <span class="${word}">${word}</span></p>`);
+  const h = report.quality?.hausdorffRelative;
+  if (Number.isFinite(h)) {
+    lines.push(`<p>Distance to the input (Hausdorff estimate): ${(100 * h).toFixed(2)}% of the box diagonal</p>`);
+  }
   const total = report.phaseSeconds?.total ?? output.seconds;
   lines.push(`<p>λ = ${output.lambda}, time: ${fixed(total, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
   const converged = report.converged === true ? 'yes' : report.converged === false ? 'no' : '—';
