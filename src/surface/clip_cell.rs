@@ -31,7 +31,7 @@
 
 use super::bvh_queries::Region;
 use super::cell_boundary::boundary_pieces;
-use super::halfspace::{clip_polygon, find, set_planes, HalfSpace};
+use super::halfspace::{clip_interval, clip_polygon, find, set_planes, HalfSpace};
 use super::oracle::{CellClip, ClipScratch, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
@@ -73,26 +73,7 @@ fn consider(x: DVec3, t: u32, site: DVec3, best: &mut Best, furthest: &mut Optio
 /// The parametric clip of the edge from corner `p` to corner `q` of a triangle, from the
 /// corners' precomputed plane values (`values[i][k]`: plane `i`, corner `k`).
 fn segment_meets_values(values: &[[f64; 3]], p: usize, q: usize) -> bool {
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for v in values {
-        let (vp, vq) = (v[p], v[q]);
-        match (vp > 0.0, vq > 0.0) {
-            (true, true) => return false,
-            (false, false) => {}
-            (p_out, _) => {
-                let t = (vp / (vp - vq)).clamp(0.0, 1.0);
-                if p_out {
-                    t0 = t0.max(t);
-                } else {
-                    t1 = t1.min(t);
-                }
-                if t0 > t1 {
-                    return false;
-                }
-            }
-        }
-    }
-    true
+    clip_interval(values.iter().map(|v| (v[p], v[q]))).is_some()
 }
 
 impl SurfaceOracle {

@@ -19,7 +19,7 @@
 //! its edge, so both triangles of the edge get the same point (a vertex exactly on the plane
 //! gives the vertex itself). Nodes are in `F` iff all the halfspaces hold (closed).
 
-use super::halfspace::{crossing, find, inside_all, set_planes, HalfSpace};
+use super::halfspace::{clip_interval, crossing, find, inside_all, set_planes, HalfSpace};
 use super::oracle::{ClipScratch, FacetClip, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
@@ -219,21 +219,6 @@ impl SurfaceOracle {
 /// The part of a segment inside all halfspaces, as its two end points.
 fn clip_segment(seg: &FacetSegment, planes: &[HalfSpace]) -> Option<(DVec3, DVec3)> {
     let [p, q] = seg.points;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for h in planes {
-        let (vp, vq) = (h.value(p), h.value(q));
-        match (vp > 0.0, vq > 0.0) {
-            (true, true) => return None,
-            (false, false) => {}
-            (p_out, _) => {
-                let t = (vp / (vp - vq)).clamp(0.0, 1.0);
-                if p_out {
-                    t0 = t0.max(t);
-                } else {
-                    t1 = t1.min(t);
-                }
-            }
-        }
-    }
-    (t0 <= t1).then(|| (p + (q - p) * t0, p + (q - p) * t1))
+    let (t0, t1) = clip_interval(planes.iter().map(|h| (h.value(p), h.value(q))))?;
+    Some((p + (q - p) * t0, p + (q - p) * t1))
 }

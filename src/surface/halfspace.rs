@@ -250,3 +250,29 @@ impl StampedIndex {
         (self.stamp_of[t] == self.stamp).then(|| self.index_of[t])
     }
 }
+
+/// The parameter interval `[t0, t1] ⊆ [0, 1]` of the segment from `p` to `q` inside every
+/// halfspace, given each plane's values `(h(p), h(q))`; `None` when it is empty. Shared by the
+/// cell and facet clippers so that both cut segments the same way.
+#[inline]
+pub(crate) fn clip_interval(values: impl Iterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (vp, vq) in values {
+        match (vp > 0.0, vq > 0.0) {
+            (true, true) => return None,
+            (false, false) => {}
+            (p_out, _) => {
+                let t = (vp / (vp - vq)).clamp(0.0, 1.0);
+                if p_out {
+                    t0 = t0.max(t);
+                } else {
+                    t1 = t1.min(t);
+                }
+                if t0 > t1 {
+                    return None;
+                }
+            }
+        }
+    }
+    Some((t0, t1))
+}
