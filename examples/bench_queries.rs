@@ -8,8 +8,9 @@
 //! Figures measured on the shared 2-core machine are in `docs/queries.md`.
 
 use delaunay_remesh::geom::{Aabb, DVec3};
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{validate, ClipScratch, Hit, SurfaceOracle, ValidateOptions};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{validate, ValidateOptions};
+use delaunay_remesh::surface::{ClipScratch, Hit, SurfaceOracle};
 use std::time::Instant;
 
 /// splitmix64 with a fixed seed: the same queries every run.

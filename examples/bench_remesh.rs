@@ -8,7 +8,7 @@
 //! size cap makes the output size grow by a known factor (halving R roughly quadruples it),
 //! which is how the near-linear scaling of the incremental refinement is measured.
 
-use delaunay_remesh::obj::parse_obj_bytes;
+use delaunay_remesh::input::obj::parse_obj_bytes;
 use delaunay_remesh::{remesh, Params};
 
 fn main() {

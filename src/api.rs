@@ -1,9 +1,10 @@
 //! The crate's front door: validate a polygon mesh, remesh it, report — the function the CLI and
 //! the JavaScript layer call.
 
+use crate::input::PolygonMesh;
+use crate::input::{validate, InputError, ValidateOptions};
 use crate::refine::{self, clock, Params, Progress, Remeshed};
-use crate::surface::{validate, InputError, ValidateOptions};
-use crate::surface::{PolygonMesh, SurfaceOracle};
+use crate::surface::SurfaceOracle;
 use std::fmt;
 
 /// Everything that can go wrong before remeshing starts. (Running out of budget is not an
@@ -62,7 +63,7 @@ impl From<refine::ParamError> for Error {
 /// and limitations.
 ///
 /// ```
-/// use delaunay_remesh::{remesh, refine::Params, surface::PolygonMesh, geom::DVec3};
+/// use delaunay_remesh::{remesh, refine::Params, input::PolygonMesh, geom::DVec3};
 /// // A cube as six quads.
 /// let p = |x, y, z| DVec3::new(x, y, z);
 /// let positions = vec![p(0., 0., 0.), p(1., 0., 0.), p(1., 1., 0.), p(0., 1., 0.),

@@ -8,14 +8,14 @@
 //! local feature size (GeomRecov).
 //!
 //! See `ARCHITECTURE.md` for the module graph. Dependencies point one way:
-//! `geom` ← `delaunay`, `geom` ← `surface`, {`delaunay`, `surface`} ← `restricted` ← `refine`;
-//! `obj`, `quality`, the CLI and the wasm layer use only public APIs.
+//! `geom` ← `delaunay`, `geom` ← `input` → `surface`, {`delaunay`, `surface`} ← `restricted` ← `refine`;
+//! `quality`, the CLI and the wasm layer use only public APIs.
 #![warn(missing_docs)]
 
 mod api;
 pub mod delaunay;
 pub mod geom;
-pub mod obj;
+pub mod input;
 pub mod quality;
 pub mod refine;
 pub mod restricted;

@@ -1,8 +1,8 @@
 //! `inspect` against the inventory table of the test meshes (`tests/data/inventory.md`,
 //! figures of each file as it is: welding off).
 
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{inspect, MeshInfo, ValidateOptions};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{inspect, MeshInfo, ValidateOptions};
 
 /// One row of the inventory table, by column name.
 struct Row<'a> {

@@ -2,7 +2,7 @@
 //! and errors that name the line; writing and reading back gives the same mesh.
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::{parse_obj, parse_obj_bytes, write_obj, write_obj_triangles};
+use delaunay_remesh::input::obj::{parse_obj, parse_obj_bytes, write_obj, write_obj_triangles};
 
 /// The line and message of the error for `text`.
 fn error_of(text: &str) -> (u32, String) {

@@ -3,8 +3,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::{parse_obj, write_obj_triangles};
-use delaunay_remesh::surface::{validate, ValidateOptions};
+use delaunay_remesh::input::obj::{parse_obj, write_obj_triangles};
+use delaunay_remesh::input::{validate, ValidateOptions};
 use std::time::Instant;
 
 /// A torus grid of `n × m` quads, each split into two triangles.

@@ -1,7 +1,7 @@
 //! The `remesh INPUT.obj -o OUTPUT.obj` command end to end (native only: spawns the binary).
 #![cfg(not(target_arch = "wasm32"))]
 
-use delaunay_remesh::obj::parse_obj;
+use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::quality::topology;
 use std::process::{Command, Output};
 

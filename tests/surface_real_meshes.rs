@@ -5,8 +5,9 @@
 mod surface_support;
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{validate, ClipScratch, Feature, SurfaceOracle, ValidateOptions};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{validate, ValidateOptions};
+use delaunay_remesh::surface::{ClipScratch, Feature, SurfaceOracle};
 use surface_support::*;
 
 fn load(text: &str) -> SurfaceOracle {

@@ -1,8 +1,8 @@
 //! Each input error from a small input of its own: its stable code and a message that says
 //! where (1-based vertex and face numbers, the OBJ line).
 
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{inspect, validate, InputError, PolygonMesh, ValidateOptions};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{inspect, validate, InputError, PolygonMesh, ValidateOptions};
 
 /// A positively oriented tetrahedron: 4 vertex lines, then 4 face lines (lines 5 to 8).
 const TETRA: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";

@@ -3,8 +3,8 @@
 //! `Surface` (closed, consistently oriented, positive volume per component).
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{inspect, validate, PolygonMesh, ValidateOptions};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{inspect, validate, PolygonMesh, ValidateOptions};
 
 fn splitmix(state: &mut u64) -> u64 {
     *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);

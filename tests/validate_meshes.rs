@@ -1,8 +1,8 @@
 //! Validation of the real test meshes: the closed ones become surfaces with the inventory's
 //! topology, the open one is refused with the right error.
 
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{validate, ValidateOptions, Validated};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{validate, ValidateOptions, Validated};
 
 fn validated(text: &str, weld: bool) -> Validated {
     let obj = parse_obj(text).expect("fixture parses");

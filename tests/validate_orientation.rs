@@ -2,8 +2,9 @@
 //! outward (positive volume), nested shells included.
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::parse_obj;
-use delaunay_remesh::surface::{validate, PolygonMesh, Surface, ValidateOptions, Validated};
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{validate, PolygonMesh, ValidateOptions, Validated};
+use delaunay_remesh::surface::Surface;
 use std::collections::HashSet;
 
 fn validated(mesh: &PolygonMesh, weld: bool) -> Validated {

@@ -2,7 +2,7 @@
 //! polygons placed in random planes, and the concave quad that defeats the shorter diagonal.
 
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::surface::triangulate::{newell_normal, triangulate_polygon};
+use delaunay_remesh::input::triangulate::{newell_normal, triangulate_polygon};
 
 fn splitmix(state: &mut u64) -> u64 {
     *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);

@@ -10,8 +10,8 @@
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
-use delaunay_remesh::obj::{parse_obj_bytes, write_obj_triangles, ObjMesh};
-use delaunay_remesh::surface::{inspect, ValidateOptions};
+use delaunay_remesh::input::obj::{parse_obj_bytes, write_obj_triangles, ObjMesh};
+use delaunay_remesh::input::{inspect, ValidateOptions};
 use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 

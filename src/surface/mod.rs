@@ -1,9 +1,12 @@
-//! The input surface G: validation, triangulation of polygons, adjacency, components, and the
-//! queries the refinement asks of it.
+//! The geometric oracle on the input surface G: the validated triangle surface (`Surface`), its
+//! BVH, and the queries the refinement asks of it — segment and ray hits (dual Voronoi edges),
+//! and clips of G by Voronoi cells and facets. Reading and repairing the user's mesh lives in
+//! [`crate::input`]; this module only answers questions about a surface already known to be
+//! valid.
 
 pub mod mesh;
 
-// Queries on G (issue 4): BVH, intersections, clipping by Voronoi cells and facets.
+// Queries on G: BVH, intersections, clipping by Voronoi cells and facets.
 pub mod bvh_build;
 pub mod bvh_queries;
 pub mod bvh_validation;
@@ -18,21 +21,3 @@ pub mod oracle;
 
 pub use mesh::Surface;
 pub use oracle::{CellClip, ClipScratch, FacetClip, Feature, Hit, HitKind, SurfaceOracle};
-
-// OBJ-facing input layer: polygons as read, triangulation, checks, report (foundation).
-mod check;
-pub mod info;
-mod info_report;
-pub mod input_error;
-pub mod orient;
-pub mod polygons;
-pub mod topology;
-pub mod triangulate;
-pub mod validate;
-pub mod weld;
-
-pub use check::ZERO_AREA_RELATIVE;
-pub use info::{inspect, MeshInfo};
-pub use input_error::{FacePlace, InputError};
-pub use polygons::PolygonMesh;
-pub use validate::{validate, ValidateOptions, Validated};

@@ -4,7 +4,7 @@
 //! (`Uint32Array`) with one size per face, the layout of [`PolygonMesh`].
 use super::error::js_error;
 use crate::geom::DVec3;
-use crate::surface::PolygonMesh;
+use crate::input::PolygonMesh;
 use js_sys::{Float64Array, Object, Reflect, Uint32Array};
 use wasm_bindgen::JsValue;
 

@@ -17,13 +17,13 @@ pub fn js_error(code: &str, message: &str) -> JsValue {
 }
 
 /// An OBJ syntax error: code `"ObjSyntax"`, the message naming the line, and `line` (1-based).
-pub fn obj_error(error: &crate::obj::ObjError) -> JsValue {
+pub fn obj_error(error: &crate::input::obj::ObjError) -> JsValue {
     let js = js_error("ObjSyntax", &error.to_string());
     let _ = Reflect::set(&js, &"line".into(), &error.line.into());
     js
 }
 
 /// An input validation error: its stable code and message.
-pub fn input_error(error: &crate::surface::InputError) -> JsValue {
+pub fn input_error(error: &crate::input::InputError) -> JsValue {
     js_error(error.code(), &error.to_string())
 }

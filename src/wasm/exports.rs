@@ -3,8 +3,8 @@ use super::arrays::{
     flat_positions, object, polygon_mesh, positions_from_flat, to_plain, u32_array,
 };
 use super::error::obj_error;
-use crate::obj::{parse_obj_bytes, write_obj};
-use crate::surface::{inspect as inspect_mesh, ValidateOptions};
+use crate::input::obj::{parse_obj_bytes, write_obj};
+use crate::input::{inspect as inspect_mesh, ValidateOptions};
 use wasm_bindgen::prelude::*;
 
 /// Reads OBJ text (UTF-8 bytes): `{ positions: Float64Array, faceIndices: Uint32Array,

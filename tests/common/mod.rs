@@ -3,11 +3,11 @@
 
 use delaunay_remesh::geom::construct::point_triangle_distance;
 use delaunay_remesh::geom::DVec3;
-use delaunay_remesh::obj::parse_obj;
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::{validate, ValidateOptions};
 use delaunay_remesh::refine::verify::verify;
 use delaunay_remesh::refine::{remesh_surface, Params, Remeshed};
 use delaunay_remesh::surface::SurfaceOracle;
-use delaunay_remesh::surface::{validate, ValidateOptions};
 
 /// Parses and validates an OBJ text into the oracle the remesher works on.
 pub fn oracle(obj: &str) -> SurfaceOracle {

@@ -20,7 +20,7 @@ mod write;
 pub use parse::{parse_obj, parse_obj_bytes};
 pub use write::{write_obj, write_obj_triangles};
 
-use crate::surface::PolygonMesh;
+use crate::input::PolygonMesh;
 use std::fmt;
 
 /// A mesh read from OBJ text, with the source line of every face.

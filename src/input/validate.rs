@@ -9,7 +9,8 @@
 
 use super::check::{check, Checked, Mode};
 use super::input_error::InputError;
-use super::{PolygonMesh, Surface};
+use super::PolygonMesh;
+use crate::surface::Surface;
 
 /// Choices of validation.
 #[derive(Clone, Debug)]
