@@ -3,7 +3,10 @@
 //!
 //! Order: face buffer layout, empty mesh, non-finite coordinates, (welding), per face: index
 //! out of range, fewer than 3 distinct vertices, zero area; (triangulation), non-manifold
-//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation).
+//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation);
+//! flat components (all vertices in one plane, exact `orient3d`), self-intersections
+//! (`input::crossing`). Coordinate range (beyond ±1e40, or a model under 1e-40 across) is
+//! checked with finiteness.
 //! Faces with an index out of range or too few vertices are left out of everything after
 //! the face checks; zero-area faces stay in (they still link their neighbours).
 //!
@@ -20,13 +23,16 @@
 //! rounding-level slivers, far below anything a mesher or scanner produces on purpose (the
 //! skinniest marching-cubes triangles of the test meshes are many orders of magnitude above).
 
-use super::input_error::{FacePlace, InputError};
+use super::crossing::{find_crossings, Budget};
+use super::input_error::{FacePlace, InputError, COORDINATE_LIMIT, EXTENT_LIMIT};
 use super::orient::{orient, Orientation};
 use super::topology::Topology;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::validate::ValidateOptions;
 use super::weld::{no_weld, weld_exact};
 use super::PolygonMesh;
+use crate::geom::predicates::{orient2d, orient3d, Sign};
+use crate::geom::{Aabb, DVec3};
 use std::collections::BTreeMap;
 
 /// Relative threshold of the zero-area test (see the module docs).
@@ -116,7 +122,101 @@ pub(crate) fn check(
     }
     let orientation = orient(&mesh.positions, &checked.triangles, &checked.topology);
     apply_orientation(&cx, orientation, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    check_flat_components(&cx, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    check_crossings(&cx, &mut checked);
     checked
+}
+
+/// Components whose vertices all lie in one plane (exact `orient3d`): closed but bounding no
+/// volume, like the pillow `f 1 2 3` / `f 1 3 2`. A Delaunay tetrahedralization of samples on
+/// such a component is flat, so no Voronoi edge crosses it and refinement cannot start.
+fn check_flat_components(cx: &Context, checked: &mut Checked) {
+    let positions = &cx.mesh.positions;
+    let topo = &checked.topology;
+    // Per component: its first triangle and the plane (three non-collinear points) found so
+    // far; `None` once a vertex off the plane is seen.
+    let mut first = vec![u32::MAX; topo.component_count];
+    let mut basis: Vec<Vec<DVec3>> = vec![Vec::new(); topo.component_count];
+    let mut solid = vec![false; topo.component_count];
+    for (t, tri) in checked.triangles.iter().enumerate() {
+        let c = topo.triangle_component[t] as usize;
+        if first[c] == u32::MAX {
+            first[c] = t as u32;
+        }
+        if solid[c] {
+            continue;
+        }
+        for &v in tri {
+            let p = positions[v as usize];
+            let b = &mut basis[c];
+            match b.len() {
+                0 => b.push(p),
+                1 if p != b[0] => b.push(p),
+                2 if !collinear(b[0], b[1], p) => b.push(p),
+                3 if orient3d(b[0], b[1], b[2], p) != Sign::Zero => solid[c] = true,
+                _ => {}
+            }
+        }
+    }
+    let mut flat = (0..topo.component_count).filter(|&c| !solid[c] && first[c] != u32::MAX);
+    if let Some(c) = flat.next() {
+        let polygon = checked.triangle_polygon[first[c] as usize] as usize;
+        checked.problems.push(InputError::DegenerateComponent {
+            component: c + 1,
+            at: cx.place(polygon),
+            count: 1 + flat.count(),
+        });
+    }
+}
+
+/// Exactly collinear points: every coordinate projection of the three is degenerate.
+fn collinear(a: DVec3, b: DVec3, c: DVec3) -> bool {
+    let pr = |p: DVec3, k: usize| match k {
+        0 => [p.y, p.z],
+        1 => [p.z, p.x],
+        _ => [p.x, p.y],
+    };
+    (0..3).all(|k| orient2d(pr(a, k), pr(b, k), pr(c, k)) == Sign::Zero)
+}
+
+/// Faces that cross or touch each other, or a polygon whose triangles do (`input::crossing`).
+fn check_crossings(cx: &Context, checked: &mut Checked) {
+    let triangles = &checked.triangles;
+    let budget = Budget::for_triangles(triangles.len());
+    let found = find_crossings(&cx.mesh.positions, triangles, budget);
+    if found.pairs.is_empty() {
+        if found.stopped {
+            checked.problems.push(InputError::TooManyOverlaps {
+                pairs: found.examined,
+                triangles: triangles.len(),
+            });
+        }
+        return;
+    }
+    let polygon = |t: u32| checked.triangle_polygon[t as usize];
+    let mut faces: Vec<(u32, u32)> = found
+        .pairs
+        .iter()
+        .map(|&(t, u)| {
+            let (a, b) = (polygon(t), polygon(u));
+            (a.min(b), a.max(b))
+        })
+        .collect();
+    faces.sort_unstable();
+    faces.dedup();
+    let (a, b) = faces[0];
+    checked.problems.push(InputError::SelfIntersection {
+        at: cx.place(a as usize),
+        other: cx.place(b as usize),
+        count: faces.len(),
+        at_least: found.stopped,
+    });
 }
 
 /// Layout, emptiness, finiteness.
@@ -143,6 +243,36 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
         checked.problems.push(InputError::NonFiniteCoordinate {
             vertex: first + 1,
             count: 1 + bad.count(),
+        });
+        return;
+    }
+    check_coordinate_range(cx, checked);
+}
+
+/// Coordinates beyond `COORDINATE_LIMIT`, or a model under `EXTENT_LIMIT` across.
+fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
+    let positions = &cx.mesh.positions;
+    let magnitude = |p: &DVec3| p.abs().max_element();
+    let mut huge = positions
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| magnitude(p) > COORDINATE_LIMIT);
+    if let Some((first, p)) = huge.next() {
+        checked.problems.push(InputError::CoordinateRange {
+            vertex: first + 1,
+            value: magnitude(p),
+            too_small: false,
+            count: 1 + huge.count(),
+        });
+        return;
+    }
+    let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
+    if !positions.is_empty() && diagonal < EXTENT_LIMIT {
+        checked.problems.push(InputError::CoordinateRange {
+            vertex: 1,
+            value: diagonal,
+            too_small: true,
+            count: 1,
         });
     }
 }

@@ -117,7 +117,58 @@ pub enum InputError {
         /// Number of non-orientable pieces.
         count: usize,
     },
+    /// A coordinate too large, or a model too small, for the remesher's arithmetic: circumcentres
+    /// and squared distances of coordinates beyond [`COORDINATE_LIMIT`] overflow `f64`, and a
+    /// model under [`EXTENT_LIMIT`] across leaves its distances in the subnormal range.
+    CoordinateRange {
+        /// 1-based vertex number of the first offending vertex (for a model too small: vertex 1).
+        vertex: usize,
+        /// Its largest absolute coordinate, or the model's bounding-box diagonal when too small.
+        value: f64,
+        /// Whether the model is too small (rather than a coordinate too large).
+        too_small: bool,
+        /// Number of vertices with a coordinate beyond the limit (1 when too small).
+        count: usize,
+    },
+    /// A closed component that bounds no volume: all its vertices lie in one plane (the
+    /// "pillow" `f 1 2 3` / `f 1 3 2`). Its Delaunay tetrahedralization would be flat, so no
+    /// Voronoi edge could cross it; see `input::check`.
+    DegenerateComponent {
+        /// 1-based component number (components numbered by their first face).
+        component: usize,
+        /// A face of it.
+        at: FacePlace,
+        /// Number of such components.
+        count: usize,
+    },
+    /// Two faces of the input meet away from their shared vertices and edges (the surface
+    /// crosses or touches itself), or a polygon's triangulation folds onto itself (`at` and
+    /// `other` the same face). Found with exact predicates; see `input::crossing`.
+    SelfIntersection {
+        /// The first face of the first crossing pair (by face number).
+        at: FacePlace,
+        /// The face it meets (the same face when a polygon folds onto itself).
+        other: FacePlace,
+        /// Number of crossing pairs of faces found.
+        count: usize,
+        /// True when the search stopped at its work budget, so `count` is a lower bound.
+        at_least: bool,
+    },
+    /// The self-intersection check would have had to test too many pairs of faces whose
+    /// bounding boxes overlap (very long thin faces lying across each other), so it stopped
+    /// rather than take quadratic time.
+    TooManyOverlaps {
+        /// Pairs of overlapping face boxes examined before stopping.
+        pairs: u64,
+        /// Number of triangles.
+        triangles: usize,
+    },
 }
+
+/// Largest accepted absolute coordinate (see [`InputError::CoordinateRange`]).
+pub const COORDINATE_LIMIT: f64 = 1e40;
+/// Smallest accepted bounding-box diagonal (see [`InputError::CoordinateRange`]).
+pub const EXTENT_LIMIT: f64 = 1e-40;
 
 impl InputError {
     /// The stable machine-readable name of the error (part of the JavaScript API).
@@ -133,6 +184,10 @@ impl InputError {
             InputError::NonManifoldVertex { .. } => "NonManifoldVertex",
             InputError::BoundaryEdges { .. } => "BoundaryEdges",
             InputError::NonOrientable { .. } => "NonOrientable",
+            InputError::CoordinateRange { .. } => "CoordinateRange",
+            InputError::DegenerateComponent { .. } => "DegenerateComponent",
+            InputError::SelfIntersection { .. } => "SelfIntersection",
+            InputError::TooManyOverlaps { .. } => "TooManyOverlaps",
         }
     }
 }
@@ -232,6 +287,59 @@ impl fmt::Display for InputError {
                 "component {component} is not orientable: the orientation contradicts itself \
                  at {at}{}",
                 more(*count, "component")
+            ),
+            InputError::CoordinateRange {
+                vertex,
+                value,
+                too_small: false,
+                count,
+            } => write!(
+                f,
+                "vertex {vertex} has a coordinate of magnitude {value:e}, beyond the supported \
+                 ±{COORDINATE_LIMIT:e}{}; rescale the model",
+                more(*count, "vertex")
+            ),
+            InputError::CoordinateRange { value, .. } => write!(
+                f,
+                "the model is {value:e} across, below the supported {EXTENT_LIMIT:e}; rescale it"
+            ),
+            InputError::DegenerateComponent {
+                component,
+                at,
+                count,
+            } => write!(
+                f,
+                "component {component} (with {at}) is flat: all its vertices lie in one plane, \
+                 so it bounds no volume{}",
+                more(*count, "component")
+            ),
+            InputError::SelfIntersection {
+                at,
+                other,
+                count,
+                at_least,
+            } => {
+                if at == other {
+                    write!(
+                        f,
+                        "{at} folds onto itself: its triangulation crosses itself"
+                    )?;
+                } else {
+                    write!(f, "the surface intersects itself: {at} meets {other}")?;
+                }
+                let more = count.saturating_sub(1);
+                let plus = if *at_least { "at least " } else { "" };
+                match more {
+                    0 => Ok(()),
+                    1 => write!(f, " (and {plus}1 more pair of faces)"),
+                    n => write!(f, " (and {plus}{n} more pairs of faces)"),
+                }
+            }
+            InputError::TooManyOverlaps { pairs, triangles } => write!(
+                f,
+                "the self-intersection check stopped after {pairs} pairs of faces with \
+                 overlapping bounding boxes among {triangles} triangles (long thin faces lying \
+                 across each other); split the long faces"
             ),
         }
     }

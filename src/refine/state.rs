@@ -140,6 +140,11 @@ impl<'a> Refiner<'a> {
         let mark = self.current_stamp;
         self.tets.clear();
         let start = self.dt.vertex_tet(q);
+        if start == crate::delaunay::NO_TET {
+            // Before the sample spans three dimensions (all samples in one plane) no vertex has
+            // a tetrahedron: its star is empty. (Visiting `NO_TET` would size the stamps to it.)
+            return;
+        }
         self.visit(start, mark);
         let mut next = 0;
         while next < self.tets.len() {

@@ -1,0 +1,402 @@
+//! Self-intersection of a triangle soup, decided with exact predicates on a bounding-volume
+//! hierarchy self-join.
+//!
+//! The paper's guarantees (Dey–Li–Ray, section 2: G is a compact 2-manifold *embedded* in R³;
+//! Theorem 1's topological ball property) need a surface that does not cross or touch itself:
+//! where it does, restricted Voronoi cells meet two sheets, refinement runs to the size floor
+//! and the output is not a manifold. So such inputs are refused up front.
+//!
+//! **Pairs.** The triangles' boxes (exact minima and maxima of their corners, so no rounding
+//! can cull a touching pair) go into a BVH built by median splits; a self-join of the tree
+//! (node pairs whose boxes overlap, descending the larger) yields every pair of triangles whose
+//! boxes overlap. A [`Budget`] bounds the number of pairs examined, so that a pathological
+//! input (every box overlapping every other) cannot take quadratic time.
+//!
+//! **The exact test** treats triangles as closed sets and asks whether they meet anywhere
+//! other than in the vertices and edges they share by index:
+//! * three shared vertices: the same triangle twice — they meet;
+//! * a shared edge `ab` with opposite corners `c`, `d`: they meet elsewhere only when
+//!   `orient3d(a, b, c, d) = 0` and `c`, `d` lie on the same side of `ab` (a fold);
+//! * a shared vertex `v`, triangles `vab` and `vcd`: they meet elsewhere if and only if the
+//!   segment `ab` meets `vcd` or `cd` meets `vab` (the intersection of two convex sets through
+//!   `v` is a convex set through `v`; its far end lies on one triangle's boundary away from
+//!   `v`, so on an opposite edge, or on an edge through `v` that then reaches the other's
+//!   opposite edge or ends at a corner on it);
+//! * no shared vertex: two closed triangles meet if and only if an edge of one meets the other
+//!   (Möller, *A fast triangle–triangle intersection test*, 1997), after a plane-side reject.
+//!
+//! A segment `pq` meets triangle `abc` when `p`, `q` are not strictly on one side of its plane
+//! and the line `pq` passes through the closed triangle (the three `orient3d(p, q, ·, ·)` of
+//! its edges do not disagree); when both lie in the plane, the test is done in 2D with
+//! `orient2d` in a coordinate projection where the triangle is not degenerate. Every decision
+//! is an exact sign of `orient3d` or `orient2d` (`geom::predicates`).
+
+use crate::geom::predicates::{orient2d, orient3d, Sign};
+use crate::geom::{Aabb, DVec3};
+
+/// The most triangles in a leaf of the self-join tree.
+const LEAF: usize = 4;
+
+/// Bound on the work of the search, in pairs of triangles whose boxes overlap.
+#[derive(Clone, Copy, Debug)]
+pub struct Budget {
+    /// Pairs examined before giving up when no crossing has been found.
+    pub pairs: u64,
+    /// Crossing pairs recorded before stopping (the count is then a lower bound).
+    pub crossings: usize,
+}
+
+impl Budget {
+    /// The default for `n` triangles: `64 n + 2²⁰` pairs (a closed mesh has about 12 box
+    /// neighbours per triangle; fans of long slivers a few hundred), 10,000 crossings.
+    pub fn for_triangles(n: usize) -> Budget {
+        Budget {
+            pairs: 64 * n as u64 + (1 << 20),
+            crossings: 10_000,
+        }
+    }
+}
+
+/// What the search found.
+#[derive(Clone, Debug, Default)]
+pub struct Crossings {
+    /// Crossing pairs of triangles `(t, u)` with `t < u`, in the order found.
+    pub pairs: Vec<(u32, u32)>,
+    /// True when a budget stopped the search (more crossings may exist).
+    pub stopped: bool,
+    /// Pairs of overlapping boxes examined.
+    pub examined: u64,
+}
+
+/// Every pair of triangles of `triangles` (ids into `positions`) that meet away from their
+/// shared vertices and edges, within `budget` (see the module docs).
+pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budget) -> Crossings {
+    let tree = Tree::build(positions, triangles);
+    let mut out = Crossings::default();
+    if tree.nodes.is_empty() {
+        return out;
+    }
+    let mut stack = vec![(0u32, 0u32)];
+    while let Some((a, b)) = stack.pop() {
+        let (na, nb) = (tree.nodes[a as usize], tree.nodes[b as usize]);
+        if a == b {
+            if na.count > 0 {
+                let range = na.first as usize..(na.first + na.count) as usize;
+                for i in range.clone() {
+                    for j in i + 1..range.end {
+                        tree.test(positions, triangles, i, j, &mut out);
+                    }
+                }
+            } else {
+                let (l, r) = (na.first, na.first + 1);
+                stack.extend([(l, l), (r, r), (l, r)]);
+            }
+        } else if overlaps(&na.bbox, &nb.bbox) {
+            match (na.count > 0, nb.count > 0) {
+                (true, true) => {
+                    for i in na.first..na.first + na.count {
+                        for j in nb.first..nb.first + nb.count {
+                            tree.test(positions, triangles, i as usize, j as usize, &mut out);
+                        }
+                    }
+                }
+                (false, true) => stack.extend([(na.first, b), (na.first + 1, b)]),
+                (true, false) => stack.extend([(a, nb.first), (a, nb.first + 1)]),
+                (false, false) => {
+                    if na.bbox.diagonal() >= nb.bbox.diagonal() {
+                        stack.extend([(na.first, b), (na.first + 1, b)]);
+                    } else {
+                        stack.extend([(a, nb.first), (a, nb.first + 1)]);
+                    }
+                }
+            }
+        }
+        let over_pairs = out.examined > budget.pairs && out.pairs.is_empty();
+        if over_pairs || out.pairs.len() >= budget.crossings {
+            out.stopped = true;
+            break;
+        }
+    }
+    out
+}
+
+/// Closed boxes overlap (exact: the boxes are exact minima and maxima).
+fn overlaps(a: &Aabb, b: &Aabb) -> bool {
+    a.min.cmple(b.max).all() && b.min.cmple(a.max).all()
+}
+
+#[derive(Clone, Copy)]
+struct Node {
+    bbox: Aabb,
+    /// Internal: first child (the second follows). Leaf: first slot in `order`.
+    first: u32,
+    /// Leaf: number of triangles; internal: 0.
+    count: u32,
+}
+
+/// A BVH over triangle boxes, built by median splits of the centroids.
+struct Tree {
+    nodes: Vec<Node>,
+    /// Triangle ids in leaf order.
+    order: Vec<u32>,
+    /// Box of `order[i]`.
+    boxes: Vec<Aabb>,
+}
+
+impl Tree {
+    fn build(positions: &[DVec3], triangles: &[[u32; 3]]) -> Tree {
+        let box_of = |t: &[u32; 3]| Aabb::from_points(t.map(|v| positions[v as usize]));
+        let all: Vec<Aabb> = triangles.iter().map(box_of).collect();
+        let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
+        let mut nodes = Vec::new();
+        if !order.is_empty() {
+            nodes.push(Node {
+                bbox: all[0],
+                first: 0,
+                count: 0,
+            });
+            let mut todo = vec![(0usize, 0usize, order.len())];
+            while let Some((node, lo, hi)) = todo.pop() {
+                let slice = &mut order[lo..hi];
+                let bbox = slice
+                    .iter()
+                    .fold(all[slice[0] as usize], |b, &t| b.union(all[t as usize]));
+                nodes[node].bbox = bbox;
+                if hi - lo <= LEAF {
+                    nodes[node].first = lo as u32;
+                    nodes[node].count = (hi - lo) as u32;
+                    continue;
+                }
+                let centre = |t: u32| all[t as usize].min + all[t as usize].max;
+                let spread = slice.iter().fold(Aabb::EMPTY, |b, &t| b.include(centre(t)));
+                let extent = spread.max - spread.min;
+                let axis = if extent.x >= extent.y && extent.x >= extent.z {
+                    0
+                } else if extent.y >= extent.z {
+                    1
+                } else {
+                    2
+                };
+                let mid = slice.len() / 2;
+                slice.select_nth_unstable_by(mid, |&s, &t| {
+                    centre(s)[axis].total_cmp(&centre(t)[axis])
+                });
+                let first = nodes.len();
+                nodes[node].first = first as u32;
+                let blank = nodes[node];
+                nodes.extend([blank, blank]);
+                todo.push((first, lo, lo + mid));
+                todo.push((first + 1, lo + mid, hi));
+            }
+        }
+        let boxes = order.iter().map(|&t| all[t as usize]).collect();
+        Tree {
+            nodes,
+            order,
+            boxes,
+        }
+    }
+
+    /// Tests the triangles in leaf slots `i` and `j`.
+    fn test(
+        &self,
+        positions: &[DVec3],
+        triangles: &[[u32; 3]],
+        i: usize,
+        j: usize,
+        out: &mut Crossings,
+    ) {
+        if !overlaps(&self.boxes[i], &self.boxes[j]) {
+            return;
+        }
+        out.examined += 1;
+        let (t, u) = (self.order[i], self.order[j]);
+        if triangles_meet(positions, triangles[t as usize], triangles[u as usize]) {
+            out.pairs.push((t.min(u), t.max(u)));
+        }
+    }
+}
+
+/// Whether triangles `t` and `u` meet away from the vertices and edges they share by index.
+pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
+    let p = |v: u32| positions[v as usize];
+    let shared: Vec<usize> = (0..3).filter(|&k| u.contains(&t[k])).collect();
+    match shared.len() {
+        3 => true,
+        2 => {
+            let c = t[(0..3).find(|k| !shared.contains(k)).unwrap_or(0)];
+            let d = *u.iter().find(|v| !t.contains(v)).unwrap_or(&u[0]);
+            let (a, b) = (t[shared[0]], t[shared[1]]);
+            if orient3d(p(a), p(b), p(c), p(d)) != Sign::Zero {
+                return false;
+            }
+            let Some(axis) = projection(p(a), p(b), p(c)) else {
+                return false;
+            };
+            let q = |v: u32| project(p(v), axis);
+            let side_c = orient2d(q(a), q(b), q(c));
+            let side_d = orient2d(q(a), q(b), q(d));
+            side_c != Sign::Zero && side_c == side_d
+        }
+        1 => {
+            let v = t[shared[0]];
+            let k = shared[0];
+            let (a, b) = (t[(k + 1) % 3], t[(k + 2) % 3]);
+            let m = (0..3).find(|&m| u[m] == v).unwrap_or(0);
+            let (c, d) = (u[(m + 1) % 3], u[(m + 2) % 3]);
+            let tp = t.map(p);
+            let up = u.map(p);
+            segment_meets_triangle(p(a), p(b), up) || segment_meets_triangle(p(c), p(d), tp)
+        }
+        _ => {
+            let (tp, up) = (t.map(p), u.map(p));
+            if all_one_side(tp, up) || all_one_side(up, tp) {
+                return false;
+            }
+            (0..3).any(|k| segment_meets_triangle(tp[k], tp[(k + 1) % 3], up))
+                || (0..3).any(|k| segment_meets_triangle(up[k], up[(k + 1) % 3], tp))
+        }
+    }
+}
+
+/// True when all corners of `other` lie strictly on one side of the plane of `tri`.
+fn all_one_side(tri: [DVec3; 3], other: [DVec3; 3]) -> bool {
+    let s = other.map(|x| orient3d(tri[0], tri[1], tri[2], x));
+    s[0] != Sign::Zero && s[0] == s[1] && s[1] == s[2]
+}
+
+/// Whether the closed segment `pq` meets the closed triangle `tri` (see the module docs).
+pub fn segment_meets_triangle(p: DVec3, q: DVec3, tri: [DVec3; 3]) -> bool {
+    let [a, b, c] = tri;
+    let (sp, sq) = (orient3d(a, b, c, p), orient3d(a, b, c, q));
+    if sp == sq && sp != Sign::Zero {
+        return false;
+    }
+    if sp == Sign::Zero && sq == Sign::Zero {
+        return coplanar_segment_meets_triangle(p, q, tri);
+    }
+    let s = [
+        orient3d(p, q, a, b),
+        orient3d(p, q, b, c),
+        orient3d(p, q, c, a),
+    ];
+    !(s.contains(&Sign::Positive) && s.contains(&Sign::Negative))
+}
+
+/// The coordinate to drop so that the projection of triangle `abc` is not degenerate.
+fn projection(a: DVec3, b: DVec3, c: DVec3) -> Option<usize> {
+    (0..3)
+        .find(|&axis| orient2d(project(a, axis), project(b, axis), project(c, axis)) != Sign::Zero)
+}
+
+fn project(p: DVec3, axis: usize) -> [f64; 2] {
+    match axis {
+        0 => [p.y, p.z],
+        1 => [p.z, p.x],
+        _ => [p.x, p.y],
+    }
+}
+
+fn coplanar_segment_meets_triangle(p: DVec3, q: DVec3, tri: [DVec3; 3]) -> bool {
+    let Some(axis) = projection(tri[0], tri[1], tri[2]) else {
+        return false;
+    };
+    let [a, b, c] = tri.map(|x| project(x, axis));
+    let (p, q) = (project(p, axis), project(q, axis));
+    let inside = |x: [f64; 2]| {
+        let s = [orient2d(a, b, x), orient2d(b, c, x), orient2d(c, a, x)];
+        !(s.contains(&Sign::Positive) && s.contains(&Sign::Negative))
+    };
+    inside(p)
+        || inside(q)
+        || segments_meet(p, q, a, b)
+        || segments_meet(p, q, b, c)
+        || segments_meet(p, q, c, a)
+}
+
+/// Whether closed segments `pq` and `rs` of the plane meet (collinear overlaps included).
+fn segments_meet(p: [f64; 2], q: [f64; 2], r: [f64; 2], s: [f64; 2]) -> bool {
+    let (d1, d2) = (orient2d(p, q, r), orient2d(p, q, s));
+    let (d3, d4) = (orient2d(r, s, p), orient2d(r, s, q));
+    let on = |a: [f64; 2], b: [f64; 2], x: [f64; 2]| {
+        (0..2).all(|k| a[k].min(b[k]) <= x[k] && x[k] <= a[k].max(b[k]))
+    };
+    if ![d1, d2, d3, d4].contains(&Sign::Zero) {
+        return d1 != d2 && d3 != d4;
+    }
+    (d1 == Sign::Zero && on(p, q, r))
+        || (d2 == Sign::Zero && on(p, q, s))
+        || (d3 == Sign::Zero && on(r, s, p))
+        || (d4 == Sign::Zero && on(r, s, q))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64, z: f64) -> DVec3 {
+        DVec3::new(x, y, z)
+    }
+
+    /// Brute force over all pairs against the tree, on a random soup.
+    #[test]
+    fn tree_finds_what_brute_force_finds() {
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64 * 8.0).floor() / 4.0
+        };
+        let positions: Vec<DVec3> = (0..60).map(|_| v(rnd(), rnd(), rnd())).collect();
+        let triangles: Vec<[u32; 3]> = (0..40)
+            .map(|k| [k as u32, (k + 7) as u32 % 60, (k * 3 + 11) as u32 % 60])
+            .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+            .collect();
+        let mut brute = Vec::new();
+        for i in 0..triangles.len() {
+            for j in i + 1..triangles.len() {
+                if triangles_meet(&positions, triangles[i], triangles[j]) {
+                    brute.push((i as u32, j as u32));
+                }
+            }
+        }
+        let mut found = find_crossings(&positions, &triangles, Budget::for_triangles(40)).pairs;
+        found.sort();
+        assert!(!brute.is_empty());
+        assert_eq!(found, brute);
+    }
+
+    #[test]
+    fn shared_features() {
+        let p = vec![
+            v(0., 0., 0.),
+            v(1., 0., 0.),
+            v(0., 1., 0.),
+            v(0., -1., 0.),
+            v(0.2, 0.2, 0.),
+            v(0.2, 0.2, 1.),
+            v(0.1, 0.1, -1.),
+        ];
+        // Shared edge, opposite sides in one plane: only the edge.
+        assert!(!triangles_meet(&p, [0, 1, 2], [1, 0, 3]));
+        // Shared edge, folded onto the same side.
+        assert!(triangles_meet(&p, [0, 1, 2], [1, 0, 4]));
+        // Shared vertex, the other triangle pierces this one.
+        assert!(triangles_meet(&p, [0, 1, 2], [0, 5, 6]));
+        // Shared vertex, standing up from it without crossing.
+        assert!(!triangles_meet(&p, [0, 1, 2], [0, 3, 5]));
+        // The same triangle twice.
+        assert!(triangles_meet(&p, [0, 1, 2], [0, 2, 1]));
+        // Touching at a point only (a corner on the other's interior) counts.
+        let q = vec![
+            v(0., 0., 0.),
+            v(1., 0., 0.),
+            v(0., 1., 0.),
+            v(0.2, 0.2, 0.),
+            v(0.2, 0.2, 1.),
+            v(0.5, 0.2, 1.),
+        ];
+        assert!(triangles_meet(&q, [0, 1, 2], [3, 4, 5]));
+    }
+}
