@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! remesh info INPUT.obj [--json] [--no-weld]
-//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
+//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--phase manifold|topology|geometry] [--json]
 //! ```
 //!
@@ -15,12 +15,38 @@ use delaunay_remesh::input::{inspect, ValidateOptions};
 use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
+// `print!` and `println!` that end the program with status 141 (128 + SIGPIPE, what a shell
+// shows for a program stopped by a closed pipe, as in `remesh info big.obj | head -1`) when
+// stdout is closed, instead of the standard macros' panic.
+macro_rules! print {
+    ($($arg:tt)*) => { write_stdout(format_args!($($arg)*), false) };
+}
+macro_rules! println {
+    ($($arg:tt)*) => { write_stdout(format_args!($($arg)*), true) };
+}
+
+fn write_stdout(text: std::fmt::Arguments, newline: bool) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let written = out.write_fmt(text).and_then(|()| match newline {
+        true => out.write_all(b"\n"),
+        false => Ok(()),
+    });
+    if let Err(e) = written {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(141);
+        }
+        eprintln!("remesh: cannot write to stdout: {e}");
+        std::process::exit(i32::from(EXIT_USAGE));
+    }
+}
+
 const USAGE: &str = "\
 usage:
   remesh info INPUT.obj [--json] [--no-weld]
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
-  remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
+  remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
          [--phase manifold|topology|geometry] [--json]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
@@ -29,6 +55,7 @@ usage:
 options:
   --json      print the report as JSON (field names in docs/cli.md)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
+  --max-seconds S  stop refinement after S seconds and write the mesh so far (exit 4)
 ";
 
 /// Exit code for unreadable input and bad usage.
@@ -111,6 +138,7 @@ struct RemeshArgs {
     output: String,
     lambda: Option<f64>,
     max_vertices: Option<usize>,
+    max_seconds: Option<f64>,
     phase: Option<String>,
     json: bool,
     weld: bool,
@@ -122,6 +150,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         output: String::new(),
         lambda: None,
         max_vertices: None,
+        max_seconds: None,
         phase: None,
         json: false,
         weld: true,
@@ -134,6 +163,9 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             "--lambda" => parsed.lambda = Some(number(&value("--lambda")?, "--lambda")?),
             "--max-vertices" => {
                 parsed.max_vertices = Some(number(&value("--max-vertices")?, "--max-vertices")?)
+            }
+            "--max-seconds" => {
+                parsed.max_seconds = Some(number(&value("--max-seconds")?, "--max-seconds")?)
             }
             "--phase" => {
                 let phase = value("--phase")?;
@@ -187,6 +219,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             .and_then(Phase::from_name)
             .unwrap_or(Phase::Geometry),
         weld: args.weld,
+        max_seconds: args.max_seconds,
         ..defaults
     };
     let quiet = args.json;

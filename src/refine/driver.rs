@@ -22,6 +22,8 @@ pub enum End {
     Budget,
     /// The progress callback asked to stop.
     Cancelled,
+    /// `Params::max_seconds` has passed.
+    TimeLimit,
 }
 
 /// Runs the algorithm on `oracle`'s surface; fills `report` (insertions, skips, phase times,
@@ -52,6 +54,7 @@ pub fn run<'a>(
             r.insertions.initial += 1;
         }
     }
+    let deadline = params.max_seconds.map(|t| clock::now() + t);
     let mut end = End::Done;
     let mut last = Phase::Manifold;
     let mut inserted = 0usize;
@@ -65,7 +68,11 @@ pub fn run<'a>(
         }
         last = phase;
         let start = clock::now();
-        end = phase_loop(&mut r, params, phase, active, on_progress, &mut inserted);
+        let bounds = Bounds {
+            on_progress: &mut *on_progress,
+            deadline,
+        };
+        end = phase_loop(&mut r, params, phase, active, bounds, &mut inserted);
         let secs = clock::now() - start;
         match phase {
             Phase::Manifold => report.phase_seconds.manifold = secs,
@@ -82,6 +89,7 @@ pub fn run<'a>(
     (report.converged, report.stop_reason) = match end {
         End::Budget => (false, "max vertices reached".into()),
         End::Cancelled => (false, "cancelled".into()),
+        End::TimeLimit => (false, "time limit".into()),
         End::Done if skipped > 0 => (false, "bad elements left (see skipped)".into()),
         End::Done if last < Phase::Geometry => (true, format!("stopped after {}", last.name())),
         End::Done => (true, "converged".into()),
@@ -89,21 +97,39 @@ pub fn run<'a>(
     r
 }
 
+/// What can end a phase loop early besides the vertex budget.
+struct Bounds<'a> {
+    on_progress: &'a mut dyn FnMut(&Progress) -> bool,
+    /// `clock::now()` at which `Params::max_seconds` runs out.
+    deadline: Option<f64>,
+}
+
 fn phase_loop(
     r: &mut Refiner,
     params: &Params,
     phase: Phase,
     active: usize,
-    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    bounds: Bounds,
     inserted: &mut usize,
 ) -> End {
+    let Bounds {
+        on_progress,
+        deadline,
+    } = bounds;
+    let past_deadline = || deadline.is_some_and(|d| clock::now() >= d);
     let mut facets = Vec::new();
     let mut link = Vec::new();
     let mut poles = PoleScratch::default();
     if !on_progress(&progress(r, phase, *inserted)) {
         return End::Cancelled;
     }
+    let mut steps = 0usize;
     while let Some((test, q)) = r.queues.pop(active) {
+        steps += 1;
+        if steps % 32 == 0 && past_deadline() {
+            r.queues.push_all(q);
+            return End::TimeLimit;
+        }
         let (outcome, criterion) = match test {
             Test::VEdge => (vedge(r, q, &mut facets), None),
             Test::Disk => (disk(r, q, &mut facets, &mut link), None),

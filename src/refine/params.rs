@@ -60,6 +60,28 @@ pub struct Params {
     /// triangles smaller than this are not refined for `r(t) / h_q` (see `refine::geometry`).
     /// Default `0.5`; range `[0, 10]`.
     pub resolution_floor: f64,
+    /// Optional time limit in seconds: refinement stops when it is reached and the run returns
+    /// the mesh so far (not converged, `stopReason: "time limit"`), like `max_vertices`. The
+    /// clock is read every few dozen steps, so a run may go on a few milliseconds past it.
+    pub max_seconds: Option<f64>,
+}
+
+/// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
+/// per vertex with their neighbours, circumcentre cache and dual table), queues and output,
+/// with a margin (peak resident size of dense runs on the test models, divided by samples).
+pub const BYTES_PER_SAMPLE: u64 = 1200;
+
+/// The memory a wasm32 module can address.
+pub const WASM32_MEMORY: u64 = 4 << 30;
+
+/// The largest `max_vertices` accepted: 50,000,000 natively, and on wasm32 what fits in its
+/// 4 GiB at [`BYTES_PER_SAMPLE`] (3,579,139).
+pub fn max_vertices_limit() -> usize {
+    if cfg!(target_arch = "wasm32") {
+        (WASM32_MEMORY / BYTES_PER_SAMPLE) as usize
+    } else {
+        50_000_000
+    }
 }
 
 impl Default for Params {
@@ -72,6 +94,7 @@ impl Default for Params {
             weld: true,
             size_floor: 1e-4,
             resolution_floor: 0.5,
+            max_seconds: None,
         }
     }
 }
@@ -80,7 +103,7 @@ impl Default for Params {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
-    /// `"InvalidSizeFloor"` or `"InvalidResolutionFloor"`.
+    /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"` or `"InvalidMaxSeconds"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -96,14 +119,38 @@ impl Params {
                 format!("lambda must be a number in [0.001, 1], got {}", self.lambda),
             );
         }
-        if self.max_vertices < 8 || self.max_vertices > 50_000_000 {
+        if self.max_vertices < 8 {
+            return err(
+                "InvalidMaxVertices",
+                format!("maxVertices must be at least 8, got {}", self.max_vertices),
+            );
+        }
+        let limit = max_vertices_limit();
+        if self.max_vertices > limit {
+            let gb = |n: usize| n as f64 * BYTES_PER_SAMPLE as f64 / 1e9;
+            let place = if cfg!(target_arch = "wasm32") {
+                "a wasm32 module can address 4 GiB"
+            } else {
+                "this is the native limit"
+            };
             return err(
                 "InvalidMaxVertices",
                 format!(
-                    "maxVertices must be between 8 and 50000000, got {}",
-                    self.max_vertices
+                    "maxVertices {} would need about {:.1} GB ({BYTES_PER_SAMPLE} bytes per \
+                     sample); at most {limit} ({:.1} GB) is accepted: {place}",
+                    self.max_vertices,
+                    gb(self.max_vertices),
+                    gb(limit)
                 ),
             );
+        }
+        if let Some(t) = self.max_seconds {
+            if !(t.is_finite() && t > 0.0) {
+                return err(
+                    "InvalidMaxSeconds",
+                    format!("maxSeconds must be a positive number, got {t}"),
+                );
+            }
         }
         if let Some(r) = self.max_radius {
             if !(r.is_finite() && r > 0.0) {
@@ -180,6 +227,20 @@ mod tests {
             }),
             "InvalidSizeFloor"
         );
+        let over = bad(Params {
+            max_vertices: max_vertices_limit() + 1,
+            ..Params::default()
+        });
+        assert_eq!(over, "InvalidMaxVertices");
+        for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(
+                bad(Params {
+                    max_seconds: Some(t),
+                    ..Params::default()
+                }),
+                "InvalidMaxSeconds"
+            );
+        }
         assert!((Params::default().radius_edge_bound() - 1.16).abs() < 1e-12);
         assert_eq!(Phase::from_name("topology"), Some(Phase::Topology));
     }
