@@ -1,0 +1,196 @@
+//! The corpus of bad inputs (`tests/data/bad/`, codes in `expected.txt`): each file goes
+//! through parse → validate → remesh and must give its expected outcome — an OBJ syntax
+//! error, a validation error code, or (`ok`) an accepted input that remeshes without a panic.
+//! Run natively, in headless Chromium (the files are embedded) and, through the npm package,
+//! by `tests/npm`. Native only: a million-face torus made at test time.
+
+use delaunay_remesh::input::obj::parse_obj_bytes;
+use delaunay_remesh::input::{inspect, validate, PolygonMesh, ValidateOptions};
+use delaunay_remesh::{remesh, Params};
+
+#[cfg(target_arch = "wasm32")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
+/// `(name, bytes)` of each corpus file, embedded at compile time.
+macro_rules! corpus {
+    ($($name:literal),* $(,)?) => {
+        &[$(($name, include_bytes!(concat!("data/bad/", $name)) as &[u8])),*]
+    };
+}
+
+const FILES: &[(&str, &[u8])] = corpus![
+    "binary_garbage.bin",
+    "collinear_face.obj",
+    "comments_only.obj",
+    "concave_quad_prism.obj",
+    "coordinate_1e300.obj",
+    "coordinate_1e39.obj",
+    "coordinate_1e41.obj",
+    "crlf.obj",
+    "crossing_tetrahedra.obj",
+    "cube_dent_through_face.obj",
+    "cube_quads.obj",
+    "duplicate_face.obj",
+    "empty.obj",
+    "far_from_origin_1e15.obj",
+    "far_from_origin_1e6.obj",
+    "fin.obj",
+    "flat_closed_fan.obj",
+    "folded_double_cover.obj",
+    "huge_index.obj",
+    "index_out_of_range.obj",
+    "inf_coordinate.obj",
+    "inside_out.obj",
+    "isolated_vertex.obj",
+    "model_1e-30_across.obj",
+    "model_1e-45_across.obj",
+    "nan_coordinate.obj",
+    "negative_index_out_of_range.obj",
+    "nested_cubes.obj",
+    "no_final_newline.obj",
+    "not_a_number.obj",
+    "nul_bytes.obj",
+    "one_face_flipped.obj",
+    "only_vertices.obj",
+    "open_tetrahedron.obj",
+    "overflow_1e400.obj",
+    "pillow.obj",
+    "pillow_quads.obj",
+    "pillow_tilted_far.obj",
+    "projective_plane.obj",
+    "repeated_vertex_face.obj",
+    "seams_welded.obj",
+    "short_vertex_line.obj",
+    "single_triangle.obj",
+    "slash_indices.obj",
+    "tabs_and_comments.obj",
+    "tetrahedra_sharing_a_face_position.obj",
+    "tetrahedra_sharing_a_vertex.obj",
+    "tetrahedron_and_pillow.obj",
+    "touching_tetrahedra.obj",
+    "two_vertex_face.obj",
+    "zero_index.obj",
+];
+
+const EXPECTED: &str = include_str!("data/bad/expected.txt");
+
+/// Every code of `InputError`; each must occur in the corpus.
+const INPUT_ERROR_CODES: &[&str] = &[
+    "Empty",
+    "NonFiniteCoordinate",
+    "IndexOutOfRange",
+    "TooFewVertices",
+    "ZeroAreaFace",
+    "NonManifoldEdge",
+    "NonManifoldVertex",
+    "BoundaryEdges",
+    "NonOrientable",
+    "CoordinateRange",
+    "DegenerateComponent",
+    "SelfIntersection",
+];
+
+fn expected() -> Vec<(&'static str, &'static str)> {
+    EXPECTED
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
+        .map(|l| {
+            let mut it = l.split_whitespace();
+            (it.next().unwrap(), it.next().expect("a code after the name"))
+        })
+        .collect()
+}
+
+/// Small runs: the corpus checks that nothing panics, not the quality of big meshes.
+fn small_params() -> Params {
+    Params {
+        lambda: 0.1,
+        max_vertices: 400,
+        max_seconds: Some(30.0),
+        ..Params::default()
+    }
+}
+
+/// The outcome of one input: `"ObjSyntax"`, an `InputError` code, or `"ok"` after a remesh
+/// whose output is checked for shape.
+fn outcome(name: &str, bytes: &[u8]) -> String {
+    let obj = match parse_obj_bytes(bytes) {
+        Ok(obj) => obj,
+        Err(e) => {
+            assert!(e.line >= 1, "{name}: {e}");
+            return "ObjSyntax".into();
+        }
+    };
+    let opts = ValidateOptions::default();
+    let validated = validate(&obj.mesh, Some(&obj.face_lines), &opts);
+    let info = inspect(&obj.mesh, Some(&obj.face_lines), &opts);
+    assert_eq!(info.remeshable, validated.is_ok(), "{name}");
+    match validated {
+        Err(e) => {
+            assert_eq!(info.problems[0].code, e.code(), "{name}: inspect lists it first");
+            let message = e.to_string();
+            if matches!(e.code(), "SelfIntersection" | "DegenerateComponent") {
+                assert!(message.contains("(line "), "{name}: {message} names no line");
+            }
+            let remeshed = remesh(&obj.mesh, &small_params(), &mut |_| true);
+            assert_eq!(remeshed.err().map(|e| e.code()), Some(e.code()), "{name}");
+            e.code().into()
+        }
+        Ok(_) => {
+            check_remesh(name, &obj.mesh);
+            "ok".into()
+        }
+    }
+}
+
+fn check_remesh(name: &str, mesh: &PolygonMesh) {
+    let out = remesh(mesh, &small_params(), &mut |_| true)
+        .unwrap_or_else(|e| panic!("{name}: accepted but not remeshed: {e}"));
+    assert!(out.report.samples <= 400, "{name}");
+    assert!(!out.triangles.is_empty(), "{name}: no output triangles");
+    let n = out.positions.len() as u32;
+    assert!(out.positions.iter().all(|p| p.is_finite()), "{name}");
+    assert!(out.triangles.iter().flatten().all(|&v| v < n), "{name}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn every_corpus_file_gives_its_expected_outcome() {
+    let expected = expected();
+    let names: Vec<&str> = FILES.iter().map(|f| f.0).collect();
+    let listed: Vec<&str> = expected.iter().map(|e| e.0).collect();
+    assert_eq!(names, listed, "the corpus list and expected.txt differ");
+    let mut wrong = Vec::new();
+    for ((name, bytes), (_, code)) in FILES.iter().zip(&expected) {
+        let got = outcome(name, bytes);
+        if got != *code {
+            wrong.push(format!("{name} {got} (expected {code})"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn every_input_error_code_is_in_the_corpus() {
+    let codes: Vec<&str> = expected().iter().map(|e| e.1).collect();
+    for code in INPUT_ERROR_CODES.iter().chain(&["ObjSyntax", "ok"]) {
+        assert!(codes.contains(code), "no corpus file for {code}");
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn the_corpus_directory_is_listed_and_small() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/bad");
+    let mut on_disk: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n != "expected.txt")
+        .collect();
+    on_disk.sort();
+    let listed: Vec<&str> = FILES.iter().map(|f| f.0).collect();
+    assert_eq!(on_disk, listed, "add new files to FILES and expected.txt");
+    let total: usize = FILES.iter().map(|f| f.1.len()).sum();
+    assert!(total < 100_000, "the corpus is {total} bytes");
+}
