@@ -96,7 +96,10 @@ fn expected() -> Vec<(&'static str, &'static str)> {
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
             let mut it = l.split_whitespace();
-            (it.next().unwrap(), it.next().expect("a code after the name"))
+            (
+                it.next().unwrap(),
+                it.next().expect("a code after the name"),
+            )
         })
         .collect()
 }
@@ -127,10 +130,17 @@ fn outcome(name: &str, bytes: &[u8]) -> String {
     assert_eq!(info.remeshable, validated.is_ok(), "{name}");
     match validated {
         Err(e) => {
-            assert_eq!(info.problems[0].code, e.code(), "{name}: inspect lists it first");
+            assert_eq!(
+                info.problems[0].code,
+                e.code(),
+                "{name}: inspect lists it first"
+            );
             let message = e.to_string();
             if matches!(e.code(), "SelfIntersection" | "DegenerateComponent") {
-                assert!(message.contains("(line "), "{name}: {message} names no line");
+                assert!(
+                    message.contains("(line "),
+                    "{name}: {message} names no line"
+                );
             }
             let remeshed = remesh(&obj.mesh, &small_params(), &mut |_| true);
             assert_eq!(remeshed.err().map(|e| e.code()), Some(e.code()), "{name}");
@@ -193,4 +203,69 @@ fn the_corpus_directory_is_listed_and_small() {
     assert_eq!(on_disk, listed, "add new files to FILES and expected.txt");
     let total: usize = FILES.iter().map(|f| f.1.len()).sum();
     assert!(total < 100_000, "the corpus is {total} bytes");
+}
+
+/// A torus of `nu × nv` quads split into `2 nu nv` triangles, as OBJ text.
+#[cfg(not(target_arch = "wasm32"))]
+fn torus_obj(nu: usize, nv: usize) -> String {
+    use std::fmt::Write;
+    let mut text = String::new();
+    for i in 0..nu {
+        let u = i as f64 / nu as f64 * std::f64::consts::TAU;
+        for j in 0..nv {
+            let v = j as f64 / nv as f64 * std::f64::consts::TAU;
+            let (x, y, z) = (
+                (2.0 + 0.7 * v.cos()) * u.cos(),
+                (2.0 + 0.7 * v.cos()) * u.sin(),
+                0.7 * v.sin(),
+            );
+            writeln!(text, "v {x} {y} {z}").unwrap();
+        }
+    }
+    let id = |i: usize, j: usize| (i % nu) * nv + (j % nv) + 1;
+    for i in 0..nu {
+        for j in 0..nv {
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            writeln!(text, "f {a} {b} {c}\nf {a} {c} {d}").unwrap();
+        }
+    }
+    text
+}
+
+/// A million faces made at test time: accepted; then one vertex of the inner equator pulled
+/// across the hole to the opposite side makes the surface cross itself, and the error names
+/// a face next to that vertex.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn a_million_face_torus_is_checked_and_a_crossing_in_it_found() {
+    let (nu, nv) = (1000, 500);
+    let text = torus_obj(nu, nv);
+    let obj = delaunay_remesh::input::obj::parse_obj(&text).unwrap();
+    assert_eq!(obj.mesh.face_count(), 1_000_000);
+    let v = validate(
+        &obj.mesh,
+        Some(&obj.face_lines),
+        &ValidateOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(v.surface.triangles.len(), 1_000_000);
+    // Vertex (0, nv/2) sits on the inner equator at (1.3, 0, 0); at x = -1.5 it lies inside
+    // the tube on the far side of the hole, so its stretched faces pierce that tube.
+    let mut mesh = obj.mesh.clone();
+    let moved = nv / 2;
+    mesh.positions[moved].x = -1.5;
+    let err = validate(&mesh, Some(&obj.face_lines), &ValidateOptions::default()).unwrap_err();
+    assert_eq!(err.code(), "SelfIntersection", "{err}");
+    let delaunay_remesh::input::InputError::SelfIntersection { at, other, .. } = err else {
+        unreachable!()
+    };
+    let touches = |face: usize| {
+        obj.mesh
+            .faces()
+            .nth(face - 1)
+            .unwrap()
+            .contains(&(moved as u32))
+    };
+    assert!(touches(at.face) || touches(other.face), "{at} / {other}");
+    assert!(at.line.is_some());
 }

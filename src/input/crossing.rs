@@ -29,9 +29,10 @@
 //! and the line `pq` passes through the closed triangle (the three `orient3d(p, q, ·, ·)` of
 //! its edges do not disagree); when both lie in the plane, the test is done in 2D with
 //! `orient2d` in a coordinate projection where the triangle is not degenerate. Every decision
-//! is an exact sign of `orient3d` or `orient2d` (`geom::predicates`).
+//! is an exact sign of `orient3d` (its filtered form, which defers to the exact predicate
+//! whenever the floating-point value is not certain) or `orient2d` (`geom::predicates`).
 
-use crate::geom::predicates::{orient2d, orient3d, Sign};
+use crate::geom::predicates::{orient2d, orient3d_filtered as orient3d, Sign};
 use crate::geom::{Aabb, DVec3};
 
 /// The most triangles in a leaf of the self-join tree.
@@ -220,13 +221,20 @@ impl Tree {
 /// Whether triangles `t` and `u` meet away from the vertices and edges they share by index.
 pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
     let p = |v: u32| positions[v as usize];
-    let shared: Vec<usize> = (0..3).filter(|&k| u.contains(&t[k])).collect();
-    match shared.len() {
+    let mut shared = [0usize; 3];
+    let mut count = 0;
+    for k in 0..3 {
+        if u.contains(&t[k]) {
+            shared[count] = k;
+            count += 1;
+        }
+    }
+    match count {
         3 => true,
         2 => {
-            let c = t[(0..3).find(|k| !shared.contains(k)).unwrap_or(0)];
-            let d = *u.iter().find(|v| !t.contains(v)).unwrap_or(&u[0]);
             let (a, b) = (t[shared[0]], t[shared[1]]);
+            let c = t[3 - shared[0] - shared[1]];
+            let d = u.into_iter().find(|v| !t.contains(v)).unwrap_or(u[0]);
             if orient3d(p(a), p(b), p(c), p(d)) != Sign::Zero {
                 return false;
             }

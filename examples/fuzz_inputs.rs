@@ -1,0 +1,283 @@
+//! A property loop over parse → validate → remesh: mutates the inputs of the bad-input corpus
+//! (`tests/data/bad/`) and small fixtures, and reports every case that panics, is accepted
+//! but cannot be remeshed, converges with a broken output, or runs too long. Not part of CI:
+//! run it for a few minutes and freeze its finds into the corpus.
+//!
+//! ```text
+//! cargo run --release --example fuzz_inputs -- SEED N DIR
+//! ```
+//!
+//! Runs `N` cases from `SEED`; writes each find to `DIR/find_SEED_CASE_KIND.obj`. Before a case
+//! runs it is written to `DIR/current.obj`, so a case that aborts the process (an allocation
+//! failure, a stack overflow) is left there. Remeshing uses `maxVertices` 300 and
+//! `maxSeconds` 10, so no accepted case may take long.
+//!
+//! `cargo run --release --example fuzz_inputs -- --time FILE.obj` times validation of one file
+//! instead (the self-intersection search separately).
+
+use delaunay_remesh::input::crossing::{find_crossings, Budget};
+use delaunay_remesh::input::obj::parse_obj_bytes;
+use delaunay_remesh::input::{validate, ValidateOptions};
+use delaunay_remesh::{remesh, Params};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// SplitMix64: small, seedable, good enough to pick mutations.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+const NUMBERS: &[&str] = &[
+    "0",
+    "1",
+    "-1",
+    "0.5",
+    "1e300",
+    "-1e300",
+    "1e-300",
+    "nan",
+    "inf",
+    "1e40",
+    "1e39",
+    "3",
+    "2",
+    "99999999999",
+    "-3",
+    "1e-12",
+    "1.0000000000000002",
+    "0.9999999999999999",
+];
+
+/// One random edit of OBJ text (see the module docs).
+fn mutate(text: &[u8], rng: &mut Rng) -> Vec<u8> {
+    let s = String::from_utf8_lossy(text);
+    let mut lines: Vec<String> = s.lines().map(String::from).collect();
+    if lines.is_empty() {
+        lines.push("v 0 0 0".into());
+    }
+    let n = lines.len();
+    match rng.below(10) {
+        0 => {
+            lines.remove(rng.below(n));
+        }
+        1 => {
+            let l = lines[rng.below(n)].clone();
+            lines.insert(rng.below(n + 1), l);
+        }
+        2 => lines.swap(rng.below(n), rng.below(n)),
+        3 | 4 => {
+            // Replace one token of a line by a number: a coordinate or an index.
+            let k = rng.below(n);
+            let mut tokens: Vec<String> = lines[k].split_whitespace().map(String::from).collect();
+            if tokens.len() > 1 {
+                let t = 1 + rng.below(tokens.len() - 1);
+                tokens[t] = NUMBERS[rng.below(NUMBERS.len())].into();
+                lines[k] = tokens.join(" ");
+            }
+        }
+        5 => {
+            // Move a vertex onto another (welding then makes pillows and pinches).
+            let verts: Vec<usize> = (0..n).filter(|&i| lines[i].starts_with("v ")).collect();
+            if verts.len() >= 2 {
+                let (a, b) = (verts[rng.below(verts.len())], verts[rng.below(verts.len())]);
+                lines[a] = lines[b].clone();
+            }
+        }
+        6 => {
+            // Reverse or rotate a face.
+            let k = rng.below(n);
+            if lines[k].starts_with("f ") {
+                let mut tokens: Vec<&str> = lines[k].split_whitespace().skip(1).collect();
+                tokens.reverse();
+                lines[k] = format!("f {}", tokens.join(" "));
+            }
+        }
+        7 => {
+            // Perturb a coordinate slightly.
+            let k = rng.below(n);
+            if lines[k].starts_with("v ") {
+                let mut tokens: Vec<String> =
+                    lines[k].split_whitespace().map(String::from).collect();
+                if tokens.len() >= 4 {
+                    let t = 1 + rng.below(3);
+                    let x: f64 = tokens[t].parse().unwrap_or(0.0);
+                    let d = [1e-9, 0.01, 0.3, -0.5][rng.below(4)];
+                    tokens[t] = format!("{}", x + d);
+                    lines[k] = tokens.join(" ");
+                }
+            }
+        }
+        8 => {
+            // Merge two faces' lines into one polygon, or split a line's tokens.
+            let k = rng.below(n);
+            let j = rng.below(n);
+            if lines[k].starts_with("f ") && lines[j].starts_with("f ") && k != j {
+                let extra: Vec<String> = lines[j]
+                    .split_whitespace()
+                    .skip(1)
+                    .map(String::from)
+                    .collect();
+                let cut = rng.below(extra.len() + 1);
+                lines[k] = format!("{} {}", lines[k], extra[..cut].join(" "));
+            }
+        }
+        _ => {
+            let mut bytes = lines.join("\n").into_bytes();
+            if !bytes.is_empty() {
+                let at = rng.below(bytes.len());
+                bytes[at] = rng.next() as u8;
+            }
+            return bytes;
+        }
+    }
+    let crlf = rng.below(20) == 0;
+    let end = if crlf { "\r\n" } else { "\n" };
+    (lines.join(end) + end).into_bytes()
+}
+
+/// What one case did.
+enum Verdict {
+    Fine,
+    Find(&'static str, String),
+}
+
+fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
+    let Ok(obj) = parse_obj_bytes(bytes) else {
+        return Verdict::Fine;
+    };
+    let opts = ValidateOptions::default();
+    if validate(&obj.mesh, Some(&obj.face_lines), &opts).is_err() {
+        return Verdict::Fine;
+    }
+    let params = Params {
+        lambda,
+        max_vertices: 300,
+        max_seconds: Some(10.0),
+        ..Params::default()
+    };
+    match remesh(&obj.mesh, &params, &mut |_| true) {
+        Err(e) => Verdict::Find("accepted_not_remeshed", e.to_string()),
+        Ok(out) => {
+            let r = &out.report;
+            if out.triangles.is_empty() {
+                return Verdict::Find("empty_output", r.stop_reason.clone());
+            }
+            if r.converged && !r.topology.preserved {
+                return Verdict::Find("converged_broken", format!("{:?}", r.topology));
+            }
+            Verdict::Fine
+        }
+    }
+}
+
+fn seeds() -> Vec<(String, Vec<u8>)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad");
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(&root).expect("tests/data/bad") {
+        let path = entry.expect("entry").path();
+        if path.file_name().is_some_and(|n| n != "expected.txt") {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            out.push((name, std::fs::read(&path).expect("read")));
+        }
+    }
+    out.sort();
+    out
+}
+
+fn time_file(path: &str) {
+    let bytes = std::fs::read(path).expect("read the file");
+    let obj = parse_obj_bytes(&bytes).expect("an OBJ file");
+    let opts = ValidateOptions::default();
+    let start = Instant::now();
+    let v = validate(&obj.mesh, Some(&obj.face_lines), &opts);
+    let all = start.elapsed().as_secs_f64();
+    println!(
+        "validate: {:.3} s ({})",
+        all,
+        v.as_ref().map_or_else(|e| e.to_string(), |_| "ok".into())
+    );
+    if let Ok(v) = v {
+        let s = &v.surface;
+        let start = Instant::now();
+        let found = find_crossings(
+            &s.positions,
+            &s.triangles,
+            Budget::for_triangles(s.triangles.len()),
+        );
+        println!(
+            "self-intersection search: {:.3} s over {} triangles, {} box pairs, {} crossings",
+            start.elapsed().as_secs_f64(),
+            s.triangles.len(),
+            found.examined,
+            found.pairs.len()
+        );
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--time") {
+        time_file(&args[1]);
+        return;
+    }
+    let [seed, n, dir] = &args[..] else {
+        eprintln!("usage: fuzz_inputs SEED N DIR | fuzz_inputs --time FILE.obj");
+        std::process::exit(2);
+    };
+    let seed: u64 = seed.parse().expect("SEED");
+    let n: usize = n.parse().expect("N");
+    let dir = PathBuf::from(dir);
+    std::fs::create_dir_all(&dir).expect("DIR");
+    std::panic::set_hook(Box::new(|_| {}));
+    let pool = seeds();
+    let mut rng = Rng(seed);
+    let (mut finds, mut accepted, start) = (0usize, 0usize, Instant::now());
+    for case in 0..n {
+        let (name, base) = &pool[rng.below(pool.len())];
+        let mut bytes = base.clone();
+        for _ in 0..1 + rng.below(4) {
+            bytes = mutate(&bytes, &mut rng);
+        }
+        let lambda = [0.02, 0.05, 0.1, 0.3][rng.below(4)];
+        std::fs::write(dir.join("current.obj"), &bytes).expect("write current.obj");
+        let t = Instant::now();
+        let verdict = std::panic::catch_unwind(|| run_case(&bytes, lambda)).unwrap_or_else(|p| {
+            let msg = p
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            Verdict::Find("panic", msg)
+        });
+        let secs = t.elapsed().as_secs_f64();
+        let verdict = match verdict {
+            Verdict::Fine if secs > 20.0 => Verdict::Find("slow", format!("{secs:.1} s")),
+            v => v,
+        };
+        if let Ok(obj) = parse_obj_bytes(&bytes) {
+            accepted += validate(&obj.mesh, None, &ValidateOptions::default()).is_ok() as usize;
+        }
+        if let Verdict::Find(kind, message) = verdict {
+            finds += 1;
+            let file = dir.join(format!("find_{seed}_{case}_{kind}.obj"));
+            std::fs::write(&file, &bytes).expect("write the find");
+            println!("{}: {kind} (from {name}): {message}", file.display());
+        }
+    }
+    let _ = std::fs::remove_file(dir.join("current.obj"));
+    println!(
+        "{n} cases, {accepted} accepted and remeshed, {finds} finds, {:.1} s",
+        start.elapsed().as_secs_f64()
+    );
+}
