@@ -37,6 +37,8 @@ const FILES: &[(&str, &[u8])] = corpus![
     "fin.obj",
     "flat_closed_fan.obj",
     "folded_double_cover.obj",
+    "fuzz_1_477_needle_1e11.obj",
+    "fuzz_1_98_pillow_collapsed_by_welding.obj",
     "huge_index.obj",
     "index_out_of_range.obj",
     "inf_coordinate.obj",
@@ -88,6 +90,7 @@ const INPUT_ERROR_CODES: &[&str] = &[
     "CoordinateRange",
     "DegenerateComponent",
     "SelfIntersection",
+    "AllFacesCollapsed",
 ];
 
 fn expected() -> Vec<(&'static str, &'static str)> {

@@ -133,46 +133,95 @@ pub(crate) fn check(
     checked
 }
 
-/// Components whose vertices all lie in one plane (exact `orient3d`): closed but bounding no
-/// volume, like the pillow `f 1 2 3` / `f 1 3 2`. A Delaunay tetrahedralization of samples on
-/// such a component is flat, so no Voronoi edge crosses it and refinement cannot start.
+/// Components that bound no volume the remesher can see: all vertices in one plane (exact
+/// `orient3d`), like the pillow `f 1 2 3` / `f 1 3 2`, or within [`THIN_RELATIVE`] of the
+/// model's diagonal of a plane. A Delaunay tetrahedralization of samples on such a component
+/// is flat (the refiner refuses samples within `1e-9` of the diagonal of each other), so no
+/// Voronoi edge crosses it and refinement cannot start. The plane of the thinness test is that
+/// of a farthest-point triangle (a vertex, the vertex farthest from it, the vertex farthest
+/// from their line): an upper bound on the component's width, so only truly thin components
+/// are refused.
 fn check_flat_components(cx: &Context, checked: &mut Checked) {
     let positions = &cx.mesh.positions;
     let topo = &checked.topology;
-    // Per component: its first triangle and the plane (three non-collinear points) found so
-    // far; `None` once a vertex off the plane is seen.
     let mut first = vec![u32::MAX; topo.component_count];
-    let mut basis: Vec<Vec<DVec3>> = vec![Vec::new(); topo.component_count];
-    let mut solid = vec![false; topo.component_count];
+    let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); topo.component_count];
+    let mut seen = vec![false; positions.len()];
     for (t, tri) in checked.triangles.iter().enumerate() {
         let c = topo.triangle_component[t] as usize;
         if first[c] == u32::MAX {
             first[c] = t as u32;
         }
-        if solid[c] {
-            continue;
-        }
         for &v in tri {
-            let p = positions[v as usize];
-            let b = &mut basis[c];
-            match b.len() {
-                0 => b.push(p),
-                1 if p != b[0] => b.push(p),
-                2 if !collinear(b[0], b[1], p) => b.push(p),
-                3 if orient3d(b[0], b[1], b[2], p) != Sign::Zero => solid[c] = true,
-                _ => {}
+            if !std::mem::replace(&mut seen[v as usize], true) {
+                vertices[c].push(v);
             }
         }
     }
-    let mut flat = (0..topo.component_count).filter(|&c| !solid[c] && first[c] != u32::MAX);
-    if let Some(c) = flat.next() {
+    let diagonal = Aabb::from_points(
+        checked
+            .triangles
+            .iter()
+            .flatten()
+            .map(|&v| positions[v as usize]),
+    )
+    .diagonal();
+    let mut degenerate = (0..topo.component_count)
+        .filter(|&c| first[c] != u32::MAX)
+        .filter_map(|c| {
+            let pts: Vec<DVec3> = vertices[c].iter().map(|&v| positions[v as usize]).collect();
+            let width = component_width(&pts);
+            (width <= THIN_RELATIVE * diagonal).then_some((c, width))
+        });
+    if let Some((c, width)) = degenerate.next() {
         let polygon = checked.triangle_polygon[first[c] as usize] as usize;
         checked.problems.push(InputError::DegenerateComponent {
             component: c + 1,
             at: cx.place(polygon),
-            count: 1 + flat.count(),
+            width,
+            count: 1 + degenerate.count(),
         });
     }
+}
+
+/// Components thinner than this fraction of the model's diagonal are refused (see
+/// `check_flat_components`): ten times the refiner's closeness tolerance.
+pub const THIN_RELATIVE: f64 = 1e-8;
+
+/// 0 when the points are exactly coplanar; otherwise the width of the slab around the plane
+/// of a farthest-point triangle that contains them all.
+fn component_width(pts: &[DVec3]) -> f64 {
+    let Some(&o) = pts.first() else {
+        return 0.0;
+    };
+    let far = |key: &dyn Fn(DVec3) -> f64| {
+        pts.iter()
+            .copied()
+            .max_by(|&a, &b| key(a).total_cmp(&key(b)))
+            .unwrap_or(o)
+    };
+    let a = far(&|p| (p - o).length_squared());
+    let b = far(&|p| (p - o).cross(a - o).length_squared());
+    let exact_plane = pts
+        .iter()
+        .find(|&&p| !collinear(o, a, p))
+        .map(|&c| (o, a, c));
+    let Some((p0, p1, p2)) = exact_plane else {
+        return 0.0;
+    };
+    if pts.iter().all(|&p| orient3d(p0, p1, p2, p) == Sign::Zero) {
+        return 0.0;
+    }
+    let Some(n) = (a - o).cross(b - o).try_normalize() else {
+        return f64::INFINITY;
+    };
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &p| {
+            let d = (p - o).dot(n);
+            (lo.min(d), hi.max(d))
+        });
+    hi - lo
 }
 
 /// Exactly collinear points: every coordinate projection of the three is degenerate.
@@ -351,6 +400,14 @@ fn check_faces(cx: &Context, representative: &[u32], checked: &mut Checked) {
             at,
             distinct,
             count,
+        });
+    }
+    if checked.triangles.is_empty()
+        && checked.collapsed > 0
+        && out_of_range.count + too_few.count == 0
+    {
+        checked.problems.push(InputError::AllFacesCollapsed {
+            faces: checked.collapsed,
         });
     }
     if let Some(f) = zero_area.first {

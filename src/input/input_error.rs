@@ -131,15 +131,24 @@ pub enum InputError {
         count: usize,
     },
     /// A closed component that bounds no volume: all its vertices lie in one plane (the
-    /// "pillow" `f 1 2 3` / `f 1 3 2`). Its Delaunay tetrahedralization would be flat, so no
+    /// "pillow" `f 1 2 3` / `f 1 3 2`), or within `1e-8` of the model's diagonal of one. Its Delaunay tetrahedralization would be flat, so no
     /// Voronoi edge could cross it; see `input::check`.
     DegenerateComponent {
         /// 1-based component number (components numbered by their first face).
         component: usize,
         /// A face of it.
         at: FacePlace,
+        /// 0 when exactly flat, else the width of a slab around a plane holding it all,
+        /// below `1e-8` of the model's diagonal (see `input::check`).
+        width: f64,
         /// Number of such components.
         count: usize,
+    },
+    /// Every face collapsed when welding merged its corners (faces whose corners all sit at
+    /// one or two points), so nothing is left to remesh.
+    AllFacesCollapsed {
+        /// Number of faces dropped.
+        faces: usize,
     },
     /// Two faces of the input meet away from their shared vertices and edges (the surface
     /// crosses or touches itself), or a polygon's triangulation folds onto itself (`at` and
@@ -187,6 +196,7 @@ impl InputError {
             InputError::CoordinateRange { .. } => "CoordinateRange",
             InputError::DegenerateComponent { .. } => "DegenerateComponent",
             InputError::SelfIntersection { .. } => "SelfIntersection",
+            InputError::AllFacesCollapsed { .. } => "AllFacesCollapsed",
             InputError::TooManyOverlaps { .. } => "TooManyOverlaps",
         }
     }
@@ -306,12 +316,28 @@ impl fmt::Display for InputError {
             InputError::DegenerateComponent {
                 component,
                 at,
+                width,
                 count,
-            } => write!(
+            } => {
+                if *width == 0.0 {
+                    write!(
+                        f,
+                        "component {component} (with {at}) is flat: all its vertices lie in \
+                         one plane, so it bounds no volume"
+                    )?;
+                } else {
+                    write!(
+                        f,
+                        "component {component} (with {at}) is too thin to remesh: it lies \
+                         within {width:e} of a plane, below 1e-8 of the model's size"
+                    )?;
+                }
+                f.write_str(&more(*count, "component"))
+            }
+            InputError::AllFacesCollapsed { faces } => write!(
                 f,
-                "component {component} (with {at}) is flat: all its vertices lie in one plane, \
-                 so it bounds no volume{}",
-                more(*count, "component")
+                "nothing to remesh: welding coincident vertices collapsed all {faces} faces \
+                 (their corners coincide)"
             ),
             InputError::SelfIntersection {
                 at,
