@@ -13,7 +13,7 @@ export const DEFAULT_LAMBDA = 0.02;
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
-    'float64',
+    'float64', 'maxSeconds',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 
@@ -248,6 +248,12 @@ function remeshParams(lambda, opts) {
                 `resolutionFloor must be a number, got ${typeof opts.resolutionFloor}`);
         }
         params.resolutionFloor = opts.resolutionFloor;
+    }
+    if (opts.maxSeconds !== undefined && opts.maxSeconds !== null) {
+        if (typeof opts.maxSeconds !== 'number') {
+            throw fail('InvalidMaxSeconds', `maxSeconds must be a number, got ${typeof opts.maxSeconds}`);
+        }
+        params.maxSeconds = opts.maxSeconds;
     }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {

@@ -187,8 +187,10 @@ export interface Progress {
 
 /** Options of {@link remesh}. */
 export interface RemeshOptions {
-    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8. */
+    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8, at most 3,579,139 in wasm32 (its 4 GiB at about 1,200 bytes per sample). */
     maxVertices?: number;
+    /** Time limit in seconds: refinement stops there and returns the mesh so far, `converged: false`, `stopReason: "time limit"`. Default none. */
+    maxSeconds?: number | null;
     /** Absolute cap on the circumradius of output triangles (a uniform size bound on top of the graded one). */
     maxRadius?: number | null;
     /** Stop after this phase (the paper's intermediate meshes). Default `"geometry"` (all). */
@@ -327,7 +329,7 @@ export interface Report {
     lastPhase: Phase;
     /** True when every test of every phase that ran passes on the output. */
     converged: boolean;
-    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "cancelled", or "bad elements left (see skipped)". */
+    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "time limit", "cancelled", or "bad elements left (see skipped)". */
     stopReason: string;
     /** Quality of the output triangles. */
     quality: Quality;
@@ -359,7 +361,9 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  * local feature size. Running out of budget is not an error: `report.converged` says so.
  * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
  *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
- *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidOptions"`), or input of the wrong
+ *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"`, `"InvalidOptions"`;
+ *   `"InvalidMaxVertices"` also when maxVertices exceeds what memory allows, about 1,200 bytes
+ *   per sample: at most 3,579,139 in wasm32's 4 GiB), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
  */
 export function remesh(
@@ -386,7 +390,17 @@ export type InputErrorCode =
     | 'NonManifoldEdge'
     | 'NonManifoldVertex'
     | 'BoundaryEdges'
-    | 'NonOrientable';
+    | 'NonOrientable'
+    /** A coordinate beyond ±1e40, or a model under 1e-40 across. */
+    | 'CoordinateRange'
+    /** A closed component that bounds no volume: flat (the pillow `f 1 2 3` / `f 1 3 2`) or thinner than 1e-8 of the model's diagonal. */
+    | 'DegenerateComponent'
+    /** Welding coincident vertices collapsed every face. */
+    | 'AllFacesCollapsed'
+    /** Two faces cross or touch away from their shared vertices and edges, or a polygon's triangulation folds onto itself; the message names the first pair (OBJ lines when known) and how many more. */
+    | 'SelfIntersection'
+    /** The self-intersection check stopped at its work budget (faces whose bounding boxes overlap too much). */
+    | 'TooManyOverlaps';
 
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
@@ -402,6 +416,7 @@ export type ErrorCode =
     | 'InvalidMaxRadius'
     | 'InvalidSizeFloor'
     | 'InvalidResolutionFloor'
+    | 'InvalidMaxSeconds'
     | 'Panic'
     | 'Internal';
 

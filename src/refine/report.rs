@@ -110,7 +110,7 @@ pub struct Report {
     /// True when every test of every phase that ran passes on the output.
     pub converged: bool,
     /// Why the run ended: "converged", "stopped after <phase>", "max vertices reached",
-    /// "cancelled", or "bad elements left (see skipped)".
+    /// "time limit", "cancelled", or "bad elements left (see skipped)".
     pub stop_reason: String,
     /// Quality of the output triangles.
     pub quality: Quality,
