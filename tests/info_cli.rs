@@ -63,7 +63,12 @@ fn info_json_has_the_documented_fields_and_exits_1_when_not_remeshable() {
         .collect();
     assert_eq!(
         codes,
-        ["NonManifoldEdge", "NonManifoldVertex", "BoundaryEdges"]
+        [
+            "NonManifoldEdge",
+            "NonManifoldVertex",
+            "BoundaryEdges",
+            "SelfIntersection"
+        ]
     );
 }
 

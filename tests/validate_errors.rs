@@ -122,9 +122,12 @@ fn zero_area_faces_exactly_and_within_the_tolerance() {
         "ZeroAreaFace",
         &["face 1 (line 5)"],
     );
-    // Height 1e-9: a thin but real triangle.
+    // Height 1e-9: a thin but real triangle. (The tetrahedron as a whole is then thinner than
+    // 1e-8 of its diagonal, which validation refuses as DegenerateComponent.)
     let obj = parse_obj(&tetra_with_vertex(3, "2 1e-9 0")).unwrap();
-    validate(&obj.mesh, None, &ValidateOptions::default()).expect("thin is not zero");
+    let info = inspect(&obj.mesh, None, &ValidateOptions::default());
+    let codes: Vec<&str> = info.problems.iter().map(|p| p.code.as_str()).collect();
+    assert_eq!(codes, ["DegenerateComponent"], "thin is not zero");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -222,7 +225,16 @@ fn inspect_reports_every_problem_in_validation_order() {
         &ValidateOptions::default(),
     );
     let codes: Vec<&str> = info.problems.iter().map(|p| p.code.as_str()).collect();
-    assert_eq!(codes, ["IndexOutOfRange", "ZeroAreaFace", "BoundaryEdges"]);
+    // Faces 2 and 3 then lie in one plane on the same side of their shared edge: they overlap.
+    assert_eq!(
+        codes,
+        [
+            "IndexOutOfRange",
+            "ZeroAreaFace",
+            "BoundaryEdges",
+            "SelfIntersection"
+        ]
+    );
     assert_eq!((info.boundary_edges, info.boundary_loops), (3, 1));
     assert_eq!(info.triangles, 3);
 }

@@ -125,7 +125,10 @@ pub(crate) fn check(
     if cx.stop(&checked) {
         return checked;
     }
-    check_flat_components(&cx, &mut checked);
+    if checked.problems.is_empty() {
+        // Only a closed, oriented surface bounds a volume to speak of.
+        check_flat_components(&cx, &mut checked);
+    }
     if cx.stop(&checked) {
         return checked;
     }

@@ -223,8 +223,8 @@ pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
     let p = |v: u32| positions[v as usize];
     let mut shared = [0usize; 3];
     let mut count = 0;
-    for k in 0..3 {
-        if u.contains(&t[k]) {
+    for (k, v) in t.iter().enumerate() {
+        if u.contains(v) {
             shared[count] = k;
             count += 1;
         }

@@ -221,6 +221,19 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
+  test('crossing faces are refused naming the pair and the previous result stays', async () => {
+    const before = await stats();
+    const tetra = (o) => [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]
+      .map(([x, y, z]) => `v ${x + o} ${y + o} ${z + o}\n`).join('');
+    const faces = (k) => [[1, 3, 2], [1, 2, 4], [1, 4, 3], [2, 3, 4]]
+      .map((f) => `f ${f.map((i) => i + k).join(' ')}\n`).join('');
+    const text = tetra(0) + faces(0) + tetra(0.2) + faces(4);
+    const file = { name: 'crossing.obj', mimeType: 'text/plain', buffer: Buffer.from(text) };
+    const status = await settledAfter(() => page.getByTestId('file-input').setInputFiles(file));
+    assert.match(status, /^error: crossing\.obj: .*intersects itself.*line \d+.*line \d+/i);
+    assert.deepEqual((await stats()).rows, before.rows);
+  });
+
   test('an invalid λ is refused with a message', async () => {
     const before = await stats();
     assert.match(await remeshAt('-1'), /^error: .*(λ|lambda)/i);

@@ -17,7 +17,8 @@ const EXAMPLES = [
 const PHASES = ['manifold', 'topology', 'geometry'];
 // Error codes of the input itself: after such a failure the page goes back to the previous model.
 const INPUT_ERRORS = new Set(['Empty', 'NonFiniteCoordinate', 'IndexOutOfRange', 'TooFewVertices', 'ZeroAreaFace',
-  'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh']);
+  'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh',
+  'CoordinateRange', 'AllFacesCollapsed', 'DegenerateComponent', 'SelfIntersection', 'TooManyOverlaps']);
 
 // A browser tab holds a few million vertices comfortably; beyond that the page says so instead
 // of stalling (`?maxInputVertices=N` lowers the limit, e.g. for tests).
