@@ -391,7 +391,7 @@ export type InputErrorCode =
     | 'NonManifoldVertex'
     | 'BoundaryEdges'
     | 'NonOrientable'
-    /** A coordinate beyond ±1e40, or a model under 1e-40 across. */
+    /** A coordinate beyond ±1e40, a model under 1e-40 across, or a nonzero coordinate under 1e-30 of the model's diagonal. */
     | 'CoordinateRange'
     /** A closed component that bounds no volume: flat (the pillow `f 1 2 3` / `f 1 3 2`) or thinner than 1e-8 of the model's diagonal. */
     | 'DegenerateComponent'

@@ -39,6 +39,7 @@ const FILES: &[(&str, &[u8])] = corpus![
     "folded_double_cover.obj",
     "fuzz_1_477_needle_1e11.obj",
     "fuzz_1_98_pillow_collapsed_by_welding.obj",
+    "fuzz_2_24424_coordinate_1e-300.obj",
     "huge_index.obj",
     "index_out_of_range.obj",
     "inf_coordinate.obj",

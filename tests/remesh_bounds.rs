@@ -99,3 +99,26 @@ fn bad_parameters_are_typed_errors() {
         assert!(!e.message.is_empty());
     }
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn time_limit_stops_the_run_and_returns_the_mesh_so_far() {
+    let g = oracle(include_str!("data/bunny.obj"));
+    let p = Params {
+        lambda: 0.005,
+        max_seconds: Some(0.05),
+        ..Params::default()
+    };
+    let out = remesh_surface(&g, &p, &mut |_| true).unwrap();
+    assert!(!out.report.converged);
+    assert_eq!(out.report.stop_reason, "time limit");
+    assert!(out.report.output_triangles > 0);
+    let bad = Params {
+        max_seconds: Some(f64::NAN),
+        ..Params::default()
+    };
+    assert_eq!(
+        remesh_surface(&g, &bad, &mut |_| true).unwrap_err().code,
+        "InvalidMaxSeconds"
+    );
+}

@@ -24,7 +24,9 @@
 //! skinniest marching-cubes triangles of the test meshes are many orders of magnitude above).
 
 use super::crossing::{find_crossings, Budget};
-use super::input_error::{FacePlace, InputError, COORDINATE_LIMIT, EXTENT_LIMIT};
+use super::input_error::{
+    FacePlace, InputError, RangeKind, COORDINATE_LIMIT, EXTENT_LIMIT, TINY_RELATIVE,
+};
 use super::orient::{orient, Orientation};
 use super::topology::Topology;
 use super::triangulate::{newell_normal, triangulate_polygon};
@@ -301,7 +303,8 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
     check_coordinate_range(cx, checked);
 }
 
-/// Coordinates beyond `COORDINATE_LIMIT`, or a model under `EXTENT_LIMIT` across.
+/// Coordinates beyond `COORDINATE_LIMIT`, a model under `EXTENT_LIMIT` across, nonzero
+/// coordinates under `TINY_RELATIVE` of the diagonal.
 fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
     let positions = &cx.mesh.positions;
     let magnitude = |p: &DVec3| p.abs().max_element();
@@ -313,18 +316,41 @@ fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
         checked.problems.push(InputError::CoordinateRange {
             vertex: first + 1,
             value: magnitude(p),
-            too_small: false,
+            kind: RangeKind::TooLarge,
             count: 1 + huge.count(),
         });
         return;
     }
+    if positions.is_empty() {
+        return;
+    }
     let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
-    if !positions.is_empty() && diagonal < EXTENT_LIMIT {
+    if diagonal < EXTENT_LIMIT {
         checked.problems.push(InputError::CoordinateRange {
             vertex: 1,
             value: diagonal,
-            too_small: true,
+            kind: RangeKind::ModelTooSmall,
             count: 1,
+        });
+        return;
+    }
+    let smallest = |p: &DVec3| {
+        p.to_array()
+            .into_iter()
+            .map(f64::abs)
+            .filter(|&x| x > 0.0)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut tiny = positions
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| smallest(p) < TINY_RELATIVE * diagonal);
+    if let Some((first, p)) = tiny.next() {
+        checked.problems.push(InputError::CoordinateRange {
+            vertex: first + 1,
+            value: smallest(p),
+            kind: RangeKind::TooSmall,
+            count: 1 + tiny.count(),
         });
     }
 }

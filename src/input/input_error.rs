@@ -117,17 +117,19 @@ pub enum InputError {
         /// Number of non-orientable pieces.
         count: usize,
     },
-    /// A coordinate too large, or a model too small, for the remesher's arithmetic: circumcentres
-    /// and squared distances of coordinates beyond [`COORDINATE_LIMIT`] overflow `f64`, and a
-    /// model under [`EXTENT_LIMIT`] across leaves its distances in the subnormal range.
+    /// A coordinate too large or too small, or a model too small, for the remesher's arithmetic:
+    /// circumcentres and squared distances of coordinates beyond [`COORDINATE_LIMIT`] overflow
+    /// `f64`; a model under [`EXTENT_LIMIT`] across, or a nonzero coordinate under
+    /// [`TINY_RELATIVE`] of the model's diagonal, drives the products inside the exact
+    /// predicates into the subnormal range, where they are no longer exact.
     CoordinateRange {
         /// 1-based vertex number of the first offending vertex (for a model too small: vertex 1).
         vertex: usize,
-        /// Its largest absolute coordinate, or the model's bounding-box diagonal when too small.
+        /// The offending magnitude: a coordinate, or the model's bounding-box diagonal.
         value: f64,
-        /// Whether the model is too small (rather than a coordinate too large).
-        too_small: bool,
-        /// Number of vertices with a coordinate beyond the limit (1 when too small).
+        /// Which limit is broken.
+        kind: RangeKind,
+        /// Number of vertices breaking it (1 for a model too small).
         count: usize,
     },
     /// A closed component that bounds no volume: all its vertices lie in one plane (the
@@ -174,8 +176,23 @@ pub enum InputError {
     },
 }
 
+/// Which limit of [`InputError::CoordinateRange`] an input breaks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RangeKind {
+    /// A coordinate beyond [`COORDINATE_LIMIT`].
+    TooLarge,
+    /// A nonzero coordinate smaller than [`TINY_RELATIVE`] of the model's diagonal.
+    TooSmall,
+    /// A model under [`EXTENT_LIMIT`] across.
+    ModelTooSmall,
+}
+
 /// Largest accepted absolute coordinate (see [`InputError::CoordinateRange`]).
 pub const COORDINATE_LIMIT: f64 = 1e40;
+/// Smallest accepted nonzero coordinate, relative to the model's diagonal (a coordinate of
+/// `1e-300` in a unit model made the Delaunay structure inconsistent; rounding noise such as
+/// `1e-17` is far above this).
+pub const TINY_RELATIVE: f64 = 1e-30;
 /// Smallest accepted bounding-box diagonal (see [`InputError::CoordinateRange`]).
 pub const EXTENT_LIMIT: f64 = 1e-40;
 
@@ -301,18 +318,27 @@ impl fmt::Display for InputError {
             InputError::CoordinateRange {
                 vertex,
                 value,
-                too_small: false,
+                kind,
                 count,
-            } => write!(
-                f,
-                "vertex {vertex} has a coordinate of magnitude {value:e}, beyond the supported \
-                 ±{COORDINATE_LIMIT:e}{}; rescale the model",
-                more(*count, "vertex")
-            ),
-            InputError::CoordinateRange { value, .. } => write!(
-                f,
-                "the model is {value:e} across, below the supported {EXTENT_LIMIT:e}; rescale it"
-            ),
+            } => match kind {
+                RangeKind::TooLarge => write!(
+                    f,
+                    "vertex {vertex} has a coordinate of magnitude {value:e}, beyond the \
+                     supported ±{COORDINATE_LIMIT:e}{}; rescale the model",
+                    more(*count, "vertex")
+                ),
+                RangeKind::TooSmall => write!(
+                    f,
+                    "vertex {vertex} has a nonzero coordinate of magnitude {value:e}, below \
+                     {TINY_RELATIVE:e} of the model's size{}; round it to 0",
+                    more(*count, "vertex")
+                ),
+                RangeKind::ModelTooSmall => write!(
+                    f,
+                    "the model is {value:e} across, below the supported {EXTENT_LIMIT:e}; \
+                     rescale it"
+                ),
+            },
             InputError::DegenerateComponent {
                 component,
                 at,

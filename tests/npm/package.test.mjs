@@ -167,6 +167,43 @@ test('every field of a real report and mesh info is declared in index.d.ts', asy
     assert.deepEqual([...new Set(missing)], [], 'fields without a declaration');
 });
 
+test('the bad-input corpus (tests/data/bad) gives its expected codes through the package', async () => {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const dir = join(repo, 'tests/data/bad');
+    const expected = readFileSync(join(dir, 'expected.txt'), 'utf8').split('\n')
+        .filter((l) => l.trim() && !l.startsWith('#')).map((l) => l.split(/\s+/));
+    assert.ok(expected.length >= 30);
+    const wrong = [];
+    for (const [name, code] of expected) {
+        let got;
+        try {
+            const mesh = api.parseObj(readFileSync(join(dir, name)));
+            const info = api.inspect(mesh.vertices, mesh.faces, { faceLines: mesh.faceLines });
+            const out = api.remesh(mesh.vertices, mesh.faces, 0.1, { maxVertices: 400, maxSeconds: 30 });
+            assert.ok(info.remeshable && out.faces.length > 0, name);
+            got = 'ok';
+        } catch (e) {
+            if (!e.code) throw e;
+            got = e.code;
+        }
+        if (got !== code) wrong.push(`${name}: ${got} (expected ${code})`);
+    }
+    assert.deepEqual(wrong, []);
+});
+
+test('maxSeconds stops a run with stopReason "time limit" and the mesh so far', async () => {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const mesh = api.parseObj(readFileSync(join(project, 'spot.obj')));
+    const out = api.remesh(mesh.vertices, mesh.faces, 0.005, { maxSeconds: 0.05 });
+    assert.equal(out.report.stopReason, 'time limit');
+    assert.equal(out.report.converged, false);
+    assert.ok(out.faces.length > 0);
+    assert.throws(() => api.remesh(mesh.vertices, mesh.faces, 0.1, { maxSeconds: -1 }),
+        (e) => e.code === 'InvalidMaxSeconds');
+    assert.throws(() => api.remesh(mesh.vertices, mesh.faces, 0.1, { maxVertices: 4_000_000 }),
+        (e) => e.code === 'InvalidMaxVertices' && /GB/.test(e.message));
+});
+
 // The package README's examples, as a user would paste them.
 function readmeExample(heading) {
     const readme = readFileSync(join(project, 'node_modules/delaunay-remesh/README.md'), 'utf8');
