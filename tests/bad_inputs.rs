@@ -273,3 +273,34 @@ fn a_million_face_torus_is_checked_and_a_crossing_in_it_found() {
     assert!(touches(at.face) || touches(other.face), "{at} / {other}");
     assert!(at.line.is_some());
 }
+
+/// A cylinder with 20,000-gon caps: ear clipping at every other corner keeps the caps'
+/// triangles local, so the self-intersection check stays near linear and the input is
+/// accepted (a fan of 19,998 slivers from one corner made it give up as `TooManyOverlaps`).
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn a_cylinder_with_20000_gon_caps_is_accepted() {
+    let n = 20_000u32;
+    let mut positions = Vec::new();
+    for z in [0.0, 1.0] {
+        for i in 0..n {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            positions.push(delaunay_remesh::geom::DVec3::new(a.cos(), a.sin(), z));
+        }
+    }
+    let mut face_indices: Vec<u32> = (0..n).rev().collect();
+    face_indices.extend(n..2 * n);
+    let mut face_sizes = vec![n, n];
+    for i in 0..n {
+        let j = (i + 1) % n;
+        face_indices.extend([i, j, n + j, n + i]);
+        face_sizes.push(4);
+    }
+    let mesh = PolygonMesh {
+        positions,
+        face_indices,
+        face_sizes,
+    };
+    let v = validate(&mesh, None, &ValidateOptions::default()).unwrap();
+    assert_eq!(v.surface.triangles.len(), 4 * n as usize - 4);
+}

@@ -7,8 +7,12 @@
 //! * A larger polygon is ear-clipped (Meisters, *Polygons have ears*, 1975) in its best-fit
 //!   plane: the plane through the centroid orthogonal to the Newell normal (Newell's method,
 //!   see Sutherland, Sproull, Schumacker 1974). Ears are decided with the exact `orient2d` on the
-//!   projected points. When no ear exists (a self-intersecting or degenerate polygon), the
-//!   remainder is fanned from its first vertex.
+//!   projected points. After each ear the next corner is skipped, so ears are clipped at
+//!   every other corner round the polygon: a convex `n`-gon becomes `log₂ n` rings of
+//!   triangles, each local, instead of a fan of `n - 2` slivers from one corner (whose
+//!   overlapping boxes would make the self-intersection check quadratic). When no ear exists
+//!   (a self-intersecting or degenerate polygon), the remainder is fanned from its first
+//!   vertex.
 //!
 //! Every polygon of `n` distinct corners gives `n - 2` triangles that use only its own corners,
 //! so the Euler characteristic of the triangulation equals that of the polygon mesh. The
@@ -85,7 +89,10 @@ fn clip_ears(positions: &[DVec3], face: &[u32], out: &mut Vec<[u32; 3]>) {
             out.push([face[i], face[j], face[k]]);
             clipper.clip(j);
             since_last_ear = 0;
-            at = k;
+            // Skip a corner: clipping every other corner per round around the polygon keeps
+            // the triangles local (a round halves the polygon), where always clipping the next
+            // corner fans long slivers out of one vertex across a large convex cap.
+            at = clipper.next[k];
         } else {
             at = clipper.next[at];
             since_last_ear += 1;
