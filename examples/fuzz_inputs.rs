@@ -170,7 +170,9 @@ fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
         Err(e) => Verdict::Find("accepted_not_remeshed", e.to_string()),
         Ok(out) => {
             let r = &out.report;
-            if out.triangles.is_empty() {
+            // A run stopped by its budget may not have reached a restricted triangle yet.
+            let stopped = r.stop_reason == "max vertices reached" || r.stop_reason == "time limit";
+            if out.triangles.is_empty() && !stopped {
                 return Verdict::Find("empty_output", r.stop_reason.clone());
             }
             if r.converged && !r.topology.preserved {
