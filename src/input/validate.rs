@@ -5,7 +5,9 @@
 //! problem found is returned (`surface::inspect` reports all of them instead). Exactly
 //! coincident vertices are welded first unless [`ValidateOptions::weld`] is off; vertices no
 //! face uses are dropped; polygons are triangulated (`surface::triangulate`); each component
-//! is oriented consistently and then outward (`surface::orient`).
+//! is oriented consistently and then outward (`surface::orient`). Last, what the remesher
+//! cannot take although it is a closed oriented manifold: flat or too thin components and
+//! self-intersections (`input::crossing`); see `input::check` for the order and tolerances.
 
 use super::check::{check, Checked, Mode};
 use super::input_error::InputError;
