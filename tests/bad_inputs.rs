@@ -304,3 +304,21 @@ fn a_cylinder_with_20000_gon_caps_is_accepted() {
     let v = validate(&mesh, None, &ValidateOptions::default()).unwrap();
     assert_eq!(v.surface.triangles.len(), 4 * n as usize - 4);
 }
+
+/// Validation refuses the pillow, but the refiner must survive it too: given the flat surface
+/// directly, its samples never span three dimensions, no vertex has a tetrahedron, and the run
+/// ends not converged (it used to index its stamps by `NO_TET` and ask for 25 GB).
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn the_refiner_survives_a_flat_surface_given_directly() {
+    use delaunay_remesh::geom::DVec3;
+    use delaunay_remesh::surface::{Surface, SurfaceOracle};
+    let positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y];
+    let surface =
+        Surface::from_oriented_triangles(positions, vec![[0, 1, 2], [0, 2, 1]], vec![0, 1], 2);
+    let oracle = SurfaceOracle::new(surface);
+    let out =
+        delaunay_remesh::refine::remesh_surface(&oracle, &small_params(), &mut |_| true).unwrap();
+    assert!(!out.report.converged || out.triangles.is_empty());
+    assert!(out.report.samples <= 400);
+}
