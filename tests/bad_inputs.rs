@@ -20,6 +20,7 @@ macro_rules! corpus {
 
 const FILES: &[(&str, &[u8])] = corpus![
     "binary_garbage.bin",
+    "bowtie_quad_pyramid.obj",
     "collinear_face.obj",
     "comments_only.obj",
     "concave_quad_prism.obj",
@@ -321,4 +322,36 @@ fn the_refiner_survives_a_flat_surface_given_directly() {
         delaunay_remesh::refine::remesh_surface(&oracle, &small_params(), &mut |_| true).unwrap();
     assert!(!out.report.converged || out.triangles.is_empty());
     assert!(out.report.samples <= 400);
+}
+
+/// The messages of the crossing checks name the faces and their lines.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn crossing_messages_name_faces_and_lines() {
+    let message = |bytes: &[u8]| {
+        let obj = parse_obj_bytes(bytes).unwrap();
+        let opts = ValidateOptions::default();
+        validate(&obj.mesh, Some(&obj.face_lines), &opts)
+            .unwrap_err()
+            .to_string()
+    };
+    let bowtie = message(include_bytes!("data/bad/bowtie_quad_pyramid.obj"));
+    assert!(
+        bowtie.starts_with("face 1 (line 7) folds onto itself"),
+        "{bowtie}"
+    );
+    let crossing = message(include_bytes!("data/bad/crossing_tetrahedra.obj"));
+    // Only the slanted face 4 of the first tetrahedron meets the second one, whose three faces
+    // through its corner inside the first cross it.
+    assert!(
+        crossing.ends_with(
+            "intersects itself: face 4 (line 8) meets face 5 (line 13) (and 2 more pairs of faces)"
+        ),
+        "{crossing}"
+    );
+    let pillow = message(include_bytes!("data/bad/pillow.obj"));
+    assert!(
+        pillow.starts_with("component 1 (with face 1 (line 4)) is flat"),
+        "{pillow}"
+    );
 }
