@@ -270,6 +270,13 @@ fn main() {
         if let Ok(obj) = parse_obj_bytes(&bytes) {
             accepted += validate(&obj.mesh, None, &ValidateOptions::default()).is_ok() as usize;
         }
+        if (case + 1) % 2000 == 0 {
+            println!(
+                "{} cases, {accepted} accepted and remeshed, {finds} finds, {:.1} s",
+                case + 1,
+                start.elapsed().as_secs_f64()
+            );
+        }
         if let Verdict::Find(kind, message) = verdict {
             finds += 1;
             let file = dir.join(format!("find_{seed}_{case}_{kind}.obj"));
