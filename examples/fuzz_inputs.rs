@@ -1,5 +1,6 @@
 //! A property loop over parse → validate → remesh: mutates the inputs of the bad-input corpus
-//! (`tests/data/bad/`) and small fixtures, and reports every case that panics, is accepted
+//! (`tests/data/bad/`; half the cases move vertices of its accepted inputs, the rest edit any
+//! file's lines, tokens and bytes), and reports every case that panics, is accepted
 //! but cannot be remeshed, converges with a broken output, or runs too long. Not part of CI:
 //! run it for a few minutes and freeze its finds into the corpus.
 //!
@@ -60,14 +61,33 @@ const NUMBERS: &[&str] = &[
 ];
 
 /// One random edit of OBJ text (see the module docs).
-fn mutate(text: &[u8], rng: &mut Rng) -> Vec<u8> {
+fn mutate(text: &[u8], rng: &mut Rng, geometric: bool) -> Vec<u8> {
     let s = String::from_utf8_lossy(text);
     let mut lines: Vec<String> = s.lines().map(String::from).collect();
     if lines.is_empty() {
         lines.push("v 0 0 0".into());
     }
     let n = lines.len();
-    match rng.below(10) {
+    // Geometric mutations keep the faces, so the input usually stays a closed manifold and
+    // the remesher, not only validation, gets exercised.
+    let kind = if geometric {
+        [5, 7, 7, 7, 10][rng.below(5)]
+    } else {
+        rng.below(10)
+    };
+    match kind {
+        10 => {
+            // Replace a coordinate by a number of the list (huge, tiny, NaN, ...).
+            let k = rng.below(n);
+            if lines[k].starts_with("v ") {
+                let mut tokens: Vec<String> =
+                    lines[k].split_whitespace().map(String::from).collect();
+                if tokens.len() >= 4 {
+                    tokens[1 + rng.below(3)] = NUMBERS[rng.below(NUMBERS.len())].into();
+                    lines[k] = tokens.join(" ");
+                }
+            }
+        }
         0 => {
             lines.remove(rng.below(n));
         }
@@ -112,7 +132,7 @@ fn mutate(text: &[u8], rng: &mut Rng) -> Vec<u8> {
                 if tokens.len() >= 4 {
                     let t = 1 + rng.below(3);
                     let x: f64 = tokens[t].parse().unwrap_or(0.0);
-                    let d = [1e-9, 0.01, 0.3, -0.5][rng.below(4)];
+                    let d = [1e-9, 0.01, 0.3, -0.5, 1.5, -1e-13][rng.below(6)];
                     tokens[t] = format!("{}", x + d);
                     lines[k] = tokens.join(" ");
                 }
@@ -183,17 +203,18 @@ fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
     }
 }
 
-fn seeds() -> Vec<(String, Vec<u8>)> {
+/// The corpus files, and whether each is accepted (`ok` in `expected.txt`).
+fn seeds() -> Vec<(String, Vec<u8>, bool)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bad");
     let mut out = Vec::new();
-    for entry in std::fs::read_dir(&root).expect("tests/data/bad") {
-        let path = entry.expect("entry").path();
-        if path.file_name().is_some_and(|n| n != "expected.txt") {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            out.push((name, std::fs::read(&path).expect("read")));
+    let expected = std::fs::read_to_string(root.join("expected.txt")).expect("expected.txt");
+    for line in expected.lines().filter(|l| !l.starts_with('#')) {
+        let mut it = line.split_whitespace();
+        if let (Some(name), Some(code)) = (it.next(), it.next()) {
+            let bytes = std::fs::read(root.join(name)).expect("a corpus file");
+            out.push((name.to_string(), bytes, code == "ok"));
         }
     }
-    out.sort();
     out
 }
 
@@ -246,10 +267,14 @@ fn main() {
     let mut rng = Rng(seed);
     let (mut finds, mut accepted, start) = (0usize, 0usize, Instant::now());
     for case in 0..n {
-        let (name, base) = &pool[rng.below(pool.len())];
+        let geometric = rng.below(2) == 0;
+        // Geometric mutations start from accepted inputs, the others from any.
+        let from: Vec<&(String, Vec<u8>, bool)> =
+            pool.iter().filter(|s| s.2 || !geometric).collect();
+        let (name, base, _) = from[rng.below(from.len())];
         let mut bytes = base.clone();
         for _ in 0..1 + rng.below(4) {
-            bytes = mutate(&bytes, &mut rng);
+            bytes = mutate(&bytes, &mut rng, geometric);
         }
         let lambda = [0.02, 0.05, 0.1, 0.3][rng.below(4)];
         std::fs::write(dir.join("current.obj"), &bytes).expect("write current.obj");
