@@ -234,6 +234,15 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
+  test('max vertices beyond what wasm32 memory holds is refused with the estimate', async () => {
+    const before = await stats();
+    await page.getByTestId('max-vertices').fill('5000000');
+    const status = await remeshAt(COARSE);
+    assert.match(status, /^error: .*maxVertices 5000000 would need about 6\.0 GB/);
+    assert.deepEqual((await stats()).rows, before.rows);
+    await page.getByTestId('max-vertices').fill('200000');
+  });
+
   test('an invalid λ is refused with a message', async () => {
     const before = await stats();
     assert.match(await remeshAt('-1'), /^error: .*(λ|lambda)/i);
@@ -243,7 +252,8 @@ describe('the page', () => {
   test('a long run can be cancelled and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
-    await page.getByTestId('max-vertices').fill('5000000');
+    // 3,000,000: just under what wasm32's 4 GiB holds (more is refused as InvalidMaxVertices).
+    await page.getByTestId('max-vertices').fill('3000000');
     await setLambda('0.001');
     await page.getByTestId('remesh').click();
     await page.waitForFunction(() => /vertices/.test(document.querySelector('[data-testid=status]').textContent), null, {
