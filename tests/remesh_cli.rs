@@ -110,3 +110,54 @@ fn an_open_mesh_is_refused_with_its_reason() {
     assert!(stderr.contains("suzanne.obj"), "{stderr}");
     assert!(stderr.to_lowercase().contains("edge"), "{stderr}");
 }
+
+#[test]
+fn crossing_faces_are_refused_naming_their_lines_and_a_time_limit_stops_the_run() {
+    let out = run(&[&data("bad/crossing_tetrahedra.obj"), "-o", &temp("x.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("face 4 (line 8) meets face 5 (line 13)"),
+        "{stderr}"
+    );
+    let out_path = temp("limited.obj");
+    let out = run(&[
+        &data("bunny.obj"),
+        "-o",
+        &out_path,
+        "--lambda",
+        "0.005",
+        "--max-seconds",
+        "0.05",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["stopReason"], "time limit");
+    assert!(std::fs::metadata(&out_path).unwrap().len() > 0);
+}
+
+#[test]
+fn a_closed_stdout_ends_the_program_with_status_141() {
+    use std::process::Stdio;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_remesh"))
+        .args(["info", &data("bunny.obj")])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Close the reading end before the program writes (as `| head -0` would).
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(141),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -235,7 +235,12 @@ fn run_remesh(args: &[String]) -> ExitCode {
         Ok(out) => out,
         Err(e @ Error::InvalidParameter { .. }) => return usage_error(&e.to_string()),
         Err(Error::Input(e)) => {
-            // Name the OBJ line of the face when the error is about one.
+            // Name the OBJ line of the face when the error is about one: `remesh` validated
+            // without the lines, so validate again with them (only on this error path).
+            let opts = ValidateOptions { weld: args.weld };
+            let e = delaunay_remesh::input::validate(&obj.mesh, Some(&obj.face_lines), &opts)
+                .err()
+                .unwrap_or(e);
             eprintln!("remesh: {}: {e}", args.input);
             return ExitCode::from(1);
         }
