@@ -48,11 +48,13 @@ pub struct Budget {
 }
 
 impl Budget {
-    /// The default for `n` triangles: `64 n + 2²⁰` pairs (a closed mesh has about 12 box
-    /// neighbours per triangle; fans of long slivers a few hundred), 10,000 crossings.
+    /// The default for `n` triangles: `32 n + 2²²` pairs, 10,000 crossings. Closed meshes
+    /// have 6–8 overlapping pairs per triangle (`mc_genus2`: 7.3; a 300k-triangle torus: 6.4);
+    /// a fan of `k` slivers round one vertex (a cylinder cap as exported) has `k²/2`, so fans
+    /// of up to about 2,900 slivers fit the constant term.
     pub fn for_triangles(n: usize) -> Budget {
         Budget {
-            pairs: 64 * n as u64 + (1 << 20),
+            pairs: 32 * n as u64 + (1 << 22),
             crossings: 10_000,
         }
     }
@@ -373,6 +375,30 @@ mod tests {
         found.sort();
         assert!(!brute.is_empty());
         assert_eq!(found, brute);
+    }
+
+    /// A fan of slivers round one vertex: every pair of boxes overlaps, so a small budget
+    /// stops the search (validation then reports `TooManyOverlaps`), a large one finds no
+    /// crossing.
+    #[test]
+    fn the_pair_budget_stops_a_quadratic_search() {
+        let k = 200;
+        let mut positions = vec![v(0., 0., 0.)];
+        for i in 0..=k {
+            let a = 1.5 * i as f64 / k as f64;
+            positions.push(v(a.cos(), a.sin(), 0.));
+        }
+        let triangles: Vec<[u32; 3]> = (1..=k as u32).map(|i| [0, i, i + 1]).collect();
+        let small = Budget {
+            pairs: 1000,
+            crossings: 10,
+        };
+        let stopped = find_crossings(&positions, &triangles, small);
+        assert!(stopped.stopped && stopped.pairs.is_empty());
+        assert!(stopped.examined > 1000 && stopped.examined < 1100);
+        let all = find_crossings(&positions, &triangles, Budget::for_triangles(k));
+        assert!(!all.stopped && all.pairs.is_empty());
+        assert!(all.examined >= (k * (k - 1) / 2) as u64 / 2);
     }
 
     #[test]
