@@ -92,3 +92,14 @@ pub fn remesh(
     out.report.phase_seconds.total += setup;
     Ok(out)
 }
+
+/// Checks a result of [`remesh`] on `mesh` with `params` against the guarantees of the
+/// refinement ([`crate::refine::verify::verify`]): the input is validated again the same way
+/// and the output is compared with the restricted triangulation recomputed from scratch. `Err`
+/// names the first check that fails. Meant for tests and for users who want proof of a result.
+pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
+    let validated = validate(mesh, None, &ValidateOptions { weld: params.weld })
+        .map_err(|e| format!("the input does not validate: {e}"))?;
+    let oracle = SurfaceOracle::new(validated.surface);
+    refine::verify::verify(&oracle, params, out)
+}

@@ -21,7 +21,7 @@ pub mod refine;
 pub mod restricted;
 pub mod surface;
 
-pub use api::{remesh, Error};
+pub use api::{remesh, verify_remeshed, Error};
 pub use refine::{Params, Phase, Progress, Remeshed, Report};
 
 #[cfg(target_arch = "wasm32")]

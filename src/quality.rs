@@ -30,6 +30,9 @@ pub struct Quality {
     pub max_pole_ratio: f64,
     /// Share of triangles whose smallest angle is below 30°.
     pub below30_fraction: f64,
+    /// Triangles exempted from the pole criterion `r(t) ≤ 12λ h_q` at one of their vertices by
+    /// the resolution floor (see `refine::geometry`); `max_pole_ratio` is taken over the others.
+    pub exempted_by_resolution_floor: usize,
     /// Two-sided Hausdorff distance estimate to the input, relative to its bounding-box
     /// diagonal (see `refine::distance`); `None` when not measured.
     pub hausdorff_relative: Option<f64>,
@@ -57,11 +60,24 @@ pub struct Topology {
     pub manifold: bool,
     /// Every edge with two triangles is traversed in opposite directions by them.
     pub oriented: bool,
+    /// Euler characteristic and closedness of each component, sorted (a multiset: two
+    /// surfaces are homeomorphic only when these agree, not just their totals).
+    pub per_component: Vec<ComponentTopology>,
+}
+
+/// The topology of one connected component.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ComponentTopology {
+    /// `V - E + F` of the component.
+    pub euler: i64,
+    /// Every edge of the component has exactly two triangles.
+    pub closed: bool,
 }
 
 impl Topology {
-    /// True when both are closed oriented manifolds with equal components and Euler
-    /// characteristic (hence homeomorphic, by the classification of surfaces).
+    /// True when both are closed oriented manifolds with the same multiset of per-component
+    /// Euler characteristics (hence homeomorphic, by the classification of surfaces).
     pub fn same_surface_as(&self, o: &Topology) -> bool {
         self.closed
             && self.manifold
@@ -71,6 +87,7 @@ impl Topology {
             && o.oriented
             && self.components == o.components
             && self.euler == o.euler
+            && self.per_component == o.per_component
     }
 }
 
@@ -137,6 +154,7 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
         .all(|&(f, b)| f + b != 2 || (f == 1 && b == 1));
     let manifold = edges.values().all(|&(f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
     let euler = vertices as i64 - edges.len() as i64 + triangles.len() as i64;
+    let per_component = per_component(&mut parent, &used, &edges, triangles);
     Topology {
         vertices,
         edges: edges.len(),
@@ -147,7 +165,47 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
         closed,
         manifold,
         oriented,
+        per_component,
     }
+}
+
+/// Sorted per-component Euler characteristics and closedness (components by `parent`).
+fn per_component(
+    parent: &mut [u32],
+    used: &[bool],
+    edges: &HashMap<(u32, u32), (u32, u32)>,
+    triangles: &[[u32; 3]],
+) -> Vec<ComponentTopology> {
+    let mut slot = vec![u32::MAX; parent.len()];
+    let mut out: Vec<ComponentTopology> = Vec::new();
+    let mut comp = |parent: &mut [u32], v: u32, out: &mut Vec<ComponentTopology>| {
+        let r = find(parent, v) as usize;
+        if slot[r] == u32::MAX {
+            slot[r] = out.len() as u32;
+            out.push(ComponentTopology {
+                euler: 0,
+                closed: true,
+            });
+        }
+        slot[r] as usize
+    };
+    for v in 0..parent.len() as u32 {
+        if used[v as usize] {
+            let c = comp(parent, v, &mut out);
+            out[c].euler += 1;
+        }
+    }
+    for (&(a, _), &(f, b)) in edges {
+        let c = comp(parent, a, &mut out);
+        out[c].euler -= 1;
+        out[c].closed &= f + b == 2;
+    }
+    for t in triangles {
+        let c = comp(parent, t[0], &mut out);
+        out[c].euler += 1;
+    }
+    out.sort_unstable();
+    out
 }
 
 /// True when the triangles around every vertex are connected through shared edges (one fan).
@@ -215,6 +273,13 @@ mod tests {
         assert!(topo.closed && topo.manifold && topo.oriented);
         assert_eq!((topo.components, topo.euler, topo.genus), (1, 2, 0.0));
         assert!(topo.same_surface_as(&topo));
+        assert_eq!(
+            topo.per_component,
+            vec![ComponentTopology {
+                euler: 2,
+                closed: true
+            }]
+        );
         let q = quality(&p, &t);
         assert!((q.min_angle_deg - 45.0).abs() < 1e-9 && (q.max_angle_deg - 90.0).abs() < 1e-9);
     }
@@ -233,5 +298,36 @@ mod tests {
         t.extend([[0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);
         let topo = topology(p.len(), &t);
         assert!(topo.closed && !topo.manifold);
+    }
+
+    /// A sphere plus a genus-2 surface has the totals of two tori (2 components, χ 0) but is
+    /// not homeomorphic to them.
+    #[test]
+    fn per_component_topology_tells_sphere_plus_genus_two_from_two_tori() {
+        let fake = |eulers: &[i64]| Topology {
+            closed: true,
+            manifold: true,
+            oriented: true,
+            components: eulers.len(),
+            euler: eulers.iter().sum(),
+            per_component: eulers
+                .iter()
+                .map(|&euler| ComponentTopology {
+                    euler,
+                    closed: true,
+                })
+                .collect(),
+            ..Topology::default()
+        };
+        assert!(!fake(&[-2, 2]).same_surface_as(&fake(&[0, 0])));
+        assert!(fake(&[-2, 2]).same_surface_as(&fake(&[-2, 2])));
+        // Measured: two tetrahedra give two spheres.
+        let (mut p, mut t) = tetrahedron();
+        p.extend(p.clone().iter().map(|&x| x + DVec3::splat(3.0)));
+        t.extend(t.clone().iter().map(|f| f.map(|v| v + 4)));
+        assert_eq!(
+            topology(p.len(), &t).per_component,
+            fake(&[2, 2]).per_component
+        );
     }
 }

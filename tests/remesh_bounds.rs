@@ -3,6 +3,7 @@
 mod common;
 
 use common::{oracle, remesh_checked};
+use delaunay_remesh::refine::verify::verify;
 use delaunay_remesh::refine::{remesh_surface, Params, Phase};
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -21,6 +22,16 @@ fn vertex_budget_stops_the_run_and_says_so() {
         out.report.output_triangles > 0,
         "a stopped run still returns its mesh"
     );
+    // The report tells the truth about the unfinished mesh, and says what was not run.
+    verify(&g, &p, &out).unwrap();
+    let s = &out.report.skipped;
+    assert_eq!(
+        s.left_bad_by_test.iter().map(|x| x.1).sum::<usize>(),
+        s.left_bad_samples.len()
+    );
+    if out.report.last_phase == "manifold" {
+        assert_eq!(s.tests_not_run, ["FCycle", "VCell", "GeomRecov"]);
+    }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -38,6 +49,7 @@ fn progress_is_reported_and_can_cancel() {
     assert!(calls.len() >= 3);
     assert!(calls.windows(2).all(|w| w[0].vertices <= w[1].vertices));
     assert!(calls.iter().any(|p| p.phase == Phase::Manifold));
+    verify(&g, &Params::default(), &out).unwrap();
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

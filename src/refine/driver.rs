@@ -6,7 +6,7 @@ use super::geometry::{geometry, Criterion};
 use super::initial::initial_sample;
 use super::params::{Params, Phase};
 use super::queues::Test;
-use super::report::Report;
+use super::report::{LeftBadSample, Report};
 use super::state::{Outcome, Refiner, Refusal};
 use super::topology::{disk, fcycle, vcell, vedge};
 use super::{clock, Progress};
@@ -73,10 +73,17 @@ pub fn run<'a>(
             Phase::Geometry => report.phase_seconds.geometry = secs,
         }
         if end != End::Done {
+            evaluate_queued(&mut r, params, active);
             break;
         }
     }
     report.last_phase = last.name().into();
+    let run = match last {
+        Phase::Manifold => 2,
+        Phase::Topology => 4,
+        Phase::Geometry => 5,
+    };
+    r.skipped.tests_not_run = Test::ALL[run..].iter().map(|t| t.name().into()).collect();
     summarize_left_bad(&mut r);
     let skipped = r.skipped.left_bad;
     (report.converged, report.stop_reason) = match end {
@@ -179,20 +186,52 @@ fn count(r: &mut Refiner, test: Test, criterion: Option<Criterion>) {
 }
 
 fn note_skip(r: &mut Refiner, q: crate::delaunay::VertexId, test: Test) {
-    r.left_bad[q as usize] = Some(test);
+    r.left_bad[q as usize] |= 1 << test as u8;
+}
+
+/// After a bound stopped a phase: runs the tests still queued (without inserting), so that the
+/// report names every sample where a test fails, not only those met before the stop.
+fn evaluate_queued(r: &mut Refiner, params: &Params, active: usize) {
+    let mut facets = Vec::new();
+    let mut link = Vec::new();
+    let mut poles = PoleScratch::default();
+    while let Some((test, q)) = r.queues.pop(active) {
+        let outcome = match test {
+            Test::VEdge => vedge(r, q, &mut facets),
+            Test::Disk => disk(r, q, &mut facets, &mut link),
+            Test::FCycle => fcycle(r, q),
+            Test::VCell => vcell(r, q),
+            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles).0,
+        };
+        if outcome != Outcome::Pass {
+            note_skip(r, q, test);
+        }
+    }
 }
 
 fn summarize_left_bad(r: &mut Refiner) {
     let mut by: Vec<(String, usize)> = Vec::new();
-    for (v, t) in r.left_bad.iter().enumerate() {
-        let Some(t) = t else { continue };
-        r.skipped.left_bad += 1;
-        if r.skipped.example.is_none() {
-            r.skipped.example = Some(r.dt.position(v as u32).to_array());
+    for (v, &bits) in r.left_bad.iter().enumerate() {
+        if bits == 0 {
+            continue;
         }
-        match by.iter_mut().find(|(n, _)| n == t.name()) {
-            Some((_, k)) => *k += 1,
-            None => by.push((t.name().into(), 1)),
+        r.skipped.left_bad += 1;
+        let position = r.dt.position(v as u32).to_array();
+        if r.skipped.example.is_none() {
+            r.skipped.example = Some(position);
+        }
+        for t in Test::ALL {
+            if bits & (1 << t as u8) == 0 {
+                continue;
+            }
+            r.skipped.left_bad_samples.push(LeftBadSample {
+                test: t.name().into(),
+                position,
+            });
+            match by.iter_mut().find(|(n, _)| n == t.name()) {
+                Some((_, k)) => *k += 1,
+                None => by.push((t.name().into(), 1)),
+            }
         }
     }
     r.skipped.left_bad_by_test = by;

@@ -100,7 +100,10 @@ pub fn remesh_surface(
     report.skipped = r.skipped.clone();
     report.quality = quality(&positions, &triangles);
     if report.last_phase == Phase::Geometry.name() {
-        report.quality.max_pole_ratio = max_pole_ratio(r, params, &positions, &triangles, &samples);
+        (
+            report.quality.max_pole_ratio,
+            report.quality.exempted_by_resolution_floor,
+        ) = max_pole_ratio(r, params, &positions, &triangles, &samples);
     }
     report.topology.input = topology(surface.positions.len(), &surface.triangles);
     report.topology.output = topology(positions.len(), &triangles);
@@ -122,26 +125,33 @@ pub fn remesh_surface(
     })
 }
 
-/// `max r(t) / h_q` over output triangles and their vertices, with `h_q` read through the
-/// resolution floor (see [`geometry`]).
+/// `max r(t) / h_q` over output triangles and their vertices `q`, except the pairs that the
+/// resolution floor exempts (`r(t) ≤ resolution_floor · ` the mean edge of G's triangle at `q`,
+/// see [`geometry`]), and the number of triangles exempted at one of their vertices.
 fn max_pole_ratio(
     mut r: state::Refiner,
     params: &Params,
     positions: &[DVec3],
     triangles: &[[u32; 3]],
     samples: &[u32],
-) -> f64 {
+) -> (f64, usize) {
     let mut scratch = PoleScratch::default();
     let mut worst = 0.0f64;
+    let mut exempted = 0;
     for t in triangles {
         let [a, b, c] = t.map(|v| positions[v as usize]);
         let radius = crate::geom::construct::tri_circumradius(a, b, c);
+        let mut exempt = false;
         for &v in t {
             let q = samples[v as usize];
+            if radius <= params.resolution_floor * r.input_edge(q) {
+                exempt = true;
+                continue;
+            }
             let h = geometry::pole_distance(&mut r, q, &mut scratch);
-            let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
-            worst = worst.max(radius / h.max(floor));
+            worst = worst.max(radius / h);
         }
+        exempted += usize::from(exempt);
     }
-    worst
+    (worst, exempted)
 }

@@ -46,6 +46,23 @@ pub struct Skipped {
     pub left_bad_by_test: Vec<(String, usize)>,
     /// Where: the position of one such sample.
     pub example: Option<[f64; 3]>,
+    /// Every sample where a test still fails at the end, once per failing test (so a sample
+    /// failing two tests is listed twice). When a bound stopped the run, the samples still
+    /// queued were tested before the report was written, so the list is complete.
+    pub left_bad_samples: Vec<LeftBadSample>,
+    /// The tests whose phase never started (the run stopped before it, or `stopAfter` skipped
+    /// it): nothing is known about them.
+    pub tests_not_run: Vec<String>,
+}
+
+/// A sample where a test still fails at the end.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LeftBadSample {
+    /// The paper's name of the test ("VEdge", "Disk", "FCycle", "VCell", "GeomRecov").
+    pub test: String,
+    /// Position of the sample.
+    pub position: [f64; 3],
 }
 
 /// Seconds spent per phase.
@@ -74,8 +91,9 @@ pub struct TopologyReport {
     pub input: Topology,
     /// The output T.
     pub output: Topology,
-    /// Output is a closed, oriented 2-manifold with the input's components and Euler
-    /// characteristic.
+    /// Output is a closed, oriented 2-manifold whose components have the Euler characteristics
+    /// of the input's (`perComponent` of both agree as multisets). When false, the report names
+    /// a failing or unrun topology test (`skipped.leftBadSamples`, `skipped.testsNotRun`).
     pub preserved: bool,
 }
 

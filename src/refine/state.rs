@@ -1,7 +1,7 @@
 //! The refinement state: the tetrahedralization of the sample Q, the dual table, the queues, and
 //! the one operation that changes them — inserting a point of G.
 
-use super::queues::{Queues, Test};
+use super::queues::Queues;
 use super::report::{Insertions, Skipped};
 use crate::delaunay::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
@@ -61,8 +61,9 @@ pub struct Refiner<'a> {
     pub insertions: Insertions,
     /// Elements left bad.
     pub skipped: Skipped,
-    /// Per sample, the test that was left failing there (cleared when its cell changes).
-    pub left_bad: Vec<Option<Test>>,
+    /// Per sample, the tests left failing there, one bit per [`super::queues::Test`] (cleared when its cell
+    /// changes).
+    pub left_bad: Vec<u8>,
     /// Elements smaller than this are left bad.
     pub floor: f64,
     /// Points closer than this to a sample are not inserted.
@@ -96,7 +97,7 @@ impl<'a> Refiner<'a> {
             pole_h: vec![f64::NAN],
             insertions: Insertions::default(),
             skipped: Skipped::default(),
-            left_bad: vec![None],
+            left_bad: vec![0],
             floor,
             close: diag * 1e-9,
             triangle_scale: (0..oracle.surface().triangles.len())
@@ -201,7 +202,7 @@ impl<'a> Refiner<'a> {
             self.cells.resize(need, None);
             self.meeting.resize(need, None);
             self.pole_h.resize(need, f64::NAN);
-            self.left_bad.resize(need, None);
+            self.left_bad.resize(need, 0);
         }
         self.sample_triangle[v as usize] = triangle;
         self.meeting[v as usize] = self.union_of_boundary_meetings();
@@ -236,7 +237,7 @@ impl<'a> Refiner<'a> {
     fn changed(&mut self, v: VertexId) {
         self.cells[v as usize] = None;
         self.pole_h[v as usize] = f64::NAN;
-        self.left_bad[v as usize] = None;
+        self.left_bad[v as usize] = 0;
         self.queues.push_all(v);
     }
 
