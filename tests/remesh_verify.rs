@@ -1,0 +1,74 @@
+//! `verify` runs on every output and catches a report that does not tell the truth: each
+//! tampering below makes a correct result lie in one way, and `verify` must refuse it.
+
+mod common;
+
+use common::{oracle, remesh_checked};
+use delaunay_remesh::quality::topology;
+use delaunay_remesh::refine::report::LeftBadSample;
+use delaunay_remesh::refine::verify::verify;
+use delaunay_remesh::refine::{Params, Remeshed};
+use delaunay_remesh::surface::SurfaceOracle;
+
+fn refused(g: &SurfaceOracle, p: &Params, out: &Remeshed, what: &str) -> String {
+    match verify(g, p, out) {
+        Ok(()) => panic!("verify accepted a report that lies: {what}"),
+        Err(e) => e,
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn verify_refuses_reports_that_lie() {
+    let g = oracle(include_str!("data/bunny.obj"));
+    let p = Params {
+        lambda: 0.1,
+        ..Params::default()
+    };
+    let good = remesh_checked(&g, &p);
+    assert!(good.report.converged && good.report.topology.preserved);
+
+    let mut out = good.clone();
+    out.report.topology.preserved = !out.report.topology.preserved;
+    refused(&g, &p, &out, "preserved flipped");
+
+    let mut out = good.clone();
+    out.report.quality.min_angle_deg += 1.0;
+    refused(&g, &p, &out, "a better min angle");
+
+    let mut out = good.clone();
+    out.report.converged = false;
+    out.report.stop_reason = "bad elements left (see skipped)".into();
+    let e = refused(&g, &p, &out, "not converged without a failing sample");
+    assert!(e.contains("no failing sample"), "{e}");
+
+    let mut out = good.clone();
+    out.report.skipped.left_bad_samples.push(LeftBadSample {
+        test: "Disk".into(),
+        position: [0.0; 3],
+    });
+    refused(&g, &p, &out, "converged with a failing sample");
+
+    // A hole: the counts and the topology are reported right, the topology is not preserved,
+    // and no topology test is named as failing.
+    let mut out = good.clone();
+    out.triangles.pop();
+    out.report.output_triangles -= 1;
+    out.report.quality = delaunay_remesh::quality::quality(&out.positions, &out.triangles);
+    out.report.topology.output = topology(out.positions.len(), &out.triangles);
+    out.report.topology.preserved = false;
+    out.report.converged = false;
+    out.report.stop_reason = "max vertices reached".into();
+    let e = refused(&g, &p, &out, "a hole without a failing topology test");
+    assert!(e.contains("topology"), "{e}");
+    // Named as failing, the same output passes the report checks and fails the comparison
+    // with the restricted triangulation from scratch.
+    out.report.skipped.left_bad_samples.push(LeftBadSample {
+        test: "Disk".into(),
+        position: [0.0; 3],
+    });
+    out.report.skipped.left_bad_by_test = vec![("Disk".into(), 1)];
+    out.report.skipped.left_bad = 1;
+    let e = refused(&g, &p, &out, "a triangle missing from T");
+    assert!(e.contains("from scratch"), "{e}");
+}
