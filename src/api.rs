@@ -1,9 +1,13 @@
 //! The crate's front door: validate a polygon mesh, remesh it, report — the function the CLI and
 //! the JavaScript layer call.
 
+use crate::geom::frame::Frame;
+use crate::geom::DVec3;
 use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
-use crate::refine::{self, clock, Params, Progress, Remeshed};
+use crate::quality::quality;
+use crate::refine::report::ROUNDED_OUTPUT;
+use crate::refine::{self, clock, Params, Phase, Progress, Remeshed};
 use crate::surface::SurfaceOracle;
 use std::fmt;
 
@@ -62,6 +66,14 @@ impl From<refine::ParamError> for Error {
 /// Delaunay refinement and returns T with its report. See [`crate::refine`] for the guarantees
 /// and limitations.
 ///
+/// The work happens in a frame centred on the model and scaled to a unit diagonal by an exact
+/// map ([`crate::geom::frame`]), so the result depends neither on where the model sits nor on
+/// its units; `maxRadius` is mapped into it and the output and the report's positions back.
+/// The report's shape figures are those of the output as delivered; should the rounding of
+/// the way back break the radius-edge bound of a converged run (a model far from the origin,
+/// whose coordinate grid is coarse), the run is reported as not converged, with
+/// [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason.
+///
 /// ```
 /// use delaunay_remesh::{remesh, refine::Params, input::PolygonMesh, geom::DVec3};
 /// // A cube as six quads.
@@ -81,25 +93,129 @@ pub fn remesh(
 ) -> Result<Remeshed, Error> {
     params.validate()?;
     let start = clock::now();
-    let validated = validate(mesh, None, &ValidateOptions { weld: params.weld })?;
+    let frame = Frame::of(&mesh.positions);
+    let work_mesh = in_frame(mesh, &frame);
+    let work_params = params_in_frame(params, &frame);
+    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
     let (welded, reoriented) = (validated.welded_vertices, validated.reoriented_components);
     let oracle = SurfaceOracle::new(validated.surface);
     let setup = clock::now() - start;
-    let mut out = refine::remesh_surface(&oracle, params, on_progress)?;
+    let mut out = refine::remesh_surface(&oracle, &work_params, on_progress)?;
     out.report.welded_vertices = welded;
     out.report.reoriented_components = reoriented;
     out.report.phase_seconds.setup = setup;
     out.report.phase_seconds.total += setup;
+    deliver(&mut out, &frame, params);
     Ok(out)
 }
 
+/// `mesh` in the working frame (a copy of its positions; the faces are shared by value).
+fn in_frame<'a>(mesh: &'a PolygonMesh, frame: &Frame) -> std::borrow::Cow<'a, PolygonMesh> {
+    if frame.is_identity() {
+        return std::borrow::Cow::Borrowed(mesh);
+    }
+    std::borrow::Cow::Owned(PolygonMesh {
+        positions: mesh.positions.iter().map(|&p| frame.to_work(p)).collect(),
+        face_indices: mesh.face_indices.clone(),
+        face_sizes: mesh.face_sizes.clone(),
+    })
+}
+
+/// `params` with its absolute lengths mapped into the working frame.
+fn params_in_frame(params: &Params, frame: &Frame) -> Params {
+    Params {
+        max_radius: params.max_radius.map(|r| frame.length_to_work(r)),
+        ..params.clone()
+    }
+}
+
+/// Maps the output and the report's positions back to the user's coordinates and measures the
+/// shape figures on what is delivered (see [`remesh`]).
+fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
+    if frame.is_identity() {
+        return;
+    }
+    for p in &mut out.positions {
+        *p = frame.to_user(*p);
+    }
+    let back = |p: [f64; 3]| frame.to_user(DVec3::from_array(p)).to_array();
+    let skipped = &mut out.report.skipped;
+    skipped.example = skipped.example.map(back);
+    for s in &mut skipped.left_bad_samples {
+        s.position = back(s.position);
+    }
+    let measured = quality(&out.positions, &out.triangles);
+    let q = &mut out.report.quality;
+    (
+        q.min_angle_deg,
+        q.max_angle_deg,
+        q.mean_min_angle_deg,
+        q.max_radius_edge,
+        q.below30_fraction,
+    ) = (
+        measured.min_angle_deg,
+        measured.max_angle_deg,
+        measured.mean_min_angle_deg,
+        measured.max_radius_edge,
+        measured.below30_fraction,
+    );
+    let r = &mut out.report;
+    if r.converged
+        && params.stop_after == Phase::Geometry
+        && r.quality.max_radius_edge > params.radius_edge_bound() * (1.0 + 1e-9)
+    {
+        r.converged = false;
+        r.stop_reason = ROUNDED_OUTPUT.into();
+    }
+}
+
 /// Checks a result of [`remesh`] on `mesh` with `params` against the guarantees of the
-/// refinement ([`crate::refine::verify::verify`]): the input is validated again the same way
-/// and the output is compared with the restricted triangulation recomputed from scratch. `Err`
-/// names the first check that fails. Meant for tests and for users who want proof of a result.
+/// refinement ([`crate::refine::verify::verify`]): the input is validated again the same way,
+/// in the same working frame, and the output is compared with the restricted triangulation
+/// recomputed from scratch. `Err` names the first check that fails. Meant for tests and for
+/// users who want proof of a result.
+///
+/// The report's shape figures are checked on the output as delivered. The other checks run on
+/// the output mapped back into the working frame, which is exact unless the model is far from
+/// the origin (the frame is then shifted, and the delivered positions were rounded): for such
+/// a model the exact comparisons can fail on a correct run.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
-    let validated = validate(mesh, None, &ValidateOptions { weld: params.weld })
+    let frame = Frame::of(&mesh.positions);
+    let work_mesh = in_frame(mesh, &frame);
+    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })
         .map_err(|e| format!("the input does not validate: {e}"))?;
     let oracle = SurfaceOracle::new(validated.surface);
-    refine::verify::verify(&oracle, params, out)
+    let delivered = quality(&out.positions, &out.triangles);
+    let rq = &out.report.quality;
+    if (rq.min_angle_deg, rq.max_radius_edge, rq.below30_fraction)
+        != (
+            delivered.min_angle_deg,
+            delivered.max_radius_edge,
+            delivered.below30_fraction,
+        )
+    {
+        return Err(format!(
+            "the report's quality {rq:?} is not the delivered output's {delivered:?}"
+        ));
+    }
+    let mut work = out.clone();
+    for p in &mut work.positions {
+        *p = frame.to_work(*p);
+    }
+    let measured = quality(&work.positions, &work.triangles);
+    let q = &mut work.report.quality;
+    (
+        q.min_angle_deg,
+        q.max_angle_deg,
+        q.mean_min_angle_deg,
+        q.max_radius_edge,
+        q.below30_fraction,
+    ) = (
+        measured.min_angle_deg,
+        measured.max_angle_deg,
+        measured.mean_min_angle_deg,
+        measured.max_radius_edge,
+        measured.below30_fraction,
+    );
+    refine::verify::verify(&oracle, &params_in_frame(params, &frame), &work)
 }

@@ -8,6 +8,7 @@
 
 pub mod aabb;
 pub mod construct;
+pub mod frame;
 pub mod predicates;
 
 pub use aabb::Aabb;

@@ -7,6 +7,11 @@
 use crate::quality::{Quality, Topology};
 use serde::Serialize;
 
+/// The stop reason of a run that converged in the working frame but whose output, mapped back
+/// to the user's coordinates, breaks the radius-edge bound (see `api::remesh`).
+pub const ROUNDED_OUTPUT: &str = "the output's coordinates, rounded at the input's position, \
+     break the radius-edge bound: move the model nearer the origin";
+
 /// Insertions per test of the paper.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]

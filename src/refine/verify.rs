@@ -78,11 +78,12 @@ impl Scratch {
     }
 }
 
+/// A stop reason that names the bound that ended the run (or the rounding of its delivery).
 fn is_bound(stop_reason: &str) -> bool {
     matches!(
         stop_reason,
         "max vertices reached" | "cancelled" | "time limit"
-    )
+    ) || stop_reason == super::report::ROUNDED_OUTPUT
 }
 
 /// Checks a run (see the module docs); `Err` says the first check that fails.

@@ -1,0 +1,92 @@
+//! Translation and scale invariance (issue 11, item 3): the work happens in a frame centred on
+//! the model and scaled to a unit diagonal by an exact map (`geom::frame`). A power-of-two scale
+//! is exact all the way, so the output is the same bit for bit, scaled. Other moves round the
+//! input itself (the model at 1e6 is not the same set of numbers), and refinement is chaotic in
+//! the last bits, so there the output is the same up to a small spread of its vertex count.
+
+mod common;
+
+use delaunay_remesh::geom::DVec3;
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::PolygonMesh;
+use delaunay_remesh::{remesh, verify_remeshed, Params, Remeshed};
+
+fn moved(mesh: &PolygonMesh, f: impl Fn(DVec3) -> DVec3) -> PolygonMesh {
+    PolygonMesh {
+        positions: mesh.positions.iter().map(|&p| f(p)).collect(),
+        ..mesh.clone()
+    }
+}
+
+fn run(mesh: &PolygonMesh, params: &Params) -> Remeshed {
+    remesh(mesh, params, &mut |_| true).expect("remeshable")
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_power_of_two_scale_gives_the_same_output_bit_for_bit() {
+    let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
+    let params = Params {
+        lambda: 0.05,
+        ..Params::default()
+    };
+    let base = run(&mesh, &params);
+    verify_remeshed(&mesh, &params, &base).unwrap();
+    for s in [1.0 / 1024.0, 64.0] {
+        let p = Params {
+            max_radius: params.max_radius.map(|r| r * s),
+            ..params.clone()
+        };
+        let out = run(&moved(&mesh, |x| x * s), &p);
+        verify_remeshed(&moved(&mesh, |x| x * s), &p, &out).unwrap();
+        assert_eq!(out.triangles, base.triangles, "scale {s}");
+        let back: Vec<DVec3> = out.positions.iter().map(|&x| x / s).collect();
+        assert_eq!(back, base.positions, "scale {s}");
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
+    let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
+    let params = Params::default();
+    let base = run(&mesh, &params);
+    let (n0, h0) = (
+        base.report.output_vertices as f64,
+        base.report.quality.hausdorff_relative.unwrap(),
+    );
+    let cases: [(&str, Box<dyn Fn(DVec3) -> DVec3>); 3] = [
+        (
+            "moved by (1e6, 1e6, 0)",
+            Box::new(|p| p + DVec3::new(1e6, 1e6, 0.0)),
+        ),
+        ("scaled by 1e-3", Box::new(|p| p * 1e-3)),
+        ("scaled by 1e3", Box::new(|p| p * 1e3)),
+    ];
+    for (what, f) in cases {
+        let m = moved(&mesh, f);
+        let out = run(&m, &params);
+        let r = &out.report;
+        let n = r.output_vertices as f64;
+        let h = r.quality.hausdorff_relative.unwrap();
+        assert!(
+            r.converged && r.topology.preserved,
+            "{what}: {}",
+            r.stop_reason
+        );
+        assert!(
+            (n / n0 - 1.0).abs() <= 0.03,
+            "{what}: {n} vertices against {n0}"
+        );
+        assert!(
+            (h / h0 - 1.0).abs() <= 0.5,
+            "{what}: Hausdorff {h} against {h0}"
+        );
+        // The moved model's output is delivered rounded to the grid at 1e6, where the poles of
+        // nearly flat tetrahedra (the raw pole check of `verify`) are not those of the working
+        // frame: `verify_remeshed` is exact only for an unshifted frame (see its docs).
+        if !what.starts_with("moved") {
+            verify_remeshed(&m, &params, &out).unwrap();
+        }
+    }
+}
