@@ -55,7 +55,8 @@ fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
         base.report.output_vertices as f64,
         base.report.quality.hausdorff_relative.unwrap(),
     );
-    let cases: [(&str, Box<dyn Fn(DVec3) -> DVec3>); 3] = [
+    type Move = Box<dyn Fn(DVec3) -> DVec3>;
+    let cases: [(&str, Move); 3] = [
         (
             "moved by (1e6, 1e6, 0)",
             Box::new(|p| p + DVec3::new(1e6, 1e6, 0.0)),
