@@ -233,12 +233,24 @@ export interface Skipped {
     tooClose: number;
     /** The test had no point to insert. */
     noPoint: number;
-    /** Samples at which a test still fails at the end. */
+    /** Samples at which a test still fails at the end (distinct samples). */
     leftBad: number;
     /** Those samples per test, as `[testName, count]` pairs. */
     leftBadByTest: [string, number][];
     /** The position of one such sample, or null. */
     example: [number, number, number] | null;
+    /** Every sample where a test still fails, once per failing test (a sample failing two tests is listed twice). Complete even when a bound stopped the run: the samples still queued are tested before the report is written. */
+    leftBadSamples: LeftBadSample[];
+    /** Tests whose phase never started (the run stopped before it, or `phase` skipped it): nothing is known about them. */
+    testsNotRun: string[];
+}
+
+/** A sample where a test still fails at the end of the run. */
+export interface LeftBadSample {
+    /** "VEdge", "Disk", "FCycle", "VCell" or "GeomRecov". */
+    test: string;
+    /** Where the sample is (in the input's coordinates). */
+    position: [number, number, number];
 }
 
 /** Seconds spent per phase. */
@@ -269,8 +281,10 @@ export interface Quality {
     meanMinAngleDeg: number;
     /** Largest radius-edge ratio (circumradius / shortest edge). */
     maxRadiusEdge: number;
-    /** Largest `r(t) / h_q` (GeomRecov (ii)); 0 when not computed. */
+    /** Largest `r(t) / h_q` (GeomRecov (ii)) over the triangles and vertices the resolution floor does not exempt; 0 when not computed. For a model far from the origin it describes the output in the working frame, before its coordinates were rounded on delivery. */
     maxPoleRatio: number;
+    /** Triangles exempted from the pole criterion at one of their vertices by the resolution floor (`r(t) ≤ resolutionFloor ×` the local edge length of the input there). */
+    exemptedByResolutionFloor: number;
     /** Share of triangles whose smallest angle is below 30°. */
     below30Fraction: number;
     /** Two-sided Hausdorff distance estimate between input and output, relative to the input's bounding-box diagonal (samples at triangle centroids, edge midpoints and input vertices); `null` when the output is not a closed oriented manifold. */
@@ -297,6 +311,8 @@ export interface Topology {
     manifold: boolean;
     /** Every edge with two triangles is traversed in opposite directions by them. */
     oriented: boolean;
+    /** Euler characteristic and closedness of each component, sorted: two closed surfaces are homeomorphic exactly when these agree. */
+    perComponent: { euler: number; closed: boolean }[];
 }
 
 /** What a run did: counts, insertions per test, times, convergence, quality, topology. */
@@ -325,9 +341,20 @@ export interface Report {
     phaseSeconds: PhaseSeconds;
     /** The last phase that ran. */
     lastPhase: Phase;
-    /** True when every test of every phase that ran passes on the output. */
+    /**
+     * True when every test of every phase that ran passes at every sample. Then (checked by the
+     * crate's `verify` in the tests): every triangle's dual Voronoi edge meets the input exactly
+     * once; the output is a closed, consistently and outward oriented 2-manifold; after the
+     * topology phase its components have the input's Euler characteristics (it is homeomorphic
+     * to the input); after the geometry phase every triangle has radius-edge ratio at most
+     * 1 + 8λ (smallest angle at least 25.5° at λ = 0.02), circumradius at most `maxRadius`, and
+     * r(t) ≤ 12λ·h_q at each vertex except the `quality.exemptedByResolutionFloor` triangles.
+     * When false, `skipped.leftBadSamples` names every failing sample by test, or `stopReason`
+     * names the bound; `topology.preserved: false` always comes with a failing or unrun
+     * topology test.
+     */
     converged: boolean;
-    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "cancelled", or "bad elements left (see skipped)". */
+    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "cancelled", "bad elements left (see skipped)", or (a model far from the origin) that the output's coordinates, rounded at the input's position, break the radius-edge bound. */
     stopReason: string;
     /** Quality of the output triangles. */
     quality: Quality;
@@ -337,7 +364,7 @@ export interface Report {
         input: Topology;
         /** The output mesh. */
         output: Topology;
-        /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
+        /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset). When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
         preserved: boolean;
     };
 }

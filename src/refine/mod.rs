@@ -13,9 +13,15 @@
 //! # Quality guarantees
 //! When the run converges (`report.converged`): T is the restricted Delaunay triangulation of Q,
 //! every triangle's dual Voronoi edge meets G exactly once, every triangle has radius-edge
-//! ratio at most `1 + 8λ` and `r(t) ≤ 12λ h_q` at each of its vertices, and (Theorem 1 of the
-//! paper, via the topological ball property) T is homeomorphic to G. The report says whether
-//! the output's components and Euler characteristic match the input's.
+//! ratio at most `1 + 8λ` and `r(t) ≤ 12λ h_q` at each of its vertices — except the triangles
+//! the resolution floor exempts ([`geometry`]; counted in `quality.exempted_by_resolution_floor`)
+//! — and (Theorem 1 of the paper, via the topological ball property) T is homeomorphic to G.
+//! The report says whether the output's components have the input's Euler characteristics
+//! (compared per component, as multisets).
+//!
+//! When it does not converge, the report names every sample where a test still fails, by test
+//! (`skipped.left_bad_samples`; the samples still queued when a bound stopped the run are tested
+//! first), and the tests that never ran. [`verify`] checks all of this on every output.
 //!
 //! # General limitations
 //! The paper proves termination only when G is `(δ, μ)`-flat with respect to a smooth surface

@@ -133,7 +133,7 @@ pub struct Report {
     /// True when every test of every phase that ran passes on the output.
     pub converged: bool,
     /// Why the run ended: "converged", "stopped after <phase>", "max vertices reached",
-    /// "cancelled", or "bad elements left (see skipped)".
+    /// "cancelled", "bad elements left (see skipped)", or [`ROUNDED_OUTPUT`].
     pub stop_reason: String,
     /// Quality of the output triangles.
     pub quality: Quality,
