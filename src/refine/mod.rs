@@ -13,9 +13,15 @@
 //! # Quality guarantees
 //! When the run converges (`report.converged`): T is the restricted Delaunay triangulation of Q,
 //! every triangle's dual Voronoi edge meets G exactly once, every triangle has radius-edge
-//! ratio at most `1 + 8λ` and `r(t) ≤ 12λ h_q` at each of its vertices, and (Theorem 1 of the
-//! paper, via the topological ball property) T is homeomorphic to G. The report says whether
-//! the output's components and Euler characteristic match the input's.
+//! ratio at most `1 + 8λ` and `r(t) ≤ 12λ h_q` at each of its vertices — except the triangles
+//! the resolution floor exempts ([`geometry`]; counted in `quality.exempted_by_resolution_floor`)
+//! — and (Theorem 1 of the paper, via the topological ball property) T is homeomorphic to G.
+//! The report says whether the output's components have the input's Euler characteristics
+//! (compared per component, as multisets).
+//!
+//! When it does not converge, the report names every sample where a test still fails, by test
+//! (`skipped.left_bad_samples`; the samples still queued when a bound stopped the run are tested
+//! first), and the tests that never ran. [`verify`] checks all of this on every output.
 //!
 //! # General limitations
 //! The paper proves termination only when G is `(δ, μ)`-flat with respect to a smooth surface
@@ -100,7 +106,10 @@ pub fn remesh_surface(
     report.skipped = r.skipped.clone();
     report.quality = quality(&positions, &triangles);
     if report.last_phase == Phase::Geometry.name() {
-        report.quality.max_pole_ratio = max_pole_ratio(r, params, &positions, &triangles, &samples);
+        (
+            report.quality.max_pole_ratio,
+            report.quality.exempted_by_resolution_floor,
+        ) = max_pole_ratio(r, params, &positions, &triangles, &samples);
     }
     report.topology.input = topology(surface.positions.len(), &surface.triangles);
     report.topology.output = topology(positions.len(), &triangles);
@@ -122,26 +131,33 @@ pub fn remesh_surface(
     })
 }
 
-/// `max r(t) / h_q` over output triangles and their vertices, with `h_q` read through the
-/// resolution floor (see [`geometry`]).
+/// `max r(t) / h_q` over output triangles and their vertices `q`, except the pairs that the
+/// resolution floor exempts (`r(t) ≤ resolution_floor · ` the mean edge of G's triangle at `q`,
+/// see [`geometry`]), and the number of triangles exempted at one of their vertices.
 fn max_pole_ratio(
     mut r: state::Refiner,
     params: &Params,
     positions: &[DVec3],
     triangles: &[[u32; 3]],
     samples: &[u32],
-) -> f64 {
+) -> (f64, usize) {
     let mut scratch = PoleScratch::default();
     let mut worst = 0.0f64;
+    let mut exempted = 0;
     for t in triangles {
         let [a, b, c] = t.map(|v| positions[v as usize]);
         let radius = crate::geom::construct::tri_circumradius(a, b, c);
+        let mut exempt = false;
         for &v in t {
             let q = samples[v as usize];
+            if radius <= params.resolution_floor * r.input_edge(q) {
+                exempt = true;
+                continue;
+            }
             let h = geometry::pole_distance(&mut r, q, &mut scratch);
-            let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
-            worst = worst.max(radius / h.max(floor));
+            worst = worst.max(radius / h);
         }
+        exempted += usize::from(exempt);
     }
-    worst
+    (worst, exempted)
 }
