@@ -1,10 +1,19 @@
 //! The user's mesh, from bytes to a valid [`Surface`](crate::surface::Surface): file formats
-//! (`obj`), polygons as read, exact welding, triangulation of polygons, orientation, the
+//! (`format::read_mesh` over the readers `obj`, `stl`, `ply`, `off`, `gltf`, and the writers
+//! in `write`), polygons as read, exact welding, triangulation of polygons, orientation, the
 //! validation checks with their typed errors, and the `info` report. This is the first stage of
 //! the pipeline `read → repair/validate → oracle → refine → write` (see ARCHITECTURE.md); the
 //! oracle in [`crate::surface`] never sees an invalid mesh.
 
+pub mod format;
+pub mod gltf;
 pub mod obj;
+pub mod off;
+pub mod ply;
+pub mod read_error;
+pub mod stl;
+mod text;
+pub mod write;
 
 mod check;
 pub mod info;
@@ -18,7 +27,10 @@ pub mod validate;
 pub mod weld;
 
 pub use check::ZERO_AREA_RELATIVE;
+pub use format::{read_mesh, Format, ReadMesh};
 pub use info::{inspect, MeshInfo};
 pub use input_error::{FacePlace, InputError};
 pub use polygons::PolygonMesh;
+pub use read_error::{Place, ReadError, ReadErrorKind};
 pub use validate::{validate, ValidateOptions, Validated};
+pub use write::write_mesh;
