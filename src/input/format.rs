@@ -7,7 +7,8 @@
 //! `asset` for glTF) and, for binary STL, the size: an 80-byte header, a triangle count `n`
 //! and exactly `84 + 50 n` bytes. The word `solid` proves nothing (many binary STL headers
 //! start with it), so an ASCII STL is recognised by `solid` *and* a `facet` keyword. OBJ has no
-//! signature; it is the answer for text with a `v` statement when nothing else matched.
+//! signature; text with a `v` statement is OBJ when no signature matched. Only then does the
+//! extension decide (a truncated binary STL has neither signature nor size).
 
 use super::read_error::{ReadError, ReadErrorKind};
 use super::{gltf, obj, off, ply, stl, PolygonMesh};
@@ -150,12 +151,12 @@ fn read_obj(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
     })
 }
 
-/// The format of `bytes`: by content, then by the extension of `name`, then OBJ for text that
-/// has a vertex statement.
+/// The format of `bytes`: by content (a signature, else OBJ for text with a vertex
+/// statement), then by the extension of `name`.
 pub fn detect(bytes: &[u8], name: &str) -> Option<Format> {
     sniff(bytes)
-        .or_else(|| Format::from_path(name))
         .or_else(|| looks_like_obj(bytes).then_some(Format::Obj))
+        .or_else(|| Format::from_path(name))
 }
 
 /// The format the content proves, if any.
@@ -202,10 +203,12 @@ fn contains(haystack: &[u8], needle: &[u8]) -> bool {
     haystack.windows(needle.len()).any(|w| w == needle)
 }
 
-/// Text whose first kilobytes have a line starting with `v ` (an OBJ vertex).
+/// Text (no control bytes but white space) whose first 64 KiB have a line starting with `v `
+/// (an OBJ vertex).
 fn looks_like_obj(bytes: &[u8]) -> bool {
     let head = &bytes[..bytes.len().min(1 << 16)];
-    head.split(|&b| b == b'\n').any(|line| {
+    let text = head.iter().all(|&b| b >= 0x20 || b.is_ascii_whitespace());
+    text && head.split(|&b| b == b'\n').any(|line| {
         let line = line.trim_ascii_start();
         line.starts_with(b"v ") || line.starts_with(b"v\t")
     })

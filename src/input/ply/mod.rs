@@ -28,6 +28,7 @@ pub fn read_ply(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
             words: Vec::new(),
             next: 0,
             line: header.lines,
+            header_lines: header.lines,
             eof: false,
         }),
         Encoding::LittleEndian | Encoding::BigEndian => Source::Binary(BinarySource {
@@ -249,6 +250,8 @@ struct AsciiSource<'a> {
     next: usize,
     /// Line number of `words`.
     line: u32,
+    /// Lines before the data.
+    header_lines: u32,
     /// No line was left for the current element.
     eof: bool,
 }
@@ -287,6 +290,7 @@ impl Source<'_> {
                 a.words.clear();
                 a.next = 0;
                 for (line, raw) in a.lines.by_ref() {
+                    let line = a.header_lines + line;
                     a.line = line;
                     a.words.extend(words(raw));
                     if !a.words.is_empty() {
@@ -294,7 +298,7 @@ impl Source<'_> {
                     }
                 }
                 a.eof = true;
-                a.line = a.lines.line();
+                a.line = a.header_lines + a.lines.line();
                 a.line
             }
             Source::Binary(_) => 0,
