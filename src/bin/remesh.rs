@@ -2,26 +2,28 @@
 //! remesh and save), after geogram's `vorpalite`.
 //!
 //! ```text
-//! remesh info INPUT.obj [--json] [--no-weld]
+//! remesh info INPUT.obj [--json] [--no-weld] [--format F]
 //! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
-//!        [--phase manifold|topology|geometry] [--json]
+//!        [--phase manifold|topology|geometry] [--json] [--format F]
 //! ```
+//!
+//! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
+//! `--format`); OUTPUT is OBJ, STL, PLY or OFF by its extension.
 //!
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
-use delaunay_remesh::input::obj::{parse_obj_bytes, write_obj_triangles, ObjMesh};
-use delaunay_remesh::input::{inspect, ValidateOptions};
+use delaunay_remesh::input::{inspect, read_mesh, write_mesh, Format, ReadMesh, ValidateOptions};
 use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
 const USAGE: &str = "\
 usage:
-  remesh info INPUT.obj [--json] [--no-weld]
+  remesh info INPUT.obj [--json] [--no-weld] [--format F]
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
-         [--phase manifold|topology|geometry] [--json]
+         [--phase manifold|topology|geometry] [--json] [--format F]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
       print this text
@@ -29,6 +31,12 @@ usage:
 options:
   --json      print the report as JSON (field names in docs/cli.md)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
+  --format F  read INPUT as F: obj, stl, ply, off, gltf or glb (default: told by the
+              content, then by the extension)
+
+formats:
+  input   .obj .stl (binary or ASCII) .ply (ASCII or binary) .off .gltf (embedded buffers) .glb
+  output  .obj .stl (binary) .ply (binary) .off, chosen by the extension of OUTPUT
 ";
 
 /// Exit code for unreadable input and bad usage.
@@ -55,10 +63,16 @@ fn usage_error(message: &str) -> ExitCode {
 
 /// `remesh info INPUT.obj [--json] [--no-weld]`.
 fn run_info(args: &[String]) -> ExitCode {
-    let (mut input, mut json, mut weld) = (None, false, true);
-    for arg in args {
+    let (mut input, mut json, mut weld, mut format) = (None, false, true, None);
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
         match arg.as_str() {
             "--json" => json = true,
+            "--format" => match it.next().map(|f| input_format(f)) {
+                Some(Ok(f)) => format = Some(f),
+                Some(Err(message)) => return usage_error(&message),
+                None => return usage_error("--format needs a value"),
+            },
             "--no-weld" => weld = false,
             "--help" | "-h" => {
                 print!("{USAGE}");
@@ -74,21 +88,35 @@ fn run_info(args: &[String]) -> ExitCode {
     let Some(input) = input else {
         return usage_error("info needs an INPUT.obj");
     };
-    let obj = match load(input) {
+    let (format, obj) = match load(input, format) {
         Ok(obj) => obj,
         Err(message) => {
             eprintln!("remesh: {message}");
             return ExitCode::from(EXIT_USAGE);
         }
     };
-    let info = inspect(&obj.mesh, Some(&obj.face_lines), &ValidateOptions { weld });
+    let info = inspect(
+        &obj.mesh,
+        obj.face_lines.as_deref(),
+        &ValidateOptions { weld },
+    );
     if json {
-        match serde_json::to_string_pretty(&info) {
+        let report = InfoJson {
+            format: format.id(),
+            read_notes: &obj.notes,
+            info: &info,
+        };
+        match serde_json::to_string_pretty(&report) {
             Ok(text) => println!("{text}"),
             Err(e) => eprintln!("remesh: cannot write JSON: {e}"),
         }
     } else {
         println!("{input}");
+        println!(
+            "format:          {} ({})",
+            format.name(),
+            obj.notes.join("; ")
+        );
         print!("{info}");
     }
     if info.remeshable {
@@ -98,10 +126,41 @@ fn run_info(args: &[String]) -> ExitCode {
     }
 }
 
-/// Reads and parses an OBJ file; the error names the file (and the line).
-fn load(path: &str) -> Result<ObjMesh, String> {
+/// `remesh info --json`: the format read and its notes, then the fields of `MeshInfo`.
+#[derive(serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+struct InfoJson<'a> {
+    format: &'static str,
+    read_notes: &'a [String],
+    #[serde(flatten)]
+    info: &'a delaunay_remesh::input::MeshInfo,
+}
+
+/// The output format by the extension of `path`: OBJ without an extension; an error for an
+/// extension that is not a writable format.
+fn output_format(path: &str) -> Result<Format, String> {
+    let file = path.rsplit(['/', '\\']).next().unwrap_or(path);
+    if !file.contains('.') {
+        return Ok(Format::Obj);
+    }
+    Format::from_path(file)
+        .filter(|f| f.writable())
+        .ok_or(format!(
+            "cannot tell the output format of {path}: use the extension .obj, .stl, .ply or .off"
+        ))
+}
+
+/// The `--format` value as an input format.
+fn input_format(name: &str) -> Result<Format, String> {
+    Format::from_id(name).ok_or(format!(
+        "--format must be obj, stl, ply, off, gltf or glb, not {name}"
+    ))
+}
+
+/// Reads a mesh file in any input format; the error names the file, the format and the place.
+fn load(path: &str, format: Option<Format>) -> Result<(Format, ReadMesh), String> {
     let bytes = std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    parse_obj_bytes(&bytes).map_err(|e| format!("{path}: {e}"))
+    read_mesh(&bytes, path, format).map_err(|e| e.to_string())
 }
 
 /// Arguments of `remesh INPUT.obj -o OUTPUT.obj ...`.
@@ -114,6 +173,10 @@ struct RemeshArgs {
     phase: Option<String>,
     json: bool,
     weld: bool,
+    /// `--format`: how to read the input.
+    format: Option<Format>,
+    /// The output format, from the extension of `output`.
+    output_format: Format,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -125,6 +188,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         phase: None,
         json: false,
         weld: true,
+        format: None,
+        output_format: Format::Obj,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -146,6 +211,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             }
             "--json" => parsed.json = true,
             "--no-weld" => parsed.weld = false,
+            "--format" => parsed.format = Some(input_format(&value("--format")?)?),
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}")),
             path if parsed.input.is_empty() => parsed.input = path.to_string(),
             extra => return Err(format!("unexpected argument {extra}")),
@@ -154,6 +220,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
     if parsed.input.is_empty() || parsed.output.is_empty() {
         return Err("remeshing needs INPUT.obj and -o OUTPUT.obj".into());
     }
+    parsed.output_format = output_format(&parsed.output)?;
     Ok(parsed)
 }
 
@@ -170,7 +237,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
         Ok(a) => a,
         Err(message) => return usage_error(&message),
     };
-    let obj = match load(&args.input) {
+    let (_, obj) = match load(&args.input, args.format) {
         Ok(obj) => obj,
         Err(message) => {
             eprintln!("remesh: {message}");
@@ -207,8 +274,13 @@ fn run_remesh(args: &[String]) -> ExitCode {
             return ExitCode::from(1);
         }
     };
-    let text = write_obj_triangles(&out.positions, &out.triangles);
-    if let Err(e) = std::fs::write(&args.output, text) {
+    let flat: Vec<u32> = out.triangles.iter().flatten().copied().collect();
+    let sizes = vec![3; out.triangles.len()];
+    let bytes = match write_mesh(args.output_format, &out.positions, &flat, &sizes) {
+        Ok(bytes) => bytes,
+        Err(message) => return usage_error(&message),
+    };
+    if let Err(e) = std::fs::write(&args.output, bytes) {
         eprintln!("remesh: cannot write {}: {e}", args.output);
         return ExitCode::from(EXIT_USAGE);
     }

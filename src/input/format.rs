@@ -144,10 +144,15 @@ fn read_obj(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
             e.message,
         )
     })?;
+    let notes = vec![format!(
+        "OBJ, {} vertices, {} faces",
+        parsed.mesh.positions.len(),
+        parsed.mesh.face_count()
+    )];
     Ok(ReadMesh {
         mesh: parsed.mesh,
         face_lines: Some(parsed.face_lines),
-        notes: Vec::new(),
+        notes,
     })
 }
 
