@@ -2,8 +2,8 @@
 // normalised here, options checked, output shaped for three.js, and errors given a `code`.
 // Rust does the work; nothing here computes geometry.
 //
-// `createApi(core)` takes the wasm-bindgen exports (parseObj, writeObj, inspect, remesh,
-// version, takePanicMessage) and returns the public functions. It imports nothing, so the
+// `createApi(core)` takes the wasm-bindgen exports (parseObj, writeObj, parseMesh, writeMesh,
+// inspect, remesh, version, takePanicMessage) and returns the public functions. It imports nothing, so the
 // wasm-bindgen tests (tests/wasm_api_js.rs) load this very file in headless Chromium and run
 // it over the Rust exports.
 
@@ -16,6 +16,10 @@ const REMESH_OPTIONS = [
     'float64',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
+const PARSE_MESH_OPTIONS = ['format', 'name'];
+/** The formats parseMesh reads and writeMesh writes. */
+export const INPUT_FORMATS = ['obj', 'stl', 'ply', 'off', 'gltf', 'glb'];
+export const OUTPUT_FORMATS = ['obj', 'stl', 'ply', 'off'];
 
 /**
  * The public API over `core`, the wasm-bindgen exports.
@@ -27,6 +31,8 @@ export function createApi(core) {
         DEFAULT_LAMBDA,
         parseObj: (input) => parseObj(core, call, input),
         toObj: (mesh) => toObj(core, call, mesh),
+        parseMesh: (input, options) => parseMesh(core, call, input, options),
+        writeMesh: (mesh, format) => writeMesh(core, call, mesh, format),
         inspect: (vertices, faces, options) => inspect(core, call, vertices, faces, options),
         remesh: (vertices, faces, lambda = DEFAULT_LAMBDA, options = undefined) =>
             remesh(core, call, vertices, faces, lambda, options),
@@ -188,6 +194,51 @@ function parseObj(core, call, input) {
         faces: { indices: parsed.faceIndices, sizes: parsed.faceSizes },
         faceLines: parsed.faceLines,
     };
+}
+
+/**
+ * Reads a mesh file of any format (OBJ, STL, PLY, OFF, glTF, GLB): told by the content, then
+ * by the extension of `options.name`, unless `options.format` names it.
+ * @returns {{ vertices: Float64Array, faces: { indices: Uint32Array, sizes: Uint32Array },
+ *             faceLines: Uint32Array | undefined, format: string, notes: string[] }}
+ */
+function parseMesh(core, call, input, options) {
+    const opts = checkOptions(options, PARSE_MESH_OPTIONS, 'parseMesh');
+    let bytes;
+    if (typeof input === 'string') bytes = new TextEncoder().encode(input);
+    else if (input instanceof Uint8Array) bytes = input;
+    else if (input instanceof ArrayBuffer) bytes = new Uint8Array(input);
+    else if (ArrayBuffer.isView(input)) bytes = new Uint8Array(input.buffer, input.byteOffset, input.byteLength);
+    else throw fail('InvalidInput', 'parseMesh takes the file as a Uint8Array, ArrayBuffer or string');
+    if (opts.format !== undefined && !INPUT_FORMATS.includes(String(opts.format).toLowerCase())) {
+        throw fail('InvalidOptions', `format must be one of ${INPUT_FORMATS.join(', ')}, got ${String(opts.format)}`);
+    }
+    if (opts.name !== undefined && typeof opts.name !== 'string') {
+        throw fail('InvalidOptions', 'name must be a string (the file name)');
+    }
+    const parsed = call(() => core.parseMesh(bytes, opts.format, opts.name));
+    return {
+        vertices: parsed.positions,
+        faces: { indices: parsed.faceIndices, sizes: parsed.faceSizes },
+        faceLines: parsed.faceLines,
+        format: parsed.format,
+        notes: parsed.notes,
+    };
+}
+
+/**
+ * The bytes of a mesh (`{ vertices, faces }` in any input shape) as `format`: `'obj'`,
+ * `'stl'` (binary), `'ply'` (binary) or `'off'`.
+ * @returns {Uint8Array}
+ */
+function writeMesh(core, call, mesh, format) {
+    if (!mesh || typeof mesh !== 'object') throw fail('InvalidInput', 'writeMesh takes { vertices, faces }');
+    if (!OUTPUT_FORMATS.includes(String(format).toLowerCase())) {
+        throw fail('InvalidOptions', `writeMesh format must be one of ${OUTPUT_FORMATS.join(', ')}, got ${String(format)}`);
+    }
+    const vertices = normaliseVertices(mesh.vertices);
+    const { indices, sizes } = normaliseFaces(mesh.faces);
+    return call(() => core.writeMesh(vertices, indices, sizes, String(format).toLowerCase()));
 }
 
 /**

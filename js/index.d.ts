@@ -72,6 +72,74 @@ export function parseObj(input: string | Uint8Array | ArrayBuffer): ParsedObj;
  */
 export function toObj(mesh: MeshInput): string;
 
+/** A mesh file format {@link parseMesh} reads. */
+export type InputFormat = 'obj' | 'stl' | 'ply' | 'off' | 'gltf' | 'glb';
+/** A format {@link writeMesh} writes. */
+export type OutputFormat = 'obj' | 'stl' | 'ply' | 'off';
+/** `['obj', 'stl', 'ply', 'off', 'gltf', 'glb']` */
+export const INPUT_FORMATS: readonly InputFormat[];
+/** `['obj', 'stl', 'ply', 'off']` */
+export const OUTPUT_FORMATS: readonly OutputFormat[];
+
+/** Options of {@link parseMesh}. */
+export interface ParseMeshOptions {
+    /** Read as this format, whatever the content and name (case-insensitive). */
+    format?: InputFormat;
+    /** The file name: its extension is used when the content does not tell the format, and
+     * error messages name it. */
+    name?: string;
+}
+
+/** A mesh read from a file of any format. */
+export interface ParsedMesh {
+    /** Flat `x, y, z` positions (glTF: with node transforms applied; STL: corners welded). */
+    vertices: Float64Array;
+    /** The faces, polygons kept. */
+    faces: { indices: Uint32Array; sizes: Uint32Array };
+    /** The 1-based line of each face, for text formats with one face per line (OBJ, OFF,
+     * ASCII PLY and STL); pass it to `inspect`. */
+    faceLines: Uint32Array | undefined;
+    /** The format read. */
+    format: InputFormat;
+    /** What was read and what skipped, e.g. `"360 corners welded exactly to 60 vertices"`. */
+    notes: string[];
+}
+
+/**
+ * Reads a mesh file: OBJ, STL (binary or ASCII), PLY (ASCII or binary), OFF (COFF, NOFF, ...),
+ * glTF 2.0 with embedded buffers, or GLB. The format is told by the content, then by the
+ * extension of `options.name`, unless `options.format` names it.
+ * @throws {RemeshError} a {@link ReadErrorCode} with the place (`line`, `byteOffset` or
+ *   `object`), `format` and `file`; `"InvalidInput"`, `"InvalidOptions"`.
+ */
+export function parseMesh(input: Uint8Array | ArrayBuffer | ArrayBufferView | string, options?: ParseMeshOptions): ParsedMesh;
+
+/**
+ * The file bytes of a mesh in any accepted shape: OBJ text, binary STL (float32 corners,
+ * polygons triangulated), binary PLY (exact doubles) or OFF text (exact).
+ * @throws {RemeshError} `"InvalidOptions"` for another format.
+ */
+export function writeMesh(mesh: MeshInput, format: OutputFormat): Uint8Array;
+
+/** The codes of file read errors ({@link parseMesh}). */
+export type ReadErrorCode =
+    | 'UnknownFormat'
+    | 'ObjSyntax'
+    | 'StlTruncated'
+    | 'StlSyntax'
+    | 'PlyHeader'
+    | 'PlyData'
+    | 'PlyTruncated'
+    | 'OffHeader'
+    | 'OffSyntax'
+    | 'OffCountMismatch'
+    | 'GltfJson'
+    | 'GltfInvalid'
+    | 'GltfExternalData'
+    | 'GltfUnsupported'
+    | 'GlbBadMagic'
+    | 'GlbTruncated';
+
 /** Options of {@link inspect}. */
 export interface InspectOptions {
     /** Merge exactly coincident vertices first (default true; texture seams repeat vertices). */
@@ -391,7 +459,8 @@ export type InputErrorCode =
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
     | InputErrorCode
-    | 'ObjSyntax'
+    | ReadErrorCode
+    | 'UnsupportedFormat'
     | 'InvalidInput'
     | 'InvalidVertices'
     | 'InvalidFaces'
@@ -409,6 +478,14 @@ export type ErrorCode =
 export interface RemeshError extends Error {
     /** Stable machine-readable code. */
     code: ErrorCode;
-    /** For `"ObjSyntax"`: the 1-based line of the file. */
+    /** For `"ObjSyntax"` and text read errors: the 1-based line of the file. */
     line?: number;
+    /** For binary read errors: the 0-based byte offset. */
+    byteOffset?: number;
+    /** For glTF read errors: the object, e.g. `"accessors[2]"` or `"buffers[0]"`. */
+    object?: string;
+    /** For read errors: the format the file was read as (absent for `"UnknownFormat"`). */
+    format?: InputFormat;
+    /** For read errors: the file name given (`options.name`), possibly empty. */
+    file?: string;
 }

@@ -4,7 +4,10 @@
 import initWasm, * as core from './delaunay_remesh.js';
 import { createApi } from './api.js';
 
-export const { DEFAULT_LAMBDA, parseObj, toObj, inspect, remesh, version } = createApi(core);
+export const {
+    DEFAULT_LAMBDA, parseObj, toObj, parseMesh, writeMesh, inspect, remesh, version,
+} = createApi(core);
+export { INPUT_FORMATS, OUTPUT_FORMATS } from './api.js';
 
 /**
  * Loads the WebAssembly module. Call (and await) once before any other function.

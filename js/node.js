@@ -7,7 +7,10 @@ import { createApi } from './api.js';
 
 core.initSync({ module: readFileSync(new URL('./delaunay_remesh_bg.wasm', import.meta.url)) });
 
-export const { DEFAULT_LAMBDA, parseObj, toObj, inspect, remesh, version } = createApi(core);
+export const {
+    DEFAULT_LAMBDA, parseObj, toObj, parseMesh, writeMesh, inspect, remesh, version,
+} = createApi(core);
+export { INPUT_FORMATS, OUTPUT_FORMATS } from './api.js';
 
 /** Does nothing in Node (the module is loaded at import); kept so code runs unchanged in both. */
 export default async function init() {}

@@ -77,7 +77,34 @@ fn core() -> JsValue {
         Closure::<dyn Fn() -> Option<String>>::new(wasm::take_panic_message).into_js_value(),
     );
     add_remesh(&core);
+    add_formats(&core);
     core.into()
+}
+
+/// `parseMesh` and `writeMesh` as wasm-bindgen exports them (optional strings as `undefined`).
+fn add_formats(core: &Object) {
+    type Res<T> = Result<T, JsValue>;
+    let parse = |bytes: JsValue, format: JsValue, name: JsValue| -> Res<JsValue> {
+        wasm::parse_mesh(
+            &Uint8Array::new(&bytes).to_vec(),
+            format.as_string(),
+            name.as_string(),
+        )
+    };
+    set(
+        core,
+        "parseMesh",
+        Closure::<dyn Fn(JsValue, JsValue, JsValue) -> Res<JsValue>>::new(parse).into_js_value(),
+    );
+    let write = |p: JsValue, i: JsValue, s: JsValue, format: String| -> Res<Uint8Array> {
+        wasm::write_mesh_bytes(&f64s(&p), &u32s(&i), &u32s(&s), &format)
+    };
+    type Write = dyn Fn(JsValue, JsValue, JsValue, String) -> Res<Uint8Array>;
+    set(
+        core,
+        "writeMesh",
+        Closure::<Write>::new(write).into_js_value(),
+    );
 }
 
 /// `remesh` as wasm-bindgen exports it: the progress callback is any function or nothing.

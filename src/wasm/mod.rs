@@ -15,9 +15,11 @@
 pub mod arrays;
 pub mod error;
 mod exports;
+mod formats;
 mod remesh;
 
 pub use exports::*;
+pub use formats::*;
 pub use remesh::remesh;
 
 use std::cell::RefCell;

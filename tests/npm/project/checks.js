@@ -6,7 +6,8 @@
 // This file imports nothing (wasm-bindgen copies it alone into its test bundle).
 //
 // run(api, fixtures) -> { ok, checks, failures: [string] }
-//   api:      the module's exports (parseObj, toObj, inspect, remesh, version, DEFAULT_LAMBDA)
+//   api:      the module's exports (parseObj, toObj, parseMesh, writeMesh, inspect, remesh,
+//             version, DEFAULT_LAMBDA)
 //   fixtures: { suzanne: text of tests/data/suzanne.obj }
 
 // A unit cube as six outward quads.
@@ -277,7 +278,64 @@ export function run(api, fixtures) {
     });
 
     remeshChecks(api, check);
+    formatChecks(api, check);
     return { ok: failures.length === 0, checks, failures };
+}
+
+// parseMesh / writeMesh: every output format round-trips the cube, the format is told by the
+// content (and by `format`), and read errors carry their code and place.
+function formatChecks(api, check) {
+    const cube = { vertices: new Float64Array(CUBE_VERTICES.map((c) => c / 3)), faces: CUBE_QUADS };
+    for (const format of ['obj', 'stl', 'ply', 'off']) {
+        check(`writeMesh(${format}) -> parseMesh round trip`, () => {
+            const bytes = api.writeMesh(cube, format);
+            assert(bytes instanceof Uint8Array && bytes.length > 0, 'bytes');
+            const back = api.parseMesh(bytes);
+            assert(back.format === format, `read as ${back.format}`);
+            assert(Array.isArray(back.notes) && back.notes.length > 0, 'notes');
+            const info = api.inspect(back.vertices, back.faces);
+            assert(info.remeshable && info.surfaceVertices === 8 && info.genus === 0,
+                `${info.surfaceVertices} vertices, genus ${info.genus}`);
+            if (format === 'stl') {
+                const f32 = Float32Array.from(cube.vertices);
+                assert(back.vertices.every((c) => f32.includes(c)), 'STL keeps float32 corners');
+                assert(back.faces.sizes.length === 12, 'STL holds triangles');
+            } else {
+                assert(sameNumbers(back.vertices, cube.vertices), `${format} positions not exact`);
+                assert(sameNumbers(back.faces.indices, CUBE_QUADS.flat()), `${format} polygons differ`);
+            }
+        });
+    }
+    check('parseMesh reads OFF text, with format and name options', () => {
+        const off = 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n';
+        const mesh = api.parseMesh(off, { name: 'tet.txt' });
+        assert(mesh.format === 'off' && mesh.faces.sizes.length === 4, mesh.format);
+        assert(sameNumbers(mesh.faceLines, [7, 8, 9, 10]), `faceLines ${mesh.faceLines}`);
+        expectError(() => api.parseMesh(off, { format: 'ply' }), 'PlyHeader');
+        assert(api.parseMesh(off, { format: 'OFF' }).format === 'off', 'format is case-insensitive');
+    });
+    check('parseMesh errors: code, place and file', () => {
+        const stl = api.writeMesh({ vertices: TET_VERTICES, faces: TET }, 'stl');
+        const e = expectError(() => api.parseMesh(stl.subarray(0, 150), { name: 'tet.stl' }), 'StlTruncated');
+        assert(e.byteOffset === 134 && e.format === 'stl' && e.file === 'tet.stl', `${e.byteOffset} ${e.format} ${e.file}`);
+        assert(e.message.startsWith('tet.stl: STL: byte 134: '), e.message);
+        const o = expectError(() => api.parseMesh('OFF\n3 1 0\n0 0 0\n1 0 0\n'), 'OffCountMismatch');
+        assert(o.line === 4, `line ${o.line}`);
+        const g = expectError(() => api.parseMesh(
+            '{"asset":{"version":"2.0"},"buffers":[{"uri":"a.bin","byteLength":4}],"bufferViews":[{"buffer":0,"byteLength":4}],'
+            + '"accessors":[{"bufferView":0,"componentType":5126,"count":1,"type":"VEC3"}],'
+            + '"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]}'),
+        'GltfExternalData');
+        assert(g.object === 'buffers[0]', `object ${g.object}`);
+        const u = expectError(() => api.parseMesh(new Uint8Array([0, 1, 2, 250])), 'UnknownFormat');
+        assert(u.format === undefined, 'no format');
+    });
+    check('parseMesh and writeMesh refuse bad arguments', () => {
+        expectError(() => api.parseMesh(42), 'InvalidInput');
+        expectError(() => api.parseMesh('', { format: '3ds' }), 'InvalidOptions');
+        expectError(() => api.parseMesh('', { fromat: 'obj' }), 'InvalidOptions');
+        expectError(() => api.writeMesh(cube, 'gltf'), 'InvalidOptions');
+    });
 }
 
 function checkOutput(out, what) {
