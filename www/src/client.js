@@ -32,7 +32,7 @@ export class RemeshClient {
     return this.current !== null;
   }
 
-  /** Parses and validates OBJ bytes; resolves to `{ vertices, faces, description, canRemesh }`. */
+  /** Parses and validates a mesh file; resolves to `{ vertices, faces, description, canRemesh }`. */
   load(name, bytes, maxInputVertices) {
     return this.send({ type: 'load', name, bytes, maxInputVertices }, [bytes]);
   }
@@ -42,6 +42,11 @@ export class RemeshClient {
     // Copies, not transfers: the page keeps the input for the next run.
     const message = { type: 'remesh', vertices, faces, lambda, maxVertices };
     return this.send(message, [], onProgress);
+  }
+
+  /** The bytes of a mesh as `format` ('obj', 'stl', 'ply', 'off'); resolves to `{ bytes, format }`. */
+  write(vertices, faces, format) {
+    return this.send({ type: 'write', vertices, faces, format }, []);
   }
 
   /** Stops the running job; its Promise rejects with code 'Cancelled'. */

@@ -29,6 +29,7 @@ const ui = {
   status: $('status'), progress: $('progress'), error: $('error'), stats: $('stats'),
   lambda: $('lambda'), slider: $('lambda-slider'), maxVertices: $('max-vertices'),
   remesh: $('remesh'), cancel: $('cancel'), download: $('download'), fit: $('fit'),
+  downloadFormat: $('download-format'),
   wireframe: $('wireframe'), angleColours: $('angle-colours'), legend: $('legend'),
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
@@ -87,7 +88,7 @@ function showOutput(output) {
   refreshPanel();
 }
 
-/** Loads OBJ bytes; on success shows the model and remeshes it, on failure keeps what was shown. */
+/** Loads mesh file bytes (any format the package reads); on success shows the model and remeshes it, on failure keeps what was shown. */
 async function loadModel(name, bytes) {
   client.cancel();
   clearError();
@@ -98,7 +99,9 @@ async function loadModel(name, bytes) {
     loaded = await client.load(name, bytes, MAX_INPUT_VERTICES);
   } catch (error) {
     setRunning(false);
-    if (error.code !== 'Cancelled') showError(`${name}: ${error.message}`);
+    // Read errors already start with the file name.
+    const message = error.message.startsWith(`${name}: `) ? error.message : `${name}: ${error.message}`;
+    if (error.code !== 'Cancelled') showError(message);
     return;
   }
   state.previous = { input: state.input, output: state.output };
@@ -164,13 +167,26 @@ function cancelRun() {
   setStatus(state.output ? 'cancelled; showing the previous result' : 'cancelled');
 }
 
-function download() {
+// Download formats: OBJ is written with the result; STL and PLY (binary) on demand by the worker.
+const DOWNLOAD_TYPES = { obj: 'text/plain', stl: 'model/stl', ply: 'application/octet-stream' };
+
+async function download() {
   const output = state.output;
   if (!output) return;
-  const base = output.inputName.replace(/\.obj$/i, '') || 'mesh';
+  const format = ui.downloadFormat?.value ?? 'obj';
+  let data = output.obj;
+  if (format !== 'obj') {
+    try {
+      ({ bytes: data } = await client.write(output.vertices64 ?? output.vertices, output.faces, format));
+    } catch (error) {
+      showError(`download as ${format.toUpperCase()}: ${error.message}`);
+      return;
+    }
+  }
+  const base = output.inputName.replace(/\.(obj|stl|ply|off|gltf|glb)$/i, '') || 'mesh';
   const link = document.createElement('a');
-  link.href = URL.createObjectURL(new Blob([output.obj], { type: 'text/plain' }));
-  link.download = `${base}-remeshed.obj`;
+  link.href = URL.createObjectURL(new Blob([data], { type: DOWNLOAD_TYPES[format] }));
+  link.download = `${base}-remeshed.${format}`;
   document.body.append(link);
   link.click();
   link.remove();
@@ -213,6 +229,9 @@ function wireControls() {
   ui.remesh.addEventListener('click', runRemesh);
   ui.cancel.addEventListener('click', cancelRun);
   ui.download.addEventListener('click', download);
+  ui.downloadFormat?.addEventListener('change', () => {
+    ui.download.textContent = `Download ${ui.downloadFormat.value.toUpperCase()}`;
+  });
   ui.fit.addEventListener('click', () => viewer.fit());
   ui.wireframe.addEventListener('change', () => viewer.setWireframe(ui.wireframe.checked));
   ui.angleColours.addEventListener('change', () => {

@@ -1,10 +1,13 @@
 // The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
 // Protocol (every message carries the `job` id it answers):
-//   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate an OBJ
+//   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate a mesh
+//                                            file (OBJ, STL, PLY, OFF, glTF, GLB; told by content/name)
+//        { type: 'write', job, vertices: Float64Array, faces, format }   file bytes (stl, ply, obj, off)
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
 //   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
-//        { type: 'result', job, vertices, faces, report, description, obj, seconds }
+//        { type: 'result', job, vertices, faces, report, description, obj, vertices64, seconds }
+//        { type: 'written', job, bytes: Uint8Array, format }
 //        { type: 'error', job, code, message }
 // Like three-mesh-bvh's worker, it refuses a second job while one runs (code 'Busy'); the page
 // cancels a run by terminating the worker and starting a fresh one.
@@ -30,6 +33,7 @@ self.onmessage = async ({ data }) => {
     await ready;
     if (data.type === 'load') load(data);
     else if (data.type === 'remesh') run(data);
+    else if (data.type === 'write') write(data);
     else throw Object.assign(new Error(`unknown request ${data.type}`), { code: 'BadRequest' });
   } catch (error) {
     post({ type: 'error', job: data.job, code: error?.code ?? 'Error', message: messageOf(error) });
@@ -38,8 +42,11 @@ self.onmessage = async ({ data }) => {
   }
 };
 
-function load({ job, bytes, maxInputVertices }) {
-  const parsed = api.parseObj(new Uint8Array(bytes));
+function load({ job, name, bytes, maxInputVertices }) {
+  // parseMesh reads every format; a package without it still reads OBJ.
+  const parsed = typeof api.parseMesh === 'function'
+    ? api.parseMesh(new Uint8Array(bytes), { name })
+    : api.parseObj(new Uint8Array(bytes));
   const vertices = Float64Array.from(parsed.vertices);
   if (vertices.length / 3 > maxInputVertices) {
     const count = (vertices.length / 3).toLocaleString('en');
@@ -52,7 +59,7 @@ function load({ job, bytes, maxInputVertices }) {
   const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
   const problem = validationProblem(info);
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
-  const description = { ...describeMesh(vertices, faces), ...topologyOf(info) };
+  const description = { ...describeMesh(vertices, faces), ...topologyOf(info), format: parsed.format ?? 'obj' };
   const canRemesh = typeof api.remesh === 'function';
   post({ type: 'loaded', job, vertices, faces, description, canRemesh }, transfers(vertices, faces, description));
 }
@@ -82,10 +89,20 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
   const outVertices = Float32Array.from(out.vertices);
   const description = describeMesh(outVertices, outFaces);
   const obj = api.toObj({ vertices: out.vertices, faces: out.faces });
+  // The float64 positions go back too, so that a download in another format loses nothing.
+  const vertices64 = Float64Array.from(out.vertices);
   post(
-    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, seconds },
-    transfers(outVertices, outFaces, description),
+    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, vertices64, seconds },
+    [...transfers(outVertices, outFaces, description), vertices64.buffer],
   );
+}
+
+function write({ job, vertices, faces, format }) {
+  if (typeof api.writeMesh !== 'function') {
+    throw Object.assign(new Error('this build of the package cannot write other formats'), { code: 'Unavailable' });
+  }
+  const bytes = api.writeMesh({ vertices, faces }, format);
+  post({ type: 'written', job, bytes, format }, [bytes.buffer]);
 }
 
 function transfers(vertices, faces, description) {
