@@ -80,6 +80,43 @@ test('a Node ES-module script imports the package and uses it', async (t) => {
     assertAllChecksPassed(JSON.parse(stdout.trim().split('\n').pop()), t);
 });
 
+test('in Node the package reads every format fixture and writes every output format', async (t) => {
+    const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
+    const fixture = (name) => readFileSync(join(repo, 'tests/data/formats', name));
+    const good = {
+        'torus.obj': 'obj', 'torus_binary.stl': 'stl', 'torus_ascii.stl': 'stl', 'torus_ascii.ply': 'ply',
+        'torus_le.ply': 'ply', 'torus_be.ply': 'ply', 'torus.off': 'off', 'torus_colour.off': 'off',
+        'torus_nodes.gltf': 'gltf', 'torus_mirrored.glb': 'glb',
+    };
+    for (const [name, format] of Object.entries(good)) {
+        const mesh = api.parseMesh(fixture(name), { name });
+        assert.equal(mesh.format, format, name);
+        const info = api.inspect(mesh.vertices, mesh.faces, { faceLines: mesh.faceLines });
+        assert.ok(info.remeshable, `${name}: ${JSON.stringify(info.problems)}`);
+        assert.deepEqual([info.surfaceVertices, info.triangles, info.genus], [60, 120, 1], name);
+    }
+    const broken = {
+        'broken_truncated.stl': ['StlTruncated', 'byteOffset', 584],
+        'broken_format.ply': ['PlyHeader', 'line', 2],
+        'broken_count.off': ['OffCountMismatch', 'line', 118],
+        'broken_magic.glb': ['GlbBadMagic', 'byteOffset', 0],
+        'broken_external.gltf': ['GltfExternalData', 'object', 'buffers[0]'],
+    };
+    for (const [name, [code, key, value]] of Object.entries(broken)) {
+        assert.throws(() => api.parseMesh(fixture(name), { name }), (e) => e instanceof Error && e.code === code
+            && e[key] === value && e.file === name && e.message.startsWith(`${name}: `), name);
+    }
+    const ply = api.parseMesh(fixture('torus_le.ply'));
+    const out = api.remesh(ply.vertices, ply.faces, 0.05, { float64: true });
+    for (const format of api.OUTPUT_FORMATS) {
+        const back = api.parseMesh(api.writeMesh(out, format));
+        assert.equal(back.format, format);
+        assert.equal(back.vertices.length, out.vertices.length, format);
+        assert.equal(back.faces.sizes.length, out.faces.length / 3, format);
+    }
+    t.diagnostic(`${Object.keys(good).length} formats read, ${Object.keys(broken).length} broken files refused`);
+});
+
 test('a vite build of a small page imports the package; the page works in headless Chromium', async (t) => {
     const { build } = await import('vite');
     const outDir = join(work, 'dist');
