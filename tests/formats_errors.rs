@@ -162,6 +162,18 @@ fn ply_errors() {
         Place::Line(7),
         "no list property vertex_indices",
     );
+    // An element without properties stores nothing, whatever its count (no long empty loop).
+    let empty = head.replace(
+        "element face 1",
+        "element nothing 1000000000000000\nelement face 1",
+    );
+    let (_, read) = read_mesh(
+        format!("{empty}0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").as_bytes(),
+        "g.ply",
+        None,
+    )
+    .unwrap();
+    assert_eq!(read.mesh.face_sizes, vec![3]);
     // Binary: cut inside the faces. Header of torus_le.ply: 17 lines; vertices 60 x 15 bytes.
     let whole = data!("torus_le.ply");
     let data_start = whole
@@ -391,10 +403,19 @@ fn damaged_fixtures_give_a_mesh_or_a_typed_error() {
         ("h.glb", data!("torus_mirrored.glb")),
         ("i.obj", data!("torus.obj")),
     ];
-    let mut rng = Lcg(13);
+    // `FORMATS_FUZZ_CASES=N FORMATS_FUZZ_SEED=S` (native) run N damaged copies of each fixture
+    // from seed S instead of 100 from seed 13.
+    let env = |name: &str, default: u64| {
+        std::env::var(name)
+            .ok()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(default)
+    };
+    let cases = env("FORMATS_FUZZ_CASES", 100);
+    let mut rng = Lcg(env("FORMATS_FUZZ_SEED", 13));
     let (mut read, mut refused) = (0, 0);
     for (name, original) in fixtures {
-        for _ in 0..100 {
+        for _ in 0..cases {
             let mut bytes = original.to_vec();
             for _ in 0..1 + rng.below(4) {
                 let at = rng.below(bytes.len());

@@ -236,7 +236,7 @@ pub(super) fn read_accessor(
         None => {
             // No buffer view: all zeros (then sparse values), but not more than the file
             // could describe sparsely.
-            if count > 1 << 24 {
+            if count > 1 << 20 {
                 return Err(invalid(
                     &place,
                     format!("{count} elements without a bufferView"),

@@ -220,6 +220,10 @@ fn read_faces(
 }
 
 fn skip_element(element: &Element, source: &mut Source) -> Result<(), ReadError> {
+    if element.properties.is_empty() {
+        // Nothing is stored (and a huge count must not make a long empty loop).
+        return Ok(());
+    }
     for i in 0..element.count {
         source.start_item();
         let what = || format!("{} {}", element.name, i + 1);
