@@ -1,6 +1,7 @@
 //! The crate's front door: validate a polygon mesh, remesh it, report — the function the CLI and
 //! the JavaScript layer call.
 
+use crate::input::holes::{fill_holes, FillOptions};
 use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
 use crate::refine::{self, clock, Params, Progress, Remeshed};
@@ -58,7 +59,8 @@ impl From<refine::ParamError> for Error {
     }
 }
 
-/// Validates `mesh` (welding coincident vertices unless `params.weld` is false), remeshes it by
+/// Validates `mesh` (welding coincident vertices unless `params.weld` is false; closing its
+/// holes first when `params.fill_holes`, see [`crate::input::holes`]), remeshes it by
 /// Delaunay refinement and returns T with its report. See [`crate::refine`] for the guarantees
 /// and limitations.
 ///
@@ -81,6 +83,16 @@ pub fn remesh(
 ) -> Result<Remeshed, Error> {
     params.validate()?;
     let start = clock::now();
+    let filled = if params.fill_holes {
+        let opts = FillOptions {
+            weld: params.weld,
+            max_hole_edges: params.max_hole_edges,
+        };
+        fill_holes(mesh, &opts)?
+    } else {
+        None
+    };
+    let mesh = filled.as_ref().map_or(mesh, |f| &f.mesh);
     let validated = validate(mesh, None, &ValidateOptions { weld: params.weld })?;
     let (welded, reoriented) = (validated.welded_vertices, validated.reoriented_components);
     let oracle = SurfaceOracle::new(validated.surface);
@@ -88,6 +100,7 @@ pub fn remesh(
     let mut out = refine::remesh_surface(&oracle, params, on_progress)?;
     out.report.welded_vertices = welded;
     out.report.reoriented_components = reoriented;
+    out.report.holes_filled = filled.map(|f| f.holes).unwrap_or_default();
     out.report.phase_seconds.setup = setup;
     out.report.phase_seconds.total += setup;
     Ok(out)

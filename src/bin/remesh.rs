@@ -5,6 +5,7 @@
 //! remesh info INPUT.obj [--json] [--no-weld]
 //! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
 //!        [--phase manifold|topology|geometry] [--json]
+//!        [--fill-holes [--max-hole-edges N]]
 //! ```
 //!
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
@@ -22,6 +23,7 @@ usage:
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
          [--phase manifold|topology|geometry] [--json]
+         [--fill-holes [--max-hole-edges N]]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
       print this text
@@ -29,6 +31,9 @@ usage:
 options:
   --json      print the report as JSON (field names in docs/cli.md)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
+  --fill-holes          close the holes of an open mesh first (Liepa's minimum-weight
+                        patch, refined and faired), then remesh the closed result
+  --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
 ";
 
 /// Exit code for unreadable input and bad usage.
@@ -114,6 +119,8 @@ struct RemeshArgs {
     phase: Option<String>,
     json: bool,
     weld: bool,
+    fill_holes: bool,
+    max_hole_edges: Option<usize>,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -125,6 +132,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         phase: None,
         json: false,
         weld: true,
+        fill_holes: false,
+        max_hole_edges: None,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -146,10 +155,18 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             }
             "--json" => parsed.json = true,
             "--no-weld" => parsed.weld = false,
+            "--fill-holes" => parsed.fill_holes = true,
+            "--max-hole-edges" => {
+                parsed.max_hole_edges =
+                    Some(number(&value("--max-hole-edges")?, "--max-hole-edges")?)
+            }
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}")),
             path if parsed.input.is_empty() => parsed.input = path.to_string(),
             extra => return Err(format!("unexpected argument {extra}")),
         }
+    }
+    if parsed.max_hole_edges.is_some() && !parsed.fill_holes {
+        return Err("--max-hole-edges needs --fill-holes".into());
     }
     if parsed.input.is_empty() || parsed.output.is_empty() {
         return Err("remeshing needs INPUT.obj and -o OUTPUT.obj".into());
@@ -187,6 +204,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
             .and_then(Phase::from_name)
             .unwrap_or(Phase::Geometry),
         weld: args.weld,
+        fill_holes: args.fill_holes,
+        max_hole_edges: args.max_hole_edges,
         ..defaults
     };
     let quiet = args.json;
@@ -240,6 +259,18 @@ fn print_report(input: &str, output: &str, r: &Report) {
         "  input   {} vertices, {} triangles, {} components, euler {}",
         r.input_vertices, r.input_triangles, t.input.components, t.input.euler
     );
+    for h in &r.holes_filled {
+        let [x, y, z] = h.position;
+        println!(
+            "  hole    {} edges at ({x:.4}, {y:.4}, {z:.4}) filled: area {:.4e}, {} triangles, {} vertices added, largest dihedral angle {:.1}°, fairing {}",
+            h.boundary_edges,
+            h.area,
+            h.added_triangles,
+            h.added_vertices,
+            h.max_dihedral_deg,
+            if h.fairing_converged { "converged" } else { "stopped at its work bound" }
+        );
+    }
     println!(
         "  output  {} vertices, {} triangles, {} components, euler {}, closed {}, manifold {}, topology preserved {}",
         r.output_vertices,

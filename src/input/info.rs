@@ -66,6 +66,12 @@ pub struct MeshInfo {
     pub non_manifold_vertices: usize,
     /// True when `validate` accepts the mesh (no problems).
     pub remeshable: bool,
+    /// Holes: boundary loops (the same as `boundary_loops`).
+    pub holes: usize,
+    /// True when the mesh is open and `--fill-holes` (`fillHoles`) would take it: holes are
+    /// its only problem, each a simple loop of at most 1000 edges (see `input::holes`; the
+    /// patches themselves are not computed here).
+    pub fill_holes_would_close: bool,
     /// Every problem found, one per kind, in validation order.
     pub problems: Vec<Problem>,
 }
@@ -141,6 +147,8 @@ pub fn inspect(mesh: &PolygonMesh, face_lines: Option<&[u32]>, opts: &ValidateOp
         non_manifold_edges: topo.nonmanifold_edges.len(),
         non_manifold_vertices: topo.nonmanifold_vertices.len(),
         remeshable: checked.problems.is_empty(),
+        holes: topo.loop_count,
+        fill_holes_would_close: super::holes::would_close(&checked, &mesh.positions),
         problems: checked
             .problems
             .iter()

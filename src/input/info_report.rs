@@ -69,6 +69,18 @@ impl fmt::Display for MeshInfo {
             self.reoriented_faces, self.reoriented_components
         )?;
         writeln!(f, "remeshable:      {}", yes_no(self.remeshable))?;
+        if self.holes > 0 {
+            writeln!(
+                f,
+                "holes:           {} ({})",
+                self.holes,
+                if self.fill_holes_would_close {
+                    "--fill-holes would close them"
+                } else {
+                    "--fill-holes cannot close them"
+                }
+            )?;
+        }
         for p in &self.problems {
             writeln!(f, "problem {}: {}", p.code, p.message)?;
         }

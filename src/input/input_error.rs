@@ -117,6 +117,8 @@ pub enum InputError {
         /// Number of non-orientable pieces.
         count: usize,
     },
+    /// A hole that `fill_holes` cannot close (see `input::holes`).
+    Hole(crate::input::holes::HoleError),
 }
 
 impl InputError {
@@ -133,6 +135,7 @@ impl InputError {
             InputError::NonManifoldVertex { .. } => "NonManifoldVertex",
             InputError::BoundaryEdges { .. } => "BoundaryEdges",
             InputError::NonOrientable { .. } => "NonOrientable",
+            InputError::Hole(e) => e.code(),
         }
     }
 }
@@ -221,7 +224,8 @@ impl fmt::Display for InputError {
             } => write!(
                 f,
                 "open surface: {edges} boundary edges in {loops} loops, for example the edge \
-                 between vertices {a} and {b} of {at}; the remesher needs a closed surface"
+                 between vertices {a} and {b} of {at}; the remesher needs a closed surface \
+                 (--fill-holes, fillHoles in JavaScript, closes holes)"
             ),
             InputError::NonOrientable {
                 component,
@@ -233,8 +237,15 @@ impl fmt::Display for InputError {
                  at {at}{}",
                 more(*count, "component")
             ),
+            InputError::Hole(e) => e.fmt(f),
         }
     }
 }
 
 impl std::error::Error for InputError {}
+
+impl From<crate::input::holes::HoleError> for InputError {
+    fn from(e: crate::input::holes::HoleError) -> InputError {
+        InputError::Hole(e)
+    }
+}

@@ -7,6 +7,7 @@
 pub mod obj;
 
 mod check;
+pub mod holes;
 pub mod info;
 mod info_report;
 pub mod input_error;

@@ -60,6 +60,12 @@ pub struct Params {
     /// triangles smaller than this are not refined for `r(t) / h_q` (see `refine::geometry`).
     /// Default `0.5`; range `[0, 10]`.
     pub resolution_floor: f64,
+    /// Close every hole of an open input before validation (`input::holes`, Liepa 2003).
+    /// Default false: an open input is refused with `BoundaryEdges`.
+    pub fill_holes: bool,
+    /// With `fill_holes`: refuse holes of more boundary edges than this (`HoleTooLarge`).
+    /// Range `[3, 1000]`; default none (1000).
+    pub max_hole_edges: Option<usize>,
 }
 
 impl Default for Params {
@@ -72,6 +78,8 @@ impl Default for Params {
             weld: true,
             size_floor: 1e-4,
             resolution_floor: 0.5,
+            fill_holes: false,
+            max_hole_edges: None,
         }
     }
 }
@@ -80,7 +88,7 @@ impl Default for Params {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
-    /// `"InvalidSizeFloor"` or `"InvalidResolutionFloor"`.
+    /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"` or `"InvalidMaxHoleEdges"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -127,6 +135,14 @@ impl Params {
                     self.resolution_floor
                 ),
             );
+        }
+        if let Some(n) = self.max_hole_edges {
+            if !(3..=crate::input::holes::HOLE_EDGES_LIMIT).contains(&n) {
+                return err(
+                    "InvalidMaxHoleEdges",
+                    format!("maxHoleEdges must be between 3 and 1000, got {n}"),
+                );
+            }
         }
         Ok(())
     }

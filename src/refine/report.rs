@@ -116,4 +116,6 @@ pub struct Report {
     pub quality: Quality,
     /// Topology of input and output.
     pub topology: TopologyReport,
+    /// The holes closed before remeshing (with `fill_holes`; empty otherwise).
+    pub holes_filled: Vec<crate::input::holes::HoleFilled>,
 }
