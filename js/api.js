@@ -13,7 +13,7 @@ export const DEFAULT_LAMBDA = 0.02;
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
-    'float64',
+    'float64', 'fillHoles', 'maxHoleEdges',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 
@@ -250,6 +250,14 @@ function remeshParams(lambda, opts) {
         params.resolutionFloor = opts.resolutionFloor;
     }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
+    if (opts.fillHoles !== undefined) params.fillHoles = Boolean(opts.fillHoles);
+    if (opts.maxHoleEdges !== undefined && opts.maxHoleEdges !== null) {
+        if (!Number.isSafeInteger(opts.maxHoleEdges) || opts.maxHoleEdges < 0) {
+            throw fail('InvalidMaxHoleEdges',
+                `maxHoleEdges must be an integer in [3, 1000], got ${opts.maxHoleEdges}`);
+        }
+        params.maxHoleEdges = opts.maxHoleEdges;
+    }
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {
         throw fail('InvalidOptions', 'onProgress must be a function');
     }

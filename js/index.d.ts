@@ -160,6 +160,10 @@ export interface MeshInfo {
     nonManifoldVertices: number;
     /** True when `remesh` accepts the mesh (no problems). */
     remeshable: boolean;
+    /** Holes: boundary loops (the same number as `boundaryLoops`). */
+    holes: number;
+    /** True when the mesh is open and `remesh` with `fillHoles: true` would take it: holes are its only problem, each a simple loop of at most 1000 edges (the patches are not computed by `inspect`). */
+    fillHolesWouldClose: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
 }
@@ -199,6 +203,10 @@ export interface RemeshOptions {
     sizeFloor?: number;
     /** Resolution floor of the pole criterion r(t)/h_q, as a fraction of the local edge length of the input: smaller triangles are not refined for it (G is piecewise flat; below its own facets the Voronoi poles see its creases, not the shape). Default 0.5; range [0, 10]. */
     resolutionFloor?: number;
+    /** Close every hole of an open mesh first (Liepa's minimum-weight patch, refined to the mesh's density and faired), then remesh the closed result. Default false: an open mesh is refused with `"BoundaryEdges"`. */
+    fillHoles?: boolean;
+    /** With `fillHoles`: refuse holes of more boundary edges than this (`"HoleTooLarge"`). Range [3, 1000]; default 1000. */
+    maxHoleEdges?: number;
     /** Called regularly during the run; return `false` to stop early (the result then has `converged: false`). An exception it throws stops the run and is rethrown by `remesh`. */
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
@@ -340,6 +348,26 @@ export interface Report {
         /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
         preserved: boolean;
     };
+    /** The holes closed before remeshing (with `fillHoles`; empty otherwise). */
+    holesFilled: HoleFilled[];
+}
+
+/** One hole closed by `fillHoles`. */
+export interface HoleFilled {
+    /** Boundary edges of the hole. */
+    boundaryEdges: number;
+    /** The centroid of its boundary vertices, `[x, y, z]`. */
+    position: [number, number, number];
+    /** Area of the patch. */
+    area: number;
+    /** Vertices added inside the hole. */
+    addedVertices: number;
+    /** Triangles of the patch. */
+    addedTriangles: number;
+    /** Largest angle (degrees) between the normals of two triangles across an edge of the patch, its boundary included. */
+    maxDihedralDeg: number;
+    /** Whether the fairing solve reached its tolerance within its work bound. */
+    fairingConverged: boolean;
 }
 
 /** The remeshed surface. */
@@ -386,7 +414,11 @@ export type InputErrorCode =
     | 'NonManifoldEdge'
     | 'NonManifoldVertex'
     | 'BoundaryEdges'
-    | 'NonOrientable';
+    | 'NonOrientable'
+    | 'HoleNotSimple'
+    | 'HoleTooLarge'
+    | 'HoleNoPatch'
+    | 'HoleEnclosesNothing';
 
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
@@ -402,6 +434,7 @@ export type ErrorCode =
     | 'InvalidMaxRadius'
     | 'InvalidSizeFloor'
     | 'InvalidResolutionFloor'
+    | 'InvalidMaxHoleEdges'
     | 'Panic'
     | 'Internal';
 

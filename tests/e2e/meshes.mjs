@@ -56,3 +56,24 @@ export function checkClosedTriangleObj(text) {
   }
   return { vertices: vertices.length, faces: triangles.length, euler: vertices.length - edges + triangles.length, problems };
 }
+
+/** The quad torus with the quads (i, j) of `missing` left out: open, genus 1, one hole each. */
+export function holedTorusObj(missing = [[0, 0], [12, 6]], m = 24, n = 12) {
+  const lines = quadTorusObj(m, n).trimEnd().split('\n');
+  const faceLine = (i, j) => 1 + m * n + i * n + j; // after the comment and the vertex lines
+  const drop = new Set(missing.map(([i, j]) => faceLine(i, j)));
+  return `${lines.filter((_, k) => !drop.has(k)).join('\n')}\n`;
+}
+
+/** A triangulated cube without two triangles that share only vertex 6: its boundary passes
+ * twice through that vertex, so the holes cannot be filled. */
+export function pinchedCubeObj() {
+  const v = [];
+  for (let k = 0; k < 8; k++) v.push(`v ${k & 1} ${(k >> 1) & 1} ${(k >> 2) & 1}`);
+  const quads = ['1 3 4 2', '1 2 6 5', '2 4 8 6', '4 3 7 8', '3 1 5 7', '5 6 8 7'];
+  const triangles = quads.flatMap((q) => {
+    const [a, b, c, d] = q.split(' ');
+    return [`${a} ${b} ${c}`, `${a} ${c} ${d}`];
+  }).filter((t) => t !== '1 2 6' && t !== '5 6 8');
+  return `${v.join('\n')}\n${triangles.map((f) => `f ${f}`).join('\n')}\n`;
+}

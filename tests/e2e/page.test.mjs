@@ -7,7 +7,7 @@ import { mkdir, readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import { ROOT, buildPage, launch, serve } from './harness.mjs';
-import { checkClosedTriangleObj, openCubeObj, quadTorusObj } from './meshes.mjs';
+import { checkClosedTriangleObj, pinchedCubeObj, quadTorusObj } from './meshes.mjs';
 
 // The default run (bunny, λ = 0.02) is the one long run; the UI steps use a coarse λ on a
 // 300-quad torus (about 2 s) and FINER (about 3 s).
@@ -201,13 +201,14 @@ describe('the page', () => {
     await page.setViewportSize({ width: 1280, height: 860 });
   });
 
-  test('an open mesh gives a clear error and the previous result stays', async () => {
+  // (An open mesh whose holes can be filled is offered a fill instead: tests/e2e/holes.test.mjs.)
+  test('an open mesh whose holes cannot be filled gives a clear error and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
-    const cube = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
+    const cube = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(pinchedCubeObj()) };
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(cube));
-    assert.match(text, /^error: .*open_cube\.obj.*(boundary|open)/i);
-    assert.match(await page.getByRole('alert').textContent(), /(boundary|open)/i);
+    assert.match(text, /^error: .*open_cube\.obj.*non-manifold vertex/i);
+    assert.match(await page.getByRole('alert').textContent(), /non-manifold vertex/i);
     assert.deepEqual((await stats()).rows, before.rows);
     assert.match(await page.locator('#input-caption').textContent(), /dropped_torus\.obj/);
     assert.ok(await drawn('output-view'));

@@ -17,7 +17,8 @@ const EXAMPLES = [
 const PHASES = ['manifold', 'topology', 'geometry'];
 // Error codes of the input itself: after such a failure the page goes back to the previous model.
 const INPUT_ERRORS = new Set(['Empty', 'NonFiniteCoordinate', 'IndexOutOfRange', 'TooFewVertices', 'ZeroAreaFace',
-  'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh']);
+  'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh',
+  'HoleNotSimple', 'HoleTooLarge', 'HoleNoPatch', 'HoleEnclosesNothing']);
 
 // A browser tab holds a few million vertices comfortably; beyond that the page says so instead
 // of stalling (`?maxInputVertices=N` lowers the limit, e.g. for tests).
@@ -32,6 +33,7 @@ const ui = {
   wireframe: $('wireframe'), angleColours: $('angle-colours'), legend: $('legend'),
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
+  holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
@@ -103,12 +105,36 @@ async function loadModel(name, bytes) {
   }
   state.previous = { input: state.input, output: state.output };
   showInput({ name, serial: ++state.serial, ...loaded });
-  if (loaded.canRemesh) {
+  showHolesPrompt(loaded.holes ?? 0);
+  if (loaded.canRemesh && loaded.holes > 0) {
+    // An open mesh: the remesher needs it closed; one click fills the holes and remeshes.
+    setRunning(false);
+    setStatus(`loaded; ${ui.holesText.textContent}`);
+  } else if (loaded.canRemesh) {
     await runRemesh();
   } else {
     setRunning(false);
     setStatus('loaded; this build of the package has no remesh function yet');
   }
+}
+
+/** "N holes — fill them and remesh?" for an open input (hidden for a closed one). */
+function showHolesPrompt(holes) {
+  ui.holesPrompt.hidden = holes === 0;
+  ui.fillHoles.hidden = false;
+  ui.holesText.textContent = holes === 1 ? '1 hole — fill it and remesh?' : `${holes} holes — fill them and remesh?`;
+}
+
+/** After a run that filled holes: what was filled, in the prompt's place. */
+function showHolesFilled(report) {
+  const filled = report?.holesFilled ?? [];
+  if (filled.length === 0) return;
+  const edges = filled.reduce((sum, h) => sum + h.boundaryEdges, 0);
+  const added = filled.reduce((sum, h) => sum + h.addedTriangles, 0);
+  ui.holesText.textContent = `filled ${filled.length} hole${filled.length === 1 ? '' : 's'} `
+    + `(${edges} boundary edges, ${added.toLocaleString('en')} patch triangles) before remeshing`;
+  ui.fillHoles.hidden = true;
+  ui.holesPrompt.hidden = false;
 }
 
 async function runRemesh() {
@@ -129,9 +155,11 @@ async function runRemesh() {
       + `${inserted.toLocaleString('en')} inserted · ${seconds} s`);
   };
   try {
-    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress);
+    const fillHoles = (input.holes ?? 0) > 0;
+    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, fillHoles);
     state.previous = null;
     showOutput({ ...result, lambda, inputName: input.name, inputSerial: input.serial });
+    showHolesFilled(result.report);
     setRunning(false);
     setStatus('done');
   } catch (error) {
@@ -151,6 +179,7 @@ async function runRemesh() {
 function restorePrevious() {
   const { input, output } = state.previous;
   state.previous = null;
+  showHolesPrompt(0);
   if (input) showInput(input);
   else viewer.clearMesh(0);
   showOutput(output);
@@ -211,6 +240,7 @@ function wireControls() {
     });
   }
   ui.remesh.addEventListener('click', runRemesh);
+  ui.fillHoles.addEventListener('click', runRemesh);
   ui.cancel.addEventListener('click', cancelRun);
   ui.download.addEventListener('click', download);
   ui.fit.addEventListener('click', () => viewer.fit());

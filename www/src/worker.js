@@ -1,8 +1,10 @@
 // The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
 // Protocol (every message carries the `job` id it answers):
 //   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate an OBJ
-//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
-//   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
+//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
+//          fillHoles }
+//   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes }   buffers transferred
+//        (holes > 0: the mesh is open and fillHoles would close it; no other problem)
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
 //        { type: 'result', job, vertices, faces, report, description, obj, seconds }
 //        { type: 'error', job, code, message }
@@ -50,11 +52,13 @@ function load({ job, bytes, maxInputVertices }) {
   // With the OBJ line of each face, the problems name lines of the file.
   const options = parsed.faceLines ? { faceLines: parsed.faceLines } : undefined;
   const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
-  const problem = validationProblem(info);
+  // An open mesh whose only problem is holes that fillHoles can close is loaded, not refused.
+  const holes = info?.fillHolesWouldClose === true ? info.holes : 0;
+  const problem = holes > 0 ? null : validationProblem(info);
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
   const description = { ...describeMesh(vertices, faces), ...topologyOf(info) };
   const canRemesh = typeof api.remesh === 'function';
-  post({ type: 'loaded', job, vertices, faces, description, canRemesh }, transfers(vertices, faces, description));
+  post({ type: 'loaded', job, vertices, faces, description, canRemesh, holes }, transfers(vertices, faces, description));
 }
 
 /** The package's own count of components, χ and genus (after welding), when it gave one. */
@@ -64,7 +68,7 @@ function topologyOf(info) {
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
-function run({ job, vertices, faces, lambda, maxVertices }) {
+function run({ job, vertices, faces, lambda, maxVertices, fillHoles }) {
   const started = performance.now();
   let lastProgress = 0;
   const onProgress = ({ phase, vertices: count, inserted }) => {
@@ -76,7 +80,8 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
     return true;
   };
   // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
-  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress, float64: true });
+  const options = { maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}) };
+  const out = api.remesh(vertices, faces, lambda, options);
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
   const outVertices = Float32Array.from(out.vertices);

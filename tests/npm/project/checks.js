@@ -407,6 +407,25 @@ function remeshChecks(api, check) {
         expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: -1 }), 'InvalidResolutionFloor');
         checkOutput(api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: 1 }), 'resolutionFloor');
     });
+    check('fillHoles: inspect counts the hole of an open cube; remesh closes it and reports it', () => {
+        const open = CUBE_QUADS.slice(1);
+        const info = api.inspect(CUBE_VERTICES, open);
+        assert(info.holes === 1 && info.fillHolesWouldClose === true, `holes ${info.holes} ${info.fillHolesWouldClose}`);
+        const closed = api.inspect(CUBE_VERTICES, CUBE_QUADS);
+        assert(closed.holes === 0 && closed.fillHolesWouldClose === false, 'closed cube: no holes');
+        const out = api.remesh(CUBE_VERTICES, open, 0.2, { fillHoles: true });
+        checkOutput(out, 'fillHoles');
+        assert(euler(out.vertices.length / 3, out.faces) === 2, 'Euler characteristic is not 2');
+        const holes = out.report.holesFilled;
+        assert(holes.length === 1 && holes[0].boundaryEdges === 4, `holesFilled ${JSON.stringify(holes)}`);
+        assert(Math.abs(holes[0].area - 1) < 1e-9 && holes[0].position.length === 3, 'patch area 1 at the top');
+        const plain = api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2);
+        assert(plain.report.holesFilled.length === 0, 'no holes filled without holes');
+        expectError(() => api.remesh(CUBE_VERTICES, open, 0.2), 'BoundaryEdges');
+        expectError(() => api.remesh(CUBE_VERTICES, open, 0.2, { fillHoles: true, maxHoleEdges: 3 }), 'HoleTooLarge');
+        expectError(() => api.remesh(CUBE_VERTICES, open, 0.2, { fillHoles: true, maxHoleEdges: 2 }), 'InvalidMaxHoleEdges');
+        expectError(() => api.remesh(CUBE_VERTICES, open, 0.2, { fillHoles: true, maxHoleEdges: 'x' }), 'InvalidMaxHoleEdges');
+    });
     for (const bad of BAD_INPUTS) {
         check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
     }
