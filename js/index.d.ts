@@ -228,6 +228,10 @@ export interface MeshInfo {
     nonManifoldVertices: number;
     /** True when `remesh` accepts the mesh (no problems). */
     remeshable: boolean;
+    /** Holes: boundary loops (the same number as `boundaryLoops`). */
+    holes: number;
+    /** True when the mesh is open and `remesh` with `fillHoles: true` would take it: holes are its only problem, each a simple loop of at most 1000 edges (the patches are not computed by `inspect`). */
+    fillHolesWouldClose: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
 }
@@ -269,6 +273,10 @@ export interface RemeshOptions {
     sizeFloor?: number;
     /** Resolution floor of the pole criterion r(t)/h_q, as a fraction of the local edge length of the input: smaller triangles are not refined for it (G is piecewise flat; below its own facets the Voronoi poles see its creases, not the shape). Default 0.5; range [0, 10]. */
     resolutionFloor?: number;
+    /** Close every hole of an open mesh first (Liepa's minimum-weight patch, refined to the mesh's density and faired), then remesh the closed result. Default false: an open mesh is refused with `"BoundaryEdges"`. */
+    fillHoles?: boolean;
+    /** With `fillHoles`: refuse holes of more boundary edges than this (`"HoleTooLarge"`). Range [3, 1000]; default 1000. */
+    maxHoleEdges?: number;
     /** Called regularly during the run; return `false` to stop early (the result then has `converged: false`). An exception it throws stops the run and is rethrown by `remesh`. */
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
@@ -437,6 +445,26 @@ export interface Report {
         /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset). When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
         preserved: boolean;
     };
+    /** The holes closed before remeshing (with `fillHoles`; empty otherwise). */
+    holesFilled: HoleFilled[];
+}
+
+/** One hole closed by `fillHoles`. */
+export interface HoleFilled {
+    /** Boundary edges of the hole. */
+    boundaryEdges: number;
+    /** The centroid of its boundary vertices, `[x, y, z]`. */
+    position: [number, number, number];
+    /** Area of the patch. */
+    area: number;
+    /** Vertices added inside the hole. */
+    addedVertices: number;
+    /** Triangles of the patch. */
+    addedTriangles: number;
+    /** Largest angle (degrees) between the normals of two triangles across an edge of the patch, its boundary included. */
+    maxDihedralDeg: number;
+    /** Whether the fairing solve reached its tolerance within its work bound. */
+    fairingConverged: boolean;
 }
 
 /** The remeshed surface. */
@@ -495,7 +523,11 @@ export type InputErrorCode =
     /** Two faces cross or touch away from their shared vertices and edges, or a polygon's triangulation folds onto itself; the message names the first pair (OBJ lines when known) and how many more. */
     | 'SelfIntersection'
     /** The self-intersection check stopped at its work budget (faces whose bounding boxes overlap too much). */
-    | 'TooManyOverlaps';
+    | 'TooManyOverlaps'
+    | 'HoleNotSimple'
+    | 'HoleTooLarge'
+    | 'HoleNoPatch'
+    | 'HoleEnclosesNothing';
 
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
@@ -513,6 +545,7 @@ export type ErrorCode =
     | 'InvalidSizeFloor'
     | 'InvalidResolutionFloor'
     | 'InvalidMaxSeconds'
+    | 'InvalidMaxHoleEdges'
     | 'Panic'
     | 'Internal';
 

@@ -3,6 +3,7 @@
 
 use crate::geom::frame::Frame;
 use crate::geom::DVec3;
+use crate::input::holes::{fill_holes, FillOptions};
 use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
 use crate::quality::quality;
@@ -62,7 +63,8 @@ impl From<refine::ParamError> for Error {
     }
 }
 
-/// Validates `mesh` (welding coincident vertices unless `params.weld` is false), remeshes it by
+/// Validates `mesh` (welding coincident vertices unless `params.weld` is false; closing its
+/// holes first when `params.fill_holes`, see [`crate::input::holes`]), remeshes it by
 /// Delaunay refinement and returns T with its report. See [`crate::refine`] for the guarantees
 /// and limitations.
 ///
@@ -93,20 +95,49 @@ pub fn remesh(
 ) -> Result<Remeshed, Error> {
     params.validate()?;
     let start = clock::now();
-    let frame = Frame::of(&mesh.positions);
-    let work_mesh = in_frame(mesh, &frame);
+    let (filled, frame, validated) = working_copy(mesh, params)?;
     let work_params = params_in_frame(params, &frame);
-    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
     let (welded, reoriented) = (validated.welded_vertices, validated.reoriented_components);
     let oracle = SurfaceOracle::new(validated.surface);
     let setup = clock::now() - start;
     let mut out = refine::remesh_surface(&oracle, &work_params, on_progress)?;
     out.report.welded_vertices = welded;
     out.report.reoriented_components = reoriented;
+    out.report.holes_filled = filled.map(|f| f.holes).unwrap_or_default();
     out.report.phase_seconds.setup = setup;
     out.report.phase_seconds.total += setup;
     deliver(&mut out, &frame, params);
     Ok(out)
+}
+
+/// The surface a run works on: `mesh` with its holes filled when `params.fill_holes` asks (in
+/// the user's coordinates, so the report's hole positions and areas are theirs), moved into the
+/// working frame and validated. `remesh` and `verify_remeshed` share it, so both see the same G.
+fn working_copy(
+    mesh: &PolygonMesh,
+    params: &Params,
+) -> Result<
+    (
+        Option<crate::input::holes::Filled>,
+        Frame,
+        crate::input::Validated,
+    ),
+    Error,
+> {
+    let filled = if params.fill_holes {
+        let opts = FillOptions {
+            weld: params.weld,
+            max_hole_edges: params.max_hole_edges,
+        };
+        fill_holes(mesh, &opts)?
+    } else {
+        None
+    };
+    let closed = filled.as_ref().map_or(mesh, |f| &f.mesh);
+    let frame = Frame::of(&closed.positions);
+    let work_mesh = in_frame(closed, &frame);
+    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
+    Ok((filled, frame, validated))
 }
 
 /// `mesh` in the working frame (a copy of its positions; the faces are shared by value).
@@ -180,10 +211,8 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
 /// the origin (the frame is then shifted, and the delivered positions were rounded): for such
 /// a model the exact comparisons can fail on a correct run.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
-    let frame = Frame::of(&mesh.positions);
-    let work_mesh = in_frame(mesh, &frame);
-    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })
-        .map_err(|e| format!("the input does not validate: {e}"))?;
+    let (_, frame, validated) =
+        working_copy(mesh, params).map_err(|e| format!("the input does not validate: {e}"))?;
     let oracle = SurfaceOracle::new(validated.surface);
     let delivered = quality(&out.positions, &out.triangles);
     let rq = &out.report.quality;

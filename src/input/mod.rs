@@ -17,6 +17,7 @@ pub mod write;
 
 mod check;
 pub mod crossing;
+pub mod holes;
 pub mod info;
 mod info_report;
 pub mod input_error;

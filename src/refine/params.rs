@@ -64,6 +64,12 @@ pub struct Params {
     /// the mesh so far (not converged, `stopReason: "time limit"`), like `max_vertices`. The
     /// clock is read every few dozen steps, so a run may go on a few milliseconds past it.
     pub max_seconds: Option<f64>,
+    /// Close every hole of an open input before validation (`input::holes`, Liepa 2003).
+    /// Default false: an open input is refused with `BoundaryEdges`.
+    pub fill_holes: bool,
+    /// With `fill_holes`: refuse holes of more boundary edges than this (`HoleTooLarge`).
+    /// Range `[3, 1000]`; default none (1000).
+    pub max_hole_edges: Option<usize>,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -95,6 +101,8 @@ impl Default for Params {
             size_floor: 1e-4,
             resolution_floor: 0.5,
             max_seconds: None,
+            fill_holes: false,
+            max_hole_edges: None,
         }
     }
 }
@@ -103,7 +111,8 @@ impl Default for Params {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
-    /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"` or `"InvalidMaxSeconds"`.
+    /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"` or
+    /// `"InvalidMaxHoleEdges"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -174,6 +183,14 @@ impl Params {
                     self.resolution_floor
                 ),
             );
+        }
+        if let Some(n) = self.max_hole_edges {
+            if !(3..=crate::input::holes::HOLE_EDGES_LIMIT).contains(&n) {
+                return err(
+                    "InvalidMaxHoleEdges",
+                    format!("maxHoleEdges must be between 3 and 1000, got {n}"),
+                );
+            }
         }
         Ok(())
     }
