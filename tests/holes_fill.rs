@@ -348,3 +348,26 @@ fn every_hole_error_has_its_code_and_place() {
     let e = remesh(&capped, &params, &mut |_| true).unwrap_err();
     assert_eq!(e.code(), "InvalidMaxHoleEdges");
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_hole_among_long_thin_triangles_is_faired_without_folding_and_reproducibly() {
+    // The polar cap of a UV sphere of 200 longitudes and 8 bands: a 200-edge hole at 22.5°
+    // from the pole, ringed by triangles 30 times longer than wide.
+    let mesh = without_near(&sphere(200, 8), &[DVec3::Z], 0.35);
+    let filled = fill_and_check(&mesh, 1, 0);
+    let h = &filled.holes[0];
+    assert_eq!(h.boundary_edges, 200);
+    assert!(h.fairing_converged);
+    assert!(h.max_dihedral_deg < 45.0, "{h:?}");
+    // The faired patch has about the area of the spherical cap it replaces (a flat disc: 0.45).
+    let cap = std::f64::consts::TAU * (1.0 - (std::f64::consts::PI / 8.0).cos());
+    assert!(
+        (h.area - cap).abs() < 0.02 * cap,
+        "area {} against the cap's {cap}",
+        h.area
+    );
+    // Nothing depends on hash order: a second fill gives the same mesh, bit for bit.
+    let again = fill_holes(&mesh, &opts()).unwrap().unwrap();
+    assert_eq!(again.mesh, filled.mesh);
+}

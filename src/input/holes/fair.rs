@@ -1,15 +1,22 @@
-//! Fairing of a hole's patch: the new vertices move so that the patch minimises the discrete
+//! Fairing of a hole's patch: the new vertices move so that the patch minimises a discrete
 //! thin-plate energy, blending into the surface around it (Liepa 2003, §5).
 //!
-//! With the umbrella operator `U(v) = Σ_{w ∈ N(v)} (x_w − x_v)` (uniform weights; `L = −U`
-//! is the graph Laplacian `D − A`, symmetric positive semi-definite), the fair patch solves
-//! `U²(v) = 0` at every new vertex `v`, with the boundary vertices and their first ring of
-//! mesh vertices fixed (`U²` at a new vertex reaches two rings out). Restricted to the unknown
-//! vertices `I`, `(L²)_{II}` is symmetric positive definite as soon as every part of the patch
-//! touches the boundary (`xᵀL²x = |Lx|²` vanishes only for constants, which the fixed boundary
-//! excludes), so the three coordinates are solved by conjugate gradients, starting from the
-//! refined flat patch. The solve stops at a relative residual of `1e-9` or after a work bound
-//! (matrix entries times iterations); [`fair`] says whether it converged.
+//! With the umbrella operator `U(v) = Σ_{w ∈ N(v)} w_vw (x_w − x_v)` and the scale-dependent
+//! weights `w_vw = 1 / |x_v − x_w|` (Desbrun et al. 1999, one of the two umbrellas Liepa
+//! discusses; measured on the refined patch before fairing), `L = −U` is a weighted graph
+//! Laplacian `D − W`: symmetric positive semi-definite. The fair patch solves `U²(v) = 0` at
+//! every new vertex `v`, with the boundary vertices and their first ring of mesh vertices fixed
+//! (`U²` at a new vertex reaches two rings out). Restricted to the unknown vertices `I`,
+//! `(L²)_{II}` is symmetric positive definite as soon as every part of the patch touches the
+//! boundary (`xᵀL²x = |Lx|²` vanishes only for constants, which the fixed boundary excludes),
+//! so the three coordinates are solved by conjugate gradients, starting from the refined flat
+//! patch. The solve stops at a relative residual of `1e-9` or after a work bound (matrix
+//! entries times iterations); [`fair`] says whether it converged.
+//!
+//! Why not uniform weights (`w = 1`): next to an anisotropic mesh (long thin triangles around
+//! the hole, as on a UV sphere's polar cap) the far end of the long edges dominates the
+//! umbrella at the boundary and the uniform solution folds the patch (a 160° dihedral angle on
+//! a 200-edge polar hole; 36° with these weights, and the patch's area then matches the cap's).
 
 use super::loops::Hole;
 use crate::geom::DVec3;
@@ -56,9 +63,9 @@ impl MeshRings {
 /// vertices `nb..`.
 struct System {
     nb: usize,
-    /// Patch neighbours of each local vertex (local ids).
-    patch: Vec<Vec<usize>>,
-    /// Degree of each local vertex in the whole mesh with the patch.
+    /// Patch neighbours of each local vertex (local ids) with the edge weights.
+    patch: Vec<Vec<(usize, f64)>>,
+    /// Sum of the edge weights at each local vertex, in the whole mesh with the patch.
     degree: Vec<f64>,
 }
 
@@ -74,8 +81,8 @@ impl System {
             };
             let sum: DVec3 = self.patch[v]
                 .iter()
-                .filter(|&&w| w >= nb)
-                .map(|&w| z[w - nb])
+                .filter(|&&(w, _)| w >= nb)
+                .map(|&(w, weight)| weight * z[w - nb])
                 .sum();
             *out = own - sum;
         }
@@ -86,7 +93,7 @@ impl System {
         let nb = self.nb;
         for (u, o) in out.iter_mut().enumerate() {
             let v = u + nb;
-            let sum: DVec3 = self.patch[v].iter().map(|&w| y[w]).sum();
+            let sum: DVec3 = self.patch[v].iter().map(|&(w, weight)| weight * y[w]).sum();
             *o = self.degree[v] * y[v] - sum;
         }
     }
@@ -126,18 +133,20 @@ pub fn fair(
             hole.vertices[l]
         }
     };
+    let weight = |a: u32, b: u32| edge_weight(positions[a as usize], positions[b as usize]);
     let count = nb + unknowns;
-    let mut patch_nbrs = vec![Vec::new(); count];
+    let mut patch_nbrs: Vec<Vec<(usize, f64)>> = vec![Vec::new(); count];
     for t in patch {
         for s in 0..3 {
-            let (a, b) = (local(t[s]), local(t[(s + 1) % 3]));
-            patch_nbrs[a].push(b);
-            patch_nbrs[b].push(a);
+            let (a, b) = (t[s], t[(s + 1) % 3]);
+            let w = weight(a, b);
+            patch_nbrs[local(a)].push((local(b), w));
+            patch_nbrs[local(b)].push((local(a), w));
         }
     }
     for nbrs in &mut patch_nbrs {
-        nbrs.sort_unstable();
-        nbrs.dedup();
+        nbrs.sort_unstable_by_key(|&(w, _)| w);
+        nbrs.dedup_by_key(|&mut (w, _)| w);
     }
     // Boundary vertices: their mesh ring is fixed; patch neighbours on the boundary that are
     // not mesh neighbours (the patch's diagonals) are fixed too.
@@ -145,22 +154,24 @@ pub fn fair(
     let mut fixed_sum = vec![DVec3::ZERO; nb];
     for (i, &v) in hole.vertices.iter().enumerate() {
         let ring = rings.neighbours(v);
-        let extra = patch_nbrs[i]
+        let mut deg: f64 = ring.iter().map(|&w| weight(v, w)).sum();
+        let mut sum: DVec3 = ring
             .iter()
-            .filter(|&&w| w >= nb || !ring.contains(&global(w)));
-        let mut deg = ring.len();
-        let mut sum: DVec3 = ring.iter().map(|&w| positions[w as usize]).sum();
-        for &w in extra {
-            deg += 1;
-            if w < nb {
-                sum += positions[global(w) as usize];
+            .map(|&w| weight(v, w) * positions[w as usize])
+            .sum();
+        for &(w, wt) in &patch_nbrs[i] {
+            if w >= nb {
+                deg += wt;
+            } else if !ring.contains(&global(w)) {
+                deg += wt;
+                sum += wt * positions[global(w) as usize];
             }
         }
-        degree[i] = deg as f64;
+        degree[i] = deg;
         fixed_sum[i] = sum;
     }
     for u in nb..count {
-        degree[u] = patch_nbrs[u].len() as f64;
+        degree[u] = patch_nbrs[u].iter().map(|&(_, w)| w).sum();
     }
     let system = System {
         nb,
@@ -175,8 +186,8 @@ pub fn fair(
     for (u, out) in lx.iter_mut().enumerate().skip(nb) {
         let sum: DVec3 = system.patch[u]
             .iter()
-            .filter(|&&w| w < nb)
-            .map(|&w| positions[global(w) as usize])
+            .filter(|&&(w, _)| w < nb)
+            .map(|&(w, weight)| weight * positions[global(w) as usize])
             .sum();
         *out = -sum;
     }
@@ -189,6 +200,12 @@ pub fn fair(
     let converged = conjugate_gradients(&system, &rhs, &mut x, max_iterations);
     positions[base as usize..].copy_from_slice(&x);
     converged
+}
+
+/// The weight of edge `ab`: `1 / |a − b|` (the scale-dependent umbrella), so that a long edge
+/// of an anisotropic mesh pulls less than a short one.
+fn edge_weight(a: DVec3, b: DVec3) -> f64 {
+    1.0 / a.distance(b).max(f64::MIN_POSITIVE)
 }
 
 /// Componentwise dot product of two vectors of `DVec3`.

@@ -19,8 +19,8 @@
 //!    surrounding mesh (Liepa §4: a triangle is split at its centroid when the centroid is
 //!    farther than `σ/√2` from each corner, σ the local edge length), with Delaunay edge
 //!    swaps after each round; then [`fair`]: the new vertices are moved so that the
-//!    bi-Laplacian (thin-plate energy, umbrella operator with uniform weights) vanishes on
-//!    them, with the boundary and its first ring of mesh vertices fixed, solved by conjugate
+//!    bi-Laplacian (thin-plate energy, scale-dependent umbrella operator) vanishes on them,
+//!    with the boundary and its first ring of mesh vertices fixed, solved by conjugate
 //!    gradients with a work bound.
 //!
 //! A component that the patches would close into a sheet enclosing no volume (a flat disc,

@@ -110,11 +110,15 @@ impl<'a> Patch<'a> {
                 break;
             }
             for _ in 0..MAX_RELAX_PASSES {
-                let edges: Vec<(u32, u32)> = self.edge.keys().copied().collect();
+                // In triangle order (not the hash map's), so that a run is reproducible.
                 let mut swapped = false;
-                for (a, b) in edges {
-                    if a < b {
-                        swapped |= self.relax(a, b);
+                for t in 0..self.triangles.len() {
+                    for s in 0..3 {
+                        let tri = self.triangles[t];
+                        let (a, b) = (tri[s], tri[(s + 1) % 3]);
+                        if a < b {
+                            swapped |= self.relax(a, b);
+                        }
                     }
                 }
                 if !swapped {
