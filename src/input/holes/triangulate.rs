@@ -97,6 +97,31 @@ fn outside_normal(corners: &[DVec3], outside: &[Option<DVec3>], i: usize) -> Opt
     unit_normal(corners[(i + 1) % n], corners[i], o).map(|(normal, _)| normal)
 }
 
+/// A solved sub-problem `(i, k)`: its best weight and the normal of its top triangle (for a
+/// polygon side `(i, i + 1)`, the normal of the mesh triangle outside it, when there is one).
+#[derive(Clone, Copy)]
+struct Cell {
+    weight: Weight,
+    normal: Option<DVec3>,
+    solved: bool,
+}
+
+impl Cell {
+    const NONE: Cell = Cell {
+        weight: Weight::ZERO,
+        normal: None,
+        solved: false,
+    };
+
+    fn side(normal: Option<DVec3>) -> Cell {
+        Cell {
+            weight: Weight::ZERO,
+            normal,
+            solved: true,
+        }
+    }
+}
+
 /// The best triangulation of the polygon `corners` (see the module docs). `outside[i]` is the
 /// third corner of the mesh triangle across edge `i → i+1` (`None`: no angle term there);
 /// `is_mesh_edge(i, k)` says whether the diagonal `c_i c_k` already is an edge of the mesh.
@@ -110,16 +135,18 @@ pub fn min_weight_triangulation(
     if n < 3 {
         return None;
     }
+    // Sub-problem (i, k) is kept twice, in row i (read along m as (i, m)) and in column k
+    // (read along m as (m, k)), so that the inner loop reads both contiguously.
     let at = |i: usize, k: usize| i * n + k;
-    let mut weight: Vec<Option<Weight>> = vec![None; n * n];
+    let mut row = vec![Cell::NONE; n * n];
+    let mut col = vec![Cell::NONE; n * n];
     let mut apex = vec![u32::MAX; n * n];
-    let mut top_normal = vec![DVec3::ZERO; n * n];
     for i in 0..n - 1 {
-        weight[at(i, i + 1)] = Some(Weight::ZERO);
+        let side = Cell::side(outside_normal(corners, outside, i));
+        row[at(i, i + 1)] = side;
+        col[at(i + 1, i)] = side;
     }
-    let boundary_normal: Vec<Option<DVec3>> = (0..n)
-        .map(|i| outside_normal(corners, outside, i))
-        .collect();
+    let closing = outside_normal(corners, outside, n - 1);
     for d in 2..n {
         for i in 0..n - d {
             let k = i + d;
@@ -127,48 +154,52 @@ pub fn min_weight_triangulation(
             if !whole && is_mesh_edge(i, k) {
                 continue;
             }
+            let (ci, ck) = (corners[i], corners[k]);
             let mut best: Option<(Weight, usize, DVec3)> = None;
             for m in i + 1..k {
-                let (Some(left), Some(right)) = (weight[at(i, m)], weight[at(m, k)]) else {
+                let (left, right) = (&row[at(i, m)], &col[at(k, m)]);
+                if !(left.solved && right.solved) {
                     continue;
-                };
-                let Some((normal, area)) = unit_normal(corners[i], corners[m], corners[k]) else {
+                }
+                let Some((normal, area)) = unit_normal(ci, corners[m], ck) else {
                     continue;
-                };
-                let neighbour = |a: usize, b: usize| {
-                    if b == a + 1 {
-                        boundary_normal[a]
-                    } else {
-                        Some(top_normal[at(a, b)])
-                    }
                 };
                 let mut here = 0.0f64;
-                for other in [neighbour(i, m), neighbour(m, k)] {
+                for other in [left.normal, right.normal] {
                     if let Some(o) = other {
                         here = here.max(bend(normal, o));
                     }
                 }
                 if whole {
-                    if let Some(o) = boundary_normal[n - 1] {
+                    if let Some(o) = closing {
                         here = here.max(bend(normal, o));
                     }
                 }
                 let total = Weight {
-                    bend: here.max(left.bend).max(right.bend),
-                    area: left.area + right.area + area,
+                    bend: here.max(left.weight.bend).max(right.weight.bend),
+                    area: left.weight.area + right.weight.area + area,
                 };
                 if best.map_or(true, |(b, _, _)| total.better(&b, objective)) {
                     best = Some((total, m, normal));
                 }
             }
-            if let Some((w, m, normal)) = best {
-                weight[at(i, k)] = Some(w);
+            if let Some((weight, m, normal)) = best {
+                let cell = Cell {
+                    weight,
+                    normal: Some(normal),
+                    solved: true,
+                };
+                row[at(i, k)] = cell;
+                col[at(k, i)] = cell;
                 apex[at(i, k)] = m as u32;
-                top_normal[at(i, k)] = normal;
             }
         }
     }
-    let total = weight[at(0, n - 1)]?;
+    let last = row[at(0, n - 1)];
+    if !last.solved {
+        return None;
+    }
+    let total = last.weight;
     let mut triangles = Vec::with_capacity(n - 2);
     let mut stack = vec![(0usize, n - 1)];
     while let Some((i, k)) = stack.pop() {
