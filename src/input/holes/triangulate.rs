@@ -165,10 +165,8 @@ pub fn min_weight_triangulation(
                     continue;
                 };
                 let mut here = 0.0f64;
-                for other in [left.normal, right.normal] {
-                    if let Some(o) = other {
-                        here = here.max(bend(normal, o));
-                    }
+                for o in [left.normal, right.normal].into_iter().flatten() {
+                    here = here.max(bend(normal, o));
                 }
                 if whole {
                     if let Some(o) = closing {
