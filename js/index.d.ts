@@ -72,6 +72,74 @@ export function parseObj(input: string | Uint8Array | ArrayBuffer): ParsedObj;
  */
 export function toObj(mesh: MeshInput): string;
 
+/** A mesh file format {@link parseMesh} reads. */
+export type InputFormat = 'obj' | 'stl' | 'ply' | 'off' | 'gltf' | 'glb';
+/** A format {@link writeMesh} writes. */
+export type OutputFormat = 'obj' | 'stl' | 'ply' | 'off';
+/** `['obj', 'stl', 'ply', 'off', 'gltf', 'glb']` */
+export const INPUT_FORMATS: readonly InputFormat[];
+/** `['obj', 'stl', 'ply', 'off']` */
+export const OUTPUT_FORMATS: readonly OutputFormat[];
+
+/** Options of {@link parseMesh}. */
+export interface ParseMeshOptions {
+    /** Read as this format, whatever the content and name (case-insensitive). */
+    format?: InputFormat;
+    /** The file name: its extension is used when the content does not tell the format, and
+     * error messages name it. */
+    name?: string;
+}
+
+/** A mesh read from a file of any format. */
+export interface ParsedMesh {
+    /** Flat `x, y, z` positions (glTF: with node transforms applied; STL: corners welded). */
+    vertices: Float64Array;
+    /** The faces, polygons kept. */
+    faces: { indices: Uint32Array; sizes: Uint32Array };
+    /** The 1-based line of each face, for text formats with one face per line (OBJ, OFF,
+     * ASCII PLY and STL); pass it to `inspect`. */
+    faceLines: Uint32Array | undefined;
+    /** The format read. */
+    format: InputFormat;
+    /** What was read and what skipped, e.g. `"360 corners welded exactly to 60 vertices"`. */
+    notes: string[];
+}
+
+/**
+ * Reads a mesh file: OBJ, STL (binary or ASCII), PLY (ASCII or binary), OFF (COFF, NOFF, ...),
+ * glTF 2.0 with embedded buffers, or GLB. The format is told by the content, then by the
+ * extension of `options.name`, unless `options.format` names it.
+ * @throws {RemeshError} a {@link ReadErrorCode} with the place (`line`, `byteOffset` or
+ *   `object`), `format` and `file`; `"InvalidInput"`, `"InvalidOptions"`.
+ */
+export function parseMesh(input: Uint8Array | ArrayBuffer | ArrayBufferView | string, options?: ParseMeshOptions): ParsedMesh;
+
+/**
+ * The file bytes of a mesh in any accepted shape: OBJ text, binary STL (float32 corners,
+ * polygons triangulated), binary PLY (exact doubles) or OFF text (exact).
+ * @throws {RemeshError} `"InvalidOptions"` for another format.
+ */
+export function writeMesh(mesh: MeshInput, format: OutputFormat): Uint8Array;
+
+/** The codes of file read errors ({@link parseMesh}). */
+export type ReadErrorCode =
+    | 'UnknownFormat'
+    | 'ObjSyntax'
+    | 'StlTruncated'
+    | 'StlSyntax'
+    | 'PlyHeader'
+    | 'PlyData'
+    | 'PlyTruncated'
+    | 'OffHeader'
+    | 'OffSyntax'
+    | 'OffCountMismatch'
+    | 'GltfJson'
+    | 'GltfInvalid'
+    | 'GltfExternalData'
+    | 'GltfUnsupported'
+    | 'GlbBadMagic'
+    | 'GlbTruncated';
+
 /** Options of {@link inspect}. */
 export interface InspectOptions {
     /** Merge exactly coincident vertices first (default true; texture seams repeat vertices). */
@@ -160,6 +228,10 @@ export interface MeshInfo {
     nonManifoldVertices: number;
     /** True when `remesh` accepts the mesh (no problems). */
     remeshable: boolean;
+    /** Holes: boundary loops (the same number as `boundaryLoops`). */
+    holes: number;
+    /** True when the mesh is open and `remesh` with `fillHoles: true` would take it: holes are its only problem, each a simple loop of at most 1000 edges (the patches are not computed by `inspect`). */
+    fillHolesWouldClose: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
 }
@@ -201,6 +273,10 @@ export interface RemeshOptions {
     sizeFloor?: number;
     /** Resolution floor of the pole criterion r(t)/h_q, as a fraction of the local edge length of the input: smaller triangles are not refined for it (G is piecewise flat; below its own facets the Voronoi poles see its creases, not the shape). Default 0.5; range [0, 10]. */
     resolutionFloor?: number;
+    /** Close every hole of an open mesh first (Liepa's minimum-weight patch, refined to the mesh's density and faired), then remesh the closed result. Default false: an open mesh is refused with `"BoundaryEdges"`. */
+    fillHoles?: boolean;
+    /** With `fillHoles`: refuse holes of more boundary edges than this (`"HoleTooLarge"`). Range [3, 1000]; default 1000. */
+    maxHoleEdges?: number;
     /** Called regularly during the run; return `false` to stop early (the result then has `converged: false`). An exception it throws stops the run and is rethrown by `remesh`. */
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
@@ -235,12 +311,24 @@ export interface Skipped {
     tooClose: number;
     /** The test had no point to insert. */
     noPoint: number;
-    /** Samples at which a test still fails at the end. */
+    /** Samples at which a test still fails at the end (distinct samples). */
     leftBad: number;
     /** Those samples per test, as `[testName, count]` pairs. */
     leftBadByTest: [string, number][];
     /** The position of one such sample, or null. */
     example: [number, number, number] | null;
+    /** Every sample where a test still fails, once per failing test (a sample failing two tests is listed twice). Complete even when a bound stopped the run: the samples still queued are tested before the report is written. */
+    leftBadSamples: LeftBadSample[];
+    /** Tests whose phase never started (the run stopped before it, or `phase` skipped it): nothing is known about them. */
+    testsNotRun: string[];
+}
+
+/** A sample where a test still fails at the end of the run. */
+export interface LeftBadSample {
+    /** "VEdge", "Disk", "FCycle", "VCell" or "GeomRecov". */
+    test: string;
+    /** Where the sample is (in the input's coordinates). */
+    position: [number, number, number];
 }
 
 /** Seconds spent per phase. */
@@ -271,8 +359,10 @@ export interface Quality {
     meanMinAngleDeg: number;
     /** Largest radius-edge ratio (circumradius / shortest edge). */
     maxRadiusEdge: number;
-    /** Largest `r(t) / h_q` (GeomRecov (ii)); 0 when not computed. */
+    /** Largest `r(t) / h_q` (GeomRecov (ii)) over the triangles and vertices the resolution floor does not exempt; 0 when not computed. For a model far from the origin it describes the output in the working frame, before its coordinates were rounded on delivery. */
     maxPoleRatio: number;
+    /** Triangles exempted from the pole criterion at one of their vertices by the resolution floor (`r(t) ≤ resolutionFloor ×` the local edge length of the input there). */
+    exemptedByResolutionFloor: number;
     /** Share of triangles whose smallest angle is below 30°. */
     below30Fraction: number;
     /** Two-sided Hausdorff distance estimate between input and output, relative to the input's bounding-box diagonal (samples at triangle centroids, edge midpoints and input vertices); `null` when the output is not a closed oriented manifold. */
@@ -299,6 +389,8 @@ export interface Topology {
     manifold: boolean;
     /** Every edge with two triangles is traversed in opposite directions by them. */
     oriented: boolean;
+    /** Euler characteristic and closedness of each component, sorted: two closed surfaces are homeomorphic exactly when these agree. */
+    perComponent: { euler: number; closed: boolean }[];
 }
 
 /** What a run did: counts, insertions per test, times, convergence, quality, topology. */
@@ -327,9 +419,20 @@ export interface Report {
     phaseSeconds: PhaseSeconds;
     /** The last phase that ran. */
     lastPhase: Phase;
-    /** True when every test of every phase that ran passes on the output. */
+    /**
+     * True when every test of every phase that ran passes at every sample. Then (checked by the
+     * crate's `verify` in the tests): every triangle's dual Voronoi edge meets the input exactly
+     * once; the output is a closed, consistently and outward oriented 2-manifold; after the
+     * topology phase its components have the input's Euler characteristics (it is homeomorphic
+     * to the input); after the geometry phase every triangle has radius-edge ratio at most
+     * 1 + 8λ (smallest angle at least 25.5° at λ = 0.02), circumradius at most `maxRadius`, and
+     * r(t) ≤ 12λ·h_q at each vertex except the `quality.exemptedByResolutionFloor` triangles.
+     * When false, `skipped.leftBadSamples` names every failing sample by test, or `stopReason`
+     * names the bound; `topology.preserved: false` always comes with a failing or unrun
+     * topology test.
+     */
     converged: boolean;
-    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "time limit", "cancelled", or "bad elements left (see skipped)". */
+    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "time limit", "cancelled", "bad elements left (see skipped)", or (a model far from the origin) that the output's coordinates, rounded at the input's position, break the radius-edge bound. */
     stopReason: string;
     /** Quality of the output triangles. */
     quality: Quality;
@@ -339,9 +442,29 @@ export interface Report {
         input: Topology;
         /** The output mesh. */
         output: Topology;
-        /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
+        /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset). When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
         preserved: boolean;
     };
+    /** The holes closed before remeshing (with `fillHoles`; empty otherwise). */
+    holesFilled: HoleFilled[];
+}
+
+/** One hole closed by `fillHoles`. */
+export interface HoleFilled {
+    /** Boundary edges of the hole. */
+    boundaryEdges: number;
+    /** The centroid of its boundary vertices, `[x, y, z]`. */
+    position: [number, number, number];
+    /** Area of the patch. */
+    area: number;
+    /** Vertices added inside the hole. */
+    addedVertices: number;
+    /** Triangles of the patch. */
+    addedTriangles: number;
+    /** Largest angle (degrees) between the normals of two triangles across an edge of the patch, its boundary included. */
+    maxDihedralDeg: number;
+    /** Whether the fairing solve reached its tolerance within its work bound. */
+    fairingConverged: boolean;
 }
 
 /** The remeshed surface. */
@@ -400,12 +523,17 @@ export type InputErrorCode =
     /** Two faces cross or touch away from their shared vertices and edges, or a polygon's triangulation folds onto itself; the message names the first pair (OBJ lines when known) and how many more. */
     | 'SelfIntersection'
     /** The self-intersection check stopped at its work budget (faces whose bounding boxes overlap too much). */
-    | 'TooManyOverlaps';
+    | 'TooManyOverlaps'
+    | 'HoleNotSimple'
+    | 'HoleTooLarge'
+    | 'HoleNoPatch'
+    | 'HoleEnclosesNothing';
 
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
     | InputErrorCode
-    | 'ObjSyntax'
+    | ReadErrorCode
+    | 'UnsupportedFormat'
     | 'InvalidInput'
     | 'InvalidVertices'
     | 'InvalidFaces'
@@ -417,6 +545,7 @@ export type ErrorCode =
     | 'InvalidSizeFloor'
     | 'InvalidResolutionFloor'
     | 'InvalidMaxSeconds'
+    | 'InvalidMaxHoleEdges'
     | 'Panic'
     | 'Internal';
 
@@ -424,6 +553,14 @@ export type ErrorCode =
 export interface RemeshError extends Error {
     /** Stable machine-readable code. */
     code: ErrorCode;
-    /** For `"ObjSyntax"`: the 1-based line of the file. */
+    /** For `"ObjSyntax"` and text read errors: the 1-based line of the file. */
     line?: number;
+    /** For binary read errors: the 0-based byte offset. */
+    byteOffset?: number;
+    /** For glTF read errors: the object, e.g. `"accessors[2]"` or `"buffers[0]"`. */
+    object?: string;
+    /** For read errors: the format the file was read as (absent for `"UnknownFormat"`). */
+    format?: InputFormat;
+    /** For read errors: the file name given (`options.name`), possibly empty. */
+    file?: string;
 }

@@ -273,6 +273,20 @@ fn check_crossings(cx: &Context, checked: &mut Checked) {
     });
 }
 
+/// The first problem of the buffer checks alone (layout, emptiness, finiteness, coordinate
+/// range), which depend on the coordinates as given: `api::remesh` runs them on the user's
+/// mesh before mapping it into its working frame.
+pub(crate) fn buffer_problem(mesh: &PolygonMesh) -> Option<InputError> {
+    let cx = Context {
+        mesh,
+        face_lines: None,
+        mode: Mode::FirstProblem,
+    };
+    let mut checked = Checked::default();
+    check_buffers(&cx, &mut checked);
+    checked.problems.into_iter().next()
+}
+
 /// Layout, emptiness, finiteness.
 fn check_buffers(cx: &Context, checked: &mut Checked) {
     let mesh = cx.mesh;

@@ -48,6 +48,14 @@ pub struct Validated {
     pub input_vertex: Vec<u32>,
 }
 
+/// The checks of `validate` that depend on the coordinates as given rather than on their
+/// shape — face buffer layout, emptiness, finiteness and `CoordinateRange` — in the same order:
+/// for callers that validate a moved or scaled copy (`api::remesh` in its working frame), so
+/// that they refuse what `validate` refuses.
+pub fn check_buffers(mesh: &PolygonMesh) -> Result<(), InputError> {
+    super::check::buffer_problem(mesh).map_or(Ok(()), Err)
+}
+
 /// Checks `mesh` and builds its [`Surface`], or returns the first problem found.
 /// `face_lines[f]` is the OBJ line of face `f`, used in messages when given.
 pub fn validate(

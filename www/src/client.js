@@ -32,16 +32,21 @@ export class RemeshClient {
     return this.current !== null;
   }
 
-  /** Parses and validates OBJ bytes; resolves to `{ vertices, faces, description, canRemesh }`. */
+  /** Parses and validates a mesh file; resolves to `{ vertices, faces, description, canRemesh }`. */
   load(name, bytes, maxInputVertices) {
     return this.send({ type: 'load', name, bytes, maxInputVertices }, [bytes]);
   }
 
   /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */
-  remesh(vertices, faces, lambda, maxVertices, onProgress) {
+  remesh(vertices, faces, lambda, maxVertices, onProgress, fillHoles = false) {
     // Copies, not transfers: the page keeps the input for the next run.
-    const message = { type: 'remesh', vertices, faces, lambda, maxVertices };
+    const message = { type: 'remesh', vertices, faces, lambda, maxVertices, fillHoles };
     return this.send(message, [], onProgress);
+  }
+
+  /** The bytes of a mesh as `format` ('obj', 'stl', 'ply', 'off'); resolves to `{ bytes, format }`. */
+  write(vertices, faces, format) {
+    return this.send({ type: 'write', vertices, faces, format }, []);
   }
 
   /** Stops the running job; its Promise rejects with code 'Cancelled'. */

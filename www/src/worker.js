@@ -1,10 +1,15 @@
 // The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
 // Protocol (every message carries the `job` id it answers):
-//   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate an OBJ
-//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
-//   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
+//   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate a mesh
+//                                            file (OBJ, STL, PLY, OFF, glTF, GLB; told by content/name)
+//        { type: 'write', job, vertices: Float64Array, faces, format }   file bytes (stl, ply, obj, off)
+//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
+//          fillHoles }
+//   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes }   buffers transferred
+//        (holes > 0: the mesh is open and fillHoles would close it; no other problem)
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
-//        { type: 'result', job, vertices, faces, report, description, obj, seconds }
+//        { type: 'result', job, vertices, faces, report, description, obj, vertices64, seconds }
+//        { type: 'written', job, bytes: Uint8Array, format }
 //        { type: 'error', job, code, message }
 // Like three-mesh-bvh's worker, it refuses a second job while one runs (code 'Busy'); the page
 // cancels a run by terminating the worker and starting a fresh one.
@@ -30,6 +35,7 @@ self.onmessage = async ({ data }) => {
     await ready;
     if (data.type === 'load') load(data);
     else if (data.type === 'remesh') run(data);
+    else if (data.type === 'write') write(data);
     else throw Object.assign(new Error(`unknown request ${data.type}`), { code: 'BadRequest' });
   } catch (error) {
     post({ type: 'error', job: data.job, code: error?.code ?? 'Error', message: messageOf(error) });
@@ -38,8 +44,11 @@ self.onmessage = async ({ data }) => {
   }
 };
 
-function load({ job, bytes, maxInputVertices }) {
-  const parsed = api.parseObj(new Uint8Array(bytes));
+function load({ job, name, bytes, maxInputVertices }) {
+  // parseMesh reads every format; a package without it still reads OBJ.
+  const parsed = typeof api.parseMesh === 'function'
+    ? api.parseMesh(new Uint8Array(bytes), { name })
+    : api.parseObj(new Uint8Array(bytes));
   const vertices = Float64Array.from(parsed.vertices);
   if (vertices.length / 3 > maxInputVertices) {
     const count = (vertices.length / 3).toLocaleString('en');
@@ -50,11 +59,13 @@ function load({ job, bytes, maxInputVertices }) {
   // With the OBJ line of each face, the problems name lines of the file.
   const options = parsed.faceLines ? { faceLines: parsed.faceLines } : undefined;
   const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
-  const problem = validationProblem(info);
+  // An open mesh whose only problem is holes that fillHoles can close is loaded, not refused.
+  const holes = info?.fillHolesWouldClose === true ? info.holes : 0;
+  const problem = holes > 0 ? null : validationProblem(info);
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
-  const description = { ...describeMesh(vertices, faces), ...topologyOf(info) };
+  const description = { ...describeMesh(vertices, faces), ...topologyOf(info), format: parsed.format ?? 'obj' };
   const canRemesh = typeof api.remesh === 'function';
-  post({ type: 'loaded', job, vertices, faces, description, canRemesh }, transfers(vertices, faces, description));
+  post({ type: 'loaded', job, vertices, faces, description, canRemesh, holes }, transfers(vertices, faces, description));
 }
 
 /** The package's own count of components, χ and genus (after welding), when it gave one. */
@@ -64,7 +75,7 @@ function topologyOf(info) {
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
-function run({ job, vertices, faces, lambda, maxVertices }) {
+function run({ job, vertices, faces, lambda, maxVertices, fillHoles }) {
   const started = performance.now();
   let lastProgress = 0;
   const onProgress = ({ phase, vertices: count, inserted }) => {
@@ -76,16 +87,27 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
     return true;
   };
   // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
-  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress, float64: true });
+  const options = { maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}) };
+  const out = api.remesh(vertices, faces, lambda, options);
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
   const outVertices = Float32Array.from(out.vertices);
   const description = describeMesh(outVertices, outFaces);
   const obj = api.toObj({ vertices: out.vertices, faces: out.faces });
+  // The float64 positions go back too, so that a download in another format loses nothing.
+  const vertices64 = Float64Array.from(out.vertices);
   post(
-    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, seconds },
-    transfers(outVertices, outFaces, description),
+    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, vertices64, seconds },
+    [...transfers(outVertices, outFaces, description), vertices64.buffer],
   );
+}
+
+function write({ job, vertices, faces, format }) {
+  if (typeof api.writeMesh !== 'function') {
+    throw Object.assign(new Error('this build of the package cannot write other formats'), { code: 'Unavailable' });
+  }
+  const bytes = api.writeMesh({ vertices, faces }, format);
+  post({ type: 'written', job, bytes, format }, [bytes.buffer]);
 }
 
 function transfers(vertices, faces, description) {
