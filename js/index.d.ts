@@ -259,7 +259,7 @@ export interface Progress {
 
 /** Options of {@link remesh}. */
 export interface RemeshOptions {
-    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8, at most 3,579,139 in wasm32 (its 4 GiB at about 1,200 bytes per sample). */
+    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8, at most 2,684,354 in wasm32 (its 4 GiB at about 1,600 bytes per sample). */
     maxVertices?: number;
     /** Time limit in seconds: refinement stops there and returns the mesh so far, `converged: false`, `stopReason: "time limit"`. Default none. */
     maxSeconds?: number | null;
@@ -485,8 +485,8 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
  *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
  *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"`, `"InvalidOptions"`;
- *   `"InvalidMaxVertices"` also when maxVertices exceeds what memory allows, about 1,200 bytes
- *   per sample: at most 3,579,139 in wasm32's 4 GiB), or input of the wrong
+ *   `"InvalidMaxVertices"` also when maxVertices exceeds what memory allows, about 1,600 bytes
+ *   per sample: at most 2,684,354 in wasm32's 4 GiB), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
  */
 export function remesh(

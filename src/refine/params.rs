@@ -73,15 +73,18 @@ pub struct Params {
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
-/// per vertex with their neighbours, circumcentre cache and dual table), queues and output,
-/// with a margin (peak resident size of dense runs on the test models, divided by samples).
-pub const BYTES_PER_SAMPLE: u64 = 1200;
+/// per vertex with their neighbours, circumcentre cache and dual table), queues and output.
+/// Measured as the growth of the peak resident size over a run divided by its samples, spot
+/// with `maxRadius` 0.01 and 0.005: natively 1,120 B (39,620 samples); in Node through the
+/// npm package 2,512 B at 39,620 samples and 1,346 B at 159,894 (the fixed part fades). 1,600
+/// leaves 20 % on the largest measured run for vectors caught doubling.
+pub const BYTES_PER_SAMPLE: u64 = 1600;
 
 /// The memory a wasm32 module can address.
 pub const WASM32_MEMORY: u64 = 4 << 30;
 
 /// The largest `max_vertices` accepted: 50,000,000 natively, and on wasm32 what fits in its
-/// 4 GiB at [`BYTES_PER_SAMPLE`] (3,579,139).
+/// 4 GiB at [`BYTES_PER_SAMPLE`] (2,684,354).
 pub fn max_vertices_limit() -> usize {
     if cfg!(target_arch = "wasm32") {
         (WASM32_MEMORY / BYTES_PER_SAMPLE) as usize

@@ -239,7 +239,7 @@ describe('the page', () => {
     const before = await stats();
     await page.getByTestId('max-vertices').fill('5000000');
     const status = await remeshAt(COARSE);
-    assert.match(status, /^error: .*maxVertices 5000000 would need about 6\.0 GB/);
+    assert.match(status, /^error: .*maxVertices 5000000 would need about 8\.0 GB/);
     assert.deepEqual((await stats()).rows, before.rows);
     await page.getByTestId('max-vertices').fill('200000');
   });
@@ -253,8 +253,8 @@ describe('the page', () => {
   test('a long run can be cancelled and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
-    // 3,000,000: just under what wasm32's 4 GiB holds (more is refused as InvalidMaxVertices).
-    await page.getByTestId('max-vertices').fill('3000000');
+    // 2,500,000: just under what wasm32's 4 GiB holds (more is refused as InvalidMaxVertices).
+    await page.getByTestId('max-vertices').fill('2500000');
     await setLambda('0.001');
     await page.getByTestId('remesh').click();
     await page.waitForFunction(() => /vertices/.test(document.querySelector('[data-testid=status]').textContent), null, {
