@@ -166,6 +166,13 @@ fn check_remesh(name: &str, mesh: &PolygonMesh) {
     let n = out.positions.len() as u32;
     assert!(out.positions.iter().all(|p| p.is_finite()), "{name}");
     assert!(out.triangles.iter().flatten().all(|&v| v < n), "{name}");
+    // The report tells the truth about the output, converged or not (`refine::verify`).
+    // At 1e15 from the origin (a coordinate grid of 1/8) the delivered positions are rounded,
+    // where `verify_remeshed`'s exact comparisons can fail on a correct run (see its docs).
+    if name != "far_from_origin_1e15.obj" {
+        delaunay_remesh::verify_remeshed(mesh, &small_params(), &out)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
