@@ -134,6 +134,11 @@ fn working_copy(
         None
     };
     let closed = filled.as_ref().map_or(mesh, |f| &f.mesh);
+    if closed.positions.iter().all(|p| p.is_finite()) {
+        if let Some(problem) = crate::input::coordinate_range(&closed.positions) {
+            return Err(problem.into());
+        }
+    }
     let frame = Frame::of(&closed.positions);
     let work_mesh = in_frame(closed, &frame);
     let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;

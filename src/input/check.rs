@@ -303,30 +303,36 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
 
 /// Coordinates beyond `COORDINATE_LIMIT`, or a model under `EXTENT_LIMIT` across.
 fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
-    let positions = &cx.mesh.positions;
+    if let Some(problem) = coordinate_range(&cx.mesh.positions) {
+        checked.problems.push(problem);
+    }
+}
+
+/// `CoordinateRange` for finite positions with a coordinate beyond `COORDINATE_LIMIT`, or a
+/// model under `EXTENT_LIMIT` across. `api::remesh` asks this of the user's coordinates before
+/// it moves the model into its working frame (where every model is about one unit across), so
+/// the limits are the user's.
+pub(crate) fn coordinate_range(positions: &[DVec3]) -> Option<InputError> {
     let magnitude = |p: &DVec3| p.abs().max_element();
     let mut huge = positions
         .iter()
         .enumerate()
         .filter(|(_, p)| magnitude(p) > COORDINATE_LIMIT);
     if let Some((first, p)) = huge.next() {
-        checked.problems.push(InputError::CoordinateRange {
+        return Some(InputError::CoordinateRange {
             vertex: first + 1,
             value: magnitude(p),
             too_small: false,
             count: 1 + huge.count(),
         });
-        return;
     }
     let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
-    if !positions.is_empty() && diagonal < EXTENT_LIMIT {
-        checked.problems.push(InputError::CoordinateRange {
-            vertex: 1,
-            value: diagonal,
-            too_small: true,
-            count: 1,
-        });
-    }
+    (!positions.is_empty() && diagonal < EXTENT_LIMIT).then_some(InputError::CoordinateRange {
+        vertex: 1,
+        value: diagonal,
+        too_small: true,
+        count: 1,
+    })
 }
 
 /// The first occurrence and the number of occurrences of one kind of face problem.

@@ -28,6 +28,7 @@ pub mod triangulate;
 pub mod validate;
 pub mod weld;
 
+pub(crate) use check::coordinate_range;
 pub use check::ZERO_AREA_RELATIVE;
 pub use format::{read_mesh, Format, ReadMesh};
 pub use info::{inspect, MeshInfo};
