@@ -2,8 +2,30 @@
 // every documented call and reject wrong ones (`@ts-expect-error` fails if no error).
 import init, {
     DEFAULT_LAMBDA, inspect, parseObj, remesh, toObj, version,
-    type MeshInfo, type Progress, type RemeshError, type Report,
+    parseMesh, writeMesh, OUTPUT_FORMATS,
+    type MeshInfo, type Progress, type RemeshError, type Report, type ParsedMesh, type InputFormat,
 } from 'delaunay-remesh';
+
+export function typesOfTheFormats(bytes: Uint8Array): number {
+    const mesh: ParsedMesh = parseMesh(bytes, { name: 'scan.ply' });
+    const format: InputFormat = parseMesh(bytes.buffer as ArrayBuffer, { format: 'glb' }).format;
+    const notes: string[] = mesh.notes;
+    const lines: number = mesh.faceLines?.length ?? 0;
+    const stl: Uint8Array = writeMesh(mesh, 'stl');
+    const all: number = OUTPUT_FORMATS.map((f) => writeMesh(mesh, f).length).reduce((a, b) => a + b, 0);
+    try {
+        parseMesh(bytes);
+    } catch (e) {
+        const error = e as RemeshError;
+        if (error.code === 'StlTruncated') return (error.byteOffset ?? 0) + (error.line ?? 0);
+        if (error.code === 'GltfExternalData') return (error.object ?? '').length + (error.file ?? '').length;
+    }
+    // @ts-expect-error glTF is not an output format
+    writeMesh(mesh, 'gltf');
+    // @ts-expect-error unknown input format
+    parseMesh(bytes, { format: '3ds' });
+    return format.length + notes.length + lines + stl.length + all;
+}
 
 export async function typesOfTheApi(text: string, bytes: Uint8Array): Promise<number> {
     await init();
