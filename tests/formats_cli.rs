@@ -78,6 +78,19 @@ fn format_option_overrides_detection() {
         "{}",
         stderr(&out)
     );
+    let out = remesh(&[
+        &data("torus.off"),
+        "--format",
+        "stl",
+        "-o",
+        "/dev/null/x.obj",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("torus.off: STL: byte "),
+        "{}",
+        stderr(&out)
+    );
     let out = remesh(&["info", "--format", "3ds", &data("torus.off")]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("--format must be obj, stl, ply, off, gltf or glb, not 3ds"));
