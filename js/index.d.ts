@@ -255,8 +255,10 @@ export interface Progress {
 
 /** Options of {@link remesh}. */
 export interface RemeshOptions {
-    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8. */
+    /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8, at most 3,579,139 in wasm32 (its 4 GiB at about 1,200 bytes per sample). */
     maxVertices?: number;
+    /** Time limit in seconds: refinement stops there and returns the mesh so far, `converged: false`, `stopReason: "time limit"`. Default none. */
+    maxSeconds?: number | null;
     /** Absolute cap on the circumradius of output triangles (a uniform size bound on top of the graded one). */
     maxRadius?: number | null;
     /** Stop after this phase (the paper's intermediate meshes). Default `"geometry"` (all). */
@@ -301,12 +303,24 @@ export interface Skipped {
     tooClose: number;
     /** The test had no point to insert. */
     noPoint: number;
-    /** Samples at which a test still fails at the end. */
+    /** Samples at which a test still fails at the end (distinct samples). */
     leftBad: number;
     /** Those samples per test, as `[testName, count]` pairs. */
     leftBadByTest: [string, number][];
     /** The position of one such sample, or null. */
     example: [number, number, number] | null;
+    /** Every sample where a test still fails, once per failing test (a sample failing two tests is listed twice). Complete even when a bound stopped the run: the samples still queued are tested before the report is written. */
+    leftBadSamples: LeftBadSample[];
+    /** Tests whose phase never started (the run stopped before it, or `phase` skipped it): nothing is known about them. */
+    testsNotRun: string[];
+}
+
+/** A sample where a test still fails at the end of the run. */
+export interface LeftBadSample {
+    /** "VEdge", "Disk", "FCycle", "VCell" or "GeomRecov". */
+    test: string;
+    /** Where the sample is (in the input's coordinates). */
+    position: [number, number, number];
 }
 
 /** Seconds spent per phase. */
@@ -337,8 +351,10 @@ export interface Quality {
     meanMinAngleDeg: number;
     /** Largest radius-edge ratio (circumradius / shortest edge). */
     maxRadiusEdge: number;
-    /** Largest `r(t) / h_q` (GeomRecov (ii)); 0 when not computed. */
+    /** Largest `r(t) / h_q` (GeomRecov (ii)) over the triangles and vertices the resolution floor does not exempt; 0 when not computed. For a model far from the origin it describes the output in the working frame, before its coordinates were rounded on delivery. */
     maxPoleRatio: number;
+    /** Triangles exempted from the pole criterion at one of their vertices by the resolution floor (`r(t) ≤ resolutionFloor ×` the local edge length of the input there). */
+    exemptedByResolutionFloor: number;
     /** Share of triangles whose smallest angle is below 30°. */
     below30Fraction: number;
     /** Two-sided Hausdorff distance estimate between input and output, relative to the input's bounding-box diagonal (samples at triangle centroids, edge midpoints and input vertices); `null` when the output is not a closed oriented manifold. */
@@ -365,6 +381,8 @@ export interface Topology {
     manifold: boolean;
     /** Every edge with two triangles is traversed in opposite directions by them. */
     oriented: boolean;
+    /** Euler characteristic and closedness of each component, sorted: two closed surfaces are homeomorphic exactly when these agree. */
+    perComponent: { euler: number; closed: boolean }[];
 }
 
 /** What a run did: counts, insertions per test, times, convergence, quality, topology. */
@@ -393,9 +411,20 @@ export interface Report {
     phaseSeconds: PhaseSeconds;
     /** The last phase that ran. */
     lastPhase: Phase;
-    /** True when every test of every phase that ran passes on the output. */
+    /**
+     * True when every test of every phase that ran passes at every sample. Then (checked by the
+     * crate's `verify` in the tests): every triangle's dual Voronoi edge meets the input exactly
+     * once; the output is a closed, consistently and outward oriented 2-manifold; after the
+     * topology phase its components have the input's Euler characteristics (it is homeomorphic
+     * to the input); after the geometry phase every triangle has radius-edge ratio at most
+     * 1 + 8λ (smallest angle at least 25.5° at λ = 0.02), circumradius at most `maxRadius`, and
+     * r(t) ≤ 12λ·h_q at each vertex except the `quality.exemptedByResolutionFloor` triangles.
+     * When false, `skipped.leftBadSamples` names every failing sample by test, or `stopReason`
+     * names the bound; `topology.preserved: false` always comes with a failing or unrun
+     * topology test.
+     */
     converged: boolean;
-    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "cancelled", or "bad elements left (see skipped)". */
+    /** Why the run ended: "converged", "stopped after <phase>", "max vertices reached", "time limit", "cancelled", "bad elements left (see skipped)", or (a model far from the origin) that the output's coordinates, rounded at the input's position, break the radius-edge bound. */
     stopReason: string;
     /** Quality of the output triangles. */
     quality: Quality;
@@ -405,7 +434,7 @@ export interface Report {
         input: Topology;
         /** The output mesh. */
         output: Topology;
-        /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
+        /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset). When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
         preserved: boolean;
     };
 }
@@ -427,7 +456,9 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  * local feature size. Running out of budget is not an error: `report.converged` says so.
  * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
  *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
- *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidOptions"`), or input of the wrong
+ *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"`, `"InvalidOptions"`;
+ *   `"InvalidMaxVertices"` also when maxVertices exceeds what memory allows, about 1,200 bytes
+ *   per sample: at most 3,579,139 in wasm32's 4 GiB), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
  */
 export function remesh(
@@ -454,7 +485,17 @@ export type InputErrorCode =
     | 'NonManifoldEdge'
     | 'NonManifoldVertex'
     | 'BoundaryEdges'
-    | 'NonOrientable';
+    | 'NonOrientable'
+    /** A coordinate beyond ±1e40, or a model under 1e-40 across. */
+    | 'CoordinateRange'
+    /** A closed component that bounds no volume: flat (the pillow `f 1 2 3` / `f 1 3 2`) or thinner than 1e-8 of the model's diagonal. */
+    | 'DegenerateComponent'
+    /** Welding coincident vertices collapsed every face. */
+    | 'AllFacesCollapsed'
+    /** Two faces cross or touch away from their shared vertices and edges, or a polygon's triangulation folds onto itself; the message names the first pair (OBJ lines when known) and how many more. */
+    | 'SelfIntersection'
+    /** The self-intersection check stopped at its work budget (faces whose bounding boxes overlap too much). */
+    | 'TooManyOverlaps';
 
 /** Every `code` an error of this package may carry. */
 export type ErrorCode =
@@ -471,6 +512,7 @@ export type ErrorCode =
     | 'InvalidMaxRadius'
     | 'InvalidSizeFloor'
     | 'InvalidResolutionFloor'
+    | 'InvalidMaxSeconds'
     | 'Panic'
     | 'Internal';
 

@@ -3,7 +3,10 @@
 //!
 //! Order: face buffer layout, empty mesh, non-finite coordinates, (welding), per face: index
 //! out of range, fewer than 3 distinct vertices, zero area; (triangulation), non-manifold
-//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation).
+//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation);
+//! flat components (all vertices in one plane, exact `orient3d`), self-intersections
+//! (`input::crossing`). Coordinate range (beyond ±1e40, or a model under 1e-40 across) is
+//! checked with finiteness.
 //! Faces with an index out of range or too few vertices are left out of everything after
 //! the face checks; zero-area faces stay in (they still link their neighbours).
 //!
@@ -20,13 +23,16 @@
 //! rounding-level slivers, far below anything a mesher or scanner produces on purpose (the
 //! skinniest marching-cubes triangles of the test meshes are many orders of magnitude above).
 
-use super::input_error::{FacePlace, InputError};
+use super::crossing::{find_crossings, Budget};
+use super::input_error::{FacePlace, InputError, COORDINATE_LIMIT, EXTENT_LIMIT};
 use super::orient::{orient, Orientation};
 use super::topology::Topology;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::validate::ValidateOptions;
 use super::weld::{no_weld, weld_exact};
 use super::PolygonMesh;
+use crate::geom::predicates::{orient2d, orient3d, Sign};
+use crate::geom::{Aabb, DVec3};
 use std::collections::BTreeMap;
 
 /// Relative threshold of the zero-area test (see the module docs).
@@ -116,7 +122,153 @@ pub(crate) fn check(
     }
     let orientation = orient(&mesh.positions, &checked.triangles, &checked.topology);
     apply_orientation(&cx, orientation, &mut checked);
+    if cx.stop(&checked) {
+        return checked;
+    }
+    if checked.problems.is_empty() {
+        // Only a closed, oriented surface bounds a volume to speak of.
+        check_flat_components(&cx, &mut checked);
+    }
+    if cx.stop(&checked) {
+        return checked;
+    }
+    check_crossings(&cx, &mut checked);
     checked
+}
+
+/// Components that bound no volume the remesher can see: all vertices in one plane (exact
+/// `orient3d`), like the pillow `f 1 2 3` / `f 1 3 2`, or within [`THIN_RELATIVE`] of the
+/// model's diagonal of a plane. A Delaunay tetrahedralization of samples on such a component
+/// is flat (the refiner refuses samples within `1e-9` of the diagonal of each other), so no
+/// Voronoi edge crosses it and refinement cannot start. The plane of the thinness test is that
+/// of a farthest-point triangle (a vertex, the vertex farthest from it, the vertex farthest
+/// from their line): an upper bound on the component's width, so only truly thin components
+/// are refused.
+fn check_flat_components(cx: &Context, checked: &mut Checked) {
+    let positions = &cx.mesh.positions;
+    let topo = &checked.topology;
+    let mut first = vec![u32::MAX; topo.component_count];
+    let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); topo.component_count];
+    let mut seen = vec![false; positions.len()];
+    for (t, tri) in checked.triangles.iter().enumerate() {
+        let c = topo.triangle_component[t] as usize;
+        if first[c] == u32::MAX {
+            first[c] = t as u32;
+        }
+        for &v in tri {
+            if !std::mem::replace(&mut seen[v as usize], true) {
+                vertices[c].push(v);
+            }
+        }
+    }
+    let diagonal = Aabb::from_points(
+        checked
+            .triangles
+            .iter()
+            .flatten()
+            .map(|&v| positions[v as usize]),
+    )
+    .diagonal();
+    let mut degenerate = (0..topo.component_count)
+        .filter(|&c| first[c] != u32::MAX)
+        .filter_map(|c| {
+            let pts: Vec<DVec3> = vertices[c].iter().map(|&v| positions[v as usize]).collect();
+            let width = component_width(&pts);
+            (width <= THIN_RELATIVE * diagonal).then_some((c, width))
+        });
+    if let Some((c, width)) = degenerate.next() {
+        let polygon = checked.triangle_polygon[first[c] as usize] as usize;
+        checked.problems.push(InputError::DegenerateComponent {
+            component: c + 1,
+            at: cx.place(polygon),
+            width,
+            count: 1 + degenerate.count(),
+        });
+    }
+}
+
+/// Components thinner than this fraction of the model's diagonal are refused (see
+/// `check_flat_components`): ten times the refiner's closeness tolerance.
+pub const THIN_RELATIVE: f64 = 1e-8;
+
+/// 0 when the points are exactly coplanar; otherwise the width of the slab around the plane
+/// of a farthest-point triangle that contains them all.
+fn component_width(pts: &[DVec3]) -> f64 {
+    let Some(&o) = pts.first() else {
+        return 0.0;
+    };
+    let far = |key: &dyn Fn(DVec3) -> f64| {
+        pts.iter()
+            .copied()
+            .max_by(|&a, &b| key(a).total_cmp(&key(b)))
+            .unwrap_or(o)
+    };
+    let a = far(&|p| (p - o).length_squared());
+    let b = far(&|p| (p - o).cross(a - o).length_squared());
+    let exact_plane = pts
+        .iter()
+        .find(|&&p| !collinear(o, a, p))
+        .map(|&c| (o, a, c));
+    let Some((p0, p1, p2)) = exact_plane else {
+        return 0.0;
+    };
+    if pts.iter().all(|&p| orient3d(p0, p1, p2, p) == Sign::Zero) {
+        return 0.0;
+    }
+    let Some(n) = (a - o).cross(b - o).try_normalize() else {
+        return f64::INFINITY;
+    };
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &p| {
+            let d = (p - o).dot(n);
+            (lo.min(d), hi.max(d))
+        });
+    hi - lo
+}
+
+/// Exactly collinear points: every coordinate projection of the three is degenerate.
+fn collinear(a: DVec3, b: DVec3, c: DVec3) -> bool {
+    let pr = |p: DVec3, k: usize| match k {
+        0 => [p.y, p.z],
+        1 => [p.z, p.x],
+        _ => [p.x, p.y],
+    };
+    (0..3).all(|k| orient2d(pr(a, k), pr(b, k), pr(c, k)) == Sign::Zero)
+}
+
+/// Faces that cross or touch each other, or a polygon whose triangles do (`input::crossing`).
+fn check_crossings(cx: &Context, checked: &mut Checked) {
+    let triangles = &checked.triangles;
+    let budget = Budget::for_triangles(triangles.len());
+    let found = find_crossings(&cx.mesh.positions, triangles, budget);
+    if found.pairs.is_empty() {
+        if found.stopped {
+            checked.problems.push(InputError::TooManyOverlaps {
+                pairs: found.examined,
+                triangles: triangles.len(),
+            });
+        }
+        return;
+    }
+    let polygon = |t: u32| checked.triangle_polygon[t as usize];
+    let mut faces: Vec<(u32, u32)> = found
+        .pairs
+        .iter()
+        .map(|&(t, u)| {
+            let (a, b) = (polygon(t), polygon(u));
+            (a.min(b), a.max(b))
+        })
+        .collect();
+    faces.sort_unstable();
+    faces.dedup();
+    let (a, b) = faces[0];
+    checked.problems.push(InputError::SelfIntersection {
+        at: cx.place(a as usize),
+        other: cx.place(b as usize),
+        count: faces.len(),
+        at_least: found.stopped,
+    });
 }
 
 /// Layout, emptiness, finiteness.
@@ -143,6 +295,36 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
         checked.problems.push(InputError::NonFiniteCoordinate {
             vertex: first + 1,
             count: 1 + bad.count(),
+        });
+        return;
+    }
+    check_coordinate_range(cx, checked);
+}
+
+/// Coordinates beyond `COORDINATE_LIMIT`, or a model under `EXTENT_LIMIT` across.
+fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
+    let positions = &cx.mesh.positions;
+    let magnitude = |p: &DVec3| p.abs().max_element();
+    let mut huge = positions
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| magnitude(p) > COORDINATE_LIMIT);
+    if let Some((first, p)) = huge.next() {
+        checked.problems.push(InputError::CoordinateRange {
+            vertex: first + 1,
+            value: magnitude(p),
+            too_small: false,
+            count: 1 + huge.count(),
+        });
+        return;
+    }
+    let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
+    if !positions.is_empty() && diagonal < EXTENT_LIMIT {
+        checked.problems.push(InputError::CoordinateRange {
+            vertex: 1,
+            value: diagonal,
+            too_small: true,
+            count: 1,
         });
     }
 }
@@ -221,6 +403,14 @@ fn check_faces(cx: &Context, representative: &[u32], checked: &mut Checked) {
             at,
             distinct,
             count,
+        });
+    }
+    if checked.triangles.is_empty()
+        && checked.collapsed > 0
+        && out_of_range.count + too_few.count == 0
+    {
+        checked.problems.push(InputError::AllFacesCollapsed {
+            faces: checked.collapsed,
         });
     }
     if let Some(f) = zero_area.first {

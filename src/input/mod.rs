@@ -16,6 +16,7 @@ mod text;
 pub mod write;
 
 mod check;
+pub mod crossing;
 pub mod info;
 mod info_report;
 pub mod input_error;

@@ -6,7 +6,7 @@ use super::geometry::{geometry, Criterion};
 use super::initial::initial_sample;
 use super::params::{Params, Phase};
 use super::queues::Test;
-use super::report::Report;
+use super::report::{LeftBadSample, Report};
 use super::state::{Outcome, Refiner, Refusal};
 use super::topology::{disk, fcycle, vcell, vedge};
 use super::{clock, Progress};
@@ -22,6 +22,8 @@ pub enum End {
     Budget,
     /// The progress callback asked to stop.
     Cancelled,
+    /// `Params::max_seconds` has passed.
+    TimeLimit,
 }
 
 /// Runs the algorithm on `oracle`'s surface; fills `report` (insertions, skips, phase times,
@@ -52,6 +54,7 @@ pub fn run<'a>(
             r.insertions.initial += 1;
         }
     }
+    let deadline = params.max_seconds.map(|t| clock::now() + t);
     let mut end = End::Done;
     let mut last = Phase::Manifold;
     let mut inserted = 0usize;
@@ -65,7 +68,11 @@ pub fn run<'a>(
         }
         last = phase;
         let start = clock::now();
-        end = phase_loop(&mut r, params, phase, active, on_progress, &mut inserted);
+        let bounds = Bounds {
+            on_progress: &mut *on_progress,
+            deadline,
+        };
+        end = phase_loop(&mut r, params, phase, active, bounds, &mut inserted);
         let secs = clock::now() - start;
         match phase {
             Phase::Manifold => report.phase_seconds.manifold = secs,
@@ -73,15 +80,23 @@ pub fn run<'a>(
             Phase::Geometry => report.phase_seconds.geometry = secs,
         }
         if end != End::Done {
+            evaluate_queued(&mut r, params, active);
             break;
         }
     }
     report.last_phase = last.name().into();
+    let run = match last {
+        Phase::Manifold => 2,
+        Phase::Topology => 4,
+        Phase::Geometry => 5,
+    };
+    r.skipped.tests_not_run = Test::ALL[run..].iter().map(|t| t.name().into()).collect();
     summarize_left_bad(&mut r);
     let skipped = r.skipped.left_bad;
     (report.converged, report.stop_reason) = match end {
         End::Budget => (false, "max vertices reached".into()),
         End::Cancelled => (false, "cancelled".into()),
+        End::TimeLimit => (false, "time limit".into()),
         End::Done if skipped > 0 => (false, "bad elements left (see skipped)".into()),
         End::Done if last < Phase::Geometry => (true, format!("stopped after {}", last.name())),
         End::Done => (true, "converged".into()),
@@ -89,21 +104,39 @@ pub fn run<'a>(
     r
 }
 
+/// What can end a phase loop early besides the vertex budget.
+struct Bounds<'a> {
+    on_progress: &'a mut dyn FnMut(&Progress) -> bool,
+    /// `clock::now()` at which `Params::max_seconds` runs out.
+    deadline: Option<f64>,
+}
+
 fn phase_loop(
     r: &mut Refiner,
     params: &Params,
     phase: Phase,
     active: usize,
-    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    bounds: Bounds,
     inserted: &mut usize,
 ) -> End {
+    let Bounds {
+        on_progress,
+        deadline,
+    } = bounds;
+    let past_deadline = || deadline.is_some_and(|d| clock::now() >= d);
     let mut facets = Vec::new();
     let mut link = Vec::new();
     let mut poles = PoleScratch::default();
     if !on_progress(&progress(r, phase, *inserted)) {
         return End::Cancelled;
     }
+    let mut steps = 0usize;
     while let Some((test, q)) = r.queues.pop(active) {
+        steps += 1;
+        if steps % 32 == 0 && past_deadline() {
+            r.queues.push_all(q);
+            return End::TimeLimit;
+        }
         let (outcome, criterion) = match test {
             Test::VEdge => (vedge(r, q, &mut facets), None),
             Test::Disk => (disk(r, q, &mut facets, &mut link), None),
@@ -179,20 +212,52 @@ fn count(r: &mut Refiner, test: Test, criterion: Option<Criterion>) {
 }
 
 fn note_skip(r: &mut Refiner, q: crate::delaunay::VertexId, test: Test) {
-    r.left_bad[q as usize] = Some(test);
+    r.left_bad[q as usize] |= 1 << test as u8;
+}
+
+/// After a bound stopped a phase: runs the tests still queued (without inserting), so that the
+/// report names every sample where a test fails, not only those met before the stop.
+fn evaluate_queued(r: &mut Refiner, params: &Params, active: usize) {
+    let mut facets = Vec::new();
+    let mut link = Vec::new();
+    let mut poles = PoleScratch::default();
+    while let Some((test, q)) = r.queues.pop(active) {
+        let outcome = match test {
+            Test::VEdge => vedge(r, q, &mut facets),
+            Test::Disk => disk(r, q, &mut facets, &mut link),
+            Test::FCycle => fcycle(r, q),
+            Test::VCell => vcell(r, q),
+            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles).0,
+        };
+        if outcome != Outcome::Pass {
+            note_skip(r, q, test);
+        }
+    }
 }
 
 fn summarize_left_bad(r: &mut Refiner) {
     let mut by: Vec<(String, usize)> = Vec::new();
-    for (v, t) in r.left_bad.iter().enumerate() {
-        let Some(t) = t else { continue };
-        r.skipped.left_bad += 1;
-        if r.skipped.example.is_none() {
-            r.skipped.example = Some(r.dt.position(v as u32).to_array());
+    for (v, &bits) in r.left_bad.iter().enumerate() {
+        if bits == 0 {
+            continue;
         }
-        match by.iter_mut().find(|(n, _)| n == t.name()) {
-            Some((_, k)) => *k += 1,
-            None => by.push((t.name().into(), 1)),
+        r.skipped.left_bad += 1;
+        let position = r.dt.position(v as u32).to_array();
+        if r.skipped.example.is_none() {
+            r.skipped.example = Some(position);
+        }
+        for t in Test::ALL {
+            if bits & (1 << t as u8) == 0 {
+                continue;
+            }
+            r.skipped.left_bad_samples.push(LeftBadSample {
+                test: t.name().into(),
+                position,
+            });
+            match by.iter_mut().find(|(n, _)| n == t.name()) {
+                Some((_, k)) => *k += 1,
+                None => by.push((t.name().into(), 1)),
+            }
         }
     }
     r.skipped.left_bad_by_test = by;

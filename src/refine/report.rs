@@ -7,6 +7,11 @@
 use crate::quality::{Quality, Topology};
 use serde::Serialize;
 
+/// The stop reason of a run that converged in the working frame but whose output, mapped back
+/// to the user's coordinates, breaks the radius-edge bound (see `api::remesh`).
+pub const ROUNDED_OUTPUT: &str = "the output's coordinates, rounded at the input's position, \
+     break the radius-edge bound: move the model nearer the origin";
+
 /// Insertions per test of the paper.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -46,6 +51,23 @@ pub struct Skipped {
     pub left_bad_by_test: Vec<(String, usize)>,
     /// Where: the position of one such sample.
     pub example: Option<[f64; 3]>,
+    /// Every sample where a test still fails at the end, once per failing test (so a sample
+    /// failing two tests is listed twice). When a bound stopped the run, the samples still
+    /// queued were tested before the report was written, so the list is complete.
+    pub left_bad_samples: Vec<LeftBadSample>,
+    /// The tests whose phase never started (the run stopped before it, or `stopAfter` skipped
+    /// it): nothing is known about them.
+    pub tests_not_run: Vec<String>,
+}
+
+/// A sample where a test still fails at the end.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct LeftBadSample {
+    /// The paper's name of the test ("VEdge", "Disk", "FCycle", "VCell", "GeomRecov").
+    pub test: String,
+    /// Position of the sample.
+    pub position: [f64; 3],
 }
 
 /// Seconds spent per phase.
@@ -74,8 +96,9 @@ pub struct TopologyReport {
     pub input: Topology,
     /// The output T.
     pub output: Topology,
-    /// Output is a closed, oriented 2-manifold with the input's components and Euler
-    /// characteristic.
+    /// Output is a closed, oriented 2-manifold whose components have the Euler characteristics
+    /// of the input's (`perComponent` of both agree as multisets). When false, the report names
+    /// a failing or unrun topology test (`skipped.leftBadSamples`, `skipped.testsNotRun`).
     pub preserved: bool,
 }
 
@@ -110,7 +133,7 @@ pub struct Report {
     /// True when every test of every phase that ran passes on the output.
     pub converged: bool,
     /// Why the run ended: "converged", "stopped after <phase>", "max vertices reached",
-    /// "cancelled", or "bad elements left (see skipped)".
+    /// "time limit", "cancelled", "bad elements left (see skipped)", or [`ROUNDED_OUTPUT`].
     pub stop_reason: String,
     /// Quality of the output triangles.
     pub quality: Quality,
