@@ -191,6 +191,19 @@ fn ply_errors() {
         Place::Byte(cut as u64 - 3),
         "inside face 3",
     );
+    // Binary: a negative index (int -1) in face 1, after its flags and count bytes.
+    let mut negative = whole.to_vec();
+    let at = data_start + 60 * 15 + 2;
+    negative[at..at + 4].copy_from_slice(&(-1i32).to_le_bytes());
+    let e = error_of(&negative, "g.ply");
+    let words = "face 1 has the vertex index -1";
+    check(
+        &e,
+        "PlyData",
+        Some(Format::Ply),
+        Place::Byte(at as u64),
+        words,
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
