@@ -229,6 +229,16 @@ fn off_errors() {
         Place::Line(7),
         "the file goes on",
     );
+    // A count beyond 32 bits is read as a count (also on wasm32), and the file is too short.
+    let e = error_of(b"OFF\n1000000000000000 1 0\n0 0 0\n", "huge.off");
+    let words = "1000000000000000 vertices, the file ends after 1";
+    check(
+        &e,
+        "OffCountMismatch",
+        Some(Format::Off),
+        Place::Line(3),
+        words,
+    );
     let e = error_of(b"OFF\nthree 1 0\n", "b.off");
     check(
         &e,

@@ -103,10 +103,10 @@ pub fn read_off(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
             "expected the counts: vertices faces [edges]".into(),
         ));
     }
-    let count = |word: &[u8], what: &str| -> Result<usize, ReadError> {
+    let count = |word: &[u8], what: &str| -> Result<u64, ReadError> {
         integer(word, what)
             .ok()
-            .and_then(|n| usize::try_from(n).ok())
+            .and_then(|n| u64::try_from(n).ok())
             .ok_or_else(|| {
                 err(
                     ReadErrorKind::OffHeader,
@@ -118,7 +118,7 @@ pub fn read_off(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
     let vertex_count = count(counts[0], "vertex count")?;
     let face_count = count(counts[1], "face count")?;
     let mut last_line = counts_line;
-    let mut positions = Vec::with_capacity(vertex_count.min(bytes.len() / 6));
+    let mut positions = Vec::with_capacity(vertex_count.min(bytes.len() as u64 / 6) as usize);
     for k in 0..vertex_count {
         let Some((line, raw)) = lines.next() else {
             return Err(err(
@@ -144,7 +144,7 @@ pub fn read_off(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
         positions.push(DVec3::from_array(c));
     }
     let mut face_indices = Vec::new();
-    let mut face_sizes = Vec::with_capacity(face_count.min(bytes.len() / 8));
+    let mut face_sizes = Vec::with_capacity(face_count.min(bytes.len() as u64 / 8) as usize);
     let mut face_lines = Vec::with_capacity(face_sizes.capacity());
     for k in 0..face_count {
         let Some((line, raw)) = lines.next() else {

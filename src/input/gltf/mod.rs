@@ -207,7 +207,12 @@ impl<'a> Json<'a> {
                 .as_u64()
                 .and_then(|v| usize::try_from(v).ok())
                 .map(Some)
-                .ok_or_else(|| invalid(place, format!("{name} is not a non-negative integer"))),
+                .ok_or_else(|| {
+                    invalid(
+                        place,
+                        format!("{name} is not a non-negative integer (or too large)"),
+                    )
+                }),
         }
     }
 

@@ -64,7 +64,8 @@ pub(super) struct Property {
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct Element {
     pub(super) name: String,
-    pub(super) count: usize,
+    /// Number of instances (`u64`: a count need not fit in memory when nothing is stored).
+    pub(super) count: u64,
     pub(super) properties: Vec<Property>,
     /// Header line of the `element` statement.
     pub(super) line: u32,
@@ -138,8 +139,13 @@ pub(super) fn parse_header(bytes: &[u8]) -> Result<Header, ReadError> {
                 let count = w
                     .next()
                     .and_then(|c| integer(c, "element count").ok())
-                    .and_then(|c| usize::try_from(c).ok())
-                    .ok_or_else(|| header_error(line, "element without a count".into()))?;
+                    .and_then(|c| u64::try_from(c).ok())
+                    .ok_or_else(|| {
+                        header_error(
+                            line,
+                            "element without a count (a non-negative integer)".into(),
+                        )
+                    })?;
                 elements.push(Element {
                     name: shown(name),
                     count,

@@ -127,7 +127,7 @@ fn read_vertices(
         }
     }
     mesh.positions
-        .reserve(element.count.min(source.remaining()));
+        .reserve(element.count.min(source.remaining() as u64) as usize);
     for v in 0..element.count {
         source.start_item();
         let mut c = [0.0; 3];
@@ -178,7 +178,7 @@ fn read_faces(
         }
     }
     mesh.face_sizes
-        .reserve(element.count.min(source.remaining()));
+        .reserve(element.count.min(source.remaining() as u64) as usize);
     for f in 0..element.count {
         let line = source.start_item();
         let what = || format!("face {}", f + 1);
