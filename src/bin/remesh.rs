@@ -5,6 +5,7 @@
 //! remesh info INPUT.obj [--json] [--no-weld] [--format F]
 //! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
+//!        [--fill-holes [--max-hole-edges N]]
 //! ```
 //!
 //! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
@@ -50,6 +51,7 @@ usage:
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
          [--phase manifold|topology|geometry] [--json] [--format F]
+         [--fill-holes [--max-hole-edges N]]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
       print this text
@@ -60,6 +62,9 @@ options:
   --max-seconds S  stop refinement after S seconds and write the mesh so far (exit 4)
   --format F  read INPUT as F: obj, stl, ply, off, gltf or glb (default: told by the
               content, then by the extension)
+  --fill-holes          close the holes of an open mesh first (Liepa's minimum-weight
+                        patch, refined and faired), then remesh the closed result
+  --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
 
 formats:
   input   .obj .stl (binary or ASCII) .ply (ASCII or binary) .off .gltf (embedded buffers) .glb
@@ -205,6 +210,8 @@ struct RemeshArgs {
     format: Option<Format>,
     /// The output format, from the extension of `output`.
     output_format: Format,
+    fill_holes: bool,
+    max_hole_edges: Option<usize>,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -219,6 +226,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         weld: true,
         format: None,
         output_format: Format::Obj,
+        fill_holes: false,
+        max_hole_edges: None,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -244,10 +253,18 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             "--json" => parsed.json = true,
             "--no-weld" => parsed.weld = false,
             "--format" => parsed.format = Some(input_format(&value("--format")?)?),
+            "--fill-holes" => parsed.fill_holes = true,
+            "--max-hole-edges" => {
+                parsed.max_hole_edges =
+                    Some(number(&value("--max-hole-edges")?, "--max-hole-edges")?)
+            }
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}")),
             path if parsed.input.is_empty() => parsed.input = path.to_string(),
             extra => return Err(format!("unexpected argument {extra}")),
         }
+    }
+    if parsed.max_hole_edges.is_some() && !parsed.fill_holes {
+        return Err("--max-hole-edges needs --fill-holes".into());
     }
     if parsed.input.is_empty() || parsed.output.is_empty() {
         return Err("remeshing needs INPUT.obj and -o OUTPUT.obj".into());
@@ -287,6 +304,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
             .unwrap_or(Phase::Geometry),
         weld: args.weld,
         max_seconds: args.max_seconds,
+        fill_holes: args.fill_holes,
+        max_hole_edges: args.max_hole_edges,
         ..defaults
     };
     let quiet = args.json;
@@ -345,6 +364,18 @@ fn print_report(input: &str, output: &str, r: &Report) {
         "  input   {} vertices, {} triangles, {} components, euler {}",
         r.input_vertices, r.input_triangles, t.input.components, t.input.euler
     );
+    for h in &r.holes_filled {
+        let [x, y, z] = h.position;
+        println!(
+            "  hole    {} edges at ({x:.4}, {y:.4}, {z:.4}) filled: area {:.4e}, {} triangles, {} vertices added, largest dihedral angle {:.1}°, fairing {}",
+            h.boundary_edges,
+            h.area,
+            h.added_triangles,
+            h.added_vertices,
+            h.max_dihedral_deg,
+            if h.fairing_converged { "converged" } else { "stopped at its work bound" }
+        );
+    }
     println!(
         "  output  {} vertices, {} triangles, {} components, euler {}, closed {}, manifold {}, topology preserved {}",
         r.output_vertices,

@@ -172,6 +172,8 @@ pub enum InputError {
         /// Number of triangles.
         triangles: usize,
     },
+    /// A hole that `fill_holes` cannot close (see `input::holes`).
+    Hole(crate::input::holes::HoleError),
 }
 
 /// Largest accepted absolute coordinate (see [`InputError::CoordinateRange`]).
@@ -198,6 +200,7 @@ impl InputError {
             InputError::SelfIntersection { .. } => "SelfIntersection",
             InputError::AllFacesCollapsed { .. } => "AllFacesCollapsed",
             InputError::TooManyOverlaps { .. } => "TooManyOverlaps",
+            InputError::Hole(e) => e.code(),
         }
     }
 }
@@ -286,7 +289,8 @@ impl fmt::Display for InputError {
             } => write!(
                 f,
                 "open surface: {edges} boundary edges in {loops} loops, for example the edge \
-                 between vertices {a} and {b} of {at}; the remesher needs a closed surface"
+                 between vertices {a} and {b} of {at}; the remesher needs a closed surface \
+                 (--fill-holes, fillHoles in JavaScript, closes holes)"
             ),
             InputError::NonOrientable {
                 component,
@@ -367,8 +371,15 @@ impl fmt::Display for InputError {
                  overlapping bounding boxes among {triangles} triangles (long thin faces lying \
                  across each other); split the long faces"
             ),
+            InputError::Hole(e) => e.fmt(f),
         }
     }
 }
 
 impl std::error::Error for InputError {}
+
+impl From<crate::input::holes::HoleError> for InputError {
+    fn from(e: crate::input::holes::HoleError) -> InputError {
+        InputError::Hole(e)
+    }
+}
