@@ -244,7 +244,7 @@ describe('the page', () => {
   test('a long run can be cancelled and the previous result stays', async () => {
     assert.equal(await remeshAt(COARSE), 'done');
     const before = await stats();
-    await page.getByTestId('max-vertices').fill('5000000');
+    await page.getByTestId('max-vertices').fill('3000000');
     await setLambda('0.001');
     await page.getByTestId('remesh').click();
     await page.waitForFunction(() => /vertices/.test(document.querySelector('[data-testid=status]').textContent), null, {
