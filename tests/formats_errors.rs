@@ -191,6 +191,19 @@ fn ply_errors() {
         Place::Byte(cut as u64 - 3),
         "inside face 3",
     );
+    // Binary: a negative index (int -1) in face 1, after its flags and count bytes.
+    let mut negative = whole.to_vec();
+    let at = data_start + 60 * 15 + 2;
+    negative[at..at + 4].copy_from_slice(&(-1i32).to_le_bytes());
+    let e = error_of(&negative, "g.ply");
+    let words = "face 1 has the vertex index -1";
+    check(
+        &e,
+        "PlyData",
+        Some(Format::Ply),
+        Place::Byte(at as u64),
+        words,
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -215,6 +228,16 @@ fn off_errors() {
         Some(Format::Off),
         Place::Line(7),
         "the file goes on",
+    );
+    // A count beyond 32 bits is read as a count (also on wasm32), and the file is too short.
+    let e = error_of(b"OFF\n1000000000000000 1 0\n0 0 0\n", "huge.off");
+    let words = "1000000000000000 vertices, the file ends after 1";
+    check(
+        &e,
+        "OffCountMismatch",
+        Some(Format::Off),
+        Place::Line(3),
+        words,
     );
     let e = error_of(b"OFF\nthree 1 0\n", "b.off");
     check(

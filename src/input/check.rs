@@ -273,20 +273,6 @@ fn check_crossings(cx: &Context, checked: &mut Checked) {
     });
 }
 
-/// The first problem of the buffer checks alone (layout, emptiness, finiteness, coordinate
-/// range), which depend on the coordinates as given: `api::remesh` runs them on the user's
-/// mesh before mapping it into its working frame.
-pub(crate) fn buffer_problem(mesh: &PolygonMesh) -> Option<InputError> {
-    let cx = Context {
-        mesh,
-        face_lines: None,
-        mode: Mode::FirstProblem,
-    };
-    let mut checked = Checked::default();
-    check_buffers(&cx, &mut checked);
-    checked.problems.into_iter().next()
-}
-
 /// Layout, emptiness, finiteness.
 fn check_buffers(cx: &Context, checked: &mut Checked) {
     let mesh = cx.mesh;
@@ -320,33 +306,41 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
 /// Coordinates beyond `COORDINATE_LIMIT`, a model under `EXTENT_LIMIT` across, nonzero
 /// coordinates under `TINY_RELATIVE` of the diagonal.
 fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
-    let positions = &cx.mesh.positions;
+    if let Some(problem) = coordinate_range(&cx.mesh.positions) {
+        checked.problems.push(problem);
+    }
+}
+
+/// `CoordinateRange` for finite positions with a coordinate beyond `COORDINATE_LIMIT`, a
+/// model under `EXTENT_LIMIT` across, or a nonzero coordinate under `TINY_RELATIVE` of the
+/// diagonal. `api::remesh` asks this of the user's coordinates before
+/// it moves the model into its working frame (where every model is about one unit across), so
+/// the limits are the user's.
+pub(crate) fn coordinate_range(positions: &[DVec3]) -> Option<InputError> {
     let magnitude = |p: &DVec3| p.abs().max_element();
     let mut huge = positions
         .iter()
         .enumerate()
         .filter(|(_, p)| magnitude(p) > COORDINATE_LIMIT);
     if let Some((first, p)) = huge.next() {
-        checked.problems.push(InputError::CoordinateRange {
+        return Some(InputError::CoordinateRange {
             vertex: first + 1,
             value: magnitude(p),
             kind: RangeKind::TooLarge,
             count: 1 + huge.count(),
         });
-        return;
     }
     if positions.is_empty() {
-        return;
+        return None;
     }
     let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
     if diagonal < EXTENT_LIMIT {
-        checked.problems.push(InputError::CoordinateRange {
+        return Some(InputError::CoordinateRange {
             vertex: 1,
             value: diagonal,
             kind: RangeKind::ModelTooSmall,
             count: 1,
         });
-        return;
     }
     let smallest = |p: &DVec3| {
         p.to_array()
@@ -359,14 +353,12 @@ fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
         .iter()
         .enumerate()
         .filter(|(_, p)| smallest(p) < TINY_RELATIVE * diagonal);
-    if let Some((first, p)) = tiny.next() {
-        checked.problems.push(InputError::CoordinateRange {
-            vertex: first + 1,
-            value: smallest(p),
-            kind: RangeKind::TooSmall,
-            count: 1 + tiny.count(),
-        });
-    }
+    tiny.next().map(|(first, p)| InputError::CoordinateRange {
+        vertex: first + 1,
+        value: smallest(p),
+        kind: RangeKind::TooSmall,
+        count: 1 + tiny.count(),
+    })
 }
 
 /// The first occurrence and the number of occurrences of one kind of face problem.
