@@ -20,6 +20,7 @@ macro_rules! corpus {
 
 const FILES: &[(&str, &[u8])] = corpus![
     "binary_garbage.bin",
+    "bowtie_quad_pyramid.obj",
     "collinear_face.obj",
     "comments_only.obj",
     "concave_quad_prism.obj",
@@ -39,6 +40,7 @@ const FILES: &[(&str, &[u8])] = corpus![
     "folded_double_cover.obj",
     "fuzz_1_477_needle_1e11.obj",
     "fuzz_1_98_pillow_collapsed_by_welding.obj",
+    "fuzz_2_24424_coordinate_1e-300.obj",
     "huge_index.obj",
     "index_out_of_range.obj",
     "inf_coordinate.obj",
@@ -164,6 +166,13 @@ fn check_remesh(name: &str, mesh: &PolygonMesh) {
     let n = out.positions.len() as u32;
     assert!(out.positions.iter().all(|p| p.is_finite()), "{name}");
     assert!(out.triangles.iter().flatten().all(|&v| v < n), "{name}");
+    // The report tells the truth about the output, converged or not (`refine::verify`).
+    // At 1e15 from the origin (a coordinate grid of 1/8) the delivered positions are rounded,
+    // where `verify_remeshed`'s exact comparisons can fail on a correct run (see its docs).
+    if name != "far_from_origin_1e15.obj" {
+        delaunay_remesh::verify_remeshed(mesh, &small_params(), &out)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -271,4 +280,85 @@ fn a_million_face_torus_is_checked_and_a_crossing_in_it_found() {
     };
     assert!(touches(at.face) || touches(other.face), "{at} / {other}");
     assert!(at.line.is_some());
+}
+
+/// A cylinder with 20,000-gon caps: ear clipping at every other corner keeps the caps'
+/// triangles local, so the self-intersection check stays near linear and the input is
+/// accepted (a fan of 19,998 slivers from one corner made it give up as `TooManyOverlaps`).
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn a_cylinder_with_20000_gon_caps_is_accepted() {
+    let n = 20_000u32;
+    let mut positions = Vec::new();
+    for z in [0.0, 1.0] {
+        for i in 0..n {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            positions.push(delaunay_remesh::geom::DVec3::new(a.cos(), a.sin(), z));
+        }
+    }
+    let mut face_indices: Vec<u32> = (0..n).rev().collect();
+    face_indices.extend(n..2 * n);
+    let mut face_sizes = vec![n, n];
+    for i in 0..n {
+        let j = (i + 1) % n;
+        face_indices.extend([i, j, n + j, n + i]);
+        face_sizes.push(4);
+    }
+    let mesh = PolygonMesh {
+        positions,
+        face_indices,
+        face_sizes,
+    };
+    let v = validate(&mesh, None, &ValidateOptions::default()).unwrap();
+    assert_eq!(v.surface.triangles.len(), 4 * n as usize - 4);
+}
+
+/// Validation refuses the pillow, but the refiner must survive it too: given the flat surface
+/// directly, its samples never span three dimensions, no vertex has a tetrahedron, and the run
+/// ends not converged (it used to index its stamps by `NO_TET` and ask for 25 GB).
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn the_refiner_survives_a_flat_surface_given_directly() {
+    use delaunay_remesh::geom::DVec3;
+    use delaunay_remesh::surface::{Surface, SurfaceOracle};
+    let positions = vec![DVec3::ZERO, DVec3::X, DVec3::Y];
+    let surface =
+        Surface::from_oriented_triangles(positions, vec![[0, 1, 2], [0, 2, 1]], vec![0, 1], 2);
+    let oracle = SurfaceOracle::new(surface);
+    let out =
+        delaunay_remesh::refine::remesh_surface(&oracle, &small_params(), &mut |_| true).unwrap();
+    assert!(!out.report.converged || out.triangles.is_empty());
+    assert!(out.report.samples <= 400);
+}
+
+/// The messages of the crossing checks name the faces and their lines.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn crossing_messages_name_faces_and_lines() {
+    let message = |bytes: &[u8]| {
+        let obj = parse_obj_bytes(bytes).unwrap();
+        let opts = ValidateOptions::default();
+        validate(&obj.mesh, Some(&obj.face_lines), &opts)
+            .unwrap_err()
+            .to_string()
+    };
+    let bowtie = message(include_bytes!("data/bad/bowtie_quad_pyramid.obj"));
+    assert!(
+        bowtie.starts_with("face 1 (line 7) folds onto itself"),
+        "{bowtie}"
+    );
+    let crossing = message(include_bytes!("data/bad/crossing_tetrahedra.obj"));
+    // Only the slanted face 4 of the first tetrahedron meets the second one, whose three faces
+    // through its corner inside the first cross it.
+    assert!(
+        crossing.ends_with(
+            "intersects itself: face 4 (line 8) meets face 5 (line 13) (and 2 more pairs of faces)"
+        ),
+        "{crossing}"
+    );
+    let pillow = message(include_bytes!("data/bad/pillow.obj"));
+    assert!(
+        pillow.starts_with("component 1 (with face 1 (line 4)) is flat"),
+        "{pillow}"
+    );
 }

@@ -321,7 +321,18 @@ fn run_remesh(args: &[String]) -> ExitCode {
         Ok(out) => out,
         Err(e @ Error::InvalidParameter { .. }) => return usage_error(&e.to_string()),
         Err(Error::Input(e)) => {
-            // Name the OBJ line of the face when the error is about one.
+            // Name the OBJ line of the face when the error is about one: `remesh` validated
+            // without the lines, so validate again with them (only on this error path, and
+            // not after hole filling, which validated a patched copy).
+            let opts = ValidateOptions { weld: args.weld };
+            let e = match (&obj.face_lines, args.fill_holes) {
+                (Some(lines), false) => {
+                    delaunay_remesh::input::validate(&obj.mesh, Some(lines), &opts)
+                        .err()
+                        .unwrap_or(e)
+                }
+                _ => e,
+            };
             eprintln!("remesh: {}: {e}", args.input);
             return ExitCode::from(1);
         }

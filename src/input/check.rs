@@ -24,7 +24,9 @@
 //! skinniest marching-cubes triangles of the test meshes are many orders of magnitude above).
 
 use super::crossing::{find_crossings, Budget};
-use super::input_error::{FacePlace, InputError, COORDINATE_LIMIT, EXTENT_LIMIT};
+use super::input_error::{
+    FacePlace, InputError, RangeKind, COORDINATE_LIMIT, EXTENT_LIMIT, TINY_RELATIVE,
+};
 use super::orient::{orient, Orientation};
 use super::topology::Topology;
 use super::triangulate::{newell_normal, triangulate_polygon};
@@ -301,15 +303,17 @@ fn check_buffers(cx: &Context, checked: &mut Checked) {
     check_coordinate_range(cx, checked);
 }
 
-/// Coordinates beyond `COORDINATE_LIMIT`, or a model under `EXTENT_LIMIT` across.
+/// Coordinates beyond `COORDINATE_LIMIT`, a model under `EXTENT_LIMIT` across, nonzero
+/// coordinates under `TINY_RELATIVE` of the diagonal.
 fn check_coordinate_range(cx: &Context, checked: &mut Checked) {
     if let Some(problem) = coordinate_range(&cx.mesh.positions) {
         checked.problems.push(problem);
     }
 }
 
-/// `CoordinateRange` for finite positions with a coordinate beyond `COORDINATE_LIMIT`, or a
-/// model under `EXTENT_LIMIT` across. `api::remesh` asks this of the user's coordinates before
+/// `CoordinateRange` for finite positions with a coordinate beyond `COORDINATE_LIMIT`, a
+/// model under `EXTENT_LIMIT` across, or a nonzero coordinate under `TINY_RELATIVE` of the
+/// diagonal. `api::remesh` asks this of the user's coordinates before
 /// it moves the model into its working frame (where every model is about one unit across), so
 /// the limits are the user's.
 pub(crate) fn coordinate_range(positions: &[DVec3]) -> Option<InputError> {
@@ -322,16 +326,38 @@ pub(crate) fn coordinate_range(positions: &[DVec3]) -> Option<InputError> {
         return Some(InputError::CoordinateRange {
             vertex: first + 1,
             value: magnitude(p),
-            too_small: false,
+            kind: RangeKind::TooLarge,
             count: 1 + huge.count(),
         });
     }
+    if positions.is_empty() {
+        return None;
+    }
     let diagonal = Aabb::from_points(positions.iter().copied()).diagonal();
-    (!positions.is_empty() && diagonal < EXTENT_LIMIT).then_some(InputError::CoordinateRange {
-        vertex: 1,
-        value: diagonal,
-        too_small: true,
-        count: 1,
+    if diagonal < EXTENT_LIMIT {
+        return Some(InputError::CoordinateRange {
+            vertex: 1,
+            value: diagonal,
+            kind: RangeKind::ModelTooSmall,
+            count: 1,
+        });
+    }
+    let smallest = |p: &DVec3| {
+        p.to_array()
+            .into_iter()
+            .map(f64::abs)
+            .filter(|&x| x > 0.0)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut tiny = positions
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| smallest(p) < TINY_RELATIVE * diagonal);
+    tiny.next().map(|(first, p)| InputError::CoordinateRange {
+        vertex: first + 1,
+        value: smallest(p),
+        kind: RangeKind::TooSmall,
+        count: 1 + tiny.count(),
     })
 }
 

@@ -108,10 +108,13 @@ pub fn fill_holes(mesh: &PolygonMesh, opts: &FillOptions) -> Result<Option<Fille
         .min(HOLE_EDGES_LIMIT);
     // A non-simple loop also shows as a non-manifold vertex: name it as the hole problem.
     let holes = loops::boundary_loops(&mesh.positions, &checked.triangles, &checked.topology)?;
+    // Crossings of the open mesh are left to the validation of the closed one, which finds
+    // them again (with those of the patches), so that the holes' own problems come first.
+    let after_filling = ["BoundaryEdges", "SelfIntersection", "TooManyOverlaps"];
     if let Some(other) = checked
         .problems
         .into_iter()
-        .find(|p| p.code() != "BoundaryEdges")
+        .find(|p| !after_filling.contains(&p.code()))
     {
         return Err(other);
     }
