@@ -27,7 +27,8 @@ fn run(mesh: &PolygonMesh, params: &Params) -> Remeshed {
 fn a_power_of_two_scale_gives_the_same_output_bit_for_bit() {
     let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
     let params = Params {
-        lambda: 0.05,
+        lambda: 0.1,
+        max_radius: Some(1.0),
         ..Params::default()
     };
     let base = run(&mesh, &params);
@@ -45,8 +46,9 @@ fn a_power_of_two_scale_gives_the_same_output_bit_for_bit() {
     }
 }
 
-#[cfg_attr(not(target_arch = "wasm32"), test)]
-#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+/// Native only: four runs at the paper's λ take several seconds.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
 fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
     let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
     let params = Params::default();
