@@ -10,8 +10,10 @@
 //! w = (x - c) · 2^k
 //! ```
 //!
-//! - `c` is non-zero only along an axis where the box `[lo, hi]` is far from the origin:
-//!   `0 < lo` and `hi ≤ 3 lo` (or the mirror image). Then `c`, the rounded midpoint, lies in
+//! - `c` is non-zero only along an axis where the box `[lo, hi]` is far from the origin: `lo`
+//!   at least [`FAR`] diagonals from it, hence `hi ≤ 3 lo` (or the mirror image). Nearer, the
+//!   grid is fine enough (every tolerance of the crate stays many ulps wide), and leaving the
+//!   axis alone keeps the way back exact. Then `c`, the rounded midpoint, lies in
 //!   `[hi / 2, 2 lo]`, so `x - c` is exact for every `x` of the box (Sterbenz's lemma: `y / 2 ≤ x ≤
 //!   2 y` implies `x - y` is representable).
 //! - `2^k` is the power of two that brings the box's diagonal into `[1, 2)`; multiplying by it
@@ -24,6 +26,9 @@
 //! output as delivered).
 
 use super::{Aabb, DVec3};
+
+/// An axis is centred when the box lies beyond this many diagonals from the origin along it.
+pub const FAR: f64 = 64.0;
 
 /// An exact map between the user's coordinates and the working frame (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,8 +60,12 @@ impl Frame {
         if bbox.is_empty() {
             return Frame::IDENTITY;
         }
+        let diag = (bbox.max - bbox.min).length();
+        // Far: beyond 64 diagonals, where the coordinate grid is coarser than 2^-46 of the
+        // model. Then `hi ≤ 3 lo` (Sterbenz) holds too; nearer, nothing is moved, so the
+        // output comes back without rounding.
         let axis = |lo: f64, hi: f64| {
-            let far = (lo > 0.0 && hi <= 3.0 * lo) || (hi < 0.0 && lo >= 3.0 * hi);
+            let far = (lo >= FAR * diag && hi <= 3.0 * lo) || (hi <= -FAR * diag && lo >= 3.0 * hi);
             if far {
                 lo * 0.5 + hi * 0.5
             } else {
@@ -68,7 +77,6 @@ impl Frame {
             axis(bbox.min.y, bbox.max.y),
             axis(bbox.min.z, bbox.max.z),
         );
-        let diag = (bbox.max - bbox.min).length();
         if !diag.is_finite() || diag == 0.0 {
             return Frame { center, scale: 1.0 };
         }
