@@ -7,7 +7,8 @@
 //! rotated cube is sampled densely on its faces (the rotation rounds the samples off the faces'
 //! planes) and every facet of the tetrahedralization whose three corners lie on one face is
 //! checked against that brute-force answer: restricted with exactly one transversal crossing,
-//! or not restricted at all.
+//! or not restricted at all. On a grid (cocircular quadruples, where the brute force has ties)
+//! no dual may reach the far side of the cube.
 
 use delaunay_remesh::delaunay::Delaunay;
 use delaunay_remesh::geom::DVec3;
@@ -53,7 +54,7 @@ fn rotated_cube(offset: DVec3) -> (Vec<DVec3>, [[usize; 4]; 6]) {
     (corners, faces)
 }
 
-fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
+fn check_face_duals(offset: DVec3, per_face: usize, seed: u64, grid: bool) {
     let (corners, faces) = rotated_cube(offset);
     let mesh = PolygonMesh {
         positions: corners.clone(),
@@ -74,8 +75,17 @@ fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
             corners[q[1]] - corners[q[0]],
             corners[q[3]] - corners[q[0]],
         );
-        for _ in 0..per_face {
-            let (u, v) = (0.01 + 0.98 * rng.next(), 0.01 + 0.98 * rng.next());
+        let m = (per_face as f64).sqrt() as usize;
+        for k in 0..per_face {
+            let (u, v) = if grid {
+                // A square grid: every cell is a cocircular quadruple.
+                (
+                    ((k % m) as f64 + 0.5) / m as f64,
+                    ((k / m) as f64 + 0.5) / m as f64,
+                )
+            } else {
+                (0.01 + 0.98 * rng.next(), 0.01 + 0.98 * rng.next())
+            };
             points.push(p0 + u * e1 + v * e2);
             face_of.push(f);
         }
@@ -89,7 +99,7 @@ fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
     let mut table = DualTable::new();
     table.add_created(&dt, &oracle, &tets);
 
-    let (mut checked, mut restricted, mut flat_apexes) = (0, 0, 0);
+    let (mut checked, mut restricted, mut flat_apexes, mut ties) = (0, 0, 0, 0);
     for &t in &tets {
         let nbrs = dt.tet_neighbors(t);
         for (i, &n) in nbrs.iter().enumerate() {
@@ -130,11 +140,21 @@ fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
                 .filter(|(k, _)| !p.contains(k))
                 .map(|(_, x)| (*x - center).length_squared())
                 .fold(f64::INFINITY, f64::min);
+            let got = table.get(t, i);
+            // Whatever the ties, a dual never runs across the model to the opposite face.
+            if let Some(h) = got {
+                assert!(
+                    h.is_simple(),
+                    "facet {p:?}: its dual meets G {} times (touch {})",
+                    h.crossings,
+                    h.touch
+                );
+            }
             if (nearest - r2).abs() <= 1e-6 * r2 {
+                ties += 1;
                 continue;
             }
             let expected = nearest > r2;
-            let got = table.get(t, i);
             assert_eq!(
                 got.is_some(),
                 expected,
@@ -143,15 +163,7 @@ fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
                 got,
                 nearest
             );
-            if let Some(h) = got {
-                assert!(
-                    h.is_simple(),
-                    "facet {p:?}: its dual meets G {} times (touch {})",
-                    h.crossings,
-                    h.touch
-                );
-                restricted += 1;
-            }
+            restricted += usize::from(got.is_some());
             // Count the facets with a nearly flat tetrahedron on a side.
             let apex = dt.tet_vertices(t)[i];
             if apex != 0 {
@@ -165,20 +177,35 @@ fn check_face_duals(offset: DVec3, per_face: usize, seed: u64) {
         }
     }
     assert!(
-        checked > 4 * per_face && restricted > per_face && flat_apexes > per_face,
-        "checked {checked}, restricted {restricted}, with a flat apex {flat_apexes}"
+        checked > 4 * per_face && flat_apexes > per_face,
+        "checked {checked}, with a flat apex {flat_apexes}"
     );
+    if grid {
+        assert!(ties > per_face, "only {ties} cocircular facets");
+    } else {
+        assert!(restricted > per_face, "restricted {restricted}");
+    }
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn flat_tetrahedra_on_a_face_have_the_planar_delaunay_duals() {
-    check_face_duals(DVec3::ZERO, 400, 1);
-    check_face_duals(DVec3::new(0.3, -0.2, 0.1), 400, 2);
+    check_face_duals(DVec3::ZERO, 400, 1, false);
+    check_face_duals(DVec3::new(0.3, -0.2, 0.1), 400, 2, false);
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn flat_tetrahedra_far_from_the_origin() {
-    check_face_duals(DVec3::new(1000.0, 0.0, -250.0), 300, 3);
+    check_face_duals(DVec3::new(1000.0, 0.0, -250.0), 300, 3, false);
+}
+
+/// Samples on a square grid: every cell is a cocircular, nearly coplanar quadruple, whose
+/// flat tetrahedra have a circumcenter that rounding leaves undetermined. Their duals must
+/// still stay near the face.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn cocircular_samples_on_a_face_keep_their_duals_near_it() {
+    check_face_duals(DVec3::ZERO, 400, 4, true);
+    check_face_duals(DVec3::new(0.3, -0.2, 0.1), 324, 5, true);
 }
