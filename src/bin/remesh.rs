@@ -4,6 +4,8 @@
 //! ```text
 //! remesh info INPUT.obj [--json] [--no-weld]
 //! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
+//!        [--max-radius R] [--max-distance D | --max-distance-relative F]
+//!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json]
 //! ```
 //!
@@ -21,6 +23,8 @@ usage:
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
+         [--max-radius R] [--max-distance D | --max-distance-relative F]
+         [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
@@ -29,6 +33,21 @@ usage:
 options:
   --json      print the report as JSON (field names in docs/cli.md)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
+
+density and fidelity (remeshing):
+  --lambda L                  density and quality: radius-edge ratio <= 1 + 8L, circumradius
+                              <= 12L times the local feature size (default 0.02, range
+                              [0.001, 1]; halving L gives about 4x the vertices)
+  --target-vertices N         choose the density so the converged output has about N vertices
+                              (whole runs, L still bounds quality)
+  --max-distance D            refine until every output triangle is within D of the input
+                              (absolute, in the input's units)
+  --max-distance-relative F   the same as a fraction of the bounding-box diagonal
+  --max-radius R              cap on the circumradius of output triangles (absolute)
+  --max-vertices N            stop (not converged) at N samples (default 1000000)
+  --size-floor F              leave bad elements below F times the diagonal (default 1e-4)
+  --resolution-floor F        the paper's pole criterion ignores triangles below F times G's
+                              local edge length (default 0.5)
 ";
 
 /// Exit code for unreadable input and bad usage.
@@ -114,6 +133,12 @@ struct RemeshArgs {
     phase: Option<String>,
     json: bool,
     weld: bool,
+    max_radius: Option<f64>,
+    max_distance: Option<f64>,
+    max_distance_relative: Option<f64>,
+    target_vertices: Option<usize>,
+    size_floor: Option<f64>,
+    resolution_floor: Option<f64>,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -125,6 +150,12 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         phase: None,
         json: false,
         weld: true,
+        max_radius: None,
+        max_distance: None,
+        max_distance_relative: None,
+        target_vertices: None,
+        size_floor: None,
+        resolution_floor: None,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -146,6 +177,24 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             }
             "--json" => parsed.json = true,
             "--no-weld" => parsed.weld = false,
+            name @ ("--max-radius"
+            | "--max-distance"
+            | "--max-distance-relative"
+            | "--size-floor"
+            | "--resolution-floor") => {
+                let x = Some(number(&value(name)?, name)?);
+                match name {
+                    "--max-radius" => parsed.max_radius = x,
+                    "--max-distance" => parsed.max_distance = x,
+                    "--max-distance-relative" => parsed.max_distance_relative = x,
+                    "--size-floor" => parsed.size_floor = x,
+                    _ => parsed.resolution_floor = x,
+                }
+            }
+            "--target-vertices" => {
+                parsed.target_vertices =
+                    Some(number(&value("--target-vertices")?, "--target-vertices")?)
+            }
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}")),
             path if parsed.input.is_empty() => parsed.input = path.to_string(),
             extra => return Err(format!("unexpected argument {extra}")),
@@ -187,6 +236,12 @@ fn run_remesh(args: &[String]) -> ExitCode {
             .and_then(Phase::from_name)
             .unwrap_or(Phase::Geometry),
         weld: args.weld,
+        max_radius: args.max_radius,
+        max_distance: args.max_distance,
+        max_distance_relative: args.max_distance_relative,
+        target_vertices: args.target_vertices,
+        size_floor: args.size_floor.unwrap_or(defaults.size_floor),
+        resolution_floor: args.resolution_floor.unwrap_or(defaults.resolution_floor),
         ..defaults
     };
     let quiet = args.json;
@@ -257,7 +312,7 @@ fn print_report(input: &str, output: &str, r: &Report) {
         q.max_radius_edge,
         1.0 + 8.0 * r.lambda,
         q.max_pole_ratio,
-        12.0 * r.lambda,
+        r.density.size_bound,
         100.0 * q.below30_fraction,
         q.hausdorff_relative
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
@@ -266,6 +321,24 @@ fn print_report(input: &str, output: &str, r: &Report) {
     println!(
         "  inserted initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}",
         i.initial, i.vedge, i.disk, i.fcycle, i.vcell, i.radius_edge, i.pole_ratio, i.max_radius
+    );
+    let d = &r.density;
+    println!(
+        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}), sizing insertions {}{}{}",
+        d.control,
+        d.size_scale,
+        d.max_size_ratio,
+        d.size_bound,
+        i.sizing,
+        d.max_distance.map_or(String::new(), |b| format!(
+            ", max deviation {:.4e} (bound {b:.4e}, {} insertions)",
+            d.max_deviation.unwrap_or(0.0),
+            i.max_distance
+        )),
+        d.target_vertices.map_or(String::new(), |n| format!(
+            ", target {n} vertices, runs {:?}",
+            d.target_runs
+        ))
     );
     let s = &r.phase_seconds;
     println!(

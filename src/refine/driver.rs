@@ -25,15 +25,30 @@ pub enum End {
 }
 
 /// Runs the algorithm on `oracle`'s surface; fills `report` (insertions, skips, phase times,
-/// stop reason) and returns the final state.
+/// stop reason) and returns the final state. Estimates the sizing field of
+/// [`super::sizing`] first; [`run_with_sizing`] takes one already made.
 pub fn run<'a>(
     oracle: &'a SurfaceOracle,
     params: &Params,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) -> Refiner<'a> {
+    let sizing = std::sync::Arc::new(super::sizing::SizingField::from_surface(oracle.surface()));
+    run_with_sizing(oracle, params, &sizing, on_progress, report)
+}
+
+/// [`run`] with the sizing field `sizing` of G.
+pub fn run_with_sizing<'a>(
+    oracle: &'a SurfaceOracle,
+    params: &Params,
+    sizing: &std::sync::Arc<super::sizing::SizingField>,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    report: &mut Report,
+) -> Refiner<'a> {
     let diag = oracle.surface().bbox.diagonal();
     let mut r = Refiner::new(oracle, params.size_floor * diag);
+    r.sizing = Some(sizing.clone());
+    r.distance_bound = params.distance_bound(diag);
     let surface = oracle.surface();
     let mut vertex_triangle = vec![0u32; surface.positions.len()];
     for (t, tri) in surface.triangles.iter().enumerate() {

@@ -4,7 +4,11 @@
 //!
 //! 1. `ρ(t) = r(t) / ℓ(t) > 1 + 8λ` (radius-edge ratio, step 3(i)), or
 //! 2. `r(t) / h_q > 12λ` with `h_q` the distance to the nearer pole (step 3(ii)), or
-//! 3. `r(t)` exceeds the optional absolute cap.
+//! 3. `r(t)` exceeds the optional absolute cap, or
+//! 4. `r(t) > 12λ·s·H(q)` with `H` the sizing field estimated once from G ([`super::sizing`]):
+//!    the density keeps following λ where criterion 2 is switched off by its resolution floor,
+//!    or
+//! 5. the deviation of `t` from G exceeds the optional distance bound ([`super::deviation`]).
 //!
 //! **Resolution floor of criterion 2.** G is piecewise flat: every concave edge of G is a crease
 //! where the medial axis of G itself touches the surface. Once the sample is much denser than
@@ -18,6 +22,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
+use super::deviation::{deviation, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -36,6 +41,10 @@ pub enum Criterion {
     PoleRatio,
     /// Absolute size cap.
     MaxRadius,
+    /// Circumradius over the sizing field `H`.
+    Sizing,
+    /// Deviation from G above the distance bound.
+    MaxDistance,
 }
 
 impl Criterion {
@@ -45,6 +54,8 @@ impl Criterion {
             Criterion::RadiusEdge => ins.radius_edge += 1,
             Criterion::PoleRatio => ins.pole_ratio += 1,
             Criterion::MaxRadius => ins.max_radius += 1,
+            Criterion::Sizing => ins.sizing += 1,
+            Criterion::MaxDistance => ins.max_distance += 1,
         }
     }
 }
@@ -78,6 +89,11 @@ pub fn geometry(
     });
     let h_lower = outer.min(inner);
     let resolution = params.resolution_floor * r.input_edge(q);
+    let size_bound = r.sizing.as_ref().map_or(f64::INFINITY, |s| {
+        let t = r.sample_triangle[q as usize];
+        params.pole_ratio_bound() * s.at(r.oracle.surface(), t, r.position(q))
+    });
+    let distance_bound = r.distance_bound;
     for f in facets.iter() {
         let [a, b, c] = f.vertices.map(|v| r.position(v));
         let radius = tri_circumradius(a, b, c);
@@ -86,6 +102,10 @@ pub fn geometry(
             Some(Criterion::RadiusEdge)
         } else if params.max_radius.is_some_and(|m| radius > m) {
             Some(Criterion::MaxRadius)
+        } else if radius > size_bound {
+            Some(Criterion::Sizing)
+        } else if distance_bound.is_some_and(|d| deviation(r.oracle, [a, b, c], f.point) > d) {
+            Some(Criterion::MaxDistance)
         } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
             None
         } else {
@@ -99,6 +119,26 @@ pub fn geometry(
                 size: radius,
             };
             return (out, Some(c));
+        }
+    }
+    if let Some(bound) = distance_bound.filter(|_| !facets.is_empty()) {
+        if r.meeting[q as usize].is_none() {
+            r.cell(q);
+        }
+        let corners: Vec<[_; 3]> = facets
+            .iter()
+            .map(|f| f.vertices.map(|v| r.position(v)))
+            .collect();
+        let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
+        if let Some((point, triangle, size)) =
+            far_input_vertex(r.oracle, r.position(q), &corners, near, bound)
+        {
+            let out = Outcome::Insert {
+                point,
+                triangle,
+                size,
+            };
+            return (out, Some(Criterion::MaxDistance));
         }
     }
     (Outcome::Pass, None)

@@ -29,6 +29,7 @@
 //! parameters give the same output on every platform.
 
 pub mod clock;
+pub mod deviation;
 pub mod distance;
 pub mod driver;
 pub mod geometry;
@@ -37,7 +38,9 @@ pub mod output;
 pub mod params;
 pub mod queues;
 pub mod report;
+pub mod sizing;
 pub mod state;
+pub mod target;
 pub mod topology;
 pub mod verify;
 
@@ -75,13 +78,33 @@ pub struct Remeshed {
 
 /// Remeshes the validated surface in `oracle` (see the module docs). `on_progress` is called
 /// regularly; returning `false` stops the run, which then returns what it has with
-/// `converged: false`.
+/// `converged: false`. With `params.target_vertices` the size scale is chosen by whole runs
+/// ([`target`]); otherwise one run at `params.size_scale`.
 pub fn remesh_surface(
     oracle: &SurfaceOracle,
     params: &Params,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Result<Remeshed, ParamError> {
     params.validate()?;
+    let start = clock::now();
+    let sizing = std::sync::Arc::new(sizing::SizingField::from_surface(oracle.surface()));
+    let sizing_seconds = clock::now() - start;
+    let mut out = match params.target_vertices {
+        Some(n) => target::remesh_to_target(oracle, params, &sizing, n, on_progress),
+        None => run_once(oracle, params, &sizing, on_progress),
+    };
+    out.report.phase_seconds.setup += sizing_seconds;
+    out.report.phase_seconds.total = clock::now() - start;
+    Ok(out)
+}
+
+/// One whole run at `params.size_scale` with the sizing field `sizing`.
+pub fn run_once(
+    oracle: &SurfaceOracle,
+    params: &Params,
+    sizing: &std::sync::Arc<sizing::SizingField>,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Remeshed {
     let start = clock::now();
     let surface = oracle.surface();
     let mut report = Report {
@@ -90,7 +113,7 @@ pub fn remesh_surface(
         input_triangles: surface.triangles.len(),
         ..Report::default()
     };
-    let r = driver::run(oracle, params, on_progress, &mut report);
+    let r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
     let out_start = clock::now();
     let (positions, triangles, samples) = output::extract(&r);
     report.samples = r.dt.num_vertices();
@@ -99,6 +122,25 @@ pub fn remesh_surface(
     report.insertions = r.insertions.clone();
     report.skipped = r.skipped.clone();
     report.quality = quality(&positions, &triangles);
+    report.density = report::DensityReport {
+        control: params.control().into(),
+        size_scale: params.size_scale,
+        size_bound: params.pole_ratio_bound(),
+        max_size_ratio: max_size_ratio(&r, sizing, &positions, &triangles, &samples),
+        max_distance: r.distance_bound,
+        max_deviation: r.distance_bound.map(|_| {
+            r.duals
+                .iter()
+                .filter(|f| f.is_simple())
+                .map(|f| {
+                    let corners = f.vertices.map(|v| r.position(v));
+                    deviation::deviation(oracle, corners, f.point)
+                })
+                .fold(0.0, f64::max)
+        }),
+        target_vertices: params.target_vertices,
+        target_runs: Vec::new(),
+    };
     if report.last_phase == Phase::Geometry.name() {
         report.quality.max_pole_ratio = max_pole_ratio(r, params, &positions, &triangles, &samples);
     }
@@ -115,11 +157,34 @@ pub fn remesh_surface(
         .same_surface_as(&report.topology.input);
     report.phase_seconds.output = clock::now() - out_start;
     report.phase_seconds.total = clock::now() - start;
-    Ok(Remeshed {
+    Remeshed {
         positions,
         triangles,
         report,
-    })
+    }
+}
+
+/// `max r(t) / H(q)` over output triangles and their vertices `q` (the sizing criterion's
+/// figure, at most `12λ·s` when converged).
+fn max_size_ratio(
+    r: &state::Refiner,
+    sizing: &sizing::SizingField,
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    samples: &[u32],
+) -> f64 {
+    let surface = r.oracle.surface();
+    let mut worst = 0.0f64;
+    for t in triangles {
+        let [a, b, c] = t.map(|v| positions[v as usize]);
+        let radius = crate::geom::construct::tri_circumradius(a, b, c);
+        for &v in t {
+            let q = samples[v as usize];
+            let h = sizing.at(surface, r.sample_triangle[q as usize], r.position(q));
+            worst = worst.max(radius / h);
+        }
+    }
+    worst
 }
 
 /// `max r(t) / h_q` over output triangles and their vertices, with `h_q` read through the

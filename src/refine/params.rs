@@ -60,6 +60,19 @@ pub struct Params {
     /// triangles smaller than this are not refined for `r(t) / h_q` (see `refine::geometry`).
     /// Default `0.5`; range `[0, 10]`.
     pub resolution_floor: f64,
+    /// Size scale `s` of the density criteria: triangles end with `r(t) ≤ 12λ·s·h_q` and
+    /// `r(t) ≤ 12λ·s·H(q)` (`H` the sizing field of `refine::sizing`). Default 1; a target vertex
+    /// count chooses it (`refine::target`). Range `[0.01, 100]`.
+    pub size_scale: f64,
+    /// Optional bound on the distance of T from G, absolute: a restricted triangle is refined
+    /// while its deviation from G (see `refine::deviation`) exceeds it.
+    pub max_distance: Option<f64>,
+    /// The same bound as a fraction of G's bounding-box diagonal; with both, the smaller wins.
+    pub max_distance_relative: Option<f64>,
+    /// Optional target vertex count: the size scale is chosen (by whole runs, see
+    /// `refine::target`) so the converged output has about this many vertices. Range
+    /// `[8, max_vertices]`.
+    pub target_vertices: Option<usize>,
 }
 
 impl Default for Params {
@@ -72,6 +85,10 @@ impl Default for Params {
             weld: true,
             size_floor: 1e-4,
             resolution_floor: 0.5,
+            size_scale: 1.0,
+            max_distance: None,
+            max_distance_relative: None,
+            target_vertices: None,
         }
     }
 }
@@ -80,7 +97,8 @@ impl Default for Params {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
-    /// `"InvalidSizeFloor"` or `"InvalidResolutionFloor"`.
+    /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidSizeScale"`,
+    /// `"InvalidMaxDistance"` or `"InvalidTargetVertices"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -128,7 +146,58 @@ impl Params {
                 ),
             );
         }
+        if !(self.size_scale.is_finite() && (0.01..=100.0).contains(&self.size_scale)) {
+            return err(
+                "InvalidSizeScale",
+                format!("sizeScale must be in [0.01, 100], got {}", self.size_scale),
+            );
+        }
+        for (name, v) in [
+            ("maxDistance", self.max_distance),
+            ("maxDistanceRelative", self.max_distance_relative),
+        ] {
+            if let Some(d) = v {
+                if !(d.is_finite() && d > 0.0) {
+                    return err(
+                        "InvalidMaxDistance",
+                        format!("{name} must be a positive number, got {d}"),
+                    );
+                }
+            }
+        }
+        if let Some(n) = self.target_vertices {
+            if n < 8 || n > self.max_vertices {
+                return err(
+                    "InvalidTargetVertices",
+                    format!(
+                        "targetVertices must be between 8 and maxVertices ({}), got {n}",
+                        self.max_vertices
+                    ),
+                );
+            }
+        }
         Ok(())
+    }
+
+    /// The absolute distance bound for a model of bounding-box diagonal `diag`: the smaller of
+    /// `max_distance` and `max_distance_relative · diag`, if either is set.
+    pub fn distance_bound(&self, diag: f64) -> Option<f64> {
+        let rel = self.max_distance_relative.map(|f| f * diag);
+        match (self.max_distance, rel) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Which control sets the density: `"targetVertices"`, `"maxDistance"` or `"lambda"`.
+    pub fn control(&self) -> &'static str {
+        if self.target_vertices.is_some() {
+            "targetVertices"
+        } else if self.max_distance.is_some() || self.max_distance_relative.is_some() {
+            "maxDistance"
+        } else {
+            "lambda"
+        }
     }
 
     /// The radius-edge bound `1 + 8λ` (GeomRecov step 3(i)).
@@ -136,9 +205,10 @@ impl Params {
         1.0 + 8.0 * self.lambda
     }
 
-    /// The pole-ratio bound `12λ` on `r(t) / h_q` (GeomRecov step 3(ii)).
+    /// The pole-ratio bound `12λ·s` on `r(t) / h_q` (GeomRecov step 3(ii); `s` the size scale,
+    /// 1 by default) and on `r(t) / H(q)` (the sizing field).
     pub fn pole_ratio_bound(&self) -> f64 {
-        12.0 * self.lambda
+        12.0 * self.lambda * self.size_scale
     }
 }
 
@@ -180,6 +250,40 @@ mod tests {
             }),
             "InvalidSizeFloor"
         );
+        assert_eq!(
+            bad(Params {
+                size_scale: 0.0,
+                ..Params::default()
+            }),
+            "InvalidSizeScale"
+        );
+        for d in [0.0, -1.0, f64::NAN] {
+            assert_eq!(
+                bad(Params {
+                    max_distance_relative: Some(d),
+                    ..Params::default()
+                }),
+                "InvalidMaxDistance"
+            );
+        }
+        for n in [3, 2_000_000] {
+            assert_eq!(
+                bad(Params {
+                    target_vertices: Some(n),
+                    ..Params::default()
+                }),
+                "InvalidTargetVertices"
+            );
+        }
+        let both = Params {
+            max_distance: Some(0.5),
+            max_distance_relative: Some(0.01),
+            ..Params::default()
+        };
+        assert_eq!(both.distance_bound(10.0), Some(0.1));
+        assert_eq!(both.control(), "maxDistance");
+        assert_eq!(Params::default().distance_bound(10.0), None);
+        assert_eq!(Params::default().control(), "lambda");
         assert!((Params::default().radius_edge_bound() - 1.16).abs() < 1e-12);
         assert_eq!(Phase::from_name("topology"), Some(Phase::Topology));
     }

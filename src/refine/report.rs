@@ -27,6 +27,10 @@ pub struct Insertions {
     pub pole_ratio: usize,
     /// The optional absolute size cap.
     pub max_radius: usize,
+    /// `r(t) / H(q)` above `12λ·s`, with `H` the sizing field from G (`refine::sizing`).
+    pub sizing: usize,
+    /// The deviation from G above the distance bound (`refine::deviation`).
+    pub max_distance: usize,
 }
 
 /// Bad elements that were left as they are.
@@ -116,4 +120,31 @@ pub struct Report {
     pub quality: Quality,
     /// Topology of input and output.
     pub topology: TopologyReport,
+    /// Which control set the density, and what it measured.
+    pub density: DensityReport,
+}
+
+/// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DensityReport {
+    /// The control that set the density: `"lambda"`, `"targetVertices"` or `"maxDistance"`.
+    pub control: String,
+    /// The size scale `s` used (1 unless a target vertex count chose it).
+    pub size_scale: f64,
+    /// The density bound `12λ·s` on `r(t)/h_q` and `r(t)/H(q)`.
+    pub size_bound: f64,
+    /// `max r(t) / H(q)` over output triangles and their vertices (at most `sizeBound` when
+    /// converged).
+    pub max_size_ratio: f64,
+    /// The absolute distance bound, when one was given.
+    pub max_distance: Option<f64>,
+    /// The largest deviation of an output triangle from G (`refine::deviation`), measured when
+    /// a distance bound was given.
+    pub max_deviation: Option<f64>,
+    /// The target vertex count, when one was given.
+    pub target_vertices: Option<usize>,
+    /// Output vertex counts of the whole runs the target search made, in order (the last is the
+    /// result).
+    pub target_runs: Vec<usize>,
 }

@@ -69,6 +69,10 @@ pub struct Refiner<'a> {
     pub close: f64,
     /// Mean edge length of each triangle of G.
     pub triangle_scale: Vec<f64>,
+    /// The sizing field `H` of GeomRecov (`refine::sizing`), when the run uses one.
+    pub sizing: Option<std::sync::Arc<super::sizing::SizingField>>,
+    /// The absolute distance bound of GeomRecov (`refine::deviation`), if any.
+    pub distance_bound: Option<f64>,
     insertion: Insertion,
     clip_scratch: ClipScratch,
     stamp: Vec<u32>,
@@ -105,6 +109,8 @@ impl<'a> Refiner<'a> {
                     ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0
                 })
                 .collect(),
+            sizing: None,
+            distance_bound: None,
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
             stamp: Vec::new(),

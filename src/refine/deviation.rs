@@ -1,0 +1,131 @@
+//! The distance bound (`Params::max_distance`): how far a restricted triangle `t` strays from G.
+//!
+//! CGAL Mesh_3's `facet_distance` measures the distance between the circumcentre of `t` and the
+//! centre of its surface Delaunay ball, `c = dual(t) ∩ G`. That is one probe, at the
+//! circumcentre; on a curved G the largest gap between `t` and G can sit elsewhere (towards an
+//! edge whose neighbour bends the other way), and measured on the bunny that test alone let the
+//! output's Hausdorff distance reach 1.6–1.9× the bound. We take the largest of
+//!
+//! * `|circumcentre(t) − c|` (CGAL's figure), and
+//! * the exact distance from G of `t`'s centroid and of its three edge midpoints (point–triangle
+//!   distances to the triangles of G near `t`, found with G's BVH in a box of radius the longest
+//!   edge: `t`'s vertices lie on G, so no point of `t` is further than that from G).
+//!
+//! Those probe T → G. The other direction matters at G's own creases and corners, which T can
+//! cut off while all of T stays close to G: [`far_input_vertex`] takes the vertices of G in
+//! the part of G near a sample `q` (the triangles of G that meet its Voronoi cell), keeps those
+//! nearer to `q` than to the other vertices of its umbrella, and measures their exact distance
+//! to the umbrella's triangles; the furthest beyond the bound is inserted itself (it is a point
+//! of G).
+//!
+//! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
+//! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
+//! square of their size on a smooth part of G. The size floor bounds the run on a crease.
+
+use crate::geom::construct::{point_triangle_distance, tri_circumcenter};
+use crate::geom::{Aabb, DVec3};
+use crate::surface::SurfaceOracle;
+
+/// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
+/// triangle of G is nearer).
+pub fn distance_to_g(oracle: &SurfaceOracle, p: DVec3, bound: f64) -> f64 {
+    let s = oracle.surface();
+    let bvh = oracle.bvh();
+    let mut best = bound;
+    let query = Aabb::EMPTY.include(p).expand(bound);
+    bvh.for_each_in_box(
+        &query,
+        |_| true,
+        |i| {
+            let [a, b, c] = s.corners(bvh.order[i] as usize);
+            best = best.min(point_triangle_distance(p, a, b, c));
+        },
+    );
+    best
+}
+
+/// The deviation of the restricted triangle `abc`, whose dual meets G at `dual_point` (see the
+/// module docs).
+pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let centre = tri_circumcenter(a, b, c);
+    let mut worst = if centre.is_finite() {
+        (centre - dual_point).length()
+    } else {
+        0.0
+    };
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    for p in [
+        (a + b + c) / 3.0,
+        (a + b) * 0.5,
+        (b + c) * 0.5,
+        (c + a) * 0.5,
+    ] {
+        worst = worst.max(distance_to_g(oracle, p, longest));
+    }
+    worst
+}
+
+/// The vertex of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
+/// docs), among the corners of G's triangles `near`: its position, a triangle of G containing
+/// it and its distance.
+pub fn far_input_vertex(
+    oracle: &SurfaceOracle,
+    q: DVec3,
+    facets: &[[DVec3; 3]],
+    near: &[u32],
+    bound: f64,
+) -> Option<(DVec3, u32, f64)> {
+    let s = oracle.surface();
+    let mut best: Option<(DVec3, u32, f64)> = None;
+    for &t in near {
+        for &v in &s.triangles[t as usize] {
+            let x = s.positions[v as usize];
+            let dq = (x - q).length_squared();
+            let in_cell = facets
+                .iter()
+                .flatten()
+                .all(|&p| p == q || (x - p).length_squared() >= dq);
+            if !in_cell {
+                continue;
+            }
+            let d = facets
+                .iter()
+                .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
+                .fold(f64::INFINITY, f64::min);
+            if d > bound && best.is_none_or(|(_, _, e)| d > e) {
+                best = Some((x, t, d));
+            }
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::Surface;
+
+    #[test]
+    fn flat_and_bent() {
+        // G: the unit square in z = 0 (two triangles).
+        let p = |x, y| DVec3::new(x, y, 0.0);
+        let s = Surface::from_oriented_triangles(
+            vec![p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)],
+            vec![[0, 1, 2], [0, 2, 3]],
+            vec![0, 1],
+            2,
+        );
+        let oracle = SurfaceOracle::new(s);
+        // A triangle in G with its dual point at its circumcentre deviates by nothing.
+        let t = [p(0.1, 0.1), p(0.6, 0.1), p(0.1, 0.6)];
+        let cc = tri_circumcenter(t[0], t[1], t[2]);
+        assert!(deviation(&oracle, t, cc) < 1e-12);
+        // Lift one corner by 0.3: the midpoints towards it are 0.15 off G.
+        let lifted = [t[0], t[1], DVec3::new(0.1, 0.6, 0.3)];
+        let d = deviation(&oracle, lifted, cc);
+        assert!((d - 0.15).abs() < 1e-9, "{d}");
+        // CGAL's figure alone: the circumcentre's distance from the dual point.
+        let far = cc + DVec3::new(0.0, 0.0, 0.4);
+        assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);
+    }
+}

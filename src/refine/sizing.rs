@@ -1,0 +1,292 @@
+//! A sizing field `H` on G: an estimate of G's local feature size, computed once from G itself,
+//! that bounds the pole distance `h_q` of GeomRecov at any density.
+//!
+//! # Why
+//! The pole criterion `r(t) ≤ 12λ h_q` (Dey–Li–Ray section 3, step 3(ii)) grades the mesh by the
+//! local feature size of the *smooth* surface G approximates. It reads `h_q` from the poles of
+//! the current sample Q. Once Q is finer than G's facets, `Vor Q` starts to see G's own creases
+//! (a piecewise-flat G has a medial axis touching every concave edge), so `h_q` collapses and the
+//! resolution floor (see [`super::geometry`]) has to switch the criterion off: below that point
+//! halving λ no longer refines. `H` gives the criterion a second reading that does not depend on
+//! Q: triangles must satisfy `r(t) ≤ 12λ·s·H(q)` as well, where `s` is the size scale
+//! ([`super::Params::size_scale`], 1 unless a target vertex count chose another).
+//!
+//! # How (Amenta–Bern, *Surface reconstruction by Voronoi filtering*, 1999; Dey's cocone work)
+//! 1. `Del V(G)`, the Delaunay tetrahedralization of G's vertices ([`crate::delaunay`]).
+//! 2. At each vertex `v` with area-weighted normal `n`, the poles are the Voronoi vertices of
+//!    `v`'s cell (circumcentres of the tetrahedra around it) furthest from `v` on the side `n`
+//!    points to and on the other side (an unbounded cell is unbounded on the side its hull
+//!    facets face). For a sample of a smooth surface the poles approximate the medial axis, so
+//!    the distance to the nearer pole, `lfs(v)`, estimates the local feature size.
+//! 3. `H(v) = max(lfs(v), e(v))` with `e(v)` the mean length of G's edges at `v`: G carries no
+//!    information below its own edges, and this floor keeps the field from chasing G's creases.
+//! 4. `H` is made 1-Lipschitz along G's edges, `H(v) ≤ H(u) + |uv|` (a multi-source Dijkstra
+//!    pass), as the true local feature size is; an unbounded side (a flat region, the hull) gets
+//!    its size from its neighbours.
+//! 5. At a point of G, `H` is read barycentrically on the triangle of G that contains it.
+//!
+//! Cost: one Delaunay build of G's vertices and a Dijkstra over G's edges, once per run.
+
+use crate::delaunay::{Delaunay, INFINITE};
+use crate::geom::DVec3;
+use crate::surface::Surface;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// The sizing field `H` at G's vertices (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizingField {
+    /// `H` per vertex of G.
+    pub vertex: Vec<f64>,
+}
+
+impl SizingField {
+    /// Estimates `H` from the poles of G's vertices (module docs, steps 1–4).
+    pub fn from_surface(s: &Surface) -> SizingField {
+        let n = s.positions.len();
+        let mut normal = vec![DVec3::ZERO; n];
+        let mut edge_sum = vec![0.0f64; n];
+        let mut edge_count = vec![0u32; n];
+        for tri in &s.triangles {
+            let [a, b, c] = tri.map(|v| s.positions[v as usize]);
+            let area_normal = (b - a).cross(c - a);
+            for &v in tri {
+                normal[v as usize] += area_normal;
+            }
+        }
+        for &[a, b] in &s.edges {
+            let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+            for v in [a, b] {
+                edge_sum[v as usize] += len;
+                edge_count[v as usize] += 1;
+            }
+        }
+        let (dt, ids) = Delaunay::from_points(&s.positions);
+        let mut tets = Vec::new();
+        let mut h = vec![f64::INFINITY; n];
+        for v in 0..n {
+            let floor = edge_sum[v] / edge_count[v].max(1) as f64;
+            let lfs = match (ids[v], dt.is_3d()) {
+                (Ok(id), true) => pole_distance(&dt, id, normal[v].normalize_or_zero(), &mut tets),
+                _ => f64::INFINITY,
+            };
+            h[v] = lfs.max(floor);
+        }
+        lipschitz(s, &mut h);
+        // A component with no bounded estimate at all (a single flat piece): its diagonal.
+        let diag = s.bbox.diagonal();
+        for x in &mut h {
+            if !x.is_finite() {
+                *x = diag;
+            }
+        }
+        SizingField { vertex: h }
+    }
+
+    /// `H` at `p`, a point of G's triangle `t` (barycentric, clamped to the triangle).
+    pub fn at(&self, s: &Surface, t: u32, p: DVec3) -> f64 {
+        let tri = s.triangles[t as usize];
+        let [a, b, c] = s.corners(t as usize);
+        let w = barycentric(p, a, b, c);
+        w[0] * self.vertex[tri[0] as usize]
+            + w[1] * self.vertex[tri[1] as usize]
+            + w[2] * self.vertex[tri[2] as usize]
+    }
+
+    /// `∫_G dA / H²`, by the mean of `1/H²` at each triangle's corners times its area: the
+    /// number of vertices of a mesh with triangles of circumradius `∝ H` is proportional to it
+    /// (used by [`super::target`]).
+    pub fn inverse_square_integral(&self, s: &Surface) -> f64 {
+        s.triangles
+            .iter()
+            .enumerate()
+            .map(|(t, tri)| {
+                let [a, b, c] = s.corners(t);
+                let area = 0.5 * (b - a).cross(c - a).length();
+                let mean = tri
+                    .iter()
+                    .map(|&v| 1.0 / (self.vertex[v as usize] * self.vertex[v as usize]))
+                    .sum::<f64>()
+                    / 3.0;
+                area * mean
+            })
+            .sum()
+    }
+}
+
+/// Distance from vertex `id` of `dt` to the nearer of its two poles (module docs, step 2).
+fn pole_distance(dt: &Delaunay, id: u32, n: DVec3, tets: &mut Vec<u32>) -> f64 {
+    let p = dt.position(id);
+    let (mut plus, mut minus) = (0.0f64, 0.0f64);
+    dt.incident_tets(id, tets);
+    for &t in tets.iter() {
+        let verts = dt.tet_vertices(t);
+        let (dir, dist) = if let Some(inf) = verts.iter().position(|&v| v == INFINITE) {
+            // A hull facet: the cell is unbounded in the direction of its outward normal.
+            let [a, b, c] = dt.facet_vertices(t, inf).map(|v| dt.position(v));
+            let nb = dt.tet_neighbors(t)[inf];
+            let apex = dt.position(dt.tet_vertices(nb)[dt.mirror_index(t, inf)]);
+            let mut d = (b - a).cross(c - a);
+            if d.dot(apex - a) > 0.0 {
+                d = -d;
+            }
+            (d, f64::INFINITY)
+        } else {
+            let c = dt.circumcenter(t);
+            if !c.is_finite() {
+                continue;
+            }
+            (c - p, (c - p).length())
+        };
+        let side = dir.dot(n);
+        if side > 0.0 {
+            plus = plus.max(dist);
+        } else if side < 0.0 {
+            minus = minus.max(dist);
+        }
+    }
+    match (plus > 0.0, minus > 0.0) {
+        (true, true) => plus.min(minus),
+        (true, false) => plus,
+        (false, true) => minus,
+        (false, false) => f64::INFINITY,
+    }
+}
+
+/// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).
+fn lipschitz(s: &Surface, h: &mut [f64]) {
+    let n = s.positions.len();
+    let mut start = vec![0u32; n + 1];
+    for &[a, b] in &s.edges {
+        start[a as usize + 1] += 1;
+        start[b as usize + 1] += 1;
+    }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut adj = vec![0u32; start[n] as usize];
+    for &[a, b] in &s.edges {
+        adj[fill[a as usize] as usize] = b;
+        fill[a as usize] += 1;
+        adj[fill[b as usize] as usize] = a;
+        fill[b as usize] += 1;
+    }
+    let mut heap: BinaryHeap<Entry> = (0..n)
+        .filter(|&v| h[v].is_finite())
+        .map(|v| Entry(h[v], v as u32))
+        .collect();
+    while let Some(Entry(d, v)) = heap.pop() {
+        if d > h[v as usize] {
+            continue;
+        }
+        let pv = s.positions[v as usize];
+        for &u in &adj[start[v as usize] as usize..start[v as usize + 1] as usize] {
+            let nd = d + (s.positions[u as usize] - pv).length();
+            if nd < h[u as usize] {
+                h[u as usize] = nd;
+                heap.push(Entry(nd, u));
+            }
+        }
+    }
+}
+
+/// A min-heap entry (smallest size first).
+#[derive(PartialEq)]
+struct Entry(f64, u32);
+
+impl Eq for Entry {}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+
+/// Barycentric coordinates of the projection of `p` on triangle `abc`, clamped to the triangle
+/// (non-negative, summing to 1); the centroid's for a degenerate triangle.
+fn barycentric(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> [f64; 3] {
+    let (e0, e1, d) = (b - a, c - a, p - a);
+    let (d00, d01, d11) = (e0.dot(e0), e0.dot(e1), e1.dot(e1));
+    let (d20, d21) = (d.dot(e0), d.dot(e1));
+    let den = d00 * d11 - d01 * d01;
+    if !(den > 0.0) {
+        return [1.0 / 3.0; 3];
+    }
+    let v = ((d11 * d20 - d01 * d21) / den).max(0.0);
+    let w = ((d00 * d21 - d01 * d20) / den).max(0.0);
+    let u = (1.0 - v - w).max(0.0);
+    let sum = u + v + w;
+    [u / sum, v / sum, w / sum]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A UV sphere of radius `r`.
+    fn sphere(r: f64, rings: usize, segs: usize) -> Surface {
+        let mut pos = vec![DVec3::new(0.0, 0.0, r)];
+        for i in 1..rings {
+            let th = std::f64::consts::PI * i as f64 / rings as f64;
+            for j in 0..segs {
+                let ph = std::f64::consts::TAU * j as f64 / segs as f64;
+                pos.push(DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r);
+            }
+        }
+        pos.push(DVec3::new(0.0, 0.0, -r));
+        let last = pos.len() as u32 - 1;
+        let idx = |i: usize, j: usize| (1 + (i - 1) * segs + j % segs) as u32;
+        let mut tris = Vec::new();
+        for j in 0..segs {
+            tris.push([0, idx(1, j), idx(1, j + 1)]);
+            tris.push([last, idx(rings - 1, j + 1), idx(rings - 1, j)]);
+        }
+        for i in 1..rings - 1 {
+            for j in 0..segs {
+                tris.push([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)]);
+                tris.push([idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)]);
+            }
+        }
+        let k = tris.len();
+        Surface::from_oriented_triangles(pos, tris, (0..k as u32).collect(), k)
+    }
+
+    #[test]
+    fn sphere_feature_size_is_its_radius() {
+        // The medial axis of a sphere is its centre: lfs = radius everywhere.
+        for r in [0.5, 3.0] {
+            let s = sphere(r, 24, 48);
+            let f = SizingField::from_surface(&s);
+            for &h in &f.vertex {
+                assert!((h - r).abs() < 0.1 * r, "H {h} on a sphere of radius {r}");
+            }
+            let integral = f.inverse_square_integral(&s);
+            assert!(
+                (integral - 4.0 * std::f64::consts::PI).abs() < 0.5,
+                "{integral}"
+            );
+        }
+    }
+
+    #[test]
+    fn lipschitz_and_floor_hold() {
+        let s = sphere(1.0, 12, 24);
+        let f = SizingField::from_surface(&s);
+        for &[a, b] in &s.edges {
+            let d = (s.positions[a as usize] - s.positions[b as usize]).length();
+            let (ha, hb) = (f.vertex[a as usize], f.vertex[b as usize]);
+            assert!((ha - hb).abs() <= d * (1.0 + 1e-12), "{ha} {hb} {d}");
+        }
+        // Reading at a corner gives the corner's value.
+        let t = s.triangles[5];
+        let h = f.at(&s, 5, s.positions[t[1] as usize]);
+        assert!((h - f.vertex[t[1] as usize]).abs() < 1e-12);
+    }
+}
