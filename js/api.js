@@ -13,7 +13,7 @@ export const DEFAULT_LAMBDA = 0.02;
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
-    'float64',
+    'float64', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 
@@ -248,6 +248,21 @@ function remeshParams(lambda, opts) {
                 `resolutionFloor must be a number, got ${typeof opts.resolutionFloor}`);
         }
         params.resolutionFloor = opts.resolutionFloor;
+    }
+    for (const name of ['maxDistance', 'maxDistanceRelative']) {
+        if (opts[name] !== undefined && opts[name] !== null) {
+            if (typeof opts[name] !== 'number') {
+                throw fail('InvalidMaxDistance', `${name} must be a number, got ${typeof opts[name]}`);
+            }
+            params[name] = opts[name];
+        }
+    }
+    if (opts.targetVertices !== undefined && opts.targetVertices !== null) {
+        if (!Number.isSafeInteger(opts.targetVertices) || opts.targetVertices < 0) {
+            throw fail('InvalidTargetVertices',
+                `targetVertices must be a positive integer, got ${opts.targetVertices}`);
+        }
+        params.targetVertices = opts.targetVertices;
     }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {

@@ -203,6 +203,12 @@ export interface RemeshOptions {
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
     float64?: boolean;
+    /** Distance bound, absolute (input units): output triangles are refined while they stray further than this from the input (circumcentre to surface Delaunay ball centre, centroid and edge midpoints, and the input's vertices near them). Positive. */
+    maxDistance?: number | null;
+    /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
+    maxDistanceRelative?: number | null;
+    /** Target output vertex count: the density is chosen by whole runs (1–4) so the converged output has about this many vertices; λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
+    targetVertices?: number | null;
 }
 
 /** Insertions per test of the paper. */
@@ -223,6 +229,30 @@ export interface Insertions {
     poleRatio: number;
     /** The optional absolute size cap (`maxRadius`). */
     maxRadius: number;
+    /** `r(t) / H(q)` above `12λ·s`, `H` the sizing field (local feature size) estimated from the input. */
+    sizing: number;
+    /** The deviation from the input above the distance bound (`maxDistance`). */
+    maxDistance: number;
+}
+
+/** Which control set the density, and what it measured. */
+export interface DensityReport {
+    /** The control that set the density. */
+    control: 'lambda' | 'targetVertices' | 'maxDistance';
+    /** The size scale `s` of the density criteria (1 unless `targetVertices` chose it). */
+    sizeScale: number;
+    /** The density bound `12λ·s` on `r(t)/h_q` and `r(t)/H(q)`. */
+    sizeBound: number;
+    /** Largest `r(t) / H(q)` over output triangles (at most `sizeBound` when converged). */
+    maxSizeRatio: number;
+    /** The absolute distance bound used, or null. */
+    maxDistance: number | null;
+    /** Largest deviation of an output triangle from the input, measured when a bound was given; or null. */
+    maxDeviation: number | null;
+    /** The target vertex count, or null. */
+    targetVertices: number | null;
+    /** Output vertex counts of the whole runs the target search made (the last one chosen is the closest). */
+    targetRuns: number[];
 }
 
 /** Bad elements that were left as they are. */
@@ -340,6 +370,8 @@ export interface Report {
         /** The output is a closed oriented 2-manifold with the input's components and Euler characteristic. */
         preserved: boolean;
     };
+    /** The density and fidelity controls of the run. */
+    density: DensityReport;
 }
 
 /** The remeshed surface. */
@@ -359,7 +391,8 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  * local feature size. Running out of budget is not an error: `report.converged` says so.
  * @throws {RemeshError} for an input that is not a closed oriented 2-manifold (an
  *   {@link InputErrorCode}), bad parameters (`"InvalidLambda"`, `"InvalidMaxVertices"`,
- *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidOptions"`), or input of the wrong
+ *   `"InvalidMaxRadius"`, `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxDistance"`,
+ *   `"InvalidTargetVertices"`, `"InvalidOptions"`), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
  */
 export function remesh(

@@ -9,7 +9,8 @@ use wasm_bindgen::prelude::*;
 /// Remeshes a closed polygonal surface given as flat buffers.
 ///
 /// `params` is a plain object with the camelCase fields of `Params` (`lambda`, `maxVertices`,
-/// `maxRadius`, `stopAfter`: `"manifold" | "topology" | "geometry"`, `weld`, `sizeFloor`);
+/// `maxRadius`, `stopAfter`: `"manifold" | "topology" | "geometry"`, `weld`, `sizeFloor`,
+/// `resolutionFloor`, `maxDistance`, `maxDistanceRelative`, `targetVertices`);
 /// missing fields take their defaults. `on_progress`, when given, is called regularly with
 /// `{ phase, vertices, inserted }`; returning `false` stops the run early (the report then
 /// says `converged: false`), and an exception it throws stops the run and is rethrown.

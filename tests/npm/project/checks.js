@@ -407,6 +407,31 @@ function remeshChecks(api, check) {
         expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: -1 }), 'InvalidResolutionFloor');
         checkOutput(api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { resolutionFloor: 1 }), 'resolutionFloor');
     });
+    check('remesh maxDistance / maxDistanceRelative: passed on, range-checked, bound met on the output', () => {
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { maxDistance: 'x' }), 'InvalidMaxDistance');
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { maxDistanceRelative: -1 }), 'InvalidMaxDistance');
+        const sphere = uvSphere(8, 16);
+        const coarse = api.remesh(sphere.vertices, sphere.faces, 0.1);
+        const out = api.remesh(sphere.vertices, sphere.faces, 0.1, { maxDistanceRelative: 0.002 });
+        checkOutput(out, 'maxDistanceRelative');
+        const d = out.report.density;
+        assert(d.control === 'maxDistance', `control ${d.control}`);
+        assert(out.report.outputVertices > coarse.report.outputVertices,
+            `${out.report.outputVertices} vertices with the bound, ${coarse.report.outputVertices} without`);
+        if (out.report.converged) {
+            assert(d.maxDeviation <= d.maxDistance * (1 + 1e-9), `deviation ${d.maxDeviation} above ${d.maxDistance}`);
+        }
+    });
+    check('remesh targetVertices: passed on, range-checked, within 5 % on a sphere', () => {
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { targetVertices: 2.5 }), 'InvalidTargetVertices');
+        expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2, { targetVertices: 3 }), 'InvalidTargetVertices');
+        const sphere = uvSphere(8, 16);
+        const out = api.remesh(sphere.vertices, sphere.faces, 0.02, { targetVertices: 1500 });
+        checkOutput(out, 'targetVertices');
+        const n = out.report.outputVertices;
+        assert(out.report.density.control === 'targetVertices', `control ${out.report.density.control}`);
+        assert(Math.abs(n / 1500 - 1) <= 0.05, `${n} vertices for a target of 1500 (runs ${out.report.density.targetRuns})`);
+    });
     for (const bad of BAD_INPUTS) {
         check(`remesh throws ${bad.code}`, () => expectError(() => api.remesh(bad.vertices, bad.faces), bad.code));
     }

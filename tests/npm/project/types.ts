@@ -27,6 +27,12 @@ export async function typesOfTheApi(text: string, bytes: Uint8Array): Promise<nu
     const exact: Float64Array = remesh(parsed.vertices, parsed.faces, 0.05, { float64: true }).vertices;
     const minAngle: number = report.quality.minAngleDeg + report.topology.output.genus;
     const preserved: boolean = report.topology.preserved && report.converged;
+    const controlled = remesh(parsed.vertices, parsed.faces, 0.02, {
+        maxDistanceRelative: 0.01, maxDistance: null, targetVertices: 500,
+    }).report.density;
+    const control: 'lambda' | 'targetVertices' | 'maxDistance' = controlled.control;
+    const runs: number[] = controlled.targetRuns;
+    const deviation: number | null = controlled.maxDeviation;
     const obj: string = toObj(out) + toObj({ vertices: [0, 0, 0], faces: { indices: [0, 0, 0] } });
     try {
         remesh([], []);
