@@ -194,7 +194,13 @@ fn probes(m: &Mesh, n: usize, seed: u64) -> Vec<V> {
     let mut out = m.pos.clone();
     for &[a, b, c] in &m.tris {
         let [pa, pb, pc] = [a, b, c].map(|v| m.pos[v]);
-        let mid = |p: V, q: V| [0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])];
+        let mid = |p: V, q: V| {
+            [
+                0.5 * (p[0] + q[0]),
+                0.5 * (p[1] + q[1]),
+                0.5 * (p[2] + q[2]),
+            ]
+        };
         out.push(mid(pa, pb));
         out.push(mid(pb, pc));
         out.push(mid(pc, pa));

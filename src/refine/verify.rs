@@ -97,12 +97,28 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
                 params.radius_edge_bound()
             ));
         }
-        if q.max_pole_ratio > params.pole_ratio_bound() * (1.0 + 1e-9) {
+        // With a target vertex count the run chose its own size scale (reported).
+        let d = &report.density;
+        let bound = match params.target_vertices {
+            Some(_) => 12.0 * params.lambda * d.size_scale,
+            None => params.pole_ratio_bound(),
+        };
+        if q.max_pole_ratio > bound * (1.0 + 1e-9) {
             return Err(format!(
-                "r/h_q {} exceeds 12λ = {}",
-                q.max_pole_ratio,
-                params.pole_ratio_bound()
+                "r/h_q {} exceeds 12λ·s = {bound}",
+                q.max_pole_ratio
             ));
+        }
+        if d.max_size_ratio > bound * (1.0 + 1e-9) {
+            return Err(format!(
+                "r/H {} exceeds 12λ·s = {bound} (sizing field)",
+                d.max_size_ratio
+            ));
+        }
+        if let (Some(bound), Some(dev)) = (d.max_distance, d.max_deviation) {
+            if dev > bound * (1.0 + 1e-9) {
+                return Err(format!("deviation {dev} from G exceeds the bound {bound}"));
+            }
         }
     }
     Ok(())

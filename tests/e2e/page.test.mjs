@@ -169,6 +169,34 @@ describe('the page', () => {
     assert.equal(slider.toFixed(2), Math.log10(Number(FINER)).toFixed(2));
   });
 
+  test('the density mode switch: target vertices, max distance, remembered, named in the stats', async () => {
+    const mode = page.getByTestId('density-mode');
+    await mode.selectOption('targetVertices');
+    const target = page.getByRole('spinbutton', { name: 'target vertices' });
+    await target.fill('1200');
+    assert.equal(await settledAfter(() => target.press('Enter')), 'done');
+    let s = await stats();
+    assert.match(s.text, /Density set by target vertices: 1,200/);
+    assert.match(s.text, /Topology preserved: yes/);
+    assert.ok(Math.abs(s.rows.vertices[1] / 1200 - 1) <= 0.05, `${s.rows.vertices[1]} vertices for a target of 1200`);
+    // A second tab of the same origin opens in the mode chosen here.
+    const other = await browser.context.newPage();
+    await other.goto(server.url);
+    assert.equal(await other.getByTestId('density-mode').inputValue(), 'targetVertices');
+    assert.equal(await other.getByTestId('density-value').inputValue(), '1200');
+    await other.close();
+    await mode.selectOption('maxDistance');
+    const distance = page.getByRole('spinbutton', { name: 'max distance (% of diagonal)' });
+    await distance.fill('0.5');
+    assert.equal(await settledAfter(() => distance.press('Enter')), 'done');
+    s = await stats();
+    assert.match(s.text, /Density set by max distance/);
+    const h = Number(s.text.match(/Hausdorff estimate\): ([0-9.]+)%/)[1]);
+    assert.ok(h <= 0.5 * 1.5, `Hausdorff estimate ${h}% for a bound of 0.5%`);
+    await mode.selectOption('lambda');
+    assert.equal(await page.getByTestId('density-value').isVisible(), false);
+  });
+
   test('controls are labelled', async () => {
     for (const name of ['Remesh', 'Cancel', 'Download OBJ', 'Fit view']) {
       assert.equal(await page.getByRole('button', { name }).count(), 1, name);
@@ -185,7 +213,7 @@ describe('the page', () => {
       await page.keyboard.press('Tab');
       reached.add(await page.evaluate(() => document.activeElement?.dataset.testid ?? document.activeElement?.id));
     }
-    for (const id of ['file-input', 'example-bunny', 'lambda-slider', 'lambda', 'max-vertices', 'remesh', 'wireframe',
+    for (const id of ['file-input', 'example-bunny', 'lambda-slider', 'lambda', 'density-mode', 'max-vertices', 'remesh', 'wireframe',
       'angle-colours', 'fit', 'download', 'input-view', 'output-view']) {
       assert.ok(reached.has(id), `${id} is not reached by Tab (reached: ${[...reached].join(', ')})`);
     }

@@ -38,9 +38,9 @@ export class RemeshClient {
   }
 
   /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */
-  remesh(vertices, faces, lambda, maxVertices, onProgress) {
+  remesh(vertices, faces, lambda, maxVertices, onProgress, density = {}) {
     // Copies, not transfers: the page keeps the input for the next run.
-    const message = { type: 'remesh', vertices, faces, lambda, maxVertices };
+    const message = { type: 'remesh', vertices, faces, lambda, maxVertices, density };
     return this.send(message, [], onProgress);
   }
 

@@ -32,6 +32,7 @@ const ui = {
   wireframe: $('wireframe'), angleColours: $('angle-colours'), legend: $('legend'),
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
+  densityMode: $('density-mode'), densityValue: $('density-value'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
@@ -118,8 +119,9 @@ async function runRemesh() {
   const input = state.input;
   const lambda = Number(ui.lambda.value);
   const maxVertices = Number(ui.maxVertices.value);
+  const density = densityOptions();
   setRunning(true);
-  setStatus(`remeshing ${input.name} at λ = ${lambda}`);
+  setStatus(`remeshing ${input.name} at λ = ${lambda}${densityText(density)}`);
   const started = performance.now();
   const onProgress = ({ phase, vertices, inserted }) => {
     const step = Math.max(0, PHASES.indexOf(String(phase).toLowerCase()));
@@ -129,7 +131,7 @@ async function runRemesh() {
       + `${inserted.toLocaleString('en')} inserted · ${seconds} s`);
   };
   try {
-    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress);
+    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density);
     state.previous = null;
     showOutput({ ...result, lambda, inputName: input.name, inputSerial: input.serial });
     setRunning(false);
@@ -193,6 +195,62 @@ async function loadExample(example) {
   }
 }
 
+// The density mode: λ alone, a target vertex count, or a distance bound (% of the diagonal).
+// The choice and its value are remembered in localStorage.
+const DENSITY_KEY = 'delaunay-remesh.density';
+const DENSITY_DEFAULTS = { targetVertices: 5000, maxDistance: 0.2 };
+const DENSITY_LABELS = { targetVertices: 'target vertices', maxDistance: 'max distance (% of diagonal)' };
+const densityValues = { ...DENSITY_DEFAULTS };
+
+function densityOptions() {
+  const mode = ui.densityMode.value;
+  const value = Number(ui.densityValue.value);
+  if (mode === 'targetVertices') return { targetVertices: Math.round(value) };
+  if (mode === 'maxDistance') return { maxDistanceRelative: value / 100 };
+  return {};
+}
+
+function densityText(density) {
+  if (density.targetVertices !== undefined) return `, target ${density.targetVertices.toLocaleString('en')} vertices`;
+  if (density.maxDistanceRelative !== undefined) return `, max distance ${100 * density.maxDistanceRelative}% of the diagonal`;
+  return '';
+}
+
+function showDensityMode() {
+  const mode = ui.densityMode.value;
+  ui.densityValue.hidden = mode === 'lambda';
+  if (mode !== 'lambda') {
+    ui.densityValue.value = densityValues[mode];
+    ui.densityValue.setAttribute('aria-label', DENSITY_LABELS[mode]);
+    ui.densityValue.step = mode === 'targetVertices' ? '1000' : 'any';
+  }
+}
+
+function saveDensity() {
+  const mode = ui.densityMode.value;
+  if (mode !== 'lambda' && Number(ui.densityValue.value) > 0) densityValues[mode] = Number(ui.densityValue.value);
+  try {
+    localStorage.setItem(DENSITY_KEY, JSON.stringify({ mode, values: densityValues }));
+  } catch {
+    // Storage may be unavailable (private mode); the choice then lasts for this visit.
+  }
+}
+
+function restoreDensity() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(DENSITY_KEY) ?? 'null');
+    if (saved && [...ui.densityMode.options].some((o) => o.value === saved.mode)) {
+      ui.densityMode.value = saved.mode;
+      for (const key of Object.keys(DENSITY_DEFAULTS)) {
+        if (Number(saved.values?.[key]) > 0) densityValues[key] = Number(saved.values[key]);
+      }
+    }
+  } catch {
+    // A damaged entry: keep the defaults.
+  }
+  showDensityMode();
+}
+
 // λ: the slider works on log10 λ, the number field on λ itself; each follows the other.
 function syncLambdaFromSlider() {
   ui.lambda.value = Number((10 ** Number(ui.slider.value)).toPrecision(2));
@@ -205,7 +263,12 @@ function syncSliderFromLambda() {
 function wireControls() {
   ui.slider.addEventListener('input', syncLambdaFromSlider);
   ui.lambda.addEventListener('input', syncSliderFromLambda);
-  for (const field of [ui.lambda, ui.maxVertices]) {
+  ui.densityMode.addEventListener('change', () => {
+    showDensityMode();
+    saveDensity();
+  });
+  ui.densityValue.addEventListener('change', saveDensity);
+  for (const field of [ui.lambda, ui.maxVertices, ui.densityValue]) {
     field.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') runRemesh();
     });
@@ -263,6 +326,7 @@ function wireDrop() {
 
 wireControls();
 wireDrop();
+restoreDensity();
 syncSliderFromLambda();
 refreshPanel();
 if (requested.has('lambda')) {

@@ -56,6 +56,8 @@ function runLines(output, sameInput) {
   if (Number.isFinite(h)) {
     lines.push(`<p>Distance to the input (Hausdorff estimate): ${(100 * h).toFixed(2)}% of the box diagonal</p>`);
   }
+  const control = densityControl(report.density);
+  if (control) lines.push(`<p data-testid="density-control">Density set by ${control}</p>`);
   const total = report.phaseSeconds?.total ?? output.seconds;
   lines.push(`<p>λ = ${output.lambda}, time: ${fixed(total, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
   const converged = report.converged === true ? 'yes' : report.converged === false ? 'no' : '—';
@@ -100,4 +102,17 @@ function leftBad(skipped) {
 /** "maxVertices" → "max vertices". */
 export function humanize(name) {
   return String(name).replace(/([a-z])([A-Z])/g, '$1 $2').toLowerCase();
+}
+
+/** Which control set the density, in words, with what it measured (report.density). */
+function densityControl(d) {
+  if (!d?.control) return '';
+  if (d.control === 'targetVertices') {
+    const runs = (d.targetRuns ?? []).map((n) => n.toLocaleString('en')).join(' → ');
+    return `target vertices: ${Number(d.targetVertices).toLocaleString('en')} (runs: ${runs}; size scale ${fixed(d.sizeScale, 3)})`;
+  }
+  if (d.control === 'maxDistance') {
+    return `max distance: ${Number(d.maxDistance).toPrecision(3)} (largest deviation ${Number(d.maxDeviation).toPrecision(3)})`;
+  }
+  return 'λ';
 }

@@ -1,7 +1,8 @@
 // The Web Worker that runs the wasm remesher off the main thread, so the tab stays responsive.
 // Protocol (every message carries the `job` id it answers):
 //   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate an OBJ
-//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices }
+//        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
+//          density: {} | { targetVertices } | { maxDistanceRelative } }
 //   out: { type: 'loaded', job, vertices, faces, description, canRemesh }   buffers transferred
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
 //        { type: 'result', job, vertices, faces, report, description, obj, seconds }
@@ -64,7 +65,7 @@ function topologyOf(info) {
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
-function run({ job, vertices, faces, lambda, maxVertices }) {
+function run({ job, vertices, faces, lambda, maxVertices, density = {} }) {
   const started = performance.now();
   let lastProgress = 0;
   const onProgress = ({ phase, vertices: count, inserted }) => {
@@ -76,7 +77,7 @@ function run({ job, vertices, faces, lambda, maxVertices }) {
     return true;
   };
   // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
-  const out = api.remesh(vertices, faces, lambda, { maxVertices, onProgress, float64: true });
+  const out = api.remesh(vertices, faces, lambda, { ...density, maxVertices, onProgress, float64: true });
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
   const outVertices = Float32Array.from(out.vertices);
