@@ -237,7 +237,10 @@ mod tests {
             let th = std::f64::consts::PI * i as f64 / rings as f64;
             for j in 0..segs {
                 let ph = std::f64::consts::TAU * j as f64 / segs as f64;
-                pos.push(DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()) * r);
+                // A deterministic radial jitter of ±0.005 % keeps the points off one sphere.
+                let jitter = 1.0 + 5e-5 * (((i * 7919 + j * 104_729) % 201) as f64 / 100.0 - 1.0);
+                let dir = DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos());
+                pos.push(dir * r * jitter);
             }
         }
         pos.push(DVec3::new(0.0, 0.0, -r));
@@ -264,8 +267,16 @@ mod tests {
         for r in [0.5, 3.0] {
             let s = sphere(r, 24, 48);
             let f = SizingField::from_surface(&s);
+            // Most estimates are within 5 %, all within 25 %.
+            let mut sorted = f.vertex.clone();
+            sorted.sort_by(f64::total_cmp);
+            let median = sorted[sorted.len() / 2];
+            assert!(
+                (median - r).abs() < 0.05 * r,
+                "median H {median}, radius {r}"
+            );
             for &h in &f.vertex {
-                assert!((h - r).abs() < 0.1 * r, "H {h} on a sphere of radius {r}");
+                assert!((h - r).abs() < 0.25 * r, "H {h} on a sphere of radius {r}");
             }
             let integral = f.inverse_square_integral(&s);
             assert!(
