@@ -110,3 +110,71 @@ fn an_open_mesh_is_refused_with_its_reason() {
     assert!(stderr.contains("suzanne.obj"), "{stderr}");
     assert!(stderr.to_lowercase().contains("edge"), "{stderr}");
 }
+
+/// Every density and fidelity control is in `--help`, is parsed, reaches the run (the JSON
+/// report says which control set the density) and is range-checked with exit code 2.
+#[test]
+fn density_controls_are_documented_parsed_and_checked() {
+    let help = String::from_utf8(run(&["--help"]).stdout).unwrap();
+    for flag in [
+        "--lambda",
+        "--max-radius",
+        "--max-distance",
+        "--max-distance-relative",
+        "--target-vertices",
+        "--max-vertices",
+        "--size-floor",
+        "--resolution-floor",
+    ] {
+        assert!(help.contains(flag), "--help does not mention {flag}");
+    }
+    let input = data("spot.obj");
+    let json = |args: &[&str]| -> serde_json::Value {
+        let out_path = temp("density.obj");
+        let mut all = vec![input.as_str(), "-o", out_path.as_str(), "--json"];
+        all.extend_from_slice(args);
+        let out = run(&all);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).expect("JSON report")
+    };
+    let target = json(&["--target-vertices", "700", "--lambda", "0.05"]);
+    assert_eq!(target["density"]["control"], "targetVertices");
+    let n = target["outputVertices"].as_f64().unwrap();
+    assert!((n / 700.0 - 1.0).abs() <= 0.05, "{n} vertices for 700");
+    let bounded = json(&[
+        "--lambda",
+        "0.1",
+        "--max-distance-relative",
+        "0.01",
+        "--max-distance",
+        "0.5",
+        "--size-floor",
+        "0.001",
+        "--resolution-floor",
+        "0.5",
+        "--max-radius",
+        "1",
+    ]);
+    let d = &bounded["density"];
+    assert_eq!(d["control"], "maxDistance");
+    let diag = 2.588; // spot's bounding-box diagonal (inventory)
+    assert!((d["maxDistance"].as_f64().unwrap() - 0.01 * diag).abs() < 0.001);
+    assert!(d["maxDeviation"].as_f64().unwrap() <= d["maxDistance"].as_f64().unwrap());
+    for bad in [
+        ["--max-distance", "-1"],
+        ["--max-distance-relative", "0"],
+        ["--target-vertices", "3"],
+        ["--target-vertices", "many"],
+        ["--size-floor", "2"],
+        ["--resolution-floor", "-1"],
+        ["--max-radius", "0"],
+    ] {
+        let out = run(&[&input, "-o", &temp("bad.obj"), bad[0], bad[1]]);
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+    }
+}
