@@ -132,26 +132,25 @@ fn the_distance_bound_holds_on_the_output_measured_exactly() {
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn a_target_vertex_count_is_met_by_whole_converged_runs() {
     let g = oracle(include_str!("data/spot.obj"));
-    for n in [1000] {
-        let params = Params {
-            target_vertices: Some(n),
-            ..Params::default()
-        };
-        let out = remesh_checked(&g, &params);
-        let r = &out.report;
-        assert!(r.converged && r.topology.preserved, "target {n}: {r:#?}");
-        let got = r.output_vertices as f64;
-        assert!(
-            (got / n as f64 - 1.0).abs() <= 0.05,
-            "target {n}: {got} vertices (runs {:?})",
-            r.density.target_runs
-        );
-        assert_eq!(r.density.control, "targetVertices");
-        assert!(!r.density.target_runs.is_empty() && r.density.target_runs.len() <= 4);
-        assert!(r.density.target_runs.contains(&r.output_vertices));
-        // λ still bounds quality.
-        assert!(r.quality.max_radius_edge <= params.radius_edge_bound() * (1.0 + 1e-9));
-    }
+    let n = 1000;
+    let params = Params {
+        target_vertices: Some(n),
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let r = &out.report;
+    assert!(r.converged && r.topology.preserved, "target {n}: {r:#?}");
+    let got = r.output_vertices as f64;
+    assert!(
+        (got / n as f64 - 1.0).abs() <= 0.05,
+        "target {n}: {got} vertices (runs {:?})",
+        r.density.target_runs
+    );
+    assert_eq!(r.density.control, "targetVertices");
+    assert!(!r.density.target_runs.is_empty() && r.density.target_runs.len() <= 4);
+    assert!(r.density.target_runs.contains(&r.output_vertices));
+    // λ still bounds quality.
+    assert!(r.quality.max_radius_edge <= params.radius_edge_bound() * (1.0 + 1e-9));
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

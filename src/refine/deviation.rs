@@ -92,7 +92,7 @@ pub fn far_input_vertex(
                 .iter()
                 .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
                 .fold(f64::INFINITY, f64::min);
-            if d > bound && best.is_none_or(|(_, _, e)| d > e) {
+            if d > bound && best.map_or(true, |(_, _, e)| d > e) {
                 best = Some((x, t, d));
             }
         }

@@ -216,7 +216,7 @@ fn barycentric(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> [f64; 3] {
     let (d00, d01, d11) = (e0.dot(e0), e0.dot(e1), e1.dot(e1));
     let (d20, d21) = (d.dot(e0), d.dot(e1));
     let den = d00 * d11 - d01 * d01;
-    if !(den > 0.0) {
+    if den.is_nan() || den <= 0.0 {
         return [1.0 / 3.0; 3];
     }
     let v = ((d11 * d20 - d01 * d21) / den).max(0.0);

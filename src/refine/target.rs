@@ -71,7 +71,7 @@ pub fn remesh_to_target(
         runs.push((scale, count));
         let cancelled = out.report.stop_reason == "cancelled";
         let off = |o: &Remeshed| (o.report.output_vertices as f64 / goal).ln().abs();
-        if best.as_ref().is_none_or(|b| off(&out) < off(b)) {
+        if best.as_ref().map_or(true, |b| off(&out) < off(b)) {
             best = Some(out);
         }
         let error = (count as f64 / goal - 1.0).abs();
