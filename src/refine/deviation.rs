@@ -7,13 +7,17 @@
 //! output's Hausdorff distance reach 1.6–1.9× the bound. We take the largest of
 //!
 //! * `|circumcentre(t) − c|` (CGAL's figure), and
-//! * the exact distance from G of `t`'s centroid and of its three edge midpoints (point–triangle
+//! * the exact distance from G of `t`'s centroid, its three edge midpoints and three interior
+//!   points (barycentric 0.6, 0.2, 0.2) (point–triangle
 //!   distances to the triangles of G near `t`, found with G's BVH in a box of radius the longest
 //!   edge: `t`'s vertices lie on G, so no point of `t` is further than that from G).
 //!
 //! Those probe T → G. The other direction matters at G's own creases and corners, which T can
-//! cut off while all of T stays close to G: [`far_input_vertex`] takes the vertices of G in
-//! the part of G near a sample `q` (the triangles of G that meet its Voronoi cell), keeps those
+//! cut off while all of T stays close to G: where G folds by an interior angle θ, a chord of T
+//! that is `d` from the crease is only `d·sin(θ/2)` from G's faces. So [`far_input_vertex`]
+//! takes the vertices of G, and points along G's edges (a quarter of the umbrella's smallest
+//! circumradius apart), in the part of G near a sample `q` (the triangles of G that meet its
+//! Voronoi cell), keeps those
 //! nearer to `q` than to the other vertices of its umbrella, and measures their exact distance
 //! to the umbrella's triangles; the furthest beyond the bound is inserted itself (it is a point
 //! of G).
@@ -22,7 +26,7 @@
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
 
-use crate::geom::construct::{point_triangle_distance, tri_circumcenter};
+use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
 use crate::geom::{Aabb, DVec3};
 use crate::surface::SurfaceOracle;
 
@@ -59,15 +63,21 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
         (a + b) * 0.5,
         (b + c) * 0.5,
         (c + a) * 0.5,
+        a * 0.6 + (b + c) * 0.2,
+        b * 0.6 + (c + a) * 0.2,
+        c * 0.6 + (a + b) * 0.2,
     ] {
         worst = worst.max(distance_to_g(oracle, p, longest));
     }
     worst
 }
 
-/// The vertex of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
-/// docs), among the corners of G's triangles `near`: its position, a triangle of G containing
-/// it and its distance.
+/// Most probes per edge of G in [`far_input_vertex`].
+const EDGE_PROBES: usize = 16;
+
+/// The point of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
+/// docs), among the corners of G's triangles `near` and points along their edges: its
+/// position, a triangle of G containing it and its distance.
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
@@ -77,9 +87,27 @@ pub fn far_input_vertex(
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
     let mut best: Option<(DVec3, u32, f64)> = None;
+    // Probes along G's edges, a quarter of the umbrella's smallest circumradius apart (at most
+    // EDGE_PROBES per edge), besides the vertices themselves.
+    let spacing = facets
+        .iter()
+        .map(|&[a, b, c]| tri_circumradius(a, b, c))
+        .fold(f64::INFINITY, f64::min)
+        * 0.25;
+    let mut probes: Vec<DVec3> = Vec::new();
     for &t in near {
-        for &v in &s.triangles[t as usize] {
-            let x = s.positions[v as usize];
+        let tri = s.triangles[t as usize];
+        probes.clear();
+        for k in 0..3 {
+            let u = s.positions[tri[k] as usize];
+            let w = s.positions[tri[(k + 1) % 3] as usize];
+            probes.push(u);
+            let steps = ((u - w).length() / spacing)
+                .ceil()
+                .clamp(1.0, EDGE_PROBES as f64) as usize;
+            probes.extend((1..steps).map(|i| u + (w - u) * (i as f64 / steps as f64)));
+        }
+        for &x in &probes {
             let dq = (x - q).length_squared();
             let in_cell = facets
                 .iter()
