@@ -162,10 +162,11 @@ mod tests {
         let t = [p(0.1, 0.1), p(0.6, 0.1), p(0.1, 0.6)];
         let cc = tri_circumcenter(t[0], t[1], t[2]);
         assert!(deviation(&oracle, t, cc) < 1e-12);
-        // Lift one corner by 0.3: the midpoints towards it are 0.15 off G.
+        // Lift one corner by 0.3: the furthest probe is the interior point of weight 0.6 at
+        // that corner, 0.18 off G (the edge midpoints towards it are 0.15 off).
         let lifted = [t[0], t[1], DVec3::new(0.1, 0.6, 0.3)];
         let d = deviation(&oracle, lifted, cc);
-        assert!((d - 0.15).abs() < 1e-9, "{d}");
+        assert!((d - 0.18).abs() < 1e-9, "{d}");
         // CGAL's figure alone: the circumcentre's distance from the dual point.
         let far = cc + DVec3::new(0.0, 0.0, 0.4);
         assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);
