@@ -187,3 +187,30 @@ fn bad_density_parameters_have_their_codes() {
         "InvalidSizeScale"
     );
 }
+
+/// Below G's resolution: the bunny at λ = 0.01 and 0.005 (20k and 79k vertices; minutes, so
+/// ignored by default: `cargo test --release --test remesh_density -- --ignored`).
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+#[ignore]
+fn dense_runs_keep_refining_and_converge() {
+    let g = oracle(include_str!("data/bunny.obj"));
+    let mut previous = 0usize;
+    for lambda in [0.01, 0.005] {
+        let out = remesh_checked(
+            &g,
+            &Params {
+                lambda,
+                ..Params::default()
+            },
+        );
+        let r = &out.report;
+        assert!(r.converged && r.topology.preserved, "λ {lambda}: {r:#?}");
+        assert!(
+            r.output_vertices as f64 >= 1.5 * previous as f64,
+            "λ {lambda}: {} vertices after {previous}",
+            r.output_vertices
+        );
+        previous = r.output_vertices;
+    }
+}
