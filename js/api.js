@@ -13,7 +13,7 @@ export const DEFAULT_LAMBDA = 0.02;
 const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
-    'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges',
+    'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines'];
 const PARSE_MESH_OPTIONS = ['format', 'name'];
@@ -305,6 +305,21 @@ function remeshParams(lambda, opts) {
             throw fail('InvalidMaxSeconds', `maxSeconds must be a number, got ${typeof opts.maxSeconds}`);
         }
         params.maxSeconds = opts.maxSeconds;
+    }
+    for (const name of ['maxDistance', 'maxDistanceRelative']) {
+        if (opts[name] !== undefined && opts[name] !== null) {
+            if (typeof opts[name] !== 'number') {
+                throw fail('InvalidMaxDistance', `${name} must be a number, got ${typeof opts[name]}`);
+            }
+            params[name] = opts[name];
+        }
+    }
+    if (opts.targetVertices !== undefined && opts.targetVertices !== null) {
+        if (!Number.isSafeInteger(opts.targetVertices) || opts.targetVertices < 0) {
+            throw fail('InvalidTargetVertices',
+                `targetVertices must be a positive integer, got ${opts.targetVertices}`);
+        }
+        params.targetVertices = opts.targetVertices;
     }
     if (opts.weld !== undefined) params.weld = Boolean(opts.weld);
     if (opts.fillHoles !== undefined) params.fillHoles = Boolean(opts.fillHoles);

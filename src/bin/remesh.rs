@@ -4,6 +4,8 @@
 //! ```text
 //! remesh info INPUT.obj [--json] [--no-weld] [--format F]
 //! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+//!        [--max-radius R] [--max-distance D | --max-distance-relative F]
+//!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
 //!        [--fill-holes [--max-hole-edges N]]
 //! ```
@@ -50,6 +52,8 @@ usage:
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+         [--max-radius R] [--max-distance D | --max-distance-relative F]
+         [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
          [--fill-holes [--max-hole-edges N]]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
@@ -65,6 +69,21 @@ options:
   --fill-holes          close the holes of an open mesh first (Liepa's minimum-weight
                         patch, refined and faired), then remesh the closed result
   --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
+
+density and fidelity (remeshing):
+  --lambda L                  density and quality: radius-edge ratio <= 1 + 8L, circumradius
+                              <= 12L times the local feature size (default 0.02, range
+                              [0.001, 1]; halving L gives about 4x the vertices)
+  --target-vertices N         choose the density so the converged output has about N vertices
+                              (whole runs, L still bounds quality)
+  --max-distance D            refine until every output triangle is within D of the input
+                              (absolute, in the input's units)
+  --max-distance-relative F   the same as a fraction of the bounding-box diagonal
+  --max-radius R              cap on the circumradius of output triangles (absolute)
+  --max-vertices N            stop (not converged) at N samples (default 1000000)
+  --size-floor F              leave bad elements below F times the diagonal (default 1e-4)
+  --resolution-floor F        the paper's pole criterion ignores triangles below F times G's
+                              local edge length (default 0.5)
 
 formats:
   input   .obj .stl (binary or ASCII) .ply (ASCII or binary) .off .gltf (embedded buffers) .glb
@@ -212,6 +231,12 @@ struct RemeshArgs {
     output_format: Format,
     fill_holes: bool,
     max_hole_edges: Option<usize>,
+    max_radius: Option<f64>,
+    max_distance: Option<f64>,
+    max_distance_relative: Option<f64>,
+    target_vertices: Option<usize>,
+    size_floor: Option<f64>,
+    resolution_floor: Option<f64>,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -228,6 +253,12 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         output_format: Format::Obj,
         fill_holes: false,
         max_hole_edges: None,
+        max_radius: None,
+        max_distance: None,
+        max_distance_relative: None,
+        target_vertices: None,
+        size_floor: None,
+        resolution_floor: None,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -257,6 +288,24 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             "--max-hole-edges" => {
                 parsed.max_hole_edges =
                     Some(number(&value("--max-hole-edges")?, "--max-hole-edges")?)
+            }
+            name @ ("--max-radius"
+            | "--max-distance"
+            | "--max-distance-relative"
+            | "--size-floor"
+            | "--resolution-floor") => {
+                let x = Some(number(&value(name)?, name)?);
+                match name {
+                    "--max-radius" => parsed.max_radius = x,
+                    "--max-distance" => parsed.max_distance = x,
+                    "--max-distance-relative" => parsed.max_distance_relative = x,
+                    "--size-floor" => parsed.size_floor = x,
+                    _ => parsed.resolution_floor = x,
+                }
+            }
+            "--target-vertices" => {
+                parsed.target_vertices =
+                    Some(number(&value("--target-vertices")?, "--target-vertices")?)
             }
             flag if flag.starts_with('-') => return Err(format!("unknown option {flag}")),
             path if parsed.input.is_empty() => parsed.input = path.to_string(),
@@ -306,6 +355,12 @@ fn run_remesh(args: &[String]) -> ExitCode {
         max_seconds: args.max_seconds,
         fill_holes: args.fill_holes,
         max_hole_edges: args.max_hole_edges,
+        max_radius: args.max_radius,
+        max_distance: args.max_distance,
+        max_distance_relative: args.max_distance_relative,
+        target_vertices: args.target_vertices,
+        size_floor: args.size_floor.unwrap_or(defaults.size_floor),
+        resolution_floor: args.resolution_floor.unwrap_or(defaults.resolution_floor),
         ..defaults
     };
     let quiet = args.json;
@@ -404,7 +459,7 @@ fn print_report(input: &str, output: &str, r: &Report) {
         q.max_radius_edge,
         1.0 + 8.0 * r.lambda,
         q.max_pole_ratio,
-        12.0 * r.lambda,
+        r.density.size_bound,
         100.0 * q.below30_fraction,
         q.hausdorff_relative
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
@@ -413,6 +468,24 @@ fn print_report(input: &str, output: &str, r: &Report) {
     println!(
         "  inserted initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}",
         i.initial, i.vedge, i.disk, i.fcycle, i.vcell, i.radius_edge, i.pole_ratio, i.max_radius
+    );
+    let d = &r.density;
+    println!(
+        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}), sizing insertions {}{}{}",
+        d.control,
+        d.size_scale,
+        d.max_size_ratio,
+        d.size_bound,
+        i.sizing,
+        d.max_distance.map_or(String::new(), |b| format!(
+            ", max deviation {:.4e} (bound {b:.4e}, {} insertions)",
+            d.max_deviation.unwrap_or(0.0),
+            i.max_distance
+        )),
+        d.target_vertices.map_or(String::new(), |n| format!(
+            ", target {n} vertices, runs {:?}",
+            d.target_runs
+        ))
     );
     let s = &r.phase_seconds;
     println!(

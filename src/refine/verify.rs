@@ -280,11 +280,16 @@ fn check_geometry(
             params.radius_edge_bound()
         ));
     }
-    if q.max_pole_ratio > params.pole_ratio_bound() * (1.0 + 1e-9) {
+    // With a target vertex count the run chose its own size scale s (reported).
+    let d = &out.report.density;
+    let density_bound = match params.target_vertices {
+        Some(_) => 12.0 * params.lambda * d.size_scale,
+        None => params.pole_ratio_bound(),
+    };
+    if q.max_pole_ratio > density_bound * (1.0 + 1e-9) {
         return Err(format!(
-            "the report's r/h_q {} exceeds 12λ = {}",
-            q.max_pole_ratio,
-            params.pole_ratio_bound()
+            "the report's r/h_q {} exceeds 12λ·s = {density_bound}",
+            q.max_pole_ratio
         ));
     }
     let s = oracle.surface();
@@ -354,7 +359,7 @@ fn check_geometry(
             q.exempted_by_resolution_floor
         ));
     }
-    let bound = params.pole_ratio_bound() * (1.0 + 1e-9);
+    let bound = density_bound * (1.0 + 1e-9);
     let mut scratch_poles = PoleScratch::default();
     for (v, &radius) in largest.iter().enumerate() {
         if radius == 0.0 {
@@ -379,10 +384,21 @@ fn check_geometry(
         if radius > bound * h {
             return Err(format!(
                 "output vertex {v} at {p}: a triangle of circumradius {radius} has r/h_q = {} \
-                 above 12λ = {} (h_q = {h})",
+                 above 12λ·s = {} (h_q = {h})",
                 radius / h,
-                params.pole_ratio_bound()
+                density_bound
             ));
+        }
+    }
+    if d.max_size_ratio > density_bound * (1.0 + 1e-9) {
+        return Err(format!(
+            "r/H {} exceeds 12λ·s = {density_bound} (sizing field)",
+            d.max_size_ratio
+        ));
+    }
+    if let (Some(bound), Some(dev)) = (d.max_distance, d.max_deviation) {
+        if dev > bound * (1.0 + 1e-9) {
+            return Err(format!("deviation {dev} from G exceeds the bound {bound}"));
         }
     }
     Ok(())

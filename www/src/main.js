@@ -36,6 +36,7 @@ const ui = {
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
   holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
+  densityMode: $('density-mode'), densityValue: $('density-value'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
@@ -148,8 +149,9 @@ async function runRemesh() {
   const input = state.input;
   const lambda = Number(ui.lambda.value);
   const maxVertices = Number(ui.maxVertices.value);
+  const density = densityOptions();
   setRunning(true);
-  setStatus(`remeshing ${input.name} at λ = ${lambda}`);
+  setStatus(`remeshing ${input.name} at λ = ${lambda}${densityText(density)}`);
   const started = performance.now();
   const onProgress = ({ phase, vertices, inserted }) => {
     const step = Math.max(0, PHASES.indexOf(String(phase).toLowerCase()));
@@ -160,7 +162,7 @@ async function runRemesh() {
   };
   try {
     const fillHoles = (input.holes ?? 0) > 0;
-    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, fillHoles);
+    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density, fillHoles);
     state.previous = null;
     showOutput({ ...result, lambda, inputName: input.name, inputSerial: input.serial });
     showHolesFilled(result.report);
@@ -239,6 +241,62 @@ async function loadExample(example) {
   }
 }
 
+// The density mode: λ alone, a target vertex count, or a distance bound (% of the diagonal).
+// The choice and its value are remembered in localStorage.
+const DENSITY_KEY = 'delaunay-remesh.density';
+const DENSITY_DEFAULTS = { targetVertices: 5000, maxDistance: 0.2 };
+const DENSITY_LABELS = { targetVertices: 'target vertices', maxDistance: 'max distance (% of diagonal)' };
+const densityValues = { ...DENSITY_DEFAULTS };
+
+function densityOptions() {
+  const mode = ui.densityMode.value;
+  const value = Number(ui.densityValue.value);
+  if (mode === 'targetVertices') return { targetVertices: Math.round(value) };
+  if (mode === 'maxDistance') return { maxDistanceRelative: value / 100 };
+  return {};
+}
+
+function densityText(density) {
+  if (density.targetVertices !== undefined) return `, target ${density.targetVertices.toLocaleString('en')} vertices`;
+  if (density.maxDistanceRelative !== undefined) return `, max distance ${100 * density.maxDistanceRelative}% of the diagonal`;
+  return '';
+}
+
+function showDensityMode() {
+  const mode = ui.densityMode.value;
+  ui.densityValue.hidden = mode === 'lambda';
+  if (mode !== 'lambda') {
+    ui.densityValue.value = densityValues[mode];
+    ui.densityValue.setAttribute('aria-label', DENSITY_LABELS[mode]);
+    ui.densityValue.step = mode === 'targetVertices' ? '1000' : 'any';
+  }
+}
+
+function saveDensity() {
+  const mode = ui.densityMode.value;
+  if (mode !== 'lambda' && Number(ui.densityValue.value) > 0) densityValues[mode] = Number(ui.densityValue.value);
+  try {
+    localStorage.setItem(DENSITY_KEY, JSON.stringify({ mode, values: densityValues }));
+  } catch {
+    // Storage may be unavailable (private mode); the choice then lasts for this visit.
+  }
+}
+
+function restoreDensity() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(DENSITY_KEY) ?? 'null');
+    if (saved && [...ui.densityMode.options].some((o) => o.value === saved.mode)) {
+      ui.densityMode.value = saved.mode;
+      for (const key of Object.keys(DENSITY_DEFAULTS)) {
+        if (Number(saved.values?.[key]) > 0) densityValues[key] = Number(saved.values[key]);
+      }
+    }
+  } catch {
+    // A damaged entry: keep the defaults.
+  }
+  showDensityMode();
+}
+
 // λ: the slider works on log10 λ, the number field on λ itself; each follows the other.
 function syncLambdaFromSlider() {
   ui.lambda.value = Number((10 ** Number(ui.slider.value)).toPrecision(2));
@@ -251,7 +309,12 @@ function syncSliderFromLambda() {
 function wireControls() {
   ui.slider.addEventListener('input', syncLambdaFromSlider);
   ui.lambda.addEventListener('input', syncSliderFromLambda);
-  for (const field of [ui.lambda, ui.maxVertices]) {
+  ui.densityMode.addEventListener('change', () => {
+    showDensityMode();
+    saveDensity();
+  });
+  ui.densityValue.addEventListener('change', saveDensity);
+  for (const field of [ui.lambda, ui.maxVertices, ui.densityValue]) {
     field.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') runRemesh();
     });
@@ -313,6 +376,7 @@ function wireDrop() {
 
 wireControls();
 wireDrop();
+restoreDensity();
 syncSliderFromLambda();
 refreshPanel();
 if (requested.has('lambda')) {

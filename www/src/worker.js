@@ -4,7 +4,7 @@
 //                                            file (OBJ, STL, PLY, OFF, glTF, GLB; told by content/name)
 //        { type: 'write', job, vertices: Float64Array, faces, format }   file bytes (stl, ply, obj, off)
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
-//          fillHoles }
+//          density: {} | { targetVertices } | { maxDistanceRelative }, fillHoles }
 //   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes }   buffers transferred
 //        (holes > 0: the mesh is open and fillHoles would close it; no other problem)
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
@@ -75,7 +75,7 @@ function topologyOf(info) {
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
-function run({ job, vertices, faces, lambda, maxVertices, fillHoles }) {
+function run({ job, vertices, faces, lambda, maxVertices, density = {}, fillHoles }) {
   const started = performance.now();
   let lastProgress = 0;
   const onProgress = ({ phase, vertices: count, inserted }) => {
@@ -87,7 +87,7 @@ function run({ job, vertices, faces, lambda, maxVertices, fillHoles }) {
     return true;
   };
   // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
-  const options = { maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}) };
+  const options = { ...density, maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}) };
   const out = api.remesh(vertices, faces, lambda, options);
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };

@@ -1,0 +1,174 @@
+//! The distance bound (`Params::max_distance`): how far a restricted triangle `t` strays from G.
+//!
+//! CGAL Mesh_3's `facet_distance` measures the distance between the circumcentre of `t` and the
+//! centre of its surface Delaunay ball, `c = dual(t) ∩ G`. That is one probe, at the
+//! circumcentre; on a curved G the largest gap between `t` and G can sit elsewhere (towards an
+//! edge whose neighbour bends the other way), and measured on the bunny that test alone let the
+//! output's Hausdorff distance reach 1.6–1.9× the bound. We take the largest of
+//!
+//! * `|circumcentre(t) − c|` (CGAL's figure), and
+//! * the exact distance from G of `t`'s centroid, its three edge midpoints and three interior
+//!   points (barycentric 0.6, 0.2, 0.2) (point–triangle
+//!   distances to the triangles of G near `t`, found with G's BVH in a box of radius the longest
+//!   edge: `t`'s vertices lie on G, so no point of `t` is further than that from G).
+//!
+//! Those probe T → G. The other direction matters at G's own creases and corners, which T can
+//! cut off while all of T stays close to G: where G folds by an interior angle θ, a chord of T
+//! that is `d` from the crease is only `d·sin(θ/2)` from G's faces. So [`far_input_vertex`]
+//! takes the vertices of G, and points along G's edges (a quarter of the umbrella's smallest
+//! circumradius apart), in the part of G near a sample `q` (the triangles of G that meet its
+//! Voronoi cell), keeps those
+//! nearer to `q` than to the other vertices of its umbrella, and measures their exact distance
+//! to the umbrella's triangles; the furthest beyond the bound is inserted itself (it is a point
+//! of G).
+//!
+//! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
+//! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
+//! square of their size on a smooth part of G. The size floor bounds the run on a crease.
+
+use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
+use crate::geom::{Aabb, DVec3};
+use crate::surface::SurfaceOracle;
+
+/// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
+/// triangle of G is nearer).
+pub fn distance_to_g(oracle: &SurfaceOracle, p: DVec3, bound: f64) -> f64 {
+    let s = oracle.surface();
+    let bvh = oracle.bvh();
+    let mut best = bound;
+    let query = Aabb::EMPTY.include(p).expand(bound);
+    bvh.for_each_in_box(
+        &query,
+        |_| true,
+        |i| {
+            let [a, b, c] = s.corners(bvh.order[i] as usize);
+            best = best.min(point_triangle_distance(p, a, b, c));
+        },
+    );
+    best
+}
+
+/// The deviation of the restricted triangle `abc`, whose dual meets G at `dual_point` (see the
+/// module docs).
+pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let centre = tri_circumcenter(a, b, c);
+    let mut worst = if centre.is_finite() {
+        (centre - dual_point).length()
+    } else {
+        0.0
+    };
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    for p in [
+        (a + b + c) / 3.0,
+        (a + b) * 0.5,
+        (b + c) * 0.5,
+        (c + a) * 0.5,
+        a * 0.6 + (b + c) * 0.2,
+        b * 0.6 + (c + a) * 0.2,
+        c * 0.6 + (a + b) * 0.2,
+    ] {
+        worst = worst.max(distance_to_g(oracle, p, longest));
+    }
+    worst
+}
+
+/// Most probes per edge of G in [`far_input_vertex`].
+const EDGE_PROBES: usize = 16;
+
+/// The point of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
+/// docs), among the corners of G's triangles `near` and points along their edges: its
+/// position, a triangle of G containing it and its distance.
+pub fn far_input_vertex(
+    oracle: &SurfaceOracle,
+    q: DVec3,
+    facets: &[[DVec3; 3]],
+    near: &[u32],
+    bound: f64,
+) -> Option<(DVec3, u32, f64)> {
+    let s = oracle.surface();
+    let mut best: Option<(DVec3, u32, f64)> = None;
+    // Probes along G's edges, a quarter of the umbrella's smallest circumradius apart (at most
+    // EDGE_PROBES per edge), besides the vertices themselves.
+    let spacing = facets
+        .iter()
+        .map(|&[a, b, c]| tri_circumradius(a, b, c))
+        .fold(f64::INFINITY, f64::min)
+        * 0.25;
+    let mut probes: Vec<DVec3> = Vec::new();
+    for &t in near {
+        let tri = s.triangles[t as usize];
+        probes.clear();
+        for k in 0..3 {
+            let u = s.positions[tri[k] as usize];
+            let w = s.positions[tri[(k + 1) % 3] as usize];
+            probes.push(u);
+            let steps = ((u - w).length() / spacing)
+                .ceil()
+                .clamp(1.0, EDGE_PROBES as f64) as usize;
+            probes.extend((1..steps).map(|i| u + (w - u) * (i as f64 / steps as f64)));
+        }
+        for &x in &probes {
+            let dq = (x - q).length_squared();
+            let in_cell = facets
+                .iter()
+                .flatten()
+                .all(|&p| p == q || (x - p).length_squared() >= dq);
+            if !in_cell {
+                continue;
+            }
+            let d = facets
+                .iter()
+                .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
+                .fold(f64::INFINITY, f64::min);
+            if d > bound && best.map_or(true, |(_, _, e)| d > e) {
+                best = Some((x, t, d));
+            }
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::Surface;
+
+    #[test]
+    fn flat_and_bent() {
+        // G: the box [-5, 5]² × [-10, 0], whose top face is the plane z = 0.
+        let v = |i: usize| {
+            let x = if i & 1 == 0 { -5.0 } else { 5.0 };
+            let y = if i & 2 == 0 { -5.0 } else { 5.0 };
+            let z = if i & 4 == 0 { -10.0 } else { 0.0 };
+            DVec3::new(x, y, z)
+        };
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let tris: Vec<[u32; 3]> = quads
+            .iter()
+            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
+            .collect();
+        let s =
+            Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12);
+        let oracle = SurfaceOracle::new(s);
+        // A triangle in G with its dual point at its circumcentre deviates by nothing.
+        let p = |x, y| DVec3::new(x, y, 0.0);
+        let t = [p(0.1, 0.1), p(0.6, 0.1), p(0.1, 0.6)];
+        let cc = tri_circumcenter(t[0], t[1], t[2]);
+        assert!(deviation(&oracle, t, cc) < 1e-12);
+        // Lift one corner by 0.3: the furthest probe is the interior point of weight 0.6 at
+        // that corner, 0.18 off G (the edge midpoints towards it are 0.15 off).
+        let lifted = [t[0], t[1], DVec3::new(0.1, 0.6, 0.3)];
+        let d = deviation(&oracle, lifted, cc);
+        assert!((d - 0.18).abs() < 1e-9, "{d}");
+        // CGAL's figure alone: the circumcentre's distance from the dual point.
+        let far = cc + DVec3::new(0.0, 0.0, 0.4);
+        assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);
+    }
+}
