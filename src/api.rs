@@ -161,6 +161,7 @@ fn in_frame<'a>(mesh: &'a PolygonMesh, frame: &Frame) -> std::borrow::Cow<'a, Po
 fn params_in_frame(params: &Params, frame: &Frame) -> Params {
     Params {
         max_radius: params.max_radius.map(|r| frame.length_to_work(r)),
+        max_distance: params.max_distance.map(|d| frame.length_to_work(d)),
         ..params.clone()
     }
 }
@@ -180,6 +181,9 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     for s in &mut skipped.left_bad_samples {
         s.position = back(s.position);
     }
+    let density = &mut out.report.density;
+    density.max_distance = density.max_distance.map(|d| frame.length_to_user(d));
+    density.max_deviation = density.max_deviation.map(|d| frame.length_to_user(d));
     let measured = quality(&out.positions, &out.triangles);
     let q = &mut out.report.quality;
     (

@@ -104,6 +104,12 @@ impl Frame {
         l * self.scale
     }
 
+    /// A length of the working frame in the user's units (exact: the scale is a power of two).
+    #[inline]
+    pub fn length_to_user(&self, l: f64) -> f64 {
+        l / self.scale
+    }
+
     /// True when the map is the identity.
     pub fn is_identity(&self) -> bool {
         *self == Frame::IDENTITY
