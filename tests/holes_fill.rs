@@ -359,7 +359,9 @@ fn a_hole_among_long_thin_triangles_is_faired_without_folding_and_reproducibly()
     let h = &filled.holes[0];
     assert_eq!(h.boundary_edges, 200);
     assert!(h.fairing_converged);
-    assert!(h.max_dihedral_deg < 45.0, "{h:?}");
+    // (Uniform umbrella weights fold it: 160°. The boundary is planar, so every triangulation
+    // ties and the last bits of the sphere's sines pick one: 36° natively, 52° in wasm.)
+    assert!(h.max_dihedral_deg < 60.0, "{h:?}");
     // The faired patch has about the area of the spherical cap it replaces (a flat disc: 0.45).
     let cap = std::f64::consts::TAU * (1.0 - (std::f64::consts::PI / 8.0).cos());
     assert!(
