@@ -1,6 +1,7 @@
 //! The user's mesh, from bytes to a valid [`Surface`](crate::surface::Surface): file formats
 //! (`obj`), polygons as read, exact welding, triangulation of polygons, orientation, the
-//! validation checks with their typed errors, and the `info` report. This is the first stage of
+//! validation checks with their typed errors, and the `info` report; and, when asked, hole
+//! filling (`holes`, Liepa 2003), which closes an open mesh before validation. This is the first stage of
 //! the pipeline `read → repair/validate → oracle → refine → write` (see ARCHITECTURE.md); the
 //! oracle in [`crate::surface`] never sees an invalid mesh.
 
