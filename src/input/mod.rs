@@ -2,7 +2,8 @@
 //! (`format::read_mesh` over the readers `obj`, `stl`, `ply`, `off`, `gltf`, and the writers
 //! in `write`), polygons as read, exact welding, triangulation of polygons, orientation, the
 //! validation checks with their typed errors (self-intersections in `crossing`), and the
-//! `info` report. This is the first stage of
+//! `info` report; and, when asked, hole filling (`holes`, Liepa 2003), which closes an open
+//! mesh before validation. This is the first stage of
 //! the pipeline `read → repair/validate → oracle → refine → write` (see ARCHITECTURE.md); the
 //! oracle in [`crate::surface`] never sees an invalid mesh.
 
