@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! remesh info INPUT.obj [--json] [--no-weld]
-//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
+//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-radius R]
 //!        [--phase manifold|topology|geometry] [--json]
 //! ```
 //!
@@ -21,13 +21,14 @@ usage:
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N]
-         [--phase manifold|topology|geometry] [--json]
+         [--max-radius R] [--phase manifold|topology|geometry] [--json]
       remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
   remesh --help
       print this text
 
 options:
   --json      print the report as JSON (field names in docs/cli.md)
+  --max-radius R  cap every output triangle's circumradius at R (input units)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
 ";
 
@@ -111,6 +112,7 @@ struct RemeshArgs {
     output: String,
     lambda: Option<f64>,
     max_vertices: Option<usize>,
+    max_radius: Option<f64>,
     phase: Option<String>,
     json: bool,
     weld: bool,
@@ -122,6 +124,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         output: String::new(),
         lambda: None,
         max_vertices: None,
+        max_radius: None,
         phase: None,
         json: false,
         weld: true,
@@ -134,6 +137,9 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             "--lambda" => parsed.lambda = Some(number(&value("--lambda")?, "--lambda")?),
             "--max-vertices" => {
                 parsed.max_vertices = Some(number(&value("--max-vertices")?, "--max-vertices")?)
+            }
+            "--max-radius" => {
+                parsed.max_radius = Some(number(&value("--max-radius")?, "--max-radius")?)
             }
             "--phase" => {
                 let phase = value("--phase")?;
@@ -187,6 +193,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             .and_then(Phase::from_name)
             .unwrap_or(Phase::Geometry),
         weld: args.weld,
+        max_radius: args.max_radius.or(defaults.max_radius),
         ..defaults
     };
     let quiet = args.json;
