@@ -5,7 +5,7 @@
 use super::geometry::{geometry, Criterion};
 use super::initial::initial_sample;
 use super::params::{Params, Phase};
-use super::queues::Test;
+use super::queues::{Test, GEOMETRY, MANIFOLD, TOPOLOGY};
 use super::report::Report;
 use super::state::{Outcome, Refiner, Refusal};
 use super::topology::{disk, fcycle, vcell, vedge};
@@ -55,17 +55,17 @@ pub fn run<'a>(
     let mut end = End::Done;
     let mut last = Phase::Manifold;
     let mut inserted = 0usize;
-    for (phase, active) in [
-        (Phase::Manifold, 2),
-        (Phase::Topology, 4),
-        (Phase::Geometry, 5),
+    for (phase, order) in [
+        (Phase::Manifold, MANIFOLD),
+        (Phase::Topology, TOPOLOGY),
+        (Phase::Geometry, GEOMETRY),
     ] {
         if phase > params.stop_after {
             break;
         }
         last = phase;
         let start = clock::now();
-        end = phase_loop(&mut r, params, phase, active, on_progress, &mut inserted);
+        end = phase_loop(&mut r, params, phase, order, on_progress, &mut inserted);
         let secs = clock::now() - start;
         match phase {
             Phase::Manifold => report.phase_seconds.manifold = secs,
@@ -89,11 +89,15 @@ pub fn run<'a>(
     r
 }
 
+/// Runs the tests in `order` until their queues are empty. A popped sample's umbrella tests
+/// (VEdge, Disk, geometry) share one star walk: after the popped test passes, the sample's
+/// later umbrella tests in `order` that it is queued for run on the same umbrella (see
+/// `queues`).
 fn phase_loop(
     r: &mut Refiner,
     params: &Params,
     phase: Phase,
-    active: usize,
+    order: &[Test],
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     inserted: &mut usize,
 ) -> End {
@@ -103,13 +107,34 @@ fn phase_loop(
     if !on_progress(&progress(r, phase, *inserted)) {
         return End::Cancelled;
     }
-    while let Some((test, q)) = r.queues.pop(active) {
-        let (outcome, criterion) = match test {
-            Test::VEdge => (vedge(r, q, &mut facets), None),
-            Test::Disk => (disk(r, q, &mut facets, &mut link), None),
-            Test::FCycle => (fcycle(r, q), None),
-            Test::VCell => (vcell(r, q), None),
-            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles),
+    while let Some((first, q)) = r.queues.pop(order) {
+        let mut test = first;
+        let (outcome, criterion) = if first.reads_umbrella() {
+            r.umbrella(q, &mut facets);
+            let mut later = order
+                .iter()
+                .skip_while(|&&t| t != first)
+                .skip(1)
+                .filter(|t| t.reads_umbrella());
+            loop {
+                let result = match test {
+                    Test::VEdge => (vedge(r, q, &facets), None),
+                    Test::Disk => (disk(r, q, &facets, &mut link), None),
+                    _ => geometry(r, params, q, &facets, &mut poles),
+                };
+                if result.0 != Outcome::Pass {
+                    break result;
+                }
+                match later.find(|&&t| r.queues.remove(t, q)) {
+                    Some(&t) => test = t,
+                    None => break result,
+                }
+            }
+        } else {
+            match test {
+                Test::FCycle => (fcycle(r, q), None),
+                _ => (vcell(r, q), None),
+            }
         };
         let (point, triangle, size) = match outcome {
             Outcome::Pass => continue,

@@ -24,7 +24,6 @@ use super::state::{Outcome, Refiner};
 use crate::delaunay::VertexId;
 use crate::geom::construct::tri_circumradius;
 use crate::restricted::poles::{poles, PoleScratch};
-use crate::restricted::umbrella::umbrella;
 use crate::restricted::DualHit;
 
 /// Which geometry criterion fired.
@@ -60,16 +59,14 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
     h
 }
 
-/// The GeomRecov test at `q`.
+/// The GeomRecov test at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
 pub fn geometry(
     r: &mut Refiner,
     params: &Params,
     q: VertexId,
-    facets: &mut Vec<DualHit>,
+    facets: &[DualHit],
     scratch: &mut PoleScratch,
 ) -> (Outcome, Option<Criterion>) {
-    r.star(q);
-    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
     let mut h = None;
     // Lower bound of h_q from the ends of the umbrella's duals (Voronoi vertices of V_q on
     // either side of G): a triangle below 12λ of it passes without the exact poles.

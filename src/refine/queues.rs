@@ -1,13 +1,27 @@
-//! Work queues, one per test class, highest class first (CGAL Mesh_3's refinement levels).
+//! Work queues, one per test class (CGAL Mesh_3's refinement levels), popped in a per-phase
+//! order.
 //!
 //! Every test of the paper is a function of one sample's Voronoi cell and of the restricted
 //! facets around it, and an insertion changes exactly the cells of the new sample and of the
 //! samples on the boundary of its cavity. So the queues hold samples: after each insertion those
 //! are pushed to every queue (a sample already queued is not queued twice), and popping takes
-//! the front of the highest non-empty queue among the active ones — VEdge, then Disk, then
-//! FCycle, then VCell, then the geometry criteria, the order the termination proof of Dey–Li–Ray
-//! (section 6) relies on. A sample that passes a test leaves that queue until its cell changes
-//! again; nothing is ever rescanned.
+//! the front of the first non-empty queue in the phase's order ([`MANIFOLD`], [`TOPOLOGY`],
+//! [`GEOMETRY`]). A sample that passes a test leaves that queue until its cell changes again;
+//! nothing is ever rescanned.
+//!
+//! **Order of GeomRecov.** MfldRecov and TopoRecov run VEdge, Disk, FCycle, VCell, the order of
+//! Dey–Li–Ray (section 6). In GeomRecov the cell-clipping tests FCycle and VCell are served
+//! *after* the geometry criteria: they are the expensive ones (each clips `G ∩ V_q` against the
+//! BVH), an insertion changes about fifteen cells, and most of them change again before the
+//! geometry queue drains. Served last, a cell is clipped about once, in its final state, instead
+//! of after every insertion around it. The guarantee is the paper's because a phase ends only
+//! when every one of its queues is empty: the final state passes every test, whatever order the
+//! tests ran in (`refine::verify` checks it from scratch). VEdge and Disk stay first: they read
+//! only the dual table, and the geometry test's inserted point `dual(t) ∩ G` is only meaningful
+//! on a manifold umbrella.
+//!
+//! A sample's VEdge, Disk and geometry tests read the same umbrella, so the driver serves them
+//! in one visit ([`Queues::remove`] takes the sample out of the later queues it runs).
 
 use crate::delaunay::VertexId;
 use std::collections::VecDeque;
@@ -37,6 +51,12 @@ impl Test {
         Test::Geometry,
     ];
 
+    /// True for the tests that read only the umbrella of the sample (the dual table), not a
+    /// clip of its cell.
+    pub fn reads_umbrella(self) -> bool {
+        matches!(self, Test::VEdge | Test::Disk | Test::Geometry)
+    }
+
     /// The paper's name of the test.
     pub fn name(self) -> &'static str {
         match self {
@@ -49,7 +69,21 @@ impl Test {
     }
 }
 
-/// One FIFO per test with membership flags.
+/// MfldRecov's order.
+pub const MANIFOLD: &[Test] = &[Test::VEdge, Test::Disk];
+/// TopoRecov's order.
+pub const TOPOLOGY: &[Test] = &[Test::VEdge, Test::Disk, Test::FCycle, Test::VCell];
+/// GeomRecov's order: the cell clips last (see the module docs).
+pub const GEOMETRY: &[Test] = &[
+    Test::VEdge,
+    Test::Disk,
+    Test::Geometry,
+    Test::FCycle,
+    Test::VCell,
+];
+
+/// One FIFO per test with membership flags; an entry whose flag was cleared by
+/// [`Queues::remove`] is skipped when it reaches the front.
 #[derive(Debug, Default)]
 pub struct Queues {
     queues: [VecDeque<VertexId>; 5],
@@ -72,20 +106,43 @@ impl Queues {
         }
     }
 
-    /// Pops the front of the highest-priority non-empty queue among the first `active` tests.
-    pub fn pop(&mut self, active: usize) -> Option<(Test, VertexId)> {
-        for t in &Test::ALL[..active] {
-            if let Some(v) = self.queues[*t as usize].pop_front() {
-                self.queued[v as usize] &= !(1u8 << *t as u8);
-                return Some((*t, v));
+    /// Pops the front of the first non-empty queue in `order`.
+    pub fn pop(&mut self, order: &[Test]) -> Option<(Test, VertexId)> {
+        for &t in order {
+            let bit = 1u8 << t as u8;
+            while let Some(v) = self.queues[t as usize].pop_front() {
+                if self.queued[v as usize] & bit != 0 {
+                    self.queued[v as usize] &= !bit;
+                    return Some((t, v));
+                }
             }
         }
         None
     }
 
-    /// True when the first `active` queues are empty.
-    pub fn is_empty(&self, active: usize) -> bool {
-        self.queues[..active].iter().all(VecDeque::is_empty)
+    /// Takes `v` out of `t`'s queue; true when it was queued there.
+    pub fn remove(&mut self, t: Test, v: VertexId) -> bool {
+        let bit = 1u8 << t as u8;
+        match self.queued.get_mut(v as usize) {
+            Some(flags) if *flags & bit != 0 => {
+                *flags &= !bit;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// True when `v` is queued for `t`.
+    pub fn contains(&self, t: Test, v: VertexId) -> bool {
+        self.queued
+            .get(v as usize)
+            .is_some_and(|f| f & (1u8 << t as u8) != 0)
+    }
+
+    /// True when no sample is queued for any test in `order`.
+    pub fn is_empty(&self, order: &[Test]) -> bool {
+        let mask = order.iter().fold(0u8, |m, &t| m | 1u8 << t as u8);
+        self.queued.iter().all(|f| f & mask == 0)
     }
 }
 
@@ -99,14 +156,43 @@ mod tests {
         q.push_all(3);
         q.push_all(5);
         q.push_all(3);
-        assert_eq!(q.pop(2), Some((Test::VEdge, 3)));
-        assert_eq!(q.pop(2), Some((Test::VEdge, 5)));
-        assert_eq!(q.pop(2), Some((Test::Disk, 3)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::VEdge, 3)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::VEdge, 5)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 3)));
         q.push_all(3);
-        assert_eq!(q.pop(2), Some((Test::VEdge, 3)));
-        assert_eq!(q.pop(2), Some((Test::Disk, 5)));
-        assert_eq!(q.pop(2), Some((Test::Disk, 3)));
-        assert!(q.is_empty(2) && !q.is_empty(5));
-        assert_eq!(q.pop(5), Some((Test::FCycle, 3)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::VEdge, 3)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 5)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 3)));
+        assert!(q.is_empty(MANIFOLD) && !q.is_empty(GEOMETRY));
+        assert_eq!(q.pop(TOPOLOGY), Some((Test::FCycle, 3)));
+    }
+
+    #[test]
+    fn geometry_order_serves_cell_clips_last() {
+        let mut q = Queues::default();
+        q.push_all(7);
+        assert_eq!(q.pop(GEOMETRY), Some((Test::VEdge, 7)));
+        assert_eq!(q.pop(GEOMETRY), Some((Test::Disk, 7)));
+        assert_eq!(q.pop(GEOMETRY), Some((Test::Geometry, 7)));
+        assert_eq!(q.pop(GEOMETRY), Some((Test::FCycle, 7)));
+        assert_eq!(q.pop(GEOMETRY), Some((Test::VCell, 7)));
+        assert_eq!(q.pop(GEOMETRY), None);
+    }
+
+    #[test]
+    fn removed_entries_are_skipped_and_requeueable() {
+        let mut q = Queues::default();
+        q.push_all(1);
+        q.push_all(2);
+        assert!(q.remove(Test::VEdge, 1));
+        assert!(!q.remove(Test::VEdge, 1));
+        assert!(!q.contains(Test::VEdge, 1) && q.contains(Test::Disk, 1));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::VEdge, 2)));
+        q.push_all(1);
+        assert_eq!(q.pop(MANIFOLD), Some((Test::VEdge, 1)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 1)));
+        assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 2)));
+        assert_eq!(q.pop(MANIFOLD), None);
+        assert!(q.is_empty(MANIFOLD) && !q.is_empty(GEOMETRY));
     }
 }

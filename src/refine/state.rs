@@ -52,8 +52,10 @@ pub struct Refiner<'a> {
     /// Cached `G ∩ V_q` per sample; `None` once the cell changed.
     pub cells: Vec<Option<CellClip>>,
     /// Per sample, a superset of the triangles of G meeting its cell: those that met it when it
-    /// was last clipped (cells only shrink), or for a new sample the union of its Delaunay
-    /// neighbours' sets (its cell lies in their old cells). `None` until known.
+    /// was last clipped (cells only shrink). `None` until the first clip, which asks the BVH
+    /// with the box of the cell's Voronoi vertices: the neighbours' lists are no help, since in
+    /// GeomRecov they are themselves stale (cells are clipped last, see `queues`), and their
+    /// union grows with every generation.
     pub meeting: Vec<Option<Vec<u32>>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
@@ -154,6 +156,13 @@ impl<'a> Refiner<'a> {
         }
     }
 
+    /// Fills `facets` with the umbrella of `q` (the restricted facets through it) and leaves
+    /// the star of `q` in `self.tets`: one walk serves VEdge, Disk and the geometry test.
+    pub fn umbrella(&mut self, q: VertexId, facets: &mut Vec<crate::restricted::DualHit>) {
+        self.star(q);
+        crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
+    }
+
     fn visit(&mut self, t: TetId, mark: u32) {
         let i = t as usize;
         if self.stamp.len() <= i {
@@ -204,7 +213,7 @@ impl<'a> Refiner<'a> {
             self.left_bad.resize(need, None);
         }
         self.sample_triangle[v as usize] = triangle;
-        self.meeting[v as usize] = self.union_of_boundary_meetings();
+        self.meeting[v as usize] = None;
         self.changed(v);
         for k in 0..self.insertion.boundary.len() {
             let b = self.insertion.boundary[k];
@@ -213,24 +222,6 @@ impl<'a> Refiner<'a> {
             }
         }
         Ok(v)
-    }
-
-    /// The union of the boundary samples' meeting sets, if all are known (and there is a
-    /// boundary: the first points of a still flat tetrahedralization have none).
-    fn union_of_boundary_meetings(&self) -> Option<Vec<u32>> {
-        if self.insertion.boundary.iter().all(|&b| b == INFINITE) {
-            return None;
-        }
-        let mut all = Vec::new();
-        for &b in &self.insertion.boundary {
-            if b == INFINITE {
-                continue;
-            }
-            all.extend_from_slice(self.meeting.get(b as usize)?.as_ref()?);
-        }
-        all.sort_unstable();
-        all.dedup();
-        Some(all)
     }
 
     fn changed(&mut self, v: VertexId) {

@@ -21,13 +21,11 @@
 
 use super::state::{Outcome, Refiner};
 use crate::delaunay::{VertexId, INFINITE};
-use crate::restricted::umbrella::{is_disk, umbrella};
+use crate::restricted::umbrella::is_disk;
 use crate::restricted::DualHit;
 
-/// VEdge at `q`.
-pub fn vedge(r: &mut Refiner, q: VertexId, facets: &mut Vec<DualHit>) -> Outcome {
-    r.star(q);
-    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
+/// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
+pub fn vedge(r: &Refiner, q: VertexId, facets: &[DualHit]) -> Outcome {
     let site = r.position(q);
     match facets.iter().find(|f| !f.is_simple()) {
         Some(f) => Outcome::Insert {
@@ -39,15 +37,13 @@ pub fn vedge(r: &mut Refiner, q: VertexId, facets: &mut Vec<DualHit>) -> Outcome
     }
 }
 
-/// Disk at `q`.
+/// Disk at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
 pub fn disk(
     r: &mut Refiner,
     q: VertexId,
-    facets: &mut Vec<DualHit>,
+    facets: &[DualHit],
     link: &mut Vec<(VertexId, VertexId)>,
 ) -> Outcome {
-    r.star(q);
-    umbrella(&r.dt, &r.duals, q, &r.tets, facets);
     if is_disk(q, facets, link) {
         return Outcome::Pass;
     }
