@@ -68,3 +68,33 @@ fn box_query_returns_triangles_meeting_the_box_seed_41() {
         }
     }
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn nearest_triangle_matches_brute_force_seed_43() {
+    use delaunay_remesh::geom::construct::point_triangle_distance;
+    let mut rng = Rng(43);
+    for (name, o) in test_surfaces() {
+        let (s, bvh) = (o.surface(), o.bvh());
+        let far = s.bbox.expand(0.5 * s.bbox.diagonal());
+        for i in 0..100 {
+            let p = rng.in_box(far.min, far.max);
+            let exact = (0..s.triangles.len())
+                .map(|t| {
+                    let [a, b, c] = s.corners(t);
+                    point_triangle_distance(p, a, b, c)
+                })
+                .fold(f64::INFINITY, f64::min);
+            let dist = |k: usize| {
+                let [a, b, c] = bvh.leaf_corners[k];
+                point_triangle_distance(p, a, b, c)
+            };
+            let (d, k) = bvh.nearest(p, f64::INFINITY, dist).unwrap();
+            assert_eq!(d, exact, "{name} point {i}");
+            assert_eq!(dist(k), d, "{name} point {i}: leaf index");
+            // A bound at or below the answer finds nothing closer; a looser one the same.
+            assert!(bvh.nearest(p, exact, dist).is_none(), "{name} point {i}");
+            assert_eq!(bvh.nearest(p, exact * 1.5 + 1e-9, dist).unwrap().0, exact);
+        }
+    }
+}

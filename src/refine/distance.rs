@@ -1,35 +1,38 @@
 //! How far the output T is from the input G: a two-sided Hausdorff distance estimate, reported
 //! relative to G's bounding-box diagonal beside the other quality figures (DESIGN section 8).
 //!
-//! T's vertices lie on G, so `d(x, G)` for a point `x` of an output triangle is at most the
-//! distance from `x` to that triangle's vertices: the BVH of G is asked only for the triangles
-//! in a box of that radius around `x`. We measure at each triangle's centroid and edge
-//! midpoints (T → G), and at every vertex of G towards T (G → T) with a BVH over T and the same
-//! bound (the distance to the nearest output vertex). These are samples of the supremum, so the
-//! figure is a lower bound of the true Hausdorff distance that is tight for meshes whose
-//! triangles are small compared with their curvature.
+//! We measure at each triangle's centroid and edge midpoints (T → G), and at every vertex of G
+//! towards T (G → T, with a BVH over T). Each distance is one nearest-triangle query of a BVH
+//! (`Bvh::nearest`, branch and bound), seeded with the distance to the triangle that was
+//! nearest to the previous point: consecutive points are neighbours on their surface, so the
+//! seed is tight and a query visits `O(log n)` nodes. The whole estimate costs
+//! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. These are samples
+//! of the supremum, so the figure is a lower bound of the true Hausdorff distance that is tight
+//! for meshes whose triangles are small compared with their curvature.
 
 use crate::geom::construct::point_triangle_distance;
-use crate::geom::{Aabb, DVec3};
+use crate::geom::DVec3;
 use crate::surface::{Surface, SurfaceOracle};
 
 /// Largest distance from any of `points` to the surface of `oracle`, where `bound[i]` is a known
 /// upper bound of the distance of `points[i]`.
 fn max_distance(oracle: &SurfaceOracle, points: impl Iterator<Item = (DVec3, f64)>) -> f64 {
-    let s = oracle.surface();
     let bvh = oracle.bvh();
+    let distance = |p: DVec3, i: usize| {
+        let [a, b, c] = bvh.leaf_corners[i];
+        point_triangle_distance(p, a, b, c)
+    };
     let mut worst = 0.0f64;
+    let mut previous = None;
     for (p, bound) in points {
-        let mut best = bound;
-        let query = Aabb::EMPTY.include(p).expand(bound);
-        bvh.for_each_in_box(
-            &query,
-            |_| true,
-            |i| {
-                let [a, b, c] = s.corners(bvh.order[i] as usize);
-                best = best.min(point_triangle_distance(p, a, b, c));
-            },
-        );
+        let seed = previous.map_or(bound, |i| distance(p, i).min(bound));
+        let best = match bvh.nearest(p, seed, |i| distance(p, i)) {
+            Some((d, i)) => {
+                previous = Some(i);
+                d
+            }
+            None => seed,
+        };
         worst = worst.max(best);
     }
     worst
@@ -68,20 +71,8 @@ pub fn hausdorff_relative(
         triangles.len(),
     );
     let t_oracle = SurfaceOracle::new(t_surface);
-    let longest = triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|v| positions[v as usize]);
-            (a - b).length().max((b - c).length()).max((c - a).length())
-        })
-        .fold(0.0f64, f64::max);
     let g = oracle.surface();
-    let g_to_t = max_distance(
-        &t_oracle,
-        g.positions
-            .iter()
-            .map(|&p| (p, longest.max(f64::MIN_POSITIVE) * 2.0)),
-    );
+    let g_to_t = max_distance(&t_oracle, g.positions.iter().map(|&p| (p, f64::INFINITY)));
     let diag = g.bbox.diagonal();
     Some(t_to_g.max(g_to_t) / diag)
 }

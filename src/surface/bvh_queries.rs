@@ -1,5 +1,6 @@
 //! Traversals of the [`Bvh`]: every triangle whose (enlarged) box meets a segment, or a box
-//! and a caller's convex test.
+//! and a caller's convex test, and the nearest triangle to a point (branch and bound, nearer
+//! child first, pruned by the distance to a box).
 //!
 //! Iterative depth-first traversal with a fixed stack of [`MAX_DEPTH`] entries: no allocation
 //! per query. Segment–box tests use the slab method with precomputed reciprocals; an axis on
@@ -137,6 +138,63 @@ impl Bvh {
         }
     }
 
+    /// The triangle nearest to `p` among those closer than `bound`: `(distance, leaf_index)`,
+    /// `None` when none is. `distance(leaf_index)` is the exact point–triangle distance. A good
+    /// `bound` (the distance to the triangle nearest to a previous, nearby point) makes the
+    /// query visit `O(log n)` nodes.
+    pub fn nearest(
+        &self,
+        p: DVec3,
+        bound: f64,
+        distance: impl Fn(usize) -> f64,
+    ) -> Option<(f64, usize)> {
+        if self.nodes.is_empty() {
+            return None;
+        }
+        let mut best = (bound, usize::MAX);
+        let mut stack = [(0u32, 0.0f64); MAX_DEPTH];
+        stack[0] = (0, box_distance(&self.nodes[0].bbox, p));
+        let mut len = 1usize;
+        while len > 0 {
+            len -= 1;
+            let (id, d) = stack[len];
+            if d >= best.0 {
+                continue;
+            }
+            let node = &self.nodes[id as usize];
+            if node.is_leaf() {
+                let start = node.first as usize;
+                for i in start..start + node.count as usize {
+                    if box_distance(&self.leaf_boxes[i], p) < best.0 {
+                        let di = distance(i);
+                        if di < best.0 {
+                            best = (di, i);
+                        }
+                    }
+                }
+                continue;
+            }
+            let (a, b) = (node.first, node.first + 1);
+            let (da, db) = (
+                box_distance(&self.nodes[a as usize].bbox, p),
+                box_distance(&self.nodes[b as usize].bbox, p),
+            );
+            // The nearer child is popped first.
+            let (near, far) = if da <= db {
+                ((a, da), (b, db))
+            } else {
+                ((b, db), (a, da))
+            };
+            for (child, dc) in [far, near] {
+                if dc < best.0 {
+                    stack[len] = (child, dc);
+                    len += 1;
+                }
+            }
+        }
+        (best.1 != usize::MAX).then_some(best)
+    }
+
     /// Depth-first traversal of the nodes accepted by `accept`, visiting the triangles of the
     /// accepted leaves (each leaf's triangles are tested with their own boxes).
     #[inline]
@@ -164,4 +222,11 @@ impl Bvh {
             }
         }
     }
+}
+
+/// Euclidean distance from `p` to the closed box (0 inside).
+#[inline]
+fn box_distance(b: &Aabb, p: DVec3) -> f64 {
+    let d = (b.min - p).max(DVec3::ZERO).max(p - b.max);
+    d.length()
 }
