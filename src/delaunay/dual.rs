@@ -13,7 +13,6 @@ use super::tds::is_even_permutation;
 use super::{Delaunay, TetId, VertexId, INFINITE, NO_TET};
 use crate::geom::construct::{tet_circumcenter, tri_normal};
 use glam::DVec3;
-use std::collections::HashSet;
 
 /// The Voronoi edge dual to a Delaunay facet.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,9 +29,6 @@ pub enum VoronoiEdge {
         dir: DVec3,
     },
 }
-
-/// Sizes of neighbourhoods below which a linear duplicate check beats hashing.
-const LINEAR_LIMIT: usize = 48;
 
 impl Delaunay {
     /// Circumcenter of the finite tetrahedron `t` (`DVec3::INFINITY` for an infinite one).
@@ -70,34 +66,32 @@ impl Delaunay {
     }
 
     /// All alive tetrahedra incident to `v`, cleared then appended (the vertices of the
-    /// Voronoi cell of `v`; infinite ones mean it is unbounded).
+    /// Voronoi cell of `v`; infinite ones mean it is unbounded). Allocates its visit stamps:
+    /// loops that ask for many stars use [`Delaunay::star_into`] with one [`StarScratch`].
     pub fn incident_tets(&self, v: VertexId, out: &mut Vec<TetId>) {
+        self.star_into(v, &mut StarScratch::default(), out);
+    }
+
+    /// The star of `v`, cleared then appended to `out`: a walk across the facets through `v`
+    /// that marks each tetrahedron slot with the scratch's current stamp, so one visit costs
+    /// O(1), the walk is linear in the size of the star, and nothing is allocated once the
+    /// stamps have grown to the number of slots. The crate's one vertex-star walk.
+    pub fn star_into(&self, v: VertexId, scratch: &mut StarScratch, out: &mut Vec<TetId>) {
         out.clear();
         let start = self.vertex_tet[v as usize];
         if start == NO_TET {
             return;
         }
-        let mut seen: HashSet<TetId> = HashSet::new();
-        out.push(start);
+        let mark = scratch.next_mark();
+        scratch.visit(start, mark, out);
         let mut next = 0;
         while next < out.len() {
             let t = out[next];
             next += 1;
-            for (i, &u) in self.tds.v(t).iter().enumerate() {
-                if u == v {
-                    continue;
-                }
-                let n = self.tds.neighbor(t, i);
-                let known = if out.len() < LINEAR_LIMIT {
-                    out.contains(&n)
-                } else {
-                    if seen.is_empty() {
-                        seen.extend(out.iter().copied());
-                    }
-                    !seen.insert(n)
-                };
-                if !known {
-                    out.push(n);
+            let (vs, ns) = (self.tds.v(t), self.tds.adj_of(t));
+            for i in 0..4 {
+                if vs[i] != v {
+                    scratch.visit(ns[i] >> 2, mark, out);
                 }
             }
         }
@@ -160,6 +154,36 @@ impl Delaunay {
                 .find(|&u| u != a && u != b && u != end)
                 .unwrap_or(INFINITE);
             (start, end) = (end, new);
+        }
+    }
+}
+
+/// Reusable visit stamps for [`Delaunay::star_into`].
+#[derive(Clone, Debug, Default)]
+pub struct StarScratch {
+    stamp: Vec<u32>,
+    mark: u32,
+}
+
+impl StarScratch {
+    fn next_mark(&mut self) -> u32 {
+        self.mark = self.mark.wrapping_add(1);
+        if self.mark == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.mark = 1;
+        }
+        self.mark
+    }
+
+    #[inline]
+    fn visit(&mut self, t: TetId, mark: u32, out: &mut Vec<TetId>) {
+        let i = t as usize;
+        if self.stamp.len() <= i {
+            self.stamp.resize(i + 1 + i / 2, 0);
+        }
+        if self.stamp[i] != mark {
+            self.stamp[i] = mark;
+            out.push(t);
         }
     }
 }

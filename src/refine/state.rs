@@ -3,7 +3,7 @@
 
 use super::queues::{Queues, Test};
 use super::report::{Insertions, Skipped};
-use crate::delaunay::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE};
+use crate::delaunay::{Delaunay, InsertError, Insertion, StarScratch, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
 use crate::restricted::DualTable;
 use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
@@ -73,8 +73,7 @@ pub struct Refiner<'a> {
     pub triangle_scale: Vec<f64>,
     insertion: Insertion,
     clip_scratch: ClipScratch,
-    stamp: Vec<u32>,
-    current_stamp: u32,
+    star_scratch: StarScratch,
     /// Scratch: tetrahedra.
     pub tets: Vec<TetId>,
     /// Scratch: vertices.
@@ -109,8 +108,7 @@ impl<'a> Refiner<'a> {
                 .collect(),
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
-            stamp: Vec::new(),
-            current_stamp: 0,
+            star_scratch: StarScratch::default(),
             tets: Vec::new(),
             verts: Vec::new(),
             points: Vec::new(),
@@ -130,30 +128,10 @@ impl<'a> Refiner<'a> {
             .triangle_normal(self.sample_triangle[v as usize] as usize)
     }
 
-    /// Fills `self.tets` with the tetrahedra incident to `q`: a walk over the facets through
-    /// `q` with a visit stamp per tetrahedron slot (linear in the size of the star; the
-    /// refinement asks this several times per changed sample).
+    /// Fills `self.tets` with the tetrahedra incident to `q` ([`Delaunay::star_into`] with the
+    /// refiner's visit stamps: no allocation).
     pub fn star(&mut self, q: VertexId) {
-        self.current_stamp = self.current_stamp.wrapping_add(1);
-        if self.current_stamp == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.current_stamp = 1;
-        }
-        let mark = self.current_stamp;
-        self.tets.clear();
-        let start = self.dt.vertex_tet(q);
-        self.visit(start, mark);
-        let mut next = 0;
-        while next < self.tets.len() {
-            let t = self.tets[next];
-            next += 1;
-            let (vs, ns) = (self.dt.tet_vertices(t), self.dt.tet_neighbors(t));
-            for i in 0..4 {
-                if vs[i] != q {
-                    self.visit(ns[i], mark);
-                }
-            }
-        }
+        self.dt.star_into(q, &mut self.star_scratch, &mut self.tets);
     }
 
     /// Fills `facets` with the umbrella of `q` (the restricted facets through it) and leaves
@@ -161,17 +139,6 @@ impl<'a> Refiner<'a> {
     pub fn umbrella(&mut self, q: VertexId, facets: &mut Vec<crate::restricted::DualHit>) {
         self.star(q);
         crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
-    }
-
-    fn visit(&mut self, t: TetId, mark: u32) {
-        let i = t as usize;
-        if self.stamp.len() <= i {
-            self.stamp.resize(i + 1 + i / 2, 0);
-        }
-        if self.stamp[i] != mark {
-            self.stamp[i] = mark;
-            self.tets.push(t);
-        }
     }
 
     /// Mean edge length of the triangle of G that sample `v` lies in.

@@ -13,7 +13,7 @@
 //! applied to the segment `q → q + L d`, with `L` beyond G's bounding box, tells the unbounded
 //! side. A side with no Voronoi vertex at all does not constrain `h_q`.
 
-use crate::delaunay::{Delaunay, TetId, VertexId, INFINITE};
+use crate::delaunay::{Delaunay, StarScratch, TetId, VertexId, INFINITE};
 use crate::geom::DVec3;
 use crate::surface::{Hit, HitKind, SurfaceOracle};
 
@@ -41,6 +41,7 @@ impl Poles {
 /// Scratch buffers for [`poles`].
 #[derive(Default, Debug)]
 pub struct PoleScratch {
+    star: StarScratch,
     tets: Vec<TetId>,
     hits: Vec<Hit>,
 }
@@ -60,7 +61,7 @@ pub fn poles(
         plus: None,
         minus: None,
     };
-    dt.incident_tets(q, &mut scratch.tets);
+    dt.star_into(q, &mut scratch.star, &mut scratch.tets);
     for k in 0..scratch.tets.len() {
         let t = scratch.tets[k];
         let verts = dt.tet_vertices(t);
