@@ -131,12 +131,19 @@ fn main() {
     let (m2, s2, n2) = distances(&g, &samples(&tp, &tt, count));
     let q = quality(&tp, &tt);
     let opts = ValidateOptions::default();
-    let gs = validate(&gmesh, None, &opts).expect("a valid input").surface;
+    let gs = validate(&gmesh, None, &opts)
+        .expect("a valid input")
+        .surface;
     let ti = topology(gs.positions.len(), &gs.triangles);
     let (kept, euler, components, invalid) = match validate(&tmesh, None, &opts) {
         Ok(v) => {
             let to = topology(v.surface.positions.len(), &v.surface.triangles);
-            (to.same_surface_as(&ti), to.euler, to.components, String::new())
+            (
+                to.same_surface_as(&ti),
+                to.euler,
+                to.components,
+                String::new(),
+            )
         }
         Err(e) => (false, 0, 0, e.code().to_string()),
     };

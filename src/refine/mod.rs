@@ -124,6 +124,12 @@ pub fn remesh_surface(
 
 /// `max r(t) / h_q` over output triangles and their vertices, with `h_q` read through the
 /// resolution floor (see [`geometry`]).
+///
+/// The exact poles cost a star walk and a segment query per Voronoi vertex, so they are computed
+/// only where they can still raise the maximum: every pair `(t, q)` first gets the upper bound
+/// `r(t) / max(h⁻_q, floor)`, with `h⁻_q ≤ h_q` the lower bound of the geometry test (from the
+/// ends of the umbrella's duals); pairs are visited by decreasing bound and the scan stops at the
+/// first bound not above the maximum found so far. Same value as computing every pair exactly.
 fn max_pole_ratio(
     mut r: state::Refiner,
     params: &Params,
@@ -131,17 +137,36 @@ fn max_pole_ratio(
     triangles: &[[u32; 3]],
     samples: &[u32],
 ) -> f64 {
-    let mut scratch = PoleScratch::default();
-    let mut worst = 0.0f64;
+    let mut facets = Vec::new();
+    // Per output vertex: the floor of h and the lower bound of h through it.
+    let lower: Vec<(f64, f64)> = samples
+        .iter()
+        .map(|&q| {
+            r.umbrella(q, &mut facets);
+            let (outer, inner) = facets.iter().fold((0.0f64, 0.0f64), |(o, i), f| {
+                (o.max(f.outer_end), i.max(f.inner_end))
+            });
+            let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
+            (floor, outer.min(inner).max(floor))
+        })
+        .collect();
+    let mut pairs: Vec<(f64, f64, u32)> = Vec::with_capacity(3 * triangles.len());
     for t in triangles {
         let [a, b, c] = t.map(|v| positions[v as usize]);
         let radius = crate::geom::construct::tri_circumradius(a, b, c);
         for &v in t {
-            let q = samples[v as usize];
-            let h = geometry::pole_distance(&mut r, q, &mut scratch);
-            let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
-            worst = worst.max(radius / h.max(floor));
+            pairs.push((radius / lower[v as usize].1, radius, v));
         }
+    }
+    pairs.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+    let mut scratch = PoleScratch::default();
+    let mut worst = 0.0f64;
+    for (bound, radius, v) in pairs {
+        if bound <= worst {
+            break;
+        }
+        let h = geometry::pole_distance(&mut r, samples[v as usize], &mut scratch);
+        worst = worst.max(radius / h.max(lower[v as usize].0));
     }
     worst
 }
