@@ -66,16 +66,20 @@ impl Delaunay {
     }
 
     /// All alive tetrahedra incident to `v`, cleared then appended (the vertices of the
-    /// Voronoi cell of `v`; infinite ones mean it is unbounded). Allocates its visit stamps:
-    /// loops that ask for many stars use [`Delaunay::star_into`] with one [`StarScratch`].
+    /// Voronoi cell of `v`; infinite ones mean it is unbounded). A fresh [`StarScratch`]: the
+    /// duplicate check is a linear scan of the (small) star; loops that ask for many stars use
+    /// [`Delaunay::star_into`] with one scratch.
     pub fn incident_tets(&self, v: VertexId, out: &mut Vec<TetId>) {
         self.star_into(v, &mut StarScratch::default(), out);
     }
 
-    /// The star of `v`, cleared then appended to `out`: a walk across the facets through `v`
-    /// that marks each tetrahedron slot with the scratch's current stamp, so one visit costs
-    /// O(1), the walk is linear in the size of the star, and nothing is allocated once the
-    /// stamps have grown to the number of slots. The crate's one vertex-star walk.
+    /// The star of `v`, cleared then appended to `out`: a walk across the facets through `v`.
+    /// The crate's one vertex-star walk. A scratch that is reused marks each tetrahedron slot
+    /// with its current stamp, so one visit costs O(1), the walk is linear in the size of the
+    /// star, and nothing is allocated once the stamps have grown to the number of slots. A
+    /// fresh scratch checks duplicates by a linear scan of `out` while the star is small (its
+    /// stamps would cost a memset of one entry per slot) and switches to stamps beyond
+    /// [`LINEAR_LIMIT`] tetrahedra.
     pub fn star_into(&self, v: VertexId, scratch: &mut StarScratch, out: &mut Vec<TetId>) {
         out.clear();
         let start = self.vertex_tet[v as usize];
@@ -165,6 +169,9 @@ pub struct StarScratch {
     mark: u32,
 }
 
+/// Stars up to this size are deduplicated by a linear scan when the scratch has no stamps yet.
+pub const LINEAR_LIMIT: usize = 48;
+
 impl StarScratch {
     fn next_mark(&mut self) -> u32 {
         self.mark = self.mark.wrapping_add(1);
@@ -177,6 +184,20 @@ impl StarScratch {
 
     #[inline]
     fn visit(&mut self, t: TetId, mark: u32, out: &mut Vec<TetId>) {
+        if self.stamp.is_empty() {
+            if out.len() < LINEAR_LIMIT {
+                if !out.contains(&t) {
+                    out.push(t);
+                }
+                return;
+            }
+            // Switch to stamps: mark what was visited so far.
+            let top = out.iter().copied().max().unwrap_or(0) as usize;
+            self.stamp.resize(top + 1, 0);
+            for &u in out.iter() {
+                self.stamp[u as usize] = mark;
+            }
+        }
         let i = t as usize;
         if self.stamp.len() <= i {
             self.stamp.resize(i + 1 + i / 2, 0);
