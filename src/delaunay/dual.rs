@@ -182,7 +182,16 @@ impl StarScratch {
         self.mark
     }
 
-    #[inline]
+    /// A scratch that dedups by stamps from the first walk: for a caller that walks many stars
+    /// (the refiner), whose stamps grow once to the number of slots.
+    pub fn reused() -> StarScratch {
+        StarScratch {
+            stamp: vec![0],
+            mark: 0,
+        }
+    }
+
+    #[inline(always)]
     fn visit(&mut self, t: TetId, mark: u32, out: &mut Vec<TetId>) {
         if self.stamp.is_empty() {
             if out.len() < LINEAR_LIMIT {

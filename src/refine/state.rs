@@ -108,7 +108,7 @@ impl<'a> Refiner<'a> {
                 .collect(),
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
-            star_scratch: StarScratch::default(),
+            star_scratch: StarScratch::reused(),
             tets: Vec::new(),
             verts: Vec::new(),
             points: Vec::new(),

@@ -39,11 +39,21 @@ impl Poles {
 }
 
 /// Scratch buffers for [`poles`].
-#[derive(Default, Debug)]
+#[derive(Debug)]
 pub struct PoleScratch {
     star: StarScratch,
     tets: Vec<TetId>,
     hits: Vec<Hit>,
+}
+
+impl Default for PoleScratch {
+    fn default() -> Self {
+        PoleScratch {
+            star: StarScratch::reused(),
+            tets: Vec::new(),
+            hits: Vec::new(),
+        }
+    }
 }
 
 /// The poles of the cell of `q` (see the module docs). `normal` is the unit normal of G at `q`.
