@@ -1,19 +1,30 @@
 //! The dual Voronoi edge of each Delaunay facet and how it meets G.
 //!
-//! The Voronoi edge dual to a facet `abc` lies on the line through the circumcenter `c_abc` of
-//! the triangle, perpendicular to its plane; its ends are the circumcenters of the two tetrahedra
-//! sharing the facet (or it is a ray for a hull facet). Circumcenters of nearly flat tetrahedra
-//! are huge, so instead of intersecting the segment between them directly, we write every point
-//! of the line as `c_abc + s n` (unit normal `n` from the facet's vertices in id order, so the
-//! parametrisation is canonical), turn the two ends into parameters `s0 < s1`, cut the interval
-//! at the bounding box of G, and only then ask the surface for its hits. The same facet therefore
-//! always gets the same answer.
+//! The Voronoi edge dual to a facet `abc` lies on the line through the circumcenter `c` of the
+//! triangle, perpendicular to its plane; its ends are the circumcenters of the two tetrahedra
+//! sharing the facet (or it is a ray for a hull facet). We write every point of the line as
+//! `c + s n` and solve each end in the facet's own frame ([`FacetFrame::dual_interval`]):
+//! for the apex `d` of a tetrahedron, `s_d = (|d - c|² - r²) / (2 (d - c)·n)`.
+//!
+//! **Nearly flat tetrahedra.** Once the sample is finer than G's facets, many samples lie in
+//! one plane of G up to rounding, and the tetrahedra between them are nearly flat: their
+//! circumcenters are huge and ill-conditioned. Intersecting the segment between two rounded
+//! circumcenters put an end on the wrong side of the facet, and the dual then ran across the
+//! whole model and "crossed" G on its far side (a spurious VEdge failure whose point is already
+//! a sample, a wrong restricted triangle, a non-manifold output). So the side of each apex is
+//! taken from the exact orientation of its tetrahedron, and an end whose denominator is within
+//! its rounding error (or of the wrong sign) is at the limit `±∞` on that side.
+//!
+//! **Canonical.** The facet's corners are put in lexicographic order of their positions before
+//! anything is computed, so the same facet gets the same interval, bit for bit, in any
+//! tetrahedralization — the incremental one and one rebuilt from scratch (`refine::verify`).
+//! Only then is the interval cut at the bounding box of G and the surface asked for its hits.
 //!
 //! Storage: the table is indexed by tetrahedron slot and local facet index, and points into a
 //! pool of records, one per restricted (or VEdge-suspect) facet, shared by the two tetrahedra of
 //! the facet. Facets whose dual misses G store nothing.
 
-use crate::delaunay::{Delaunay, TetId, VertexId, VoronoiEdge, INFINITE};
+use crate::delaunay::{Delaunay, TetId, VertexId, INFINITE};
 use crate::geom::construct::tri_circumcenter;
 use crate::geom::{Aabb, DVec3};
 use crate::surface::{Hit, HitKind, SurfaceOracle};
@@ -160,26 +171,27 @@ impl DualTable {
     fn compute(&mut self, dt: &Delaunay, oracle: &SurfaceOracle, t: TetId, i: usize) -> u32 {
         let mut v = dt.facet_vertices(t, i);
         v.sort_unstable();
-        let [a, b, c] = v.map(|x| dt.position(x));
-        let center = tri_circumcenter(a, b, c);
-        let n = (b - a).cross(c - a).normalize_or_zero();
-        if !center.is_finite() || n == DVec3::ZERO {
+        // The facet as seen from `t`: its normal points away from `t`'s apex (vertex `i`).
+        let outward = dt.facet_vertices(t, i).map(|x| dt.position(x));
+        let Some(facet) = FacetFrame::new(outward) else {
             return NONE;
-        }
-        let (s0, s1) = match dt.facet_dual(t, i) {
-            VoronoiEdge::Segment(p, q) => {
-                let (x, y) = ((p - center).dot(n), (q - center).dot(n));
-                (x.min(y), x.max(y))
-            }
-            VoronoiEdge::Ray { origin, dir } => {
-                let s = (origin - center).dot(n);
-                if dir.dot(n) >= 0.0 {
-                    (s, f64::INFINITY)
-                } else {
-                    (f64::NEG_INFINITY, s)
-                }
-            }
         };
+        let apex = |u: TetId, k: usize| {
+            let x = dt.tet_vertices(u)[k];
+            (x != INFINITE).then(|| dt.position(x))
+        };
+        let n_tet = dt.tet_neighbors(t)[i];
+        // `t`'s apex lies on the side opposite to the outward normal, the neighbour's on its side.
+        let (own, other) = (apex(t, i), apex(n_tet, dt.mirror_index(t, i)));
+        let (below, above) = if facet.flipped {
+            (other, own)
+        } else {
+            (own, other)
+        };
+        let Some((s0, s1)) = facet.dual_interval(below, above) else {
+            return NONE;
+        };
+        let (a, center, n) = (facet.corners[0], facet.center, facet.normal);
         let ends = (s0, s1);
         let Some((s0, s1)) = clip(oracle.bounds(), center, n, s0, s1) else {
             return NONE;
@@ -247,4 +259,100 @@ fn summarize(vertices: [VertexId; 3], site: DVec3, hits: &[Hit]) -> Option<DualH
         outer_end: 0.0,
         inner_end: 0.0,
     })
+}
+
+/// A Delaunay facet in its own frame: its corners in lexicographic order of their positions
+/// (so the same facet gives the same bits whichever tetrahedralization it comes from), their
+/// circumcenter `c`, circumradius² `r²` and unit normal `n = (b - a) × (c - a) / |…|`.
+#[derive(Clone, Copy, Debug)]
+pub struct FacetFrame {
+    /// The corners in lexicographic `(x, y, z)` order.
+    pub corners: [DVec3; 3],
+    /// Circumcenter of the corners.
+    pub center: DVec3,
+    /// Unit normal of the corners in the order above.
+    pub normal: DVec3,
+    /// Relative error bound of `normal` (grows as the triangle gets skinny).
+    normal_error: f64,
+    /// True when the lexicographic order is an odd permutation of the order given to
+    /// [`FacetFrame::new`], i.e. `normal` points against that order's normal.
+    pub flipped: bool,
+}
+
+impl FacetFrame {
+    /// The frame of the triangle with corners `p` (any order); `None` when it is degenerate
+    /// in floating point.
+    pub fn new(p: [DVec3; 3]) -> Option<FacetFrame> {
+        let key = |x: &DVec3| (x.x, x.y, x.z);
+        let lt = |x: &DVec3, y: &DVec3| {
+            let (a, b) = (key(x), key(y));
+            a.0.total_cmp(&b.0)
+                .then(a.1.total_cmp(&b.1))
+                .then(a.2.total_cmp(&b.2))
+                .is_lt()
+        };
+        // Sort three items, counting swaps for the parity.
+        let mut c = p;
+        let mut swaps = 0;
+        for (i, j) in [(0, 1), (1, 2), (0, 1)] {
+            if lt(&c[j], &c[i]) {
+                c.swap(i, j);
+                swaps += 1;
+            }
+        }
+        let [a, b, cc] = c;
+        let center = tri_circumcenter(a, b, cc);
+        let (u, w) = (b - a, cc - a);
+        let cross = u.cross(w);
+        let len = cross.length();
+        let normal = cross / len;
+        if !center.is_finite() || !normal.is_finite() || len == 0.0 {
+            return None;
+        }
+        let normal_error = 8.0 * f64::EPSILON * (u.length() * w.length() / len + 1.0);
+        Some(FacetFrame {
+            corners: c,
+            center,
+            normal,
+            normal_error,
+            flipped: swaps % 2 == 1,
+        })
+    }
+
+    /// The Voronoi edge dual to the facet as an interval `[s0, s1]` of the line
+    /// `center + s normal`, given the apexes of its two tetrahedra: `below` on the side opposite
+    /// to `normal`, `above` on its side (`None` for the infinite vertex). `None` when the
+    /// interval is empty in floating point.
+    ///
+    /// A point `x = c + s n` is at squared distance `r² + s²` from the corners and at
+    /// `|d - c|² - 2 s (d - c)·n + s²` from an apex `d`; it is no nearer to `d` than to the
+    /// corners iff `2 s (d - c)·n ≤ |d - c|² - r²`. So the apex above bounds `s` from above and
+    /// the one below from below, at `s_d = (|d - c|² - r²) / (2 (d - c)·n)` — the circumcenter
+    /// of the tetrahedron, solved in the facet's own frame. The side of each apex is known
+    /// exactly (from the orientation of its tetrahedron); when the rounded denominator
+    /// disagrees with it or is within its error bound (a nearly flat tetrahedron, whose
+    /// circumcenter is huge and ill-conditioned), `s_d` is the limit `±∞` of the numerator
+    /// over a denominator of the exact sign. An infinite apex leaves its side unbounded.
+    pub fn dual_interval(&self, below: Option<DVec3>, above: Option<DVec3>) -> Option<(f64, f64)> {
+        let end = |d: DVec3, side: f64| {
+            let [a, ..] = self.corners;
+            // |d - c|² - |a - c|² and 2 (d - a)·n ((a - c)·n = 0 exactly in the plane).
+            let num = (d - a).dot((d - self.center) + (a - self.center));
+            let rel = d - a;
+            let den = 2.0 * rel.dot(self.normal);
+            let bound = 2.0 * rel.length() * (self.normal_error + 4.0 * f64::EPSILON);
+            if den * side <= bound {
+                if num == 0.0 {
+                    side * f64::INFINITY
+                } else {
+                    num.signum() * side * f64::INFINITY
+                }
+            } else {
+                num / den
+            }
+        };
+        let s0 = below.map_or(f64::NEG_INFINITY, |d| end(d, -1.0));
+        let s1 = above.map_or(f64::INFINITY, |d| end(d, 1.0));
+        (s0 < s1 && !s0.is_nan() && !s1.is_nan()).then_some((s0, s1))
+    }
 }
