@@ -13,7 +13,8 @@
 //! whole model and "crossed" G on its far side (a spurious VEdge failure whose point is already
 //! a sample, a wrong restricted triangle, a non-manifold output). So the side of each apex is
 //! taken from the exact orientation of its tetrahedron, and an end whose denominator is within
-//! its rounding error (or of the wrong sign) is at the limit `±∞` on that side.
+//! its rounding error (or of the wrong sign) is solved with the exact sign and the largest
+//! magnitude the error allows (the nearest end consistent with the rounding).
 //!
 //! **Canonical.** The facet's corners are put in lexicographic order of their positions before
 //! anything is computed, so the same facet gets the same interval, bit for bit, in any
@@ -329,10 +330,13 @@ impl FacetFrame {
     /// corners iff `2 s (d - c)·n ≤ |d - c|² - r²`. So the apex above bounds `s` from above and
     /// the one below from below, at `s_d = (|d - c|² - r²) / (2 (d - c)·n)` — the circumcenter
     /// of the tetrahedron, solved in the facet's own frame. The side of each apex is known
-    /// exactly (from the orientation of its tetrahedron); when the rounded denominator
+    /// exactly (from the orientation of its tetrahedron). When the rounded denominator
     /// disagrees with it or is within its error bound (a nearly flat tetrahedron, whose
-    /// circumcenter is huge and ill-conditioned), `s_d` is the limit `±∞` of the numerator
-    /// over a denominator of the exact sign. An infinite apex leaves its side unbounded.
+    /// circumcenter is huge and ill-conditioned), the denominator is taken with the exact sign
+    /// and the largest magnitude the error allows: the end is then the nearest one consistent
+    /// with the rounding. (Pushing it to `±∞` instead made the duals of nearly cocircular
+    /// coplanar samples run across the model: a far crossing that VEdge asks for, already a
+    /// sample, with a record that never changes.) An infinite apex leaves its side unbounded.
     pub fn dual_interval(&self, below: Option<DVec3>, above: Option<DVec3>) -> Option<(f64, f64)> {
         let end = |d: DVec3, side: f64| {
             let [a, ..] = self.corners;
@@ -342,11 +346,10 @@ impl FacetFrame {
             let den = 2.0 * rel.dot(self.normal);
             let bound = 2.0 * rel.length() * (self.normal_error + 4.0 * f64::EPSILON);
             if den * side <= bound {
-                if num == 0.0 {
-                    side * f64::INFINITY
-                } else {
-                    num.signum() * side * f64::INFINITY
-                }
+                // |den| is within its error: only its sign (`side`) is known, and its true
+                // magnitude is at most `max(side den, 0) + bound`, so `|s_d|` is at least
+                // `|num| / (that)`. Take that, the shortest end the rounding allows.
+                num / (side * ((den * side).max(0.0) + bound))
             } else {
                 num / den
             }
