@@ -7,8 +7,11 @@
 //! tetrahedra get their duals intersected with G ([`crate::restricted::duals`]), and the new
 //! sample and the samples on the cavity boundary are queued for the tests, which run highest
 //! class first — VEdge, Disk ([`topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
-//! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). The output T is the set of
-//! restricted triangles ([`output`]).
+//! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). In GeomRecov the
+//! cell-clipping tests FCycle and VCell are served after the geometry criteria, so a cell is
+//! clipped about once, in its final state; a phase still ends only when all its queues are
+//! empty, so the final state passes every test ([`queues`], ARCHITECTURE.md "Refinement
+//! performance"). The output T is the set of restricted triangles ([`output`]).
 //!
 //! # Quality guarantees
 //! When the run converges (`report.converged`): T is the restricted Delaunay triangulation of Q,
