@@ -20,5 +20,8 @@ fn dense_capped_output_passes_verify_from_scratch() {
     let out = remesh_checked(&g, &params);
     let r = &out.report;
     assert!(r.converged && r.topology.preserved, "{}", r.stop_reason);
-    assert!(r.insertions.max_radius > 0 && r.output_vertices > 3_000, "{r:?}");
+    assert!(
+        r.insertions.max_radius > 0 && r.output_vertices > 3_000,
+        "{r:?}"
+    );
 }

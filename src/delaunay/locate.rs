@@ -12,7 +12,7 @@
 //! closer to `p` than `v` (the cell is cut out by the bisectors with those neighbours).
 
 use super::perturb::orient_replacing;
-use super::{Delaunay, TetId, VertexId, INFINITE, NO_TET};
+use super::{Delaunay, StarScratch, TetId, VertexId, INFINITE, NO_TET};
 use crate::geom::predicates::Sign;
 use glam::DVec3;
 
@@ -85,6 +85,20 @@ impl Delaunay {
     /// The finite vertex nearest to `p` (ties broken arbitrarily); 0 for an empty set or a
     /// non-finite `p`. Distances are compared in floating point.
     pub fn nearest_vertex(&self, p: DVec3, hint: Option<TetId>) -> VertexId {
+        self.nearest_vertex_with(p, hint, &mut StarScratch::default(), &mut Vec::new())
+    }
+
+    /// [`Delaunay::nearest_vertex`] with the caller's star scratch and buffer: a greedy walk
+    /// from the located tetrahedron's nearest corner to a closer vertex of its star while there
+    /// is one (the nearest vertex is a Delaunay neighbour of any farther one on the way: the
+    /// Delaunay graph contains the nearest-neighbour graph), without allocation.
+    pub fn nearest_vertex_with(
+        &self,
+        p: DVec3,
+        hint: Option<TetId>,
+        scratch: &mut StarScratch,
+        tets: &mut Vec<TetId>,
+    ) -> VertexId {
         if !self.is_3d() {
             return self.nearest_by_scan(p);
         }
@@ -100,18 +114,23 @@ impl Delaunay {
                 best_d = self.position(v).distance_squared(p);
             }
         }
-        let mut neighbors = Vec::new();
         loop {
-            self.vertex_neighbors(best, &mut neighbors);
-            let closer = neighbors
-                .iter()
-                .map(|&w| (w, self.position(w).distance_squared(p)))
-                .filter(|&(_, d)| d < best_d)
-                .min_by(|a, b| a.1.total_cmp(&b.1));
-            match closer {
-                Some((w, d)) => (best, best_d) = (w, d),
-                None => return best,
+            self.star_into(best, scratch, tets);
+            let mut next = best;
+            for &s in tets.iter() {
+                for w in self.tet_vertices(s) {
+                    if w != INFINITE {
+                        let d = self.position(w).distance_squared(p);
+                        if d < best_d {
+                            (next, best_d) = (w, d);
+                        }
+                    }
+                }
             }
+            if next == best {
+                return best;
+            }
+            best = next;
         }
     }
 

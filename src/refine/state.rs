@@ -156,7 +156,9 @@ impl<'a> Refiner<'a> {
     ) -> Result<VertexId, Refusal> {
         let hint = near.map(|v| self.dt.vertex_tet(v));
         if self.dt.num_vertices() > 0 {
-            let nearest = self.dt.nearest_vertex(point, hint);
+            let nearest =
+                self.dt
+                    .nearest_vertex_with(point, hint, &mut self.star_scratch, &mut self.tets);
             if (self.dt.position(nearest) - point).length() <= self.close {
                 return Err(Refusal::TooClose);
             }
