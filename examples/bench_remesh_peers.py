@@ -3,7 +3,8 @@
 output vertex counts, in one run, measured by one sampler.
 
 usage: python3 examples/bench_remesh_peers.py MODEL.obj... [--targets 30000 ...]
-           [--tools ours cgal mmgs] [--ours-bin PATH] [--timeout 600] [--json OUT]
+           [--tools ours cgal mmgs] [--ours-bin PATH] [--before-bin PATH] [--timeout 900]
+           [--json OUT]
 
 Setup (peers are installed for the benchmark only, never for `npm test`):
     cargo build --release --bin remesh --example bench_measure
@@ -21,6 +22,8 @@ Per model and target vertex count, each tool is calibrated to within +-8 % of th
          (written twice, once per side, by output_to_medit) are the output.
   mmgs   `mmgs_O3 IN.mesh -out OUT.mesh -hsiz h -hausd 0.1h`; core seconds are its own
          "MMGSLIB: ELAPSED TIME".
+--before-bin adds the tool "before": an older build of ours run once at the size calibrated for
+ours (for paired before/after figures in the same run).
 cpu s is the child's user + system time (ours and mmgs: the whole process, with I/O; cgal:
 the make_mesh_3 call). The machine may be shared: compare tools within one run only.
 Every output is measured by `bench_measure` (two-sided Hausdorff and RMS over 200k area
@@ -231,6 +234,7 @@ def main():
     ap.add_argument("--targets", type=int, nargs="+", default=[30000])
     ap.add_argument("--tools", nargs="+", default=["ours", "cgal", "mmgs"])
     ap.add_argument("--ours-bin", default=os.path.join(ROOT, "target", "release", "remesh"))
+    ap.add_argument("--before-bin")
     ap.add_argument("--timeout", type=float, default=900)
     ap.add_argument("--json")
     args = ap.parse_args()
@@ -256,10 +260,24 @@ def main():
                     "cgal": (lambda s, o: run_cgal(args, off, s, o, tmp), edge / math.sqrt(3.0)),
                     "mmgs": (lambda s, o: run_mmgs(args, medit, s, o, tmp), edge),
                 }
-                for tool in args.tools:
-                    run, initial = runners[tool]
+                tools = list(args.tools) + (["before"] if args.before_bin else [])
+                ours_size = None
+                for tool in tools:
                     try:
-                        res = calibrate(tool, run, initial, target, tmp)
+                        if tool == "before":
+                            if ours_size is None:
+                                raise RuntimeError("before needs ours calibrated first")
+                            out = os.path.join(tmp, "before.obj")
+                            before = argparse.Namespace(ours_bin=args.before_bin,
+                                                        timeout=args.timeout)
+                            res = run_ours(before, model, ours_size, out)
+                            res.update(size=ours_size, vertices=len(read_obj(out)[0]),
+                                       out=out, attempts=1)
+                        else:
+                            run, initial = runners[tool]
+                            res = calibrate(tool, run, initial, target, tmp)
+                            if tool == "ours":
+                                ours_size = res["size"]
                         res.update(measure(model, res["out"]))
                     except (RuntimeError, subprocess.SubprocessError, ValueError) as e:
                         res = {"error": str(e)[:200]}
