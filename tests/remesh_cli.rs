@@ -110,3 +110,35 @@ fn an_open_mesh_is_refused_with_its_reason() {
     assert!(stderr.contains("suzanne.obj"), "{stderr}");
     assert!(stderr.to_lowercase().contains("edge"), "{stderr}");
 }
+
+#[test]
+fn max_radius_caps_every_output_circumradius_and_bad_values_are_usage_errors() {
+    use delaunay_remesh::geom::construct::tri_circumradius;
+    let out_path = temp("bunny-capped.obj");
+    let cap = 0.5;
+    let out = run(&[
+        &data("bunny.obj"),
+        "-o",
+        &out_path,
+        "--lambda",
+        "0.1",
+        "--max-radius",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON report");
+    assert!(report["insertions"]["maxRadius"].as_u64().unwrap() > 0);
+    let mesh = parse_obj(&std::fs::read_to_string(&out_path).unwrap())
+        .unwrap()
+        .mesh;
+    for c in mesh.face_indices.chunks(3) {
+        let [a, b, d] = [c[0], c[1], c[2]].map(|v| mesh.positions[v as usize]);
+        // The cap is on the restricted triangles' circumradii; the OBJ's decimals round it.
+        assert!(tri_circumradius(a, b, d) <= cap * (1.0 + 1e-6));
+    }
+    for bad in ["0", "-1", "nan", "x"] {
+        let out = run(&[&data("bunny.obj"), "-o", &out_path, "--max-radius", bad]);
+        assert_eq!(out.status.code(), Some(2), "--max-radius {bad}");
+    }
+}
