@@ -1,7 +1,7 @@
 //! How far the output T is from the input G: a two-sided Hausdorff distance estimate, reported
 //! relative to G's bounding-box diagonal beside the other quality figures (DESIGN section 8).
 //!
-//! We measure at each triangle's centroid and edge midpoints (T → G), and at every vertex of G
+//! We measure at each triangle's centroid and each edge's midpoint (T → G), and at every vertex of G
 //! towards T (G → T, with a BVH over T). Each distance is one nearest-triangle query of a BVH
 //! (`Bvh::nearest`, branch and bound), seeded with the distance to the triangle that was
 //! nearest to the previous point: consecutive points are neighbours on their surface, so the
@@ -48,18 +48,20 @@ pub fn hausdorff_relative(
     if triangles.is_empty() {
         return None;
     }
-    // T → G: centroids and edge midpoints of the output triangles.
+    // T → G: centroids and edge midpoints of the output triangles; each edge once (T is a
+    // closed oriented manifold, so an edge `(u, w)` with `u < w` occurs in exactly one of its
+    // two triangles in that direction). The bounds are distances to vertices, which lie on G.
     let t_to_g = max_distance(
         oracle,
         triangles.iter().flat_map(|t| {
             let [a, b, c] = t.map(|v| positions[v as usize]);
             let r = (a - b).length().max((b - c).length()).max((c - a).length());
-            [
-                ((a + b + c) / 3.0, r),
-                ((a + b) * 0.5, r),
-                ((b + c) * 0.5, r),
-                ((c + a) * 0.5, r),
-            ]
+            let mid = |k: usize| {
+                let (u, w) = (t[k], t[(k + 1) % 3]);
+                let (p, q) = (positions[u as usize], positions[w as usize]);
+                (u < w).then(|| ((p + q) * 0.5, (p - q).length() * 0.5))
+            };
+            std::iter::once(((a + b + c) / 3.0, r)).chain((0..3).filter_map(mid))
         }),
     );
     // G → T: every vertex of G, bounded by the distance to the nearest output vertex found by

@@ -140,15 +140,20 @@ fn max_pole_ratio(
     triangles: &[[u32; 3]],
     samples: &[u32],
 ) -> f64 {
-    let mut facets = Vec::new();
-    // Per output vertex: the floor of h and the lower bound of h through it.
+    // Per output vertex: the floor of h and the lower bound of h through it, the largest ends
+    // of the duals of its umbrella on either side, gathered in one pass over the dual table
+    // (the umbrella of q is the table's facets through q).
+    let mut ends = vec![(0.0f64, 0.0f64); r.dt.num_vertices() + 1];
+    for f in r.duals.iter() {
+        for v in f.vertices {
+            let e = &mut ends[v as usize];
+            *e = (e.0.max(f.outer_end), e.1.max(f.inner_end));
+        }
+    }
     let lower: Vec<(f64, f64)> = samples
         .iter()
         .map(|&q| {
-            r.umbrella(q, &mut facets);
-            let (outer, inner) = facets.iter().fold((0.0f64, 0.0f64), |(o, i), f| {
-                (o.max(f.outer_end), i.max(f.inner_end))
-            });
+            let (outer, inner) = ends[q as usize];
             let floor = params.resolution_floor * r.input_edge(q) / params.pole_ratio_bound();
             (floor, outer.min(inner).max(floor))
         })
