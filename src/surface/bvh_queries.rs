@@ -27,6 +27,9 @@ struct SlabSegment {
     origin: DVec3,
     inv: DVec3,
     flat: [bool; 3],
+    /// The segment's own box: most queries (duals of new facets) are short, and a box–box
+    /// rejection is cheaper than the slab test it precedes.
+    bbox: Aabb,
 }
 
 impl SlabSegment {
@@ -39,6 +42,7 @@ impl SlabSegment {
             origin: a,
             inv,
             flat: [0, 1, 2].map(|k| !inv[k].is_finite()),
+            bbox: Aabb::from_points([a, b]),
         }
     }
 
@@ -46,6 +50,9 @@ impl SlabSegment {
     /// plain comparisons (one `minsd`/`maxsd` each, no NaN handling) suffice.
     #[inline]
     fn meets(&self, bbox: &Aabb) -> bool {
+        if !self.bbox.overlaps(bbox) {
+            return false;
+        }
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         for k in 0..3 {
             let o = self.origin[k];
