@@ -4,8 +4,9 @@
 //! We measure at each triangle's centroid and each edge's midpoint (T → G), and at every vertex of G
 //! towards T (G → T, with a BVH over T). Each distance is one nearest-triangle query of a BVH
 //! (`Bvh::nearest`, branch and bound), seeded with the distance to the triangle that was
-//! nearest to the previous point: consecutive points are neighbours on their surface, so the
-//! seed is tight and a query visits `O(log n)` nodes. The whole estimate costs
+//! nearest to the previous point (consecutive points are neighbours on their surface) and, for
+//! T → G, to the triangles of G that contain the output triangle's vertices: the seed is tight
+//! and a query visits `O(log n)` nodes. The whole estimate costs
 //! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. These are samples
 //! of the supremum, so the figure is a lower bound of the true Hausdorff distance that is tight
 //! for meshes whose triangles are small compared with their curvature.
@@ -14,18 +15,27 @@ use crate::geom::construct::point_triangle_distance;
 use crate::geom::DVec3;
 use crate::surface::{Surface, SurfaceOracle};
 
-/// Largest distance from any of `points` to the surface of `oracle`, where `bound[i]` is a known
-/// upper bound of the distance of `points[i]`.
-fn max_distance(oracle: &SurfaceOracle, points: impl Iterator<Item = (DVec3, f64)>) -> f64 {
+/// Largest distance from any of `points` to the surface of `oracle`, where each point comes
+/// with a known upper bound of its distance and up to three triangles of `oracle` near it
+/// (`u32::MAX` for none) whose distances tighten that bound before the search.
+fn max_distance(
+    oracle: &SurfaceOracle,
+    points: impl Iterator<Item = (DVec3, f64, [u32; 3])>,
+) -> f64 {
     let bvh = oracle.bvh();
+    let s = oracle.surface();
     let distance = |p: DVec3, i: usize| {
         let [a, b, c] = bvh.leaf_corners[i];
         point_triangle_distance(p, a, b, c)
     };
     let mut worst = 0.0f64;
     let mut previous = None;
-    for (p, bound) in points {
-        let seed = previous.map_or(bound, |i| distance(p, i).min(bound));
+    for (p, bound, near) in points {
+        let mut seed = previous.map_or(bound, |i| distance(p, i).min(bound));
+        for t in near.into_iter().filter(|&t| t != u32::MAX) {
+            let [a, b, c] = s.corners(t as usize);
+            seed = seed.min(point_triangle_distance(p, a, b, c));
+        }
         let best = match bvh.nearest(p, seed, |i| distance(p, i)) {
             Some((d, i)) => {
                 previous = Some(i);
@@ -40,10 +50,13 @@ fn max_distance(oracle: &SurfaceOracle, points: impl Iterator<Item = (DVec3, f64
 
 /// The two-sided distance estimate between G (in `oracle`) and the closed, oriented manifold
 /// T, divided by G's bounding-box diagonal; `None` when T is empty.
+/// `vertex_triangle[v]` is a triangle of G containing output vertex `v` (the triangles of a
+/// point's triangle's vertices seed its search towards G).
 pub fn hausdorff_relative(
     oracle: &SurfaceOracle,
     positions: &[DVec3],
     triangles: &[[u32; 3]],
+    vertex_triangle: &[u32],
 ) -> Option<f64> {
     if triangles.is_empty() {
         return None;
@@ -59,9 +72,15 @@ pub fn hausdorff_relative(
             let mid = |k: usize| {
                 let (u, w) = (t[k], t[(k + 1) % 3]);
                 let (p, q) = (positions[u as usize], positions[w as usize]);
-                (u < w).then(|| ((p + q) * 0.5, (p - q).length() * 0.5))
+                let near = [
+                    vertex_triangle[u as usize],
+                    vertex_triangle[w as usize],
+                    u32::MAX,
+                ];
+                (u < w).then(|| ((p + q) * 0.5, (p - q).length() * 0.5, near))
             };
-            std::iter::once(((a + b + c) / 3.0, r)).chain((0..3).filter_map(mid))
+            let near = t.map(|v| vertex_triangle[v as usize]);
+            std::iter::once(((a + b + c) / 3.0, r, near)).chain((0..3).filter_map(mid))
         }),
     );
     // G → T: every vertex of G, bounded by the distance to the nearest output vertex found by
@@ -74,7 +93,12 @@ pub fn hausdorff_relative(
     );
     let t_oracle = SurfaceOracle::new(t_surface);
     let g = oracle.surface();
-    let g_to_t = max_distance(&t_oracle, g.positions.iter().map(|&p| (p, f64::INFINITY)));
+    let g_to_t = max_distance(
+        &t_oracle,
+        g.positions
+            .iter()
+            .map(|&p| (p, f64::INFINITY, [u32::MAX; 3])),
+    );
     let diag = g.bbox.diagonal();
     Some(t_to_g.max(g_to_t) / diag)
 }

@@ -96,6 +96,10 @@ pub fn remesh_surface(
     let r = driver::run(oracle, params, on_progress, &mut report);
     let out_start = clock::now();
     let (positions, triangles, samples) = output::extract(&r);
+    let vertex_triangle: Vec<u32> = samples
+        .iter()
+        .map(|&q| r.sample_triangle[q as usize])
+        .collect();
     report.samples = r.dt.num_vertices();
     report.output_vertices = positions.len();
     report.output_triangles = triangles.len();
@@ -110,7 +114,7 @@ pub fn remesh_surface(
     let out_topo = &report.topology.output;
     if out_topo.closed && out_topo.manifold && out_topo.oriented {
         report.quality.hausdorff_relative =
-            distance::hausdorff_relative(oracle, &positions, &triangles);
+            distance::hausdorff_relative(oracle, &positions, &triangles, &vertex_triangle);
     }
     report.topology.preserved = report
         .topology
