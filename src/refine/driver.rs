@@ -5,7 +5,7 @@
 use super::geometry::{geometry, Criterion};
 use super::initial::initial_sample;
 use super::params::{Params, Phase};
-use super::queues::Test;
+use super::queues::{Test, GEOMETRY, MANIFOLD, TOPOLOGY};
 use super::report::{LeftBadSample, Report};
 use super::state::{Outcome, Refiner, Refusal};
 use super::topology::{disk, fcycle, vcell, vedge};
@@ -73,10 +73,10 @@ pub fn run_with_sizing<'a>(
     let mut end = End::Done;
     let mut last = Phase::Manifold;
     let mut inserted = 0usize;
-    for (phase, active) in [
-        (Phase::Manifold, 2),
-        (Phase::Topology, 4),
-        (Phase::Geometry, 5),
+    for (phase, order) in [
+        (Phase::Manifold, MANIFOLD),
+        (Phase::Topology, TOPOLOGY),
+        (Phase::Geometry, GEOMETRY),
     ] {
         if phase > params.stop_after {
             break;
@@ -87,7 +87,7 @@ pub fn run_with_sizing<'a>(
             on_progress: &mut *on_progress,
             deadline,
         };
-        end = phase_loop(&mut r, params, phase, active, bounds, &mut inserted);
+        end = phase_loop(&mut r, params, phase, order, bounds, &mut inserted);
         let secs = clock::now() - start;
         match phase {
             Phase::Manifold => report.phase_seconds.manifold = secs,
@@ -95,7 +95,7 @@ pub fn run_with_sizing<'a>(
             Phase::Geometry => report.phase_seconds.geometry = secs,
         }
         if end != End::Done {
-            evaluate_queued(&mut r, params, active);
+            evaluate_queued(&mut r, params, order);
             break;
         }
     }
@@ -126,11 +126,15 @@ struct Bounds<'a> {
     deadline: Option<f64>,
 }
 
+/// Runs the tests in `order` until their queues are empty. A popped sample's umbrella tests
+/// (VEdge, Disk, geometry) share one star walk: after the popped test passes, the sample's
+/// later umbrella tests in `order` that it is queued for run on the same umbrella (see
+/// `queues`).
 fn phase_loop(
     r: &mut Refiner,
     params: &Params,
     phase: Phase,
-    active: usize,
+    order: &[Test],
     bounds: Bounds,
     inserted: &mut usize,
 ) -> End {
@@ -146,18 +150,39 @@ fn phase_loop(
         return End::Cancelled;
     }
     let mut steps = 0usize;
-    while let Some((test, q)) = r.queues.pop(active) {
+    while let Some((first, q)) = r.queues.pop(order) {
         steps += 1;
         if steps % 32 == 0 && past_deadline() {
             r.queues.push_all(q);
             return End::TimeLimit;
         }
-        let (outcome, criterion) = match test {
-            Test::VEdge => (vedge(r, q, &mut facets), None),
-            Test::Disk => (disk(r, q, &mut facets, &mut link), None),
-            Test::FCycle => (fcycle(r, q), None),
-            Test::VCell => (vcell(r, q), None),
-            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles),
+        let mut test = first;
+        let (outcome, criterion) = if first.reads_umbrella() {
+            r.umbrella(q, &mut facets);
+            let mut later = order
+                .iter()
+                .skip_while(|&&t| t != first)
+                .skip(1)
+                .filter(|t| t.reads_umbrella());
+            loop {
+                let result = match test {
+                    Test::VEdge => (vedge(r, q, &facets), None),
+                    Test::Disk => (disk(r, q, &facets, &mut link), None),
+                    _ => geometry(r, params, q, &facets, &mut poles),
+                };
+                if result.0 != Outcome::Pass {
+                    break result;
+                }
+                match later.find(|&&t| r.queues.remove(t, q)) {
+                    Some(&t) => test = t,
+                    None => break result,
+                }
+            }
+        } else {
+            match test {
+                Test::FCycle => (fcycle(r, q), None),
+                _ => (vcell(r, q), None),
+            }
         };
         let (point, triangle, size) = match outcome {
             Outcome::Pass => continue,
@@ -232,17 +257,20 @@ fn note_skip(r: &mut Refiner, q: crate::delaunay::VertexId, test: Test) {
 
 /// After a bound stopped a phase: runs the tests still queued (without inserting), so that the
 /// report names every sample where a test fails, not only those met before the stop.
-fn evaluate_queued(r: &mut Refiner, params: &Params, active: usize) {
+fn evaluate_queued(r: &mut Refiner, params: &Params, order: &[Test]) {
     let mut facets = Vec::new();
     let mut link = Vec::new();
     let mut poles = PoleScratch::default();
-    while let Some((test, q)) = r.queues.pop(active) {
+    while let Some((test, q)) = r.queues.pop(order) {
+        if test.reads_umbrella() {
+            r.umbrella(q, &mut facets);
+        }
         let outcome = match test {
-            Test::VEdge => vedge(r, q, &mut facets),
-            Test::Disk => disk(r, q, &mut facets, &mut link),
+            Test::VEdge => vedge(r, q, &facets),
+            Test::Disk => disk(r, q, &facets, &mut link),
             Test::FCycle => fcycle(r, q),
             Test::VCell => vcell(r, q),
-            Test::Geometry => geometry(r, params, q, &mut facets, &mut poles).0,
+            Test::Geometry => geometry(r, params, q, &facets, &mut poles).0,
         };
         if outcome != Outcome::Pass {
             note_skip(r, q, test);

@@ -7,8 +7,11 @@
 //! tetrahedra get their duals intersected with G ([`crate::restricted::duals`]), and the new
 //! sample and the samples on the cavity boundary are queued for the tests, which run highest
 //! class first — VEdge, Disk ([`topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
-//! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). The output T is the set of
-//! restricted triangles ([`output`]).
+//! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). In GeomRecov the
+//! cell-clipping tests FCycle and VCell are served after the geometry criteria, so a cell is
+//! clipped about once, in its final state; a phase still ends only when all its queues are
+//! empty, so the final state passes every test ([`queues`], ARCHITECTURE.md "Refinement
+//! performance"). The output T is the set of restricted triangles ([`output`]).
 //!
 //! # Quality guarantees
 //! When the run converges (`report.converged`): T is the restricted Delaunay triangulation of Q,
@@ -122,6 +125,10 @@ pub fn run_once(
     let r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
     let out_start = clock::now();
     let (positions, triangles, samples) = output::extract(&r);
+    let vertex_triangle: Vec<u32> = samples
+        .iter()
+        .map(|&q| r.sample_triangle[q as usize])
+        .collect();
     report.samples = r.dt.num_vertices();
     report.output_vertices = positions.len();
     report.output_triangles = triangles.len();
@@ -158,7 +165,7 @@ pub fn run_once(
     let out_topo = &report.topology.output;
     if out_topo.closed && out_topo.manifold && out_topo.oriented {
         report.quality.hausdorff_relative =
-            distance::hausdorff_relative(oracle, &positions, &triangles);
+            distance::hausdorff_relative(oracle, &positions, &triangles, &vertex_triangle);
     }
     report.topology.preserved = report
         .topology
@@ -199,6 +206,14 @@ fn max_size_ratio(
 /// `max r(t) / h_q` over output triangles and their vertices `q`, except the pairs that the
 /// resolution floor exempts (`r(t) ≤ resolution_floor · ` the mean edge of G's triangle at `q`,
 /// see [`geometry`]), and the number of triangles exempted at one of their vertices.
+///
+/// The exact poles cost a star walk and a segment query per Voronoi vertex, so they are computed
+/// only where they can still raise the maximum: every pair `(t, q)` first gets the upper bound
+/// `r(t) / h⁻_q`, with `h⁻_q ≤ h_q` the lower bound of the geometry test (the nearer of the
+/// largest ends of the umbrella's duals on either side: Voronoi vertices of `q`'s cell, see
+/// `restricted::duals::DualHit::outer_end`); pairs are visited by decreasing bound and the scan
+/// stops at the first bound not above the maximum found so far. Same value as computing every
+/// pair exactly.
 fn max_pole_ratio(
     mut r: state::Refiner,
     params: &Params,
@@ -206,8 +221,23 @@ fn max_pole_ratio(
     triangles: &[[u32; 3]],
     samples: &[u32],
 ) -> (f64, usize) {
-    let mut scratch = PoleScratch::default();
-    let mut worst = 0.0f64;
+    // Per output vertex: the largest ends of the duals of its umbrella on either side, gathered
+    // in one pass over the dual table (the umbrella of q is the table's facets through q).
+    let mut ends = vec![(0.0f64, 0.0f64); r.dt.num_vertices() + 1];
+    for f in r.duals.iter() {
+        for v in f.vertices {
+            let e = &mut ends[v as usize];
+            *e = (e.0.max(f.outer_end), e.1.max(f.inner_end));
+        }
+    }
+    let lower: Vec<f64> = samples
+        .iter()
+        .map(|&q| {
+            let (outer, inner) = ends[q as usize];
+            outer.min(inner)
+        })
+        .collect();
+    let mut pairs: Vec<(f64, f64, u32)> = Vec::with_capacity(3 * triangles.len());
     let mut exempted = 0;
     for t in triangles {
         let [a, b, c] = t.map(|v| positions[v as usize]);
@@ -219,10 +249,20 @@ fn max_pole_ratio(
                 exempt = true;
                 continue;
             }
-            let h = geometry::pole_distance(&mut r, q, &mut scratch);
-            worst = worst.max(radius / h);
+            // A zero lower bound (no dual end known) gives an infinite bound: computed exactly.
+            pairs.push((radius / lower[v as usize], radius, v));
         }
         exempted += usize::from(exempt);
+    }
+    pairs.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+    let mut scratch = PoleScratch::default();
+    let mut worst = 0.0f64;
+    for (bound, radius, v) in pairs {
+        if bound <= worst {
+            break;
+        }
+        let h = geometry::pole_distance(&mut r, samples[v as usize], &mut scratch);
+        worst = worst.max(radius / h);
     }
     (worst, exempted)
 }

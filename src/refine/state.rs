@@ -3,7 +3,7 @@
 
 use super::queues::Queues;
 use super::report::{Insertions, Skipped};
-use crate::delaunay::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE};
+use crate::delaunay::{Delaunay, InsertError, Insertion, StarScratch, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
 use crate::restricted::DualTable;
 use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
@@ -52,8 +52,10 @@ pub struct Refiner<'a> {
     /// Cached `G ∩ V_q` per sample; `None` once the cell changed.
     pub cells: Vec<Option<CellClip>>,
     /// Per sample, a superset of the triangles of G meeting its cell: those that met it when it
-    /// was last clipped (cells only shrink), or for a new sample the union of its Delaunay
-    /// neighbours' sets (its cell lies in their old cells). `None` until known.
+    /// was last clipped (cells only shrink). `None` until the first clip, which asks the BVH
+    /// with the box of the cell's Voronoi vertices: the neighbours' lists are no help, since in
+    /// GeomRecov they are themselves stale (cells are clipped last, see `queues`), and their
+    /// union grows with every generation.
     pub meeting: Vec<Option<Vec<u32>>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
@@ -76,8 +78,7 @@ pub struct Refiner<'a> {
     pub distance_bound: Option<f64>,
     insertion: Insertion,
     clip_scratch: ClipScratch,
-    stamp: Vec<u32>,
-    current_stamp: u32,
+    star_scratch: StarScratch,
     /// Scratch: tetrahedra.
     pub tets: Vec<TetId>,
     /// Scratch: vertices.
@@ -114,8 +115,7 @@ impl<'a> Refiner<'a> {
             distance_bound: None,
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
-            stamp: Vec::new(),
-            current_stamp: 0,
+            star_scratch: StarScratch::reused(),
             tets: Vec::new(),
             verts: Vec::new(),
             points: Vec::new(),
@@ -135,46 +135,17 @@ impl<'a> Refiner<'a> {
             .triangle_normal(self.sample_triangle[v as usize] as usize)
     }
 
-    /// Fills `self.tets` with the tetrahedra incident to `q`: a walk over the facets through
-    /// `q` with a visit stamp per tetrahedron slot (linear in the size of the star; the
-    /// refinement asks this several times per changed sample).
+    /// Fills `self.tets` with the tetrahedra incident to `q` ([`Delaunay::star_into`] with the
+    /// refiner's visit stamps: no allocation).
     pub fn star(&mut self, q: VertexId) {
-        self.current_stamp = self.current_stamp.wrapping_add(1);
-        if self.current_stamp == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.current_stamp = 1;
-        }
-        let mark = self.current_stamp;
-        self.tets.clear();
-        let start = self.dt.vertex_tet(q);
-        if start == crate::delaunay::NO_TET {
-            // Before the sample spans three dimensions (all samples in one plane) no vertex has
-            // a tetrahedron: its star is empty. (Visiting `NO_TET` would size the stamps to it.)
-            return;
-        }
-        self.visit(start, mark);
-        let mut next = 0;
-        while next < self.tets.len() {
-            let t = self.tets[next];
-            next += 1;
-            let (vs, ns) = (self.dt.tet_vertices(t), self.dt.tet_neighbors(t));
-            for i in 0..4 {
-                if vs[i] != q {
-                    self.visit(ns[i], mark);
-                }
-            }
-        }
+        self.dt.star_into(q, &mut self.star_scratch, &mut self.tets);
     }
 
-    fn visit(&mut self, t: TetId, mark: u32) {
-        let i = t as usize;
-        if self.stamp.len() <= i {
-            self.stamp.resize(i + 1 + i / 2, 0);
-        }
-        if self.stamp[i] != mark {
-            self.stamp[i] = mark;
-            self.tets.push(t);
-        }
+    /// Fills `facets` with the umbrella of `q` (the restricted facets through it) and leaves
+    /// the star of `q` in `self.tets`: one walk serves VEdge, Disk and the geometry test.
+    pub fn umbrella(&mut self, q: VertexId, facets: &mut Vec<crate::restricted::DualHit>) {
+        self.star(q);
+        crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
     }
 
     /// Mean edge length of the triangle of G that sample `v` lies in.
@@ -192,7 +163,9 @@ impl<'a> Refiner<'a> {
     ) -> Result<VertexId, Refusal> {
         let hint = near.map(|v| self.dt.vertex_tet(v));
         if self.dt.num_vertices() > 0 {
-            let nearest = self.dt.nearest_vertex(point, hint);
+            let nearest =
+                self.dt
+                    .nearest_vertex_with(point, hint, &mut self.star_scratch, &mut self.tets);
             if (self.dt.position(nearest) - point).length() <= self.close {
                 return Err(Refusal::TooClose);
             }
@@ -216,7 +189,7 @@ impl<'a> Refiner<'a> {
             self.left_bad.resize(need, 0);
         }
         self.sample_triangle[v as usize] = triangle;
-        self.meeting[v as usize] = self.union_of_boundary_meetings();
+        self.meeting[v as usize] = None;
         self.changed(v);
         for k in 0..self.insertion.boundary.len() {
             let b = self.insertion.boundary[k];
@@ -225,24 +198,6 @@ impl<'a> Refiner<'a> {
             }
         }
         Ok(v)
-    }
-
-    /// The union of the boundary samples' meeting sets, if all are known (and there is a
-    /// boundary: the first points of a still flat tetrahedralization have none).
-    fn union_of_boundary_meetings(&self) -> Option<Vec<u32>> {
-        if self.insertion.boundary.iter().all(|&b| b == INFINITE) {
-            return None;
-        }
-        let mut all = Vec::new();
-        for &b in &self.insertion.boundary {
-            if b == INFINITE {
-                continue;
-            }
-            all.extend_from_slice(self.meeting.get(b as usize)?.as_ref()?);
-        }
-        all.sort_unstable();
-        all.dedup();
-        Some(all)
     }
 
     fn changed(&mut self, v: VertexId) {
