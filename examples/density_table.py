@@ -21,12 +21,14 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REMESH = os.path.join(ROOT, "target", "release", "remesh")
 HAUSDORFF = os.path.join(ROOT, "target", "release", "examples", "hausdorff")
-SHARED = os.path.join(ROOT, "..", "shared", "meshes")
+# The shared test meshes beside the repository (or beside its worktree), or $MESH_DIR.
+SHARED = [os.environ.get("MESH_DIR", ""), os.path.join(ROOT, "..", "shared", "meshes"),
+          os.path.join(ROOT, "..", "..", "shared", "meshes")]
 DEFAULT_MODELS = ["bunny", "spot", "fandisk", "mc_genus2", "quad_torus", "two_spheres"]
 
 
 def model_path(name):
-    for d in (os.path.join(ROOT, "tests", "data"), SHARED):
+    for d in [os.path.join(ROOT, "tests", "data")] + SHARED:
         p = os.path.join(d, name if name.endswith(".obj") else name + ".obj")
         if os.path.exists(p):
             return p
