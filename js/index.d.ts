@@ -69,6 +69,9 @@ export function parseObj(input: string | Uint8Array | ArrayBuffer): ParsedObj;
 /**
  * OBJ text of a mesh in any accepted shape (the result of `parseObj` or `remesh` included).
  * Coordinates are written in shortest round-trip form: reading them back is exact.
+ * @throws {RemeshError} `"InvalidInput"`, `"InvalidVertices"`, `"VertexLayout"`,
+ *   `"InvalidFaces"` for a mesh of the wrong shape; `"FaceLayout"` when `faces.sizes` do not
+ *   add up to `faces.indices.length`.
  */
 export function toObj(mesh: MeshInput): string;
 
@@ -117,7 +120,8 @@ export function parseMesh(input: Uint8Array | ArrayBuffer | ArrayBufferView | st
 /**
  * The file bytes of a mesh in any accepted shape: OBJ text, binary STL (float32 corners,
  * polygons triangulated), binary PLY (exact doubles) or OFF text (exact).
- * @throws {RemeshError} `"InvalidOptions"` for another format.
+ * @throws {RemeshError} `"InvalidOptions"` for another format; the codes of {@link toObj}
+ *   for a mesh of the wrong shape.
  */
 export function writeMesh(mesh: MeshInput, format: OutputFormat): Uint8Array;
 

@@ -184,21 +184,7 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     let density = &mut out.report.density;
     density.max_distance = density.max_distance.map(|d| frame.length_to_user(d));
     density.max_deviation = density.max_deviation.map(|d| frame.length_to_user(d));
-    let measured = quality(&out.positions, &out.triangles);
-    let q = &mut out.report.quality;
-    (
-        q.min_angle_deg,
-        q.max_angle_deg,
-        q.mean_min_angle_deg,
-        q.max_radius_edge,
-        q.below30_fraction,
-    ) = (
-        measured.min_angle_deg,
-        measured.max_angle_deg,
-        measured.mean_min_angle_deg,
-        measured.max_radius_edge,
-        measured.below30_fraction,
-    );
+    remeasure_shape(out);
     let r = &mut out.report;
     if r.converged
         && params.stop_after == Phase::Geometry
@@ -207,6 +193,19 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
         r.converged = false;
         r.stop_reason = ROUNDED_OUTPUT.into();
     }
+}
+
+/// Replaces the report's shape figures (angles, radius-edge ratio, share below 30°) by those
+/// of `out`'s positions as they now stand; the figures measured in the working frame only
+/// (pole ratio, exemptions, Hausdorff estimate) stay.
+fn remeasure_shape(out: &mut Remeshed) {
+    let measured = quality(&out.positions, &out.triangles);
+    let q = &mut out.report.quality;
+    q.min_angle_deg = measured.min_angle_deg;
+    q.max_angle_deg = measured.max_angle_deg;
+    q.mean_min_angle_deg = measured.mean_min_angle_deg;
+    q.max_radius_edge = measured.max_radius_edge;
+    q.below30_fraction = measured.below30_fraction;
 }
 
 /// Checks a result of [`remesh`] on `mesh` with `params` against the guarantees of the
@@ -240,20 +239,6 @@ pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> R
     for p in &mut work.positions {
         *p = frame.to_work(*p);
     }
-    let measured = quality(&work.positions, &work.triangles);
-    let q = &mut work.report.quality;
-    (
-        q.min_angle_deg,
-        q.max_angle_deg,
-        q.mean_min_angle_deg,
-        q.max_radius_edge,
-        q.below30_fraction,
-    ) = (
-        measured.min_angle_deg,
-        measured.max_angle_deg,
-        measured.mean_min_angle_deg,
-        measured.max_radius_edge,
-        measured.below30_fraction,
-    );
+    remeasure_shape(&mut work);
     refine::verify::verify(&oracle, &params_in_frame(params, &frame), &work)
 }

@@ -350,6 +350,50 @@ fn gltf_errors() {
         at("nodes[0]"),
         "reached twice",
     );
+    // A count and a stride whose byte span overflows 64 bits (on wasm32 the count alone is
+    // too large for a usize): an error naming the accessor, never an overflow.
+    let huge = good.replacen("\"count\": 60", "\"count\": 18446744073709551615", 1);
+    let huge = huge.replacen(
+        "\"byteLength\": 720,",
+        "\"byteLength\": 720, \"byteStride\": 4294967296,",
+        1,
+    );
+    let e = error_of(huge.as_bytes(), "g.gltf");
+    check(
+        &e,
+        "GltfInvalid",
+        Some(Format::Gltf),
+        at("accessors[0]"),
+        "",
+    );
+    // Sparse indices must be unsigned integers; float ones (here the positions' own bytes,
+    // values far beyond the accessor) are refused.
+    let sparse = r#""count": 60, "sparse": {"count": 1, "values": {"bufferView": 0},
+        "indices": {"bufferView": 0, "componentType": 5126}},"#;
+    let bad = good.replacen("\"count\": 60,", sparse, 1);
+    assert_ne!(bad, good, "the fixture's accessor 0 changed its spelling");
+    let e = error_of(bad.as_bytes(), "h.gltf");
+    check(
+        &e,
+        "GltfInvalid",
+        Some(Format::Gltf),
+        at("accessors[0].sparse"),
+        "componentType 5126",
+    );
+    // u32 sparse indices read from the float bytes are far beyond the 60 positions.
+    let bad = bad.replacen(
+        r#""componentType": 5126}}"#,
+        r#""componentType": 5125}}"#,
+        1,
+    );
+    let e = error_of(bad.as_bytes(), "i.gltf");
+    check(
+        &e,
+        "GltfInvalid",
+        Some(Format::Gltf),
+        at("accessors[0].sparse"),
+        "is beyond the accessor",
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -120,3 +120,18 @@ fn gltf_is_not_an_output_format() {
         );
     }
 }
+
+/// Sizes that run past the indices (a malformed buffer from code): every writer writes the
+/// faces up to the first one that does not fit, the same ones in every format.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn faces_past_the_indices_are_left_out() {
+    let mut mesh = mesh();
+    let kept = mesh.face_sizes.len();
+    mesh.face_sizes.extend([u32::MAX, u32::MAX, 3]);
+    for format in [Format::Obj, Format::Ply, Format::Off] {
+        let back = round_trip(format, &mesh);
+        assert_eq!(back.face_sizes.len(), kept, "{format:?}");
+        assert_eq!(back.face_indices, mesh.face_indices, "{format:?}");
+    }
+}

@@ -31,14 +31,8 @@ impl PolygonMesh {
     /// The faces, each as its slice of vertex ids. When the sizes add up to more than
     /// `face_indices.len()` (a malformed buffer), the iteration stops at the first face that
     /// does not fit; [`PolygonMesh::layout_is_consistent`] tells whether that happens.
-    pub fn faces(&self) -> impl Iterator<Item = &[u32]> {
-        let mut start = 0usize;
-        self.face_sizes.iter().map_while(move |&size| {
-            let end = start.checked_add(size as usize)?;
-            let face = self.face_indices.get(start..end)?;
-            start = end;
-            Some(face)
-        })
+    pub fn faces(&self) -> impl Iterator<Item = &[u32]> + Clone {
+        faces(&self.face_indices, &self.face_sizes)
     }
 
     /// Number of faces (polygons).
@@ -48,7 +42,28 @@ impl PolygonMesh {
 
     /// True when the face sizes add up to exactly the number of face indices.
     pub fn layout_is_consistent(&self) -> bool {
-        let total: u64 = self.face_sizes.iter().map(|&s| s as u64).sum();
-        total == self.face_indices.len() as u64
+        layout_is_consistent(&self.face_indices, &self.face_sizes)
     }
+}
+
+/// The faces of the flat layout `face_indices` / `face_sizes`, each as its slice of vertex
+/// ids; the iteration stops at the first face that does not fit in `face_indices` (checked
+/// arithmetic, so sizes from a caller cannot overflow on wasm32's 32-bit `usize`).
+pub fn faces<'a>(
+    face_indices: &'a [u32],
+    face_sizes: &'a [u32],
+) -> impl Iterator<Item = &'a [u32]> + Clone {
+    let mut start = 0usize;
+    face_sizes.iter().map_while(move |&size| {
+        let end = start.checked_add(size as usize)?;
+        let face = face_indices.get(start..end)?;
+        start = end;
+        Some(face)
+    })
+}
+
+/// True when the sizes add up to exactly `face_indices.len()` (summed in `u64`).
+pub fn layout_is_consistent(face_indices: &[u32], face_sizes: &[u32]) -> bool {
+    let total: u64 = face_sizes.iter().map(|&s| s as u64).sum();
+    total == face_indices.len() as u64
 }

@@ -9,26 +9,21 @@
 
 use super::format::Format;
 use super::obj::write_obj;
+use super::polygons::faces;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use crate::geom::DVec3;
 use std::fmt::Write;
 
 /// The bytes of `positions` and the flat polygons `face_indices` / `face_sizes` in `format`;
-/// an error message for a format that cannot be written (glTF, GLB).
+/// an error message for a format that cannot be written (glTF, GLB). Faces are written up to
+/// the first one that does not fit in `face_indices` ([`super::polygons::faces`]).
 pub fn write_mesh(
     format: Format,
     positions: &[DVec3],
     face_indices: &[u32],
     face_sizes: &[u32],
 ) -> Result<Vec<u8>, String> {
-    let faces = || {
-        let mut start = 0usize;
-        face_sizes.iter().map_while(move |&size| {
-            let face = face_indices.get(start..start.checked_add(size as usize)?)?;
-            start += size as usize;
-            Some(face)
-        })
-    };
+    let faces = || faces(face_indices, face_sizes);
     Ok(match format {
         Format::Obj => write_obj(positions, face_indices, face_sizes).into_bytes(),
         Format::Off => write_off(positions, faces()).into_bytes(),

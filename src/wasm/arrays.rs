@@ -4,6 +4,7 @@
 //! (`Uint32Array`) with one size per face, the layout of [`PolygonMesh`].
 use super::error::js_error;
 use crate::geom::DVec3;
+use crate::input::polygons::layout_is_consistent;
 use crate::input::PolygonMesh;
 use js_sys::{Float64Array, Object, Reflect, Uint32Array};
 use wasm_bindgen::JsValue;
@@ -36,6 +37,21 @@ pub fn polygon_mesh(
         face_indices: face_indices.to_vec(),
         face_sizes: face_sizes.to_vec(),
     })
+}
+
+/// Error `"FaceLayout"` when the face sizes do not add up to the number of face indices: the
+/// writers take a layout as given, so `writeObj` and `writeMesh` check it first (validation
+/// reports it for `inspect` and `remesh`).
+pub fn check_face_layout(face_indices: &[u32], face_sizes: &[u32]) -> Result<(), JsValue> {
+    if layout_is_consistent(face_indices, face_sizes) {
+        return Ok(());
+    }
+    let total: u64 = face_sizes.iter().map(|&s| s as u64).sum();
+    let message = format!(
+        "the face sizes add up to {total}, but there are {} face indices",
+        face_indices.len()
+    );
+    Err(js_error("FaceLayout", &message))
 }
 
 /// Flat `x, y, z` triples as a `Float64Array`.

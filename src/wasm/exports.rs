@@ -1,6 +1,7 @@
 //! The exported functions, one per crate entry point (see the module docs of `wasm`).
 use super::arrays::{
-    flat_positions, object, polygon_mesh, positions_from_flat, to_plain, u32_array,
+    check_face_layout, flat_positions, object, polygon_mesh, positions_from_flat, to_plain,
+    u32_array,
 };
 use super::error::obj_error;
 use crate::input::obj::{parse_obj_bytes, write_obj};
@@ -30,6 +31,7 @@ pub fn write_obj_text(
     face_sizes: &[u32],
 ) -> Result<String, JsValue> {
     let positions = positions_from_flat(positions)?;
+    check_face_layout(face_indices, face_sizes)?;
     Ok(write_obj(&positions, face_indices, face_sizes))
 }
 

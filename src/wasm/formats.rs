@@ -1,6 +1,6 @@
 //! The format exports: `parseMesh` (any input format, through `input::read_mesh`) and
 //! `writeMesh` (OBJ, STL, PLY, OFF bytes, through `input::write_mesh`).
-use super::arrays::{flat_positions, object, positions_from_flat, u32_array};
+use super::arrays::{check_face_layout, flat_positions, object, positions_from_flat, u32_array};
 use super::error::{js_error, read_error};
 use crate::input::{read_mesh, write_mesh, Format};
 use js_sys::{Array, Uint8Array};
@@ -58,6 +58,7 @@ pub fn write_mesh_bytes(
 ) -> Result<Uint8Array, JsValue> {
     let format = format_named(format)?;
     let positions = positions_from_flat(positions)?;
+    check_face_layout(face_indices, face_sizes)?;
     let bytes = write_mesh(format, &positions, face_indices, face_sizes)
         .map_err(|message| js_error("UnsupportedFormat", &message))?;
     Ok(Uint8Array::from(&bytes[..]))

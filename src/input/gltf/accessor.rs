@@ -164,8 +164,9 @@ fn read_elements(
     if count == 0 {
         return Ok(Vec::new());
     }
-    let needed = (count as u64 - 1) * stride as u64 + element as u64 + offset as u64;
-    if needed > view_bytes.len() as u64 {
+    // In u128: a count and a stride from the file can overflow u64 (and usize on wasm32).
+    let needed = (count as u128 - 1) * stride as u128 + element as u128 + offset as u128;
+    if needed > view_bytes.len() as u128 {
         return Err(invalid(
             place,
             format!(
@@ -289,6 +290,14 @@ fn apply_sparse(
         .get("componentType")
         .and_then(Value::as_u64)
         .unwrap_or(0);
+    // §3.6.2.3: sparse indices are unsigned bytes, shorts or ints (never floats, whose
+    // values would not be indices).
+    if ![5121, 5123, 5125].contains(&index_type) {
+        return Err(invalid(
+            &place,
+            format!("indices componentType {index_type} is not 5121, 5123 or 5125"),
+        ));
+    }
     let at = read_elements(
         json,
         buffers,
@@ -315,8 +324,9 @@ fn apply_sparse(
     )?;
     for (k, &i) in at.iter().enumerate() {
         let i = i as usize;
-        let target = values
-            .get_mut(i * components..(i + 1) * components)
+        let target = i
+            .checked_mul(components)
+            .and_then(|start| values.get_mut(start..start.checked_add(components)?))
             .ok_or_else(|| invalid(&place, format!("index {i} is beyond the accessor")))?;
         target.copy_from_slice(&replacement[k * components..(k + 1) * components]);
     }

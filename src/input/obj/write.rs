@@ -1,19 +1,18 @@
 //! OBJ writing: `v` lines with exactly round-tripping numbers, then `f` lines (1-based).
 
 use crate::geom::DVec3;
+use crate::input::polygons::faces;
 use std::fmt::Write;
 
 /// OBJ text for a polygon mesh in the flat layout of `PolygonMesh` (0-based indices in,
 /// 1-based out). Coordinates are printed in Rust's shortest round-trip form, so reading the
-/// text back gives bit-identical positions.
+/// text back gives bit-identical positions. Faces are written up to the first one that does
+/// not fit in `face_indices` ([`crate::input::polygons::faces`]).
 pub fn write_obj(positions: &[DVec3], face_indices: &[u32], face_sizes: &[u32]) -> String {
     let mut out = String::with_capacity(positions.len() * 40 + face_indices.len() * 8);
     write_positions(&mut out, positions);
-    let mut start = 0usize;
-    for &size in face_sizes {
-        let end = (start + size as usize).min(face_indices.len());
-        write_face(&mut out, &face_indices[start..end]);
-        start = end;
+    for face in faces(face_indices, face_sizes) {
+        write_face(&mut out, face);
     }
     out
 }

@@ -233,6 +233,11 @@ export function run(api, fixtures) {
         ['an unknown option', 'InvalidOptions', () => api.inspect(TET_VERTICES, TET, { wled: false })],
         ['parseObj of a number', 'InvalidInput', () => api.parseObj(42)],
         ['toObj of nothing', 'InvalidInput', () => api.toObj(undefined)],
+        // Sizes past the indices (their sum overflows a 32-bit usize): refused, never a panic.
+        ['toObj with sizes past the indices', 'FaceLayout',
+            () => api.toObj({ vertices: TET_VERTICES, faces: { indices: TET, sizes: [3, 4294967295, 4294967295] } })],
+        ['writeMesh with sizes short of the indices', 'FaceLayout',
+            () => api.writeMesh({ vertices: TET_VERTICES, faces: { indices: TET, sizes: [3, 3] } }, 'off')],
     ];
     for (const [what, code, fn] of refused) check(`refuses ${what} (${code})`, () => expectError(fn, code));
 
