@@ -583,6 +583,8 @@ export type ErrorCode =
     | 'InvalidResolutionFloor'
     | 'InvalidMaxSeconds'
     | 'InvalidMaxHoleEdges'
+    | 'InvalidMaxDistance'
+    | 'InvalidTargetVertices'
     | 'Panic'
     | 'Internal';
 
