@@ -1,6 +1,6 @@
 //! `inspect`: everything `remesh info` reports about a polygon mesh, remeshable or not.
 //!
-//! The figures come from the same checks as `validate` (`surface::check`), run to the end
+//! The figures come from the same checks as `validate` (`input::check`), run to the end
 //! instead of stopping at the first problem. Topology is that of the triangulated faces that
 //! survive the face checks (faces with an index out of range or fewer than three distinct
 //! vertices are left out; zero-area faces stay in): per component `χ = V - E + F` and

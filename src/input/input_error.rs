@@ -70,7 +70,7 @@ pub enum InputError {
         /// Number of such faces.
         count: usize,
     },
-    /// A face whose area is zero (see `surface::check` for the tolerance).
+    /// A face whose area is zero (see `input::check` for the tolerance).
     ZeroAreaFace {
         /// The face.
         at: FacePlace,

@@ -3,7 +3,7 @@
 //! Faces are stored flat, as in rapier's and three.js's buffers: `face_indices` holds the
 //! vertex ids of all faces one after the other, `face_sizes[f]` says how many belong to face
 //! `f`. Nothing is guaranteed about the contents (indices may be out of range, coordinates may
-//! be NaN): `surface::validate` and `surface::inspect` decide what is usable.
+//! be NaN): `input::validate` and `input::inspect` decide what is usable.
 
 use crate::geom::DVec3;
 

@@ -1,11 +1,11 @@
 //! Input validation: from a polygon mesh as read to the closed, oriented triangle mesh
 //! [`Surface`] the remesher needs, or a typed [`InputError`] that says what is wrong and where.
 //!
-//! The checks run once, here at the boundary, in the order of `surface::check`; the first
-//! problem found is returned (`surface::inspect` reports all of them instead). Exactly
+//! The checks run once, here at the boundary, in the order of `input::check`; the first
+//! problem found is returned (`input::inspect` reports all of them instead). Exactly
 //! coincident vertices are welded first unless [`ValidateOptions::weld`] is off; vertices no
-//! face uses are dropped; polygons are triangulated (`surface::triangulate`); each component
-//! is oriented consistently and then outward (`surface::orient`). Last, what the remesher
+//! face uses are dropped; polygons are triangulated (`input::triangulate`); each component
+//! is oriented consistently and then outward (`input::orient`). Last, what the remesher
 //! cannot take although it is a closed oriented manifold: flat or too thin components and
 //! self-intersections (`input::crossing`); see `input::check` for the order and tolerances.
 
@@ -36,7 +36,7 @@ pub struct Validated {
     /// Exactly coincident vertices merged into an earlier one.
     pub welded_vertices: usize,
     /// Faces dropped because welding merged their corners to fewer than three (zero-area
-    /// slivers between copies of one point; see `surface::check`).
+    /// slivers between copies of one point; see `input::check`).
     pub collapsed_faces: usize,
     /// Vertices no face uses (dropped).
     pub unused_vertices: usize,

@@ -9,7 +9,7 @@
 //! a leading byte order mark and `\` line continuation are understood.
 //!
 //! The reader checks syntax only; whether the polygons make a usable surface is decided by
-//! `surface::validate`, which names faces by the line numbers recorded here. A positive index
+//! `input::validate`, which names faces by the line numbers recorded here. A positive index
 //! beyond the vertex count is therefore kept (validation reports it as `IndexOutOfRange` with
 //! its line), while index 0 and relative indices before the first vertex cannot be stored
 //! and are syntax errors.
