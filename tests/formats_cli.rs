@@ -3,21 +3,11 @@
 //! `-o` extension.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::{Command, Output};
-
-fn remesh(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_remesh"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
+mod cli_support;
+use cli_support::{remesh, stderr};
 
 fn data(name: &str) -> String {
-    format!("{}/tests/data/formats/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
+    cli_support::data(&format!("formats/{name}"))
 }
 
 fn info_json(path: &str, extra: &[&str]) -> serde_json::Value {

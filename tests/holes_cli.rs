@@ -4,20 +4,8 @@
 
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::quality::topology;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_remesh"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn temp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("remesh-holes-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
-}
+mod cli_support;
+use cli_support::{remesh, temp};
 
 /// A UV sphere (20 longitudes, 10 bands) as OBJ quads and polar triangles, without the faces
 /// whose first corner has z > 0.8 (one hole around the north pole) and without one quad on the
@@ -69,24 +57,24 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     let input = temp("open_sphere.obj");
     std::fs::write(&input, open_sphere_obj()).unwrap();
 
-    let info = run(&["info", &input]);
+    let info = remesh(&["info", &input]);
     assert_eq!(info.status.code(), Some(1));
     let text = String::from_utf8_lossy(&info.stdout);
     assert!(
         text.contains("holes:           2 (--fill-holes would close them)"),
         "{text}"
     );
-    let json = run(&["info", &input, "--json"]);
+    let json = remesh(&["info", &input, "--json"]);
     let info: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(info["holes"], 2);
     assert_eq!(info["fillHolesWouldClose"], true);
 
-    let refused = run(&[&input, "-o", &temp("x.obj")]);
+    let refused = remesh(&[&input, "-o", &temp("x.obj")]);
     assert_eq!(refused.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("--fill-holes"));
 
     let output = temp("filled.obj");
-    let out = run(&[
+    let out = remesh(&[
         &input,
         "-o",
         &output,
@@ -126,7 +114,7 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     let topo = topology(mesh.positions.len(), &tris);
     assert!(topo.closed && topo.manifold && topo.oriented && topo.euler == 2);
 
-    let text = run(&[&input, "-o", &output, "--fill-holes", "--lambda", "0.1"]);
+    let text = remesh(&[&input, "-o", &output, "--fill-holes", "--lambda", "0.1"]);
     let stdout = String::from_utf8_lossy(&text.stdout);
     assert_eq!(stdout.matches("  hole    ").count(), 2, "{stdout}");
 }
@@ -135,7 +123,7 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
 fn max_hole_edges_and_its_errors() {
     let input = temp("open_sphere2.obj");
     std::fs::write(&input, open_sphere_obj()).unwrap();
-    let small = run(&[
+    let small = remesh(&[
         &input,
         "-o",
         &temp("y.obj"),
@@ -149,10 +137,10 @@ fn max_hole_edges_and_its_errors() {
         stderr.contains("20 boundary edges") && stderr.contains("more than 10"),
         "{stderr}"
     );
-    let alone = run(&[&input, "-o", &temp("y.obj"), "--max-hole-edges", "10"]);
+    let alone = remesh(&[&input, "-o", &temp("y.obj"), "--max-hole-edges", "10"]);
     assert_eq!(alone.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&alone.stderr).contains("needs --fill-holes"));
-    let bad = run(&[
+    let bad = remesh(&[
         &input,
         "-o",
         &temp("y.obj"),

@@ -1,26 +1,8 @@
 //! The `remesh` program: `info` output and exit codes, usage errors, the remesh stub.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::process::{Command, Output};
-
-fn remesh(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_remesh"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn data(name: &str) -> String {
-    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod cli_support;
+use cli_support::{data, remesh, stderr, stdout};
 
 #[test]
 fn info_on_a_closed_mesh_exits_0_with_the_figures() {

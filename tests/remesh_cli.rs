@@ -3,29 +3,14 @@
 
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::quality::topology;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_remesh"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn data(name: &str) -> String {
-    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn temp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("remesh-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
-}
+mod cli_support;
+use cli_support::{data, remesh, temp};
+use std::process::Command;
 
 #[test]
 fn remeshes_a_quad_mesh_and_writes_a_closed_obj_with_a_json_report() {
     let out_path = temp("spotq.obj");
-    let out = run(&[
+    let out = remesh(&[
         &data("spot_quadrangulated.obj"),
         "-o",
         &out_path,
@@ -61,7 +46,7 @@ fn remeshes_a_quad_mesh_and_writes_a_closed_obj_with_a_json_report() {
 #[test]
 fn a_run_out_of_budget_still_writes_its_mesh_and_exits_4() {
     let out_path = temp("budget.obj");
-    let out = run(&[&data("bunny.obj"), "-o", &out_path, "--max-vertices", "200"]);
+    let out = remesh(&[&data("bunny.obj"), "-o", &out_path, "--max-vertices", "200"]);
     assert_eq!(out.status.code(), Some(4));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -75,7 +60,7 @@ fn a_run_out_of_budget_still_writes_its_mesh_and_exits_4() {
 #[test]
 fn phases_and_bad_arguments() {
     let out_path = temp("phase.obj");
-    let out = run(&[
+    let out = remesh(&[
         &data("bunny.obj"),
         "-o",
         &out_path,
@@ -95,16 +80,16 @@ fn phases_and_bad_arguments() {
         &[&input, "-o", "x", "--phase", "all"],
         &[&input, "-o", "x", "--lambda", "7"],
     ] {
-        let out = run(bad);
+        let out = remesh(bad);
         assert_eq!(out.status.code(), Some(2), "{bad:?}");
     }
-    let lam = run(&[&input, "-o", "x", "--lambda", "7"]);
+    let lam = remesh(&[&input, "-o", "x", "--lambda", "7"]);
     assert!(String::from_utf8_lossy(&lam.stderr).contains("lambda must be"));
 }
 
 #[test]
 fn an_open_mesh_is_refused_with_its_reason() {
-    let out = run(&[&data("suzanne.obj"), "-o", &temp("suz.obj")]);
+    let out = remesh(&[&data("suzanne.obj"), "-o", &temp("suz.obj")]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("suzanne.obj"), "{stderr}");
@@ -113,7 +98,7 @@ fn an_open_mesh_is_refused_with_its_reason() {
 
 #[test]
 fn crossing_faces_are_refused_naming_their_lines_and_a_time_limit_stops_the_run() {
-    let out = run(&[&data("bad/crossing_tetrahedra.obj"), "-o", &temp("x.obj")]);
+    let out = remesh(&[&data("bad/crossing_tetrahedra.obj"), "-o", &temp("x.obj")]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
@@ -121,7 +106,7 @@ fn crossing_faces_are_refused_naming_their_lines_and_a_time_limit_stops_the_run(
         "{stderr}"
     );
     let out_path = temp("limited.obj");
-    let out = run(&[
+    let out = remesh(&[
         &data("bunny.obj"),
         "-o",
         &out_path,
@@ -166,7 +151,7 @@ fn a_closed_stdout_ends_the_program_with_status_141() {
 /// report says which control set the density) and is range-checked with exit code 2.
 #[test]
 fn density_controls_are_documented_parsed_and_checked() {
-    let help = String::from_utf8(run(&["--help"]).stdout).unwrap();
+    let help = String::from_utf8(remesh(&["--help"]).stdout).unwrap();
     for flag in [
         "--lambda",
         "--max-radius",
@@ -184,7 +169,7 @@ fn density_controls_are_documented_parsed_and_checked() {
         let out_path = temp("density.obj");
         let mut all = vec![input.as_str(), "-o", out_path.as_str(), "--json"];
         all.extend_from_slice(args);
-        let out = run(&all);
+        let out = remesh(&all);
         assert_eq!(
             out.status.code(),
             Some(0),
@@ -225,7 +210,7 @@ fn density_controls_are_documented_parsed_and_checked() {
         ["--resolution-floor", "-1"],
         ["--max-radius", "0"],
     ] {
-        let out = run(&[&input, "-o", &temp("bad.obj"), bad[0], bad[1]]);
+        let out = remesh(&[&input, "-o", &temp("bad.obj"), bad[0], bad[1]]);
         assert_eq!(out.status.code(), Some(2), "{bad:?}");
     }
 }
