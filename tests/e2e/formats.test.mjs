@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
-import { ROOT, buildPage, launch, serve } from './harness.mjs';
+import { ROOT, buildPage, launch, serve, statusHelpers } from './harness.mjs';
 
 const RUN_TIMEOUT = 240_000;
 const FIXTURES = join(ROOT, 'tests', 'data', 'formats');
@@ -31,19 +31,7 @@ after(async () => {
   if (built) await rm(built, { recursive: true, force: true });
 });
 
-const status = () => page.getByTestId('status').textContent();
-const settledCount = () => page.getByTestId('status').evaluate((s) => Number(s.dataset.settled ?? 0));
-
-async function settledAfter(action) {
-  const before = await settledCount();
-  await action();
-  await page.waitForFunction(
-    (n) => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > n,
-    before,
-    { timeout: RUN_TIMEOUT },
-  );
-  return status();
-}
+const { settledAfter } = statusHelpers(() => page, RUN_TIMEOUT);
 
 /** The stats table rows as { name: [input, output] } and the panel text. */
 async function stats() {

@@ -73,3 +73,25 @@ export async function launch() {
     },
   };
 }
+
+/**
+ * The page's status helpers for a test file whose tab `getPage()` returns (set in `before`):
+ * `status()` is the status text; `settledAfter(action)` runs `action`, waits for the page's
+ * next settled status (done, error, …; the status element counts them in `data-settled`) and
+ * returns its text.
+ */
+export function statusHelpers(getPage, timeout) {
+  const status = () => getPage().getByTestId('status').textContent();
+  const settledCount = () => getPage().getByTestId('status').evaluate((s) => Number(s.dataset.settled ?? 0));
+  async function settledAfter(action) {
+    const before = await settledCount();
+    await action();
+    await getPage().waitForFunction(
+      (n) => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > n,
+      before,
+      { timeout },
+    );
+    return status();
+  }
+  return { status, settledAfter };
+}

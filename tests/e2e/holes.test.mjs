@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { readFile, rm } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
-import { buildPage, launch, serve } from './harness.mjs';
+import { buildPage, launch, serve, statusHelpers } from './harness.mjs';
 import { checkClosedTriangleObj, holedTorusObj, openCubeObj } from './meshes.mjs';
 
 const RUN_TIMEOUT = 240_000;
@@ -27,19 +27,7 @@ after(async () => {
   if (built) await rm(built, { recursive: true, force: true });
 });
 
-const status = () => page.getByTestId('status').textContent();
-const settledCount = () => page.getByTestId('status').evaluate((s) => Number(s.dataset.settled ?? 0));
-
-async function settledAfter(action) {
-  const before = await settledCount();
-  await action();
-  await page.waitForFunction(
-    (n) => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > n,
-    before,
-    { timeout: RUN_TIMEOUT },
-  );
-  return status();
-}
+const { settledAfter } = statusHelpers(() => page, RUN_TIMEOUT);
 
 async function outputRows() {
   return page.getByTestId('stats').evaluate((panel) => {
