@@ -426,6 +426,18 @@ fn glb_errors() {
         Place::Byte(4),
         "GLB version 3",
     );
+    // A header length that ends inside the first chunk's header: the chunk header is read
+    // within the declared length, not from the bytes beyond it.
+    let mut short = whole.to_vec();
+    short[8..12].copy_from_slice(&16u32.to_le_bytes());
+    let e = error_of(&short, "d.glb");
+    check(
+        &e,
+        "GlbTruncated",
+        Some(Format::Glb),
+        Place::Byte(12),
+        "inside a chunk header",
+    );
     // A JSON error inside a GLB is reported as GLB.
     let mut broken_json = whole.to_vec();
     broken_json[20] = b'[';

@@ -79,7 +79,13 @@ pub fn read_glb(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
             ),
         ));
     }
+    // The chunks are read within the length the header declares, their headers included.
     let bytes = &bytes[..length as usize];
+    let word = |at: usize| {
+        bytes
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
     let mut chunks = Vec::new();
     let mut at = 12usize;
     while at < bytes.len() {
