@@ -366,6 +366,17 @@ fn gltf_errors() {
         at("accessors[0]"),
         "",
     );
+    // An index of 2^32 names nothing (on wasm32 it must not wrap to 0, a real accessor/node).
+    for (from, to) in [
+        ("\"POSITION\": 0", "\"POSITION\": 4294967296"),
+        ("\"nodes\": [\n    0", "\"nodes\": [\n    4294967296"),
+    ] {
+        let bad = good.replacen(from, to, 1);
+        assert_ne!(bad, good, "{from}");
+        let e = error_of(bad.as_bytes(), "j.gltf");
+        assert_eq!(e.code(), "GltfInvalid", "{e}");
+        assert!(e.message.contains("does not exist"), "{e}");
+    }
     // Sparse indices must be unsigned integers; float ones (here the positions' own bytes,
     // values far beyond the accessor) are refused.
     let sparse = r#""count": 60, "sparse": {"count": 1, "values": {"bufferView": 0},

@@ -115,8 +115,9 @@ fn node_list(value: Option<&Value>, place: &str) -> Result<Vec<usize>, ReadError
         .ok_or_else(|| invalid(place, "node list is not an array".into()))?
         .iter()
         .map(|v| {
+            // try_from, not `as`: on wasm32 an index of 2^32 must not wrap to node 0.
             v.as_u64()
-                .map(|v| v as usize)
+                .and_then(|v| usize::try_from(v).ok())
                 .ok_or_else(|| invalid(place, "a node index is not a non-negative integer".into()))
         })
         .collect()
@@ -184,7 +185,13 @@ fn read_primitive(
         .and_then(|a| a.get("POSITION"))
         .and_then(Value::as_u64)
         .ok_or_else(|| invalid(place, "has no POSITION attribute".into()))?;
-    let flat = read_accessor(json, buffers, position as usize, 3)?;
+    let position = usize::try_from(position).map_err(|_| {
+        invalid(
+            place,
+            format!("POSITION accessor {position} does not exist"),
+        )
+    })?;
+    let flat = read_accessor(json, buffers, position, 3)?;
     let vertex_count = flat.len() / 3;
     let indices: Vec<u32> = match json.usize_field(primitive, "indices", place)? {
         Some(accessor) => {
