@@ -115,10 +115,11 @@ fn node_list(value: Option<&Value>, place: &str) -> Result<Vec<usize>, ReadError
         .ok_or_else(|| invalid(place, "node list is not an array".into()))?
         .iter()
         .map(|v| {
+            let v = v.as_u64().ok_or_else(|| {
+                invalid(place, "a node index is not a non-negative integer".into())
+            })?;
             // try_from, not `as`: on wasm32 an index of 2^32 must not wrap to node 0.
-            v.as_u64()
-                .and_then(|v| usize::try_from(v).ok())
-                .ok_or_else(|| invalid(place, "a node index is not a non-negative integer".into()))
+            usize::try_from(v).map_err(|_| invalid(place, format!("node {v} does not exist")))
         })
         .collect()
 }
