@@ -1,8 +1,8 @@
 //! The user's mesh, from bytes to a valid [`Surface`](crate::surface::Surface): file formats
 //! (`format::read_mesh` over the readers `obj`, `stl`, `ply`, `off`, `gltf`, and the writers
 //! in `write`), polygons as read, exact welding, triangulation of polygons, orientation, the
-//! validation checks with their typed errors (self-intersections in `crossing`), and the
-//! `info` report. This is the first stage of
+//! validation checks with their typed errors (self-intersections in `crossing`), hole filling
+//! before validation when asked (`holes`, after Liepa 2003), and the `info` report. This is the first stage of
 //! the pipeline `read → repair/validate → oracle → refine → write` (see ARCHITECTURE.md); the
 //! oracle in [`crate::surface`] never sees an invalid mesh.
 
