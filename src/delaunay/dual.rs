@@ -36,8 +36,17 @@ impl Delaunay {
         if self.is_infinite(t) {
             return DVec3::INFINITY;
         }
-        let [a, b, c, d] = self.tet_points(t);
-        tet_circumcenter(a, b, c, d)
+        // In the lexicographic order of the positions, so the same four points give the same
+        // rounded centre whatever their order in the tetrahedron: the centre of a nearly flat
+        // tetrahedron is ill-conditioned, and a rebuild from scratch (`refine::verify`) must
+        // see the Voronoi vertices the refinement saw.
+        let mut p = self.tet_points(t);
+        p.sort_unstable_by(|x, y| {
+            (x.x, x.y, x.z)
+                .partial_cmp(&(y.x, y.y, y.z))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        tet_circumcenter(p[0], p[1], p[2], p[3])
     }
 
     /// The Voronoi edge dual to the facet of `t` opposite vertex `i`. The facet's vertices must
