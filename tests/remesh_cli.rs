@@ -220,7 +220,7 @@ fn max_radius_caps_every_output_circumradius_and_bad_values_are_usage_errors() {
     use delaunay_remesh::geom::construct::tri_circumradius;
     let out_path = temp("bunny-capped.obj");
     let cap = 0.5;
-    let out = run(&[
+    let out = remesh(&[
         &data("bunny.obj"),
         "-o",
         &out_path,
@@ -242,7 +242,7 @@ fn max_radius_caps_every_output_circumradius_and_bad_values_are_usage_errors() {
         assert!(tri_circumradius(a, b, d) <= cap * (1.0 + 1e-6));
     }
     for bad in ["0", "-1", "nan", "x"] {
-        let out = run(&[&data("bunny.obj"), "-o", &out_path, "--max-radius", bad]);
+        let out = remesh(&[&data("bunny.obj"), "-o", &out_path, "--max-radius", bad]);
         assert_eq!(out.status.code(), Some(2), "--max-radius {bad}");
     }
 }

@@ -77,13 +77,17 @@ const EDGE_PROBES: usize = 16;
 
 /// The point of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
 /// docs), among the corners of G's triangles `near` and points along their edges: its
-/// position, a triangle of G containing it and its distance.
+/// position, a triangle of G containing it and its distance. A candidate counts only when
+/// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
+/// become the furthest): a point nearer another sample — an existing sample itself, above
+/// all — is that sample's to judge, and inserting it would be refused as too close.
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
     facets: &[[DVec3; 3]],
     near: &[u32],
     bound: f64,
+    mut in_cell: impl FnMut(DVec3) -> bool,
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
     let mut best: Option<(DVec3, u32, f64)> = None;
@@ -109,18 +113,18 @@ pub fn far_input_vertex(
         }
         for &x in &probes {
             let dq = (x - q).length_squared();
-            let in_cell = facets
+            let nearer_umbrella_vertex = facets
                 .iter()
                 .flatten()
-                .all(|&p| p == q || (x - p).length_squared() >= dq);
-            if !in_cell {
+                .any(|&p| p != q && (x - p).length_squared() < dq);
+            if nearer_umbrella_vertex {
                 continue;
             }
             let d = facets
                 .iter()
                 .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
                 .fold(f64::INFINITY, f64::min);
-            if d > bound && best.map_or(true, |(_, _, e)| d > e) {
+            if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
                 best = Some((x, t, d));
             }
         }

@@ -128,7 +128,9 @@ pub fn geometry(
             .collect();
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
         if let Some((point, triangle, size)) =
-            far_input_vertex(r.oracle, r.position(q), &corners, near, bound)
+            far_input_vertex(r.oracle, r.position(q), &corners, near, bound, |x| {
+                r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q
+            })
         {
             let out = Outcome::Insert {
                 point,
