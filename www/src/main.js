@@ -112,7 +112,10 @@ async function loadModel(name, bytes) {
   showInput({ name, serial: ++state.serial, ...loaded });
   showHolesPrompt(loaded.holes ?? 0);
   if (loaded.canRemesh && loaded.holes > 0) {
-    // An open mesh: the remesher needs it closed; one click fills the holes and remeshes.
+    // An open mesh: the remesher needs it closed; one click fills the holes and remeshes. The
+    // previous output would only mislead beside it (and share its camera), so it goes; a failed
+    // fill brings it back (state.previous).
+    showOutput(null);
     setRunning(false);
     setStatus(`loaded; ${ui.holesText.textContent}`);
   } else if (loaded.canRemesh) {

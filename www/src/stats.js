@@ -36,15 +36,18 @@ const TEST_NAMES = { initial: 'initial', vedge: 'VEdge', disk: 'Disk', fcycle: '
 export function statsHtml(input, output) {
   const sameInput = output && input && output.inputName === input.name && output.inputSerial === input.serial;
   const report = output?.report;
-  const inputTopology = sameInput ? report?.topology?.input : null;
+  // After a hole fill the report's input topology is that of the filled mesh; the input
+  // column keeps the open mesh's own figures (the filled holes are named above the views).
+  const filled = (report?.holesFilled?.length ?? 0) > 0;
+  const inputTopology = sameInput && !filled ? report?.topology?.input : null;
   const left = column(input?.description, inputTopology, null);
   const right = output ? column(output.description, report?.topology?.output, report?.quality) : ROWS.map(() => '—');
   const rows = ROWS.map((name, i) => `<tr><th scope="row">${name}</th><td>${left[i]}</td><td>${right[i]}</td></tr>`);
   const head = `<thead><tr><th></th><th scope="col">Input</th><th scope="col">Output</th></tr></thead>`;
-  return `<table>${head}<tbody>${rows.join('')}</tbody></table>${runLines(output, sameInput)}`;
+  return `<table>${head}<tbody>${rows.join('')}</tbody></table>${runLines(output, sameInput, sameInput ? input.description?.diagonal : undefined)}`;
 }
 
-function runLines(output, sameInput) {
+function runLines(output, sameInput, diagonal) {
   if (!output) return '<p>No output yet.</p>';
   const report = output.report ?? {};
   const lines = [];
@@ -56,7 +59,7 @@ function runLines(output, sameInput) {
   if (Number.isFinite(h)) {
     lines.push(`<p>Distance to the input (Hausdorff estimate): ${(100 * h).toFixed(2)}% of the box diagonal</p>`);
   }
-  const control = densityControl(report.density);
+  const control = densityControl(report.density, diagonal);
   if (control) lines.push(`<p data-testid="density-control">Density set by ${control}</p>`);
   const total = report.phaseSeconds?.total ?? output.seconds;
   lines.push(`<p>λ = ${output.lambda}, time: ${fixed(total, 2)} s${phaseTimes(report.phaseSeconds)}</p>`);
@@ -105,14 +108,19 @@ export function humanize(name) {
 }
 
 /** Which control set the density, in words, with what it measured (report.density). */
-function densityControl(d) {
+function densityControl(d, diagonal) {
   if (!d?.control) return '';
   if (d.control === 'targetVertices') {
     const runs = (d.targetRuns ?? []).map((n) => n.toLocaleString('en')).join(' → ');
     return `target vertices: ${Number(d.targetVertices).toLocaleString('en')} (runs: ${runs}; size scale ${fixed(d.sizeScale, 3)})`;
   }
   if (d.control === 'maxDistance') {
-    return `max distance: ${Number(d.maxDistance).toPrecision(3)} (largest deviation ${Number(d.maxDeviation).toPrecision(3)})`;
+    // The bound and the deviation are absolute (the model's units); the page asked in % of the
+    // diagonal, so both are shown that way too when the diagonal is known.
+    const share = (x) => (diagonal > 0 ? ` = ${(100 * x / diagonal).toPrecision(2)}% of the diagonal` : '');
+    const bound = Number(d.maxDistance);
+    const deviation = Number(d.maxDeviation);
+    return `max distance: ${bound.toPrecision(3)}${share(bound)} (largest deviation ${deviation.toPrecision(3)}${share(deviation)})`;
   }
   return 'λ';
 }

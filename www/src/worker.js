@@ -68,10 +68,10 @@ function load({ job, name, bytes, maxInputVertices }) {
   post({ type: 'loaded', job, vertices, faces, description, canRemesh, holes }, transfers(vertices, faces, description));
 }
 
-/** The package's own count of components, χ and genus (after welding), when it gave one. */
+/** The package's own count of components, χ and genus (after welding) and the box diagonal, when it gave them. */
 function topologyOf(info) {
   if (!info) return {};
-  const figures = { components: info.components, euler: info.eulerCharacteristic, genus: info.genus };
+  const figures = { components: info.components, euler: info.eulerCharacteristic, genus: info.genus, diagonal: info.diagonal };
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
