@@ -54,7 +54,9 @@ function runLines(output, sameInput, diagonal) {
   if (!sameInput) lines.push(`<p>The output shown is of ${escape(output.inputName)}.</p>`);
   const preserved = report.topology?.preserved;
   const word = preserved === true ? 'yes' : preserved === false ? 'no' : '—';
-  lines.push(`<p>Topology preserved: <span class="${word}">${word}</span></p>`);
+  const filled = report.holesFilled?.length ?? 0;
+  const of = filled > 0 ? ` (of the input with its ${filled === 1 ? 'hole' : `${filled} holes`} filled)` : '';
+  lines.push(`<p>Topology preserved: <span class="${word}">${word}</span>${of}</p>`);
   const h = report.quality?.hausdorffRelative;
   if (Number.isFinite(h)) {
     lines.push(`<p>Distance to the input (Hausdorff estimate): ${(100 * h).toFixed(2)}% of the box diagonal</p>`);
