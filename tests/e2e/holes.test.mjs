@@ -63,12 +63,18 @@ test('an open cube: "1 hole — fill it and remesh?", one click gives a closed o
   assert.equal(await page.getByTestId('holes-prompt').isVisible(), true);
   assert.equal(await page.getByTestId('holes-text').textContent(), '1 hole — fill it and remesh?');
   assert.match(await page.locator('#input-caption').textContent(), /open_cube\.obj/);
+  // The previous model's output is not shown (nor downloadable) beside the open mesh.
+  assert.equal(await page.locator('#output-caption').textContent(), 'Output (none yet)');
+  assert.equal(await page.getByTestId('download').isDisabled(), true);
+  assert.ok(Number.isNaN((await outputRows()).vertices[1]), 'no output figures before the fill');
   assert.equal(await settledAfter(() => page.getByTestId('fill-holes').click()), 'done');
   assert.match(await page.getByTestId('holes-text').textContent(), /^filled 1 hole \(4 boundary edges, 2 patch triangles\)/);
   assert.equal(await page.getByTestId('fill-holes').isVisible(), false);
   const rows = await outputRows();
   assert.equal(rows.genus[1], 0);
   assert.equal(rows['Euler characteristic'][1], 2);
+  assert.equal(rows['Euler characteristic'][0], 1, 'the input column keeps the open cube\'s own χ');
+  assert.match(await page.getByTestId('stats').innerText(), /Topology preserved: yes \(of the input with its hole filled\)/);
   const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
   const obj = checkClosedTriangleObj(await readFile(await download.path(), 'utf8'));
   assert.deepEqual(obj.problems, []);
