@@ -36,7 +36,7 @@ const ui = {
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
   holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
-  densityMode: $('density-mode'), densityValue: $('density-value'),
+  densityMode: $('density-mode'), densityValue: $('density-value'), densityUnit: $('density-unit'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
@@ -72,7 +72,8 @@ function refreshPanel() {
   ui.stats.innerHTML = statsHtml(state.input, state.output);
   drawHistogram(ui.histogram, state.input?.description.histogram, state.output?.description.histogram);
   ui.inputCaption.textContent = state.input ? `Input — ${state.input.name}` : 'Input';
-  ui.outputCaption.textContent = state.output ? `Output — λ = ${state.output.lambda}` : 'Output (none yet)';
+  ui.outputCaption.textContent = state.output
+    ? `Output — λ = ${state.output.lambda}${state.output.densityLabel ?? ''}` : 'Output (none yet)';
 }
 
 function showInput(input) {
@@ -167,7 +168,7 @@ async function runRemesh() {
     const fillHoles = (input.holes ?? 0) > 0;
     const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density, fillHoles);
     state.previous = null;
-    showOutput({ ...result, lambda, inputName: input.name, inputSerial: input.serial });
+    showOutput({ ...result, lambda, densityLabel: densityText(density), inputName: input.name, inputSerial: input.serial });
     showHolesFilled(result.report);
     setRunning(false);
     setStatus('done');
@@ -261,13 +262,14 @@ function densityOptions() {
 
 function densityText(density) {
   if (density.targetVertices !== undefined) return `, target ${density.targetVertices.toLocaleString('en')} vertices`;
-  if (density.maxDistanceRelative !== undefined) return `, max distance ${100 * density.maxDistanceRelative}% of the diagonal`;
+  if (density.maxDistanceRelative !== undefined) return `, max distance ${Number((100 * density.maxDistanceRelative).toPrecision(6))}% of the diagonal`;
   return '';
 }
 
 function showDensityMode() {
   const mode = ui.densityMode.value;
   ui.densityValue.hidden = mode === 'lambda';
+  ui.densityUnit.hidden = mode !== 'maxDistance';
   if (mode !== 'lambda') {
     ui.densityValue.value = densityValues[mode];
     ui.densityValue.setAttribute('aria-label', DENSITY_LABELS[mode]);
