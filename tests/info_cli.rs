@@ -102,5 +102,9 @@ fn usage_errors_exit_2_and_help_exits_0() {
     }
     let help = remesh(&["--help"]);
     assert_eq!(help.status.code(), Some(0));
-    assert!(stdout(&help).contains("remesh info INPUT.obj"));
+    // Every input format is accepted, so the usage names no extension.
+    let text = stdout(&help);
+    assert!(text.contains("remesh info INPUT [--json]"), "{text}");
+    assert!(text.contains("remesh INPUT -o OUTPUT "), "{text}");
+    assert!(!text.contains(".obj -o") && !text.contains("INPUT.obj"), "{text}");
 }

@@ -2,8 +2,8 @@
 //! remesh and save), after geogram's `vorpalite`.
 //!
 //! ```text
-//! remesh info INPUT.obj [--json] [--no-weld] [--format F]
-//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+//! remesh info INPUT [--json] [--no-weld] [--format F]
+//! remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
@@ -48,15 +48,16 @@ fn write_stdout(text: std::fmt::Arguments, newline: bool) {
 
 const USAGE: &str = "\
 usage:
-  remesh info INPUT.obj [--json] [--no-weld] [--format F]
+  remesh info INPUT [--json] [--no-weld] [--format F]
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
-  remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+  remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
          [--max-radius R] [--max-distance D | --max-distance-relative F]
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
          [--fill-holes [--max-hole-edges N]]
-      remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
+      remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
+      the output format by the extension of OUTPUT)
   remesh --help
       print this text
 
@@ -113,7 +114,7 @@ fn usage_error(message: &str) -> ExitCode {
     ExitCode::from(EXIT_USAGE)
 }
 
-/// `remesh info INPUT.obj [--json] [--no-weld]`.
+/// `remesh info INPUT [--json] [--no-weld]`.
 fn run_info(args: &[String]) -> ExitCode {
     let (mut input, mut json, mut weld, mut format) = (None, false, true, None);
     let mut it = args.iter();
@@ -138,7 +139,7 @@ fn run_info(args: &[String]) -> ExitCode {
         }
     }
     let Some(input) = input else {
-        return usage_error("info needs an INPUT.obj");
+        return usage_error("info needs an INPUT");
     };
     let (format, obj) = match load(input, format) {
         Ok(obj) => obj,
@@ -215,7 +216,7 @@ fn load(path: &str, format: Option<Format>) -> Result<(Format, ReadMesh), String
     read_mesh(&bytes, path, format).map_err(|e| e.to_string())
 }
 
-/// Arguments of `remesh INPUT.obj -o OUTPUT.obj ...`.
+/// Arguments of `remesh INPUT -o OUTPUT ...`.
 #[derive(Debug)]
 struct RemeshArgs {
     input: String,
@@ -317,7 +318,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         return Err("--max-hole-edges needs --fill-holes".into());
     }
     if parsed.input.is_empty() || parsed.output.is_empty() {
-        return Err("remeshing needs INPUT.obj and -o OUTPUT.obj".into());
+        return Err("remeshing needs INPUT and -o OUTPUT".into());
     }
     parsed.output_format = output_format(&parsed.output)?;
     Ok(parsed)
@@ -328,7 +329,7 @@ fn number<T: std::str::FromStr>(text: &str, name: &str) -> Result<T, String> {
         .map_err(|_| format!("{name}: bad number {text:?}"))
 }
 
-/// `remesh INPUT.obj -o OUTPUT.obj ...`: load, remesh, save, report. Exit 0 when converged,
+/// `remesh INPUT -o OUTPUT ...`: load, remesh, save, report. Exit 0 when converged,
 /// 4 when the mesh was written but refinement did not converge, 1 for an input that cannot be
 /// remeshed, 2 for bad usage or unreadable input.
 fn run_remesh(args: &[String]) -> ExitCode {
