@@ -117,6 +117,15 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     let text = remesh(&[&input, "-o", &output, "--fill-holes", "--lambda", "0.1"]);
     let stdout = String::from_utf8_lossy(&text.stdout);
     assert_eq!(stdout.matches("  hole    ").count(), 2, "{stdout}");
+    // The summary gives the file's own figures apart from those of the filled mesh remeshed.
+    let obj = open_sphere_obj();
+    let (v, f) = (obj.matches("\nv ").count() + 1, obj.matches("\nf ").count());
+    let read = format!("  read    {v} vertices, {f} faces\n  input   ");
+    assert!(stdout.contains(&read), "{read} in {stdout}");
+    assert!(
+        stdout.contains(", 1 component, euler 2 (holes filled: the mesh remeshed)\n"),
+        "{stdout}"
+    );
 }
 
 #[test]

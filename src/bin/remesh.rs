@@ -16,7 +16,9 @@
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
-use delaunay_remesh::input::{inspect, read_mesh, write_mesh, Format, ReadMesh, ValidateOptions};
+use delaunay_remesh::input::{
+    inspect, read_mesh, write_mesh, Format, PolygonMesh, ReadMesh, ValidateOptions,
+};
 use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
@@ -411,7 +413,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             Err(e) => eprintln!("remesh: cannot write JSON: {e}"),
         }
     } else {
-        print_report(&args.input, &args.output, r);
+        print_report(&args.input, &args.output, &obj.mesh, r);
     }
     if r.converged {
         ExitCode::SUCCESS
@@ -424,13 +426,31 @@ fn run_remesh(args: &[String]) -> ExitCode {
     }
 }
 
-fn print_report(input: &str, output: &str, r: &Report) {
+fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
     let q = &r.quality;
     let t = &r.topology;
     println!("{input} -> {output}");
+    // With --fill-holes the report's input is the filled mesh, the one remeshed: give the
+    // file's own figures apart and say so.
+    let filled = !r.holes_filled.is_empty();
+    if filled {
+        println!(
+            "  read    {} vertices, {} faces",
+            read.positions.len(),
+            read.face_count()
+        );
+    }
     println!(
-        "  input   {} vertices, {} triangles, {} components, euler {}",
-        r.input_vertices, r.input_triangles, t.input.components, t.input.euler
+        "  input   {} vertices, {} triangles, {}, euler {}{}",
+        r.input_vertices,
+        r.input_triangles,
+        plural(t.input.components, "component"),
+        t.input.euler,
+        if filled {
+            " (holes filled: the mesh remeshed)"
+        } else {
+            ""
+        }
     );
     for h in &r.holes_filled {
         let [x, y, z] = h.position;
@@ -508,5 +528,13 @@ fn print_report(input: &str, output: &str, r: &Report) {
             "  left bad at {} samples: {:?}, e.g. at {:?}",
             r.skipped.left_bad, r.skipped.left_bad_by_test, r.skipped.example
         );
+    }
+}
+
+/// `1 component`, `2 components`.
+fn plural(n: usize, what: &str) -> String {
+    match n {
+        1 => format!("1 {what}"),
+        n => format!("{n} {what}s"),
     }
 }
