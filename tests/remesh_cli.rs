@@ -246,3 +246,33 @@ fn max_radius_caps_every_output_circumradius_and_bad_values_are_usage_errors() {
         assert_eq!(out.status.code(), Some(2), "--max-radius {bad}");
     }
 }
+
+#[test]
+fn the_text_summary_reads_naturally_and_its_insertion_counts_add_up() {
+    let out = remesh(&[
+        &data("spot_quadrangulated.obj"),
+        "-o",
+        &temp("spotq_text.obj"),
+        "--lambda",
+        "0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains(", 1 component, euler 2"), "{text}");
+    assert!(!text.contains(" 1 components"), "{text}");
+    assert!(text.ends_with("\n  converged\n"), "{text}");
+    // One line counts every insertion, the sizing field's and the distance bound's included,
+    // and its total is their sum.
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("  inserted "))
+        .expect("inserted line");
+    let numbers: Vec<usize> = line
+        .split([' ', ',', ':'])
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    assert_eq!(numbers.len(), 11, "{line}");
+    assert_eq!(numbers[0], numbers[1..].iter().sum::<usize>(), "{line}");
+    assert!(line.contains(", sizing ") && line.contains(", max distance "), "{line}");
+    assert!(!text.contains("insertions"), "{text}");
+}

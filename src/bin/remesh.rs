@@ -465,10 +465,10 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
         );
     }
     println!(
-        "  output  {} vertices, {} triangles, {} components, euler {}, closed {}, manifold {}, topology preserved {}",
+        "  output  {} vertices, {} triangles, {}, euler {}, closed {}, manifold {}, topology preserved {}",
         r.output_vertices,
         r.output_triangles,
-        t.output.components,
+        plural(t.output.components, "component"),
         t.output.euler,
         t.output.closed,
         t.output.manifold,
@@ -487,22 +487,39 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
     );
     let i = &r.insertions;
+    let total = i.initial
+        + i.vedge
+        + i.disk
+        + i.fcycle
+        + i.vcell
+        + i.radius_edge
+        + i.pole_ratio
+        + i.max_radius
+        + i.sizing
+        + i.max_distance;
     println!(
-        "  inserted initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}",
-        i.initial, i.vedge, i.disk, i.fcycle, i.vcell, i.radius_edge, i.pole_ratio, i.max_radius
+        "  inserted {total} samples: initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}, sizing {}, max distance {}",
+        i.initial,
+        i.vedge,
+        i.disk,
+        i.fcycle,
+        i.vcell,
+        i.radius_edge,
+        i.pole_ratio,
+        i.max_radius,
+        i.sizing,
+        i.max_distance
     );
     let d = &r.density;
     println!(
-        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}), sizing insertions {}{}{}",
+        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}){}{}",
         d.control,
         d.size_scale,
         d.max_size_ratio,
         d.size_bound,
-        i.sizing,
         d.max_distance.map_or(String::new(), |b| format!(
-            ", max deviation {:.4e} (bound {b:.4e}, {} insertions)",
-            d.max_deviation.unwrap_or(0.0),
-            i.max_distance
+            ", max deviation {:.4e} (bound {b:.4e})",
+            d.max_deviation.unwrap_or(0.0)
         )),
         d.target_vertices.map_or(String::new(), |n| format!(
             ", target {n} vertices, runs {:?}",
@@ -514,15 +531,12 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
         "  seconds setup {:.3}, manifold {:.3}, topology {:.3}, geometry {:.3}, output {:.3}, total {:.3}",
         s.setup, s.manifold, s.topology, s.geometry, s.output, s.total
     );
-    println!(
-        "  {} ({})",
-        if r.converged {
-            "converged"
-        } else {
-            "NOT converged"
-        },
-        r.stop_reason
-    );
+    // `stopReason` is `converged` exactly when the run converged through every phase.
+    match (r.converged, r.stop_reason.as_str()) {
+        (true, "converged") => println!("  converged"),
+        (true, reason) => println!("  converged ({reason})"),
+        (false, reason) => println!("  NOT converged ({reason})"),
+    }
     if r.skipped.left_bad > 0 {
         println!(
             "  left bad at {} samples: {:?}, e.g. at {:?}",
