@@ -276,3 +276,29 @@ fn the_text_summary_reads_naturally_and_its_insertion_counts_add_up() {
     assert!(line.contains(", sizing ") && line.contains(", max distance "), "{line}");
     assert!(!text.contains("insertions"), "{text}");
 }
+
+#[test]
+fn validation_and_parameter_errors_end_with_their_code_like_read_errors() {
+    let pillow = temp("pillow.obj");
+    std::fs::write(&pillow, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n").unwrap();
+    let out = remesh(&[&pillow, "-o", &temp("pillow_out.obj")]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.trim_end().ends_with(" [DegenerateComponent]"), "{stderr}");
+    let open = remesh(&[&data("suzanne.obj"), "-o", &temp("suz2.obj")]);
+    let stderr = String::from_utf8_lossy(&open.stderr);
+    assert!(stderr.trim_end().ends_with(" [NonManifoldEdge]"), "{stderr}");
+    let bad = remesh(&[&pillow, "-o", &temp("p.obj"), "--lambda", "7"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert!(stderr.contains(" [InvalidLambda]\n"), "{stderr}");
+    let truncated = temp("truncated.stl");
+    let mut stl = vec![0u8; 80];
+    stl.extend(2u32.to_le_bytes());
+    stl.extend([0u8; 50]);
+    std::fs::write(&truncated, stl).unwrap();
+    let read = remesh(&[&truncated, "-o", &temp("t.obj")]);
+    assert_eq!(read.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&read.stderr);
+    assert!(stderr.trim_end().ends_with(" [StlTruncated]"), "{stderr}");
+}

@@ -378,7 +378,9 @@ fn run_remesh(args: &[String]) -> ExitCode {
     });
     let out = match result {
         Ok(out) => out,
-        Err(e @ Error::InvalidParameter { .. }) => return usage_error(&e.to_string()),
+        Err(e @ Error::InvalidParameter { .. }) => {
+            return usage_error(&format!("{e} [{}]", e.code()))
+        }
         Err(Error::Input(e)) => {
             // Name the OBJ line of the face when the error is about one: `remesh` validated
             // without the lines, so validate again with them (only on this error path, and
@@ -392,7 +394,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
                 }
                 _ => e,
             };
-            eprintln!("remesh: {}: {e}", args.input);
+            // Every error ends with its stable code, as read errors do.
+            eprintln!("remesh: {}: {e} [{}]", args.input, e.code());
             return ExitCode::from(1);
         }
     };
