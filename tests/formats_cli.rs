@@ -77,7 +77,8 @@ fn format_option_overrides_detection() {
     ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr(&out).contains("torus.off: STL: byte "),
+        stderr(&out).contains("torus.off: not an STL file: ")
+            && stderr(&out).contains("[UnknownFormat]"),
         "{}",
         stderr(&out)
     );

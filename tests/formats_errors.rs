@@ -66,6 +66,29 @@ fn stl_errors() {
         Place::Byte(3),
         "84-byte header",
     );
+    // Bytes that are not STL at all, named .stl: not reported as a truncated STL.
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let random: Vec<u8> = (0..2000)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 32) as u8
+        })
+        .collect();
+    let e = error_of(&random, "g.stl");
+    check(&e, "UnknownFormat", None, Place::File, "not an STL file");
+    // Finite records, but a count far beyond what the file holds.
+    let mut huge = vec![0u8; 2000];
+    huge[80..84].copy_from_slice(&3_890_201_328u32.to_le_bytes());
+    let e = error_of(&huge, "h.stl");
+    check(
+        &e,
+        "UnknownFormat",
+        None,
+        Place::File,
+        "announces 3890201328",
+    );
     let text = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0\n";
     let e = error_of(text.as_bytes(), "a.stl");
     check(

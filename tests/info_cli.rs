@@ -106,5 +106,8 @@ fn usage_errors_exit_2_and_help_exits_0() {
     let text = stdout(&help);
     assert!(text.contains("remesh info INPUT [--json]"), "{text}");
     assert!(text.contains("remesh INPUT -o OUTPUT "), "{text}");
-    assert!(!text.contains(".obj -o") && !text.contains("INPUT.obj"), "{text}");
+    assert!(
+        !text.contains(".obj -o") && !text.contains("INPUT.obj"),
+        "{text}"
+    );
 }

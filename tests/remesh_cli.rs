@@ -273,7 +273,10 @@ fn the_text_summary_reads_naturally_and_its_insertion_counts_add_up() {
         .collect();
     assert_eq!(numbers.len(), 11, "{line}");
     assert_eq!(numbers[0], numbers[1..].iter().sum::<usize>(), "{line}");
-    assert!(line.contains(", sizing ") && line.contains(", max distance "), "{line}");
+    assert!(
+        line.contains(", sizing ") && line.contains(", max distance "),
+        "{line}"
+    );
     assert!(!text.contains("insertions"), "{text}");
 }
 
@@ -284,10 +287,16 @@ fn validation_and_parameter_errors_end_with_their_code_like_read_errors() {
     let out = remesh(&[&pillow, "-o", &temp("pillow_out.obj")]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.trim_end().ends_with(" [DegenerateComponent]"), "{stderr}");
+    assert!(
+        stderr.trim_end().ends_with(" [DegenerateComponent]"),
+        "{stderr}"
+    );
     let open = remesh(&[&data("suzanne.obj"), "-o", &temp("suz2.obj")]);
     let stderr = String::from_utf8_lossy(&open.stderr);
-    assert!(stderr.trim_end().ends_with(" [NonManifoldEdge]"), "{stderr}");
+    assert!(
+        stderr.trim_end().ends_with(" [NonManifoldEdge]"),
+        "{stderr}"
+    );
     let bad = remesh(&[&pillow, "-o", &temp("p.obj"), "--lambda", "7"]);
     assert_eq!(bad.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&bad.stderr);

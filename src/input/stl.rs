@@ -77,6 +77,19 @@ fn read_binary(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
     let len = bytes.len() as u64;
     if len < size {
         let complete = (len - 84) / RECORD;
+        if !plausible_binary(bytes, size, complete) {
+            return Err(ReadError {
+                kind: ReadErrorKind::UnknownFormat,
+                file: String::new(),
+                format: None,
+                place: Place::File,
+                message: format!(
+                    "not an STL file: not ASCII STL (no `solid` text), and as binary STL its \
+                     header announces {count} triangles ({size} bytes) but the file has {len} \
+                     bytes and its first records are not triangles"
+                ),
+            });
+        }
         return Err(truncated(
             84 + complete * RECORD,
             format!(
@@ -104,6 +117,22 @@ fn read_binary(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
         ));
     }
     Ok(welded(corners, vec![3; count as usize], None, notes))
+}
+
+/// Whether a binary STL shorter than its header says (`size` bytes, `complete` records present)
+/// looks like a truncated STL rather than other bytes: a count at most 100 times what the
+/// file holds and finite coordinates in the complete records. Random bytes announce about
+/// 2^31 triangles and hold a NaN or infinity in one of every 128 floats.
+fn plausible_binary(bytes: &[u8], size: u64, complete: u64) -> bool {
+    let len = bytes.len() as u64;
+    let finite = bytes[84..(84 + complete * RECORD) as usize]
+        .chunks_exact(RECORD as usize)
+        .all(|r| {
+            r[..48]
+                .chunks_exact(4)
+                .all(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]).is_finite())
+        });
+    size <= len.saturating_mul(100) && finite
 }
 
 /// The ASCII reader: a small state machine over the keywords.
