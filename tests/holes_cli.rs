@@ -69,9 +69,16 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     assert_eq!(info["holes"], 2);
     assert_eq!(info["fillHolesWouldClose"], true);
 
+    assert!(text.contains("(hole filling, --fill-holes / fillHoles, closes these holes)"));
     let refused = remesh(&[&input, "-o", &temp("x.obj")]);
     assert_eq!(refused.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("--fill-holes"));
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains(
+            "(hole filling, --fill-holes / fillHoles, closes these holes) [BoundaryEdges]"
+        ),
+        "{stderr}"
+    );
 
     let output = temp("filled.obj");
     let out = remesh(&[

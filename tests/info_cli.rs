@@ -111,3 +111,25 @@ fn usage_errors_exit_2_and_help_exits_0() {
         "{text}"
     );
 }
+
+#[test]
+fn the_boundary_problem_does_not_promise_what_the_hole_check_denies() {
+    let out = remesh(&["info", &data("suzanne.obj")]);
+    let text = stdout(&out);
+    assert!(
+        text.contains("holes:           4 (--fill-holes cannot close them)"),
+        "{text}"
+    );
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("problem BoundaryEdges: "))
+        .expect("BoundaryEdges line");
+    assert!(
+        line.ends_with(
+            "(hole filling, --fill-holes / fillHoles, cannot close these holes as the mesh is)"
+        ),
+        "{line}"
+    );
+    assert!(!line.contains("closes"), "{line}");
+    assert!(!text.contains("in JavaScript"), "{text}");
+}

@@ -22,7 +22,13 @@ fn error_of(text: &str, weld: bool) -> InputError {
     let info = inspect(&obj.mesh, Some(&obj.face_lines), &opts);
     assert!(!info.remeshable);
     assert_eq!(info.problems[0].code, err.code(), "{:?}", info.problems);
-    assert_eq!(info.problems[0].message, err.to_string());
+    // `inspect` knows whether hole filling takes the mesh and says so in the message.
+    let message = err.message_knowing_fillable(info.fill_holes_would_close);
+    assert_eq!(info.problems[0].message, message);
+    if err.code() == "BoundaryEdges" {
+        assert!(err.to_string().contains("--fill-holes / fillHoles, can close simple holes"));
+        assert_ne!(message, err.to_string());
+    }
     err
 }
 

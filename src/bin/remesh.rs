@@ -394,8 +394,16 @@ fn run_remesh(args: &[String]) -> ExitCode {
                 }
                 _ => e,
             };
+            // An open surface: say whether --fill-holes would close it (`inspect` decides).
+            let message = match e.code() {
+                "BoundaryEdges" => {
+                    let info = inspect(&obj.mesh, obj.face_lines.as_deref(), &opts);
+                    e.message_knowing_fillable(info.fill_holes_would_close)
+                }
+                _ => e.to_string(),
+            };
             // Every error ends with its stable code, as read errors do.
-            eprintln!("remesh: {}: {e} [{}]", args.input, e.code());
+            eprintln!("remesh: {}: {message} [{}]", args.input, e.code());
             return ExitCode::from(1);
         }
     };

@@ -120,6 +120,7 @@ pub fn inspect(mesh: &PolygonMesh, face_lines: Option<&[u32]>, opts: &ValidateOp
     let topo = &checked.topology;
     let euler = surface_vertices as i64 - topo.edges.len() as i64 + checked.triangles.len() as i64;
     let bbox = Aabb::from_points(mesh.positions.iter().copied().filter(|p| p.is_finite()));
+    let fillable = super::holes::would_close(&checked, &mesh.positions);
     MeshInfo {
         vertices: mesh.positions.len(),
         surface_vertices,
@@ -148,13 +149,13 @@ pub fn inspect(mesh: &PolygonMesh, face_lines: Option<&[u32]>, opts: &ValidateOp
         non_manifold_vertices: topo.nonmanifold_vertices.len(),
         remeshable: checked.problems.is_empty(),
         holes: topo.loop_count,
-        fill_holes_would_close: super::holes::would_close(&checked, &mesh.positions),
+        fill_holes_would_close: fillable,
         problems: checked
             .problems
             .iter()
             .map(|p| Problem {
                 code: p.code().to_string(),
-                message: p.to_string(),
+                message: p.message_knowing_fillable(fillable),
             })
             .collect(),
     }

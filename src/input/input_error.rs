@@ -307,7 +307,7 @@ impl fmt::Display for InputError {
                 f,
                 "open surface: {edges} boundary edges in {loops} loops, for example the edge \
                  between vertices {a} and {b} of {at}; the remesher needs a closed surface \
-                 (--fill-holes, fillHoles in JavaScript, closes holes)"
+                 (hole filling, --fill-holes / fillHoles, {FILL_HINT})"
             ),
             InputError::NonOrientable {
                 component,
@@ -398,6 +398,30 @@ impl fmt::Display for InputError {
                  across each other); split the long faces"
             ),
             InputError::Hole(e) => e.fmt(f),
+        }
+    }
+}
+
+/// What the `BoundaryEdges` message says of hole filling when it is not known whether
+/// hole filling takes the mesh.
+const FILL_HINT: &str =
+    "can close simple holes of up to 1000 edges in a mesh with no other problem";
+
+impl InputError {
+    /// The message, saying for `BoundaryEdges` whether hole filling closes these holes
+    /// (`fillable`, as `inspect` decides it) rather than what it can take in general.
+    pub fn message_knowing_fillable(&self, fillable: bool) -> String {
+        let text = self.to_string();
+        match self {
+            InputError::BoundaryEdges { .. } => text.replace(
+                FILL_HINT,
+                if fillable {
+                    "closes these holes"
+                } else {
+                    "cannot close these holes as the mesh is"
+                },
+            ),
+            _ => text,
         }
     }
 }
