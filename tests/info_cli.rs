@@ -133,3 +133,25 @@ fn the_boundary_problem_does_not_promise_what_the_hole_check_denies() {
     assert!(!line.contains("closes"), "{line}");
     assert!(!text.contains("in JavaScript"), "{text}");
 }
+
+#[test]
+fn genus_is_printed_only_where_it_is_defined() {
+    // Suzanne's head has a non-manifold edge and vertices: no genus for it nor for the total;
+    // its eyes (unwelded) are disks of genus 0.
+    let text = stdout(&remesh(&["info", "--no-weld", &data("suzanne.obj")]));
+    assert!(text.contains("euler / genus:   3 / —\n"), "{text}");
+    assert_eq!(text.matches(", genus —\n").count(), 1, "{text}");
+    assert_eq!(
+        text.matches("boundary loops, euler 1, genus 0\n").count(),
+        2,
+        "{text}"
+    );
+    assert!(!text.contains("-0.5"), "{text}");
+    // The JSON keeps the formula's value (documented in docs/cli.md).
+    let json = remesh(&["info", "--no-weld", "--json", &data("suzanne.obj")]);
+    let json: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
+    assert_eq!(json["genus"], -0.5);
+    let torus = stdout(&remesh(&["info", &data("quad_torus.obj")]));
+    assert!(torus.contains("euler / genus:   0 / 1\n"), "{torus}");
+    assert!(torus.contains(", euler 0, genus 1\n"), "{torus}");
+}

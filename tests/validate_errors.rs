@@ -26,7 +26,9 @@ fn error_of(text: &str, weld: bool) -> InputError {
     let message = err.message_knowing_fillable(info.fill_holes_would_close);
     assert_eq!(info.problems[0].message, message);
     if err.code() == "BoundaryEdges" {
-        assert!(err.to_string().contains("--fill-holes / fillHoles, can close simple holes"));
+        assert!(err
+            .to_string()
+            .contains("--fill-holes / fillHoles, can close simple holes"));
         assert_ne!(message, err.to_string());
     }
     err

@@ -10,6 +10,7 @@
 //! counts each vertex once even when components share it.
 
 use super::check::{check, Checked, Mode};
+use super::input_error::InputError;
 use super::validate::ValidateOptions;
 use super::PolygonMesh;
 use crate::geom::Aabb;
@@ -92,6 +93,11 @@ pub struct ComponentInfo {
     pub euler: i64,
     /// `(2 - euler - boundary_loops) / 2`.
     pub genus: f64,
+    /// True when the component is a manifold orientable surface (no non-manifold edge or
+    /// vertex in it, orientable), the only case where `genus` is a genus; the text report
+    /// prints `—` otherwise. Not in the JSON, whose `genus` stays the formula's value.
+    #[serde(skip)]
+    pub genus_defined: bool,
 }
 
 /// An axis-aligned box as two corners.
@@ -200,9 +206,11 @@ fn component_figures(checked: &Checked) -> Vec<ComponentInfo> {
     for &c in &loop_component {
         figures[c as usize][3] += 1;
     }
+    let defined = genus_defined(checked, &vertex_component);
     figures
         .iter()
-        .map(|&[v, e, f, loops]| {
+        .zip(defined)
+        .map(|(&[v, e, f, loops], genus_defined)| {
             let euler = v as i64 - e as i64 + f as i64;
             ComponentInfo {
                 vertices: v,
@@ -211,7 +219,39 @@ fn component_figures(checked: &Checked) -> Vec<ComponentInfo> {
                 boundary_loops: loops,
                 euler,
                 genus: (2 - euler - loops as i64) as f64 / 2.0,
+                genus_defined,
             }
         })
         .collect()
+}
+
+/// Per component: no non-manifold edge or vertex in it and not non-orientable (when more than
+/// one component is non-orientable, only the first is named, so then none counts as defined).
+fn genus_defined(checked: &Checked, vertex_component: &[(u32, u32)]) -> Vec<bool> {
+    let topo = &checked.topology;
+    let mut defined = vec![true; topo.component_count];
+    for &e in &topo.nonmanifold_edges {
+        for u in topo.uses_of(e as usize) {
+            defined[topo.triangle_component[u.triangle as usize] as usize] = false;
+        }
+    }
+    let bad: std::collections::HashSet<u32> =
+        topo.nonmanifold_vertices.iter().map(|&(v, _)| v).collect();
+    for &(c, v) in vertex_component {
+        if bad.contains(&v) {
+            defined[c as usize] = false;
+        }
+    }
+    for p in &checked.problems {
+        if let InputError::NonOrientable {
+            component, count, ..
+        } = p
+        {
+            match count {
+                1 => defined[component - 1] = false,
+                _ => defined.iter_mut().for_each(|d| *d = false),
+            }
+        }
+    }
+    defined
 }

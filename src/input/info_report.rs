@@ -28,10 +28,13 @@ impl fmt::Display for MeshInfo {
             self.welded_vertices, self.collapsed_faces, self.unused_vertices
         )?;
         writeln!(f, "components:      {}", self.components)?;
+        // Genus is only a genus for manifold orientable components; `—` otherwise.
+        let all_defined = self.per_component.iter().all(|c| c.genus_defined);
         writeln!(
             f,
             "euler / genus:   {} / {}",
-            self.euler_characteristic, self.genus
+            self.euler_characteristic,
+            genus(self.genus, all_defined && !self.per_component.is_empty())
         )?;
         for (i, c) in self.per_component.iter().enumerate() {
             writeln!(
@@ -42,7 +45,7 @@ impl fmt::Display for MeshInfo {
                 c.triangles,
                 c.boundary_loops,
                 c.euler,
-                c.genus
+                genus(c.genus, c.genus_defined)
             )?;
         }
         if let Some(b) = &self.bbox {
@@ -93,5 +96,12 @@ fn yes_no(b: bool) -> &'static str {
         "yes"
     } else {
         "no"
+    }
+}
+
+fn genus(value: f64, defined: bool) -> String {
+    match defined {
+        true => value.to_string(),
+        false => "—".into(),
     }
 }
