@@ -102,5 +102,56 @@ fn usage_errors_exit_2_and_help_exits_0() {
     }
     let help = remesh(&["--help"]);
     assert_eq!(help.status.code(), Some(0));
-    assert!(stdout(&help).contains("remesh info INPUT.obj"));
+    // Every input format is accepted, so the usage names no extension.
+    let text = stdout(&help);
+    assert!(text.contains("remesh info INPUT [--json]"), "{text}");
+    assert!(text.contains("remesh INPUT -o OUTPUT "), "{text}");
+    assert!(
+        !text.contains(".obj -o") && !text.contains("INPUT.obj"),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_boundary_problem_does_not_promise_what_the_hole_check_denies() {
+    let out = remesh(&["info", &data("suzanne.obj")]);
+    let text = stdout(&out);
+    assert!(
+        text.contains("holes:           4 (--fill-holes cannot close them)"),
+        "{text}"
+    );
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("problem BoundaryEdges: "))
+        .expect("BoundaryEdges line");
+    assert!(
+        line.ends_with(
+            "(hole filling, --fill-holes / fillHoles, cannot close these holes as the mesh is)"
+        ),
+        "{line}"
+    );
+    assert!(!line.contains("closes"), "{line}");
+    assert!(!text.contains("in JavaScript"), "{text}");
+}
+
+#[test]
+fn genus_is_printed_only_where_it_is_defined() {
+    // Suzanne's head has a non-manifold edge and vertices: no genus for it nor for the total;
+    // its eyes (unwelded) are disks of genus 0.
+    let text = stdout(&remesh(&["info", "--no-weld", &data("suzanne.obj")]));
+    assert!(text.contains("euler / genus:   3 / —\n"), "{text}");
+    assert_eq!(text.matches(", genus —\n").count(), 1, "{text}");
+    assert_eq!(
+        text.matches("boundary loops, euler 1, genus 0\n").count(),
+        2,
+        "{text}"
+    );
+    assert!(!text.contains("-0.5"), "{text}");
+    // The JSON keeps the formula's value (documented in docs/cli.md).
+    let json = remesh(&["info", "--no-weld", "--json", &data("suzanne.obj")]);
+    let json: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
+    assert_eq!(json["genus"], -0.5);
+    let torus = stdout(&remesh(&["info", &data("quad_torus.obj")]));
+    assert!(torus.contains("euler / genus:   0 / 1\n"), "{torus}");
+    assert!(torus.contains(", euler 0, genus 1\n"), "{torus}");
 }

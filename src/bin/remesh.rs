@@ -2,8 +2,8 @@
 //! remesh and save), after geogram's `vorpalite`.
 //!
 //! ```text
-//! remesh info INPUT.obj [--json] [--no-weld] [--format F]
-//! remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+//! remesh info INPUT [--json] [--no-weld] [--format F]
+//! remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
@@ -16,7 +16,9 @@
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
-use delaunay_remesh::input::{inspect, read_mesh, write_mesh, Format, ReadMesh, ValidateOptions};
+use delaunay_remesh::input::{
+    inspect, read_mesh, write_mesh, Format, PolygonMesh, ReadMesh, ValidateOptions,
+};
 use delaunay_remesh::{remesh, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
@@ -48,15 +50,16 @@ fn write_stdout(text: std::fmt::Arguments, newline: bool) {
 
 const USAGE: &str = "\
 usage:
-  remesh info INPUT.obj [--json] [--no-weld] [--format F]
+  remesh info INPUT [--json] [--no-weld] [--format F]
       describe the mesh: counts, topology, bounding box and every problem found;
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
-  remesh INPUT.obj -o OUTPUT.obj [--lambda L] [--max-vertices N] [--max-seconds S]
+  remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
          [--max-radius R] [--max-distance D | --max-distance-relative F]
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
          [--fill-holes [--max-hole-edges N]]
-      remesh INPUT.obj by Delaunay refinement and write OUTPUT.obj
+      remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
+      the output format by the extension of OUTPUT)
   remesh --help
       print this text
 
@@ -113,7 +116,7 @@ fn usage_error(message: &str) -> ExitCode {
     ExitCode::from(EXIT_USAGE)
 }
 
-/// `remesh info INPUT.obj [--json] [--no-weld]`.
+/// `remesh info INPUT [--json] [--no-weld]`.
 fn run_info(args: &[String]) -> ExitCode {
     let (mut input, mut json, mut weld, mut format) = (None, false, true, None);
     let mut it = args.iter();
@@ -138,7 +141,7 @@ fn run_info(args: &[String]) -> ExitCode {
         }
     }
     let Some(input) = input else {
-        return usage_error("info needs an INPUT.obj");
+        return usage_error("info needs an INPUT");
     };
     let (format, obj) = match load(input, format) {
         Ok(obj) => obj,
@@ -215,7 +218,7 @@ fn load(path: &str, format: Option<Format>) -> Result<(Format, ReadMesh), String
     read_mesh(&bytes, path, format).map_err(|e| e.to_string())
 }
 
-/// Arguments of `remesh INPUT.obj -o OUTPUT.obj ...`.
+/// Arguments of `remesh INPUT -o OUTPUT ...`.
 #[derive(Debug)]
 struct RemeshArgs {
     input: String,
@@ -317,7 +320,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         return Err("--max-hole-edges needs --fill-holes".into());
     }
     if parsed.input.is_empty() || parsed.output.is_empty() {
-        return Err("remeshing needs INPUT.obj and -o OUTPUT.obj".into());
+        return Err("remeshing needs INPUT and -o OUTPUT".into());
     }
     parsed.output_format = output_format(&parsed.output)?;
     Ok(parsed)
@@ -328,7 +331,7 @@ fn number<T: std::str::FromStr>(text: &str, name: &str) -> Result<T, String> {
         .map_err(|_| format!("{name}: bad number {text:?}"))
 }
 
-/// `remesh INPUT.obj -o OUTPUT.obj ...`: load, remesh, save, report. Exit 0 when converged,
+/// `remesh INPUT -o OUTPUT ...`: load, remesh, save, report. Exit 0 when converged,
 /// 4 when the mesh was written but refinement did not converge, 1 for an input that cannot be
 /// remeshed, 2 for bad usage or unreadable input.
 fn run_remesh(args: &[String]) -> ExitCode {
@@ -375,7 +378,9 @@ fn run_remesh(args: &[String]) -> ExitCode {
     });
     let out = match result {
         Ok(out) => out,
-        Err(e @ Error::InvalidParameter { .. }) => return usage_error(&e.to_string()),
+        Err(e @ Error::InvalidParameter { .. }) => {
+            return usage_error(&format!("{e} [{}]", e.code()))
+        }
         Err(Error::Input(e)) => {
             // Name the OBJ line of the face when the error is about one: `remesh` validated
             // without the lines, so validate again with them (only on this error path, and
@@ -389,7 +394,16 @@ fn run_remesh(args: &[String]) -> ExitCode {
                 }
                 _ => e,
             };
-            eprintln!("remesh: {}: {e}", args.input);
+            // An open surface: say whether --fill-holes would close it (`inspect` decides).
+            let message = match e.code() {
+                "BoundaryEdges" => {
+                    let info = inspect(&obj.mesh, obj.face_lines.as_deref(), &opts);
+                    e.message_knowing_fillable(info.fill_holes_would_close)
+                }
+                _ => e.to_string(),
+            };
+            // Every error ends with its stable code, as read errors do.
+            eprintln!("remesh: {}: {message} [{}]", args.input, e.code());
             return ExitCode::from(1);
         }
     };
@@ -410,7 +424,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             Err(e) => eprintln!("remesh: cannot write JSON: {e}"),
         }
     } else {
-        print_report(&args.input, &args.output, r);
+        print_report(&args.input, &args.output, &obj.mesh, r);
     }
     if r.converged {
         ExitCode::SUCCESS
@@ -423,13 +437,31 @@ fn run_remesh(args: &[String]) -> ExitCode {
     }
 }
 
-fn print_report(input: &str, output: &str, r: &Report) {
+fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
     let q = &r.quality;
     let t = &r.topology;
     println!("{input} -> {output}");
+    // With --fill-holes the report's input is the filled mesh, the one remeshed: give the
+    // file's own figures apart and say so.
+    let filled = !r.holes_filled.is_empty();
+    if filled {
+        println!(
+            "  read    {} vertices, {} faces",
+            read.positions.len(),
+            read.face_count()
+        );
+    }
     println!(
-        "  input   {} vertices, {} triangles, {} components, euler {}",
-        r.input_vertices, r.input_triangles, t.input.components, t.input.euler
+        "  input   {} vertices, {} triangles, {}, euler {}{}",
+        r.input_vertices,
+        r.input_triangles,
+        plural(t.input.components, "component"),
+        t.input.euler,
+        if filled {
+            " (holes filled: the mesh remeshed)"
+        } else {
+            ""
+        }
     );
     for h in &r.holes_filled {
         let [x, y, z] = h.position;
@@ -444,10 +476,10 @@ fn print_report(input: &str, output: &str, r: &Report) {
         );
     }
     println!(
-        "  output  {} vertices, {} triangles, {} components, euler {}, closed {}, manifold {}, topology preserved {}",
+        "  output  {} vertices, {} triangles, {}, euler {}, closed {}, manifold {}, topology preserved {}",
         r.output_vertices,
         r.output_triangles,
-        t.output.components,
+        plural(t.output.components, "component"),
         t.output.euler,
         t.output.closed,
         t.output.manifold,
@@ -466,22 +498,39 @@ fn print_report(input: &str, output: &str, r: &Report) {
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
     );
     let i = &r.insertions;
+    let total = i.initial
+        + i.vedge
+        + i.disk
+        + i.fcycle
+        + i.vcell
+        + i.radius_edge
+        + i.pole_ratio
+        + i.max_radius
+        + i.sizing
+        + i.max_distance;
     println!(
-        "  inserted initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}",
-        i.initial, i.vedge, i.disk, i.fcycle, i.vcell, i.radius_edge, i.pole_ratio, i.max_radius
+        "  inserted {total} samples: initial {}, VEdge {}, Disk {}, FCycle {}, VCell {}, radius-edge {}, pole ratio {}, size cap {}, sizing {}, max distance {}",
+        i.initial,
+        i.vedge,
+        i.disk,
+        i.fcycle,
+        i.vcell,
+        i.radius_edge,
+        i.pole_ratio,
+        i.max_radius,
+        i.sizing,
+        i.max_distance
     );
     let d = &r.density;
     println!(
-        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}), sizing insertions {}{}{}",
+        "  density control {}, size scale {:.4}, max r/H {:.4} (bound {:.4}){}{}",
         d.control,
         d.size_scale,
         d.max_size_ratio,
         d.size_bound,
-        i.sizing,
         d.max_distance.map_or(String::new(), |b| format!(
-            ", max deviation {:.4e} (bound {b:.4e}, {} insertions)",
-            d.max_deviation.unwrap_or(0.0),
-            i.max_distance
+            ", max deviation {:.4e} (bound {b:.4e})",
+            d.max_deviation.unwrap_or(0.0)
         )),
         d.target_vertices.map_or(String::new(), |n| format!(
             ", target {n} vertices, runs {:?}",
@@ -493,19 +542,24 @@ fn print_report(input: &str, output: &str, r: &Report) {
         "  seconds setup {:.3}, manifold {:.3}, topology {:.3}, geometry {:.3}, output {:.3}, total {:.3}",
         s.setup, s.manifold, s.topology, s.geometry, s.output, s.total
     );
-    println!(
-        "  {} ({})",
-        if r.converged {
-            "converged"
-        } else {
-            "NOT converged"
-        },
-        r.stop_reason
-    );
+    // `stopReason` is `converged` exactly when the run converged through every phase.
+    match (r.converged, r.stop_reason.as_str()) {
+        (true, "converged") => println!("  converged"),
+        (true, reason) => println!("  converged ({reason})"),
+        (false, reason) => println!("  NOT converged ({reason})"),
+    }
     if r.skipped.left_bad > 0 {
         println!(
             "  left bad at {} samples: {:?}, e.g. at {:?}",
             r.skipped.left_bad, r.skipped.left_bad_by_test, r.skipped.example
         );
+    }
+}
+
+/// `1 component`, `2 components`.
+fn plural(n: usize, what: &str) -> String {
+    match n {
+        1 => format!("1 {what}"),
+        n => format!("{n} {what}s"),
     }
 }
