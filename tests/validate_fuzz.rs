@@ -51,7 +51,10 @@ fn assert_consistent(mesh: &PolygonMesh) -> bool {
             Err(e) => {
                 assert!(!info.remeshable);
                 assert_eq!(info.problems[0].code, e.code());
-                assert_eq!(info.problems[0].message, e.to_string());
+                // `inspect` knows whether hole filling would close an open surface and says so;
+                // the validation error gives the neutral ending. The rest is the same text.
+                let head = |m: &str| m.split(" (hole filling").next().unwrap_or("").to_string();
+                assert_eq!(head(&info.problems[0].message), head(&e.to_string()));
             }
         }
     }
