@@ -358,7 +358,7 @@ fn crossing_messages_name_faces_and_lines() {
     );
     let pillow = message(include_bytes!("data/bad/pillow.obj"));
     assert!(
-        pillow.starts_with("component 1 (with face 1 (line 4)) is flat"),
+        pillow.starts_with("component 1, with face 1 (line 4), is flat"),
         "{pillow}"
     );
 }

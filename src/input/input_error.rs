@@ -352,13 +352,13 @@ impl fmt::Display for InputError {
                 if *width == 0.0 {
                     write!(
                         f,
-                        "component {component} (with {at}) is flat: all its vertices lie in \
+                        "component {component}, with {at}, is flat: all its vertices lie in \
                          one plane, so it bounds no volume"
                     )?;
                 } else {
                     write!(
                         f,
-                        "component {component} (with {at}) is too thin to remesh: it lies \
+                        "component {component}, with {at}, is too thin to remesh: it lies \
                          within {width:e} of a plane, below 1e-8 of the model's size"
                     )?;
                 }
