@@ -6,7 +6,7 @@
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::holes::{fill_holes, FillOptions};
 use delaunay_remesh::input::{inspect, validate, PolygonMesh, ValidateOptions};
-use delaunay_remesh::{remesh, Params};
+use delaunay_remesh::{remesh, verify_remeshed, Params};
 
 /// A UV sphere of radius 1: `rings` latitude bands, `segments` longitudes, triangles.
 fn sphere(segments: usize, rings: usize) -> (Vec<DVec3>, Vec<[u32; 3]>) {
@@ -214,6 +214,7 @@ fn a_closed_input_is_left_exactly_as_it_is() {
         &mut |_| true,
     )
     .unwrap();
+    verify_remeshed(&mesh, &params, &plain).unwrap();
     assert_eq!(plain.positions, with_fill.positions);
     assert_eq!(plain.triangles, with_fill.triangles);
     assert!(with_fill.report.holes_filled.is_empty());
@@ -231,15 +232,12 @@ fn remeshing_with_fill_holes_gives_a_closed_genus_0_output() {
     let refused = remesh(&mesh, &params, &mut |_| true).unwrap_err();
     assert_eq!(refused.code(), "BoundaryEdges");
     assert!(refused.to_string().contains("--fill-holes"), "{refused}");
-    let out = remesh(
-        &mesh,
-        &Params {
-            fill_holes: true,
-            ..params
-        },
-        &mut |_| true,
-    )
-    .unwrap();
+    let filling = Params {
+        fill_holes: true,
+        ..params
+    };
+    let out = remesh(&mesh, &filling, &mut |_| true).unwrap();
+    verify_remeshed(&mesh, &filling, &out).unwrap();
     let r = &out.report;
     assert_eq!(r.holes_filled.len(), 1);
     assert!(r.converged, "{}", r.stop_reason);
