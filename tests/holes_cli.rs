@@ -5,7 +5,7 @@
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::quality::topology;
 mod cli_support;
-use cli_support::{remesh, temp};
+use cli_support::{assert_exit, remesh, temp};
 
 /// A UV sphere (20 longitudes, 10 bands) as OBJ quads and polar triangles, without the faces
 /// whose first corner has z > 0.8 (one hole around the north pole) and without one quad on the
@@ -90,12 +90,7 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
         "0.1",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let holes = report["holesFilled"].as_array().unwrap();
     let mut edges: Vec<u64> = holes

@@ -4,7 +4,7 @@
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::quality::topology;
 mod cli_support;
-use cli_support::{data, remesh, temp};
+use cli_support::{assert_exit, data, remesh, temp};
 use std::process::Command;
 
 #[test]
@@ -18,12 +18,7 @@ fn remeshes_a_quad_mesh_and_writes_a_closed_obj_with_a_json_report() {
         "0.1",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 0);
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON report");
     assert_eq!(report["converged"], true);
     assert_eq!(report["topology"]["preserved"], true);
@@ -116,12 +111,7 @@ fn crossing_faces_are_refused_naming_their_lines_and_a_time_limit_stops_the_run(
         "0.05",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(4),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 4);
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(report["stopReason"], "time limit");
     assert!(std::fs::metadata(&out_path).unwrap().len() > 0);
@@ -139,12 +129,7 @@ fn a_closed_stdout_ends_the_program_with_status_141() {
     // Close the reading end before the program writes (as `| head -0` would).
     drop(child.stdout.take());
     let out = child.wait_with_output().unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(141),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_exit(&out, 141);
 }
 
 /// Every density and fidelity control is in `--help`, is parsed, reaches the run (the JSON

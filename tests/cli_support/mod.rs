@@ -28,6 +28,11 @@ pub fn temp(name: &str) -> String {
     dir.join(name).to_string_lossy().into_owned()
 }
 
+/// Asserts that the program exited with `code`, showing its stderr otherwise.
+pub fn assert_exit(o: &Output, code: i32) {
+    assert_eq!(o.status.code(), Some(code), "{}", stderr(o));
+}
+
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
