@@ -74,7 +74,11 @@ impl From<refine::ParamError> for Error {
 /// The report's shape figures are those of the output as delivered; should the rounding of
 /// the way back break the radius-edge bound of a converged run (a model far from the origin,
 /// whose coordinate grid is coarse), the run is reported as not converged, with
-/// [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason.
+/// [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason. When the way back rounds,
+/// the working positions are kept in [`Remeshed::working_positions`]: the guarantees
+/// (vertices on G, the restricted Delaunay triangulation, the pole bound) are those of the
+/// working positions, and each delivered coordinate is within half an ulp of its own magnitude
+/// of theirs mapped back (at 1e6 from the origin, 6e-11).
 ///
 /// ```
 /// use delaunay_remesh::{remesh, refine::Params, input::PolygonMesh, geom::DVec3};
@@ -172,6 +176,9 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     if frame.is_identity() {
         return;
     }
+    if frame.rounds_back() {
+        out.working_positions = Some(out.positions.clone());
+    }
     for p in &mut out.positions {
         *p = frame.to_user(*p);
     }
@@ -214,10 +221,11 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// recomputed from scratch. `Err` names the first check that fails. Meant for tests and for
 /// users who want proof of a result.
 ///
-/// The report's shape figures are checked on the output as delivered. The other checks run on
-/// the output mapped back into the working frame, which is exact unless the model is far from
-/// the origin (the frame is then shifted, and the delivered positions were rounded): for such
-/// a model the exact comparisons can fail on a correct run.
+/// The report's shape figures are checked on the output as delivered. The other checks run in
+/// the working frame: on [`Remeshed::working_positions`] when the way back rounded (a model far
+/// from the origin; the delivered positions must then be exactly their rounding, which puts
+/// each delivered coordinate within half an ulp of its magnitude of a point the checks hold
+/// for), else on the delivered positions mapped back into the frame, which is exact.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
     let (_, frame, validated) =
         working_copy(mesh, params).map_err(|e| format!("the input does not validate: {e}"))?;
@@ -236,8 +244,31 @@ pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> R
         ));
     }
     let mut work = out.clone();
-    for p in &mut work.positions {
-        *p = frame.to_work(*p);
+    match &out.working_positions {
+        Some(w) => {
+            if w.len() != out.positions.len() {
+                return Err(format!(
+                    "{} working positions for {} output vertices",
+                    w.len(),
+                    out.positions.len()
+                ));
+            }
+            if let Some(v) = (0..w.len()).find(|&v| frame.to_user(w[v]) != out.positions[v]) {
+                return Err(format!(
+                    "output vertex {v} at {} is not its working position {} mapped back",
+                    out.positions[v], w[v]
+                ));
+            }
+            work.positions.clone_from(w);
+        }
+        None if frame.rounds_back() => {
+            return Err("the frame rounds the output, but no working positions are kept".into())
+        }
+        None => {
+            for p in &mut work.positions {
+                *p = frame.to_work(*p);
+            }
+        }
     }
     remeasure_shape(&mut work);
     refine::verify::verify(&oracle, &params_in_frame(params, &frame), &work)

@@ -46,6 +46,51 @@ fn a_power_of_two_scale_gives_the_same_output_bit_for_bit() {
     }
 }
 
+/// A model far from the origin (beyond 64 diagonals, where the frame is shifted): the output
+/// is delivered rounded to the user's coordinate grid, the working positions are kept, and
+/// `verify_remeshed` checks the guarantees on them and that the delivered positions are
+/// exactly their rounding (so one ulp off anywhere is refused).
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_model_far_from_the_origin_is_verified_on_its_working_positions() {
+    let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
+    let far = moved(&mesh, |p| p + DVec3::new(3e6, -1234567.89, 42.0));
+    let params = Params {
+        lambda: 0.1,
+        max_radius: Some(1.0),
+        ..Params::default()
+    };
+    let out = run(&far, &params);
+    assert!(out.report.converged, "{}", out.report.stop_reason);
+    let work = out
+        .working_positions
+        .as_ref()
+        .expect("kept: the way back rounds");
+    assert_eq!(work.len(), out.positions.len());
+    // The working frame is centred on the model along the far axes (x and y).
+    assert!(work.iter().all(|w| w.x.abs().max(w.y.abs()) <= 2.0));
+    verify_remeshed(&far, &params, &out).unwrap();
+    // Delivered coordinates are the working ones rounded once: within half an ulp of the
+    // coordinate (2^-53 relative), and near the model.
+    for p in &out.positions {
+        assert!((p.x - 3e6).abs() < 20.0 && (p.y + 1234567.89).abs() < 20.0);
+    }
+    let mut nudged = out.clone();
+    nudged.positions[7].y = f64::from_bits(nudged.positions[7].y.to_bits() + 1);
+    let e = verify_remeshed(&far, &params, &nudged).unwrap_err();
+    assert!(e.contains("output vertex 7"), "{e}");
+    let mut dropped = out.clone();
+    dropped.working_positions = None;
+    assert!(verify_remeshed(&far, &params, &dropped).is_err());
+    // The same model at the origin gives the same vertex count to 1 %.
+    let near = run(&mesh, &params);
+    let (n, n0) = (
+        out.report.output_vertices as f64,
+        near.report.output_vertices as f64,
+    );
+    assert!((n / n0 - 1.0).abs() <= 0.01, "{n} vertices against {n0}");
+}
+
 /// Native only: four runs at the paper's λ take several seconds.
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
@@ -85,11 +130,6 @@ fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
             (h / h0 - 1.0).abs() <= 0.5,
             "{what}: Hausdorff {h} against {h0}"
         );
-        // The moved model's output is delivered rounded to the grid at 1e6, where the poles of
-        // nearly flat tetrahedra (the raw pole check of `verify`) are not those of the working
-        // frame: `verify_remeshed` is exact only for an unshifted frame (see its docs).
-        if !what.starts_with("moved") {
-            verify_remeshed(&m, &params, &out).unwrap();
-        }
+        verify_remeshed(&m, &params, &out).unwrap();
     }
 }

@@ -110,6 +110,13 @@ impl Frame {
         l / self.scale
     }
 
+    /// True when the way back ([`Frame::to_user`]) rounds: the frame is shifted. The delivered
+    /// coordinates are then the working ones rounded once, each within half an ulp of its own
+    /// magnitude (the map back is a power-of-two scaling, exact, and one addition).
+    pub fn rounds_back(&self) -> bool {
+        self.center != DVec3::ZERO
+    }
+
     /// True when the map is the identity.
     pub fn is_identity(&self) -> bool {
         *self == Frame::IDENTITY

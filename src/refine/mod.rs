@@ -83,6 +83,11 @@ pub struct Remeshed {
     pub triangles: Vec<[u32; 3]>,
     /// What happened.
     pub report: Report,
+    /// The output vertices in the working frame (`geom::frame`), kept when the way back to
+    /// the user's coordinates rounded them (a model far from the origin): the refinement's
+    /// guarantees hold for these, and `positions` are their rounding (see
+    /// [`crate::api::remesh`]). `None` when `positions` map back to them exactly.
+    pub working_positions: Option<Vec<DVec3>>,
 }
 
 /// Remeshes the validated surface in `oracle` (see the module docs). `on_progress` is called
@@ -177,6 +182,7 @@ pub fn run_once(
         positions,
         triangles,
         report,
+        working_positions: None,
     }
 }
 
