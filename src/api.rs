@@ -68,17 +68,19 @@ impl From<refine::ParamError> for Error {
 /// Delaunay refinement and returns T with its report. See [`crate::refine`] for the guarantees
 /// and limitations.
 ///
-/// The work happens in a frame centred on the model and scaled to a unit diagonal by an exact
-/// map ([`crate::geom::frame`]), so the result depends neither on where the model sits nor on
-/// its units; `maxRadius` is mapped into it and the output and the report's positions back.
-/// The report's shape figures are those of the output as delivered; should the rounding of
-/// the way back break the radius-edge bound of a converged run (a model far from the origin,
-/// whose coordinate grid is coarse), the run is reported as not converged, with
-/// [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason. When the way back rounds,
-/// the working positions are kept in [`Remeshed::working_positions`]: the guarantees
-/// (vertices on G, the restricted Delaunay triangulation, the pole bound) are those of the
-/// working positions, and each delivered coordinate is within half an ulp of its own magnitude
-/// of theirs mapped back (at 1e6 from the origin, 6e-11).
+/// The work happens in a frame centred on the model's box, divided by its diagonal and
+/// snapped to a grid of `2^-32` of it ([`crate::geom::frame`]), so the result depends neither
+/// on the model's units (any scale gives the same run, barring a coordinate within a few ulps
+/// of a half-step) nor, beyond the rounding of its input, on where it sits; `maxRadius` is
+/// mapped into it and the output and the report's positions back. The guarantees (vertices
+/// on G, the restricted Delaunay triangulation, the pole bound) are those of the working
+/// positions, kept in [`Remeshed::working_positions`], on the snapped G; each delivered vertex
+/// is their image by `w · D + c`, within about an ulp of its coordinates of it, and so within
+/// `√3 · 2^-33 · D` plus that ulp of the user's G (`D` the diagonal; at 1e6 from the origin the
+/// ulp is 1.2e-10). The report's shape figures are those of the output as delivered; should
+/// the rounding of the way back break the radius-edge bound of a converged run (a model far
+/// from the origin, whose coordinate grid is coarse), the run is reported as not converged,
+/// with [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason.
 ///
 /// ```
 /// use delaunay_remesh::{remesh, refine::Params, input::PolygonMesh, geom::DVec3};
@@ -222,10 +224,9 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// users who want proof of a result.
 ///
 /// The report's shape figures are checked on the output as delivered. The other checks run in
-/// the working frame: on [`Remeshed::working_positions`] when the way back rounded (a model far
-/// from the origin; the delivered positions must then be exactly their rounding, which puts
-/// each delivered coordinate within half an ulp of its magnitude of a point the checks hold
-/// for), else on the delivered positions mapped back into the frame, which is exact.
+/// the working frame, on [`Remeshed::working_positions`] (the delivered positions must be
+/// exactly their image by the way back, see [`remesh`] for what that guarantees), or, for the
+/// identity frame, on the delivered positions themselves.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
     let (_, frame, validated) =
         working_copy(mesh, params).map_err(|e| format!("the input does not validate: {e}"))?;

@@ -1,8 +1,12 @@
 //! Translation and scale invariance (issue 11, item 3): the work happens in a frame centred on
-//! the model and scaled to a unit diagonal by an exact map (`geom::frame`). A power-of-two scale
-//! is exact all the way, so the output is the same bit for bit, scaled. Other moves round the
-//! input itself (the model at 1e6 is not the same set of numbers), and refinement is chaotic in
-//! the last bits, so there the output is the same up to a small spread of its vertex count.
+//! the model's box, divided by its diagonal and snapped to a grid (`geom::frame`). A
+//! power-of-two scale is exact all the way, so the output is the same bit for bit, scaled; any
+//! other scale lands on the same grid points (barring a coordinate within a few ulps of a
+//! half-step), so its run is the same too. A translation far from the origin rounds the input
+//! itself (the model at 1e6 is not the same set of numbers), and refinement finer than G's
+//! facets is chaotic in the last bits, so there the output is the same up to a small spread.
+//!
+//! The issue's bounds: vertex count within ±1 %, relative Hausdorff distance within ±5 %.
 
 mod common;
 
@@ -91,29 +95,79 @@ fn a_model_far_from_the_origin_is_verified_on_its_working_positions() {
     assert!((n / n0 - 1.0).abs() <= 0.01, "{n} vertices against {n0}");
 }
 
-/// Native only: four runs at the paper's λ take several seconds.
-#[cfg(not(target_arch = "wasm32"))]
-#[test]
-fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
-    let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
-    let params = Params::default();
+/// A bumpy sphere of 482 vertices remeshed finer than its facets (about 1,800 vertices), where
+/// refinement is chaotic in the last bits of the input (nearly coplanar samples on one facet).
+fn small_sphere() -> (PolygonMesh, Params) {
+    let mesh = parse_obj(include_str!("data/bumpy_sphere_482.obj"))
+        .unwrap()
+        .mesh;
+    let diagonal = delaunay_remesh::geom::Aabb::from_points(mesh.positions.iter().copied())
+        .diagonal();
+    let params = Params {
+        max_radius: Some(0.02 * diagonal),
+        ..Params::default()
+    };
+    (mesh, params)
+}
+
+/// The same model scaled by 1e-3, 1e3 and 0.3 and moved by (1e6, 1e6, 0) and (1234567.89,
+/// −0.3, 42): vertex count within ±1 % and relative Hausdorff distance within ±5 % of the
+/// original's, each run converged with its topology and verified.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn moved_and_scaled_copies_keep_count_and_fidelity_within_the_issue_bounds() {
+    let (mesh, params) = small_sphere();
+    check_moves(&mesh, &params, 0.01, 0.05);
+}
+
+/// Scales that are not powers of two land on the same grid points of the working frame, so the
+/// run is the same: the same triangles, and positions equal up to the rounding of the way back.
+/// (Without the snap, the scale by 1e3 gave 1,787 vertices against 1,789.)
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn other_scales_give_the_same_run() {
+    let (mesh, params) = small_sphere();
     let base = run(&mesh, &params);
+    for s in [1e-3, 1e3, 0.3] {
+        let p = Params {
+            max_radius: params.max_radius.map(|r| r * s),
+            ..params.clone()
+        };
+        let out = run(&moved(&mesh, |x| x * s), &p);
+        assert_eq!(out.triangles, base.triangles, "scale {s}");
+        assert_eq!(out.working_positions, base.working_positions, "scale {s}");
+        for (a, b) in out.positions.iter().zip(&base.positions) {
+            assert!((*a / s - *b).abs().max_element() <= 1e-14, "scale {s}: {a} against {b}");
+        }
+    }
+}
+
+/// Remeshes `mesh` scaled and moved (scaling `maxRadius` with it) and checks each run against
+/// the original within `count` and `hausdorff` (relative).
+fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) {
+    let base = run(mesh, params);
     let (n0, h0) = (
         base.report.output_vertices as f64,
         base.report.quality.hausdorff_relative.unwrap(),
     );
-    type Move = Box<dyn Fn(DVec3) -> DVec3>;
-    let cases: [(&str, Move); 3] = [
+    let cases = [
+        ("scaled by 1e-3", 1e-3, DVec3::ZERO),
+        ("scaled by 1e3", 1e3, DVec3::ZERO),
+        ("scaled by 0.3", 0.3, DVec3::ZERO),
+        ("moved by (1e6, 1e6, 0)", 1.0, DVec3::new(1e6, 1e6, 0.0)),
         (
-            "moved by (1e6, 1e6, 0)",
-            Box::new(|p| p + DVec3::new(1e6, 1e6, 0.0)),
+            "moved by (1234567.89, -0.3, 42)",
+            1.0,
+            DVec3::new(1234567.89, -0.3, 42.0),
         ),
-        ("scaled by 1e-3", Box::new(|p| p * 1e-3)),
-        ("scaled by 1e3", Box::new(|p| p * 1e3)),
     ];
-    for (what, f) in cases {
-        let m = moved(&mesh, f);
-        let out = run(&m, &params);
+    for (what, s, t) in cases {
+        let m = moved(mesh, |p| p * s + t);
+        let p = Params {
+            max_radius: params.max_radius.map(|r| r * s),
+            ..params.clone()
+        };
+        let out = run(&m, &p);
         let r = &out.report;
         let n = r.output_vertices as f64;
         let h = r.quality.hausdorff_relative.unwrap();
@@ -123,13 +177,24 @@ fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
             r.stop_reason
         );
         assert!(
-            (n / n0 - 1.0).abs() <= 0.03,
+            (n / n0 - 1.0).abs() <= count,
             "{what}: {n} vertices against {n0}"
         );
         assert!(
-            (h / h0 - 1.0).abs() <= 0.5,
+            (h / h0 - 1.0).abs() <= hausdorff,
             "{what}: Hausdorff {h} against {h0}"
         );
-        verify_remeshed(&m, &params, &out).unwrap();
+        verify_remeshed(&m, &p, &out).unwrap();
     }
+}
+
+/// Native only: six runs at the paper's λ take several seconds. The output (about 5,500
+/// vertices) is finer than G's facets (1,839 vertices), where the runs of a translated copy
+/// differ in their last bits: the count stays within ±1 %; the Hausdorff distance, a maximum
+/// over a few triangles, is checked to ±5 % too (measured: equal, see the note of issue 11).
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn moved_and_scaled_models_give_the_same_density_and_fidelity() {
+    let mesh = parse_obj(include_str!("data/bunny.obj")).unwrap().mesh;
+    check_moves(&mesh, &Params::default(), 0.01, 0.05);
 }

@@ -1,42 +1,50 @@
-//! The working frame of a run: coordinates centred on the model and scaled to a unit diagonal,
-//! obtained from the user's by an **exact** map, so that the result depends neither on where
-//! the model sits nor on its units.
+//! The working frame of a run: coordinates centred on the model's box, divided by its
+//! diagonal and **snapped to a grid** of `2^-GRID_BITS`, so that the result depends neither on
+//! where the model sits nor on its units.
 //!
-//! Floating point is not translation invariant: a model at 1e6 from the origin has a coordinate
-//! grid 1e6 times coarser than the same model at the origin, and tolerances relative to its
-//! size fall below one ulp. So before anything else each coordinate is mapped by
+//! Refinement is chaotic in the last bits once the samples are finer than G's facets (nearly
+//! coplanar samples on one facet of G: which nearly flat tetrahedra exist, and where their
+//! duals end, is decided by rounding). A model scaled by 1e-3 is not the same set of numbers as
+//! the original, so without care its output differs (by ±0.6 % in vertices and up to ±20 % in
+//! the Hausdorff distance, measured). So each coordinate is mapped by
 //!
 //! ```text
-//! w = (x - c) · 2^k
+//! w = snap((x - c) / D),    snap(v) = round(v · 2^GRID_BITS) / 2^GRID_BITS
 //! ```
 //!
-//! - `c` is non-zero only along an axis where the box `[lo, hi]` is far from the origin: `lo`
-//!   at least [`FAR`] diagonals from it, hence `hi ≤ 3 lo` (or the mirror image). Nearer, the
-//!   grid is fine enough (every tolerance of the crate stays many ulps wide), and leaving the
-//!   axis alone keeps the way back exact. Then `c`, the rounded midpoint, lies in
-//!   `[hi / 2, 2 lo]`, so `x - c` is exact for every `x` of the box (Sterbenz's lemma: `y / 2 ≤ x ≤
-//!   2 y` implies `x - y` is representable).
-//! - `2^k` is the power of two that brings the box's diagonal into `[1, 2)`; multiplying by it
-//!   is exact (barring underflow, far below the coordinates a model can have).
+//! with `c` the box's midpoint and `D` its diagonal. A scaled or moved copy of the model gives
+//! `(x' - c') / D'` equal to `(x - c) / D` up to a few ulps (of 1) plus the rounding of its
+//! input, and the snap maps both to the same grid point unless the value lies within that
+//! distance of a half-step: then the working model, and the run, are the same bit for bit.
 //!
-//! So welding, validation and every predicate see exactly the geometry the user gave, and a
-//! model scaled by a power of two gives the same output, bit for bit, scaled back. The output's
-//! new points are mapped back by `x = w · 2^-k + c`, which rounds once when `c ≠ 0` (at the
-//! user's position, where the grid is coarser: the report's shape figures are measured on the
-//! output as delivered).
+//! - A power-of-two scale is exact all the way (`c`, `D` and the division scale exactly), so
+//!   the output is the original's, scaled, bit for bit.
+//! - Any other scale (1e-3, 0.3) perturbs `w` by a few ulps: the snap absorbs it except for
+//!   coordinates within that of a half-step, about `2^(GRID_BITS - 50)` of them (2e-6 each).
+//! - A translation rounds the input at the new position (at 1e6 from the origin, to 1.2e-10):
+//!   for a model whose size is not much larger than that, the snap cannot absorb it for every
+//!   coordinate, and the run differs in its last bits; the vertex count still agrees to ±1 %.
+//!
+//! The cost: G in the working frame is the user's G moved by at most half a grid step,
+//! `2^-(GRID_BITS + 1)` of the diagonal (1.2e-10) per coordinate, and the output is mapped back
+//! by `x = w · D + c`, which rounds. So the output vertices lie on the snapped G (which every
+//! check of the crate sees: validation, refinement, `verify`) and within `√3 · 2^-(GRID_BITS +
+//! 1) · D` plus an ulp of their coordinates of the user's G; `Remeshed::working_positions`
+//! keeps the working ones. The grid is far below every tolerance of the crate (thin components
+//! are refused at 1e-8 of the diagonal, `verify`'s on-G tolerance is 1e-9).
 
 use super::{Aabb, DVec3};
 
-/// An axis is centred when the box lies beyond this many diagonals from the origin along it.
-pub const FAR: f64 = 64.0;
+/// The working coordinates are multiples of `2^-GRID_BITS` (in units of the diagonal).
+pub const GRID_BITS: i32 = 32;
 
-/// An exact map between the user's coordinates and the working frame (see the module docs).
+/// The map between the user's coordinates and the working frame (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
-    /// Subtracted from the user's coordinates (zero along axes near the origin).
+    /// Subtracted from the user's coordinates: the midpoint of the box.
     pub center: DVec3,
-    /// The power of two the centred coordinates are multiplied by.
-    pub scale: f64,
+    /// The centred coordinates are divided by it: the box's diagonal.
+    pub unit: f64,
 }
 
 impl Default for Frame {
@@ -45,11 +53,19 @@ impl Default for Frame {
     }
 }
 
+/// `v` rounded to the nearest multiple of `2^-GRID_BITS` (exact: scaling by a power of two and
+/// rounding to an integer are).
+#[inline]
+fn snap(v: f64) -> f64 {
+    let g = (GRID_BITS as f64).exp2();
+    (v * g).round() / g
+}
+
 impl Frame {
-    /// The identity map.
+    /// The identity map (no snapping).
     pub const IDENTITY: Frame = Frame {
         center: DVec3::ZERO,
-        scale: 1.0,
+        unit: 1.0,
     };
 
     /// The frame of the finite points among `points` (the identity when there are none, or
@@ -61,60 +77,46 @@ impl Frame {
             return Frame::IDENTITY;
         }
         let diag = (bbox.max - bbox.min).length();
-        // Far: beyond 64 diagonals, where the coordinate grid is coarser than 2^-46 of the
-        // model. Then `hi ≤ 3 lo` (Sterbenz) holds too; nearer, nothing is moved, so the
-        // output comes back without rounding.
-        let axis = |lo: f64, hi: f64| {
-            let far = (lo >= FAR * diag && hi <= 3.0 * lo) || (hi <= -FAR * diag && lo >= 3.0 * hi);
-            if far {
-                lo * 0.5 + hi * 0.5
-            } else {
-                0.0
-            }
-        };
-        let center = DVec3::new(
-            axis(bbox.min.x, bbox.max.x),
-            axis(bbox.min.y, bbox.max.y),
-            axis(bbox.min.z, bbox.max.z),
-        );
         if !diag.is_finite() || diag == 0.0 {
-            return Frame { center, scale: 1.0 };
+            return Frame::IDENTITY;
         }
-        let k = -(diag.log2().floor() as i32);
-        let scale = 2f64.powi(k.clamp(-1000, 1000));
-        Frame { center, scale }
+        let center = bbox.min * 0.5 + bbox.max * 0.5;
+        Frame { center, unit: diag }
     }
 
-    /// The user's point `p` in the working frame (exact for points of the box the frame was
-    /// made from).
+    /// The user's point `p` in the working frame.
     #[inline]
     pub fn to_work(&self, p: DVec3) -> DVec3 {
-        (p - self.center) * self.scale
+        if self.is_identity() {
+            return p;
+        }
+        let w = (p - self.center) / self.unit;
+        DVec3::new(snap(w.x), snap(w.y), snap(w.z))
     }
 
-    /// The working point `w` in the user's coordinates (rounds once when `center ≠ 0`).
+    /// The working point `w` in the user's coordinates (rounds).
     #[inline]
     pub fn to_user(&self, w: DVec3) -> DVec3 {
-        w / self.scale + self.center
+        w * self.unit + self.center
     }
 
     /// A length of the user's in the working frame.
     #[inline]
     pub fn length_to_work(&self, l: f64) -> f64 {
-        l * self.scale
+        l / self.unit
     }
 
-    /// A length of the working frame in the user's units (exact: the scale is a power of two).
+    /// A length of the working frame in the user's units.
     #[inline]
     pub fn length_to_user(&self, l: f64) -> f64 {
-        l / self.scale
+        l * self.unit
     }
 
-    /// True when the way back ([`Frame::to_user`]) rounds: the frame is shifted. The delivered
-    /// coordinates are then the working ones rounded once, each within half an ulp of its own
-    /// magnitude (the map back is a power-of-two scaling, exact, and one addition).
+    /// True when the way back ([`Frame::to_user`]) rounds: any frame but the identity. The
+    /// delivered coordinates are then the working ones mapped back with two roundings (a
+    /// product and a sum), each within an ulp of its magnitude.
     pub fn rounds_back(&self) -> bool {
-        self.center != DVec3::ZERO
+        !self.is_identity()
     }
 
     /// True when the map is the identity.
@@ -127,31 +129,59 @@ impl Frame {
 mod tests {
     use super::*;
 
-    #[test]
-    fn the_map_is_exact_on_the_box_and_lands_near_the_origin() {
-        let far: Vec<DVec3> = (0..50)
+    fn far() -> Vec<DVec3> {
+        (0..200)
             .map(|i| {
                 let t = i as f64 * 0.37;
                 DVec3::new(1e6 + t.sin(), 1e6 + 0.5 * t.cos(), 0.1 * t)
             })
-            .collect();
-        let f = Frame::of(&far);
-        assert!(f.center.x > 0.0 && f.center.y > 0.0 && f.center.z == 0.0);
-        let work: Vec<DVec3> = far.iter().map(|&p| f.to_work(p)).collect();
+            .collect()
+    }
+
+    #[test]
+    fn the_map_centres_snaps_and_comes_back_within_half_a_step() {
+        let pts = far();
+        let f = Frame::of(&pts);
+        let step = (-GRID_BITS as f64).exp2();
+        let work: Vec<DVec3> = pts.iter().map(|&p| f.to_work(p)).collect();
         let d = Aabb::from_points(work.iter().copied()).diagonal();
-        assert!((0.5..2.0).contains(&d), "diagonal {d}");
-        for (p, w) in far.iter().zip(&work) {
-            // Exact: the way back gives the same bits.
-            assert_eq!(f.to_user(*w), *p);
-            assert!(w.abs().max_element() <= 2.0);
-        }
-        // A power-of-two rescale of the model gives the same working coordinates.
-        let scaled: Vec<DVec3> = far.iter().map(|&p| p * 0.25).collect();
-        let g = Frame::of(&scaled);
-        for (s, w) in scaled.iter().zip(&work) {
-            assert_eq!(g.to_work(*s), *w);
+        assert!((d - 1.0).abs() < 1e-9, "diagonal {d}");
+        for (p, w) in pts.iter().zip(&work) {
+            assert!(w.abs().max_element() <= 0.5 + step);
+            for x in w.to_array() {
+                assert_eq!((x / step).fract(), 0.0, "{x} is on the grid");
+            }
+            let back = f.to_user(*w);
+            let ulp = 2.0 * f64::EPSILON * p.abs().max_element();
+            assert!((back - *p).abs().max_element() <= 0.5 * step * f.unit + ulp);
         }
         assert_eq!(Frame::of(&[]), Frame::IDENTITY);
         assert_eq!(Frame::of(&[DVec3::NAN]), Frame::IDENTITY);
+        assert_eq!(Frame::of(&[DVec3::ONE, DVec3::ONE]), Frame::IDENTITY);
+    }
+
+    #[test]
+    fn scaled_copies_land_on_the_same_grid_points() {
+        let pts: Vec<DVec3> = far().iter().map(|&p| p - DVec3::new(1e6, 1e6, 0.0)).collect();
+        let f = Frame::of(&pts);
+        let work: Vec<DVec3> = pts.iter().map(|&p| f.to_work(p)).collect();
+        // A power of two: exact, every point, and the way back too.
+        let g = Frame::of(&pts.iter().map(|&p| p * 0.25).collect::<Vec<_>>());
+        for (p, w) in pts.iter().zip(&work) {
+            assert_eq!(g.to_work(*p * 0.25), *w);
+            assert_eq!(g.to_user(*w), f.to_user(*w) * 0.25);
+        }
+        // 1e-3, 1e3, 0.3: the few ulps of difference vanish in the snap (a coordinate within
+        // them of a half-step, about 2e-6 of them, would differ by one step).
+        for s in [1e-3, 1e3, 0.3] {
+            let scaled: Vec<DVec3> = pts.iter().map(|&p| p * s).collect();
+            let g = Frame::of(&scaled);
+            let same = scaled
+                .iter()
+                .zip(&work)
+                .filter(|(p, w)| g.to_work(**p) == **w)
+                .count();
+            assert_eq!(same, pts.len(), "scale {s}");
+        }
     }
 }
