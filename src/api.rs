@@ -147,7 +147,21 @@ fn working_copy(
     }
     let frame = Frame::of(&closed.positions);
     let work_mesh = in_frame(closed, &frame);
-    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
+    let opts = ValidateOptions { weld: params.weld };
+    let validated = match validate(&work_mesh, None, &opts) {
+        Ok(v) => v,
+        // The snap of the frame can merge points closer than 2^-33 of the diagonal: an input
+        // that is bad as given gets the error the validator gives it (as `remesh info` does).
+        Err(snapped) => {
+            return Err(validate(closed, None, &opts)
+                .err()
+                .unwrap_or(snapped)
+                .into())
+        }
+    };
+    if let Some(thin) = crate::input::thin_component(&validated.surface, params.size_floor) {
+        return Err(thin.into());
+    }
     Ok((filled, frame, validated))
 }
 

@@ -29,6 +29,7 @@ const FILES: &[(&str, &[u8])] = corpus![
     "coordinate_1e41.obj",
     "crlf.obj",
     "crossing_tetrahedra.obj",
+    "cube_and_thin_plate.obj",
     "cube_dent_through_face.obj",
     "cube_quads.obj",
     "duplicate_face.obj",
@@ -71,6 +72,7 @@ const FILES: &[(&str, &[u8])] = corpus![
     "tetrahedra_sharing_a_face_position.obj",
     "tetrahedra_sharing_a_vertex.obj",
     "tetrahedron_and_pillow.obj",
+    "thin_box_1e-6.obj",
     "touching_tetrahedra.obj",
     "two_vertex_face.obj",
     "zero_index.obj",
@@ -91,6 +93,7 @@ const INPUT_ERROR_CODES: &[&str] = &[
     "NonOrientable",
     "CoordinateRange",
     "DegenerateComponent",
+    "ThinComponent",
     "SelfIntersection",
     "AllFacesCollapsed",
 ];
@@ -151,28 +154,42 @@ fn outcome(name: &str, bytes: &[u8]) -> String {
             assert_eq!(remeshed.err().map(|e| e.code()), Some(e.code()), "{name}");
             e.code().into()
         }
-        Ok(_) => {
-            check_remesh(name, &obj.mesh);
-            "ok".into()
-        }
+        Ok(_) => remesh_outcome(name, &obj.mesh),
     }
 }
 
-fn check_remesh(name: &str, mesh: &PolygonMesh) {
-    let out = remesh(mesh, &small_params(), &mut |_| true)
-        .unwrap_or_else(|e| panic!("{name}: accepted but not remeshed: {e}"));
+/// `"ok"` after checking the output of an accepted input, or `"ThinComponent"`: the one
+/// refusal that depends on the run's parameters (its size floor), made by `remesh`, not
+/// `validate`.
+fn remesh_outcome(name: &str, mesh: &PolygonMesh) -> String {
+    let out = match remesh(mesh, &small_params(), &mut |_| true) {
+        Ok(out) => out,
+        Err(e) if e.code() == "ThinComponent" => {
+            let message = e.to_string();
+            assert!(message.contains("component "), "{name}: {message}");
+            // A size floor below its width lets it through (to the budget of a small run).
+            let lower = Params {
+                size_floor: 1e-8,
+                ..small_params()
+            };
+            let out = remesh(mesh, &lower, &mut |_| true)
+                .unwrap_or_else(|e| panic!("{name}: {e} with a size floor of 1e-8"));
+            delaunay_remesh::verify_remeshed(mesh, &lower, &out)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            return e.code().into();
+        }
+        Err(e) => panic!("{name}: accepted but not remeshed: {e}"),
+    };
     assert!(out.report.samples <= 400, "{name}");
     assert!(!out.triangles.is_empty(), "{name}: no output triangles");
     let n = out.positions.len() as u32;
     assert!(out.positions.iter().all(|p| p.is_finite()), "{name}");
     assert!(out.triangles.iter().flatten().all(|&v| v < n), "{name}");
-    // The report tells the truth about the output, converged or not (`refine::verify`).
-    // At 1e15 from the origin (a coordinate grid of 1/8) the delivered positions are rounded,
-    // where `verify_remeshed`'s exact comparisons can fail on a correct run (see its docs).
-    if name != "far_from_origin_1e15.obj" {
-        delaunay_remesh::verify_remeshed(mesh, &small_params(), &out)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
-    }
+    // The report tells the truth about the output, converged or not (`refine::verify`); far
+    // from the origin, on the working positions the delivered ones are the rounding of.
+    delaunay_remesh::verify_remeshed(mesh, &small_params(), &out)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    "ok".into()
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

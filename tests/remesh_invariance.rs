@@ -101,8 +101,8 @@ fn small_sphere() -> (PolygonMesh, Params) {
     let mesh = parse_obj(include_str!("data/bumpy_sphere_482.obj"))
         .unwrap()
         .mesh;
-    let diagonal = delaunay_remesh::geom::Aabb::from_points(mesh.positions.iter().copied())
-        .diagonal();
+    let diagonal =
+        delaunay_remesh::geom::Aabb::from_points(mesh.positions.iter().copied()).diagonal();
     let params = Params {
         max_radius: Some(0.02 * diagonal),
         ..Params::default()
@@ -137,7 +137,10 @@ fn other_scales_give_the_same_run() {
         assert_eq!(out.triangles, base.triangles, "scale {s}");
         assert_eq!(out.working_positions, base.working_positions, "scale {s}");
         for (a, b) in out.positions.iter().zip(&base.positions) {
-            assert!((*a / s - *b).abs().max_element() <= 1e-14, "scale {s}: {a} against {b}");
+            assert!(
+                (*a / s - *b).abs().max_element() <= 1e-14,
+                "scale {s}: {a} against {b}"
+            );
         }
     }
 }

@@ -162,7 +162,10 @@ mod tests {
 
     #[test]
     fn scaled_copies_land_on_the_same_grid_points() {
-        let pts: Vec<DVec3> = far().iter().map(|&p| p - DVec3::new(1e6, 1e6, 0.0)).collect();
+        let pts: Vec<DVec3> = far()
+            .iter()
+            .map(|&p| p - DVec3::new(1e6, 1e6, 0.0))
+            .collect();
         let f = Frame::of(&pts);
         let work: Vec<DVec3> = pts.iter().map(|&p| f.to_work(p)).collect();
         // A power of two: exact, every point, and the way back too.

@@ -189,6 +189,49 @@ fn check_flat_components(cx: &Context, checked: &mut Checked) {
     }
 }
 
+/// `ThinComponent` for the first closed component of `surface` that lies within `size_floor`
+/// of its diagonal of a plane (the slab of [`component_width`], an upper bound on its width):
+/// the refinement leaves elements below `size_floor` of the diagonal bad, and separating the
+/// two sides of such a component needs elements about as small as its width, so a run on it
+/// cannot converge (measured on a 1 × 1 × t box: it converges at a floor of 0.99 of its
+/// width, not at 1.13). `api::remesh` asks this with the run's size floor.
+pub(crate) fn thin_component(
+    surface: &crate::surface::Surface,
+    size_floor: f64,
+) -> Option<InputError> {
+    let n = surface.component_count;
+    let mut first = vec![u32::MAX; n];
+    let mut vertices: Vec<Vec<DVec3>> = vec![Vec::new(); n];
+    let mut seen = vec![false; surface.positions.len()];
+    for (t, tri) in surface.triangles.iter().enumerate() {
+        let c = surface.triangle_component[t] as usize;
+        if first[c] == u32::MAX {
+            first[c] = t as u32;
+        }
+        for &v in tri {
+            if !std::mem::replace(&mut seen[v as usize], true) {
+                vertices[c].push(surface.positions[v as usize]);
+            }
+        }
+    }
+    let diagonal = surface.bbox.diagonal();
+    let mut thin = (0..n)
+        .filter(|&c| first[c] != u32::MAX)
+        .map(|c| (c, component_width(&vertices[c]) / diagonal))
+        .filter(|&(_, w)| w < size_floor);
+    let (c, width) = thin.next()?;
+    Some(InputError::ThinComponent {
+        component: c + 1,
+        at: FacePlace {
+            face: surface.triangle_polygon[first[c] as usize] as usize + 1,
+            line: None,
+        },
+        width,
+        size_floor,
+        count: 1 + thin.count(),
+    })
+}
+
 /// Components thinner than this fraction of the model's diagonal are refused (see
 /// `check_flat_components`): ten times the refiner's closeness tolerance.
 pub const THIN_RELATIVE: f64 = 1e-8;
@@ -497,6 +540,10 @@ fn check_topology(cx: &Context, checked: &mut Checked) {
     if let Some(&e) = topo.nonmanifold_edges.first() {
         let [a, b] = topo.edges[e as usize];
         let uses = topo.uses_of(e as usize);
+        if let Some(flat) = flat_polygons_on_a_diagonal(cx, checked, e as usize) {
+            checked.problems.push(flat);
+            return;
+        }
         problems.push(InputError::NonManifoldEdge {
             vertices: [a as usize + 1, b as usize + 1],
             faces: uses.len(),
@@ -521,6 +568,57 @@ fn check_topology(cx: &Context, checked: &mut Checked) {
         });
     }
     checked.problems.extend(problems);
+}
+
+/// The quad pillow (`f 1 2 3 4` / `f 1 4 3 2`): polygons that make a closed manifold along
+/// their sides but lie in one plane, so their triangulations meet along a diagonal (`e`, used by
+/// more than two triangles). When every polygon at `e` has it as a diagonal, they are all the
+/// polygons of their component and all their vertices lie in one plane (exact `orient3d`), the
+/// real problem is the flat component: `DegenerateComponent`, not the edge the triangulation
+/// made.
+fn flat_polygons_on_a_diagonal(cx: &Context, checked: &Checked, e: usize) -> Option<InputError> {
+    let topo = &checked.topology;
+    let uses = topo.uses_of(e);
+    let [a, b] = topo.edges[e];
+    let mut polygons: Vec<u32> = uses
+        .iter()
+        .map(|u| checked.triangle_polygon[u.triangle as usize])
+        .collect();
+    polygons.sort_unstable();
+    polygons.dedup();
+    let component = topo.triangle_component[uses[0].triangle as usize];
+    let mut points = Vec::new();
+    let mut diagonal_uses = vec![0u32; polygons.len()];
+    for (t, tri) in checked.triangles.iter().enumerate() {
+        let p = checked.triangle_polygon[t];
+        let Ok(k) = polygons.binary_search(&p) else {
+            if topo.triangle_component[t] == component {
+                return None;
+            }
+            continue;
+        };
+        let has = |v: u32| tri.contains(&v);
+        if has(a) && has(b) {
+            diagonal_uses[k] += 1;
+        }
+        points.extend(tri.map(|v| cx.mesh.positions[v as usize]));
+    }
+    // A side of a polygon is in one of its triangles, a diagonal in two.
+    if diagonal_uses.iter().any(|&n| n < 2) {
+        return None;
+    }
+    let o = points[0];
+    let q = *points.iter().find(|&&p| p != o)?;
+    let r = *points.iter().find(|&&p| !collinear(o, q, p))?;
+    if !points.iter().all(|&p| orient3d(o, q, r, p) == Sign::Zero) {
+        return None;
+    }
+    Some(InputError::DegenerateComponent {
+        component: component as usize + 1,
+        at: cx.place(polygons[0] as usize),
+        width: 0.0,
+        count: 1,
+    })
 }
 
 /// Records non-orientable pieces and applies the flips.

@@ -146,6 +146,22 @@ pub enum InputError {
         /// Number of such components.
         count: usize,
     },
+    /// A closed component thinner than the run's size floor (`Params::size_floor` of the
+    /// model's diagonal): resolving it needs elements below the floor, which the refinement
+    /// leaves bad, so the run could not converge. Checked by `api::remesh` with its
+    /// parameters (not by `validate`); see `input::check::thin_component`.
+    ThinComponent {
+        /// 1-based component number (components numbered by their first face).
+        component: usize,
+        /// A face of it.
+        at: FacePlace,
+        /// The width of a slab around a plane holding it all, relative to the diagonal.
+        width: f64,
+        /// The size floor it is below (relative to the diagonal).
+        size_floor: f64,
+        /// Number of such components.
+        count: usize,
+    },
     /// Every face collapsed when welding merged its corners (faces whose corners all sit at
     /// one or two points), so nothing is left to remesh.
     AllFacesCollapsed {
@@ -214,6 +230,7 @@ impl InputError {
             InputError::NonOrientable { .. } => "NonOrientable",
             InputError::CoordinateRange { .. } => "CoordinateRange",
             InputError::DegenerateComponent { .. } => "DegenerateComponent",
+            InputError::ThinComponent { .. } => "ThinComponent",
             InputError::SelfIntersection { .. } => "SelfIntersection",
             InputError::AllFacesCollapsed { .. } => "AllFacesCollapsed",
             InputError::TooManyOverlaps { .. } => "TooManyOverlaps",
@@ -362,6 +379,22 @@ impl fmt::Display for InputError {
                          within {width:e} of a plane, below 1e-8 of the model's size"
                     )?;
                 }
+                f.write_str(&more(*count, "component"))
+            }
+            InputError::ThinComponent {
+                component,
+                at,
+                width,
+                size_floor,
+                count,
+            } => {
+                write!(
+                    f,
+                    "component {component}, with {at}, is too thin for the size floor: it lies \
+                     within {width:.3e} of the model's diagonal of a plane, below sizeFloor \
+                     {size_floor:e}, so the refinement cannot resolve it; lower the size floor \
+                     below its width (--size-floor)"
+                )?;
                 f.write_str(&more(*count, "component"))
             }
             InputError::AllFacesCollapsed { faces } => write!(

@@ -30,8 +30,8 @@ pub mod triangulate;
 pub mod validate;
 pub mod weld;
 
-pub(crate) use check::coordinate_range;
 pub use check::ZERO_AREA_RELATIVE;
+pub(crate) use check::{coordinate_range, thin_component};
 pub use format::{read_mesh, Format, ReadMesh};
 pub use info::{inspect, MeshInfo};
 pub use input_error::{FacePlace, InputError};
