@@ -555,6 +555,8 @@ export type InputErrorCode =
     | 'CoordinateRange'
     /** A closed component that bounds no volume: flat (the pillow `f 1 2 3` / `f 1 3 2`) or thinner than 1e-8 of the model's diagonal. */
     | 'DegenerateComponent'
+    /** A closed component thinner than the run's `sizeFloor` (of the model's diagonal): the refinement could not resolve it. Checked by `remesh` with its options (not by `inspect`). */
+    | 'ThinComponent'
     /** Welding coincident vertices collapsed every face. */
     | 'AllFacesCollapsed'
     /** Two faces cross or touch away from their shared vertices and edges, or a polygon's triangulation folds onto itself; the message names the first pair (OBJ lines when known) and how many more. */
