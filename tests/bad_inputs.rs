@@ -379,3 +379,42 @@ fn crossing_messages_name_faces_and_lines() {
         "{pillow}"
     );
 }
+
+/// The refusals of issue 11's leftovers name the real problem: the quad pillow is a flat
+/// component (not the non-manifold diagonal its triangulation made), and a component thinner
+/// than the size floor is named with its face and width, and accepted with a floor below it.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn thin_and_flat_components_are_named() {
+    let get = |name: &str| FILES.iter().find(|f| f.0 == name).unwrap().1;
+    let pillow = parse_obj_bytes(get("pillow_quads.obj")).unwrap();
+    let e = validate(&pillow.mesh, Some(&pillow.face_lines), &Default::default()).unwrap_err();
+    assert_eq!(e.code(), "DegenerateComponent");
+    assert!(
+        e.to_string().contains("component 1") && e.to_string().contains("is flat"),
+        "{e}"
+    );
+    let plate = parse_obj_bytes(get("cube_and_thin_plate.obj"))
+        .unwrap()
+        .mesh;
+    assert!(validate(&plate, None, &Default::default()).is_ok());
+    let e = remesh(&plate, &small_params(), &mut |_| true).unwrap_err();
+    assert_eq!(e.code(), "ThinComponent");
+    let message = e.to_string();
+    assert!(message.contains("component 2, with face 7"), "{message}");
+    // 2e-5 thick, the diagonal about 3.3: 6e-6 of it; the slab of a farthest-point triangle's
+    // plane, an upper bound, is twice that here.
+    assert!(message.contains("within 1.206e-5"), "{message}");
+    for (floor, refused) in [(1.3e-5, true), (1.1e-5, false)] {
+        let p = Params {
+            size_floor: floor,
+            ..small_params()
+        };
+        let got = remesh(&plate, &p, &mut |_| true).err().map(|e| e.code());
+        assert_eq!(
+            got == Some("ThinComponent"),
+            refused,
+            "floor {floor}: {got:?}"
+        );
+    }
+}
