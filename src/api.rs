@@ -68,13 +68,19 @@ impl From<refine::ParamError> for Error {
 /// Delaunay refinement and returns T with its report. See [`crate::refine`] for the guarantees
 /// and limitations.
 ///
-/// The work happens in a frame centred on the model and scaled to a unit diagonal by an exact
-/// map ([`crate::geom::frame`]), so the result depends neither on where the model sits nor on
-/// its units; `maxRadius` is mapped into it and the output and the report's positions back.
-/// The report's shape figures are those of the output as delivered; should the rounding of
-/// the way back break the radius-edge bound of a converged run (a model far from the origin,
-/// whose coordinate grid is coarse), the run is reported as not converged, with
-/// [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason.
+/// The work happens in a frame centred on the model's box, divided by its diagonal and
+/// snapped to a grid of `2^-32` of it ([`crate::geom::frame`]), so the result depends neither
+/// on the model's units (any scale gives the same run, barring a coordinate within a few ulps
+/// of a half-step) nor, beyond the rounding of its input, on where it sits; `maxRadius` is
+/// mapped into it and the output and the report's positions back. The guarantees (vertices
+/// on G, the restricted Delaunay triangulation, the pole bound) are those of the working
+/// positions, kept in [`Remeshed::working_positions`], on the snapped G; each delivered vertex
+/// is their image by `w · D + c`, within about an ulp of its coordinates of it, and so within
+/// `√3 · 2^-33 · D` plus that ulp of the user's G (`D` the diagonal; at 1e6 from the origin the
+/// ulp is 1.2e-10). The report's shape figures are those of the output as delivered; should
+/// the rounding of the way back break the radius-edge bound of a converged run (a model far
+/// from the origin, whose coordinate grid is coarse), the run is reported as not converged,
+/// with [`crate::refine::report::ROUNDED_OUTPUT`] as the stop reason.
 ///
 /// ```
 /// use delaunay_remesh::{remesh, refine::Params, input::PolygonMesh, geom::DVec3};
@@ -141,7 +147,21 @@ fn working_copy(
     }
     let frame = Frame::of(&closed.positions);
     let work_mesh = in_frame(closed, &frame);
-    let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
+    let opts = ValidateOptions { weld: params.weld };
+    let validated = match validate(&work_mesh, None, &opts) {
+        Ok(v) => v,
+        // The snap of the frame can merge points closer than 2^-33 of the diagonal: an input
+        // that is bad as given gets the error the validator gives it (as `remesh info` does).
+        Err(snapped) => {
+            return Err(validate(closed, None, &opts)
+                .err()
+                .unwrap_or(snapped)
+                .into())
+        }
+    };
+    if let Some(thin) = crate::input::thin_component(&validated.surface, params.size_floor) {
+        return Err(thin.into());
+    }
     Ok((filled, frame, validated))
 }
 
@@ -171,6 +191,9 @@ fn params_in_frame(params: &Params, frame: &Frame) -> Params {
 fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     if frame.is_identity() {
         return;
+    }
+    if frame.rounds_back() {
+        out.working_positions = Some(out.positions.clone());
     }
     for p in &mut out.positions {
         *p = frame.to_user(*p);
@@ -214,10 +237,10 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// recomputed from scratch. `Err` names the first check that fails. Meant for tests and for
 /// users who want proof of a result.
 ///
-/// The report's shape figures are checked on the output as delivered. The other checks run on
-/// the output mapped back into the working frame, which is exact unless the model is far from
-/// the origin (the frame is then shifted, and the delivered positions were rounded): for such
-/// a model the exact comparisons can fail on a correct run.
+/// The report's shape figures are checked on the output as delivered. The other checks run in
+/// the working frame, on [`Remeshed::working_positions`] (the delivered positions must be
+/// exactly their image by the way back, see [`remesh`] for what that guarantees), or, for the
+/// identity frame, on the delivered positions themselves.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
     let (_, frame, validated) =
         working_copy(mesh, params).map_err(|e| format!("the input does not validate: {e}"))?;
@@ -236,8 +259,31 @@ pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> R
         ));
     }
     let mut work = out.clone();
-    for p in &mut work.positions {
-        *p = frame.to_work(*p);
+    match &out.working_positions {
+        Some(w) => {
+            if w.len() != out.positions.len() {
+                return Err(format!(
+                    "{} working positions for {} output vertices",
+                    w.len(),
+                    out.positions.len()
+                ));
+            }
+            if let Some(v) = (0..w.len()).find(|&v| frame.to_user(w[v]) != out.positions[v]) {
+                return Err(format!(
+                    "output vertex {v} at {} is not its working position {} mapped back",
+                    out.positions[v], w[v]
+                ));
+            }
+            work.positions.clone_from(w);
+        }
+        None if frame.rounds_back() => {
+            return Err("the frame rounds the output, but no working positions are kept".into())
+        }
+        None => {
+            for p in &mut work.positions {
+                *p = frame.to_work(*p);
+            }
+        }
     }
     remeasure_shape(&mut work);
     refine::verify::verify(&oracle, &params_in_frame(params, &frame), &work)
