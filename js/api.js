@@ -15,7 +15,7 @@ const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
     'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
 ];
-const INSPECT_OPTIONS = ['weld', 'faceLines'];
+const INSPECT_OPTIONS = ['weld', 'faceLines', 'featureAngle', 'featureEdges', 'featureEdgeLines'];
 const PARSE_MESH_OPTIONS = ['format', 'name'];
 /** The formats parseMesh reads and writeMesh writes. */
 export const INPUT_FORMATS = ['obj', 'stl', 'ply', 'off', 'gltf', 'glb'];
@@ -177,6 +177,32 @@ function faceLinesOf(options) {
     return options.faceLines === undefined ? undefined : indexArray(options.faceLines, 'faceLines');
 }
 
+// Feature edges as flat vertex pairs: a flat Uint32Array / number[] or an array of [a, b].
+function featureEdgesOf(options) {
+    const edges = options.featureEdges;
+    if (edges === undefined || edges === null) return undefined;
+    if (Array.isArray(edges) && edges.length > 0 && isArrayLike(edges[0])) {
+        const flat = new Uint32Array(edges.length * 2);
+        edges.forEach((pair, i) => {
+            if (!isArrayLike(pair) || pair.length !== 2) {
+                throw fail('InvalidFeatureEdges', `featureEdges[${i}] is not a pair of vertex indices`);
+            }
+            flat.set(indexArray(pair, `featureEdges[${i}]`), 2 * i);
+        });
+        return flat;
+    }
+    return indexArray(edges, 'featureEdges');
+}
+
+function featureAngleOf(options) {
+    const angle = options.featureAngle;
+    if (angle === undefined || angle === null) return undefined;
+    if (typeof angle !== 'number') {
+        throw fail('InvalidFeatureAngle', `featureAngle must be a number of degrees, got ${typeof angle}`);
+    }
+    return angle;
+}
+
 /**
  * Reads OBJ text (a string, or its bytes as Uint8Array/ArrayBuffer).
  * @returns {{ vertices: Float64Array, faces: { indices: Uint32Array, sizes: Uint32Array },
@@ -193,6 +219,8 @@ function parseObj(core, call, input) {
         vertices: parsed.positions,
         faces: { indices: parsed.faceIndices, sizes: parsed.faceSizes },
         faceLines: parsed.faceLines,
+        featureEdges: parsed.featureEdges,
+        featureEdgeLines: parsed.featureEdgeLines,
     };
 }
 
@@ -223,6 +251,8 @@ function parseMesh(core, call, input, options) {
         faceLines: parsed.faceLines,
         format: parsed.format,
         notes: parsed.notes,
+        featureEdges: parsed.featureEdges,
+        featureEdgeLines: parsed.featureEdgeLines,
     };
 }
 
@@ -254,14 +284,21 @@ function toObj(core, call, mesh) {
 
 /**
  * What `remesh info` reports about a mesh, remeshable or not: counts, polygon sizes,
- * components, Euler characteristic and genus, bounding box, welding, and every problem found.
- * Never throws for a bad mesh (only for an input of the wrong shape).
+ * components, Euler characteristic and genus, bounding box, welding, every problem found,
+ * and `features` (sharp edges from `featureAngle` degrees, boundary edges, `featureEdges`).
+ * Never throws for a bad mesh (only for an input of the wrong shape or a bad feature angle).
  */
 function inspect(core, call, vertices, faces, options) {
     const opts = checkOptions(options, INSPECT_OPTIONS, 'inspect');
     const positions = normaliseVertices(vertices);
     const { indices, sizes } = normaliseFaces(faces);
-    return call(() => core.inspect(positions, indices, sizes, faceLinesOf(opts), opts.weld ?? true));
+    const angle = featureAngleOf(opts);
+    const edges = featureEdgesOf(opts);
+    const edgeLines = opts.featureEdgeLines === undefined
+        ? undefined : indexArray(opts.featureEdgeLines, 'featureEdgeLines');
+    return call(() => core.inspect(
+        positions, indices, sizes, faceLinesOf(opts), opts.weld ?? true, angle, edges, edgeLines,
+    ));
 }
 
 function remeshParams(lambda, opts) {

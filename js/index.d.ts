@@ -56,6 +56,10 @@ export interface ParsedObj {
     faces: { indices: Uint32Array; sizes: Uint32Array };
     /** The 1-based line of each face in the file (pass it to `inspect` for messages naming lines). */
     faceLines: Uint32Array;
+    /** The `l` lines (polylines) as flat vertex pairs, 0-based: pass them to `inspect` as `featureEdges`. */
+    featureEdges: Uint32Array;
+    /** The line of each pair of `featureEdges`: pass it to `inspect` as `featureEdgeLines`. */
+    featureEdgeLines: Uint32Array;
 }
 
 /**
@@ -106,6 +110,10 @@ export interface ParsedMesh {
     format: InputFormat;
     /** What was read and what skipped, e.g. `"360 corners welded exactly to 60 vertices"`. */
     notes: string[];
+    /** OBJ `l` lines as flat vertex pairs, 0-based (empty for other formats): `inspect`'s `featureEdges`. */
+    featureEdges: Uint32Array;
+    /** The line of each pair of `featureEdges`. */
+    featureEdgeLines: Uint32Array;
 }
 
 /**
@@ -150,6 +158,50 @@ export interface InspectOptions {
     weld?: boolean;
     /** The OBJ line of each face (`parseObj(...).faceLines`), for messages that name lines. */
     faceLines?: Uint32Array | ArrayLike<number>;
+    /** Normal angle in degrees from which an edge is sharp, in [0, 180] (default 60; edges within 1e-6° of it count as sharp). */
+    featureAngle?: number;
+    /** The user's feature edges: flat vertex pairs (0-based) or an array of `[a, b]`; each must be an edge of the surface. */
+    featureEdges?: Uint32Array | ArrayLike<number> | ArrayLike<[number, number]>;
+    /** The OBJ line of each pair of `featureEdges` (`parseObj(...).featureEdgeLines`), for messages. */
+    featureEdgeLines?: Uint32Array | ArrayLike<number>;
+}
+
+/** The feature graph of the input (`inspect(...).features`): counts and, in input vertex ids, the edges, polylines and corners. */
+export interface FeatureInfo {
+    /** The `featureAngle` used, in degrees. */
+    featureAngle: number;
+    /** Feature edges of every kind (an edge of several kinds counts once). */
+    featureEdges: number;
+    /** Edges whose triangles' normals make an angle of at least `featureAngle`. */
+    sharpEdges: number;
+    /** Boundary edges (one triangle): every boundary loop is a feature. */
+    boundaryEdges: number;
+    /** Edges of three or more triangles. */
+    nonManifoldEdges: number;
+    /** `featureEdges` given that are edges of the surface. */
+    userEdges: number;
+    /** Chains of feature edges, corner to corner or closed loops. */
+    polylines: number;
+    /** Of these, loops without corners. */
+    closedPolylines: number;
+    /** Vertices where a number of feature edges other than two meet. */
+    corners: number;
+    /** Boundary loops of the surface. */
+    boundaryLoops: number;
+    /** Bad user edges, one per kind: codes `"FeatureEdgeIndex"`, `"FeatureEdgeCollapsed"`, `"FeatureEdgeNotOnSurface"`. */
+    problems: { code: string; message: string }[];
+    /** The feature edges as flat vertex pairs. */
+    edges: Uint32Array;
+    /** Per edge, bits: 1 sharp, 2 boundary, 4 non-manifold, 8 user. */
+    edgeKinds: Uint8Array;
+    /** The polylines' vertices, one after another. */
+    polylineVertices: Uint32Array;
+    /** Vertices of each polyline. */
+    polylineSizes: Uint32Array;
+    /** 1 for a loop without corners (its last vertex joins its first), 0 for a corner-to-corner chain. */
+    polylineClosed: Uint8Array;
+    /** The corners' vertex ids. */
+    cornerVertices: Uint32Array;
 }
 
 /** One problem found by {@link inspect}. */
@@ -238,13 +290,16 @@ export interface MeshInfo {
     fillHolesWouldClose: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
+    /** Sharp, boundary, non-manifold and user feature edges, chained into polylines. */
+    features: FeatureInfo;
 }
 
 /**
  * Describes a mesh, remeshable or not: counts, polygon sizes, components, Euler
- * characteristic and genus, bounding box, welding, and every problem found. Never throws for
- * a bad mesh, only for input of the wrong shape (`"InvalidVertices"`, `"InvalidFaces"`,
- * `"VertexLayout"`, `"InvalidOptions"`).
+ * characteristic and genus, bounding box, welding, every problem found, and its features.
+ * Never throws for a bad mesh, only for input of the wrong shape (`"InvalidVertices"`,
+ * `"InvalidFaces"`, `"VertexLayout"`, `"InvalidOptions"`, `"InvalidFeatureEdges"`) or a
+ * `featureAngle` outside [0, 180] (`"InvalidFeatureAngle"`).
  */
 export function inspect(vertices: Vertices, faces: Faces, options?: InspectOptions): MeshInfo;
 
@@ -585,6 +640,8 @@ export type ErrorCode =
     | 'InvalidMaxHoleEdges'
     | 'InvalidMaxDistance'
     | 'InvalidTargetVertices'
+    | 'InvalidFeatureAngle'
+    | 'InvalidFeatureEdges'
     | 'Panic'
     | 'Internal';
 

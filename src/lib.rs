@@ -14,6 +14,7 @@
 
 mod api;
 pub mod delaunay;
+pub mod features;
 pub mod geom;
 pub mod input;
 pub mod quality;

@@ -68,7 +68,7 @@ fn inspect_returns_a_plain_object_with_the_info_fields() {
     let positions = Float64Array::new(&get(&parsed, "positions")).to_vec();
     let indices = Uint32Array::new(&get(&parsed, "faceIndices")).to_vec();
     let sizes = Uint32Array::new(&get(&parsed, "faceSizes")).to_vec();
-    let info = wasm::inspect(&positions, &indices, &sizes, None, true).unwrap();
+    let info = wasm::inspect(&positions, &indices, &sizes, None, true, None, None, None).unwrap();
     let prototype = Object::get_prototype_of(&info);
     assert!(
         Object::get_prototype_of(&prototype).is_null(),
@@ -89,7 +89,7 @@ fn errors_are_js_errors_with_codes() {
     assert_eq!(code_of(bad_obj), "ObjSyntax");
     let seven = [0.0; 7];
     assert_eq!(
-        code_of(wasm::inspect(&seven, &[], &[], None, true).unwrap_err()),
+        code_of(wasm::inspect(&seven, &[], &[], None, true, None, None, None).unwrap_err()),
         "VertexLayout"
     );
     assert_eq!(

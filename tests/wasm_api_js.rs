@@ -55,16 +55,26 @@ fn core() -> JsValue {
         "writeObj",
         Closure::<dyn Fn(JsValue, JsValue, JsValue) -> Res<String>>::new(write).into_js_value(),
     );
-    let inspect =
-        |p: JsValue, i: JsValue, s: JsValue, lines: JsValue, weld: bool| -> Res<JsValue> {
-            let lines = (!lines.is_undefined() && !lines.is_null()).then(|| u32s(&lines));
-            wasm::inspect(&f64s(&p), &u32s(&i), &u32s(&s), lines, weld)
-        };
+    let inspect = |p: JsValue,
+                   i: JsValue,
+                   s: JsValue,
+                   lines: JsValue,
+                   weld: bool,
+                   angle: JsValue,
+                   edges: JsValue,
+                   edge_lines: JsValue|
+     -> Res<JsValue> {
+        let given = |v: &JsValue| (!v.is_undefined() && !v.is_null()).then(|| u32s(v));
+        let (p, i, s) = (f64s(&p), u32s(&i), u32s(&s));
+        let (lines, edges, edge_lines) = (given(&lines), given(&edges), given(&edge_lines));
+        wasm::inspect(&p, &i, &s, lines, weld, angle.as_f64(), edges, edge_lines)
+    };
+    type Inspect =
+        dyn Fn(JsValue, JsValue, JsValue, JsValue, bool, JsValue, JsValue, JsValue) -> Res<JsValue>;
     set(
         &core,
         "inspect",
-        Closure::<dyn Fn(JsValue, JsValue, JsValue, JsValue, bool) -> Res<JsValue>>::new(inspect)
-            .into_js_value(),
+        Closure::<Inspect>::new(inspect).into_js_value(),
     );
     set(
         &core,

@@ -2,7 +2,7 @@
 //! remesh and save), after geogram's `vorpalite`.
 //!
 //! ```text
-//! remesh info INPUT [--json] [--no-weld] [--format F]
+//! remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG]
 //! remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
@@ -16,6 +16,7 @@
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
 //! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
 
+use delaunay_remesh::features::{self, FeatureOptions, FeatureSummary, UserEdge};
 use delaunay_remesh::input::{
     inspect, read_mesh, write_mesh, Format, PolygonMesh, ReadMesh, ValidateOptions,
 };
@@ -50,8 +51,9 @@ fn write_stdout(text: std::fmt::Arguments, newline: bool) {
 
 const USAGE: &str = "\
 usage:
-  remesh info INPUT [--json] [--no-weld] [--format F]
+  remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG]
       describe the mesh: counts, topology, bounding box and every problem found;
+      features (sharp edges from DEG degrees, default 60; boundary edges; OBJ l lines);
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
   remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
          [--max-radius R] [--max-distance D | --max-distance-relative F]
@@ -119,10 +121,18 @@ fn usage_error(message: &str) -> ExitCode {
 /// `remesh info INPUT [--json] [--no-weld]`.
 fn run_info(args: &[String]) -> ExitCode {
     let (mut input, mut json, mut weld, mut format) = (None, false, true, None);
+    let mut feature_options = FeatureOptions::default();
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
             "--json" => json = true,
+            "--feature-angle" => match it.next().map(|a| a.parse::<f64>()) {
+                Some(Ok(angle)) if FeatureOptions { angle }.validate().is_ok() => {
+                    feature_options.angle = angle
+                }
+                Some(_) => return usage_error("--feature-angle must be degrees in [0, 180]"),
+                None => return usage_error("--feature-angle needs a value"),
+            },
             "--format" => match it.next().map(|f| input_format(f)) {
                 Some(Ok(f)) => format = Some(f),
                 Some(Err(message)) => return usage_error(&message),
@@ -150,16 +160,24 @@ fn run_info(args: &[String]) -> ExitCode {
             return ExitCode::from(EXIT_USAGE);
         }
     };
-    let info = inspect(
+    let user_edges = UserEdge::from_obj_lines(&obj.obj_lines);
+    let inspected = features::inspect(
         &obj.mesh,
         obj.face_lines.as_deref(),
+        &user_edges,
         &ValidateOptions { weld },
+        &feature_options,
     );
+    let (info, _, features) = match inspected {
+        Ok(inspected) => inspected,
+        Err(e) => return usage_error(&e.to_string()),
+    };
     if json {
         let report = InfoJson {
             format: format.id(),
             read_notes: &obj.notes,
             info: &info,
+            features: &features,
         };
         match serde_json::to_string_pretty(&report) {
             Ok(text) => println!("{text}"),
@@ -173,6 +191,7 @@ fn run_info(args: &[String]) -> ExitCode {
             obj.notes.join("; ")
         );
         print!("{info}");
+        print_features(&features);
     }
     if info.remeshable {
         ExitCode::SUCCESS
@@ -189,6 +208,27 @@ struct InfoJson<'a> {
     read_notes: &'a [String],
     #[serde(flatten)]
     info: &'a delaunay_remesh::input::MeshInfo,
+    features: &'a FeatureSummary,
+}
+
+/// The features lines of `remesh info`.
+fn print_features(f: &FeatureSummary) {
+    println!(
+        "features:        {} edges ({} sharp at {}°, {} boundary, {} non-manifold, {} given)",
+        f.feature_edges,
+        f.sharp_edges,
+        f.feature_angle,
+        f.boundary_edges,
+        f.non_manifold_edges,
+        f.user_edges
+    );
+    println!(
+        "polylines:       {} ({} closed), {} corners, {} boundary loops",
+        f.polylines, f.closed_polylines, f.corners, f.boundary_loops
+    );
+    for p in &f.problems {
+        println!("feature problem {}: {}", p.code, p.message);
+    }
 }
 
 /// The output format by the extension of `path`: OBJ without an extension; an error for an

@@ -98,6 +98,9 @@ pub struct ReadMesh {
     /// What was read, e.g. `"binary STL, 192 triangles; 576 corners welded to 96 vertices"`,
     /// and what was skipped (extra PLY properties, glTF point primitives, ...).
     pub notes: Vec<String>,
+    /// The polylines of OBJ `l` statements, with their lines: the user's feature edges
+    /// (`crate::features`). Empty for the other formats.
+    pub obj_lines: Vec<obj::ObjLine>,
 }
 
 /// Reads a mesh file. `name` is the file name (used for the extension and in errors; may be
@@ -144,15 +147,23 @@ fn read_obj(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
             e.message,
         )
     })?;
-    let notes = vec![format!(
+    let mut notes = vec![format!(
         "OBJ, {} vertices, {} faces",
         parsed.mesh.positions.len(),
         parsed.mesh.face_count()
     )];
+    if !parsed.lines.is_empty() {
+        let edges: usize = parsed.lines.iter().map(|l| l.vertices.len() - 1).sum();
+        notes.push(format!(
+            "{} line elements (l) with {edges} edges, kept as feature edges",
+            parsed.lines.len()
+        ));
+    }
     Ok(ReadMesh {
         mesh: parsed.mesh,
         face_lines: Some(parsed.face_lines),
         notes,
+        obj_lines: parsed.lines,
     })
 }
 

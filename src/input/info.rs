@@ -120,13 +120,31 @@ pub struct Problem {
 
 /// Describes `mesh` (see the module docs); never fails.
 pub fn inspect(mesh: &PolygonMesh, face_lines: Option<&[u32]>, opts: &ValidateOptions) -> MeshInfo {
+    inspect_with(mesh, face_lines, opts, |_, _| ()).0
+}
+
+/// [`inspect`], and `then` run on what the checks kept: the triangles of the usable faces
+/// (welded to representative input ids) and their topology, for figures computed elsewhere
+/// (`crate::features`) without running the checks twice.
+pub(crate) fn inspect_with<T>(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    opts: &ValidateOptions,
+    then: impl FnOnce(&[[u32; 3]], &super::topology::Topology) -> T,
+) -> (MeshInfo, T) {
     let checked = check(mesh, face_lines, opts, Mode::AllProblems);
-    let per_component = component_figures(&checked);
+    let extra = then(&checked.triangles, &checked.topology);
+    (describe(mesh, &checked), extra)
+}
+
+/// The figures of [`MeshInfo`] from the checks' result.
+fn describe(mesh: &PolygonMesh, checked: &Checked) -> MeshInfo {
+    let per_component = component_figures(checked);
     let surface_vertices = count_used(&checked.triangles, mesh.positions.len());
     let topo = &checked.topology;
     let euler = surface_vertices as i64 - topo.edges.len() as i64 + checked.triangles.len() as i64;
     let bbox = Aabb::from_points(mesh.positions.iter().copied().filter(|p| p.is_finite()));
-    let fillable = super::holes::would_close(&checked, &mesh.positions);
+    let fillable = super::holes::would_close(checked, &mesh.positions);
     MeshInfo {
         vertices: mesh.positions.len(),
         surface_vertices,

@@ -193,5 +193,6 @@ pub fn read_off(bytes: &[u8]) -> Result<ReadMesh, ReadError> {
         },
         face_lines: Some(face_lines),
         notes,
+        ..ReadMesh::default()
     })
 }

@@ -249,5 +249,6 @@ fn welded(
         },
         face_lines,
         notes,
+        ..ReadMesh::default()
     }
 }

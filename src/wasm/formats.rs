@@ -18,7 +18,8 @@ fn format_named(name: &str) -> Result<Format, JsValue> {
 
 /// Reads a mesh file of any format: `{ positions: Float64Array, faceIndices: Uint32Array,
 /// faceSizes: Uint32Array, faceLines: Uint32Array | undefined, format: "stl" | ...,
-/// notes: string[] }`. `format` overrides detection (by content, then by the extension of
+/// notes: string[], featureEdges: Uint32Array, featureEdgeLines: Uint32Array }` (the OBJ
+/// `l` lines as vertex pairs with the line of each; empty for other formats). `format` overrides detection (by content, then by the extension of
 /// `name`). Errors carry the codes of `ReadErrorKind` and the place (`line`, `byteOffset` or
 /// `object`).
 #[wasm_bindgen(js_name = parseMesh)]
@@ -32,6 +33,7 @@ pub fn parse_mesh(
     let (format, read) = read_mesh(bytes, &name, format).map_err(|e| read_error(&e))?;
     let mesh = &read.mesh;
     let notes: Array = read.notes.iter().map(|n| JsValue::from_str(n)).collect();
+    let (feature_edges, feature_edge_lines) = super::exports::obj_line_pairs(&read.obj_lines);
     Ok(object(&[
         ("positions", flat_positions(&mesh.positions).into()),
         ("faceIndices", u32_array(&mesh.face_indices)),
@@ -44,6 +46,8 @@ pub fn parse_mesh(
         ),
         ("format", format.id().into()),
         ("notes", notes.into()),
+        ("featureEdges", feature_edges),
+        ("featureEdgeLines", feature_edge_lines),
     ]))
 }
 

@@ -3,7 +3,9 @@
 //! Only geometry matters here: `v` lines give positions and `f` lines give polygons of any
 //! size, in the `v`, `v/vt`, `v//vn` and `v/vt/vn` forms, with 1-based or negative (relative)
 //! indices as in the OBJ specification (Wavefront *Advanced Visualizer* manual, appendix B1).
-//! Every other statement (`vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, `l`, free-form
+//! `l` lines (polylines, `v` or `v/vt` corners, at least two) are kept with their line numbers:
+//! they are the user's feature edges (`crate::features`), each consecutive pair one edge.
+//! Every other statement (`vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, free-form
 //! geometry, vendor extensions: any line whose first word starts with a letter) is skipped; a
 //! line starting with anything else is an error. Comments (`#`), CRLF line ends, blank lines,
 //! a leading byte order mark and `\` line continuation are understood.
@@ -30,6 +32,25 @@ pub struct ObjMesh {
     pub mesh: PolygonMesh,
     /// The 1-based line of each face, for error messages.
     pub face_lines: Vec<u32>,
+    /// The `l` statements (polylines), in file order.
+    pub lines: Vec<ObjLine>,
+}
+
+/// One `l` statement: a polyline through vertices (0-based ids; like face corners, a positive
+/// index beyond the vertex count is kept for the feature checks to report).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ObjLine {
+    /// The vertices in order, at least two.
+    pub vertices: Vec<u32>,
+    /// The 1-based line of the statement.
+    pub line: u32,
+}
+
+impl ObjLine {
+    /// The polyline's edges (consecutive vertex pairs).
+    pub fn edges(&self) -> impl Iterator<Item = [u32; 2]> + '_ {
+        self.vertices.windows(2).map(|w| [w[0], w[1]])
+    }
 }
 
 /// A syntax error in OBJ text: the 1-based line and what is wrong there.

@@ -1,6 +1,6 @@
 //! The OBJ reader: one pass over the lines, no allocation per token.
 
-use super::{ObjError, ObjMesh};
+use super::{ObjError, ObjLine, ObjMesh};
 use crate::geom::DVec3;
 use std::borrow::Cow;
 
@@ -106,7 +106,8 @@ impl Reader {
         match keyword {
             "v" => self.vertex(words),
             "f" | "fo" => self.face(line, words),
-            // `vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, `l`, free-form geometry and
+            "l" => self.polyline(line, words),
+            // `vt`, `vn`, `o`, `g`, `s`, `usemtl`, `mtllib`, free-form geometry and
             // vendor extensions: nothing the surface needs.
             k if k.starts_with(|c: char| c.is_ascii_alphabetic()) => Ok(()),
             k => Err(format!(
@@ -161,25 +162,62 @@ impl Reader {
     }
 }
 
+impl Reader {
+    /// `l a b ...` with each corner `v` or `v/vt`: a polyline of at least two vertices.
+    fn polyline<'t>(
+        &mut self,
+        line: u32,
+        words: impl Iterator<Item = &'t str>,
+    ) -> Result<(), String> {
+        let mut vertices = Vec::new();
+        for word in words {
+            if word.split('/').count() > 2 {
+                return Err(format!(
+                    "too many '/' in line element corner {:?} (l takes v or v/vt)",
+                    shorten(word)
+                ));
+            }
+            let positions = self.obj.mesh.positions.len();
+            vertices.push(element_corner(word, positions, "line element")?);
+        }
+        if vertices.len() < 2 {
+            return Err(format!(
+                "line element with {} vertex: l needs at least two",
+                vertices.len()
+            ));
+        }
+        self.obj.lines.push(ObjLine { vertices, line });
+        Ok(())
+    }
+}
+
 /// The 0-based vertex id of one face corner, given the number of vertices read so far (which
 /// relative indices count back from).
 fn corner_index(word: &str, vertices_so_far: usize) -> Result<u32, String> {
+    element_corner(word, vertices_so_far, "face")
+}
+
+/// The 0-based vertex id of one corner of an element (`"face"` or `"line element"`).
+fn element_corner(word: &str, vertices_so_far: usize, element: &str) -> Result<u32, String> {
     let mut parts = word.split('/');
     let vertex = parts.next().unwrap_or("");
     if vertex.is_empty() {
         return Err(format!(
-            "missing vertex index in face corner {:?}",
+            "missing vertex index in {element} corner {:?}",
             shorten(word)
         ));
     }
     for (k, part) in parts.enumerate() {
         let what = if k == 0 { "texture" } else { "normal" };
         if k >= 2 {
-            return Err(format!("too many '/' in face corner {:?}", shorten(word)));
+            return Err(format!(
+                "too many '/' in {element} corner {:?}",
+                shorten(word)
+            ));
         }
         if !part.is_empty() && part.parse::<i64>().is_err() {
             return Err(format!(
-                "bad {what} index {:?} in face corner {:?}",
+                "bad {what} index {:?} in {element} corner {:?}",
                 shorten(part),
                 shorten(word)
             ));
@@ -187,9 +225,13 @@ fn corner_index(word: &str, vertices_so_far: usize) -> Result<u32, String> {
     }
     let index: i64 = vertex
         .parse()
-        .map_err(|_| format!("bad vertex index {:?} in face", shorten(vertex)))?;
+        .map_err(|_| format!("bad vertex index {:?} in {element}", shorten(vertex)))?;
     let resolved = match index {
-        0 => return Err("vertex index 0 in face (OBJ indices start at 1)".into()),
+        0 => {
+            return Err(format!(
+                "vertex index 0 in {element} (OBJ indices start at 1)"
+            ))
+        }
         i if i > 0 => i - 1,
         i => {
             let r = vertices_so_far as i64 + i;

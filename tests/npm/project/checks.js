@@ -284,7 +284,54 @@ export function run(api, fixtures) {
 
     remeshChecks(api, check);
     formatChecks(api, check);
+    featureChecks(api, check);
     return { ok: failures.length === 0, checks, failures };
+}
+
+// inspect's features: sharp edges by angle, boundary loops, user edges, OBJ l lines, errors.
+function featureChecks(api, check) {
+    const sum = (a) => a.reduce((x, y) => x + y, 0);
+    check('inspect features: the cube has 12 sharp edges, 12 polylines, 8 corners', () => {
+        const f = api.inspect(CUBE_VERTICES, CUBE_QUADS).features;
+        assert(f.featureAngle === 60 && f.sharpEdges === 12 && f.featureEdges === 12, JSON.stringify(f));
+        assert(f.polylines === 12 && f.corners === 8 && f.boundaryLoops === 0, JSON.stringify(f));
+        assert(f.edges instanceof Uint32Array && f.edges.length === 24, 'edges: 12 pairs');
+        assert(f.edgeKinds instanceof Uint8Array && f.edgeKinds.every((k) => k === 1), 'all sharp');
+        assert(sum([...f.polylineSizes]) === f.polylineVertices.length && f.polylineSizes.length === 12, 'polylines');
+        assert(f.cornerVertices.length === 8 && f.polylineClosed.every((c) => c === 0), 'corners');
+    });
+    check('inspect features: featureAngle above 90° finds none on the cube', () => {
+        const f = api.inspect(CUBE_VERTICES, CUBE_QUADS, { featureAngle: 90.001 }).features;
+        assert(f.sharpEdges === 0 && f.polylines === 0, JSON.stringify(f));
+        assert(api.inspect(CUBE_VERTICES, CUBE_QUADS, { featureAngle: 90 }).features.sharpEdges === 12, 'tie at 90');
+    });
+    check('inspect features: an open box has its rim as a boundary loop', () => {
+        const f = api.inspect(CUBE_VERTICES, CUBE_QUADS.slice(1)).features;
+        assert(f.boundaryLoops === 1 && f.boundaryEdges === 4 && f.sharpEdges === 8, JSON.stringify(f));
+        assert(f.edgeKinds.filter((k) => k === 2).length === 4, 'four boundary edges');
+    });
+    check('inspect features: featureEdges as pairs or flat, checked against the surface', () => {
+        const [a, , c] = CUBE_QUADS[0];
+        const pairs = api.inspect(CUBE_VERTICES, CUBE_TRIANGLES, { featureEdges: [[a, c]] }).features;
+        const flat = api.inspect(CUBE_VERTICES, CUBE_TRIANGLES, { featureEdges: new Uint32Array([c, a]) }).features;
+        assert(pairs.userEdges === 1 && pairs.featureEdges === 13 && flat.featureEdges === 13, JSON.stringify(pairs));
+        const off = api.inspect(CUBE_VERTICES, CUBE_QUADS, { featureEdges: [0, 6], featureEdgeLines: [9] }).features;
+        assert(off.userEdges === 0 && off.problems[0].code === 'FeatureEdgeNotOnSurface', JSON.stringify(off.problems));
+        assert(/line 9/.test(off.problems[0].message), off.problems[0].message);
+    });
+    check('parseObj and parseMesh keep l lines as featureEdges with their lines', () => {
+        const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2 3\n';
+        for (const parsed of [api.parseObj(text), api.parseMesh(text)]) {
+            assert(sameNumbers(parsed.featureEdges, [0, 1, 1, 2]), String(parsed.featureEdges));
+            assert(sameNumbers(parsed.featureEdgeLines, [5, 5]), String(parsed.featureEdgeLines));
+        }
+    });
+    for (const [what, code, fn] of [
+        ['featureAngle 200', 'InvalidFeatureAngle', () => api.inspect(TET_VERTICES, TET, { featureAngle: 200 })],
+        ['featureAngle "60"', 'InvalidFeatureAngle', () => api.inspect(TET_VERTICES, TET, { featureAngle: '60' })],
+        ['featureEdges of odd length', 'InvalidFeatureEdges', () => api.inspect(TET_VERTICES, TET, { featureEdges: [0, 1, 2] })],
+        ['a featureEdges triple', 'InvalidFeatureEdges', () => api.inspect(TET_VERTICES, TET, { featureEdges: [[0, 1, 2]] })],
+    ]) check(`refuses ${what} (${code})`, () => expectError(fn, code));
 }
 
 // parseMesh / writeMesh: every output format round-trips the cube, the format is told by the
