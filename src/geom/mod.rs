@@ -5,10 +5,15 @@
 //! crate. Constructions (circumcenters, intersection points) are plain `f64` and live in
 //! [`construct`]; their results are never fed back into a predicate that decides topology of the
 //! tetrahedralization.
+//!
+//! [`power`] has the predicates of weighted points (power test, power bisector side) for the
+//! regular triangulation of feature protection, over its own exact [`expansion`] arithmetic.
 
 pub mod aabb;
 pub mod construct;
+pub mod expansion;
 pub mod frame;
+pub mod power;
 pub mod predicates;
 
 pub use aabb::Aabb;
