@@ -32,9 +32,14 @@ export class RemeshClient {
     return this.current !== null;
   }
 
-  /** Parses and validates a mesh file; resolves to `{ vertices, faces, description, canRemesh }`. */
-  load(name, bytes, maxInputVertices) {
-    return this.send({ type: 'load', name, bytes, maxInputVertices }, [bytes]);
+  /** Parses and validates a mesh file; resolves to `{ vertices, faces, description, canRemesh, features }`. */
+  load(name, bytes, maxInputVertices, featureAngle) {
+    return this.send({ type: 'load', name, bytes, maxInputVertices, featureAngle }, [bytes]);
+  }
+
+  /** The input's features at `featureAngle` degrees; resolves to `{ features }`. */
+  features(vertices, faces, featureAngle, featureEdges) {
+    return this.send({ type: 'features', vertices, faces, featureAngle, featureEdges }, []);
   }
 
   /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */

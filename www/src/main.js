@@ -2,6 +2,7 @@
 // shows the result beside it with stats, and lets the user download it. State lives here; the
 // views, the worker protocol, the figures and the panel are in their own modules.
 import { RemeshClient } from './client.js';
+import { featureSummary } from './features.js';
 import { drawHistogram } from './histogram.js';
 import { humanize, statsHtml } from './stats.js';
 import { Viewer } from './viewer.js';
@@ -37,10 +38,12 @@ const ui = {
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
   holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
   densityMode: $('density-mode'), densityValue: $('density-value'), densityUnit: $('density-unit'),
+  showFeatures: $('show-features'), featureAngle: $('feature-angle'), featureAngleValue: $('feature-angle-value'),
+  featureSummary: $('feature-summary'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
 const client = new RemeshClient();
-const state = { input: null, output: null, previous: null, serial: 0 };
+const state = { input: null, output: null, previous: null, serial: 0, featuresPending: false };
 
 // Status texts that end a step: "done", "error: …", "loaded; …" (no remesher), "cancelled…".
 // Each ending bumps data-settled, so a test can wait for the next one, not the previous.
@@ -66,6 +69,7 @@ function setRunning(running) {
   ui.cancel.disabled = !running;
   ui.download.disabled = running || !state.output;
   if (!running) ui.progress.value = 0;
+  if (!running) setTimeout(afterJob, 0);
 }
 
 function refreshPanel() {
@@ -79,8 +83,45 @@ function refreshPanel() {
 function showInput(input) {
   state.input = input;
   viewer.setMesh(0, { positions: input.vertices, faces: input.faces, minAngles: input.description.minAngles });
+  showFeatures(input);
   viewer.fit();
   refreshPanel();
+}
+
+/** The input's features over its view and in the summary (data-angle: the angle they are of). */
+function showFeatures(input) {
+  viewer.setFeatures(input.vertices, input.features ?? null);
+  ui.featureSummary.textContent = featureSummary(input.features);
+  ui.featureSummary.dataset.angle = input.features ? String(input.features.featureAngle) : '';
+}
+
+/** Detects the input's features again at the slider's angle (after a running job, if one runs). */
+async function refreshFeatures() {
+  const input = state.input;
+  if (!input?.features) return;
+  const angle = Number(ui.featureAngle.value);
+  if (input.features.featureAngle === angle) return;
+  if (client.busy) {
+    state.featuresPending = true;
+    return;
+  }
+  state.featuresPending = false;
+  try {
+    const { features } = await client.features(input.vertices, input.faces, angle, input.featureEdges);
+    if (state.input !== input) return;
+    input.features = features;
+    showFeatures(input);
+  } catch (error) {
+    if (error.code === 'Busy' || error.code === 'Cancelled') state.featuresPending = true;
+    else showError(`features: ${error.message}`);
+  }
+  // The slider may have moved on meanwhile.
+  if (state.input === input && input.features.featureAngle !== Number(ui.featureAngle.value)) refreshFeatures();
+}
+
+/** A features request that waited for a run goes now. */
+function afterJob() {
+  if (state.featuresPending) refreshFeatures();
 }
 
 function showOutput(output) {
@@ -101,7 +142,7 @@ async function loadModel(name, bytes) {
   setRunning(true);
   let loaded;
   try {
-    loaded = await client.load(name, bytes, MAX_INPUT_VERTICES);
+    loaded = await client.load(name, bytes, MAX_INPUT_VERTICES, Number(ui.featureAngle.value));
   } catch (error) {
     setRunning(false);
     // Read errors already start with the file name.
@@ -332,6 +373,13 @@ function wireControls() {
     ui.download.textContent = `Download ${ui.downloadFormat.value.toUpperCase()}`;
   });
   ui.fit.addEventListener('click', () => viewer.fit());
+  ui.showFeatures.addEventListener('change', () => viewer.setFeaturesVisible(ui.showFeatures.checked));
+  let featureTimer = 0;
+  ui.featureAngle.addEventListener('input', () => {
+    ui.featureAngleValue.textContent = `${ui.featureAngle.value}°`;
+    clearTimeout(featureTimer);
+    featureTimer = setTimeout(refreshFeatures, 120);
+  });
   ui.wireframe.addEventListener('change', () => viewer.setWireframe(ui.wireframe.checked));
   ui.angleColours.addEventListener('change', () => {
     viewer.setAngleColours(ui.angleColours.checked);

@@ -3,6 +3,7 @@
 // drives the shared camera around a shared target, and every change redraws both views.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { buildFeatureLines } from './features.js';
 import { buildSurface, buildWireframe, paintSurface } from './meshgeom.js';
 
 const BACKGROUND = 0xffffff;
@@ -23,6 +24,18 @@ class View {
     this.controls.listenToKeyEvents(canvas);
     this.controls.addEventListener('change', onChange);
     this.mesh = null;
+    this.features = null;
+  }
+
+  /** Feature lines over this view's mesh (null removes them). */
+  showFeatures(lines) {
+    if (this.features) {
+      this.scene.remove(this.features);
+      this.features.geometry.dispose();
+      this.features.material.dispose();
+    }
+    this.features = lines;
+    if (lines) this.scene.add(lines);
   }
 
   show(mesh) {
@@ -42,6 +55,7 @@ class View {
   }
 
   render(camera, target) {
+    if (this.features) this.renderer.getDrawingBufferSize(this.features.material.resolution);
     // A head light: shading follows the viewer, so no side of the model is ever black.
     this.light.position.copy(camera.position);
     this.light.target.position.copy(target);
@@ -79,6 +93,21 @@ export class Viewer {
 
   clearMesh(which) {
     this.views[which].clear();
+    if (which === 0) this.views[0].showFeatures(null);
+    this.requestRender();
+  }
+
+  /** Draws the input's feature edges (`{ edges, edgeKinds }` of inspect) over view 0; null clears. */
+  setFeatures(positions, features) {
+    const lines = features ? buildFeatureLines(positions, features) : null;
+    if (lines) lines.visible = this.featuresVisible ?? true;
+    this.views[0].showFeatures(lines);
+    this.requestRender();
+  }
+
+  setFeaturesVisible(on) {
+    this.featuresVisible = on;
+    if (this.views[0].features) this.views[0].features.visible = on;
     this.requestRender();
   }
 

@@ -3,10 +3,14 @@
 //   in:  { type: 'load', job, name, bytes: ArrayBuffer, maxInputVertices }   parse + validate a mesh
 //                                            file (OBJ, STL, PLY, OFF, glTF, GLB; told by content/name)
 //        { type: 'write', job, vertices: Float64Array, faces, format }   file bytes (stl, ply, obj, off)
+//        { type: 'features', job, vertices, faces, featureAngle, featureEdges }   re-detect features
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
 //          density: {} | { targetVertices } | { maxDistanceRelative }, fillHoles }
-//   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes }   buffers transferred
-//        (holes > 0: the mesh is open and fillHoles would close it; no other problem)
+//   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes, features,
+//          featureEdges }   buffers transferred
+//        (holes > 0: the mesh is open and fillHoles would close it; no other problem;
+//        features: inspect's features at featureAngle, or null; featureEdges: the file's l lines)
+//        { type: 'features', job, features }
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
 //        { type: 'result', job, vertices, faces, report, description, obj, vertices64, seconds }
 //        { type: 'written', job, bytes: Uint8Array, format }
@@ -36,6 +40,7 @@ self.onmessage = async ({ data }) => {
     if (data.type === 'load') load(data);
     else if (data.type === 'remesh') run(data);
     else if (data.type === 'write') write(data);
+    else if (data.type === 'features') detect(data);
     else throw Object.assign(new Error(`unknown request ${data.type}`), { code: 'BadRequest' });
   } catch (error) {
     post({ type: 'error', job: data.job, code: error?.code ?? 'Error', message: messageOf(error) });
@@ -44,7 +49,7 @@ self.onmessage = async ({ data }) => {
   }
 };
 
-function load({ job, name, bytes, maxInputVertices }) {
+function load({ job, name, bytes, maxInputVertices, featureAngle }) {
   // parseMesh reads every format; a package without it still reads OBJ.
   const parsed = typeof api.parseMesh === 'function'
     ? api.parseMesh(new Uint8Array(bytes), { name })
@@ -57,7 +62,12 @@ function load({ job, name, bytes, maxInputVertices }) {
   }
   const faces = normalizeFaces(parsed.faces);
   // With the OBJ line of each face, the problems name lines of the file.
-  const options = parsed.faceLines ? { faceLines: parsed.faceLines } : undefined;
+  const options = parsed.faceLines ? { faceLines: parsed.faceLines } : {};
+  // The file's own feature edges (OBJ l lines) and the page's feature angle, when the
+  // package knows features.
+  const featureEdges = parsed.featureEdges?.length ? Uint32Array.from(parsed.featureEdges) : undefined;
+  if (featureEdges) Object.assign(options, { featureEdges, featureEdgeLines: parsed.featureEdgeLines });
+  if (featureAngle !== undefined && parsed.featureEdges !== undefined) options.featureAngle = featureAngle;
   const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
   // An open mesh whose only problem is holes that fillHoles can close is loaded, not refused.
   const holes = info?.fillHolesWouldClose === true ? info.holes : 0;
@@ -65,7 +75,18 @@ function load({ job, name, bytes, maxInputVertices }) {
   if (problem) throw Object.assign(new Error(problem.message), { code: problem.code });
   const description = { ...describeMesh(vertices, faces), ...topologyOf(info), format: parsed.format ?? 'obj' };
   const canRemesh = typeof api.remesh === 'function';
-  post({ type: 'loaded', job, vertices, faces, description, canRemesh, holes }, transfers(vertices, faces, description));
+  const features = info?.features ?? null;
+  post(
+    { type: 'loaded', job, vertices, faces, description, canRemesh, holes, features, featureEdges },
+    transfers(vertices, faces, description),
+  );
+}
+
+/** Features again at another angle (the page's slider). */
+function detect({ job, vertices, faces, featureAngle, featureEdges }) {
+  const options = { featureAngle, ...(featureEdges ? { featureEdges } : {}) };
+  const features = api.inspect(vertices, faces, options).features;
+  post({ type: 'features', job, features });
 }
 
 /** The package's own count of components, χ and genus (after welding) and the box diagonal, when it gave them. */
