@@ -54,11 +54,15 @@ impl Default for Frame {
 }
 
 /// `v` rounded to the nearest multiple of `2^-GRID_BITS` (exact: scaling by a power of two and
-/// rounding to an integer are).
+/// rounding to an integer are; a value exactly half-way rounds away from zero, so the snap is
+/// odd, `snap(-v) = -snap(v)`). Zero is always `+0.0`: a coordinate at the box's centre can
+/// come out as `-0.0` or `+0.0` depending on the rounding of its input (`x - c` of a moved
+/// copy), and the two differ where bits decide (the lexicographic order of the symbolic
+/// perturbation and of the canonical duals uses `total_cmp`, which puts `-0.0` first).
 #[inline]
 fn snap(v: f64) -> f64 {
     let g = (GRID_BITS as f64).exp2();
-    (v * g).round() / g
+    (v * g).round() / g + 0.0
 }
 
 impl Frame {
@@ -158,6 +162,31 @@ mod tests {
         assert_eq!(Frame::of(&[]), Frame::IDENTITY);
         assert_eq!(Frame::of(&[DVec3::NAN]), Frame::IDENTITY);
         assert_eq!(Frame::of(&[DVec3::ONE, DVec3::ONE]), Frame::IDENTITY);
+    }
+
+    /// Grid values are the same bits whatever side of them the unsnapped value fell on: no
+    /// `-0.0` (which `total_cmp`, and so the perturbation's order, tells from `+0.0`), and
+    /// a value exactly half a step off rounds away from zero on both sides.
+    #[test]
+    fn the_snap_has_one_zero_and_is_odd_at_half_steps() {
+        let step = (-GRID_BITS as f64).exp2();
+        for v in [-0.0, -1e-300, -0.49 * step, 0.0, 1e-300, 0.49 * step] {
+            assert_eq!(snap(v).to_bits(), 0.0f64.to_bits(), "{v:e}");
+        }
+        for k in [0.5, 1.5, 2.5, 1e6 + 0.5] {
+            assert_eq!(snap(k * step), (k + 0.5) * step, "{k}");
+            assert_eq!(snap(-k * step), -(k + 0.5) * step, "{k}");
+        }
+        // A point at the centre of a box, and one whose offset from it rounds to a hair
+        // below: both land on +0.0.
+        let f = Frame::of(&[DVec3::splat(-1.0), DVec3::splat(1.0)]);
+        for p in [DVec3::ZERO, DVec3::splat(-1e-20)] {
+            let w = f.to_work(p);
+            assert!(
+                w.to_array().iter().all(|x| x.to_bits() == 0),
+                "{p} -> {w:?}"
+            );
+        }
     }
 
     #[test]
