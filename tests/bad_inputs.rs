@@ -402,10 +402,18 @@ fn thin_and_flat_components_are_named() {
     assert_eq!(e.code(), "ThinComponent");
     let message = e.to_string();
     assert!(message.contains("component 2, with face 7"), "{message}");
-    // 2e-5 thick, the diagonal about 3.3: 6e-6 of it; the slab of a farthest-point triangle's
-    // plane, an upper bound, is twice that here.
-    assert!(message.contains("within 1.206e-5"), "{message}");
-    for (floor, refused) in [(1.3e-5, true), (1.1e-5, false)] {
+    // 2e-5 thick, the box [0, 3] × [0, 1]²: its thickness relative to the diagonal √11, as
+    // the width printed (the slab normal to its largest face, not the farthest-point plane's
+    // corner-to-corner slab, twice as thick).
+    let thickness = 2e-5 / 11f64.sqrt();
+    assert!(
+        message.contains(&format!(
+            "in a slab {thickness:.3e} of the model's diagonal thick"
+        )),
+        "{message}"
+    );
+    assert!(message.contains("--size-floor / sizeFloor"), "{message}");
+    for (floor, refused) in [(1.01 * thickness, true), (0.99 * thickness, false)] {
         let p = Params {
             size_floor: floor,
             ..small_params()

@@ -142,27 +142,23 @@ pub(crate) fn check(
 /// `orient3d`), like the pillow `f 1 2 3` / `f 1 3 2`, or within [`THIN_RELATIVE`] of the
 /// model's diagonal of a plane. A Delaunay tetrahedralization of samples on such a component
 /// is flat (the refiner refuses samples within `1e-9` of the diagonal of each other), so no
-/// Voronoi edge crosses it and refinement cannot start. The plane of the thinness test is that
-/// of a farthest-point triangle (a vertex, the vertex farthest from it, the vertex farthest
-/// from their line): an upper bound on the component's width, so only truly thin components
-/// are refused.
+/// Voronoi edge crosses it and refinement cannot start. The width is that of the narrower slab
+/// of [`component_width`] (around a farthest-point triangle's plane, or normal to the
+/// component's largest triangle): an upper bound on the component's width, so only truly thin
+/// components are refused.
 fn check_flat_components(cx: &Context, checked: &mut Checked) {
     let positions = &cx.mesh.positions;
     let topo = &checked.topology;
-    let mut first = vec![u32::MAX; topo.component_count];
-    let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); topo.component_count];
-    let mut seen = vec![false; positions.len()];
-    for (t, tri) in checked.triangles.iter().enumerate() {
-        let c = topo.triangle_component[t] as usize;
-        if first[c] == u32::MAX {
-            first[c] = t as u32;
-        }
-        for &v in tri {
-            if !std::mem::replace(&mut seen[v as usize], true) {
-                vertices[c].push(v);
-            }
-        }
-    }
+    let ComponentVertices {
+        first,
+        vertices,
+        largest,
+    } = component_vertices(
+        &checked.triangles,
+        &topo.triangle_component,
+        topo.component_count,
+        positions,
+    );
     let diagonal = Aabb::from_points(
         checked
             .triangles
@@ -175,7 +171,7 @@ fn check_flat_components(cx: &Context, checked: &mut Checked) {
         .filter(|&c| first[c] != u32::MAX)
         .filter_map(|c| {
             let pts: Vec<DVec3> = vertices[c].iter().map(|&v| positions[v as usize]).collect();
-            let width = component_width(&pts);
+            let width = component_width(&pts, largest[c]);
             (width <= THIN_RELATIVE * diagonal).then_some((c, width))
         });
     if let Some((c, width)) = degenerate.next() {
@@ -200,24 +196,26 @@ pub(crate) fn thin_component(
     size_floor: f64,
 ) -> Option<InputError> {
     let n = surface.component_count;
-    let mut first = vec![u32::MAX; n];
-    let mut vertices: Vec<Vec<DVec3>> = vec![Vec::new(); n];
-    let mut seen = vec![false; surface.positions.len()];
-    for (t, tri) in surface.triangles.iter().enumerate() {
-        let c = surface.triangle_component[t] as usize;
-        if first[c] == u32::MAX {
-            first[c] = t as u32;
-        }
-        for &v in tri {
-            if !std::mem::replace(&mut seen[v as usize], true) {
-                vertices[c].push(surface.positions[v as usize]);
-            }
-        }
-    }
+    let ComponentVertices {
+        first,
+        vertices,
+        largest,
+    } = component_vertices(
+        &surface.triangles,
+        &surface.triangle_component,
+        n,
+        &surface.positions,
+    );
     let diagonal = surface.bbox.diagonal();
     let mut thin = (0..n)
         .filter(|&c| first[c] != u32::MAX)
-        .map(|c| (c, component_width(&vertices[c]) / diagonal))
+        .map(|c| {
+            let pts: Vec<DVec3> = vertices[c]
+                .iter()
+                .map(|&v| surface.positions[v as usize])
+                .collect();
+            (c, component_width(&pts, largest[c]) / diagonal)
+        })
         .filter(|&(_, w)| w < size_floor);
     let (c, width) = thin.next()?;
     Some(InputError::ThinComponent {
@@ -232,13 +230,61 @@ pub(crate) fn thin_component(
     })
 }
 
+/// The components of a triangle mesh as the thinness tests see them (indexed by component).
+struct ComponentVertices {
+    /// The first triangle of each component (`u32::MAX` for none).
+    first: Vec<u32>,
+    /// The vertices of each component, each once, in order of first use.
+    vertices: Vec<Vec<u32>>,
+    /// The unit normal of each component's triangle of largest area (`None` when they all
+    /// have zero area in `f64`).
+    largest: Vec<Option<DVec3>>,
+}
+
+fn component_vertices(
+    triangles: &[[u32; 3]],
+    component: &[u32],
+    count: usize,
+    positions: &[DVec3],
+) -> ComponentVertices {
+    let mut first = vec![u32::MAX; count];
+    let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); count];
+    let mut largest = vec![(0.0, None); count];
+    let mut seen = vec![false; positions.len()];
+    for (t, tri) in triangles.iter().enumerate() {
+        let c = component[t] as usize;
+        if first[c] == u32::MAX {
+            first[c] = t as u32;
+        }
+        for &v in tri {
+            if !std::mem::replace(&mut seen[v as usize], true) {
+                vertices[c].push(v);
+            }
+        }
+        let [a, b, d] = tri.map(|v| positions[v as usize]);
+        let normal = (b - a).cross(d - a);
+        let area = normal.length_squared();
+        if area > largest[c].0 && area.is_finite() {
+            largest[c] = (area, normal.try_normalize());
+        }
+    }
+    ComponentVertices {
+        first,
+        vertices,
+        largest: largest.into_iter().map(|(_, n)| n).collect(),
+    }
+}
+
 /// Components thinner than this fraction of the model's diagonal are refused (see
 /// `check_flat_components`): ten times the refiner's closeness tolerance.
 pub const THIN_RELATIVE: f64 = 1e-8;
 
-/// 0 when the points are exactly coplanar; otherwise the width of the slab around the plane
-/// of a farthest-point triangle that contains them all.
-fn component_width(pts: &[DVec3]) -> f64 {
+/// 0 when the points are exactly coplanar; otherwise the width of the narrower of two slabs
+/// that contain them all: around the plane of a farthest-point triangle, and normal to
+/// `normal` (the component's largest triangle: for a plate, one of its big faces, where the
+/// farthest-point plane runs corner to corner and is up to twice as wide). Either is an
+/// upper bound on the width.
+fn component_width(pts: &[DVec3], normal: Option<DVec3>) -> f64 {
     let Some(&o) = pts.first() else {
         return 0.0;
     };
@@ -260,16 +306,20 @@ fn component_width(pts: &[DVec3]) -> f64 {
     if pts.iter().all(|&p| orient3d(p0, p1, p2, p) == Sign::Zero) {
         return 0.0;
     }
-    let Some(n) = (a - o).cross(b - o).try_normalize() else {
-        return f64::INFINITY;
+    let slab = |n: DVec3| {
+        let (lo, hi) = pts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &p| {
+                let d = (p - o).dot(n);
+                (lo.min(d), hi.max(d))
+            });
+        hi - lo
     };
-    let (lo, hi) = pts
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &p| {
-            let d = (p - o).dot(n);
-            (lo.min(d), hi.max(d))
-        });
-    hi - lo
+    [(a - o).cross(b - o).try_normalize(), normal]
+        .into_iter()
+        .flatten()
+        .map(slab)
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Exactly collinear points: every coordinate projection of the three is degenerate.

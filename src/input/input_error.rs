@@ -391,9 +391,9 @@ impl fmt::Display for InputError {
                 write!(
                     f,
                     "component {component}, with {at}, is too thin for the size floor: it lies \
-                     within {width:.3e} of the model's diagonal of a plane, below sizeFloor \
-                     {size_floor:e}, so the refinement cannot resolve it; lower the size floor \
-                     below its width (--size-floor)"
+                     in a slab {width:.3e} of the model's diagonal thick, below the size floor \
+                     {size_floor:e}, so the refinement cannot resolve it; remesh it with a size \
+                     floor below its thickness (--size-floor / sizeFloor)"
                 )?;
                 f.write_str(&more(*count, "component"))
             }
