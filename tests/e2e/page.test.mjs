@@ -263,6 +263,22 @@ describe('the page', () => {
     assert.deepEqual((await stats()).rows, before.rows);
   });
 
+  test('a part thinner than the size floor is refused with the page\'s hint and the previous result stays', async () => {
+    const before = await stats();
+    // A unit cube beside a plate 1e-5 thick (below the default size floor of 1e-4 of the diagonal).
+    const box = (x0, x1, z1) => [0, 1].flatMap((i) => [0, 1].flatMap((j) => [0, 1]
+      .map((k) => `v ${i ? x1 : x0} ${j} ${k ? z1 : 0}\n`))).join('');
+    const quads = (o) => [[1, 3, 7, 5], [2, 6, 8, 4], [1, 5, 6, 2], [3, 4, 8, 7], [1, 2, 4, 3], [5, 7, 8, 6]]
+      .map((f) => `f ${f.map((i) => i + o).join(' ')}\n`).join('');
+    const text = box(0, 1, 1) + quads(0) + box(2, 3, 1e-5) + quads(8);
+    const file = { name: 'thin_plate.obj', mimeType: 'text/plain', buffer: Buffer.from(text) };
+    const status = await settledAfter(() => page.getByTestId('file-input').setInputFiles(file));
+    assert.match(status, /^error: thin_plate\.obj: component 2, .*too thin for the size floor/);
+    assert.match(status, /the page remeshes at the default size floor/);
+    assert.deepEqual((await stats()).rows, before.rows);
+    assert.doesNotMatch(await page.locator('#input-caption').textContent(), /thin_plate\.obj/);
+  });
+
   test('max vertices beyond what wasm32 memory holds is refused with the estimate', async () => {
     const before = await stats();
     await page.getByTestId('max-vertices').fill('5000000');

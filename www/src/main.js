@@ -20,7 +20,13 @@ const PHASES = ['manifold', 'topology', 'geometry'];
 const INPUT_ERRORS = new Set(['Empty', 'NonFiniteCoordinate', 'IndexOutOfRange', 'TooFewVertices', 'ZeroAreaFace',
   'NonManifoldEdge', 'NonManifoldVertex', 'BoundaryEdges', 'NonOrientable', 'TooManyVertices', 'InvalidMesh',
   'CoordinateRange', 'AllFacesCollapsed', 'DegenerateComponent', 'SelfIntersection', 'TooManyOverlaps',
-  'HoleNotSimple', 'HoleTooLarge', 'HoleNoPatch', 'HoleEnclosesNothing']);
+  'HoleNotSimple', 'HoleTooLarge', 'HoleNoPatch', 'HoleEnclosesNothing', 'ThinComponent']);
+
+// What the page adds to an error's message where its advice names an option the page lacks.
+const PAGE_HINTS = {
+  ThinComponent: 'the page remeshes at the default size floor (1e-4 of the diagonal); a thinner '
+    + 'part needs the CLI (--size-floor) or the package (sizeFloor)',
+};
 
 // A browser tab holds a few million vertices comfortably; beyond that the page says so instead
 // of stalling (`?maxInputVertices=N` lowers the limit, e.g. for tests).
@@ -222,7 +228,8 @@ async function runRemesh() {
       return;
     }
     if (INPUT_ERRORS.has(error.code) && state.previous) restorePrevious();
-    showError(`${input.name}: ${error.message}`);
+    const hint = PAGE_HINTS[error.code];
+    showError(`${input.name}: ${error.message}${hint ? ` (${hint})` : ''}`);
   }
 }
 
