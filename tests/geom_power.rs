@@ -475,3 +475,35 @@ fn the_perturbed_test_is_never_zero_and_alternates() {
     assert_eq!(power_test_perturbed(a, wp(DVec3::X, 0.5)), Sign::Positive);
     assert_eq!(power_test_perturbed(a, wp(DVec3::X, -0.5)), Sign::Negative);
 }
+
+/// The edges of the documented range (`geom::power`): coordinates down to 2^-162 with all 53
+/// bits, weights down to 2^-376; coordinates up to 1e60, weights up to 1e120. Random values
+/// there, nearly and exactly degenerate, agree with the brute force.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn the_range_edges_agree_with_the_brute_force() {
+    let mut rng = Rng(0x5eed_0f_7a9e);
+    // Cube corners (cospherical) scaled into the range, with full-precision offsets.
+    let corners = [DVec3::ZERO, DVec3::Y, DVec3::X, DVec3::Z, DVec3::ONE];
+    for (unit, weight_unit) in [(2f64.powi(-162), 2f64.powi(-376)), (1e59, 1e119)] {
+        for round in 0..200 {
+            let full = |rng: &mut Rng| 1.0 + rng.next();
+            let p: Vec<DVec3> = corners
+                .iter()
+                .map(|&c| match round % 2 {
+                    // Exactly cospherical: the lattice scaled by `unit` (the weights decide).
+                    0 => c * unit,
+                    _ => (c + DVec3::new(full(&mut rng), full(&mut rng), full(&mut rng))) * unit,
+                })
+                .collect();
+            let w: Vec<f64> = (0..5)
+                .map(|_| match rng.int(2) {
+                    0.0 => 0.0,
+                    s => s * full(&mut rng) * weight_unit,
+                })
+                .collect();
+            let t = [0, 1, 2, 3].map(|i| wp(p[i], w[i]));
+            check(t, wp(p[4], w[4]));
+        }
+    }
+}

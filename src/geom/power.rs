@@ -35,9 +35,18 @@
 //! [`power_compare`] is the two-point test of power diagrams (which side of the power bisector
 //! of `p` and `q` a point is on), filtered and exact the same way.
 //!
-//! **Range.** Exact for finite inputs whose products neither overflow nor underflow:
-//! coordinates up to the Delaunay core's `MAX_COORDINATE` (1e60) in magnitude, weights up to
-//! 1e120 (squared lengths), differences not all below about 1e-60; as for `insphere`.
+//! **Range.** Exact for finite inputs whose products neither overflow nor underflow. The
+//! determinant has terms of degree five (a lift, degree two, times three coordinates), and
+//! the expansion arithmetic is exact only while every partial product is a multiple of the
+//! smallest subnormal, `2^-1074`: so every coordinate must be a multiple of `2^-214` and
+//! every weight of `2^-428`, which holds for any nonzero coordinate of magnitude at least
+//! `2^-162` (1.7e-49) and any nonzero weight of at least `2^-376` (6.5e-114). At the top,
+//! coordinates up to 1e60 (the Delaunay core's `MAX_COORDINATE`) and weights up to 1e120
+//! keep the sums below `f64::MAX`. A tiny weight beside coarse coordinates is *not* enough:
+//! a weight of 1e-300 on a cube of side `2^-30` makes the exact determinant about 1e-327,
+//! which underflows to a wrong `Zero`. The working frame (coordinates multiples of `2^-32`,
+//! at most 1) and weights that are squared radii of at least the size floor are far inside;
+//! `tests/geom_power.rs` checks both edges of the range against a big-integer brute force.
 
 use super::expansion::Expansion;
 use super::predicates::{orient3d, Sign};
