@@ -290,6 +290,8 @@ export interface MeshInfo {
     fillHolesWouldClose: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
+    /** For a remeshable mesh, what would still refuse `remesh` at its default options: code `"ThinComponent"` at the default size floor (1e-4 of the diagonal). Empty otherwise. */
+    warnings: Problem[];
     /** Sharp, boundary, non-manifold and user feature edges, chained into polylines. */
     features: FeatureInfo;
 }

@@ -155,3 +155,34 @@ fn genus_is_printed_only_where_it_is_defined() {
     assert!(torus.contains("euler / genus:   0 / 1\n"), "{torus}");
     assert!(torus.contains(", euler 0, genus 1\n"), "{torus}");
 }
+
+/// A valid mesh with a part thinner than the default size floor: `info` calls it remeshable
+/// (validation accepts it) but warns that `remesh` at the default floor refuses it, naming the
+/// part, its line and its thickness, and `remesh` does refuse it with the same code.
+#[test]
+fn info_warns_of_a_component_thinner_than_the_default_size_floor() {
+    let plate = &data("bad/cube_and_thin_plate.obj");
+    let out = remesh(&["info", plate]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("remeshable:      yes"), "{text}");
+    let thickness = 2e-5 / 11f64.sqrt();
+    assert!(
+        text.contains(&format!(
+            "warning ThinComponent: component 2, with face 7 (line 24), is too thin for the \
+             size floor: it lies in a slab {thickness:.3e} of the model's diagonal thick"
+        )),
+        "{text}"
+    );
+    let json = remesh(&["info", "--json", plate]);
+    let json: serde_json::Value = serde_json::from_str(&stdout(&json)).expect("JSON");
+    assert_eq!(json["warnings"][0]["code"], "ThinComponent");
+    assert_eq!(json["problems"].as_array().map(Vec::len), Some(0));
+    let run = remesh(&[plate, "-o", &cli_support::temp("thin.obj")]);
+    assert_eq!(run.status.code(), Some(1));
+    assert!(stderr(&run).contains("[ThinComponent]"), "{}", stderr(&run));
+    // Not thin: no warning.
+    let torus = remesh(&["info", "--json", &data("quad_torus.obj")]);
+    let torus: serde_json::Value = serde_json::from_str(&stdout(&torus)).expect("JSON");
+    assert_eq!(torus["warnings"].as_array().map(Vec::len), Some(0));
+}

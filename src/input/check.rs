@@ -195,35 +195,69 @@ pub(crate) fn thin_component(
     surface: &crate::surface::Surface,
     size_floor: f64,
 ) -> Option<InputError> {
-    let n = surface.component_count;
+    thin_component_among(
+        &surface.positions,
+        &surface.triangles,
+        &surface.triangle_component,
+        surface.component_count,
+        size_floor,
+        |t| FacePlace {
+            face: surface.triangle_polygon[t] as usize + 1,
+            line: None,
+        },
+    )
+}
+
+/// [`thin_component`] on the result of the checks of a valid mesh (for `remesh info`, which
+/// names the face's line).
+pub(crate) fn thin_component_checked(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    checked: &Checked,
+    size_floor: f64,
+) -> Option<InputError> {
+    thin_component_among(
+        &mesh.positions,
+        &checked.triangles,
+        &checked.topology.triangle_component,
+        checked.topology.component_count,
+        size_floor,
+        |t| {
+            let face = checked.triangle_polygon[t] as usize;
+            FacePlace {
+                face: face + 1,
+                line: face_lines.and_then(|l| l.get(face).copied()),
+            }
+        },
+    )
+}
+
+fn thin_component_among(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    component: &[u32],
+    count: usize,
+    size_floor: f64,
+    place: impl Fn(usize) -> FacePlace,
+) -> Option<InputError> {
     let ComponentVertices {
         first,
         vertices,
         largest,
-    } = component_vertices(
-        &surface.triangles,
-        &surface.triangle_component,
-        n,
-        &surface.positions,
-    );
-    let diagonal = surface.bbox.diagonal();
-    let mut thin = (0..n)
+    } = component_vertices(triangles, component, count, positions);
+    let diagonal =
+        Aabb::from_points(triangles.iter().flatten().map(|&v| positions[v as usize])).diagonal();
+    let mut thin = (0..count)
         .filter(|&c| first[c] != u32::MAX)
         .map(|c| {
-            let pts: Vec<DVec3> = vertices[c]
-                .iter()
-                .map(|&v| surface.positions[v as usize])
-                .collect();
+            let pts: Vec<DVec3> = vertices[c].iter().map(|&v| positions[v as usize]).collect();
             (c, component_width(&pts, largest[c]) / diagonal)
         })
         .filter(|&(_, w)| w < size_floor);
     let (c, width) = thin.next()?;
     Some(InputError::ThinComponent {
         component: c + 1,
-        at: FacePlace {
-            face: surface.triangle_polygon[first[c] as usize] as usize + 1,
-            line: None,
-        },
+        at: place(first[c] as usize),
         width,
         size_floor,
         count: 1 + thin.count(),
@@ -274,6 +308,10 @@ fn component_vertices(
         largest: largest.into_iter().map(|(_, n)| n).collect(),
     }
 }
+
+/// The default size floor of a run (`refine::Params::size_floor`, relative to the diagonal),
+/// here so that `remesh info` can warn of a `ThinComponent` at it without knowing `refine`.
+pub const DEFAULT_SIZE_FLOOR: f64 = 1e-4;
 
 /// Components thinner than this fraction of the model's diagonal are refused (see
 /// `check_flat_components`): ten times the refiner's closeness tolerance.

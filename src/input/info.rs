@@ -9,7 +9,7 @@
 //! a manifold surface). Totals are sums over components, except `eulerCharacteristic`, which
 //! counts each vertex once even when components share it.
 
-use super::check::{check, Checked, Mode};
+use super::check::{check, thin_component_checked, Checked, Mode, DEFAULT_SIZE_FLOOR};
 use super::input_error::InputError;
 use super::validate::ValidateOptions;
 use super::PolygonMesh;
@@ -75,6 +75,9 @@ pub struct MeshInfo {
     pub fill_holes_would_close: bool,
     /// Every problem found, one per kind, in validation order.
     pub problems: Vec<Problem>,
+    /// For a remeshable mesh, what would still refuse a run at the default parameters: a
+    /// `ThinComponent` at the default size floor (`remesh` checks it with the run's floor).
+    pub warnings: Vec<Problem>,
 }
 
 /// Figures of one connected component.
@@ -134,7 +137,15 @@ pub(crate) fn inspect_with<T>(
 ) -> (MeshInfo, T) {
     let checked = check(mesh, face_lines, opts, Mode::AllProblems);
     let extra = then(&checked.triangles, &checked.topology);
-    (describe(mesh, &checked), extra)
+    let mut info = describe(mesh, &checked);
+    if checked.problems.is_empty() {
+        let thin = thin_component_checked(mesh, face_lines, &checked, DEFAULT_SIZE_FLOOR);
+        info.warnings.extend(thin.map(|p| Problem {
+            code: p.code().to_string(),
+            message: p.to_string(),
+        }));
+    }
+    (info, extra)
 }
 
 /// The figures of [`MeshInfo`] from the checks' result.
@@ -174,6 +185,7 @@ fn describe(mesh: &PolygonMesh, checked: &Checked) -> MeshInfo {
         remeshable: checked.problems.is_empty(),
         holes: topo.loop_count,
         fill_holes_would_close: fillable,
+        warnings: Vec::new(),
         problems: checked
             .problems
             .iter()

@@ -87,6 +87,9 @@ impl fmt::Display for MeshInfo {
         for p in &self.problems {
             writeln!(f, "problem {}: {}", p.code, p.message)?;
         }
+        for p in &self.warnings {
+            writeln!(f, "warning {}: {}", p.code, p.message)?;
+        }
         Ok(())
     }
 }

@@ -30,6 +30,7 @@ pub mod triangulate;
 pub mod validate;
 pub mod weld;
 
+pub use check::DEFAULT_SIZE_FLOOR;
 pub use check::ZERO_AREA_RELATIVE;
 pub(crate) use check::{coordinate_range, thin_component};
 pub use format::{read_mesh, Format, ReadMesh};

@@ -114,7 +114,7 @@ impl Default for Params {
             max_radius: None,
             stop_after: Phase::Geometry,
             weld: true,
-            size_floor: 1e-4,
+            size_floor: crate::input::DEFAULT_SIZE_FLOOR,
             resolution_floor: 0.5,
             max_seconds: None,
             fill_holes: false,
