@@ -3,6 +3,7 @@
 
 use super::error::{FeatureError, FeatureErrorKind};
 use super::{chain, kind, FeatureEdge, FeatureOptions, Features, UserEdge, ANGLE_TIE_DEGREES};
+use crate::geom::predicates::lex;
 use crate::geom::DVec3;
 use crate::input::topology::Topology;
 use std::cmp::Ordering;
@@ -63,13 +64,6 @@ impl SharpTest {
 /// Whether the edge `uv` with opposite corners `w1`, `w2` is sharp at `angle` degrees.
 pub fn is_sharp(angle: f64, u: DVec3, v: DVec3, w1: DVec3, w2: DVec3) -> bool {
     SharpTest::new(angle).edge(u, v, w1, w2)
-}
-
-/// Lexicographic order by `(x, y, z)`.
-fn lex(a: DVec3, b: DVec3) -> Ordering {
-    a.x.total_cmp(&b.x)
-        .then(a.y.total_cmp(&b.y))
-        .then(a.z.total_cmp(&b.z))
 }
 
 /// The features of a triangle mesh (open or closed, manifold or not): `triangles` are vertex

@@ -38,20 +38,19 @@
 //! **Range.** Exact for finite inputs whose products neither overflow nor underflow. The
 //! determinant has terms of degree five (a lift, degree two, times three coordinates), and
 //! the expansion arithmetic is exact only while every partial product is a multiple of the
-//! smallest subnormal, `2^-1074`: so every coordinate must be a multiple of `2^-214` and
-//! every weight of `2^-428`, which holds for any nonzero coordinate of magnitude at least
-//! `2^-162` (1.7e-49) and any nonzero weight of at least `2^-376` (6.5e-114). At the top,
-//! coordinates up to 1e60 (the Delaunay core's `MAX_COORDINATE`) and weights up to 1e120
-//! keep the sums below `f64::MAX`. A tiny weight beside coarse coordinates is *not* enough:
-//! a weight of 1e-300 on a cube of side `2^-30` makes the exact determinant about 1e-327,
-//! which underflows to a wrong `Zero`. The working frame (coordinates multiples of `2^-32`,
-//! at most 1) and weights that are squared radii of at least the size floor are far inside;
-//! `tests/geom_power.rs` checks both edges of the range against a big-integer brute force.
+//! smallest subnormal, `2^-1074`; that is certain when every coordinate is a multiple of
+//! `2^-214` and every weight of `2^-428`, as any nonzero coordinate of magnitude at least
+//! `2^-162` (1.7e-49) and any nonzero weight of at least `2^-376` (6.5e-114) are. At the
+//! top, coordinates up to 1e60 (the Delaunay core's `MAX_COORDINATE`) and weights up to
+//! 1e120 keep the sums below `f64::MAX`. Outside the range a sign can be wrong: a weight of
+//! 1e-300 on a cube of side `2^-30` makes the exact determinant about 1e-327, which
+//! underflows to `Zero`. The working frame (coordinates multiples of `2^-32`, at most 1) and
+//! weights that are squared radii above the size floor are far inside; `tests/geom_power.rs`
+//! checks both ends of the range against a big-integer brute force.
 
 use super::expansion::Expansion;
-use super::predicates::{orient3d, Sign};
+use super::predicates::{lex, orient3d, Sign};
 use glam::DVec3;
-use std::cmp::Ordering;
 use std::ops::{Add, Mul, Sub};
 
 /// A weighted point: the sphere of centre `position` and squared radius `weight` (a weight
@@ -203,13 +202,6 @@ pub fn power_test_exact(
         -1 => Sign::Negative,
         _ => Sign::Zero,
     }
-}
-
-/// Lexicographic order of positions by `(x, y, z)` (that of `delaunay::perturb`).
-fn lex(a: DVec3, b: DVec3) -> Ordering {
-    a.x.total_cmp(&b.x)
-        .then(a.y.total_cmp(&b.y))
-        .then(a.z.total_cmp(&b.z))
 }
 
 /// [`power_test`] with ties broken by the symbolic perturbation of the module docs, for a

@@ -194,6 +194,17 @@ fn insphere_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Sign {
     insphere(a, b, c, d, e)
 }
 
+/// Lexicographic order of points by `(x, y, z)` with `total_cmp`: a total order on finite
+/// points, the order of the symbolic perturbation (`delaunay::perturb`, `geom::power`) and of
+/// canonical constructions. (`total_cmp` puts `-0.0` before `+0.0`; the working frame never
+/// makes `-0.0`, see `geom::frame`.)
+#[inline]
+pub fn lex(a: DVec3, b: DVec3) -> std::cmp::Ordering {
+    a.x.total_cmp(&b.x)
+        .then(a.y.total_cmp(&b.y))
+        .then(a.z.total_cmp(&b.z))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
