@@ -495,3 +495,74 @@ fn fandisk_features_at_the_default_angle() {
     }
     assert!(f.corners.iter().all(|c| degree[c] == 1 || degree[c] >= 3));
 }
+
+fn graph(edges: &[[u32; 2]]) -> Features {
+    let mut edges: Vec<features::FeatureEdge> = edges
+        .iter()
+        .map(|&[a, b]| features::FeatureEdge {
+            ends: [a.min(b), a.max(b)],
+            kinds: kind::USER,
+        })
+        .collect();
+    edges.sort_unstable_by_key(|e| e.ends);
+    edges.dedup_by_key(|e| e.ends);
+    let (polylines, corners) = features::chain(&edges);
+    let f = Features {
+        edges,
+        polylines,
+        corners,
+        boundary_loops: 0,
+    };
+    assert_consistent(&f);
+    f
+}
+
+fn open(vertices: &[u32]) -> features::Polyline {
+    features::Polyline {
+        vertices: vertices.to_vec(),
+        closed: false,
+    }
+}
+
+/// Chaining on the graphs where it can go wrong: a figure eight (two loops through one corner
+/// of degree four), a lollipop (a loop hanging off a path), two loops with no corner, a lone
+/// edge; then random graphs of every shape against the invariants.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn chaining_handles_loops_at_corners_lone_loops_and_any_graph() {
+    let eight = graph(&[[0, 1], [1, 2], [2, 0], [0, 3], [3, 4], [4, 0]]);
+    assert_eq!(eight.corners, [0]);
+    assert_eq!(eight.polylines, [open(&[0, 1, 2, 0]), open(&[0, 3, 4, 0])]);
+    let lollipop = graph(&[[5, 6], [6, 7], [7, 8], [8, 9], [9, 7]]);
+    assert_eq!(lollipop.corners, [5, 7]);
+    assert_eq!(lollipop.polylines, [open(&[5, 6, 7]), open(&[7, 8, 9, 7])]);
+    let loops = graph(&[[7, 3], [3, 9], [9, 7], [1, 4], [4, 2], [2, 1]]);
+    assert!(loops.corners.is_empty());
+    let closed = |v: &[u32]| features::Polyline {
+        vertices: v.to_vec(),
+        closed: true,
+    };
+    assert_eq!(loops.polylines, [closed(&[1, 2, 4]), closed(&[3, 7, 9])]);
+    assert_eq!(graph(&[[4, 2]]).polylines, [open(&[2, 4])]);
+    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = |n: u64| {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng % n) as u32
+    };
+    for round in 0..300 {
+        let vertices = 3 + u64::from(next(12));
+        let edges: Vec<[u32; 2]> = (0..1 + next(2 * vertices as u64) as usize)
+            .map(|_| [next(vertices), next(vertices)])
+            .filter(|[a, b]| a != b)
+            .collect();
+        // The invariants are checked in `graph`; a loop starts at its smallest vertex,
+        // towards the smaller of its two neighbours.
+        for p in graph(&edges).polylines.iter().filter(|p| p.closed) {
+            let v = &p.vertices;
+            assert_eq!(v.iter().min(), Some(&v[0]), "round {round}: {v:?}");
+            assert!(v[1] < v[v.len() - 1], "round {round}: {v:?}");
+        }
+    }
+}
