@@ -553,7 +553,7 @@ fn chaining_handles_loops_at_corners_lone_loops_and_any_graph() {
     };
     for round in 0..300 {
         let vertices = 3 + u64::from(next(12));
-        let edges: Vec<[u32; 2]> = (0..1 + next(2 * vertices as u64) as usize)
+        let edges: Vec<[u32; 2]> = (0..1 + next(2 * vertices) as usize)
             .map(|_| [next(vertices), next(vertices)])
             .filter(|[a, b]| a != b)
             .collect();

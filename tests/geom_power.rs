@@ -482,7 +482,7 @@ fn the_perturbed_test_is_never_zero_and_alternates() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn the_range_edges_agree_with_the_brute_force() {
-    let mut rng = Rng(0x5eed_0f_7a9e);
+    let mut rng = Rng(0x5eed_0f7a_9e00);
     // Cube corners (cospherical) scaled into the range, with full-precision offsets.
     let corners = [DVec3::ZERO, DVec3::Y, DVec3::X, DVec3::Z, DVec3::ONE];
     for (unit, weight_unit) in [(2f64.powi(-162), 2f64.powi(-376)), (1e59, 1e119)] {
