@@ -264,6 +264,7 @@ describe('the page', () => {
   });
 
   test('a part thinner than the size floor is refused with the page\'s hint and the previous result stays', async () => {
+    await settled();
     const before = await stats();
     // A unit cube beside a plate 1e-5 thick (below the default size floor of 1e-4 of the diagonal).
     const box = (x0, x1, z1) => [0, 1].flatMap((i) => [0, 1].flatMap((j) => [0, 1]
