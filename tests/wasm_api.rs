@@ -80,6 +80,11 @@ fn inspect_returns_a_plain_object_with_the_info_fields() {
     assert_eq!(get(&get(&info, "polygonSizes"), "4").as_f64(), Some(6.0));
     assert!(get(&info, "bbox").is_object());
     assert!(js_sys::Array::is_array(&get(&info, "problems")));
+    // A cube is not thin: inspect's warnings (a ThinComponent at the default size floor) are
+    // an empty array.
+    let warnings = get(&info, "warnings");
+    assert!(js_sys::Array::is_array(&warnings));
+    assert_eq!(js_sys::Array::from(&warnings).length(), 0);
 }
 
 #[wasm_bindgen_test]
