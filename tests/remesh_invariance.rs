@@ -71,8 +71,10 @@ fn a_model_far_from_the_origin_is_verified_on_its_working_positions() {
         .as_ref()
         .expect("kept: the way back rounds");
     assert_eq!(work.len(), out.positions.len());
-    // The working frame is centred on the model along the far axes (x and y).
-    assert!(work.iter().all(|w| w.x.abs().max(w.y.abs()) <= 2.0));
+    // The working frame is centred on the model's box and divided by its diagonal: the
+    // working positions, on the snapped G, lie within half a diagonal of the centre on every
+    // axis (plus the snap's half step).
+    assert!(work.iter().all(|w| w.abs().max_element() <= 0.5 + 1e-9));
     verify_remeshed(&far, &params, &out).unwrap();
     // Delivered coordinates are the working ones rounded once: within half an ulp of the
     // coordinate (2^-53 relative), and near the model.
