@@ -67,7 +67,6 @@ usage:
 
 options:
   --json      print the report as JSON (field names in docs/cli.md)
-  --max-radius R  cap every output triangle's circumradius at R (input units)
   --no-weld   keep exactly coincident vertices apart (default: weld them)
   --max-seconds S  stop refinement after S seconds and write the mesh so far (exit 4)
   --format F  read INPUT as F: obj, stl, ply, off, gltf or glb (default: told by the
