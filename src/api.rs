@@ -150,8 +150,9 @@ fn working_copy(
     let opts = ValidateOptions { weld: params.weld };
     let validated = match validate(&work_mesh, None, &opts) {
         Ok(v) => v,
-        // The snap of the frame can merge points closer than a step (2^-32 of the diagonal): an input
-        // that is bad as given gets the error the validator gives it (as `remesh info` does).
+        // The snap of the frame can merge points closer than a step (2^-32 of the diagonal):
+        // an input that is bad as given gets the error the validator gives it (as `remesh
+        // info` does).
         Err(snapped) => {
             return Err(validate(closed, None, &opts)
                 .err()
