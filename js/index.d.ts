@@ -381,6 +381,50 @@ export interface PhaseSeconds {
     total: number;
 }
 
+/** Seconds per step of the whole run, in run order (finer than `PhaseSeconds`). */
+export interface Timings {
+    /** Reading the input file (the CLI's; 0 here: the mesh comes parsed). */
+    read: number;
+    /** Closing holes (`fillHoles`). */
+    fillHoles: number;
+    /** Validation (frame, welding, triangulation, orientation, checks) without the self-crossing check. */
+    validate: number;
+    /** The self-intersection check of validation. */
+    selfCrossing: number;
+    /** Building the BVH of the input. */
+    bvh: number;
+    /** The sizing field (local feature size from the input's Voronoi poles). */
+    sizing: number;
+    /** The initial sample and the refiner's setup. */
+    initialSample: number;
+    /** MfldRecov, TopoRecov and GeomRecov. */
+    refinement: number;
+    /** Extracting the output from the restricted facets. */
+    extract: number;
+    /** Orienting the output consistently and outward. */
+    orient: number;
+    /** Angles and radius-edge ratios. */
+    quality: number;
+    /** `density.maxSizeRatio`. */
+    sizeRatio: number;
+    /** `quality.maxPoleRatio`. */
+    poleRatio: number;
+    /** `density.maxDeviation` (with a distance bound only). */
+    deviation: number;
+    /** Topology figures of input and output. */
+    topology: number;
+    /** The two-sided Hausdorff estimate. */
+    hausdorff: number;
+    /** Mapping the output back to the input's coordinates. */
+    deliver: number;
+    /** With `targetVertices`: the whole runs of the search other than the one returned. */
+    otherRuns: number;
+    /** Writing the output file (the CLI's; 0 here). */
+    write: number;
+    /** Everything from the input mesh to the report (`phaseSeconds.total`). */
+    total: number;
+}
+
 /** Quality of the output triangles. */
 export interface Quality {
     /** Number of triangles measured. */
@@ -483,6 +527,8 @@ export interface Report {
     density: DensityReport;
     /** The holes closed before remeshing (with `fillHoles`; empty otherwise). */
     holesFilled: HoleFilled[];
+    /** Seconds per step of the whole run. */
+    timings: Timings;
 }
 
 /** One hole closed by `fillHoles`. */

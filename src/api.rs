@@ -7,7 +7,7 @@ use crate::input::holes::{fill_holes, FillOptions};
 use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
 use crate::quality::quality;
-use crate::refine::report::ROUNDED_OUTPUT;
+use crate::refine::report::{timed, Timings, ROUNDED_OUTPUT};
 use crate::refine::{self, clock, Params, Phase, Progress, Remeshed};
 use crate::surface::SurfaceOracle;
 use std::fmt;
@@ -95,18 +95,31 @@ pub fn remesh(
 ) -> Result<Remeshed, Error> {
     params.validate()?;
     let start = clock::now();
-    let (filled, frame, validated) = working_copy(mesh, params)?;
+    let mut timings = Timings::default();
+    let (filled, frame, validated) = working_copy(mesh, params, &mut timings)?;
     let work_params = params_in_frame(params, &frame);
     let (welded, reoriented) = (validated.welded_vertices, validated.reoriented_components);
-    let oracle = SurfaceOracle::new(validated.surface);
+    let oracle = timed(&mut timings.bvh, || SurfaceOracle::new(validated.surface));
     let setup = clock::now() - start;
     let mut out = refine::remesh_surface(&oracle, &work_params, on_progress)?;
     out.report.welded_vertices = welded;
     out.report.reoriented_components = reoriented;
     out.report.holes_filled = filled.map(|f| f.holes).unwrap_or_default();
-    out.report.phase_seconds.setup = setup;
-    out.report.phase_seconds.total += setup;
-    deliver(&mut out, &frame, params);
+    out.report.phase_seconds.setup += setup;
+    let t = &mut out.report.timings;
+    (t.fill_holes, t.validate, t.self_crossing, t.bvh) = (
+        timings.fill_holes,
+        timings.validate,
+        timings.self_crossing,
+        timings.bvh,
+    );
+    let (mut deliver_seconds, quality_before) = (0.0, out.report.timings.quality);
+    timed(&mut deliver_seconds, || deliver(&mut out, &frame, params));
+    let r = &mut out.report;
+    r.timings.deliver = deliver_seconds - (r.timings.quality - quality_before);
+    r.phase_seconds.output += deliver_seconds;
+    r.phase_seconds.total = clock::now() - start;
+    r.timings.total = r.phase_seconds.total;
     Ok(out)
 }
 
@@ -116,6 +129,7 @@ pub fn remesh(
 fn working_copy(
     mesh: &PolygonMesh,
     params: &Params,
+    timings: &mut Timings,
 ) -> Result<
     (
         Option<crate::input::holes::Filled>,
@@ -124,12 +138,13 @@ fn working_copy(
     ),
     Error,
 > {
+    let start = clock::now();
     let filled = if params.fill_holes {
         let opts = FillOptions {
             weld: params.weld,
             max_hole_edges: params.max_hole_edges,
         };
-        fill_holes(mesh, &opts)?
+        timed(&mut timings.fill_holes, || fill_holes(mesh, &opts))?
     } else {
         None
     };
@@ -142,6 +157,8 @@ fn working_copy(
     let frame = Frame::of(&closed.positions);
     let work_mesh = in_frame(closed, &frame);
     let validated = validate(&work_mesh, None, &ValidateOptions { weld: params.weld })?;
+    timings.self_crossing = validated.self_crossing_seconds;
+    timings.validate = clock::now() - start - timings.fill_holes - timings.self_crossing;
     Ok((filled, frame, validated))
 }
 
@@ -184,7 +201,9 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     let density = &mut out.report.density;
     density.max_distance = density.max_distance.map(|d| frame.length_to_user(d));
     density.max_deviation = density.max_deviation.map(|d| frame.length_to_user(d));
-    remeasure_shape(out);
+    let mut shape_seconds = 0.0;
+    timed(&mut shape_seconds, || remeasure_shape(out));
+    out.report.timings.quality += shape_seconds;
     let r = &mut out.report;
     if r.converged
         && params.stop_after == Phase::Geometry
@@ -219,8 +238,8 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// the origin (the frame is then shifted, and the delivered positions were rounded): for such
 /// a model the exact comparisons can fail on a correct run.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
-    let (_, frame, validated) =
-        working_copy(mesh, params).map_err(|e| format!("the input does not validate: {e}"))?;
+    let (_, frame, validated) = working_copy(mesh, params, &mut Timings::default())
+        .map_err(|e| format!("the input does not validate: {e}"))?;
     let oracle = SurfaceOracle::new(validated.surface);
     let delivered = quality(&out.positions, &out.triangles);
     let rq = &out.report.quality;

@@ -296,3 +296,66 @@ fn validation_and_parameter_errors_end_with_their_code_like_read_errors() {
     let stderr = String::from_utf8_lossy(&read.stderr);
     assert!(stderr.trim_end().ends_with(" [StlTruncated]"), "{stderr}");
 }
+
+#[test]
+fn timings_name_every_step_and_add_up_inside_the_total() {
+    let out_path = temp("timings.obj");
+    let out = remesh(&[
+        &data("bunny.obj"),
+        "-o",
+        &out_path,
+        "--lambda",
+        "0.1",
+        "--json",
+        "--timings",
+    ]);
+    assert_exit(&out, 0);
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON report");
+    let t = &report["timings"];
+    let steps = [
+        "read",
+        "fillHoles",
+        "validate",
+        "selfCrossing",
+        "bvh",
+        "sizing",
+        "initialSample",
+        "refinement",
+        "extract",
+        "orient",
+        "quality",
+        "sizeRatio",
+        "poleRatio",
+        "deviation",
+        "topology",
+        "hausdorff",
+        "deliver",
+        "otherRuns",
+        "write",
+    ];
+    let secs = |k: &str| t[k].as_f64().unwrap_or_else(|| panic!("timings.{k}: {t}"));
+    for k in steps {
+        assert!(secs(k) >= 0.0, "{k}");
+    }
+    // The CLI reads and writes a file: those spans were measured (a file of 110 KB takes
+    // some time to parse, whatever the clock's resolution).
+    assert!(secs("read") > 0.0);
+    assert_eq!(
+        secs("total"),
+        report["phaseSeconds"]["total"].as_f64().unwrap()
+    );
+    let inside: f64 = steps[1..steps.len() - 1].iter().map(|k| secs(k)).sum();
+    assert!(inside <= secs("total") * (1.0 + 1e-9) + 1e-9);
+    // With --json the table goes to stderr, one line per step, so stdout stays JSON.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    for k in steps {
+        assert!(
+            stderr.lines().any(|l| l.trim_start().starts_with(k)),
+            "{k} missing from\n{stderr}"
+        );
+    }
+    let text = remesh(&[&data("bunny.obj"), "-o", &out_path, "--timings"]);
+    assert_exit(&text, 0);
+    let stdout = String::from_utf8_lossy(&text.stdout);
+    assert!(stdout.contains("timings (seconds, share of"), "{stdout}");
+}

@@ -7,7 +7,7 @@
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
-//!        [--fill-holes [--max-hole-edges N]]
+//!        [--fill-holes [--max-hole-edges N]] [--timings]
 //! ```
 //!
 //! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
@@ -57,7 +57,7 @@ usage:
          [--max-radius R] [--max-distance D | --max-distance-relative F]
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
-         [--fill-holes [--max-hole-edges N]]
+         [--fill-holes [--max-hole-edges N]] [--timings]
       remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
       the output format by the extension of OUTPUT)
   remesh --help
@@ -73,6 +73,8 @@ options:
   --fill-holes          close the holes of an open mesh first (Liepa's minimum-weight
                         patch, refined and faired), then remesh the closed result
   --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
+  --timings   print the seconds of every step of the run, reading to writing, with its
+              share of the total (the report's `timings`)
 
 density and fidelity (remeshing):
   --lambda L                  density and quality: radius-edge ratio <= 1 + 8L, circumradius
@@ -241,6 +243,8 @@ struct RemeshArgs {
     target_vertices: Option<usize>,
     size_floor: Option<f64>,
     resolution_floor: Option<f64>,
+    /// `--timings`: print the seconds per step.
+    timings: bool,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -263,6 +267,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         target_vertices: None,
         size_floor: None,
         resolution_floor: None,
+        timings: false,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -307,6 +312,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
                     _ => parsed.resolution_floor = x,
                 }
             }
+            "--timings" => parsed.timings = true,
             "--target-vertices" => {
                 parsed.target_vertices =
                     Some(number(&value("--target-vertices")?, "--target-vertices")?)
@@ -339,6 +345,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
         Ok(a) => a,
         Err(message) => return usage_error(&message),
     };
+    let read_start = std::time::Instant::now();
     let (_, obj) = match load(&args.input, args.format) {
         Ok(obj) => obj,
         Err(message) => {
@@ -346,6 +353,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             return ExitCode::from(EXIT_USAGE);
         }
     };
+    let read_seconds = read_start.elapsed().as_secs_f64();
     let defaults = Params::default();
     let params = Params {
         lambda: args.lambda.unwrap_or(defaults.lambda),
@@ -376,7 +384,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
         }
         true
     });
-    let out = match result {
+    let mut out = match result {
         Ok(out) => out,
         Err(e @ Error::InvalidParameter { .. }) => {
             return usage_error(&format!("{e} [{}]", e.code()))
@@ -407,6 +415,7 @@ fn run_remesh(args: &[String]) -> ExitCode {
             return ExitCode::from(1);
         }
     };
+    let write_start = std::time::Instant::now();
     let flat: Vec<u32> = out.triangles.iter().flatten().copied().collect();
     let sizes = vec![3; out.triangles.len()];
     let bytes = match write_mesh(args.output_format, &out.positions, &flat, &sizes) {
@@ -417,6 +426,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
         eprintln!("remesh: cannot write {}: {e}", args.output);
         return ExitCode::from(EXIT_USAGE);
     }
+    out.report.timings.read = read_seconds;
+    out.report.timings.write = write_start.elapsed().as_secs_f64();
     let r = &out.report;
     if args.json {
         match serde_json::to_string_pretty(r) {
@@ -425,6 +436,9 @@ fn run_remesh(args: &[String]) -> ExitCode {
         }
     } else {
         print_report(&args.input, &args.output, &obj.mesh, r);
+    }
+    if args.timings {
+        print_timings(&r.timings, args.json);
     }
     if r.converged {
         ExitCode::SUCCESS
@@ -553,6 +567,25 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
             "  left bad at {} samples: {:?}, e.g. at {:?}",
             r.skipped.left_bad, r.skipped.left_bad_by_test, r.skipped.example
         );
+    }
+}
+
+/// `--timings`: every step's seconds and share of the whole (reading and writing included),
+/// on stdout, or on stderr after `--json` so that stdout stays one JSON document.
+fn print_timings(t: &delaunay_remesh::refine::report::Timings, json: bool) {
+    let whole = t.total + t.read + t.write;
+    let mut text = format!("  timings (seconds, share of {whole:.3} s reading to writing)\n");
+    for (name, secs) in t.steps() {
+        let share = if whole > 0.0 {
+            100.0 * secs / whole
+        } else {
+            0.0
+        };
+        text += &format!("    {name:<14} {secs:>9.4}  {share:>5.1} %\n");
+    }
+    match json {
+        true => eprint!("{text}"),
+        false => print!("{text}"),
     }
 }
 

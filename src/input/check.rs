@@ -67,6 +67,8 @@ pub(crate) struct Checked {
     pub topology: Topology,
     pub reoriented_faces: usize,
     pub reoriented_components: usize,
+    /// Seconds spent in the self-intersection check.
+    pub crossing_seconds: f64,
 }
 
 struct Context<'a> {
@@ -134,7 +136,9 @@ pub(crate) fn check(
     if cx.stop(&checked) {
         return checked;
     }
+    let start = crate::refine::clock::now();
     check_crossings(&cx, &mut checked);
+    checked.crossing_seconds = crate::refine::clock::now() - start;
     checked
 }
 

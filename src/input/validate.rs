@@ -46,6 +46,9 @@ pub struct Validated {
     pub reoriented_components: usize,
     /// For each vertex of `surface`, the 0-based input vertex it came from.
     pub input_vertex: Vec<u32>,
+    /// Seconds the self-intersection check took (`input::crossing`; part of the run's
+    /// timings).
+    pub self_crossing_seconds: f64,
 }
 
 /// Checks `mesh` and builds its [`Surface`], or returns the first problem found.
@@ -91,5 +94,6 @@ fn build(mesh: &PolygonMesh, checked: Checked) -> Validated {
         reoriented_faces: checked.reoriented_faces,
         reoriented_components: checked.reoriented_components,
         input_vertex,
+        self_crossing_seconds: checked.crossing_seconds,
     }
 }

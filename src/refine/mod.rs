@@ -60,6 +60,7 @@ use crate::geom::DVec3;
 use crate::quality::{quality, topology};
 use crate::restricted::poles::PoleScratch;
 use crate::surface::SurfaceOracle;
+use report::timed;
 use serde::Serialize;
 
 /// Progress of a run, passed to the caller's callback.
@@ -102,6 +103,11 @@ pub fn remesh_surface(
         Some(n) => target::remesh_to_target(oracle, params, &sizing, n, on_progress),
         None => run_once(oracle, params, &sizing, on_progress),
     };
+    let runs = clock::now() - start - sizing_seconds;
+    if out.report.density.target_runs.len() > 1 {
+        out.report.timings.other_runs = (runs - out.report.phase_seconds.total).max(0.0);
+    }
+    out.report.timings.sizing = sizing_seconds;
     out.report.phase_seconds.setup += sizing_seconds;
     out.report.phase_seconds.total = clock::now() - start;
     Ok(out)
@@ -124,7 +130,11 @@ pub fn run_once(
     };
     let r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
     let out_start = clock::now();
-    let (positions, triangles, samples) = output::extract(&r);
+    let ps = &report.phase_seconds;
+    report.timings.refinement = ps.manifold + ps.topology + ps.geometry;
+    report.timings.initial_sample = (out_start - start - report.timings.refinement).max(0.0);
+    let mut timings = std::mem::take(&mut report.timings);
+    let (positions, triangles, samples) = output::extract(&r, &mut timings);
     let vertex_triangle: Vec<u32> = samples
         .iter()
         .map(|&q| r.sample_triangle[q as usize])
@@ -134,22 +144,26 @@ pub fn run_once(
     report.output_triangles = triangles.len();
     report.insertions = r.insertions.clone();
     report.skipped = r.skipped.clone();
-    report.quality = quality(&positions, &triangles);
+    report.quality = timed(&mut timings.quality, || quality(&positions, &triangles));
     report.density = report::DensityReport {
         control: params.control().into(),
         size_scale: params.size_scale,
         size_bound: params.pole_ratio_bound(),
-        max_size_ratio: max_size_ratio(&r, sizing, &positions, &triangles, &samples),
+        max_size_ratio: timed(&mut timings.size_ratio, || {
+            max_size_ratio(&r, sizing, &positions, &triangles, &samples)
+        }),
         max_distance: r.distance_bound,
-        max_deviation: r.distance_bound.map(|_| {
-            r.duals
-                .iter()
-                .filter(|f| f.is_simple())
-                .map(|f| {
-                    let corners = f.vertices.map(|v| r.position(v));
-                    deviation::deviation(oracle, corners, f.point)
-                })
-                .fold(0.0, f64::max)
+        max_deviation: timed(&mut timings.deviation, || {
+            r.distance_bound.map(|_| {
+                r.duals
+                    .iter()
+                    .filter(|f| f.is_simple())
+                    .map(|f| {
+                        let corners = f.vertices.map(|v| r.position(v));
+                        deviation::deviation(oracle, corners, f.point)
+                    })
+                    .fold(0.0, f64::max)
+            })
         }),
         target_vertices: params.target_vertices,
         target_runs: Vec::new(),
@@ -158,15 +172,23 @@ pub fn run_once(
         (
             report.quality.max_pole_ratio,
             report.quality.exempted_by_resolution_floor,
-        ) = max_pole_ratio(r, params, &positions, &triangles, &samples);
+        ) = timed(&mut timings.pole_ratio, || {
+            max_pole_ratio(r, params, &positions, &triangles, &samples)
+        });
     }
-    report.topology.input = topology(surface.positions.len(), &surface.triangles);
-    report.topology.output = topology(positions.len(), &triangles);
+    (report.topology.input, report.topology.output) = timed(&mut timings.topology, || {
+        (
+            topology(surface.positions.len(), &surface.triangles),
+            topology(positions.len(), &triangles),
+        )
+    });
     let out_topo = &report.topology.output;
     if out_topo.closed && out_topo.manifold && out_topo.oriented {
-        report.quality.hausdorff_relative =
-            distance::hausdorff_relative(oracle, &positions, &triangles, &vertex_triangle);
+        report.quality.hausdorff_relative = timed(&mut timings.hausdorff, || {
+            distance::hausdorff_relative(oracle, &positions, &triangles, &vertex_triangle)
+        });
     }
+    report.timings = timings;
     report.topology.preserved = report
         .topology
         .output

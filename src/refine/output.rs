@@ -7,6 +7,8 @@
 //! way the input is ([`crate::input::orient`]): consistently across manifold edges, and outward
 //! (positive signed volume) per component — the convention of G.
 
+use super::clock;
+use super::report::{timed, Timings};
 use super::state::Refiner;
 use crate::delaunay::VertexId;
 use crate::geom::DVec3;
@@ -14,8 +16,10 @@ use crate::input::orient::orient;
 use crate::input::topology::Topology;
 
 /// The restricted triangles of the current sample, re-indexed onto the samples they use, and
-/// the sample id of each output vertex.
-pub fn extract(r: &Refiner) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
+/// the sample id of each output vertex; the seconds of extraction and orientation are added
+/// to `timings`.
+pub fn extract(r: &Refiner, timings: &mut Timings) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
+    let start = clock::now();
     let surface = r.oracle.surface();
     let mut index = vec![u32::MAX; r.dt.num_vertices() + 1];
     let mut samples = Vec::new();
@@ -44,7 +48,10 @@ pub fn extract(r: &Refiner) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
             *slot
         }));
     }
-    orient_outward(&positions, &mut triangles);
+    timings.extract += clock::now() - start;
+    timed(&mut timings.orient, || {
+        orient_outward(&positions, &mut triangles)
+    });
     (positions, triangles, samples)
 }
 

@@ -92,6 +92,92 @@ pub struct PhaseSeconds {
     pub total: f64,
 }
 
+/// Seconds per step of the whole run, input to output, finer than [`PhaseSeconds`]: every
+/// step outside the refinement itself should stay a small share of `total` (issue 10).
+/// The steps run in this order; `total` is their sum measured as one span.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Timings {
+    /// Reading the input file (set by the CLI; 0 through the library, which gets a mesh).
+    pub read: f64,
+    /// Closing holes (`fillHoles`).
+    pub fill_holes: f64,
+    /// Coordinate range, working frame, welding, triangulation, orientation and the other
+    /// checks of `input::validate`, except the self-crossing check.
+    pub validate: f64,
+    /// The self-intersection check of validation (`input::crossing`).
+    pub self_crossing: f64,
+    /// Building the BVH of G (`SurfaceOracle::new`).
+    pub bvh: f64,
+    /// The sizing field `H` (`refine::sizing`).
+    pub sizing: f64,
+    /// The initial sample and the refiner's setup.
+    pub initial_sample: f64,
+    /// MfldRecov, TopoRecov and GeomRecov (`phaseSeconds.{manifold,topology,geometry}`).
+    pub refinement: f64,
+    /// Extracting T from the restricted facets (`refine::output::extract`, before orienting).
+    pub extract: f64,
+    /// Orienting T consistently and outward (`refine::output::orient_outward`).
+    pub orient: f64,
+    /// Angles and radius-edge ratios (`quality::quality`), in the working frame and again on
+    /// the delivered positions.
+    pub quality: f64,
+    /// `density.maxSizeRatio`.
+    pub size_ratio: f64,
+    /// `quality.maxPoleRatio` and the resolution-floor exemptions.
+    pub pole_ratio: f64,
+    /// `density.maxDeviation` (with a distance bound only).
+    pub deviation: f64,
+    /// Topology figures of input and output.
+    pub topology: f64,
+    /// The two-sided Hausdorff estimate (`refine::distance`).
+    pub hausdorff: f64,
+    /// Mapping the output back to the user's coordinates.
+    pub deliver: f64,
+    /// With `targetVertices`: the whole runs of the search other than the one returned.
+    pub other_runs: f64,
+    /// Writing the output file (set by the CLI; 0 through the library).
+    pub write: f64,
+    /// Everything from the input mesh to the report (`phaseSeconds.total`; without `read`
+    /// and `write`).
+    pub total: f64,
+}
+
+impl Timings {
+    /// The steps outside the refinement with their seconds, in run order (names as in JSON).
+    pub fn steps(&self) -> [(&'static str, f64); 19] {
+        [
+            ("read", self.read),
+            ("fillHoles", self.fill_holes),
+            ("validate", self.validate),
+            ("selfCrossing", self.self_crossing),
+            ("bvh", self.bvh),
+            ("sizing", self.sizing),
+            ("initialSample", self.initial_sample),
+            ("refinement", self.refinement),
+            ("extract", self.extract),
+            ("orient", self.orient),
+            ("quality", self.quality),
+            ("sizeRatio", self.size_ratio),
+            ("poleRatio", self.pole_ratio),
+            ("deviation", self.deviation),
+            ("topology", self.topology),
+            ("hausdorff", self.hausdorff),
+            ("deliver", self.deliver),
+            ("otherRuns", self.other_runs),
+            ("write", self.write),
+        ]
+    }
+}
+
+/// Runs `f` and adds its seconds to `slot`.
+pub fn timed<T>(slot: &mut f64, f: impl FnOnce() -> T) -> T {
+    let start = super::clock::now();
+    let value = f();
+    *slot += super::clock::now() - start;
+    value
+}
+
 /// Input and output topology side by side.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -147,6 +233,8 @@ pub struct Report {
     pub holes_filled: Vec<crate::input::holes::HoleFilled>,
     /// Which control set the density, and what it measured.
     pub density: DensityReport,
+    /// Seconds per step of the whole run, finer than `phaseSeconds`.
+    pub timings: Timings,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).

@@ -25,7 +25,8 @@
 //!    its size from its neighbours.
 //! 5. At a point of G, `H` is read barycentrically on the triangle of G that contains it.
 //!
-//! Cost: one Delaunay build of G's vertices and a Dijkstra over G's edges, once per run.
+//! Cost: one Delaunay build of G's vertices, one pass over its tetrahedra (each circumcentre
+//! computed once) and a Dijkstra over G's edges, once per run.
 
 use crate::delaunay::{Delaunay, INFINITE};
 use crate::geom::DVec3;
@@ -62,12 +63,22 @@ impl SizingField {
             }
         }
         let (dt, ids) = Delaunay::from_points(&s.positions);
-        let mut tets = Vec::new();
+        let mut id_normal = vec![DVec3::ZERO; dt.num_vertices() + 1];
+        for (v, id) in ids.iter().enumerate() {
+            if let Ok(id) = *id {
+                id_normal[id as usize] = normal[v].normalize_or_zero();
+            }
+        }
+        let lfs = if dt.is_3d() {
+            pole_distances(&dt, &id_normal)
+        } else {
+            Vec::new()
+        };
         let mut h = vec![f64::INFINITY; n];
         for v in 0..n {
             let floor = edge_sum[v] / edge_count[v].max(1) as f64;
-            let lfs = match (ids[v], dt.is_3d()) {
-                (Ok(id), true) => pole_distance(&dt, id, normal[v].normalize_or_zero(), &mut tets),
+            let lfs = match ids[v] {
+                Ok(id) if dt.is_3d() => lfs[id as usize],
                 _ => f64::INFINITY,
             };
             h[v] = lfs.max(floor);
@@ -114,43 +125,56 @@ impl SizingField {
     }
 }
 
-/// Distance from vertex `id` of `dt` to the nearer of its two poles (module docs, step 2).
-fn pole_distance(dt: &Delaunay, id: u32, n: DVec3, tets: &mut Vec<u32>) -> f64 {
-    let p = dt.position(id);
-    let (mut plus, mut minus) = (0.0f64, 0.0f64);
-    dt.incident_tets(id, tets);
-    for &t in tets.iter() {
+/// Per vertex `id` of `dt` (indexed by id), the distance to the nearer of its two poles
+/// (module docs, step 2), with `normal[id]` the unit normal of G there. One pass over the
+/// tetrahedra: each Voronoi vertex (circumcentre) is computed once and offered to its four
+/// sites, instead of once per site in a walk around each vertex.
+fn pole_distances(dt: &Delaunay, normal: &[DVec3]) -> Vec<f64> {
+    let mut far = vec![(0.0f64, 0.0f64); dt.num_vertices() + 1];
+    let mut offer = |v: u32, dir: DVec3, dist: f64| {
+        let side = dir.dot(normal[v as usize]);
+        let f = &mut far[v as usize];
+        if side > 0.0 {
+            f.0 = f.0.max(dist);
+        } else if side < 0.0 {
+            f.1 = f.1.max(dist);
+        }
+    };
+    for t in dt.tets() {
         let verts = dt.tet_vertices(t);
-        let (dir, dist) = if let Some(inf) = verts.iter().position(|&v| v == INFINITE) {
-            // A hull facet: the cell is unbounded in the direction of its outward normal.
-            let [a, b, c] = dt.facet_vertices(t, inf).map(|v| dt.position(v));
+        if let Some(inf) = verts.iter().position(|&v| v == INFINITE) {
+            // A hull facet: the cells of its vertices are unbounded in the direction of its
+            // outward normal.
+            let facet = dt.facet_vertices(t, inf);
+            let [a, b, c] = facet.map(|v| dt.position(v));
             let nb = dt.tet_neighbors(t)[inf];
             let apex = dt.position(dt.tet_vertices(nb)[dt.mirror_index(t, inf)]);
             let mut d = (b - a).cross(c - a);
             if d.dot(apex - a) > 0.0 {
                 d = -d;
             }
-            (d, f64::INFINITY)
+            for v in facet {
+                offer(v, d, f64::INFINITY);
+            }
         } else {
             let c = dt.circumcenter(t);
             if !c.is_finite() {
                 continue;
             }
-            (c - p, (c - p).length())
-        };
-        let side = dir.dot(n);
-        if side > 0.0 {
-            plus = plus.max(dist);
-        } else if side < 0.0 {
-            minus = minus.max(dist);
+            for v in verts {
+                let p = dt.position(v);
+                offer(v, c - p, (c - p).length());
+            }
         }
     }
-    match (plus > 0.0, minus > 0.0) {
-        (true, true) => plus.min(minus),
-        (true, false) => plus,
-        (false, true) => minus,
-        (false, false) => f64::INFINITY,
-    }
+    far.into_iter()
+        .map(|(plus, minus)| match (plus > 0.0, minus > 0.0) {
+            (true, true) => plus.min(minus),
+            (true, false) => plus,
+            (false, true) => minus,
+            (false, false) => f64::INFINITY,
+        })
+        .collect()
 }
 
 /// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).

@@ -377,6 +377,7 @@ function remeshChecks(api, check) {
             assert(r.inputVertices === 8 && r.topology.preserved === true, 'report.inputVertices/topology');
             assert(r.quality.minAngleDeg > 0 && r.quality.minAngleDeg <= 60, `minAngle ${r.quality.minAngleDeg}`);
             assert(typeof r.insertions === 'object' && typeof r.phaseSeconds === 'object', 'insertions/phaseSeconds');
+            assert(r.timings && r.timings.total === r.phaseSeconds.total && r.timings.read === 0, 'timings');
             counts.push(out.report.outputVertices);
         });
     }
