@@ -128,8 +128,11 @@ pub fn run_once(
         input_triangles: surface.triangles.len(),
         ..Report::default()
     };
-    let r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
+    let mut r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
     let out_start = clock::now();
+    // The cell caches serve the refinement only: free them before the output phase builds
+    // its own arrays, so that the run's peak memory is the refinement's.
+    (r.cells, r.meeting, r.queues) = (Vec::new(), Vec::new(), Default::default());
     let ps = &report.phase_seconds;
     report.timings.refinement = ps.manifold + ps.topology + ps.geometry;
     report.timings.initial_sample = (out_start - start - report.timings.refinement).max(0.0);
@@ -252,34 +255,50 @@ fn max_pole_ratio(
             *e = (e.0.max(f.outer_end), e.1.max(f.inner_end));
         }
     }
-    let lower: Vec<f64> = samples
+    // Per output vertex: that lower bound of `h_q`, and G's local edge length (the floor).
+    let lower: Vec<(f64, f64)> = samples
         .iter()
         .map(|&q| {
             let (outer, inner) = ends[q as usize];
-            outer.min(inner)
+            (outer.min(inner), r.input_edge(q))
         })
         .collect();
-    let mut pairs: Vec<(f64, f64, u32)> = Vec::with_capacity(3 * triangles.len());
-    let mut exempted = 0;
-    for t in triangles {
-        let [a, b, c] = t.map(|v| positions[v as usize]);
-        let radius = crate::geom::construct::tri_circumradius(a, b, c);
-        let mut exempt = false;
-        for &v in t {
-            let q = samples[v as usize];
-            if radius <= params.resolution_floor * r.input_edge(q) {
-                exempt = true;
-                continue;
-            }
+    drop(ends);
+    let lower = &lower;
+    // The pairs `(bound, r(t), v)` that are not exempted, and the exempted triangles' count.
+    let pairs = || {
+        triangles.iter().flat_map(|t| {
+            let [a, b, c] = t.map(|v| positions[v as usize]);
+            let radius = crate::geom::construct::tri_circumradius(a, b, c);
+            let exempt = t.map(|v| radius <= params.resolution_floor * lower[v as usize].1);
             // A zero lower bound (no dual end known) gives an infinite bound: computed exactly.
-            pairs.push((radius / lower[v as usize], radius, v));
+            (0..3)
+                .filter(move |&k| !exempt[k])
+                .map(move |k| (radius / lower[t[k] as usize].0, radius, t[k]))
+                .chain(exempt.contains(&true).then_some((f64::NAN, 0.0, u32::MAX)))
+        })
+    };
+    // Two passes instead of sorting every pair (24 bytes per pair, three per triangle): the
+    // exact ratio of the pair with the largest bound is a first maximum; only the pairs whose
+    // bound is above it can raise it.
+    let (mut first, mut exempted) = ((0.0f64, 0.0, u32::MAX), 0);
+    for pair in pairs() {
+        if pair.2 == u32::MAX {
+            exempted += 1;
+        } else if pair.0 > first.0 || first.2 == u32::MAX {
+            first = pair;
         }
-        exempted += usize::from(exempt);
     }
-    pairs.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
     let mut scratch = PoleScratch::default();
     let mut worst = 0.0f64;
-    for (bound, radius, v) in pairs {
+    if first.2 != u32::MAX {
+        let h = geometry::pole_distance(&mut r, samples[first.2 as usize], &mut scratch);
+        worst = first.1 / h;
+    }
+    let mut above: Vec<(f64, f64, u32)> =
+        pairs().filter(|p| p.2 != u32::MAX && p.0 > worst).collect();
+    above.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+    for (bound, radius, v) in above {
         if bound <= worst {
             break;
         }

@@ -25,14 +25,18 @@ pub fn extract(r: &Refiner, timings: &mut Timings) -> (Vec<DVec3>, Vec<[u32; 3]>
     let mut samples = Vec::new();
     let mut positions = Vec::new();
     let mut triangles = Vec::new();
-    let mut records: Vec<_> = r.duals.iter().copied().collect();
-    // Deterministic output order regardless of the pool's history.
-    records.sort_unstable_by_key(|f| f.vertices);
-    for f in records {
-        let [a, b, c] = f.vertices;
+    // Only what is needed of each record (16 bytes instead of the whole record: this copy
+    // is the output phase's largest), sorted for a deterministic output order regardless of
+    // the pool's history.
+    let mut records: Vec<([u32; 3], u32)> =
+        r.duals.iter().map(|f| (f.vertices, f.triangle)).collect();
+    records.sort_unstable_by_key(|f| f.0);
+    triangles.reserve_exact(records.len());
+    for (vertices, triangle) in records {
+        let [a, b, c] = vertices;
         let (pa, pb, pc) = (r.position(a), r.position(b), r.position(c));
         let n = (pb - pa).cross(pc - pa);
-        let g = surface.triangle_normal(f.triangle as usize);
+        let g = surface.triangle_normal(triangle as usize);
         let tri = if n.dot(g) >= 0.0 {
             [a, b, c]
         } else {
