@@ -9,7 +9,6 @@
 use crate::geom::construct::{tri_angles, tri_circumradius};
 use crate::geom::DVec3;
 use serde::Serialize;
-use std::collections::HashMap;
 
 /// Shape figures of a set of triangles.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -126,33 +125,51 @@ pub fn quality(positions: &[DVec3], triangles: &[[u32; 3]]) -> Quality {
 }
 
 /// Topology of the triangle mesh on `vertex_count` vertices (unused vertices are not counted).
+///
+/// Linear in the mesh up to one sort: the edges are the runs of a sorted array of edge uses,
+/// and the fans around each vertex are found from its triangles alone (an array of triangles
+/// per vertex), so a 270k-triangle input takes a few tens of milliseconds.
 pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
-    // Directed edge counts: (lo, hi) -> (forward uses, backward uses).
-    let mut edges: HashMap<(u32, u32), (u32, u32)> = HashMap::with_capacity(triangles.len() * 2);
+    // Every use of an edge as one sortable key: `lo`, `hi`, and 1 when it runs hi → lo.
+    let mut uses: Vec<u64> = Vec::with_capacity(3 * triangles.len());
     let mut parent: Vec<u32> = (0..vertex_count as u32).collect();
     let mut used = vec![false; vertex_count];
     for t in triangles {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
             used[a as usize] = true;
-            let e = edges.entry((a.min(b), a.max(b))).or_insert((0, 0));
-            if a < b {
-                e.0 += 1;
-            } else {
-                e.1 += 1;
-            }
+            let (lo, hi) = (a.min(b) as u64, a.max(b) as u64);
+            uses.push(lo << 33 | hi << 1 | u64::from(a > b));
             union(&mut parent, a, b);
         }
     }
+    uses.sort_unstable();
+    // Undirected edges: (lo, forward uses, backward uses).
+    let mut edges: Vec<(u32, u32, u32)> = Vec::with_capacity(uses.len() / 2 + 1);
+    let mut i = 0;
+    while i < uses.len() {
+        let key = uses[i] >> 1;
+        let (mut f, mut b) = (0u32, 0u32);
+        while i < uses.len() && uses[i] >> 1 == key {
+            match uses[i] & 1 {
+                0 => f += 1,
+                _ => b += 1,
+            }
+            i += 1;
+        }
+        edges.push(((key >> 32) as u32, f, b));
+    }
+    drop(uses);
     let vertices = used.iter().filter(|&&u| u).count();
     let components = (0..vertex_count as u32)
         .filter(|&v| used[v as usize] && find(&mut parent, v) == v)
         .count();
-    let closed = edges.values().all(|&(f, b)| f + b == 2);
+    let closed = edges.iter().all(|&(_, f, b)| f + b == 2);
     let oriented = edges
-        .values()
-        .all(|&(f, b)| f + b != 2 || (f == 1 && b == 1));
-    let manifold = edges.values().all(|&(f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
+        .iter()
+        .all(|&(_, f, b)| f + b != 2 || (f == 1 && b == 1));
+    let manifold =
+        edges.iter().all(|&(_, f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
     let euler = vertices as i64 - edges.len() as i64 + triangles.len() as i64;
     let per_component = per_component(&mut parent, &used, &edges, triangles);
     Topology {
@@ -169,11 +186,12 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
     }
 }
 
-/// Sorted per-component Euler characteristics and closedness (components by `parent`).
+/// Sorted per-component Euler characteristics and closedness (components by `parent`;
+/// `edges` as `(lo, forward uses, backward uses)`).
 fn per_component(
     parent: &mut [u32],
     used: &[bool],
-    edges: &HashMap<(u32, u32), (u32, u32)>,
+    edges: &[(u32, u32, u32)],
     triangles: &[[u32; 3]],
 ) -> Vec<ComponentTopology> {
     let mut slot = vec![u32::MAX; parent.len()];
@@ -195,7 +213,7 @@ fn per_component(
             out[c].euler += 1;
         }
     }
-    for (&(a, _), &(f, b)) in edges {
+    for &(a, f, b) in edges {
         let c = comp(parent, a, &mut out);
         out[c].euler -= 1;
         out[c].closed &= f + b == 2;
@@ -209,32 +227,45 @@ fn per_component(
 }
 
 /// True when the triangles around every vertex are connected through shared edges (one fan).
+/// Two triangles around `v` share an edge through `v` when they share another vertex: per
+/// vertex, its triangles' other corners are sorted and equal corners join their triangles.
 fn single_fans(vertex_count: usize, triangles: &[[u32; 3]]) -> bool {
-    let mut around: Vec<Vec<u32>> = vec![Vec::new(); vertex_count];
-    for (i, t) in triangles.iter().enumerate() {
+    // The triangles around each vertex, as one array with offsets.
+    let mut start = vec![0u32; vertex_count + 1];
+    for t in triangles {
         for &v in t {
-            around[v as usize].push(i as u32);
+            start[v as usize + 1] += 1;
         }
     }
-    around.iter().enumerate().all(|(v, ts)| {
+    for v in 0..vertex_count {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut around = vec![0u32; start[vertex_count] as usize];
+    for (i, t) in triangles.iter().enumerate() {
+        for &v in t {
+            around[fill[v as usize] as usize] = i as u32;
+            fill[v as usize] += 1;
+        }
+    }
+    drop(fill);
+    let (mut corners, mut parent) = (Vec::new(), Vec::new());
+    (0..vertex_count).all(|v| {
+        let ts = &around[start[v] as usize..start[v + 1] as usize];
         if ts.len() <= 1 {
             return true;
         }
-        // Union the triangles around v that share an edge through v.
-        let others = |t: u32| {
-            let tri = triangles[t as usize];
-            tri.iter()
-                .copied()
-                .filter(|&x| x != v as u32)
-                .collect::<Vec<_>>()
-        };
-        let mut parent: Vec<u32> = (0..ts.len() as u32).collect();
-        for (i, &ti) in ts.iter().enumerate() {
-            let oi = others(ti);
-            for (j, &tj) in ts.iter().enumerate().skip(i + 1) {
-                if others(tj).iter().any(|x| oi.contains(x)) {
-                    union(&mut parent, i as u32, j as u32);
-                }
+        corners.clear();
+        for (i, &t) in ts.iter().enumerate() {
+            let others = triangles[t as usize].into_iter().filter(|&x| x != v as u32);
+            corners.extend(others.map(|x| (x, i as u32)));
+        }
+        corners.sort_unstable();
+        parent.clear();
+        parent.extend(0..ts.len() as u32);
+        for w in corners.windows(2) {
+            if w[0].0 == w[1].0 {
+                union(&mut parent, w[0].1, w[1].1);
             }
         }
         let root = find(&mut parent, 0);
@@ -298,6 +329,81 @@ mod tests {
         t.extend([[0, 5, 4], [0, 4, 6], [0, 6, 5], [4, 5, 6]]);
         let topo = topology(p.len(), &t);
         assert!(topo.closed && !topo.manifold);
+    }
+
+    /// The brute-force reading of the definitions: edges in a map, fans by pairwise tests.
+    fn reference(n: usize, tris: &[[u32; 3]]) -> (usize, usize, bool, bool, bool, i64) {
+        let mut edges = std::collections::BTreeMap::<(u32, u32), (u32, u32)>::new();
+        for t in tris {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let e = edges.entry((a.min(b), a.max(b))).or_default();
+                *if a < b { &mut e.0 } else { &mut e.1 } += 1;
+            }
+        }
+        let closed = edges.values().all(|&(f, b)| f + b == 2);
+        let oriented = edges.values().all(|&(f, b)| f + b != 2 || f == b);
+        let mut fans = true;
+        for v in 0..n as u32 {
+            let ts: Vec<&[u32; 3]> = tris.iter().filter(|t| t.contains(&v)).collect();
+            let mut parent: Vec<u32> = (0..ts.len() as u32).collect();
+            for i in 0..ts.len() {
+                for j in i + 1..ts.len() {
+                    if ts[i].iter().any(|&x| x != v && ts[j].contains(&x)) {
+                        union(&mut parent, i as u32, j as u32);
+                    }
+                }
+            }
+            fans &= (0..ts.len() as u32).all(|i| find(&mut parent, i) == find(&mut parent, 0));
+        }
+        let manifold = fans && edges.values().all(|&(f, b)| f + b <= 2);
+        let used = (0..n as u32).filter(|v| tris.iter().any(|t| t.contains(v)));
+        let euler = used.count() as i64 - edges.len() as i64 + tris.len() as i64;
+        (edges.len(), tris.len(), closed, oriented, manifold, euler)
+    }
+
+    #[test]
+    fn topology_agrees_with_the_definitions_on_random_soups() {
+        let mut state = 0x853c_49e6_748f_ea9bu64;
+        let mut next = |m: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % m) as u32
+        };
+        for round in 0..300 {
+            let n = 4 + next(6) as usize;
+            let mut tris: Vec<[u32; 3]> = Vec::new();
+            if round % 3 == 0 {
+                // Closed pieces (tetrahedra, maybe flipped, maybe glued at a vertex) too.
+                let (_, t) = tetrahedron();
+                tris.extend(&t);
+                if next(2) == 0 {
+                    tris[0].swap(1, 2);
+                }
+            }
+            for _ in 0..next(8) {
+                let (a, b, c) = (next(n as u64), next(n as u64), next(n as u64));
+                if a != b && b != c && a != c {
+                    tris.push([a, b, c]);
+                }
+            }
+            let topo = topology(n, &tris);
+            let (e, t, closed, oriented, manifold, euler) = reference(n, &tris);
+            assert_eq!(
+                (
+                    topo.edges,
+                    topo.triangles,
+                    topo.closed,
+                    topo.oriented,
+                    topo.manifold
+                ),
+                (e, t, closed, oriented, manifold),
+                "{tris:?}"
+            );
+            let per: i64 = topo.per_component.iter().map(|c| c.euler).sum();
+            assert_eq!((topo.euler, per), (euler, euler), "{tris:?}");
+        }
     }
 
     /// A sphere plus a genus-2 surface has the totals of two tori (2 components, χ 0) but is
