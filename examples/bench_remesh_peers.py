@@ -25,7 +25,8 @@ Per model and target vertex count, each tool is calibrated to within +-8 % of th
 --before-bin adds the tool "before": an older build of ours run once at the size calibrated for
 ours (for paired before/after figures in the same run).
 cpu s is the child's user + system time (ours and mmgs: the whole process, with I/O; cgal:
-the make_mesh_3 call). The machine may be shared: compare tools within one run only.
+the make_mesh_3 call); µs/vertex (cpu) divides it by the output vertices, the figure to compare
+on a loaded machine, where wall-clock core seconds include waiting for a core. The machine may be shared: compare tools within one run only.
 Every output is measured by `bench_measure` (two-sided Hausdorff and RMS over 200k area
 samples per side, relative to the input's box diagonal; min angle; share of triangles with an
 angle below 30 degrees; topology kept after reading the output like an input).
@@ -240,8 +241,8 @@ def main():
     args = ap.parse_args()
     rows = []
     print("| model | input tris | tool | vertices | core s | cpu s | µs/vertex (core) | "
-          "min angle | < 30° | Hausdorff | RMS | topology kept |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+          "µs/vertex (cpu) | min angle | < 30° | Hausdorff | RMS | topology kept |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     for model in args.models:
         verts, tris = read_obj(model)
         name = os.path.splitext(os.path.basename(model))[0]
@@ -288,10 +289,11 @@ def main():
                         print("| %s | %d | %s | failed: %s |" % (name, len(tris), tool,
                                                                   res["error"][:80]))
                     else:
-                        print("| %s | %d | %s | %d | %.2f | %.2f | %.1f | %.1f° | %.2f %% | "
+                        print("| %s | %d | %s | %d | %.2f | %.2f | %.1f | %.1f | %.1f° | %.2f %% | "
                               "%.2e | %.2e | %s |" % (
                                   name, len(tris), tool, res["vertices"], res["core"],
                                   res["cpu"], 1e6 * res["core"] / max(res["vertices"], 1),
+                                  1e6 * res["cpu"] / max(res["vertices"], 1),
                                   res["minAngleDeg"], 100 * res["below30"], res["hausdorff"],
                                   res["rms"], "yes" if res["topologyKept"] else "no"))
                     sys.stdout.flush()
