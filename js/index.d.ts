@@ -367,7 +367,7 @@ export interface LeftBadSample {
 
 /** Seconds spent per phase. */
 export interface PhaseSeconds {
-    /** Validation of the input and building the surface index. */
+    /** Validation of the input, building the surface index and the sizing field. */
     setup: number;
     /** MfldRecov. */
     manifold: number;

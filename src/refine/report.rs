@@ -78,7 +78,7 @@ pub struct LeftBadSample {
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PhaseSeconds {
-    /// Validation of the input and building the surface index.
+    /// Validation of the input, building the surface index and the sizing field.
     pub setup: f64,
     /// MfldRecov.
     pub manifold: f64,
