@@ -87,7 +87,7 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
                 let range = na.first as usize..(na.first + na.count) as usize;
                 for i in range.clone() {
                     for j in i + 1..range.end {
-                        tree.test(i, j, &mut out);
+                        tree.test(positions, triangles, i, j, &mut out);
                     }
                 }
             } else {
@@ -99,15 +99,14 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
                 (true, true) => {
                     for i in na.first..na.first + na.count {
                         for j in nb.first..nb.first + nb.count {
-                            tree.test(i as usize, j as usize, &mut out);
+                            tree.test(positions, triangles, i as usize, j as usize, &mut out);
                         }
                     }
                 }
                 (false, true) => stack.extend([(na.first, b), (na.first + 1, b)]),
                 (true, false) => stack.extend([(a, nb.first), (a, nb.first + 1)]),
                 (false, false) => {
-                    let size = |b: &Aabb| (b.max - b.min).length_squared();
-                    if size(&na.bbox) >= size(&nb.bbox) {
+                    if na.bbox.diagonal() >= nb.bbox.diagonal() {
                         stack.extend([(na.first, b), (na.first + 1, b)]);
                     } else {
                         stack.extend([(a, nb.first), (a, nb.first + 1)]);
@@ -145,10 +144,6 @@ struct Tree {
     order: Vec<u32>,
     /// Box of `order[i]`.
     boxes: Vec<Aabb>,
-    /// Vertex ids and corners of `order[i]`, in leaf order: the pair tests read neighbouring
-    /// memory instead of gathering corners through the index (half the time of the check on a
-    /// 270k-triangle input was waiting for those loads).
-    corners: Vec<([u32; 3], [DVec3; 3])>,
 }
 
 impl Tree {
@@ -198,30 +193,28 @@ impl Tree {
             }
         }
         let boxes = order.iter().map(|&t| all[t as usize]).collect();
-        let corners = order
-            .iter()
-            .map(|&t| {
-                let tri = triangles[t as usize];
-                (tri, tri.map(|v| positions[v as usize]))
-            })
-            .collect();
         Tree {
             nodes,
             order,
             boxes,
-            corners,
         }
     }
 
     /// Tests the triangles in leaf slots `i` and `j`.
-    fn test(&self, i: usize, j: usize, out: &mut Crossings) {
+    fn test(
+        &self,
+        positions: &[DVec3],
+        triangles: &[[u32; 3]],
+        i: usize,
+        j: usize,
+        out: &mut Crossings,
+    ) {
         if !overlaps(&self.boxes[i], &self.boxes[j]) {
             return;
         }
         out.examined += 1;
-        let ((t, tp), (u, up)) = (self.corners[i], self.corners[j]);
-        if meet(t, tp, u, up) {
-            let (t, u) = (self.order[i], self.order[j]);
+        let (t, u) = (self.order[i], self.order[j]);
+        if triangles_meet(positions, triangles[t as usize], triangles[u as usize]) {
             out.pairs.push((t.min(u), t.max(u)));
         }
     }
@@ -230,18 +223,6 @@ impl Tree {
 /// Whether triangles `t` and `u` meet away from the vertices and edges they share by index.
 pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
     let p = |v: u32| positions[v as usize];
-    meet(t, t.map(p), u, u.map(p))
-}
-
-/// [`triangles_meet`] with the corners given: `tp[k]` is the position of `t[k]`.
-fn meet(t: [u32; 3], tp: [DVec3; 3], u: [u32; 3], up: [DVec3; 3]) -> bool {
-    let p = |v: u32| {
-        let k = t.iter().position(|&x| x == v);
-        k.map_or_else(
-            || up[u.iter().position(|&x| x == v).unwrap_or(0)],
-            |k| tp[k],
-        )
-    };
     let mut shared = [0usize; 3];
     let mut count = 0;
     for (k, v) in t.iter().enumerate() {
@@ -270,12 +251,15 @@ fn meet(t: [u32; 3], tp: [DVec3; 3], u: [u32; 3], up: [DVec3; 3]) -> bool {
         1 => {
             let v = t[shared[0]];
             let k = shared[0];
+            let (a, b) = (t[(k + 1) % 3], t[(k + 2) % 3]);
             let m = (0..3).find(|&m| u[m] == v).unwrap_or(0);
-            let (pa, pb) = (tp[(k + 1) % 3], tp[(k + 2) % 3]);
-            let (pc, pd) = (up[(m + 1) % 3], up[(m + 2) % 3]);
-            segment_meets_triangle(pa, pb, up) || segment_meets_triangle(pc, pd, tp)
+            let (c, d) = (u[(m + 1) % 3], u[(m + 2) % 3]);
+            let tp = t.map(p);
+            let up = u.map(p);
+            segment_meets_triangle(p(a), p(b), up) || segment_meets_triangle(p(c), p(d), tp)
         }
         _ => {
+            let (tp, up) = (t.map(p), u.map(p));
             if all_one_side(tp, up) || all_one_side(up, tp) {
                 return false;
             }
