@@ -7,6 +7,8 @@
 //! way the input is ([`crate::input::orient`]): consistently across manifold edges, and outward
 //! (positive signed volume) per component — the convention of G.
 
+use super::clock;
+use super::report::{timed, Timings};
 use super::state::Refiner;
 use crate::delaunay::VertexId;
 use crate::geom::DVec3;
@@ -14,21 +16,27 @@ use crate::input::orient::orient;
 use crate::input::topology::Topology;
 
 /// The restricted triangles of the current sample, re-indexed onto the samples they use, and
-/// the sample id of each output vertex.
-pub fn extract(r: &Refiner) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
+/// the sample id of each output vertex; the seconds of extraction and orientation are added
+/// to `timings`.
+pub fn extract(r: &Refiner, timings: &mut Timings) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
+    let start = clock::now();
     let surface = r.oracle.surface();
     let mut index = vec![u32::MAX; r.dt.num_vertices() + 1];
     let mut samples = Vec::new();
     let mut positions = Vec::new();
     let mut triangles = Vec::new();
-    let mut records: Vec<_> = r.duals.iter().copied().collect();
-    // Deterministic output order regardless of the pool's history.
-    records.sort_unstable_by_key(|f| f.vertices);
-    for f in records {
-        let [a, b, c] = f.vertices;
+    // Only what is needed of each record (16 bytes instead of the whole record: this copy
+    // is the output phase's largest), sorted for a deterministic output order regardless of
+    // the pool's history.
+    let mut records: Vec<([u32; 3], u32)> =
+        r.duals.iter().map(|f| (f.vertices, f.triangle)).collect();
+    records.sort_unstable_by_key(|f| f.0);
+    triangles.reserve_exact(records.len());
+    for (vertices, triangle) in records {
+        let [a, b, c] = vertices;
         let (pa, pb, pc) = (r.position(a), r.position(b), r.position(c));
         let n = (pb - pa).cross(pc - pa);
-        let g = surface.triangle_normal(f.triangle as usize);
+        let g = surface.triangle_normal(triangle as usize);
         let tri = if n.dot(g) >= 0.0 {
             [a, b, c]
         } else {
@@ -44,7 +52,10 @@ pub fn extract(r: &Refiner) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<VertexId>) {
             *slot
         }));
     }
-    orient_outward(&positions, &mut triangles);
+    timings.extract += clock::now() - start;
+    timed(&mut timings.orient, || {
+        orient_outward(&positions, &mut triangles)
+    });
     (positions, triangles, samples)
 }
 
