@@ -193,3 +193,40 @@ fn locate_and_nearest_seed_35() {
         assert_eq!(dt.position(v).distance(p), best);
     }
 }
+
+/// A vertex with a large star (the centre of points on a sphere, about twice as many
+/// tetrahedra as sphere points): a one-shot walk past the linear-scan limit (its hash set) and
+/// a reused scratch both find exactly the tetrahedra holding the vertex.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn large_stars_one_shot_and_reused() {
+    use delaunay_remesh::delaunay::StarScratch;
+    let mut points = vec![DVec3::ZERO];
+    let n = 300;
+    for k in 0..n {
+        // Fibonacci sphere.
+        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+        let phi = k as f64 * 2.399_963_229_728_653;
+        let r = (1.0 - z * z).sqrt();
+        points.push(DVec3::new(r * phi.cos(), r * phi.sin(), z));
+    }
+    let (dt, _) = Delaunay::from_points(&points);
+    let mut reused = StarScratch::reused();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let mut largest = 0;
+    for v in 1..=dt.num_vertices() as VertexId {
+        dt.incident_tets(v, &mut a);
+        dt.star_into(v, &mut reused, &mut b);
+        let mut expected: Vec<TetId> = dt
+            .tets()
+            .filter(|&t| dt.tet_vertices(t).contains(&v))
+            .collect();
+        largest = largest.max(expected.len());
+        expected.sort_unstable();
+        a.sort_unstable();
+        b.sort_unstable();
+        assert_eq!(a, expected, "one-shot star of {v}");
+        assert_eq!(b, expected, "reused star of {v}");
+    }
+    assert!(largest > 4 * delaunay_remesh::delaunay::LINEAR_LIMIT);
+}

@@ -40,12 +40,20 @@ impl Delaunay {
         // rounded centre whatever their order in the tetrahedron: the centre of a nearly flat
         // tetrahedron is ill-conditioned, and a rebuild from scratch (`refine::verify`) must
         // see the Voronoi vertices the refinement saw.
+        // A sorting network of five compare-exchanges (distinct vertices have distinct
+        // positions, so the order is total and any sort gives the same result).
         let mut p = self.tet_points(t);
-        p.sort_unstable_by(|x, y| {
-            (x.x, x.y, x.z)
-                .partial_cmp(&(y.x, y.y, y.z))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
+        let lt = |x: DVec3, y: DVec3| {
+            x.x.total_cmp(&y.x)
+                .then(x.y.total_cmp(&y.y))
+                .then(x.z.total_cmp(&y.z))
+                .is_lt()
+        };
+        for (i, j) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+            if lt(p[j], p[i]) {
+                p.swap(i, j);
+            }
+        }
         tet_circumcenter(p[0], p[1], p[2], p[3])
     }
 
@@ -87,8 +95,8 @@ impl Delaunay {
     /// with its current stamp, so one visit costs O(1), the walk is linear in the size of the
     /// star, and nothing is allocated once the stamps have grown to the number of slots. A
     /// fresh scratch checks duplicates by a linear scan of `out` while the star is small (its
-    /// stamps would cost a memset of one entry per slot) and switches to stamps beyond
-    /// [`LINEAR_LIMIT`] tetrahedra.
+    /// stamps would cost a memset of one entry per slot) and by a small hash set sized to the
+    /// star beyond [`LINEAR_LIMIT`] tetrahedra.
     pub fn star_into(&self, v: VertexId, scratch: &mut StarScratch, out: &mut Vec<TetId>) {
         out.clear();
         let start = self.vertex_tet[v as usize];
@@ -171,18 +179,28 @@ impl Delaunay {
     }
 }
 
-/// Reusable visit stamps for [`Delaunay::star_into`].
+/// Reusable visit marks for [`Delaunay::star_into`]: stamps per tetrahedron slot for a scratch
+/// that walks many stars ([`StarScratch::reused`]), or, for a fresh one, a linear scan of the
+/// star while it is small and then a small open-addressing set sized to the star (never an
+/// array sized to the number of slots: a one-shot walk must not cost a memset of the whole
+/// tetrahedralization).
 #[derive(Clone, Debug, Default)]
 pub struct StarScratch {
     stamp: Vec<u32>,
     mark: u32,
+    /// The hash set of a one-shot walk beyond [`LINEAR_LIMIT`] (`EMPTY` = free slot).
+    set: Vec<u32>,
 }
 
 /// Stars up to this size are deduplicated by a linear scan when the scratch has no stamps yet.
 pub const LINEAR_LIMIT: usize = 48;
 
+/// A free slot of [`StarScratch::set`].
+const EMPTY: u32 = u32::MAX;
+
 impl StarScratch {
     fn next_mark(&mut self) -> u32 {
+        self.set.clear();
         self.mark = self.mark.wrapping_add(1);
         if self.mark == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
@@ -197,6 +215,7 @@ impl StarScratch {
         StarScratch {
             stamp: vec![0],
             mark: 0,
+            set: Vec::new(),
         }
     }
 
@@ -209,12 +228,10 @@ impl StarScratch {
                 }
                 return;
             }
-            // Switch to stamps: mark what was visited so far.
-            let top = out.iter().copied().max().unwrap_or(0) as usize;
-            self.stamp.resize(top + 1, 0);
-            for &u in out.iter() {
-                self.stamp[u as usize] = mark;
+            if self.set_insert(t, out) {
+                out.push(t);
             }
+            return;
         }
         let i = t as usize;
         if self.stamp.len() <= i {
@@ -223,6 +240,37 @@ impl StarScratch {
         if self.stamp[i] != mark {
             self.stamp[i] = mark;
             out.push(t);
+        }
+    }
+
+    /// Inserts `t` into the one-shot set (built from `out`, the tetrahedra visited so far, when
+    /// it is empty or over half full); true when it was not there.
+    #[cold]
+    fn set_insert(&mut self, t: TetId, out: &[TetId]) -> bool {
+        if self.set.len() < 4 * (out.len() + 1) {
+            let size = (8 * (out.len() + 1)).next_power_of_two();
+            self.set.clear();
+            self.set.resize(size, EMPTY);
+            for &u in out {
+                Self::probe(&mut self.set, u);
+            }
+        }
+        Self::probe(&mut self.set, t)
+    }
+
+    /// Puts `t` into the open-addressing `set`; true when it was not there.
+    fn probe(set: &mut [u32], t: TetId) -> bool {
+        let mask = set.len() - 1;
+        let mut i = (t.wrapping_mul(0x9e37_79b9) >> 7) as usize & mask;
+        loop {
+            match set[i] {
+                EMPTY => {
+                    set[i] = t;
+                    return true;
+                }
+                u if u == t => return false,
+                _ => i = (i + 1) & mask,
+            }
         }
     }
 }

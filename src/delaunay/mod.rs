@@ -50,7 +50,7 @@ mod perturb;
 mod sort;
 mod tds;
 
-pub use dual::{StarScratch, VoronoiEdge};
+pub use dual::{StarScratch, VoronoiEdge, LINEAR_LIMIT};
 pub use insert::MAX_COORDINATE;
 pub use sort::spatial_order;
 

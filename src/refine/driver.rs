@@ -52,16 +52,10 @@ pub fn run_with_sizing<'a>(
     r.sizing = Some(sizing.clone());
     r.distance_bound = params.distance_bound(diag);
     let surface = oracle.surface();
-    let mut vertex_triangle = vec![0u32; surface.positions.len()];
-    for (t, tri) in surface.triangles.iter().enumerate() {
-        for &v in tri {
-            vertex_triangle[v as usize] = t as u32;
-        }
-    }
     for v in initial_sample(surface) {
         if r.insert(
             surface.positions[v as usize],
-            vertex_triangle[v as usize],
+            oracle.vertex_triangle[v as usize],
             None,
         )
         .is_ok()

@@ -141,11 +141,34 @@ impl<'a> Refiner<'a> {
         self.dt.star_into(q, &mut self.star_scratch, &mut self.tets);
     }
 
-    /// Fills `facets` with the umbrella of `q` (the restricted facets through it) and leaves
-    /// the star of `q` in `self.tets`: one walk serves VEdge, Disk and the geometry test.
+    /// Fills `facets` with the umbrella of `q` (the restricted facets through it), read from
+    /// the dual table's per-vertex lists ([`DualTable::umbrella`]); only a vertex those lists
+    /// cannot describe costs a star walk. One umbrella serves VEdge, Disk and the geometry test.
     pub fn umbrella(&mut self, q: VertexId, facets: &mut Vec<crate::restricted::DualHit>) {
-        self.star(q);
-        crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
+        if !self.duals.umbrella(q, facets) {
+            self.star(q);
+            crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
+            return;
+        }
+        #[cfg(debug_assertions)]
+        {
+            // The per-vertex lists hold exactly the records a star walk finds.
+            let mut walked = Vec::new();
+            self.star(q);
+            crate::restricted::umbrella::umbrella(
+                &self.dt,
+                &self.duals,
+                q,
+                &self.tets,
+                &mut walked,
+            );
+            let key = |f: &crate::restricted::DualHit| f.vertices;
+            let mut listed: Vec<_> = facets.iter().map(key).collect();
+            let mut walked: Vec<_> = walked.iter().map(key).collect();
+            listed.sort_unstable();
+            walked.sort_unstable();
+            debug_assert_eq!(listed, walked, "umbrella of {q}");
+        }
     }
 
     /// Mean edge length of the triangle of G that sample `v` lies in.

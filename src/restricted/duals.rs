@@ -75,6 +75,50 @@ pub struct DualTable {
     stamp: Vec<u32>,
     current: u32,
     hits: Vec<Hit>,
+    /// Per vertex, the live records through it: the umbrella without a star walk.
+    incident: Vec<Incident>,
+}
+
+/// The live records through one vertex (its umbrella), in no particular order. A vertex that
+/// ever has more than [`Incident::CAPACITY`] of them is marked overflowed for good and its
+/// umbrella is found by a star walk instead ([`DualTable::umbrella`] says so).
+#[derive(Clone, Copy, Debug)]
+struct Incident {
+    ids: [u32; Incident::CAPACITY],
+    /// Number of ids, or [`Incident::OVERFLOWED`].
+    len: u32,
+}
+
+impl Incident {
+    const CAPACITY: usize = 15;
+    const OVERFLOWED: u32 = u32::MAX;
+    const EMPTY: Incident = Incident {
+        ids: [NONE; Incident::CAPACITY],
+        len: 0,
+    };
+
+    fn add(&mut self, id: u32) {
+        if self.len == Self::OVERFLOWED {
+            return;
+        }
+        if self.len as usize == Self::CAPACITY {
+            self.len = Self::OVERFLOWED;
+            return;
+        }
+        self.ids[self.len as usize] = id;
+        self.len += 1;
+    }
+
+    fn remove(&mut self, id: u32) {
+        if self.len == Self::OVERFLOWED {
+            return;
+        }
+        let n = self.len as usize;
+        if let Some(k) = self.ids[..n].iter().position(|&x| x == id) {
+            self.ids[k] = self.ids[n - 1];
+            self.len -= 1;
+        }
+    }
 }
 
 impl DualTable {
@@ -93,6 +137,43 @@ impl DualTable {
     /// Number of facets whose dual meets G.
     pub fn restricted_count(&self) -> usize {
         self.live.iter().filter(|&&l| l).count()
+    }
+
+    /// Fills `out` (cleared first) with the records through vertex `q` — its umbrella, each
+    /// restricted facet once — from the per-vertex table, without a star walk. False when the
+    /// table cannot tell (`q` once had too many records): the caller walks the star instead
+    /// (`restricted::umbrella::umbrella`), which gives the same set.
+    pub fn umbrella(&self, q: VertexId, out: &mut Vec<DualHit>) -> bool {
+        out.clear();
+        let Some(inc) = self.incident.get(q as usize) else {
+            return true;
+        };
+        if inc.len == Incident::OVERFLOWED {
+            return false;
+        }
+        out.extend(
+            inc.ids[..inc.len as usize]
+                .iter()
+                .map(|&id| self.records[id as usize]),
+        );
+        true
+    }
+
+    fn link(&mut self, id: u32) {
+        for v in self.records[id as usize].vertices {
+            let need = v as usize + 1;
+            if self.incident.len() < need {
+                self.incident
+                    .resize(need.max(2 * self.incident.len()), Incident::EMPTY);
+            }
+            self.incident[v as usize].add(id);
+        }
+    }
+
+    fn unlink(&mut self, id: u32) {
+        for v in self.records[id as usize].vertices {
+            self.incident[v as usize].remove(id);
+        }
     }
 
     /// Iterates over all live records (each restricted facet once).
@@ -115,6 +196,7 @@ impl DualTable {
                 if r != NONE && self.live[r as usize] {
                     self.live[r as usize] = false;
                     self.free.push(r);
+                    self.unlink(r);
                 }
             }
         }
@@ -211,7 +293,7 @@ impl DualTable {
         } else {
             (dist(s0), dist(s1))
         };
-        match self.free.pop() {
+        let id = match self.free.pop() {
             Some(id) => {
                 self.records[id as usize] = rec;
                 self.live[id as usize] = true;
@@ -222,7 +304,9 @@ impl DualTable {
                 self.live.push(true);
                 (self.records.len() - 1) as u32
             }
-        }
+        };
+        self.link(id);
+        id
     }
 }
 
