@@ -104,14 +104,15 @@ fn clip_cell_matches_brute_force_seed_21() {
             assert!(fast.triangles >= fast.components && fast.edges + 1 >= fast.vertices);
             // Euler characteristic of a compact orientable surface: χ = 2c - 2g - b, g >= 0.
             let twice_genus =
-                2 * fast.components as i64 - fast.boundary_cycles as i64 - fast.euler();
+                2 * fast.components as i64 - fast.boundary_cycles.unwrap() as i64 - fast.euler();
             assert!(
                 twice_genus >= 0 && twice_genus % 2 == 0,
                 "{name} {i}: {fast:?}"
             );
             if fast.euler() == 1 && fast.components == 1 {
                 assert_eq!(
-                    fast.boundary_cycles, 1,
+                    fast.boundary_cycles.unwrap(),
+                    1,
                     "{name} {i}: a disk has one boundary"
                 );
             }
@@ -174,7 +175,7 @@ fn cell_cut_by_a_thin_tube_is_an_annulus() {
     let mut scratch = ClipScratch::default();
     let w = o.clip_cell(site, &neighbors, o.bounds(), &mut scratch);
     assert_eq!(
-        (w.euler(), w.components, w.boundary_cycles),
+        (w.euler(), w.components, w.boundary_cycles.unwrap()),
         (0, 1, 2),
         "{w:?}"
     );
@@ -185,7 +186,7 @@ fn cell_cut_by_a_thin_tube_is_an_annulus() {
     one_side.push(DVec3::new(0.96, 0.0, 0.0));
     let w = o.clip_cell(site, &one_side, o.bounds(), &mut scratch);
     assert_eq!(
-        (w.euler(), w.components, w.boundary_cycles),
+        (w.euler(), w.components, w.boundary_cycles.unwrap()),
         (1, 1, 1),
         "{w:?}"
     );
@@ -201,14 +202,14 @@ fn unbounded_cells_with_few_neighbours() {
     // One neighbour: the closed northern hemisphere, a disk.
     let w = o.clip_cell(north, &[south], o.bounds(), &mut scratch);
     assert_eq!((w.euler(), w.components, w.empty), (1, 1, false), "{w:?}");
-    assert_eq!(w.boundary_cycles, 1);
+    assert_eq!(w.boundary_cycles.unwrap(), 1);
     let ring = o.surface().positions.iter().filter(|p| p.z >= 0.0).count();
     assert_eq!(w.vertices, ring);
     assert!((w.furthest_dist - 2f64.sqrt()).abs() < 1e-12);
     // No neighbour: all of G (a sphere).
     let w = o.clip_cell(north, &[], o.bounds(), &mut scratch);
     assert_eq!(
-        (w.euler(), w.triangles, w.boundary_cycles),
+        (w.euler(), w.triangles, w.boundary_cycles.unwrap()),
         (2, o.surface().triangles.len(), 0)
     );
     assert_eq!(w.furthest.unwrap().0, south);
@@ -280,7 +281,7 @@ fn sites_on_faces_edges_and_vertices_with_bisectors_through_g() {
         assert!(same(&w, &brute), "{site}: {w:?} vs {brute:?}");
         assert_eq!((w.euler(), w.components), (1, 1), "{site}: {w:?}");
         // Voronoi edges through edges of G here: the boundary count is only an upper bound.
-        assert!(w.boundary_cycles >= 1, "{site}: {w:?}");
+        assert!(w.boundary_cycles.unwrap() >= 1, "{site}: {w:?}");
         // The counts include exactly the vertices of G in the closed cell.
         let inner = o
             .surface()

@@ -2,7 +2,9 @@
 //! cell clips from candidate lists (plane values cached per vertex of G, up to 64 planes; the
 //! per-triangle evaluation beyond) against the brute-force clip, which evaluates every plane at
 //! every triangle corner; and segment queries whose direction has zero or subnormal components
-//! (the flat-axis cases of the BVH slab test) against the brute-force loop.
+//! (the flat-axis cases of the BVH slab test) against the brute-force loop; and segment
+//! traversals entered through the BVH's entry grid against the traversal from the root (the
+//! same triangles in the same order), for segments from far below a grid cell to across G.
 
 mod surface_support;
 
@@ -18,10 +20,15 @@ fn assert_same_cell(name: &str, fast: &CellClip, brute: &CellClip) {
             c.furthest,
             c.furthest_dist.to_bits(),
             (c.vertices, c.edges, c.triangles),
-            (c.components, c.boundary_cycles),
+            c.components,
         )
     };
     assert_eq!(f(fast), f(brute), "{name}");
+    // The refinement's variants do not count boundary cycles; the brute force does.
+    assert!(brute.boundary_cycles.is_some(), "{name}");
+    if let Some(b) = fast.boundary_cycles {
+        assert_eq!(Some(b), brute.boundary_cycles, "{name}");
+    }
 }
 
 /// `count` neighbours around `site` within `radius` (some repeated, one equal to the site).
@@ -79,6 +86,11 @@ fn cell_clips_among_candidates_equal_brute_force_seed_4242() {
             let tracked = o.clip_cell_tracked(site, &others, o.bounds(), &mut scratch, &mut again);
             assert_same_cell(name, &tracked, &brute);
             assert_eq!(meeting, again, "{name}");
+            assert_eq!(tracked.boundary_cycles, None, "{name}");
+            // The BVH clip counts them, like the brute force.
+            let counted = o.clip_cell(site, &others, o.bounds(), &mut scratch);
+            assert_same_cell(name, &counted, &brute);
+            assert_eq!(counted.boundary_cycles, brute.boundary_cycles, "{name}");
         }
     }
 }
@@ -121,4 +133,40 @@ fn axis_aligned_and_subnormal_segments_equal_brute_force_seed_77() {
         }
     }
     assert!(checked > 100, "too few segments met G: {checked}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn entry_grid_traversals_equal_root_traversals_seed_91() {
+    let mut rng = Rng(91);
+    let (mut fast, mut root) = (Vec::new(), Vec::new());
+    let (mut hits, mut misses) = (0, 0);
+    for (name, o) in test_surfaces() {
+        let s = o.surface();
+        let diag = s.bbox.diagonal();
+        let bounds = o.bounds();
+        for k in 0..2000 {
+            // Lengths from 1e-6 to 2 diagonals, near G or anywhere in its box, some ending
+            // exactly on a vertex of G or outside the box.
+            let len = diag * 10f64.powf(rng.range(-6.0, 0.3));
+            let a = match k % 3 {
+                0 => point_on(&o, &mut rng).0 + rng.direction() * len * rng.unit(),
+                1 => rng.in_box(bounds.min, bounds.max),
+                _ => s.positions[rng.below(s.positions.len())],
+            };
+            let b = a + rng.direction() * len;
+            fast.clear();
+            root.clear();
+            o.bvh().for_each_on_segment(a, b, |i| fast.push(i));
+            o.bvh()
+                .for_each_on_segment_from_root(a, b, |i| root.push(i));
+            assert_eq!(fast, root, "{name}: {a:?} -> {b:?}");
+            if fast.is_empty() {
+                misses += 1;
+            } else {
+                hits += 1;
+            }
+        }
+    }
+    assert!(hits > 1000 && misses > 1000, "{hits} near, {misses} away");
 }

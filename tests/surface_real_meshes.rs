@@ -103,7 +103,8 @@ fn real_meshes_all_queries_match_brute_force_seed_51() {
                 "{name} cell {i}"
             );
             assert!(!w.empty, "{name} cell {i}: the site is on G");
-            let twice_genus = 2 * w.components as i64 - w.boundary_cycles as i64 - w.euler();
+            let twice_genus =
+                2 * w.components as i64 - w.boundary_cycles.unwrap() as i64 - w.euler();
             assert!(
                 twice_genus >= 0 && twice_genus % 2 == 0,
                 "{name} cell {i}: {w:?}"

@@ -55,6 +55,10 @@ pub struct Bvh {
     pub margin: f64,
     /// `leaf_boxes[i]`: the box of triangle `order[i]`, enlarged by the margin.
     pub(crate) leaf_boxes: Vec<Aabb>,
+    /// Per node, the leaves below it: the half-open range of positions in `order`.
+    pub(crate) node_range: Vec<(u32, u32)>,
+    /// Entry points for short queries (`bvh_grid`).
+    pub(crate) grid: super::bvh_grid::EntryGrid,
 }
 
 struct Item {
@@ -90,6 +94,7 @@ impl Bvh {
             first: 0,
             count: 0,
         });
+        bvh.node_range.push((0, 0));
         bvh.split(0, &mut items, 0);
         bvh.order = items.iter().map(|i| i.triangle).collect();
         bvh.leaf_corners = bvh
@@ -106,6 +111,7 @@ impl Bvh {
                 max: p.max(q).max(r) + margin,
             })
             .collect();
+        bvh.grid = super::bvh_grid::EntryGrid::build(&bvh);
         bvh
     }
 
@@ -113,6 +119,7 @@ impl Bvh {
     fn split(&mut self, node: usize, items: &mut [Item], offset: usize) {
         let bbox = items.iter().fold(Aabb::EMPTY, |b, i| b.union(i.bbox));
         self.nodes[node].bbox = bbox;
+        self.node_range[node] = (offset as u32, (offset + items.len()) as u32);
         if items.len() <= LEAF_SIZE {
             self.nodes[node].first = offset as u32;
             self.nodes[node].count = items.len() as u32;
@@ -137,6 +144,7 @@ impl Bvh {
         };
         self.nodes.push(blank);
         self.nodes.push(blank);
+        self.node_range.extend([(0, 0); 2]);
         self.nodes[node].first = first as u32;
         let (left, right) = items.split_at_mut(mid);
         self.split(first, left, offset);

@@ -81,6 +81,22 @@ impl Bvh {
         // Leaves hold several triangles; testing each one's own (equally enlarged, precomputed)
         // box first is cheaper than the exact predicates it saves (measured: about 10% fewer
         // microseconds per query on mc_genus2).
+        // Start at the deepest node holding every triangle whose box can overlap the
+        // segment's (`bvh_grid`: the same triangles in the same order as from the root).
+        let Some(range) = self.grid.leaves(&seg.bbox) else {
+            return;
+        };
+        let start = self.entry_node(range);
+        self.traverse_from(start, |bbox| seg.meets(bbox), &mut |i| {
+            if seg.meets(&self.leaf_boxes[i]) {
+                visit(i)
+            }
+        });
+    }
+
+    /// [`Bvh::for_each_on_segment`] from the root, without the entry grid (for tests).
+    pub fn for_each_on_segment_from_root(&self, a: DVec3, b: DVec3, mut visit: impl FnMut(usize)) {
+        let seg = SlabSegment::new(a, b);
         self.traverse(|bbox| seg.meets(bbox), &mut |i| {
             if seg.meets(&self.leaf_boxes[i]) {
                 visit(i)
@@ -206,10 +222,23 @@ impl Bvh {
     /// accepted leaves (each leaf's triangles are tested with their own boxes).
     #[inline]
     fn traverse(&self, accept: impl Fn(&Aabb) -> bool, visit: &mut impl FnMut(usize)) {
-        if self.nodes.is_empty() || !accept(&self.nodes[0].bbox) {
+        if !self.nodes.is_empty() {
+            self.traverse_from(0, accept, visit);
+        }
+    }
+
+    /// [`Bvh::traverse`] of the subtree of node `start`.
+    #[inline]
+    fn traverse_from(
+        &self,
+        start: u32,
+        accept: impl Fn(&Aabb) -> bool,
+        visit: &mut impl FnMut(usize),
+    ) {
+        if !accept(&self.nodes[start as usize].bbox) {
             return;
         }
-        let mut stack = [0u32; MAX_DEPTH];
+        let mut stack = [start; MAX_DEPTH];
         let mut len = 1usize;
         while len > 0 {
             len -= 1;

@@ -88,6 +88,18 @@ impl SurfaceOracle {
         cell_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> CellClip {
+        scratch.count_cycles = true;
+        self.clip_cell_with(site, neighbors, cell_box, scratch)
+    }
+
+    /// [`SurfaceOracle::clip_cell`], counting boundary cycles when `scratch.count_cycles`.
+    fn clip_cell_with(
+        &self,
+        site: DVec3,
+        neighbors: &[DVec3],
+        cell_box: Aabb,
+        scratch: &mut ClipScratch,
+    ) -> CellClip {
         if !site.is_finite() {
             return CellClip {
                 empty: true,
@@ -134,6 +146,7 @@ impl SurfaceOracle {
         let mut codes = std::mem::take(&mut scratch.candidates);
         codes.clear();
         codes.extend(candidates.iter().map(|&t| t << 1));
+        scratch.count_cycles = false;
         let clip = self.clip_candidates(site, &codes, scratch, true);
         scratch.candidates = codes;
         collect_meeting(scratch, meeting);
@@ -151,7 +164,8 @@ impl SurfaceOracle {
         meeting: &mut Vec<u32>,
     ) -> CellClip {
         meeting.clear();
-        let clip = self.clip_cell(site, neighbors, cell_box, scratch);
+        scratch.count_cycles = false;
+        let clip = self.clip_cell_with(site, neighbors, cell_box, scratch);
         if site.is_finite() {
             collect_meeting(scratch, meeting);
         }
@@ -169,6 +183,7 @@ impl SurfaceOracle {
         let all: Vec<u32> = (0..self.surface.triangles.len() as u32)
             .map(|t| t << 1)
             .collect();
+        scratch.count_cycles = true;
         self.clip_candidates(site, &all, scratch, false)
     }
 
@@ -191,7 +206,9 @@ impl SurfaceOracle {
         scratch.parent.clear();
         scratch.parent.extend(0..cands.len() as u32);
         scratch.flags.clear();
-        scratch.boundary.clear(s.edges.len());
+        if scratch.count_cycles {
+            scratch.boundary.clear(s.edges.len());
+        }
         for (i, &code) in cands.iter().enumerate() {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
@@ -221,7 +238,7 @@ impl SurfaceOracle {
         out.components = (0..cands.len())
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
             .count();
-        out.boundary_cycles = scratch.boundary.cycles();
+        out.boundary_cycles = scratch.count_cycles.then(|| scratch.boundary.cycles());
         out.empty = out.triangles == 0;
         out.furthest_dist = best[0].max(0.0);
         out
@@ -330,12 +347,14 @@ impl SurfaceOracle {
             let (p, q) = if tri[k] < tri[j] { (k, j) } else { (j, k) };
             *meets = corner_in[p] || corner_in[q] || segment_meets_values(&scratch.values, p, q);
         }
-        boundary_pieces(
-            &s.triangle_edges[t as usize],
-            &scratch.values,
-            &scratch.cut_index,
-            &mut scratch.boundary,
-        );
+        if scratch.count_cycles {
+            boundary_pieces(
+                &s.triangle_edges[t as usize],
+                &scratch.values,
+                &scratch.cut_index,
+                &mut scratch.boundary,
+            );
+        }
         scratch.poly.clear();
         scratch.poly.extend_from_slice(&c);
         clip_polygon(

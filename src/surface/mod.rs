@@ -8,6 +8,7 @@ pub mod mesh;
 
 // Queries on G: BVH, intersections, clipping by Voronoi cells and facets.
 pub mod bvh_build;
+pub mod bvh_grid;
 pub mod bvh_queries;
 pub mod bvh_validation;
 mod cell_boundary;

@@ -86,7 +86,10 @@ pub struct CellClip {
     pub components: usize,
     /// Boundary cycles of `W` (closed curves of `G ∩ ∂V`), a diagnostic: exact for generic
     /// positions, an upper bound where a Voronoi edge passes through an edge or vertex of G.
-    pub boundary_cycles: usize,
+    /// Counted by [`SurfaceOracle::clip_cell`] and [`SurfaceOracle::clip_cell_brute`] only:
+    /// `None` from the refinement's variants (`clip_cell_among`, `clip_cell_tracked`), whose
+    /// callers never read it (it was a fifth of a clip's time).
+    pub boundary_cycles: Option<usize>,
 }
 
 impl CellClip {
@@ -131,6 +134,8 @@ pub struct ClipScratch {
     pub(crate) flags: Vec<u8>,
     pub(crate) cache: super::halfspace::PlaneCache,
     pub(crate) index: super::halfspace::StampedIndex,
+    /// Whether the current cell clip counts boundary cycles.
+    pub(crate) count_cycles: bool,
 }
 
 /// Everything the refinement asks of G. Built once; immutable; `Sync`.
