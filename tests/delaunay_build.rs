@@ -226,3 +226,49 @@ fn coplanar_only_stays_flat() {
     let v = dt.nearest_vertex(DVec3::new(2.1, 3.2, 1.0), None);
     assert_eq!(dt.position(v), DVec3::new(2.0, 3.0, 0.0));
 }
+
+/// `insert_apart` refuses exactly the points within the minimum distance of a vertex (by brute
+/// force over all vertices), names such a vertex, and leaves the tetrahedralization as it was;
+/// the others are inserted as by `insert_into`.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn insert_apart_refuses_exactly_the_close_points_seed_57() {
+    use delaunay_remesh::delaunay::Insertion;
+    let mut rng = Rng(58);
+    let mut dt = Delaunay::from_points(&cube(57, 200)).0;
+    let mut out = Insertion::default();
+    let (mut refused, mut accepted) = (0, 0);
+    for k in 0..400 {
+        let d = 0.05;
+        // Half the queries next to a vertex (within or beyond d), half anywhere.
+        let p = if k % 2 == 0 {
+            let v = 1 + rng.below(dt.num_vertices()) as u32;
+            dt.position(v) + rng.on_sphere() * d * (0.2 + 1.6 * rng.unit())
+        } else {
+            rng.in_cube()
+        };
+        let nearest = (1..=dt.num_vertices() as u32)
+            .map(|v| dt.position(v).distance_squared(p))
+            .fold(f64::INFINITY, f64::min);
+        let (vertices, tets) = (dt.num_vertices(), dt.num_tets());
+        match dt.insert_apart(p, None, d, &mut out) {
+            Ok(()) => {
+                assert!(nearest > d * d, "{p} accepted within {d}");
+                assert_eq!(dt.position(out.vertex), p);
+                accepted += 1;
+            }
+            Err(InsertError::TooClose(v) | InsertError::Duplicate(v)) => {
+                assert!(nearest <= d * d, "{p} refused beyond {d}");
+                assert!(dt.position(v).distance_squared(p) <= d * d);
+                assert_eq!((dt.num_vertices(), dt.num_tets()), (vertices, tets));
+                refused += 1;
+            }
+            Err(e) => panic!("unexpected {e}"),
+        }
+        if k % 50 == 0 {
+            dt.check_brute_force().unwrap();
+        }
+    }
+    dt.check_brute_force().unwrap();
+    assert!(refused > 50 && accepted > 50, "{refused} refused, {accepted} accepted");
+}

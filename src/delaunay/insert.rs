@@ -152,7 +152,25 @@ impl Delaunay {
         out: &mut Insertion,
     ) -> Result<(), InsertError> {
         out.clear();
-        self.insert_point(p, hint, Some(out)).map(|_| ())
+        self.insert_point(p, hint, 0.0, Some(out)).map(|_| ())
+    }
+
+    /// As [`Delaunay::insert_into`], but refuses `p` with [`InsertError::TooClose`] (nothing
+    /// changed) when an existing vertex lies within `min_distance` of it. The check costs no
+    /// search: the vertex nearest to `p` is a Delaunay neighbour of `p` once inserted (the
+    /// nearest-neighbour graph is a subgraph of the Delaunay graph), so it is a vertex of the
+    /// cavity, which is dug before anything is changed. Distances are compared in floating
+    /// point. While the set spans fewer than three dimensions only duplicates are refused.
+    pub fn insert_apart(
+        &mut self,
+        p: DVec3,
+        hint: Option<TetId>,
+        min_distance: f64,
+        out: &mut Insertion,
+    ) -> Result<(), InsertError> {
+        out.clear();
+        self.insert_point(p, hint, min_distance, Some(out))
+            .map(|_| ())
     }
 
     /// Bulk build: spatial sort ([`super::spatial_order`]) then insertion; returns, for each
@@ -161,16 +179,18 @@ impl Delaunay {
         let mut dt = Delaunay::with_capacity(points.len());
         let mut result = vec![Err(InsertError::NonFinite); points.len()];
         for i in super::spatial_order(points) {
-            result[i] = dt.insert_point(points[i], None, None);
+            result[i] = dt.insert_point(points[i], None, 0.0, None);
         }
         (dt, result)
     }
 
-    /// Insertion with an optional report.
+    /// Insertion with an optional report, refusing points within `min_distance` of a vertex
+    /// (`0`: only duplicates) once the set is 3-dimensional.
     pub(super) fn insert_point(
         &mut self,
         p: DVec3,
         hint: Option<TetId>,
+        min_distance: f64,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, InsertError> {
         if !is_in_range(p) {
@@ -206,8 +226,38 @@ impl Delaunay {
         let v = self.points.len() as VertexId;
         self.points.push(p);
         self.vertex_tet.push(NO_TET);
+        if min_distance > 0.0 {
+            self.dig_cavity(v, t);
+            if let Some(near) = self.cavity_vertex_within(p, min_distance) {
+                for &c in &self.work.cavity {
+                    self.tds.slots[c as usize].v[3] &= !CAVITY_BIT;
+                }
+                self.points.pop();
+                self.vertex_tet.pop();
+                return Err(InsertError::TooClose(near));
+            }
+            self.star(v);
+            if let Some(out) = report {
+                self.report(v, out);
+            }
+            return Ok(v);
+        }
         self.insert_located(v, t, report);
         Ok(v)
+    }
+
+    /// A finite vertex of the dug cavity within `d` of `p`, if any.
+    fn cavity_vertex_within(&self, p: DVec3, d: f64) -> Option<VertexId> {
+        let d2 = d * d;
+        self.work.cavity.iter().find_map(|&c| {
+            let mut vs = self.tds.v(c);
+            vs[3] &= !CAVITY_BIT;
+            vs.into_iter().find(|&u| {
+                u != INFINITE
+                    && (u as usize) < self.points.len() - 1
+                    && self.points[u as usize].distance_squared(p) <= d2
+            })
+        })
     }
 
     /// Inserts the already stored vertex `v` whose position is in conflict with `t`.

@@ -76,12 +76,15 @@ pub enum InsertError {
     /// A coordinate is NaN, infinite, or beyond ±[`MAX_COORDINATE`] (where the exact
     /// predicates would overflow).
     NonFinite,
+    /// [`Delaunay::insert_apart`]: the point is within the minimum distance of this vertex.
+    TooClose(VertexId),
 }
 
 impl fmt::Display for InsertError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             InsertError::Duplicate(v) => write!(f, "point duplicates vertex {v}"),
+            InsertError::TooClose(v) => write!(f, "point is too close to vertex {v}"),
             InsertError::NonFinite => write!(
                 f,
                 "point has a coordinate that is not finite or beyond ±{MAX_COORDINATE:e}"

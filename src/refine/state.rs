@@ -185,7 +185,7 @@ impl<'a> Refiner<'a> {
         near: Option<VertexId>,
     ) -> Result<VertexId, Refusal> {
         let hint = near.map(|v| self.dt.vertex_tet(v));
-        if self.dt.num_vertices() > 0 {
+        if !self.dt.is_3d() && self.dt.num_vertices() > 0 {
             let nearest =
                 self.dt
                     .nearest_vertex_with(point, hint, &mut self.star_scratch, &mut self.tets);
@@ -193,9 +193,14 @@ impl<'a> Refiner<'a> {
                 return Err(Refusal::TooClose);
             }
         }
-        match self.dt.insert_into(point, hint, &mut self.insertion) {
+        // Once 3-dimensional, the too-close check reads the cavity (`Delaunay::insert_apart`):
+        // no second walk, no star walks.
+        match self
+            .dt
+            .insert_apart(point, hint, self.close, &mut self.insertion)
+        {
             Ok(()) => {}
-            Err(InsertError::Duplicate(_)) | Err(InsertError::NonFinite) => {
+            Err(InsertError::Duplicate(_) | InsertError::NonFinite | InsertError::TooClose(_)) => {
                 return Err(Refusal::TooClose)
             }
         }

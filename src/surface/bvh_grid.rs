@@ -41,6 +41,9 @@ pub struct EntryGrid {
     log_res: u32,
     /// `levels[k]`: `(res >> k)³` cells of inclusive leaf ranges, `x` fastest.
     levels: Vec<Vec<(u32, u32)>>,
+    /// `occupied[k]`: one bit per cell of `levels[k]`, set when its range is not empty — a
+    /// query away from G is answered from these (32 KiB at 64³) without touching the ranges.
+    occupied: Vec<Vec<u64>>,
 }
 
 #[inline]
@@ -65,6 +68,7 @@ impl EntryGrid {
             inv: DVec3::splat(res as f64) / extent,
             log_res: res.trailing_zeros(),
             levels: Vec::new(),
+            occupied: Vec::new(),
         };
         let mut base = vec![EMPTY; res * res * res];
         for (i, b) in bvh.leaf_boxes.iter().enumerate() {
@@ -94,6 +98,19 @@ impl EntryGrid {
             grid.levels.push(coarse);
             r = h;
         }
+        grid.occupied = grid
+            .levels
+            .iter()
+            .map(|cells| {
+                let mut bits = vec![0u64; cells.len().div_ceil(64)];
+                for (i, c) in cells.iter().enumerate() {
+                    if c.0 <= c.1 {
+                        bits[i / 64] |= 1 << (i % 64);
+                    }
+                }
+                bits
+            })
+            .collect();
         grid
     }
 
@@ -118,13 +135,16 @@ impl EntryGrid {
             level += 1;
         }
         let res = 1usize << (self.log_res - level);
-        let cells = &self.levels[level as usize];
+        let (cells, bits) = (&self.levels[level as usize], &self.occupied[level as usize]);
         let (lo, hi) = (lo.map(|c| c >> level), hi.map(|c| c >> level));
         let mut range = EMPTY;
         for z in lo[2]..=hi[2] {
             for y in lo[1]..=hi[1] {
                 for x in lo[0]..=hi[0] {
-                    range = union(range, cells[(z * res + y) * res + x]);
+                    let i = (z * res + y) * res + x;
+                    if bits[i / 64] & (1 << (i % 64)) != 0 {
+                        range = union(range, cells[i]);
+                    }
                 }
             }
         }

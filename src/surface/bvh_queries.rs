@@ -123,17 +123,39 @@ impl Bvh {
     pub fn for_each_classified(
         &self,
         classify: impl Fn(&Aabb) -> Region,
+        visit: impl FnMut(usize, bool),
+    ) {
+        if !self.nodes.is_empty() {
+            self.for_each_classified_from(0, classify, visit);
+        }
+    }
+
+    /// [`Bvh::for_each_classified`] for a region inside the box `query` whose `classify` says
+    /// `Outside` for every box not overlapping `query`: starts at the entry node of `query`
+    /// (`bvh_grid`), the deepest node holding every triangle whose box overlaps it.
+    pub fn for_each_classified_in(
+        &self,
+        query: &Aabb,
+        classify: impl Fn(&Aabb) -> Region,
+        visit: impl FnMut(usize, bool),
+    ) {
+        if let Some(range) = self.grid.leaves(query) {
+            self.for_each_classified_from(self.entry_node(range), classify, visit);
+        }
+    }
+
+    fn for_each_classified_from(
+        &self,
+        start: u32,
+        classify: impl Fn(&Aabb) -> Region,
         mut visit: impl FnMut(usize, bool),
     ) {
-        if self.nodes.is_empty() {
-            return;
-        }
         let mut stack = [(0u32, false); MAX_DEPTH];
         let mut len = 0usize;
-        match classify(&self.nodes[0].bbox) {
+        match classify(&self.nodes[start as usize].bbox) {
             Region::Outside => return,
-            Region::Partial => stack[0] = (0, false),
-            Region::Inside => stack[0] = (0, true),
+            Region::Partial => stack[0] = (start, false),
+            Region::Inside => stack[0] = (start, true),
         }
         len += 1;
         while len > 0 {

@@ -111,7 +111,10 @@ impl SurfaceOracle {
         candidates.clear();
         let query = cell_box.expand(1e-9 * self.bounds.diagonal());
         let planes = std::mem::take(&mut scratch.planes);
-        self.bvh.for_each_classified(
+        // Every triangle meeting V overlaps `query` (it contains V ∩ bounds()), so the
+        // traversal may start at the query's entry node (`bvh_grid`).
+        self.bvh.for_each_classified_in(
+            &query,
             |b| cell_region(&planes, &query, b),
             |i, inside| candidates.push(self.bvh.order[i] << 1 | inside as u32),
         );
