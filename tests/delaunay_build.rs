@@ -270,5 +270,8 @@ fn insert_apart_refuses_exactly_the_close_points_seed_57() {
         }
     }
     dt.check_brute_force().unwrap();
-    assert!(refused > 50 && accepted > 50, "{refused} refused, {accepted} accepted");
+    assert!(
+        refused > 50 && accepted > 50,
+        "{refused} refused, {accepted} accepted"
+    );
 }

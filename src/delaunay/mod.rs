@@ -18,6 +18,9 @@
 //! positively oriented in the sense of [`crate::geom::predicates::orient3d`]; an infinite one is
 //! oriented as if the infinite vertex were a point far beyond its hull facet.
 //!
+//! [`Delaunay::insert_apart`] refuses a point too close to an existing vertex without a
+//! search: the nearest vertex is a vertex of the cavity, which is dug before anything changes.
+//!
 //! Building from many points sorts them first (BRIO rounds, Amenta–Choi–Rote 2003, each in
 //! Hilbert order) so that each walk is short.
 //!

@@ -10,6 +10,7 @@ use super::report::{LeftBadSample, Report};
 use super::state::{Outcome, Refiner, Refusal};
 use super::topology::{disk, fcycle, vcell, vedge};
 use super::{clock, Progress};
+use crate::delaunay::VertexId;
 use crate::restricted::poles::PoleScratch;
 use crate::surface::SurfaceOracle;
 
@@ -121,7 +122,7 @@ struct Bounds<'a> {
 }
 
 /// Runs the tests in `order` until their queues are empty. A popped sample's umbrella tests
-/// (VEdge, Disk, geometry) share one star walk: after the popped test passes, the sample's
+/// (VEdge, Disk, geometry) share one umbrella: after the popped test passes, the sample's
 /// later umbrella tests in `order` that it is queued for run on the same umbrella (see
 /// `queues`).
 fn phase_loop(
@@ -144,6 +145,7 @@ fn phase_loop(
         return End::Cancelled;
     }
     let mut steps = 0usize;
+    let mut batch = Vec::new();
     while let Some((first, q)) = r.queues.pop(order) {
         steps += 1;
         if steps % 32 == 0 && past_deadline() {
@@ -173,6 +175,9 @@ fn phase_loop(
                 }
             }
         } else {
+            if super::state::PARALLEL && r.cells[q as usize].is_none() {
+                prefetch_batch(r, q, test, &mut batch);
+            }
             match test {
                 Test::FCycle => (fcycle(r, q), None),
                 _ => (vcell(r, q), None),
@@ -220,6 +225,26 @@ fn phase_loop(
         }
     }
     End::Done
+}
+
+/// Most cells clipped in one parallel batch, and the fewest worth a batch.
+const BATCH: usize = 4096;
+const MIN_BATCH: usize = 32;
+
+/// Before a cell test pops a sample whose clip is stale: clips it and the next samples queued
+/// for the same test with stale clips on the thread pool (`Refiner::prefetch_cells`). In
+/// GeomRecov the cell tests run last, so this is the final batch of about one clip per sample.
+fn prefetch_batch(r: &mut Refiner, q: VertexId, test: Test, batch: &mut Vec<VertexId>) {
+    batch.clear();
+    batch.push(q);
+    r.queues.queued(test, 4 * BATCH, batch);
+    batch.retain(|&v| r.cells[v as usize].is_none());
+    batch.sort_unstable();
+    batch.dedup();
+    batch.truncate(BATCH);
+    if batch.len() >= MIN_BATCH {
+        r.prefetch_cells(batch);
+    }
 }
 
 fn progress(r: &Refiner, phase: Phase, inserted: usize) -> Progress {

@@ -132,6 +132,18 @@ impl Queues {
         }
     }
 
+    /// Appends to `out` the samples queued for `t`, front first, among the first `scan`
+    /// entries of its queue.
+    pub fn queued(&self, t: Test, scan: usize, out: &mut Vec<VertexId>) {
+        let bit = 1u8 << t as u8;
+        out.extend(
+            self.queues[t as usize]
+                .iter()
+                .take(scan)
+                .filter(|&&v| self.queued[v as usize] & bit != 0),
+        );
+    }
+
     /// True when `v` is queued for `t`.
     pub fn contains(&self, t: Test, v: VertexId) -> bool {
         self.queued
@@ -194,5 +206,13 @@ mod tests {
         assert_eq!(q.pop(MANIFOLD), Some((Test::Disk, 2)));
         assert_eq!(q.pop(MANIFOLD), None);
         assert!(q.is_empty(MANIFOLD) && !q.is_empty(GEOMETRY));
+        let mut listed = Vec::new();
+        q.push_all(4);
+        q.queued(Test::FCycle, 10, &mut listed);
+        assert_eq!(listed, [1, 2, 4]);
+        assert!(q.remove(Test::FCycle, 2));
+        listed.clear();
+        q.queued(Test::FCycle, 10, &mut listed);
+        assert_eq!(listed, [1, 4]);
     }
 }

@@ -8,6 +8,9 @@ use crate::geom::{Aabb, DVec3};
 use crate::restricted::DualTable;
 use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
 
+/// True when cell clips can run on the thread pool (feature `parallel`, native builds).
+pub const PARALLEL: bool = cfg!(all(feature = "parallel", not(target_arch = "wasm32")));
+
 /// What a test asks for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Outcome {
@@ -79,6 +82,7 @@ pub struct Refiner<'a> {
     insertion: Insertion,
     clip_scratch: ClipScratch,
     star_scratch: StarScratch,
+    cell_scratch: CellScratch,
     /// Scratch: tetrahedra.
     pub tets: Vec<TetId>,
     /// Scratch: vertices.
@@ -116,6 +120,7 @@ impl<'a> Refiner<'a> {
             insertion: Insertion::default(),
             clip_scratch: ClipScratch::default(),
             star_scratch: StarScratch::reused(),
+            cell_scratch: CellScratch::reused(),
             tets: Vec::new(),
             verts: Vec::new(),
             points: Vec::new(),
@@ -240,67 +245,42 @@ impl<'a> Refiner<'a> {
         if let Some(c) = &self.cells[q as usize] {
             return c.clone();
         }
-        let site = self.dt.position(q);
-        let bounds = self.oracle.bounds();
-        // One pass over the incident tetrahedra gives both the neighbours (the bisector
-        // planes) and the box of the cell's Voronoi vertices.
-        self.star(q);
-        self.verts.clear();
-        let mut cell_box = Aabb::EMPTY.include(site);
-        let mut unbounded = false;
-        for &t in &self.tets {
-            let vs = self.dt.tet_vertices(t);
-            self.verts
-                .extend(vs.iter().filter(|&&v| v != q && v != INFINITE));
-            if vs.contains(&INFINITE) {
-                unbounded = true;
-            } else {
-                let c = self.dt.circumcenter(t);
-                if c.is_finite() {
-                    cell_box = cell_box.include(c);
-                } else {
-                    unbounded = true;
-                }
-            }
-        }
-        self.verts.sort_unstable();
-        self.verts.dedup();
-        self.points.clear();
-        self.points
-            .extend(self.verts.iter().map(|&v| self.dt.position(v)));
-        let cell_box = if unbounded {
-            bounds
-        } else {
-            cell_box.intersection(bounds)
-        };
-        let mut meeting = self.meeting[q as usize].take();
-        let clip = match &mut meeting {
-            Some(list) => {
-                let candidates = std::mem::take(list);
-                self.oracle.clip_cell_among(
-                    site,
-                    &self.points,
-                    &candidates,
-                    &mut self.clip_scratch,
-                    list,
-                )
-            }
-            None => {
-                let mut list = Vec::new();
-                let clip = self.oracle.clip_cell_tracked(
-                    site,
-                    &self.points,
-                    cell_box,
-                    &mut self.clip_scratch,
-                    &mut list,
-                );
-                meeting = Some(list);
-                clip
-            }
-        };
-        self.meeting[q as usize] = meeting;
+        let meeting = self.meeting[q as usize].take();
+        let (clip, list) = clip_cell_of(&self.dt, self.oracle, q, meeting, &mut self.cell_scratch);
+        self.meeting[q as usize] = Some(list);
         self.cells[q as usize] = Some(clip.clone());
         clip
+    }
+
+    /// Clips the cells of the samples `qs` whose cached clip is stale, on the thread pool
+    /// (feature `parallel`, native only; without it nothing is done and each cell is clipped
+    /// when a test asks). The clips are read-only on `Del Q` and G and each is what
+    /// [`Refiner::cell`] would compute (the candidate lists are supersets either way), so the
+    /// answers do not depend on the batching; a cell that changes afterwards is re-clipped.
+    pub fn prefetch_cells(&mut self, qs: &[VertexId]) {
+        #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+        {
+            use rayon::prelude::*;
+            let jobs: Vec<(VertexId, Option<Vec<u32>>)> = qs
+                .iter()
+                .filter(|&&q| self.cells[q as usize].is_none())
+                .map(|&q| (q, self.meeting[q as usize].take()))
+                .collect();
+            let (dt, oracle) = (&self.dt, self.oracle);
+            let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs
+                .into_par_iter()
+                .map_init(CellScratch::default, |scratch, (q, meeting)| {
+                    let (clip, list) = clip_cell_of(dt, oracle, q, meeting, scratch);
+                    (q, clip, list)
+                })
+                .collect();
+            for (q, clip, list) in done {
+                self.cells[q as usize] = Some(clip);
+                self.meeting[q as usize] = Some(list);
+            }
+        }
+        #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
+        let _ = qs;
     }
 
     /// `F ∩ G` for the Voronoi facet dual to the Delaunay edge `(q, p)`, whose ring of
@@ -342,4 +322,78 @@ impl<'a> Refiner<'a> {
         self.oracle
             .clip_facet(qp, pp, &self.points, fbox, &mut self.clip_scratch)
     }
+}
+
+/// Buffers of one cell clip ([`clip_cell_of`]); one per thread in a parallel batch.
+#[derive(Debug, Default)]
+pub struct CellScratch {
+    star: StarScratch,
+    tets: Vec<TetId>,
+    verts: Vec<VertexId>,
+    points: Vec<DVec3>,
+    clip: ClipScratch,
+}
+
+impl CellScratch {
+    /// Buffers for a caller that clips many cells (stamped star walks).
+    pub fn reused() -> CellScratch {
+        CellScratch {
+            star: StarScratch::reused(),
+            ..CellScratch::default()
+        }
+    }
+}
+
+/// `G ∩ V_q` in `dt`, and the triangles of G meeting it. `meeting` is a superset of the
+/// triangles meeting the cell (those that met it at its last clip: cells only shrink), or
+/// `None` for a first clip, which asks the BVH with the box of the cell's Voronoi vertices:
+/// the neighbours' lists are no help, since in GeomRecov they are themselves stale (cells are
+/// clipped last, see `queues`), and their union grows with every generation.
+pub fn clip_cell_of(
+    dt: &Delaunay,
+    oracle: &SurfaceOracle,
+    q: VertexId,
+    meeting: Option<Vec<u32>>,
+    s: &mut CellScratch,
+) -> (CellClip, Vec<u32>) {
+    let site = dt.position(q);
+    let bounds = oracle.bounds();
+    // One pass over the incident tetrahedra gives both the neighbours (the bisector planes)
+    // and the box of the cell's Voronoi vertices.
+    dt.star_into(q, &mut s.star, &mut s.tets);
+    s.verts.clear();
+    let mut cell_box = Aabb::EMPTY.include(site);
+    let mut unbounded = false;
+    for &t in &s.tets {
+        let vs = dt.tet_vertices(t);
+        s.verts
+            .extend(vs.iter().filter(|&&v| v != q && v != INFINITE));
+        if vs.contains(&INFINITE) {
+            unbounded = true;
+        } else {
+            let c = dt.circumcenter(t);
+            if c.is_finite() {
+                cell_box = cell_box.include(c);
+            } else {
+                unbounded = true;
+            }
+        }
+    }
+    s.verts.sort_unstable();
+    s.verts.dedup();
+    s.points.clear();
+    s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
+    let cell_box = if unbounded {
+        bounds
+    } else {
+        cell_box.intersection(bounds)
+    };
+    let mut list = Vec::new();
+    let clip = match meeting {
+        Some(candidates) => {
+            oracle.clip_cell_among(site, &s.points, &candidates, &mut s.clip, &mut list)
+        }
+        None => oracle.clip_cell_tracked(site, &s.points, cell_box, &mut s.clip, &mut list),
+    };
+    (clip, list)
 }

@@ -23,7 +23,9 @@
 //!
 //! Storage: the table is indexed by tetrahedron slot and local facet index, and points into a
 //! pool of records, one per restricted (or VEdge-suspect) facet, shared by the two tetrahedra of
-//! the facet. Facets whose dual misses G store nothing.
+//! the facet. Facets whose dual misses G store nothing. Each vertex keeps the ids of the live
+//! records through it ([`DualTable::umbrella`]): the umbrella `Δt_q` of the refinement's tests
+//! without a walk around `q`.
 
 use crate::delaunay::{Delaunay, TetId, VertexId, INFINITE};
 use crate::geom::construct::tri_circumcenter;

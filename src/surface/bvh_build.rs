@@ -5,7 +5,9 @@
 //! range of the permuted triangle order (at most [`LEAF_SIZE`] triangles). Leaves also keep
 //! the corners of their triangles contiguously (`leaf_corners`) so a query touches one cache
 //! line per triangle instead of chasing three vertex ids, and each triangle's own enlarged box
-//! (`leaf_boxes`), which segment queries test before the exact predicates.
+//! (`leaf_boxes`), which segment queries test before the exact predicates. Every node knows the
+//! contiguous range of leaf positions below it (`node_range`), and an entry grid
+//! (`bvh_grid`) lets short queries start at the deepest node that can matter.
 //!
 //! Build: the triangles of a node are split at the median of their centroids along the
 //! longest axis of the centroid box (`select_nth_unstable`, linear per level), so the tree is
