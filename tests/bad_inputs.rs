@@ -4,6 +4,7 @@
 //! Run natively, in headless Chromium (the files are embedded) and, through the npm package,
 //! by `tests/npm`. Native only: a million-face torus made at test time.
 
+use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj_bytes;
 use delaunay_remesh::input::{inspect, validate, PolygonMesh, ValidateOptions};
 use delaunay_remesh::{remesh, Params};
@@ -167,9 +168,31 @@ fn check_remesh(name: &str, mesh: &PolygonMesh) {
     assert!(out.positions.iter().all(|p| p.is_finite()), "{name}");
     assert!(out.triangles.iter().flatten().all(|&v| v < n), "{name}");
     // The report tells the truth about the output, converged or not (`refine::verify`).
-    // At 1e15 from the origin (a coordinate grid of 1/8) the delivered positions are rounded,
-    // where `verify_remeshed`'s exact comparisons can fail on a correct run (see its docs).
-    if name != "far_from_origin_1e15.obj" {
+    // Far from the origin the delivered positions are rounded to the coordinate grid there
+    // (1/8 at 1e15, 1.2e-10 at 1e6), where `verify_remeshed`'s exact comparisons can fail on a
+    // correct run (see its docs): this unconverged run on the flat faces of a tetrahedron has
+    // restricted facets that flip under a 1e-13 perturbation. The same run in the working
+    // frame is checked instead, on the model centred at the origin (the same frame, no
+    // rounding on the way back).
+    if name == "far_from_origin_1e15.obj" {
+        // Its input is itself on the coarse grid: not checked (as before).
+    } else if name.starts_with("far_from_origin") {
+        let (lo, hi) = mesh.positions.iter().fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(lo, hi), &p| (lo.min(p), hi.max(p)),
+        );
+        let centre = (lo + hi) * 0.5;
+        let mut centred = mesh.clone();
+        centred.positions.iter_mut().for_each(|p| *p -= centre);
+        let again = remesh(&centred, &small_params(), &mut |_| true)
+            .unwrap_or_else(|e| panic!("{name} centred: {e}"));
+        assert_eq!(
+            again.triangles, out.triangles,
+            "{name}: not the same run centred"
+        );
+        delaunay_remesh::verify_remeshed(&centred, &small_params(), &again)
+            .unwrap_or_else(|e| panic!("{name} centred: {e}"));
+    } else {
         delaunay_remesh::verify_remeshed(mesh, &small_params(), &out)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
     }

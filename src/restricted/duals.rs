@@ -142,7 +142,8 @@ impl DualTable {
     }
 
     /// Fills `out` (cleared first) with the records through vertex `q` — its umbrella, each
-    /// restricted facet once — from the per-vertex table, without a star walk. False when the
+    /// restricted facet once, by increasing vertex ids — from the per-vertex table, without a
+    /// star walk. False when the
     /// table cannot tell (`q` once had too many records): the caller walks the star instead
     /// (`restricted::umbrella::umbrella`), which gives the same set.
     pub fn umbrella(&self, q: VertexId, out: &mut Vec<DualHit>) -> bool {
@@ -158,6 +159,8 @@ impl DualTable {
                 .iter()
                 .map(|&id| self.records[id as usize]),
         );
+        // In the order of the facets' vertex ids, whatever the history of the lists.
+        out.sort_unstable_by_key(|f| f.vertices);
         true
     }
 
