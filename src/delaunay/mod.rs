@@ -18,6 +18,9 @@
 //! positively oriented in the sense of [`crate::geom::predicates::orient3d`]; an infinite one is
 //! oriented as if the infinite vertex were a point far beyond its hull facet.
 //!
+//! [`Delaunay::insert_apart`] refuses a point too close to an existing vertex without a
+//! search: the nearest vertex is a vertex of the cavity, which is dug before anything changes.
+//!
 //! Building from many points sorts them first (BRIO rounds, Amenta–Choi–Rote 2003, each in
 //! Hilbert order) so that each walk is short.
 //!
@@ -50,7 +53,7 @@ mod perturb;
 mod sort;
 mod tds;
 
-pub use dual::{StarScratch, VoronoiEdge};
+pub use dual::{StarScratch, VoronoiEdge, LINEAR_LIMIT};
 pub use insert::MAX_COORDINATE;
 pub use sort::spatial_order;
 
@@ -76,12 +79,15 @@ pub enum InsertError {
     /// A coordinate is NaN, infinite, or beyond ±[`MAX_COORDINATE`] (where the exact
     /// predicates would overflow).
     NonFinite,
+    /// [`Delaunay::insert_apart`]: the point is within the minimum distance of this vertex.
+    TooClose(VertexId),
 }
 
 impl fmt::Display for InsertError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             InsertError::Duplicate(v) => write!(f, "point duplicates vertex {v}"),
+            InsertError::TooClose(v) => write!(f, "point is too close to vertex {v}"),
             InsertError::NonFinite => write!(
                 f,
                 "point has a coordinate that is not finite or beyond ±{MAX_COORDINATE:e}"
