@@ -4,7 +4,6 @@
 //! Run natively, in headless Chromium (the files are embedded) and, through the npm package,
 //! by `tests/npm`. Native only: a million-face torus made at test time.
 
-use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj_bytes;
 use delaunay_remesh::input::{inspect, validate, PolygonMesh, ValidateOptions};
 use delaunay_remesh::{remesh, Params};
