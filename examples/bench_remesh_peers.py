@@ -16,6 +16,10 @@ Per model and target vertex count, each tool is calibrated to within +-8 % of th
   ours   `remesh IN -o OUT --json --lambda 0.02 --max-radius R`; core seconds are the report's
          phaseSeconds.total (validation to output assembly, Hausdorff estimate included, file
          I/O excluded).
+  ours_target  `remesh IN -o OUT --json --target-vertices N`, run once: the remesher's own
+         target search (not calibrated by this script; its vertex count is what it gives).
+  ours_dist    `remesh IN -o OUT --json --max-distance D`, D calibrated like the sizes (the
+         count scales like 1/D on a smooth surface: D is scaled by N / target).
   cgal   make_mesh_3 on Polyhedral_mesh_domain_3 with facet_angle 25, facet_size s,
          facet_distance 0.1 s, no_perturb, no_exude; only make_mesh_3 is timed, in a child
          process with a timeout (CGAL can hang, assert or crash). Its surface facets
@@ -138,16 +142,19 @@ def child_cpu():
     return r.ru_utime + r.ru_stime
 
 
-def run_ours(args, model, size, out_obj):
-    cmd = [args.ours_bin, model, "-o", out_obj, "--json", "--lambda", "0.02",
-           "--max-radius", "%.9g" % size]
+def run_ours(args, model, size, out_obj, flags=None):
+    cmd = [args.ours_bin, model, "-o", out_obj, "--json"] + (flags or [
+        "--lambda", "0.02", "--max-radius", "%.9g" % size])
     c0 = child_cpu()
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
     cpu = child_cpu() - c0
     if p.returncode not in (0, 4):
         raise RuntimeError("ours failed: %s" % p.stderr[-500:])
     rep = json.loads(p.stdout)
-    return {"core": rep["phaseSeconds"]["total"], "cpu": cpu, "converged": rep["converged"]}
+    res = {"core": rep["phaseSeconds"]["total"], "cpu": cpu, "converged": rep["converged"]}
+    if rep.get("density", {}).get("targetRuns"):
+        res["targetRuns"] = rep["density"]["targetRuns"]
+    return res
 
 
 CGAL_CHILD = r"""
@@ -210,8 +217,9 @@ def measure(model, out_obj):
     return json.loads(p.stdout)
 
 
-def calibrate(tool, run, initial, target, tmp):
-    """Runs `run(size, out)` until the output has target +-8 % vertices (six tries)."""
+def calibrate(tool, run, initial, target, tmp, exponent=0.5):
+    """Runs `run(size, out)` until the output has target +-8 % vertices (six tries); the size
+    is scaled by (vertices / target)^exponent between tries."""
     size, best = initial, None
     for attempt in range(6):
         out = os.path.join(tmp, "%s.obj" % tool)
@@ -224,7 +232,7 @@ def calibrate(tool, run, initial, target, tmp):
             best["out"] = out + ".best"
         if abs(n - target) <= 0.08 * target:
             break
-        size *= math.sqrt(n / target) if n > 0 else 0.5
+        size *= (n / target) ** exponent if n > 0 else 0.5
     return best
 
 
@@ -259,6 +267,8 @@ def main():
                     "ours": (lambda s, o: run_ours(args, model, s, o), edge / math.sqrt(3.0)),
                     "cgal": (lambda s, o: run_cgal(args, off, s, o, tmp), edge / math.sqrt(3.0)),
                     "mmgs": (lambda s, o: run_mmgs(args, medit, s, o, tmp), edge),
+                    "ours_dist": (lambda s, o: run_ours(args, model, s, o, [
+                        "--max-distance", "%.9g" % s]), 0.01 * edge),
                 }
                 tools = list(args.tools) + (["before"] if args.before_bin else [])
                 ours_size = None
@@ -273,9 +283,16 @@ def main():
                             res = run_ours(before, model, ours_size, out)
                             res.update(size=ours_size, vertices=len(read_obj(out)[0]),
                                        out=out, attempts=1)
+                        elif tool == "ours_target":
+                            out = os.path.join(tmp, "ours_target.obj")
+                            res = run_ours(args, model, 0, out,
+                                           ["--target-vertices", str(target)])
+                            res.update(size=target, vertices=len(read_obj(out)[0]),
+                                       out=out, attempts=1)
                         else:
                             run, initial = runners[tool]
-                            res = calibrate(tool, run, initial, target, tmp)
+                            res = calibrate(tool, run, initial, target, tmp,
+                                            1.0 if tool == "ours_dist" else 0.5)
                             if tool == "ours":
                                 ours_size = res["size"]
                         res.update(measure(model, res["out"]))
