@@ -1,35 +1,61 @@
-//! A target vertex count (`Params::target_vertices`): choose the size scale `s` of the density
-//! criteria so that the *converged* output has about N vertices. No run is cut short: every
-//! candidate is a whole run, so the result keeps every guarantee at its own `s`, and the
-//! radius-edge bound `1 + 8λ` does not depend on `s` at all.
+//! A target vertex count (`Params::target_vertices`): choose the density so that the
+//! *converged* output has about N vertices, spending them where G bends. No run is cut short:
+//! every candidate is a whole run, so the result keeps every guarantee at its own settings, and
+//! the radius-edge bound `1 + 8λ` does not depend on them at all.
 //!
-//! # Prediction
-//! Where the sizing criterion decides, triangles end with circumradius about `12λ·s·H`, and a
-//! mesh of near-equilateral triangles of circumradius `ρ` has about `A / (2.6 ρ²)` vertices
-//! (area `1.3 ρ²` per triangle, two triangles per vertex). So
-//! `N(s) ≈ C · ∫_G dA / H² / (12λ s)²`, with `C` absorbing how far below the bound triangles end
-//! ([`PREDICTION_CONSTANT`], measured). The first run uses this `s`.
+//! # What the search sets: the distance bound δ
+//! For a given count the two-sided Hausdorff distance is smallest when the error is spread
+//! evenly. A triangle of circumradius `r` on a surface of curvature `κ` strays about `κr²/2`
+//! from it, so equal error means `r ∝ 1/√κ`; the sizing field `H` of [`super::sizing`]
+//! grades by local feature size instead, `r ∝ H`, which is too coarse where G bends within a
+//! large feature and too fine in thin flat parts. So the search calibrates the distance bound
+//! δ of [`super::deviation`] (CGAL Mesh_3's `facet_distance`, probed more sharply), which
+//! refines exactly where T strays from G, and keeps `H` only as a loose cap: the size scale is
+//! fixed at [`SIZE_SLACK`] times the scale at which `H` alone would give N vertices (the old
+//! prediction, `N(s) ≈ C_H · ∫_G dA / H² / (12λ s)²`), so `H` alone would give about
+//! `N / SIZE_SLACK²`. Measured on the bunny at 30k vertices (`examples/bench_remesh_peers.py`):
+//! Hausdorff 4.3e-4 of the diagonal with the distance bound against 1.85e-3 with `H` scaled to
+//! the count.
+//!
+//! # Prediction of δ
+//! On a smooth part, triangles end with `r ≈ √(2δ/κ)`, so `N ∝ ∫_G κ dA / δ`. Near a crease of G
+//! of dihedral angle `φ` (G is piecewise flat: below its own edge length all its curvature sits
+//! on its edges) a triangle of size `r` across the crease strays about `rφ/4`, refinement stops
+//! at `r ∝ δ/φ` in a strip of width `∝ r` along the crease, and the count is again
+//! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (the
+//! discrete `2∫|H| dA`). The radius-edge bound grades the mesh away from where δ refines, which
+//! adds vertices faster than `1/δ`; measured, `N ≈ C_δ (B/δ)^k` with `k ≈ 1.3`
+//! ([`DISTANCE_CONSTANT`], [`DISTANCE_EXPONENT`]), and the first run uses the `δ` it gives.
 //!
 //! # Correction
-//! The pole criterion, the radius-edge bound and topology recovery add vertices the prediction
-//! does not see, so the count is corrected by a secant on `log N` against `log s` (slope
-//! clamped to `[-3, -0.5]`, `-2` before two runs exist), for at most [`MAX_RUNS`] runs, stopping
-//! as soon as a run lands within [`TOLERANCE`] of N. The run closest to N is returned; the
-//! report lists the counts of all runs (`density.targetRuns`).
+//! The radius-edge bound, `H` and topology recovery add vertices the prediction does not see,
+//! so the count is corrected by a secant on `log N` against `log δ` (slope clamped to
+//! `[-2, -0.5]`, `-k` before two runs exist), for at most [`MAX_RUNS`] runs, stopping as soon
+//! as a run lands within [`TOLERANCE`] of N. The run closest to N is returned; the report lists
+//! the counts of all runs (`density.targetRuns`) and the chosen bound (`density.maxDistance`).
+//! A user's own distance bound caps δ.
 
 use super::sizing::SizingField;
 use super::{run_once, Params, Progress, Remeshed};
-use crate::surface::SurfaceOracle;
+use crate::surface::{Surface, SurfaceOracle};
 use std::sync::Arc;
 
-/// `C` of the prediction (module docs): vertices per unit of `∫dA/H² / (12λs)²`.
+/// `C_H` of the sizing field's prediction (module docs): vertices per unit of
+/// `∫dA/H² / (12λs)²`.
 pub const PREDICTION_CONSTANT: f64 = 0.8;
+/// `C_δ` of the distance prediction (module docs): `N · (δ / B)^k`, measured.
+pub const DISTANCE_CONSTANT: f64 = 0.0165;
+/// `k` of the distance prediction: the measured slope of `log N` against `-log δ` (1 on a
+/// smooth surface; the grading away from G's creases adds a little).
+pub const DISTANCE_EXPONENT: f64 = 1.3;
+/// The size scale of a target run, over the scale at which `H` alone would give N vertices.
+pub const SIZE_SLACK: f64 = 3.0;
 /// Whole runs at most.
 pub const MAX_RUNS: usize = 4;
 /// Accepted relative distance from the target (the issue asks ±5 %; we aim inside it).
 pub const TOLERANCE: f64 = 0.03;
 
-/// The size scale the prediction gives for `n` vertices.
+/// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
     oracle: &SurfaceOracle,
     params: &Params,
@@ -49,7 +75,40 @@ fn clamp_scale(s: f64) -> f64 {
     }
 }
 
-/// Remeshes with the size scale chosen for `n` output vertices (module docs).
+/// The total bending `B = Σ_e |e| φ_e` of G: every edge's length times the angle between the
+/// normals of its two triangles (module docs).
+pub fn total_bending(s: &Surface) -> f64 {
+    s.edges
+        .iter()
+        .zip(&s.edge_triangles)
+        .map(|(&[a, b], &[t0, t1])| {
+            let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+            let (n0, n1) = (
+                s.triangle_normal(t0 as usize),
+                s.triangle_normal(t1 as usize),
+            );
+            let angle = n0.cross(n1).length().atan2(n0.dot(n1));
+            if angle.is_finite() {
+                len * angle
+            } else {
+                0.0
+            }
+        })
+        .sum()
+}
+
+/// The distance bound the prediction gives for `n` vertices (module docs).
+pub fn predicted_distance(s: &Surface, n: usize) -> f64 {
+    let diag = s.bbox.diagonal();
+    let d = total_bending(s) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
+    if d.is_finite() && d > 0.0 {
+        d.min(diag)
+    } else {
+        1e-3 * diag
+    }
+}
+
+/// Remeshes with the distance bound chosen for `n` output vertices (module docs).
 pub fn remesh_to_target(
     oracle: &SurfaceOracle,
     params: &Params,
@@ -58,46 +117,56 @@ pub fn remesh_to_target(
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Remeshed {
     let goal = n as f64;
-    let mut scale = predicted_scale(oracle, params, sizing, n);
+    let diag = oracle.surface().bbox.diagonal();
+    let cap = params.distance_bound(diag);
+    let scale = clamp_scale(SIZE_SLACK * predicted_scale(oracle, params, sizing, n));
+    let mut delta = predicted_distance(oracle.surface(), n);
     let mut runs: Vec<(f64, usize)> = Vec::new();
     let mut best: Option<Remeshed> = None;
     loop {
+        let bound = cap.map_or(delta, |c| c.min(delta));
         let p = Params {
             size_scale: scale,
+            max_distance: Some(bound),
+            max_distance_relative: None,
             ..params.clone()
         };
         let out = run_once(oracle, &p, sizing, on_progress);
         let count = out.report.output_vertices;
-        runs.push((scale, count));
+        runs.push((bound, count));
         let cancelled = out.report.stop_reason == "cancelled";
-        let off = |o: &Remeshed| (o.report.output_vertices as f64 / goal).ln().abs();
-        if best.as_ref().map_or(true, |b| off(&out) < off(b)) {
+        // Converged runs first, then the count closest to the goal.
+        let rank = |o: &Remeshed| {
+            let off = (o.report.output_vertices as f64 / goal).ln().abs();
+            (!o.report.converged, off)
+        };
+        if best.as_ref().map_or(true, |b| rank(&out) < rank(b)) {
             best = Some(out);
         }
         let error = (count as f64 / goal - 1.0).abs();
         if cancelled || error <= TOLERANCE || runs.len() >= MAX_RUNS || count == 0 {
             break;
         }
-        // Secant on log N(log s) through the two most recent runs.
+        // Secant on log N(log δ) through the two most recent runs.
         let slope = match runs.len() {
-            1 => -2.0,
+            1 => -DISTANCE_EXPONENT,
             k => {
-                let (s0, n0) = runs[k - 2];
-                let (s1, n1) = runs[k - 1];
-                let ds = (s1 / s0).ln();
+                let (d0, n0) = runs[k - 2];
+                let (d1, n1) = runs[k - 1];
+                let dd = (d1 / d0).ln();
                 let dn = (n1.max(1) as f64 / n0.max(1) as f64).ln();
-                if ds.abs() < 1e-12 || !(dn / ds).is_finite() {
-                    -2.0
+                if dd.abs() < 1e-12 || !(dn / dd).is_finite() {
+                    -1.0
                 } else {
-                    (dn / ds).clamp(-3.0, -0.5)
+                    (dn / dd).clamp(-2.0, -0.5)
                 }
             }
         };
-        let next = clamp_scale(scale * ((goal / count as f64).ln() / slope).exp());
-        if next == scale {
-            break; // at the end of the scale's range: nothing more to gain
+        let next = (bound * ((goal / count as f64).ln() / slope).exp()).min(diag);
+        if cap.is_some_and(|c| next >= c && bound >= c) {
+            break; // the user's bound already decides: nothing more to gain
         }
-        scale = next;
+        delta = next;
     }
     let mut out = best.expect("at least one run");
     out.report.density.target_runs = runs.iter().map(|&(_, c)| c).collect();
