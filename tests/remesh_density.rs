@@ -1,6 +1,6 @@
 //! The density and fidelity controls (issue 12): λ keeps refining below G's resolution (the
 //! sizing field), the distance bound holds on the output measured by brute force, and a target
-//! vertex count is met within ±5 % by whole converged runs. Every output goes through
+//! vertex count is met within ±5 % by whole converged runs, closer to G than λ's grading. Every output goes through
 //! `refine::verify` (`common::remesh_checked`).
 
 mod common;
@@ -48,7 +48,6 @@ fn hausdorff(g: &SurfaceOracle, out: &Remeshed, reach: f64) -> f64 {
 
 /// The longest edge of the output: no point of an output triangle is further from G (its
 /// vertices lie on G).
-#[cfg(not(target_arch = "wasm32"))]
 fn longest_edge(out: &Remeshed) -> f64 {
     out.triangles
         .iter()
@@ -151,6 +150,28 @@ fn a_target_vertex_count_is_met_by_whole_converged_runs() {
     assert!(r.density.target_runs.contains(&r.output_vertices));
     // λ still bounds quality.
     assert!(r.quality.max_radius_edge <= params.radius_edge_bound() * (1.0 + 1e-9));
+    // The search chose a distance bound, which holds, measured exactly.
+    let bound = r.density.max_distance.expect("the target sets a distance bound");
+    assert!(r.density.max_deviation.unwrap() <= bound);
+    let measured = hausdorff(&g, &out, 2.0 * bound);
+    assert!(measured <= 1.5 * bound, "Hausdorff {measured}, bound {bound}");
+    // The vertices go where G bends: closer to G than λ's grading by local feature size with
+    // twice the vertices (λ 0.04 gives about 2,100 on spot).
+    let graded = remesh_checked(
+        &g,
+        &Params {
+            lambda: 0.04,
+            ..Params::default()
+        },
+    );
+    assert!(graded.report.output_vertices as f64 >= 1.8 * got);
+    let reach = longest_edge(&graded);
+    let graded_distance = hausdorff(&g, &graded, reach);
+    assert!(
+        measured < graded_distance,
+        "target {n}: Hausdorff {measured}; λ 0.04 with {} vertices: {graded_distance}",
+        graded.report.output_vertices
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
