@@ -27,38 +27,24 @@
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
 
 use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
-use crate::geom::{Aabb, DVec3};
+use crate::geom::DVec3;
 use crate::surface::SurfaceOracle;
 
 /// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
-/// triangle of G is nearer).
+/// triangle of G is nearer): a branch-and-bound nearest-triangle query of G's BVH.
 pub fn distance_to_g(oracle: &SurfaceOracle, p: DVec3, bound: f64) -> f64 {
     let s = oracle.surface();
     let bvh = oracle.bvh();
-    let mut best = bound;
-    let query = Aabb::EMPTY.include(p).expand(bound);
-    bvh.for_each_in_box(
-        &query,
-        |_| true,
-        |i| {
-            let [a, b, c] = s.corners(bvh.order[i] as usize);
-            best = best.min(point_triangle_distance(p, a, b, c));
-        },
-    );
-    best
+    bvh.nearest(p, bound, |i| {
+        let [a, b, c] = s.corners(bvh.order[i] as usize);
+        point_triangle_distance(p, a, b, c)
+    })
+    .map_or(bound, |(d, _)| d)
 }
 
-/// The deviation of the restricted triangle `abc`, whose dual meets G at `dual_point` (see the
-/// module docs).
-pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
-    let centre = tri_circumcenter(a, b, c);
-    let mut worst = if centre.is_finite() {
-        (centre - dual_point).length()
-    } else {
-        0.0
-    };
-    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
-    for p in [
+/// The points of `abc` whose distance from G is measured (module docs).
+fn probes([a, b, c]: [DVec3; 3]) -> [DVec3; 7] {
+    [
         (a + b + c) / 3.0,
         (a + b) * 0.5,
         (b + c) * 0.5,
@@ -66,10 +52,48 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
         a * 0.6 + (b + c) * 0.2,
         b * 0.6 + (c + a) * 0.2,
         c * 0.6 + (a + b) * 0.2,
-    ] {
-        worst = worst.max(distance_to_g(oracle, p, longest));
+    ]
+}
+
+/// CGAL's figure: the distance between the circumcentre of `abc` and `dual_point`.
+fn centre_gap([a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let centre = tri_circumcenter(a, b, c);
+    if centre.is_finite() {
+        (centre - dual_point).length()
+    } else {
+        0.0
     }
-    worst
+}
+
+/// The deviation of the restricted triangle `abc`, whose dual meets G at `dual_point` (see the
+/// module docs).
+pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    probes([a, b, c])
+        .into_iter()
+        .map(|p| distance_to_g(oracle, p, longest))
+        .fold(centre_gap([a, b, c], dual_point), f64::max)
+}
+
+/// Whether [`deviation`] exceeds `bound` — the criterion's question, answered faster: a probe
+/// within `bound` of `hint` (the triangle of G holding `dual_point`; once T is finer than G,
+/// nearly always) passes at once, any other asks G's BVH only within `bound` (a query pruned
+/// at `bound` visits a few nodes, one pruned at the triangle's longest edge many), and the
+/// answer comes at the first probe beyond it. A probe exactly at `bound` counts as beyond (a
+/// tie of measure zero).
+pub fn deviates(
+    oracle: &SurfaceOracle,
+    abc: [DVec3; 3],
+    dual_point: DVec3,
+    hint: u32,
+    bound: f64,
+) -> bool {
+    let [ha, hb, hc] = oracle.surface().corners(hint as usize);
+    centre_gap(abc, dual_point) > bound
+        || probes(abc).into_iter().any(|p| {
+            point_triangle_distance(p, ha, hb, hc) > bound
+                && distance_to_g(oracle, p, bound) >= bound
+        })
 }
 
 /// Most probes per edge of G in [`far_input_vertex`].
@@ -171,6 +195,13 @@ mod tests {
         let lifted = [t[0], t[1], DVec3::new(0.1, 0.6, 0.3)];
         let d = deviation(&oracle, lifted, cc);
         assert!((d - 0.18).abs() < 1e-9, "{d}");
+        // The criterion's faster question agrees, whatever triangle of G it is hinted with
+        // (2 holds the dual point, 0 is the bottom face).
+        for hint in [2, 0] {
+            assert!(deviates(&oracle, lifted, cc, hint, 0.17));
+            assert!(!deviates(&oracle, lifted, cc, hint, 0.19));
+            assert!(!deviates(&oracle, t, cc, hint, 1e-9));
+        }
         // CGAL's figure alone: the circumcentre's distance from the dual point.
         let far = cc + DVec3::new(0.0, 0.0, 0.4);
         assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);

@@ -22,7 +22,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviation, far_input_vertex};
+use super::deviation::{deviates, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -101,7 +101,7 @@ pub fn geometry(
             Some(Criterion::MaxRadius)
         } else if radius > size_bound {
             Some(Criterion::Sizing)
-        } else if distance_bound.is_some_and(|d| deviation(r.oracle, [a, b, c], f.point) > d) {
+        } else if distance_bound.is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d)) {
             Some(Criterion::MaxDistance)
         } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
             None
