@@ -101,7 +101,10 @@ const EDGE_PROBES: usize = 16;
 
 /// The point of G furthest beyond `bound` from the umbrella `facets` of sample `q` (module
 /// docs), among the corners of G's triangles `near` and points along their edges: its
-/// position, a triangle of G containing it and its distance. A candidate counts only when
+/// position, a triangle of G containing it and its distance from `q` — the size the size floor
+/// is checked against, as for any refinement point (its distance from the umbrella, at most
+/// that, can be below the floor when the bound is: a bound under the size floor must not leave
+/// the run unconverged). A candidate counts only when
 /// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
 /// become the furthest): a point nearer another sample — an existing sample itself, above
 /// all — is that sample's to judge, and inserting it would be refused as too close.
@@ -153,7 +156,7 @@ pub fn far_input_vertex(
             }
         }
     }
-    best
+    best.map(|(x, t, _)| (x, t, (x - q).length()))
 }
 
 #[cfg(test)]

@@ -16,8 +16,9 @@
 //! criterion 2 would refine towards every concave edge without end. The paper excludes this by
 //! assumption (G `(δ, μ)`-flat with `√(6δ) < λ / (1 + 8λ)`: the features of the smooth surface
 //! are far larger than G's facets). We make it explicit: criterion 2 does not fire for a triangle
-//! whose circumradius is below `Params::resolution_floor` times the mean edge length of the
-//! facet of G that contains `q`, i.e. `h_q` is read as `max(h_q, floor / 12λ)`.
+//! whose circumradius is below `Params::resolution_floor` times G's local edge length at `q`
+//! (the largest mean edge length at the corners of the facet of G that contains `q`,
+//! [`super::sizing::resolution_scale`]), i.e. `h_q` is read as `max(h_q, floor / 12λ)`.
 //!
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
@@ -101,7 +102,9 @@ pub fn geometry(
             Some(Criterion::MaxRadius)
         } else if radius > size_bound {
             Some(Criterion::Sizing)
-        } else if distance_bound.is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d)) {
+        } else if distance_bound
+            .is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d))
+        {
             Some(Criterion::MaxDistance)
         } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
             None

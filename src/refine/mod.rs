@@ -204,7 +204,7 @@ fn max_size_ratio(
 }
 
 /// `max r(t) / h_q` over output triangles and their vertices `q`, except the pairs that the
-/// resolution floor exempts (`r(t) ≤ resolution_floor · ` the mean edge of G's triangle at `q`,
+/// resolution floor exempts (`r(t) ≤ resolution_floor · ` G's local edge length at `q`,
 /// see [`geometry`]), and the number of triangles exempted at one of their vertices.
 ///
 /// The exact poles cost a star walk and a segment query per Voronoi vertex, so they are computed

@@ -45,8 +45,6 @@ impl SizingField {
     pub fn from_surface(s: &Surface) -> SizingField {
         let n = s.positions.len();
         let mut normal = vec![DVec3::ZERO; n];
-        let mut edge_sum = vec![0.0f64; n];
-        let mut edge_count = vec![0u32; n];
         for tri in &s.triangles {
             let [a, b, c] = tri.map(|v| s.positions[v as usize]);
             let area_normal = (b - a).cross(c - a);
@@ -54,18 +52,12 @@ impl SizingField {
                 normal[v as usize] += area_normal;
             }
         }
-        for &[a, b] in &s.edges {
-            let len = (s.positions[a as usize] - s.positions[b as usize]).length();
-            for v in [a, b] {
-                edge_sum[v as usize] += len;
-                edge_count[v as usize] += 1;
-            }
-        }
+        let edge = vertex_edge_length(s);
         let (dt, ids) = Delaunay::from_points(&s.positions);
         let mut tets = Vec::new();
         let mut h = vec![f64::INFINITY; n];
         for v in 0..n {
-            let floor = edge_sum[v] / edge_count[v].max(1) as f64;
+            let floor = edge[v];
             let lfs = match (ids[v], dt.is_3d()) {
                 (Ok(id), true) => pole_distance(&dt, id, normal[v].normalize_or_zero(), &mut tets),
                 _ => f64::INFINITY,
@@ -112,6 +104,39 @@ impl SizingField {
             })
             .sum()
     }
+}
+
+/// `e(v)`, the mean length of G's edges at each vertex: G's local resolution (module docs,
+/// step 3).
+pub fn vertex_edge_length(s: &Surface) -> Vec<f64> {
+    let n = s.positions.len();
+    let mut sum = vec![0.0f64; n];
+    let mut count = vec![0u32; n];
+    for &[a, b] in &s.edges {
+        let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+        for v in [a, b] {
+            sum[v as usize] += len;
+            count[v as usize] += 1;
+        }
+    }
+    sum.iter()
+        .zip(&count)
+        .map(|(&x, &k)| x / k.max(1) as f64)
+        .collect()
+}
+
+/// G's local edge length on each of its triangles, the scale of the pole criterion's
+/// resolution floor (`refine::geometry`): the largest `e(v)` of its corners. Not the
+/// triangle's own mean edge: a tiny or sliver facet (marching cubes makes many) sits among
+/// facets of the usual size, and the creases it makes with them — which `Vor Q` sees once the
+/// sample is finer — are at their scale; with its own edges as the floor, the pole criterion
+/// chased those creases down to the size floor (mc_genus2 at λ 0.0025, one triangle left).
+pub fn resolution_scale(s: &Surface) -> Vec<f64> {
+    let e = vertex_edge_length(s);
+    s.triangles
+        .iter()
+        .map(|t| t.iter().map(|&v| e[v as usize]).fold(0.0, f64::max))
+        .collect()
 }
 
 /// Distance from vertex `id` of `dt` to the nearer of its two poles (module docs, step 2).

@@ -70,7 +70,7 @@ pub struct Refiner<'a> {
     pub floor: f64,
     /// Points closer than this to a sample are not inserted.
     pub close: f64,
-    /// Mean edge length of each triangle of G.
+    /// G's local edge length on each of its triangles (`sizing::resolution_scale`).
     pub triangle_scale: Vec<f64>,
     /// The sizing field `H` of GeomRecov (`refine::sizing`), when the run uses one.
     pub sizing: Option<std::sync::Arc<super::sizing::SizingField>>,
@@ -105,12 +105,7 @@ impl<'a> Refiner<'a> {
             left_bad: vec![0],
             floor,
             close: diag * 1e-9,
-            triangle_scale: (0..oracle.surface().triangles.len())
-                .map(|t| {
-                    let [a, b, c] = oracle.surface().corners(t);
-                    ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0
-                })
-                .collect(),
+            triangle_scale: super::sizing::resolution_scale(oracle.surface()),
             sizing: None,
             distance_bound: None,
             insertion: Insertion::default(),
@@ -148,7 +143,7 @@ impl<'a> Refiner<'a> {
         crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
     }
 
-    /// Mean edge length of the triangle of G that sample `v` lies in.
+    /// G's local edge length at the triangle of G that sample `v` lies in.
     pub fn input_edge(&self, v: VertexId) -> f64 {
         self.triangle_scale[self.sample_triangle[v as usize] as usize]
     }

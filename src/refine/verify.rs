@@ -16,7 +16,8 @@
 //! component) once TopoRecov ran; and after GeomRecov every triangle has radius-edge ratio at
 //! most `1 + 8λ`, circumradius at most `maxRadius`, and `r(t) ≤ 12λ h_q` at each vertex `q`
 //! with `h_q` from poles recomputed from scratch — except where the resolution floor exempts
-//! the triangle (`r(t) ≤ resolution_floor ·` the mean edge of a triangle of G at `q`).
+//! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
+//! `refine::sizing::resolution_scale`).
 
 use super::queues::Test;
 use super::{Params, Phase, Remeshed};
@@ -312,10 +313,8 @@ fn check_geometry(
         );
         found
     };
-    let mean_edge = |t: usize| {
-        let [a, b, c] = s.corners(t);
-        ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0
-    };
+    let scale = super::sizing::resolution_scale(s);
+    let mean_edge = |t: usize| scale[t];
     // The largest circumradius at each vertex among triangles the resolution floor does not
     // exempt there (exempt when below the floor of some triangle of G at the vertex: the
     // refinement read the floor from one of them).
