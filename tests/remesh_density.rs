@@ -151,10 +151,16 @@ fn a_target_vertex_count_is_met_by_whole_converged_runs() {
     // λ still bounds quality.
     assert!(r.quality.max_radius_edge <= params.radius_edge_bound() * (1.0 + 1e-9));
     // The search chose a distance bound, which holds, measured exactly.
-    let bound = r.density.max_distance.expect("the target sets a distance bound");
+    let bound = r
+        .density
+        .max_distance
+        .expect("the target sets a distance bound");
     assert!(r.density.max_deviation.unwrap() <= bound);
     let measured = hausdorff(&g, &out, 2.0 * bound);
-    assert!(measured <= 1.5 * bound, "Hausdorff {measured}, bound {bound}");
+    assert!(
+        measured <= 1.5 * bound,
+        "Hausdorff {measured}, bound {bound}"
+    );
     // The vertices go where G bends: closer to G than λ's grading by local feature size with
     // twice the vertices (λ 0.04 gives about 2,100 on spot).
     let graded = remesh_checked(
