@@ -289,7 +289,7 @@ export interface RemeshOptions {
     maxDistance?: number | null;
     /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
     maxDistanceRelative?: number | null;
-    /** Target output vertex count: the density is chosen by whole runs (1–4) so the converged output has about this many vertices; λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
+    /** Target output vertex count: the density is chosen by whole runs (1–4) so the converged output has about this many vertices, spent where the input bends (the runs calibrate a distance bound, reported as `density.maxDistance`; `maxDistance` given as well caps it); λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
     targetVertices?: number | null;
 }
 
@@ -327,7 +327,7 @@ export interface DensityReport {
     sizeBound: number;
     /** Largest `r(t) / H(q)` over output triangles (at most `sizeBound` when converged). */
     maxSizeRatio: number;
-    /** The absolute distance bound used, or null. */
+    /** The absolute distance bound used (given, or chosen by `targetVertices`), or null. */
     maxDistance: number | null;
     /** Largest deviation of an output triangle from the input, measured when a bound was given; or null. */
     maxDeviation: number | null;

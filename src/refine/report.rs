@@ -162,14 +162,14 @@ pub struct DensityReport {
     /// `max r(t) / H(q)` over output triangles and their vertices (at most `sizeBound` when
     /// converged).
     pub max_size_ratio: f64,
-    /// The absolute distance bound, when one was given.
+    /// The absolute distance bound, when one was given or a target vertex count chose one.
     pub max_distance: Option<f64>,
     /// The largest deviation of an output triangle from G (`refine::deviation`), measured when
     /// a distance bound was given.
     pub max_deviation: Option<f64>,
     /// The target vertex count, when one was given.
     pub target_vertices: Option<usize>,
-    /// Output vertex counts of the whole runs the target search made, in order (the last is the
-    /// result).
+    /// Output vertex counts of the whole runs the target search made, in order (the result is
+    /// the converged one closest to the target).
     pub target_runs: Vec<usize>,
 }
