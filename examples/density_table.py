@@ -5,10 +5,13 @@ bound against an independent Hausdorff measurement, and the accuracy of a target
     cargo build --release --bin remesh --example hausdorff
     python3 examples/density_table.py [--models M.obj ...] [--lambdas 0.04 0.02 ...]
         [--distances 0.004 0.002 0.001] [--targets 1000 5000 20000 100000] [--json OUT]
+        [--max-vertices N]
 
 Every run is a whole `remesh --json` run of the release CLI; the Hausdorff distance is measured
 by `examples/hausdorff.rs` (exact point–triangle distances, nothing of the crate), relative to the
-input's bounding-box diagonal. Prints Markdown tables.
+input's bounding-box diagonal. Prints Markdown tables. An empty list (`--distances` alone)
+skips that table. `--max-vertices N` is passed to every run (the default budget is 1,000,000
+samples; fandisk at λ 0.0025 needs about 1.1 million).
 """
 
 import argparse
@@ -35,7 +38,9 @@ def model_path(name):
     return name
 
 
-def run(model, flags):
+def run(model, flags, budget=None):
+    if budget:
+        flags = flags + ["--max-vertices", str(budget)]
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.obj")
         proc = subprocess.run([REMESH, model, "-o", out, "--json"] + flags,
@@ -59,6 +64,7 @@ def main():
     ap.add_argument("--distances", nargs="*", type=float, default=[0.004, 0.002, 0.001])
     ap.add_argument("--targets", nargs="*", type=int, default=[1000, 5000, 20000, 100000])
     ap.add_argument("--json", help="write every run's figures here")
+    ap.add_argument("--max-vertices", type=int, help="passed to every run")
     a = ap.parse_args()
     rows = []
     if a.lambdas:
@@ -68,7 +74,7 @@ def main():
     for m in a.models if a.lambdas else []:
         prev = None
         for lam in a.lambdas:
-            r, h = run(model_path(m), ["--lambda", str(lam)])
+            r, h = run(model_path(m), ["--lambda", str(lam)], a.max_vertices)
             n = r["outputVertices"]
             ratio = f"{n / prev:.2f}" if prev else ""
             prev = n
@@ -84,7 +90,7 @@ def main():
         print("|---|---:|---:|---|---:|---:|---:|")
     for m in a.models if a.distances else []:
         for f in a.distances:
-            r, h = run(model_path(m), ["--max-distance-relative", str(f)])
+            r, h = run(model_path(m), ["--max-distance-relative", str(f)], a.max_vertices)
             d = r["density"]
             print(f"| {m} | {100 * f:g} | {r['outputVertices']:,} | {status(r)} | "
                   f"{d['maxDeviation'] / d['maxDistance']:.2f} | "
@@ -96,7 +102,7 @@ def main():
         print("|---|---:|---:|---:|---|---|---:|---:|")
     for m in a.models if a.targets else []:
         for n in a.targets:
-            r, h = run(model_path(m), ["--target-vertices", str(n)])
+            r, h = run(model_path(m), ["--target-vertices", str(n)], a.max_vertices)
             got = r["outputVertices"]
             runs = " → ".join(f"{k:,}" for k in r["density"]["targetRuns"])
             print(f"| {m} | {n:,} | {got:,} | {100 * (got / n - 1):+.1f} % | {runs} | {status(r)} | "
