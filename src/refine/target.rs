@@ -34,6 +34,16 @@
 //! as a run lands within [`TOLERANCE`] of N. The run closest to N is returned; the report lists
 //! the counts of all runs (`density.targetRuns`) and the chosen bound (`density.maxDistance`).
 //! A user's own distance bound caps δ.
+//!
+//! # When δ is out of reach
+//! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
+//! high count the δ needed can ask for triangles below the size floor (the bunny, 3,674
+//! triangles, at 500k vertices: δ = 3.5e-5 of the diagonal left 10k elements at the floor).
+//! A δ run that leaves elements at the size floor switches the search to the size scale `s` of
+//! `H` (no distance bound beyond the user's; `N(s)` predicted from `∫dA/H²`, secant with slope
+//! in `[-3, -0.5]`), which grades by local feature size and converges at any density (the
+//! λ-halving figures of the README). At most [`MAX_RUNS`] runs per knob and `MAX_RUNS + 2` in
+//! all.
 
 use super::sizing::SizingField;
 use super::{run_once, Params, Progress, Remeshed};
@@ -108,6 +118,14 @@ pub fn predicted_distance(s: &Surface, n: usize) -> f64 {
     }
 }
 
+/// What a target run varies: the distance bound δ (first), or the size scale `s` of `H` (when
+/// δ cannot be met above the size floor, see the module docs).
+#[derive(Clone, Copy, PartialEq)]
+enum Knob {
+    Distance,
+    Scale,
+}
+
 /// Remeshes with the distance bound chosen for `n` output vertices (module docs).
 pub fn remesh_to_target(
     oracle: &SurfaceOracle,
@@ -119,22 +137,40 @@ pub fn remesh_to_target(
     let goal = n as f64;
     let diag = oracle.surface().bbox.diagonal();
     let cap = params.distance_bound(diag);
-    let scale = clamp_scale(SIZE_SLACK * predicted_scale(oracle, params, sizing, n));
-    let mut delta = predicted_distance(oracle.surface(), n);
-    let mut runs: Vec<(f64, usize)> = Vec::new();
+    let h_scale = predicted_scale(oracle, params, sizing, n);
+    let loose = clamp_scale(SIZE_SLACK * h_scale);
+    let mut knob = Knob::Distance;
+    let mut x = predicted_distance(oracle.surface(), n);
+    // (knob, value, count) of every run; the secant reads the runs of the current knob.
+    let mut runs: Vec<(Knob, f64, usize)> = Vec::new();
     let mut best: Option<Remeshed> = None;
+    let mut total = 0usize;
     loop {
-        let bound = cap.map_or(delta, |c| c.min(delta));
-        let p = Params {
-            size_scale: scale,
-            max_distance: Some(bound),
-            max_distance_relative: None,
-            ..params.clone()
+        let p = match knob {
+            Knob::Distance => Params {
+                size_scale: loose,
+                max_distance: Some(cap.map_or(x, |c| c.min(x))),
+                max_distance_relative: None,
+                ..params.clone()
+            },
+            Knob::Scale => Params {
+                size_scale: x,
+                ..params.clone()
+            },
+        };
+        let value = match knob {
+            Knob::Distance => p.max_distance.unwrap_or(x),
+            Knob::Scale => x,
         };
         let out = run_once(oracle, &p, sizing, on_progress);
+        total += 1;
         let count = out.report.output_vertices;
-        runs.push((bound, count));
+        let converged = out.report.converged;
+        runs.push((knob, value, count));
         let cancelled = out.report.stop_reason == "cancelled";
+        // δ refined down to the size floor (on a coarse G at a high count: creases): that δ is
+        // out of reach, so the density comes from `H` instead.
+        let floored = !out.report.converged && out.report.skipped.below_size_floor > 0;
         // Converged runs first, then the count closest to the goal.
         let rank = |o: &Remeshed| {
             let off = (o.report.output_vertices as f64 / goal).ln().abs();
@@ -144,31 +180,59 @@ pub fn remesh_to_target(
             best = Some(out);
         }
         let error = (count as f64 / goal - 1.0).abs();
-        if cancelled || error <= TOLERANCE || runs.len() >= MAX_RUNS || count == 0 {
+        let done = converged && error <= TOLERANCE;
+        if cancelled || done || total >= MAX_RUNS + 2 || count == 0 {
             break;
         }
-        // Secant on log N(log δ) through the two most recent runs.
-        let slope = match runs.len() {
-            1 => -DISTANCE_EXPONENT,
+        if knob == Knob::Distance && (floored || runs.len() >= MAX_RUNS) {
+            if !floored {
+                break;
+            }
+            knob = Knob::Scale;
+            x = h_scale;
+            continue;
+        }
+        if knob == Knob::Scale && runs.iter().filter(|r| r.0 == Knob::Scale).count() >= MAX_RUNS {
+            break;
+        }
+        // Secant on log N(log x) through the two most recent runs of this knob.
+        let (lo, hi, first) = match knob {
+            Knob::Distance => (-2.0, -0.5, -DISTANCE_EXPONENT),
+            Knob::Scale => (-3.0, -0.5, -2.0),
+        };
+        let mine: Vec<(f64, usize)> = runs
+            .iter()
+            .filter(|r| r.0 == knob)
+            .map(|r| (r.1, r.2))
+            .collect();
+        let slope = match mine.len() {
+            1 => first,
             k => {
-                let (d0, n0) = runs[k - 2];
-                let (d1, n1) = runs[k - 1];
-                let dd = (d1 / d0).ln();
+                let (x0, n0) = mine[k - 2];
+                let (x1, n1) = mine[k - 1];
+                let dx = (x1 / x0).ln();
                 let dn = (n1.max(1) as f64 / n0.max(1) as f64).ln();
-                if dd.abs() < 1e-12 || !(dn / dd).is_finite() {
-                    -1.0
+                if dx.abs() < 1e-12 || !(dn / dx).is_finite() {
+                    first
                 } else {
-                    (dn / dd).clamp(-2.0, -0.5)
+                    (dn / dx).clamp(lo, hi)
                 }
             }
         };
-        let next = (bound * ((goal / count as f64).ln() / slope).exp()).min(diag);
-        if cap.is_some_and(|c| next >= c && bound >= c) {
+        let step = ((goal / count as f64).ln() / slope).exp();
+        let next = match knob {
+            Knob::Distance => (value * step).min(diag),
+            Knob::Scale => clamp_scale(value * step),
+        };
+        if knob == Knob::Distance && cap.is_some_and(|c| next >= c && value >= c) {
             break; // the user's bound already decides: nothing more to gain
         }
-        delta = next;
+        if next == value {
+            break; // at the end of the range: nothing more to gain
+        }
+        x = next;
     }
     let mut out = best.expect("at least one run");
-    out.report.density.target_runs = runs.iter().map(|&(_, c)| c).collect();
+    out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out
 }
