@@ -14,7 +14,7 @@
 //! fixed at [`SIZE_SLACK`] times the scale at which `H` alone would give N vertices (the old
 //! prediction, `N(s) ≈ C_H · ∫_G dA / H² / (12λ s)²`), so `H` alone would give about
 //! `N / SIZE_SLACK²`. Measured on the bunny at 30k vertices (`examples/bench_remesh_peers.py`):
-//! Hausdorff 4.3e-4 of the diagonal with the distance bound against 1.85e-3 with `H` scaled to
+//! Hausdorff 4.5e-4 of the diagonal with the distance bound against 1.85e-3 with `H` scaled to
 //! the count.
 //!
 //! # Prediction of δ
@@ -22,8 +22,8 @@
 //! of dihedral angle `φ` (G is piecewise flat: below its own edge length all its curvature sits
 //! on its edges) a triangle of size `r` across the crease strays about `rφ/4`, refinement stops
 //! at `r ∝ δ/φ` in a strip of width `∝ r` along the crease, and the count is again
-//! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (the
-//! discrete `2∫|H| dA`). The radius-edge bound grades the mesh away from where δ refines, which
+//! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (twice the
+//! integral of the absolute mean curvature, discretely). The radius-edge bound grades the mesh away from where δ refines, which
 //! adds vertices faster than `1/δ`; measured, `N ≈ C_δ (B/δ)^k` with `k ≈ 1.3`
 //! ([`DISTANCE_CONSTANT`], [`DISTANCE_EXPONENT`]), and the first run uses the `δ` it gives.
 //!
@@ -31,7 +31,8 @@
 //! The radius-edge bound, `H` and topology recovery add vertices the prediction does not see,
 //! so the count is corrected by a secant on `log N` against `log δ` (slope clamped to
 //! `[-2, -0.5]`, `-k` before two runs exist), for at most [`MAX_RUNS`] runs, stopping as soon
-//! as a run lands within [`TOLERANCE`] of N. The run closest to N is returned; the report lists
+//! as a converged run lands within [`TOLERANCE`] of N. The converged run closest to N is
+//! returned (an unconverged one only if none converged); the report lists
 //! the counts of all runs (`density.targetRuns`) and the chosen bound (`density.maxDistance`).
 //! A user's own distance bound caps δ.
 //!
