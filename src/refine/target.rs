@@ -41,10 +41,12 @@
 //! high count the δ needed can ask for triangles below the size floor (the bunny, 3,674
 //! triangles, at 500k vertices: δ = 3.5e-5 of the diagonal left 10k elements at the floor).
 //! A δ run that leaves elements at the size floor switches the search to the size scale `s` of
-//! `H` (no distance bound beyond the user's; `N(s)` predicted from `∫dA/H²`, secant with slope
-//! in `[-3, -0.5]`), which grades by local feature size and converges at any density (the
-//! λ-halving figures of the README). At most [`MAX_RUNS`] runs per knob and `MAX_RUNS + 2` in
-//! all.
+//! `H` (`N(s)` predicted from `∫dA/H²`, secant with slope in `[-3, -0.5]`), which grades by
+//! local feature size and converges at any density (the λ-halving figures of the README), and
+//! keeps twice the failed δ as its distance bound (doubled again after a run that still
+//! floors): H alone reads nothing of G's creases, and the bunny at 500k vertices by H alone was
+//! 2.8× further from G than at 100k by δ. At most [`MAX_RUNS`] runs per knob and `MAX_RUNS + 2`
+//! in all.
 
 use super::sizing::SizingField;
 use super::{run_once, Params, Progress, Remeshed};
@@ -142,6 +144,8 @@ pub fn remesh_to_target(
     let loose = clamp_scale(SIZE_SLACK * h_scale);
     let mut knob = Knob::Distance;
     let mut x = predicted_distance(oracle.surface(), n);
+    // The distance bound kept in the runs of the size scale: twice the last one that floored.
+    let mut relaxed = f64::INFINITY;
     // (knob, value, count) of every run; the secant reads the runs of the current knob.
     let mut runs: Vec<(Knob, f64, usize)> = Vec::new();
     let mut best: Option<Remeshed> = None;
@@ -156,6 +160,8 @@ pub fn remesh_to_target(
             },
             Knob::Scale => Params {
                 size_scale: x,
+                max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
+                max_distance_relative: None,
                 ..params.clone()
             },
         };
@@ -190,8 +196,12 @@ pub fn remesh_to_target(
                 break;
             }
             knob = Knob::Scale;
+            relaxed = (2.0 * value).min(diag);
             x = h_scale;
             continue;
+        }
+        if knob == Knob::Scale && floored {
+            relaxed = (2.0 * relaxed).min(diag);
         }
         if knob == Knob::Scale && runs.iter().filter(|r| r.0 == Knob::Scale).count() >= MAX_RUNS {
             break;
