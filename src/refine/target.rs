@@ -247,3 +247,53 @@ pub fn remesh_to_target(
     out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::DVec3;
+
+    /// The box `[0, a]³`, two triangles per face, oriented outward.
+    fn cube(a: f64) -> Surface {
+        let v = |i: usize| {
+            DVec3::new(
+                a * (i & 1) as f64,
+                a * ((i >> 1) & 1) as f64,
+                a * ((i >> 2) & 1) as f64,
+            )
+        };
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let tris: Vec<[u32; 3]> = quads
+            .iter()
+            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
+            .collect();
+        Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12)
+    }
+
+    #[test]
+    fn bending_of_a_cube_and_the_prediction_scale_with_it() {
+        // Twelve edges of length a bent by π/2; the face diagonals are flat.
+        for a in [1.0, 10.0] {
+            let b = total_bending(&cube(a));
+            let expected = 12.0 * a * std::f64::consts::FRAC_PI_2;
+            assert!(
+                (b - expected).abs() < 1e-9 * expected,
+                "{b} against {expected}"
+            );
+        }
+        // δ follows the model's units, and more vertices mean a smaller δ.
+        let (d1, d10) = (
+            predicted_distance(&cube(1.0), 1000),
+            predicted_distance(&cube(10.0), 1000),
+        );
+        assert!((d10 / d1 - 10.0).abs() < 1e-9, "{d1} {d10}");
+        assert!(predicted_distance(&cube(1.0), 4000) < d1);
+    }
+}
