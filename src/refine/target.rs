@@ -1,35 +1,74 @@
-//! A target vertex count (`Params::target_vertices`): choose the size scale `s` of the density
-//! criteria so that the *converged* output has about N vertices. No run is cut short: every
-//! candidate is a whole run, so the result keeps every guarantee at its own `s`, and the
-//! radius-edge bound `1 + 8λ` does not depend on `s` at all.
+//! A target vertex count (`Params::target_vertices`): choose the density so that the
+//! *converged* output has about N vertices, spending them where G bends. No run is cut short:
+//! every candidate is a whole run, so the result keeps every guarantee at its own settings, and
+//! the radius-edge bound `1 + 8λ` does not depend on them at all.
 //!
-//! # Prediction
-//! Where the sizing criterion decides, triangles end with circumradius about `12λ·s·H`, and a
-//! mesh of near-equilateral triangles of circumradius `ρ` has about `A / (2.6 ρ²)` vertices
-//! (area `1.3 ρ²` per triangle, two triangles per vertex). So
-//! `N(s) ≈ C · ∫_G dA / H² / (12λ s)²`, with `C` absorbing how far below the bound triangles end
-//! ([`PREDICTION_CONSTANT`], measured). The first run uses this `s`.
+//! # What the search sets: the distance bound δ
+//! For a given count the two-sided Hausdorff distance is smallest when the error is spread
+//! evenly. A triangle of circumradius `r` on a surface of curvature `κ` strays about `κr²/2`
+//! from it, so equal error means `r ∝ 1/√κ`; the sizing field `H` of [`super::sizing`]
+//! grades by local feature size instead, `r ∝ H`, which is too coarse where G bends within a
+//! large feature and too fine in thin flat parts. So the search calibrates the distance bound
+//! δ of [`super::deviation`] (CGAL Mesh_3's `facet_distance`, probed more sharply), which
+//! refines exactly where T strays from G, and keeps `H` only as a loose cap: the size scale is
+//! fixed at [`SIZE_SLACK`] times the scale at which `H` alone would give N vertices (the old
+//! prediction, `N(s) ≈ C_H · ∫_G dA / H² / (12λ s)²`), so `H` alone would give about
+//! `N / SIZE_SLACK²`. Measured on the bunny at 30k vertices (`examples/bench_remesh_peers.py`):
+//! Hausdorff 4.5e-4 of the diagonal with the distance bound against 1.85e-3 with `H` scaled to
+//! the count.
+//!
+//! # Prediction of δ
+//! On a smooth part, triangles end with `r ≈ √(2δ/κ)`, so `N ∝ ∫_G κ dA / δ`. Near a crease of G
+//! of dihedral angle `φ` (G is piecewise flat: below its own edge length all its curvature sits
+//! on its edges) a triangle of size `r` across the crease strays about `rφ/4`, refinement stops
+//! at `r ∝ δ/φ` in a strip of width `∝ r` along the crease, and the count is again
+//! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (twice the
+//! integral of the absolute mean curvature, discretely). The radius-edge bound grades the mesh away from where δ refines, which
+//! adds vertices faster than `1/δ`; measured, `N ≈ C_δ (B/δ)^k` with `k ≈ 1.3`
+//! ([`DISTANCE_CONSTANT`], [`DISTANCE_EXPONENT`]), and the first run uses the `δ` it gives.
 //!
 //! # Correction
-//! The pole criterion, the radius-edge bound and topology recovery add vertices the prediction
-//! does not see, so the count is corrected by a secant on `log N` against `log s` (slope
-//! clamped to `[-3, -0.5]`, `-2` before two runs exist), for at most [`MAX_RUNS`] runs, stopping
-//! as soon as a run lands within [`TOLERANCE`] of N. The run closest to N is returned; the
-//! report lists the counts of all runs (`density.targetRuns`).
+//! The radius-edge bound, `H` and topology recovery add vertices the prediction does not see,
+//! so the count is corrected by a secant on `log N` against `log δ` (slope clamped to
+//! `[-2, -0.5]`, `-k` before two runs exist), for at most [`MAX_RUNS`] runs, stopping as soon
+//! as a converged run lands within [`TOLERANCE`] of N. The converged run closest to N is
+//! returned (an unconverged one only if none converged); the report lists
+//! the counts of all runs (`density.targetRuns`) and the chosen bound (`density.maxDistance`).
+//! A user's own distance bound caps δ.
+//!
+//! # When δ is out of reach
+//! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
+//! high count the δ needed can ask for triangles below the size floor (the bunny, 3,674
+//! triangles, at 500k vertices: δ = 3.5e-5 of the diagonal left 10k elements at the floor).
+//! A δ run that leaves elements at the size floor switches the search to the size scale `s` of
+//! `H` (`N(s)` predicted from `∫dA/H²`, secant with slope in `[-3, -0.5]`), which grades by
+//! local feature size and converges at any density (the λ-halving figures of the README), and
+//! keeps twice the failed δ as its distance bound (doubled again after a run that still
+//! floors): H alone reads nothing of G's creases, and the bunny at 500k vertices by H alone was
+//! 2.8× further from G than at 100k by δ. At most [`MAX_RUNS`] runs per knob and `MAX_RUNS + 2`
+//! in all.
 
 use super::sizing::SizingField;
 use super::{run_once, Params, Progress, Remeshed};
-use crate::surface::SurfaceOracle;
+use crate::surface::{Surface, SurfaceOracle};
 use std::sync::Arc;
 
-/// `C` of the prediction (module docs): vertices per unit of `∫dA/H² / (12λs)²`.
+/// `C_H` of the sizing field's prediction (module docs): vertices per unit of
+/// `∫dA/H² / (12λs)²`.
 pub const PREDICTION_CONSTANT: f64 = 0.8;
+/// `C_δ` of the distance prediction (module docs): `N · (δ / B)^k`, measured.
+pub const DISTANCE_CONSTANT: f64 = 0.0165;
+/// `k` of the distance prediction: the measured slope of `log N` against `-log δ` (1 on a
+/// smooth surface; the grading away from G's creases adds a little).
+pub const DISTANCE_EXPONENT: f64 = 1.3;
+/// The size scale of a target run, over the scale at which `H` alone would give N vertices.
+pub const SIZE_SLACK: f64 = 3.0;
 /// Whole runs at most.
 pub const MAX_RUNS: usize = 4;
 /// Accepted relative distance from the target (the issue asks ±5 %; we aim inside it).
 pub const TOLERANCE: f64 = 0.03;
 
-/// The size scale the prediction gives for `n` vertices.
+/// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
     oracle: &SurfaceOracle,
     params: &Params,
@@ -49,7 +88,48 @@ fn clamp_scale(s: f64) -> f64 {
     }
 }
 
-/// Remeshes with the size scale chosen for `n` output vertices (module docs).
+/// The total bending `B = Σ_e |e| φ_e` of G: every edge's length times the angle between the
+/// normals of its two triangles (module docs).
+pub fn total_bending(s: &Surface) -> f64 {
+    s.edges
+        .iter()
+        .zip(&s.edge_triangles)
+        .map(|(&[a, b], &[t0, t1])| {
+            let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+            let (n0, n1) = (
+                s.triangle_normal(t0 as usize),
+                s.triangle_normal(t1 as usize),
+            );
+            let angle = n0.cross(n1).length().atan2(n0.dot(n1));
+            if angle.is_finite() {
+                len * angle
+            } else {
+                0.0
+            }
+        })
+        .sum()
+}
+
+/// The distance bound the prediction gives for `n` vertices (module docs).
+pub fn predicted_distance(s: &Surface, n: usize) -> f64 {
+    let diag = s.bbox.diagonal();
+    let d = total_bending(s) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
+    if d.is_finite() && d > 0.0 {
+        d.min(diag)
+    } else {
+        1e-3 * diag
+    }
+}
+
+/// What a target run varies: the distance bound δ (first), or the size scale `s` of `H` (when
+/// δ cannot be met above the size floor, see the module docs).
+#[derive(Clone, Copy, PartialEq)]
+enum Knob {
+    Distance,
+    Scale,
+}
+
+/// Remeshes with the distance bound chosen for `n` output vertices (module docs).
 pub fn remesh_to_target(
     oracle: &SurfaceOracle,
     params: &Params,
@@ -58,48 +138,162 @@ pub fn remesh_to_target(
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Remeshed {
     let goal = n as f64;
-    let mut scale = predicted_scale(oracle, params, sizing, n);
-    let mut runs: Vec<(f64, usize)> = Vec::new();
+    let diag = oracle.surface().bbox.diagonal();
+    let cap = params.distance_bound(diag);
+    let h_scale = predicted_scale(oracle, params, sizing, n);
+    let loose = clamp_scale(SIZE_SLACK * h_scale);
+    let mut knob = Knob::Distance;
+    let mut x = predicted_distance(oracle.surface(), n);
+    // The distance bound kept in the runs of the size scale: twice the last one that floored.
+    let mut relaxed = f64::INFINITY;
+    // (knob, value, count) of every run; the secant reads the runs of the current knob.
+    let mut runs: Vec<(Knob, f64, usize)> = Vec::new();
     let mut best: Option<Remeshed> = None;
+    let mut total = 0usize;
     loop {
-        let p = Params {
-            size_scale: scale,
-            ..params.clone()
+        let p = match knob {
+            Knob::Distance => Params {
+                size_scale: loose,
+                max_distance: Some(cap.map_or(x, |c| c.min(x))),
+                max_distance_relative: None,
+                ..params.clone()
+            },
+            Knob::Scale => Params {
+                size_scale: x,
+                max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
+                max_distance_relative: None,
+                ..params.clone()
+            },
+        };
+        let value = match knob {
+            Knob::Distance => p.max_distance.unwrap_or(x),
+            Knob::Scale => x,
         };
         let out = run_once(oracle, &p, sizing, on_progress);
+        total += 1;
         let count = out.report.output_vertices;
-        runs.push((scale, count));
+        let converged = out.report.converged;
+        runs.push((knob, value, count));
         let cancelled = out.report.stop_reason == "cancelled";
-        let off = |o: &Remeshed| (o.report.output_vertices as f64 / goal).ln().abs();
-        if best.as_ref().map_or(true, |b| off(&out) < off(b)) {
+        // δ refined down to the size floor (on a coarse G at a high count: creases): that δ is
+        // out of reach, so the density comes from `H` instead.
+        let floored = !out.report.converged && out.report.skipped.below_size_floor > 0;
+        // Converged runs first, then the count closest to the goal.
+        let rank = |o: &Remeshed| {
+            let off = (o.report.output_vertices as f64 / goal).ln().abs();
+            (!o.report.converged, off)
+        };
+        if best.as_ref().map_or(true, |b| rank(&out) < rank(b)) {
             best = Some(out);
         }
         let error = (count as f64 / goal - 1.0).abs();
-        if cancelled || error <= TOLERANCE || runs.len() >= MAX_RUNS || count == 0 {
+        let done = converged && error <= TOLERANCE;
+        if cancelled || done || total >= MAX_RUNS + 2 || count == 0 {
             break;
         }
-        // Secant on log N(log s) through the two most recent runs.
-        let slope = match runs.len() {
-            1 => -2.0,
+        if knob == Knob::Distance && (floored || runs.len() >= MAX_RUNS) {
+            if !floored {
+                break;
+            }
+            knob = Knob::Scale;
+            relaxed = (2.0 * value).min(diag);
+            x = h_scale;
+            continue;
+        }
+        if knob == Knob::Scale && floored {
+            relaxed = (2.0 * relaxed).min(diag);
+        }
+        if knob == Knob::Scale && runs.iter().filter(|r| r.0 == Knob::Scale).count() >= MAX_RUNS {
+            break;
+        }
+        // Secant on log N(log x) through the two most recent runs of this knob.
+        let (lo, hi, first) = match knob {
+            Knob::Distance => (-2.0, -0.5, -DISTANCE_EXPONENT),
+            Knob::Scale => (-3.0, -0.5, -2.0),
+        };
+        let mine: Vec<(f64, usize)> = runs
+            .iter()
+            .filter(|r| r.0 == knob)
+            .map(|r| (r.1, r.2))
+            .collect();
+        let slope = match mine.len() {
+            1 => first,
             k => {
-                let (s0, n0) = runs[k - 2];
-                let (s1, n1) = runs[k - 1];
-                let ds = (s1 / s0).ln();
+                let (x0, n0) = mine[k - 2];
+                let (x1, n1) = mine[k - 1];
+                let dx = (x1 / x0).ln();
                 let dn = (n1.max(1) as f64 / n0.max(1) as f64).ln();
-                if ds.abs() < 1e-12 || !(dn / ds).is_finite() {
-                    -2.0
+                if dx.abs() < 1e-12 || !(dn / dx).is_finite() {
+                    first
                 } else {
-                    (dn / ds).clamp(-3.0, -0.5)
+                    (dn / dx).clamp(lo, hi)
                 }
             }
         };
-        let next = clamp_scale(scale * ((goal / count as f64).ln() / slope).exp());
-        if next == scale {
-            break; // at the end of the scale's range: nothing more to gain
+        let step = ((goal / count as f64).ln() / slope).exp();
+        let next = match knob {
+            Knob::Distance => (value * step).min(diag),
+            Knob::Scale => clamp_scale(value * step),
+        };
+        if knob == Knob::Distance && cap.is_some_and(|c| next >= c && value >= c) {
+            break; // the user's bound already decides: nothing more to gain
         }
-        scale = next;
+        if next == value {
+            break; // at the end of the range: nothing more to gain
+        }
+        x = next;
     }
     let mut out = best.expect("at least one run");
-    out.report.density.target_runs = runs.iter().map(|&(_, c)| c).collect();
+    out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::DVec3;
+
+    /// The box `[0, a]³`, two triangles per face, oriented outward.
+    fn cube(a: f64) -> Surface {
+        let v = |i: usize| {
+            DVec3::new(
+                a * (i & 1) as f64,
+                a * ((i >> 1) & 1) as f64,
+                a * ((i >> 2) & 1) as f64,
+            )
+        };
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let tris: Vec<[u32; 3]> = quads
+            .iter()
+            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
+            .collect();
+        Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12)
+    }
+
+    #[test]
+    fn bending_of_a_cube_and_the_prediction_scale_with_it() {
+        // Twelve edges of length a bent by π/2; the face diagonals are flat.
+        for a in [1.0, 10.0] {
+            let b = total_bending(&cube(a));
+            let expected = 12.0 * a * std::f64::consts::FRAC_PI_2;
+            assert!(
+                (b - expected).abs() < 1e-9 * expected,
+                "{b} against {expected}"
+            );
+        }
+        // δ follows the model's units, and more vertices mean a smaller δ.
+        let (d1, d10) = (
+            predicted_distance(&cube(1.0), 1000),
+            predicted_distance(&cube(10.0), 1000),
+        );
+        assert!((d10 / d1 - 10.0).abs() < 1e-9, "{d1} {d10}");
+        assert!(predicted_distance(&cube(1.0), 4000) < d1);
+    }
 }
