@@ -17,7 +17,7 @@
 //!    from a hash of its index. Marching-cubes and grid-like samplings are full of exactly
 //!    cospherical points, on which the in-sphere test falls to its exact stage and the symbolic
 //!    perturbation; the jitter keeps almost all tests in the floating-point filter (mc_genus2:
-//!    the build ~20 % faster). A pole moves by about the jitter, far below the field's own
+//!    the build 10–30 % faster). A pole moves by about the jitter, far below the field's own
 //!    tolerance, and the jitter depends only on the working coordinates and the index, so it
 //!    scales with the frame (power-of-two scaling is exact) and the field stays bit-identical.
 //! 2. At each vertex `v` with area-weighted normal `n`, the poles are the Voronoi vertices of
@@ -312,15 +312,20 @@ fn barycentric(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> [f64; 3] {
 mod tests {
     use super::*;
 
-    /// A UV sphere of radius `r`.
+    /// A UV sphere of radius `r`, its points moved radially by ±0.005 %.
     fn sphere(r: f64, rings: usize, segs: usize) -> Surface {
+        uv_sphere(r, rings, segs, 5e-5)
+    }
+
+    /// A UV sphere of radius `r`, its points moved radially by up to `±jitter·r`.
+    fn uv_sphere(r: f64, rings: usize, segs: usize, jitter: f64) -> Surface {
         let mut pos = vec![DVec3::new(0.0, 0.0, r)];
         for i in 1..rings {
             let th = std::f64::consts::PI * i as f64 / rings as f64;
             for j in 0..segs {
                 let ph = std::f64::consts::TAU * j as f64 / segs as f64;
-                // A deterministic radial jitter of ±0.005 % keeps the points off one sphere.
-                let jitter = 1.0 + 5e-5 * (((i * 7919 + j * 104_729) % 201) as f64 / 100.0 - 1.0);
+                // A deterministic radial jitter.
+                let jitter = 1.0 + jitter * (((i * 7919 + j * 104_729) % 201) as f64 / 100.0 - 1.0);
                 let dir = DVec3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos());
                 pos.push(dir * r * jitter);
             }
@@ -366,6 +371,18 @@ mod tests {
                 "{integral}"
             );
         }
+    }
+
+    #[test]
+    fn cospherical_samples_still_give_the_radius() {
+        // All points on one sphere (up to rounding): every Delaunay tetrahedron is degenerate
+        // without the jitter of step 1; the inner poles are still at the centre.
+        let s = uv_sphere(2.0, 16, 32, 0.0);
+        let f = SizingField::from_surface(&s);
+        for &h in &f.vertex {
+            assert!((h - 2.0).abs() < 0.1, "H {h} on a sphere of radius 2");
+        }
+        assert_eq!(f, SizingField::from_surface(&s));
     }
 
     #[test]
