@@ -8,7 +8,8 @@ use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
 use crate::quality::quality;
 use crate::refine::report::{timed, Timings, ROUNDED_OUTPUT};
-use crate::refine::{self, clock, Params, Phase, Progress, Remeshed};
+use crate::clock;
+use crate::refine::{self, Params, Phase, Progress, Remeshed};
 use crate::surface::SurfaceOracle;
 use std::fmt;
 

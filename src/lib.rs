@@ -13,6 +13,7 @@
 #![warn(missing_docs)]
 
 mod api;
+pub mod clock;
 pub mod delaunay;
 pub mod features;
 pub mod geom;

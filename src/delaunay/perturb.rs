@@ -24,17 +24,8 @@
 //! the plane in the facet's circumcircle, and the perturbation above restricted to the plane
 //! does not depend on the fourth vertex), as geogram and CGAL do.
 
-use crate::geom::predicates::{insphere_filtered, orient3d, orient3d_filtered, Sign};
+use crate::geom::predicates::{insphere_filtered, lifted_tie, orient3d_filtered, Sign};
 use glam::DVec3;
-use std::cmp::Ordering;
-
-/// Lexicographic order of points by `(x, y, z)`; a total order on distinct finite points.
-#[inline]
-fn lex(a: DVec3, b: DVec3) -> Ordering {
-    a.x.total_cmp(&b.x)
-        .then(a.y.total_cmp(&b.y))
-        .then(a.z.total_cmp(&b.z))
-}
 
 /// Perturbed in-sphere test of `e` against the positively oriented tetrahedron `t`:
 /// `Positive` inside, `Negative` outside; `Zero` only for repeated points.
@@ -44,29 +35,7 @@ pub fn insphere_perturbed(t: [DVec3; 4], e: DVec3) -> Sign {
     if s != Sign::Zero {
         return s;
     }
-    insphere_tie(t, e)
-}
-
-/// The perturbed sign when the five points are exactly cospherical.
-#[cold]
-fn insphere_tie(t: [DVec3; 4], e: DVec3) -> Sign {
-    let pts = [t[0], t[1], t[2], t[3], e];
-    let mut order = [0usize, 1, 2, 3, 4];
-    // Largest first: the lexicographically largest point carries the dominant perturbation.
-    order.sort_unstable_by(|&i, &j| lex(pts[j], pts[i]));
-    for &i in &order {
-        let s = if i == 4 {
-            orient3d(t[0], t[1], t[2], t[3]).flip()
-        } else {
-            let mut q = t;
-            q[i] = e;
-            orient3d(q[0], q[1], q[2], q[3])
-        };
-        if s != Sign::Zero {
-            return s;
-        }
-    }
-    Sign::Zero
+    lifted_tie(t, e)
 }
 
 /// Orientation of `t` with its vertex `k` replaced by `p` (`Negative` when `p` is strictly on

@@ -49,7 +49,7 @@
 //! checks both ends of the range against a big-integer brute force.
 
 use super::expansion::Expansion;
-use super::predicates::{lex, orient3d, Sign};
+use super::predicates::{lifted_tie, Sign};
 use glam::DVec3;
 use std::ops::{Add, Mul, Sub};
 
@@ -219,22 +219,7 @@ pub fn power_test_perturbed(t: [WeightedPoint; 4], e: WeightedPoint) -> Sign {
         // A duplicate of a vertex with its weight: no perturbation of lifts separates them.
         return Sign::Zero;
     }
-    let mut order = [0usize, 1, 2, 3, 4];
-    // Largest first: the lexicographically largest point carries the dominant perturbation.
-    order.sort_unstable_by(|&i, &j| lex(pts[j], pts[i]));
-    for &i in &order {
-        let s = if i == 4 {
-            orient3d(pts[0], pts[1], pts[2], pts[3]).flip()
-        } else {
-            let mut q = [pts[0], pts[1], pts[2], pts[3]];
-            q[i] = pts[4];
-            orient3d(q[0], q[1], q[2], q[3])
-        };
-        if s != Sign::Zero {
-            return s;
-        }
-    }
-    Sign::Zero
+    lifted_tie([pts[0], pts[1], pts[2], pts[3]], pts[4])
 }
 
 /// The side of the power bisector of `p` and `q` that `x` is on: the sign of

@@ -205,6 +205,34 @@ pub fn lex(a: DVec3, b: DVec3) -> std::cmp::Ordering {
         .then(a.z.total_cmp(&b.z))
 }
 
+/// The sign of the lifted in-sphere determinant of `t` (positively oriented) and `e` when it is
+/// exactly zero, under the symbolic perturbation of the lifts in which the lexicographically
+/// larger point ([`lex`]) carries the dominant term: the first nonzero cofactor, taken from the
+/// largest point down, is an orientation of four of the five points. Shared by the Delaunay
+/// core's perturbed in-sphere test (`delaunay::perturb`) and the weighted one
+/// (`geom::power::power_test_perturbed`), whose perturbation is the same. `Zero` only when no
+/// four of the points are affinely independent after the replacement (repeated points).
+#[cold]
+pub fn lifted_tie(t: [DVec3; 4], e: DVec3) -> Sign {
+    let pts = [t[0], t[1], t[2], t[3], e];
+    let mut order = [0usize, 1, 2, 3, 4];
+    // Largest first: the lexicographically largest point carries the dominant perturbation.
+    order.sort_unstable_by(|&i, &j| lex(pts[j], pts[i]));
+    for &i in &order {
+        let s = if i == 4 {
+            orient3d(t[0], t[1], t[2], t[3]).flip()
+        } else {
+            let mut q = t;
+            q[i] = e;
+            orient3d(q[0], q[1], q[2], q[3])
+        };
+        if s != Sign::Zero {
+            return s;
+        }
+    }
+    Sign::Zero
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

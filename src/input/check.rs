@@ -136,9 +136,9 @@ pub(crate) fn check(
     if cx.stop(&checked) {
         return checked;
     }
-    let start = crate::refine::clock::now();
+    let start = crate::clock::now();
     check_crossings(&cx, &mut checked);
-    checked.crossing_seconds = crate::refine::clock::now() - start;
+    checked.crossing_seconds = crate::clock::now() - start;
     checked
 }
 

@@ -37,7 +37,6 @@
 //! All Delaunay decisions use exact predicates with symbolic perturbation; the same input and
 //! parameters give the same output on every platform.
 
-pub mod clock;
 pub mod deviation;
 pub mod distance;
 pub mod driver;
@@ -56,6 +55,7 @@ pub mod verify;
 pub use params::{ParamError, Params, Phase};
 pub use report::Report;
 
+use crate::clock;
 use crate::geom::DVec3;
 use crate::quality::{quality, topology};
 use crate::restricted::poles::PoleScratch;

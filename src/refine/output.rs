@@ -7,7 +7,7 @@
 //! way the input is ([`crate::input::orient`]): consistently across manifold edges, and outward
 //! (positive signed volume) per component — the convention of G.
 
-use super::clock;
+use crate::clock;
 use super::report::{timed, Timings};
 use super::state::Refiner;
 use crate::delaunay::VertexId;

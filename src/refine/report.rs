@@ -172,9 +172,9 @@ impl Timings {
 
 /// Runs `f` and adds its seconds to `slot`.
 pub fn timed<T>(slot: &mut f64, f: impl FnOnce() -> T) -> T {
-    let start = super::clock::now();
+    let start = crate::clock::now();
     let value = f();
-    *slot += super::clock::now() - start;
+    *slot += crate::clock::now() - start;
     value
 }
 
