@@ -1,6 +1,7 @@
 //! The crate's front door: validate a polygon mesh, remesh it, report — the function the CLI and
 //! the JavaScript layer call.
 
+use crate::clock;
 use crate::geom::frame::Frame;
 use crate::geom::DVec3;
 use crate::input::holes::{fill_holes, FillOptions};
@@ -8,7 +9,6 @@ use crate::input::PolygonMesh;
 use crate::input::{validate, InputError, ValidateOptions};
 use crate::quality::quality;
 use crate::refine::report::{timed, Timings, ROUNDED_OUTPUT};
-use crate::clock;
 use crate::refine::{self, Params, Phase, Progress, Remeshed};
 use crate::surface::SurfaceOracle;
 use std::fmt;

@@ -167,26 +167,7 @@ mod tests {
     #[test]
     fn flat_and_bent() {
         // G: the box [-5, 5]² × [-10, 0], whose top face is the plane z = 0.
-        let v = |i: usize| {
-            let x = if i & 1 == 0 { -5.0 } else { 5.0 };
-            let y = if i & 2 == 0 { -5.0 } else { 5.0 };
-            let z = if i & 4 == 0 { -10.0 } else { 0.0 };
-            DVec3::new(x, y, z)
-        };
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
-        let tris: Vec<[u32; 3]> = quads
-            .iter()
-            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
-            .collect();
-        let s =
-            Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12);
+        let s = Surface::box_between(DVec3::new(-5.0, -5.0, -10.0), DVec3::new(5.0, 5.0, 0.0));
         let oracle = SurfaceOracle::new(s);
         // A triangle in G with its dual point at its circumcentre deviates by nothing.
         let p = |x, y| DVec3::new(x, y, 0.0);

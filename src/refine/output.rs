@@ -7,9 +7,9 @@
 //! way the input is ([`crate::input::orient`]): consistently across manifold edges, and outward
 //! (positive signed volume) per component — the convention of G.
 
-use crate::clock;
 use super::report::{timed, Timings};
 use super::state::Refiner;
+use crate::clock;
 use crate::delaunay::VertexId;
 use crate::geom::DVec3;
 use crate::input::orient::orient;

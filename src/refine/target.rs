@@ -253,28 +253,9 @@ mod tests {
     use super::*;
     use crate::geom::DVec3;
 
-    /// The box `[0, a]³`, two triangles per face, oriented outward.
+    /// The box `[0, a]³`.
     fn cube(a: f64) -> Surface {
-        let v = |i: usize| {
-            DVec3::new(
-                a * (i & 1) as f64,
-                a * ((i >> 1) & 1) as f64,
-                a * ((i >> 2) & 1) as f64,
-            )
-        };
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
-        let tris: Vec<[u32; 3]> = quads
-            .iter()
-            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
-            .collect();
-        Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12)
+        Surface::box_between(DVec3::ZERO, DVec3::splat(a))
     }
 
     #[test]

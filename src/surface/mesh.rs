@@ -191,4 +191,29 @@ impl Surface {
         }
         Ok(())
     }
+
+    /// The box `[lo, hi]`, two triangles per face, oriented outward (a unit-test fixture).
+    #[cfg(test)]
+    pub(crate) fn box_between(lo: DVec3, hi: DVec3) -> Surface {
+        let v = |i: usize| {
+            DVec3::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            )
+        };
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let tris: Vec<[u32; 3]> = quads
+            .iter()
+            .flat_map(|&[a, b, c, d]| [[a, b, c], [a, c, d]])
+            .collect();
+        Surface::from_oriented_triangles((0..8).map(v).collect(), tris, (0..12).collect(), 12)
+    }
 }
