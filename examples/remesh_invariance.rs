@@ -9,30 +9,15 @@
 //! with the model). Exit status 1 when a run is off by more than 1 % in vertices or 5 % in
 //! Hausdorff distance, or fails verification.
 
-use delaunay_remesh::geom::{Aabb, DVec3};
-use delaunay_remesh::input::obj::parse_obj_bytes;
+use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::PolygonMesh;
 use delaunay_remesh::{remesh, verify_remeshed, Params};
 
+#[path = "common/model_args.rs"]
+mod model_args;
+
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else {
-        eprintln!("usage: remesh_invariance MESH.obj [--lambda L] [--cap-relative F]");
-        std::process::exit(2);
-    };
-    let bytes = std::fs::read(path).expect("readable mesh");
-    let mesh = parse_obj_bytes(&bytes).expect("valid OBJ").mesh;
-    let diag = Aabb::from_points(mesh.positions.iter().copied()).diagonal();
-    let mut params = Params::default();
-    let mut it = args[1..].iter();
-    while let Some(flag) = it.next() {
-        let value: f64 = it.next().and_then(|v| v.parse().ok()).expect("a number");
-        match flag.as_str() {
-            "--lambda" => params.lambda = value,
-            "--cap-relative" => params.max_radius = Some(value * diag),
-            other => panic!("unknown option {other}"),
-        }
-    }
+    let (path, mesh, params) = model_args::parse("remesh_invariance");
     type Move = (&'static str, f64, DVec3);
     let moves: [Move; 7] = [
         ("as given", 1.0, DVec3::ZERO),

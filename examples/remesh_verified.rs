@@ -8,30 +8,13 @@
 //! dense runs of issue 11 use 1/350 ≈ 0.00286 to 1/500 = 0.002). Exit status 1 when `verify`
 //! fails.
 
-use delaunay_remesh::geom::Aabb;
-use delaunay_remesh::input::obj::parse_obj_bytes;
-use delaunay_remesh::{remesh, verify_remeshed, Params};
+use delaunay_remesh::{remesh, verify_remeshed};
+
+#[path = "common/model_args.rs"]
+mod model_args;
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else {
-        eprintln!("usage: remesh_verified MESH.obj [--lambda L] [--cap-relative F]");
-        std::process::exit(2);
-    };
-    let bytes = std::fs::read(path).expect("readable mesh");
-    let mesh = parse_obj_bytes(&bytes).expect("valid OBJ").mesh;
-    let diag = Aabb::from_points(mesh.positions.iter().copied()).diagonal();
-    let mut params = Params::default();
-    let mut it = args[1..].iter();
-    while let Some(flag) = it.next() {
-        let value: f64 = it.next().and_then(|v| v.parse().ok()).expect("a number");
-        match flag.as_str() {
-            "--lambda" => params.lambda = value,
-            "--cap-relative" => params.max_radius = Some(value * diag),
-            "--max-vertices" => params.max_vertices = value as usize,
-            other => panic!("unknown option {other}"),
-        }
-    }
+    let (path, mesh, params) = model_args::parse("remesh_verified");
     let out = remesh(&mesh, &params, &mut |_| true).expect("remeshable");
     let r = &out.report;
     let t = &r.topology.output;
