@@ -3,7 +3,7 @@
 
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::refine::report::Report;
-use delaunay_remesh::{remesh, Params};
+use delaunay_remesh::{remesh, verify_remeshed, Params};
 
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
@@ -33,6 +33,7 @@ fn every_step_is_a_disjoint_part_of_the_total() {
         ..Params::default()
     };
     let out = remesh(&mesh, &params, &mut |_| true).unwrap();
+    verify_remeshed(&mesh, &params, &out).unwrap_or_else(|e| panic!("{e}"));
     assert!(out.report.converged);
     check_timings(&out.report);
     // One run: no other runs; no distance bound: no deviation measured.
@@ -50,6 +51,7 @@ fn a_target_search_counts_its_other_runs_apart() {
         ..Params::default()
     };
     let out = remesh(&mesh, &params, &mut |_| true).unwrap();
+    verify_remeshed(&mesh, &params, &out).unwrap_or_else(|e| panic!("{e}"));
     check_timings(&out.report);
     let runs = out.report.density.target_runs.len();
     assert!(runs >= 1);
