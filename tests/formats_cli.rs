@@ -126,7 +126,7 @@ fn read_errors_name_file_format_and_place_and_exit_2() {
 
 #[test]
 fn remesh_writes_the_format_of_the_output_extension() {
-    let dir = std::env::temp_dir().join(format!("remesh-formats-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("remesh-formats");
     std::fs::create_dir_all(&dir).unwrap();
     for ext in ["obj", "stl", "ply", "off"] {
         let output = dir.join(format!("out.{ext}"));

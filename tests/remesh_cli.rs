@@ -359,3 +359,28 @@ fn timings_name_every_step_and_add_up_inside_the_total() {
     let stdout = String::from_utf8_lossy(&text.stdout);
     assert!(stdout.contains("timings (seconds, share of"), "{stdout}");
 }
+
+#[test]
+fn verify_checks_converged_and_unconverged_outputs() {
+    // cli_support adds --verify to every remeshing command; here its verdict is read.
+    let done = remesh(&[&data("bunny.obj"), "-o", &temp("verified.obj")]);
+    assert_exit(&done, 0);
+    let said = String::from_utf8_lossy(&done.stderr);
+    assert!(
+        said.contains("verify: ok") && said.contains("paper's guarantees"),
+        "{said}"
+    );
+    let cut = remesh(&[
+        &data("bunny.obj"),
+        "-o",
+        &temp("verified_cut.obj"),
+        "--max-vertices",
+        "300",
+    ]);
+    assert_exit(&cut, 4);
+    let said = String::from_utf8_lossy(&cut.stderr);
+    assert!(
+        said.contains("verify: ok") && said.contains("no guarantee"),
+        "{said}"
+    );
+}

@@ -7,20 +7,21 @@
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
-//!        [--fill-holes [--max-hole-edges N]] [--timings]
+//!        [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
 //! ```
 //!
 //! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
 //! `--format`); OUTPUT is OBJ, STL, PLY or OFF by its extension.
 //!
 //! Exit codes: 0 success (for `info`: remeshable), 1 read but not remeshable, 2 unreadable
-//! input or bad usage, 4 written but refinement did not converge. See `docs/cli.md`.
+//! input or bad usage, 3 `--verify` found the output wrong, 4 written but refinement did not
+//! converge. See `docs/cli.md`.
 
 use delaunay_remesh::features::{self, FeatureOptions, FeatureSummary, UserEdge};
 use delaunay_remesh::input::{
     inspect, read_mesh, write_mesh, Format, PolygonMesh, ReadMesh, ValidateOptions,
 };
-use delaunay_remesh::{remesh, Error, Params, Phase, Report};
+use delaunay_remesh::{remesh, verify_remeshed, Error, Params, Phase, Report};
 use std::process::ExitCode;
 
 // `print!` and `println!` that end the program with status 141 (128 + SIGPIPE, what a shell
@@ -59,7 +60,7 @@ usage:
          [--max-radius R] [--max-distance D | --max-distance-relative F]
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
-         [--fill-holes [--max-hole-edges N]] [--timings]
+         [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
       remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
       the output format by the extension of OUTPUT)
   remesh --help
@@ -76,6 +77,10 @@ options:
   --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
   --timings   print the seconds of every step of the run, reading to writing, with its
               share of the total (the report's `timings`)
+  --verify    check the output independently before exiting (the tests' invariant
+              checker: the restricted Delaunay triangulation of the output's vertices,
+              rebuilt from scratch, is the output; topology, radius-edge and pole bounds;
+              the report tells the truth about it); exit 3 when a check fails
 
 density and fidelity (remeshing):
   --lambda L                  density and quality: radius-edge ratio <= 1 + 8L, circumradius
@@ -99,6 +104,8 @@ formats:
 
 /// Exit code for unreadable input and bad usage.
 const EXIT_USAGE: u8 = 2;
+/// Exit code when `--verify` finds the output or the report wrong.
+const EXIT_VERIFY: u8 = 3;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -284,6 +291,8 @@ struct RemeshArgs {
     resolution_floor: Option<f64>,
     /// `--timings`: print the seconds per step.
     timings: bool,
+    /// `--verify`: run `verify_remeshed` on the output.
+    verify: bool,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -307,6 +316,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         size_floor: None,
         resolution_floor: None,
         timings: false,
+        verify: false,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -352,6 +362,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
                 }
             }
             "--timings" => parsed.timings = true,
+            "--verify" => parsed.verify = true,
             "--target-vertices" => {
                 parsed.target_vertices =
                     Some(number(&value("--target-vertices")?, "--target-vertices")?)
@@ -479,6 +490,29 @@ fn run_remesh(args: &[String]) -> ExitCode {
     if args.timings {
         print_timings(&r.timings, args.json);
     }
+    if args.verify {
+        let started = std::time::Instant::now();
+        match verify_remeshed(&obj.mesh, &params, &out) {
+            Ok(()) => eprintln!(
+                "remesh: verify: ok ({:.2} s): {}",
+                started.elapsed().as_secs_f64(),
+                match out.report.converged {
+                    true =>
+                        "recomputed from scratch, the output is the restricted Delaunay \
+                             triangulation of its vertices with the paper's guarantees, and \
+                             the report's figures are its own",
+                    false =>
+                        "the report's figures are the output's own and it names what \
+                              is left unfinished (the output carries no guarantee)",
+                }
+            ),
+            Err(message) => {
+                eprintln!("remesh: verify FAILED: {message}");
+                return ExitCode::from(EXIT_VERIFY);
+            }
+        }
+    }
+    let r = &out.report;
     if r.converged {
         ExitCode::SUCCESS
     } else {
