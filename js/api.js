@@ -14,6 +14,7 @@ const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
     'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
+    'verify',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines', 'featureAngle', 'featureEdges', 'featureEdgeLines'];
 const PARSE_MESH_OPTIONS = ['format', 'name'];
@@ -370,6 +371,7 @@ function remeshParams(lambda, opts) {
     if (opts.onProgress !== undefined && typeof opts.onProgress !== 'function') {
         throw fail('InvalidOptions', 'onProgress must be a function');
     }
+    if (opts.verify) params.verify = true;
     return params;
 }
 
@@ -383,9 +385,11 @@ function remesh(core, call, vertices, faces, lambda, options) {
     const positions = normaliseVertices(vertices);
     const { indices, sizes } = normaliseFaces(faces);
     const result = call(() => core.remesh(positions, indices, sizes, params, opts.onProgress ?? null));
-    return {
+    const out = {
         vertices: opts.float64 ? result.positions : new Float32Array(result.positions),
         faces: result.triangles,
         report: result.report,
     };
+    if (result.verification) out.verification = result.verification;
+    return out;
 }

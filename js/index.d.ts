@@ -348,6 +348,8 @@ export interface RemeshOptions {
     maxDistanceRelative?: number | null;
     /** Target output vertex count: the density is chosen by whole runs (1–4) so the converged output has about this many vertices, spent where the input bends (the runs calibrate a distance bound, reported as `density.maxDistance`; `maxDistance` given as well caps it); λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
     targetVertices?: number | null;
+    /** Check the output after the run with the invariant checker the crate's tests call (the restricted Delaunay triangulation of the output's vertices, rebuilt from scratch, is the output; closed, oriented, manifold, the input's topology per component, ρ ≤ 1 + 8λ, the pole and size bounds — for a converged run; and for every run, that the report's figures are the output's own and that an unconverged run names what is left). Costs about as much again as the run. The verdict is the result's `verification`. Default false. */
+    verify?: boolean;
 }
 
 /** Insertions per test of the paper. */
@@ -614,6 +616,8 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
     faces: Uint32Array;
     /** What happened. */
     report: Report;
+    /** With `verify: true`: the invariant checker's verdict (`message` says what failed; empty when `ok`). */
+    verification?: { ok: boolean; message: string };
 }
 
 /**

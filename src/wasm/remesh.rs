@@ -12,7 +12,9 @@ use wasm_bindgen::prelude::*;
 /// `maxRadius`, `stopAfter`: `"manifold" | "topology" | "geometry"`, `weld`, `sizeFloor`,
 /// `fillHoles`, `maxHoleEdges`, `maxSeconds`, `resolutionFloor`, `maxDistance`,
 /// `maxDistanceRelative`, `targetVertices`);
-/// missing fields take their defaults. `on_progress`, when given, is called regularly with
+/// missing fields take their defaults. `verify: true` (read here, not a `Params` field) checks
+/// the output with the tests' invariant checker (`crate::verify_remeshed`) after the run and
+/// adds `verification: { ok, message }` to the result. `on_progress`, when given, is called regularly with
 /// `{ phase, vertices, inserted }`; returning `false` stops the run early (the report then
 /// says `converged: false`), and an exception it throws stops the run and is rethrown.
 ///
@@ -27,6 +29,9 @@ pub fn remesh(
     on_progress: Option<Function>,
 ) -> Result<JsValue, JsValue> {
     let mesh = polygon_mesh(positions, face_indices, face_sizes)?;
+    let verify = !params.is_undefined()
+        && !params.is_null()
+        && js_sys::Reflect::get(&params, &JsValue::from_str("verify")).is_ok_and(|v| v.is_truthy());
     let params = params_from_js(params)?;
     let mut thrown: Option<JsValue> = None;
     let mut report_progress = |progress: &Progress| match &on_progress {
@@ -39,11 +44,20 @@ pub fn remesh(
     }
     let out = result.map_err(|e| js_error(e.code(), &e.to_string()))?;
     let triangles: Vec<u32> = out.triangles.iter().flatten().copied().collect();
-    Ok(object(&[
+    let result = object(&[
         ("positions", flat_positions(&out.positions).into()),
         ("triangles", Uint32Array::from(&triangles[..]).into()),
         ("report", to_plain(&out.report)?),
-    ]))
+    ]);
+    if verify {
+        let verdict = crate::verify_remeshed(&mesh, &params, &out);
+        let verification = object(&[
+            ("ok", verdict.is_ok().into()),
+            ("message", verdict.err().unwrap_or_default().into()),
+        ]);
+        js_sys::Reflect::set(&result, &JsValue::from_str("verification"), &verification)?;
+    }
+    Ok(result)
 }
 
 /// `Params` from a plain object (`undefined`/`null`: all defaults).

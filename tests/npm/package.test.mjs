@@ -107,7 +107,9 @@ test('in Node the package reads every format fixture and writes every output for
             && e[key] === value && e.file === name && e.message.startsWith(`${name}: `), name);
     }
     const ply = api.parseMesh(fixture('torus_le.ply'));
-    const out = api.remesh(ply.vertices, ply.faces, 0.05, { float64: true });
+    const out = api.remesh(ply.vertices, ply.faces, 0.05, { float64: true, verify: true });
+    assert.deepEqual(out.verification, { ok: true, message: '' }, 'the invariant checker on the output');
+    assert.equal(out.report.converged, true);
     for (const format of api.OUTPUT_FORMATS) {
         const back = api.parseMesh(api.writeMesh(out, format));
         assert.equal(back.format, format);
@@ -216,8 +218,9 @@ test('the bad-input corpus (tests/data/bad) gives its expected codes through the
         try {
             const mesh = api.parseObj(readFileSync(join(dir, name)));
             const info = api.inspect(mesh.vertices, mesh.faces, { faceLines: mesh.faceLines });
-            const out = api.remesh(mesh.vertices, mesh.faces, 0.1, { maxVertices: 400, maxSeconds: 30 });
+            const out = api.remesh(mesh.vertices, mesh.faces, 0.1, { maxVertices: 400, maxSeconds: 30, verify: true });
             assert.ok(info.remeshable && out.faces.length > 0, name);
+            assert.ok(out.verification.ok, `${name}: ${out.verification.message}`);
             got = 'ok';
         } catch (e) {
             if (!e.code) throw e;
@@ -231,8 +234,9 @@ test('the bad-input corpus (tests/data/bad) gives its expected codes through the
 test('maxSeconds stops a run with stopReason "time limit" and the mesh so far', async () => {
     const api = await import(pathToFileURL(join(project, 'node_modules/delaunay-remesh/node.js')));
     const mesh = api.parseObj(readFileSync(join(project, 'spot.obj')));
-    const out = api.remesh(mesh.vertices, mesh.faces, 0.005, { maxSeconds: 0.05 });
+    const out = api.remesh(mesh.vertices, mesh.faces, 0.005, { maxSeconds: 0.05, verify: true });
     assert.equal(out.report.stopReason, 'time limit');
+    assert.ok(out.verification.ok, out.verification.message);
     assert.equal(out.report.converged, false);
     assert.ok(out.faces.length > 0);
     assert.throws(() => api.remesh(mesh.vertices, mesh.faces, 0.1, { maxSeconds: -1 }),
