@@ -1,4 +1,5 @@
-//! Validators: the invariants of the tetrahedralization, and a brute-force Delaunay test.
+//! Validators: the invariants of the tetrahedralization, and a brute-force Delaunay (regular)
+//! test.
 //!
 //! [`Delaunay::check`] verifies, in O(n) with exact predicates: neighbour symmetry (mirror
 //! corners, shared faces), at most one infinite vertex per tetrahedron, positive orientation of
@@ -7,8 +8,20 @@
 //! every facet with the same perturbed predicate as insertion (which, across facets between
 //! infinite tetrahedra, is the convexity of the hull), `vertex_tet`, the counters, and the
 //! Euler relation `V - E + F - T = 0` of the triangulated 3-sphere (infinite vertex included,
-//! `F = 2T`). By the Delaunay lemma, local Delaunay everywhere implies global Delaunay;
-//! [`Delaunay::check_brute_force`] tests the empty-circumsphere property directly.
+//! hidden vertices not, `F = 2T`). By the Delaunay lemma, local Delaunay everywhere implies
+//! global Delaunay; [`Delaunay::check_brute_force`] tests the empty-circumsphere property
+//! directly.
+//!
+//! **Regular triangulations.** The same checks with the power test: the local condition
+//! across a facet is *local regularity* (the opposite vertex has non-negative power to the
+//! orthosphere, i.e. the lifted complex is locally convex there), which everywhere implies
+//! that the lifted tetrahedra form the lower hull of the lifted vertices (the weighted
+//! Delaunay lemma, Edelsbrunner–Shah 1996). Hidden vertices are then checked to be really
+//! redundant: each is in no tetrahedron, and the tetrahedron containing it (located by a walk)
+//! is not in conflict with it, so its lifted point lies on or above the lower hull and adding
+//! it changes nothing. [`Delaunay::check_brute_force`] tests every vertex, hidden ones
+//! included, against every tetrahedron's orthosphere (global regularity: no vertex has
+//! negative power to any of them).
 
 use super::insert::in_conflict;
 use super::perturb::orient_replacing;
@@ -25,9 +38,14 @@ impl Delaunay {
         let mut alive = 0;
         let mut infinite = 0;
         let mut edges: HashSet<(VertexId, VertexId)> = HashSet::new();
+        let mut in_tets = vec![false; self.points.len()];
         for t in self.tets() {
             alive += 1;
             let v = self.tet_vertices(t);
+            if v.iter().any(|&u| u as usize >= self.points.len()) {
+                return Err(format!("tet {t} {v:?} has an unknown vertex"));
+            }
+            v.iter().for_each(|&u| in_tets[u as usize] = true);
             if v.iter().filter(|&&u| u == INFINITE).count() > 1 {
                 return Err(format!("tet {t} {v:?} has two infinite vertices"));
             }
@@ -46,29 +64,35 @@ impl Delaunay {
                 self.tds.alive, self.tds.infinite
             ));
         }
-        self.check_vertex_tets()?;
-        let (v, e, t) = (self.points.len(), edges.len(), alive);
+        self.check_vertex_tets(&in_tets)?;
+        let (v, e, t) = (self.points.len() - self.hidden, edges.len(), alive);
         if v + t != e {
             return Err(format!("Euler: V {v} - E {e} + F {} - T {t} != 0", 2 * t));
         }
         Ok(())
     }
 
-    /// [`Delaunay::check`] plus the empty-circumsphere test of every tetrahedron against every
-    /// vertex (O(n²): small inputs only).
+    /// [`Delaunay::check`] plus the empty-circumsphere (empty-orthosphere) test of every
+    /// tetrahedron against every vertex, hidden ones included (O(n²): small inputs only).
     pub fn check_brute_force(&self) -> Result<(), String> {
         self.check()?;
         for t in self.tets() {
             let v = self.tet_vertices(t);
             for u in 1..self.points.len() as VertexId {
-                if !v.contains(&u) && in_conflict(&self.tds, &self.points, t, self.position(u)) {
+                if !v.contains(&u) && self.conflicts_vertex(t, u) {
                     return Err(format!(
-                        "vertex {u} is inside the circumsphere of tet {t} {v:?}"
+                        "vertex {u} is inside the circumsphere (negative power to the \
+                         orthosphere) of tet {t} {v:?}"
                     ));
                 }
             }
         }
         Ok(())
+    }
+
+    /// Does the (weighted) vertex `u` conflict with `t`?
+    fn conflicts_vertex(&self, t: TetId, u: VertexId) -> bool {
+        in_conflict(&self.tds, self.sites(), t, self.position(u), self.weight(u))
     }
 
     /// Symmetry of face `i` of `t` and the local Delaunay property across it.
@@ -93,9 +117,9 @@ impl Delaunay {
             ));
         }
         let w = self.tet_vertices(n)[j];
-        if w != INFINITE && in_conflict(&self.tds, &self.points, t, self.position(w)) {
+        if w != INFINITE && self.conflicts_vertex(t, w) {
             return Err(format!(
-                "facet ({t}, {i}) is not locally Delaunay: vertex {w} of {n}"
+                "facet ({t}, {i}) is not locally Delaunay (regular): vertex {w} of {n}"
             ));
         }
         Ok(())
@@ -126,15 +150,47 @@ impl Delaunay {
         Ok(())
     }
 
-    /// Every finite vertex has an alive incident `vertex_tet`.
-    fn check_vertex_tets(&self) -> Result<(), String> {
+    /// Every finite vertex has an alive incident `vertex_tet`, except the hidden ones, which
+    /// are in no tetrahedron (`in_tets`), only in a regular triangulation, counted, and
+    /// redundant (see the module doc).
+    fn check_vertex_tets(&self, in_tets: &[bool]) -> Result<(), String> {
+        let mut hidden = 0;
         for v in 1..self.points.len() as VertexId {
             let t = self.vertex_tet[v as usize];
-            if t == NO_TET || !self.is_alive(t) || !self.tet_vertices(t).contains(&v) {
+            if t == NO_TET {
+                if !self.is_regular() {
+                    return Err(format!("vertex {v} is hidden without weights"));
+                }
+                if in_tets[v as usize] {
+                    return Err(format!("hidden vertex {v} is a vertex of a tetrahedron"));
+                }
+                let s = self.locate(self.position(v), None);
+                if s == NO_TET || self.conflicts_vertex(s, v) {
+                    return Err(format!(
+                        "hidden vertex {v} is not redundant: it conflicts with tet {s}"
+                    ));
+                }
+                hidden += 1;
+                continue;
+            }
+            if !self.is_alive(t) || !self.tet_vertices(t).contains(&v) {
                 return Err(format!(
                     "vertex {v}: vertex_tet {t} is not an alive incident tet"
                 ));
             }
+        }
+        if hidden != self.hidden {
+            return Err(format!(
+                "{hidden} hidden vertices, the counter says {}",
+                self.hidden
+            ));
+        }
+        if self.is_regular() && self.weights.len() != self.points.len() {
+            return Err(format!(
+                "{} weights for {} vertices",
+                self.weights.len(),
+                self.points.len()
+            ));
         }
         Ok(())
     }

@@ -26,7 +26,9 @@ impl Flat {
     fn extends_basis(&self, points: &[DVec3], p: DVec3) -> bool {
         let b: Vec<DVec3> = self.basis.iter().map(|&v| points[v as usize]).collect();
         match b.len() {
-            0 | 1 => true,
+            0 => true,
+            // Not a duplicate, but maybe the same position with another weight.
+            1 => p != b[0],
             2 => !collinear(b[0], b[1], p),
             _ => orient3d(b[0], b[1], b[2], p) != Sign::Zero,
         }
@@ -34,22 +36,27 @@ impl Flat {
 }
 
 impl Delaunay {
-    /// Buffers `p` (already finite and normalised); builds the tetrahedra once possible.
+    /// Buffers `p` with weight `w` (already finite and normalised); builds the tetrahedra
+    /// once possible.
     pub(super) fn insert_flat(
         &mut self,
         p: DVec3,
+        w: f64,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, super::InsertError> {
         let Some(flat) = self.flat.as_mut() else {
             unreachable!("insert_flat is only called before the set is 3-dimensional")
         };
-        let key = [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()];
+        let key = [p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), w.to_bits()];
         if let Some(&v) = flat.seen.get(&key) {
             return Err(super::InsertError::Duplicate(v));
         }
         let v = self.points.len() as VertexId;
         let independent = flat.extends_basis(&self.points, p);
         self.points.push(p);
+        if !self.weights.is_empty() {
+            self.weights.push(w);
+        }
         self.vertex_tet.push(super::NO_TET);
         flat.seen.insert(key, v);
         if independent {
@@ -95,6 +102,14 @@ impl Delaunay {
             let p = self.points[v as usize];
             let t = self.walk(p, self.last, &mut rng).unwrap_or_else(|t| t);
             self.rng = rng;
+            if self.is_regular() {
+                let w = self.weights[v as usize];
+                if !super::insert::in_conflict(&self.tds, self.sites(), t, p, w) {
+                    // Hidden: its power cell is empty (see `perturb`).
+                    self.hidden += 1;
+                    continue;
+                }
+            }
             self.insert_located(v, t, None);
         }
     }
@@ -122,8 +137,10 @@ impl Delaunay {
     /// The report of the insertion that made the set 3-dimensional.
     fn report_everything(&self, v: VertexId, out: &mut Insertion) {
         out.vertex = v;
+        // A heavier point buffered before, at the same position, may hide `v`.
+        out.vertex_hidden = self.is_hidden(v);
         out.created.extend(self.tds.iter());
         out.boundary
-            .extend((1..self.points.len() as VertexId).filter(|&u| u != v));
+            .extend((1..self.points.len() as VertexId).filter(|&u| u != v && !self.is_hidden(u)));
     }
 }

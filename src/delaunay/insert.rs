@@ -10,9 +10,10 @@
 //! boundary: an edge seen a second time in a small open-addressing hash table gives the pair.
 //! All work is O(size of the cavity) and reuses the buffers of [`Work`].
 
-use super::perturb::{insphere_perturbed, orient_replacing};
+use super::perturb::{insphere_perturbed, orient_replacing, power_perturbed};
 use super::tds::{Tds, CAVITY_BIT};
 use super::{Delaunay, InsertError, Insertion, TetId, VertexId, INFINITE, NO_TET};
+use crate::geom::power::WeightedPoint;
 use crate::geom::predicates::Sign;
 use glam::DVec3;
 
@@ -32,6 +33,12 @@ struct Facet {
 pub(super) struct Work {
     /// Per vertex: `epoch` when already reported on the boundary.
     vertex_mark: Vec<u32>,
+    /// Per vertex: `epoch` when seen on the boundary or among the redundant vertices of this
+    /// insertion (regular triangulations only).
+    seen: Vec<u32>,
+    /// Vertices of the cavity on none of its boundary facets: made redundant by this
+    /// insertion (regular triangulations only).
+    redundant: Vec<VertexId>,
     /// Number of the current insertion.
     epoch: u32,
     /// Tetrahedra of the cavity, in search order (also the search queue).
@@ -51,6 +58,7 @@ impl Work {
     fn begin(&mut self, vertices: usize) {
         if self.epoch == u32::MAX {
             self.vertex_mark.iter_mut().for_each(|m| *m = 0);
+            self.seen.iter_mut().for_each(|m| *m = 0);
             self.edges.iter_mut().for_each(|e| *e = (0, 0, 0));
             self.epoch = 0;
         }
@@ -62,6 +70,7 @@ impl Work {
         self.cavity.clear();
         self.facets.clear();
         self.created.clear();
+        self.redundant.clear();
     }
 
     /// Grows the edge table to at least four slots per boundary facet (load at most 3/8).
@@ -99,6 +108,10 @@ impl Work {
 /// such coordinates stays below `f64::MAX`, so Shewchuk's predicates stay exact.
 pub const MAX_COORDINATE: f64 = 1e60;
 
+/// Largest weight magnitude accepted: with coordinates within [`MAX_COORDINATE`], the lifts
+/// `|p − e|² − (w_p − w_e)` of the power test stay within the exact range of `geom::power`.
+pub const MAX_WEIGHT: f64 = 1e120;
+
 /// Finite and within [`MAX_COORDINATE`] (otherwise the insertion reports
 /// [`InsertError::NonFinite`]).
 #[inline]
@@ -106,32 +119,64 @@ fn is_in_range(p: DVec3) -> bool {
     p.is_finite() && p.abs().max_element() <= MAX_COORDINATE
 }
 
-/// Does `p` conflict with tetrahedron `t` (see `perturb` for the infinite case)?
+/// The positions and weights that conflict tests read: `weights` is empty for a Delaunay
+/// triangulation (`W = false`), parallel to `points` for a regular one (`W = true`).
+#[derive(Clone, Copy)]
+pub(super) struct Sites<'a> {
+    pub points: &'a [DVec3],
+    pub weights: &'a [f64],
+}
+
+/// Does the weighted point `(p, w)` conflict with tetrahedron `t`: inside its circumsphere
+/// (Delaunay) or of negative power to its orthosphere (regular; see `perturb` for the
+/// infinite case and the ties)? Picks the unweighted predicates while `sites.weights` is empty
+/// (then `w` must be 0).
 #[inline]
-pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bool {
-    conflicts(tds, points, t, tds.v(t), p)
+pub(super) fn in_conflict(tds: &Tds, sites: Sites, t: TetId, p: DVec3, w: f64) -> bool {
+    if sites.weights.is_empty() {
+        conflicts::<false>(tds, sites, t, tds.v(t), p, w)
+    } else {
+        conflicts::<true>(tds, sites, t, tds.v(t), p, w)
+    }
+}
+
+/// The conflict test of the tetrahedron with vertices `v` (of which the fourth may carry the
+/// cavity mark), weighted when `W`.
+#[inline(always)]
+fn sphere_conflict<const W: bool>(sites: Sites, mut v: [VertexId; 4], p: DVec3, w: f64) -> bool {
+    v[3] &= !CAVITY_BIT;
+    let q = v.map(|x| sites.points[x as usize]);
+    if W {
+        let t = [0, 1, 2, 3].map(|i| WeightedPoint::new(q[i], sites.weights[v[i] as usize]));
+        power_perturbed(t, WeightedPoint::new(p, w)) == Sign::Positive
+    } else {
+        insphere_perturbed(q, p) == Sign::Positive
+    }
 }
 
 /// [`in_conflict`] with the vertices `v` of `t` already loaded.
 #[inline]
-fn conflicts(tds: &Tds, points: &[DVec3], t: TetId, mut v: [VertexId; 4], p: DVec3) -> bool {
+fn conflicts<const W: bool>(
+    tds: &Tds,
+    sites: Sites,
+    t: TetId,
+    mut v: [VertexId; 4],
+    p: DVec3,
+    w: f64,
+) -> bool {
     // The fourth vertex may carry the cavity mark (a finite neighbour read below may be in
     // the cavity).
     v[3] &= !CAVITY_BIT;
-    let q = v.map(|x| points[x as usize]);
     match v.iter().position(|&x| x == INFINITE) {
-        None => insphere_perturbed(q, p) == Sign::Positive,
-        Some(k) => match orient_replacing(q, k, p) {
-            Sign::Positive => true,
-            Sign::Negative => false,
-            Sign::Zero => {
-                let n = tds.neighbor(t, k);
-                let mut r = tds.v(n);
-                r[3] &= !CAVITY_BIT;
-                let r = r.map(|x| points[x as usize]);
-                insphere_perturbed(r, p) == Sign::Positive
+        None => sphere_conflict::<W>(sites, v, p, w),
+        Some(k) => {
+            let q = v.map(|x| sites.points[x as usize]);
+            match orient_replacing(q, k, p) {
+                Sign::Positive => true,
+                Sign::Negative => false,
+                Sign::Zero => sphere_conflict::<W>(sites, tds.v(tds.neighbor(t, k)), p, w),
             }
-        },
+        }
     }
 }
 
@@ -152,7 +197,53 @@ impl Delaunay {
         out: &mut Insertion,
     ) -> Result<(), InsertError> {
         out.clear();
-        self.insert_point(p, hint, 0.0, Some(out)).map(|_| ())
+        self.insert_point(p, 0.0, hint, 0.0, Some(out)).map(|_| ())
+    }
+
+    /// Inserts the weighted point `(p, w)` (`w` a squared radius, in squared length units;
+    /// it may be negative) into the regular triangulation; `hint` as for [`Delaunay::insert`].
+    /// The first nonzero weight makes the triangulation regular ([`Delaunay::is_regular`]);
+    /// weight 0 everywhere is the Delaunay triangulation. A point whose power cell is empty is
+    /// stored as a hidden vertex and reported by [`Insertion::vertex_hidden`]; the old
+    /// vertices the new one makes redundant are listed in [`Insertion::hidden`]. A point at the position
+    /// of a vertex with another weight is no duplicate: the heavier of the two is kept.
+    pub fn insert_weighted(
+        &mut self,
+        p: DVec3,
+        w: f64,
+        hint: Option<TetId>,
+    ) -> Result<Insertion, InsertError> {
+        let mut out = Insertion::default();
+        self.insert_weighted_into(p, w, hint, &mut out)?;
+        Ok(out)
+    }
+
+    /// As [`Delaunay::insert_weighted`], reusing the buffers of `out` (cleared first).
+    pub fn insert_weighted_into(
+        &mut self,
+        p: DVec3,
+        w: f64,
+        hint: Option<TetId>,
+        out: &mut Insertion,
+    ) -> Result<(), InsertError> {
+        out.clear();
+        self.insert_point(p, w, hint, 0.0, Some(out)).map(|_| ())
+    }
+
+    /// Bulk build of the regular triangulation of `points` (spatial sort, then insertion);
+    /// returns, for each input point in input order, its vertex id or the error (hidden
+    /// points have their id too, and are [`Delaunay::is_hidden`]). The triangulation
+    /// is regular ([`Delaunay::regular`]) even when every weight is 0.
+    pub fn from_weighted_points(
+        points: &[WeightedPoint],
+    ) -> (Self, Vec<Result<VertexId, InsertError>>) {
+        let mut dt = Delaunay::regular(points.len());
+        let positions: Vec<DVec3> = points.iter().map(|q| q.position).collect();
+        let mut result = vec![Err(InsertError::NonFinite); points.len()];
+        for i in super::spatial_order(&positions) {
+            result[i] = dt.insert_point(points[i].position, points[i].weight, None, 0.0, None);
+        }
+        (dt, result)
     }
 
     /// As [`Delaunay::insert_into`], but refuses `p` with [`InsertError::TooClose`] (nothing
@@ -169,7 +260,7 @@ impl Delaunay {
         out: &mut Insertion,
     ) -> Result<(), InsertError> {
         out.clear();
-        self.insert_point(p, hint, min_distance, Some(out))
+        self.insert_point(p, 0.0, hint, min_distance, Some(out))
             .map(|_| ())
     }
 
@@ -179,28 +270,43 @@ impl Delaunay {
         let mut dt = Delaunay::with_capacity(points.len());
         let mut result = vec![Err(InsertError::NonFinite); points.len()];
         for i in super::spatial_order(points) {
-            result[i] = dt.insert_point(points[i], None, 0.0, None);
+            result[i] = dt.insert_point(points[i], 0.0, None, 0.0, None);
         }
         (dt, result)
     }
 
-    /// Insertion with an optional report, refusing points within `min_distance` of a vertex
-    /// (`0`: only duplicates) once the set is 3-dimensional.
+    /// The positions and weights the conflict tests read.
+    #[inline]
+    pub(super) fn sites(&self) -> Sites<'_> {
+        Sites {
+            points: &self.points,
+            weights: &self.weights,
+        }
+    }
+
+    /// Insertion of `(p, w)` with an optional report, refusing points within `min_distance`
+    /// of a vertex (`0`: only duplicates; unweighted points only) once the set is
+    /// 3-dimensional.
     pub(super) fn insert_point(
         &mut self,
         p: DVec3,
+        w: f64,
         hint: Option<TetId>,
         min_distance: f64,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, InsertError> {
-        if !is_in_range(p) {
+        if !is_in_range(p) || !(w.abs() <= MAX_WEIGHT) {
             return Err(InsertError::NonFinite);
         }
         // -0.0 becomes +0.0, so that equal points have equal bits (duplicates, lexicographic
         // order of the perturbation).
         let p = p + DVec3::ZERO;
+        let w = w + 0.0;
+        if w != 0.0 && !self.is_regular() {
+            self.weights = vec![0.0; self.points.len()];
+        }
         if !self.is_3d() {
-            return self.insert_flat(p, report);
+            return self.insert_flat(p, w, report);
         }
         let mut rng = self.rng;
         let walked = self.walk(p, self.start_tet(hint), &mut rng);
@@ -210,17 +316,20 @@ impl Delaunay {
             .tds
             .v(t)
             .iter()
-            .find(|&&v| v != INFINITE && self.points[v as usize] == p)
+            .find(|&&v| v != INFINITE && self.points[v as usize] == p && self.weight(v) == w)
         {
             return Err(InsertError::Duplicate(v));
         }
-        if walked.is_err() && !in_conflict(&self.tds, &self.points, t, p) {
+        if self.is_regular() {
+            return self.insert_regular(p, w, t, walked.is_err(), min_distance, report);
+        }
+        if walked.is_err() && !in_conflict(&self.tds, self.sites(), t, p, 0.0) {
             // Only reachable when the walk was cut short by inconsistent predicates (see
             // `is_in_range`); a scan keeps the structure valid instead of corrupting it.
             t = self
                 .tds
                 .iter()
-                .find(|&s| in_conflict(&self.tds, &self.points, s, p))
+                .find(|&s| in_conflict(&self.tds, self.sites(), s, p, 0.0))
                 .ok_or(InsertError::NonFinite)?;
         }
         let v = self.points.len() as VertexId;
@@ -246,6 +355,60 @@ impl Delaunay {
         Ok(v)
     }
 
+    /// The regular case of [`Delaunay::insert_point`] from the located tetrahedron `t`
+    /// (`cut_short`: the walk stopped early). `(p, w)` is hidden when `t` is not in conflict
+    /// (see `perturb`: the test is the same from every tetrahedron whose closure holds `p`).
+    fn insert_regular(
+        &mut self,
+        p: DVec3,
+        w: f64,
+        mut t: TetId,
+        cut_short: bool,
+        min_distance: f64,
+        report: Option<&mut Insertion>,
+    ) -> Result<VertexId, InsertError> {
+        let mut conflict = in_conflict(&self.tds, self.sites(), t, p, w);
+        if cut_short && !conflict {
+            // As in the unweighted case: a scan instead of trusting a walk cut short.
+            if let Some(s) = self
+                .tds
+                .iter()
+                .find(|&s| in_conflict(&self.tds, self.sites(), s, p, w))
+            {
+                (t, conflict) = (s, true);
+            }
+        }
+        let v = self.points.len() as VertexId;
+        self.points.push(p);
+        self.weights.push(w);
+        self.vertex_tet.push(NO_TET);
+        if !conflict {
+            self.hidden += 1;
+            if let Some(out) = report {
+                out.vertex = v;
+                out.vertex_hidden = true;
+            }
+            return Ok(v);
+        }
+        if min_distance > 0.0 {
+            self.dig_cavity_of::<true>(v, t);
+            if let Some(near) = self.cavity_vertex_within(p, min_distance) {
+                for &c in &self.work.cavity {
+                    self.tds.slots[c as usize].v[3] &= !CAVITY_BIT;
+                }
+                self.points.pop();
+                self.weights.pop();
+                self.vertex_tet.pop();
+                return Err(InsertError::TooClose(near));
+            }
+            self.finish_regular(v, report);
+            return Ok(v);
+        }
+        self.dig_cavity_of::<true>(v, t);
+        self.finish_regular(v, report);
+        Ok(v)
+    }
+
     /// A finite vertex of the dug cavity within `d` of `p`, if any.
     fn cavity_vertex_within(&self, p: DVec3, d: f64) -> Option<VertexId> {
         let d2 = d * d;
@@ -262,16 +425,72 @@ impl Delaunay {
 
     /// Inserts the already stored vertex `v` whose position is in conflict with `t`.
     pub(super) fn insert_located(&mut self, v: VertexId, t: TetId, report: Option<&mut Insertion>) {
-        self.dig_cavity(v, t);
+        if self.is_regular() {
+            self.dig_cavity_of::<true>(v, t);
+            self.finish_regular(v, report);
+            return;
+        }
+        self.dig_cavity_of::<false>(v, t);
         self.star(v);
         if let Some(out) = report {
             self.report(v, out);
         }
     }
 
-    /// Collects the cavity of `v` from `t0` and its boundary facets.
+    /// After the regular cavity of `v` is dug: hides the vertices it makes redundant, stars
+    /// the cavity, reports.
+    fn finish_regular(&mut self, v: VertexId, report: Option<&mut Insertion>) {
+        self.find_redundant(v);
+        self.star(v);
+        for &u in &self.work.redundant {
+            self.vertex_tet[u as usize] = NO_TET;
+        }
+        self.hidden += self.work.redundant.len();
+        if let Some(out) = report {
+            self.report(v, out);
+        }
+    }
+
+    /// Collects the cavity of the unweighted `v` from `t0` and its boundary facets.
     fn dig_cavity(&mut self, v: VertexId, t0: TetId) {
+        self.dig_cavity_of::<false>(v, t0);
+    }
+
+    /// The vertices of the dug cavity on none of its boundary facets (into
+    /// `work.redundant`): in the lifted picture they lie above the new lower hull, so their
+    /// power cells are empty once `v` is in (see `perturb`).
+    fn find_redundant(&mut self, v: VertexId) {
+        let w = &mut self.work;
+        if w.seen.len() < self.points.len() {
+            w.seen.resize(self.points.len().max(2 * w.seen.len()), 0);
+        }
+        for f in &w.facets {
+            for u in f.verts {
+                w.seen[u as usize] = w.epoch;
+            }
+        }
+        for &c in &w.cavity {
+            let mut vs = self.tds.v(c);
+            vs[3] &= !CAVITY_BIT;
+            for u in vs {
+                if u != INFINITE && u != v && w.seen[u as usize] != w.epoch {
+                    w.seen[u as usize] = w.epoch;
+                    w.redundant.push(u);
+                }
+            }
+        }
+    }
+
+    /// Collects the cavity of `v` from `t0` and its boundary facets, with the power test when
+    /// `W`.
+    #[inline(always)]
+    fn dig_cavity_of<const W: bool>(&mut self, v: VertexId, t0: TetId) {
         let p = self.points[v as usize];
+        let pw = if W { self.weights[v as usize] } else { 0.0 };
+        let sites = Sites {
+            points: &self.points,
+            weights: &self.weights,
+        };
         let w = &mut self.work;
         w.begin(self.points.len());
         self.tds.mark_cavity(t0);
@@ -292,7 +511,7 @@ impl Delaunay {
                 }
                 // A tetrahedron outside next to two cavity faces is tested twice: rarer and
                 // cheaper than a mark array's cache miss on every test.
-                if conflicts(&self.tds, &self.points, n, around[i], p) {
+                if conflicts::<W>(&self.tds, sites, n, around[i], p, pw) {
                     self.tds.mark_cavity(n);
                     w.cavity.push(n);
                     continue;
@@ -343,6 +562,7 @@ impl Delaunay {
         out.vertex = v;
         out.removed.extend_from_slice(&w.cavity);
         out.created.extend_from_slice(&w.created);
+        out.hidden.extend_from_slice(&w.redundant);
         for f in &w.facets {
             for (k, &u) in f.verts.iter().enumerate() {
                 if k != f.apex && u != INFINITE && w.vertex_mark[u as usize] != w.epoch {

@@ -50,13 +50,16 @@ mod flat;
 mod insert;
 mod locate;
 mod perturb;
+mod power_dual;
 mod sort;
 mod tds;
 
 pub use dual::{StarScratch, VoronoiEdge, LINEAR_LIMIT};
-pub use insert::MAX_COORDINATE;
+pub use insert::{MAX_COORDINATE, MAX_WEIGHT};
+pub use power_dual::tet_orthocenter;
 pub use sort::spatial_order;
 
+use crate::geom::power::WeightedPoint;
 use glam::DVec3;
 use std::collections::HashMap;
 use std::fmt;
@@ -76,8 +79,8 @@ pub const NO_TET: TetId = u32::MAX;
 pub enum InsertError {
     /// The point equals the existing vertex.
     Duplicate(VertexId),
-    /// A coordinate is NaN, infinite, or beyond ±[`MAX_COORDINATE`] (where the exact
-    /// predicates would overflow).
+    /// A coordinate is NaN, infinite, or beyond ±[`MAX_COORDINATE`], or a weight is NaN,
+    /// infinite or beyond ±[`MAX_WEIGHT`] (where the exact predicates would overflow).
     NonFinite,
     /// [`Delaunay::insert_apart`]: the point is within the minimum distance of this vertex.
     TooClose(VertexId),
@@ -90,7 +93,8 @@ impl fmt::Display for InsertError {
             InsertError::TooClose(v) => write!(f, "point is too close to vertex {v}"),
             InsertError::NonFinite => write!(
                 f,
-                "point has a coordinate that is not finite or beyond ±{MAX_COORDINATE:e}"
+                "point has a coordinate that is not finite or beyond ±{MAX_COORDINATE:e}, \
+                 or a weight that is not finite or beyond ±{MAX_WEIGHT:e}"
             ),
         }
     }
@@ -103,6 +107,12 @@ impl std::error::Error for InsertError {}
 pub struct Insertion {
     /// The new vertex.
     pub vertex: VertexId,
+    /// Weighted insertion: the new point is *hidden*: its power cell is empty (it has
+    /// non-negative power to the orthosphere of the tetrahedron containing it), so it is no
+    /// vertex of the regular triangulation. It is stored under the id `vertex`
+    /// ([`Delaunay::is_hidden`], [`Delaunay::position`], [`Delaunay::weight`]); nothing else
+    /// changed (the lists below are empty). Always false without weights.
+    pub vertex_hidden: bool,
     /// Tetrahedra destroyed (their slots may be reused in `created`).
     pub removed: Vec<TetId>,
     /// Tetrahedra created, all incident to `vertex`.
@@ -110,13 +120,19 @@ pub struct Insertion {
     /// Finite vertices on the cavity boundary, each once: exactly the old vertices whose
     /// Voronoi cell changed.
     pub boundary: Vec<VertexId>,
+    /// Weighted insertion: the old vertices the new one made redundant (their power cells
+    /// became empty), each once; they are now hidden ([`Delaunay::is_hidden`]). Always empty
+    /// without weights.
+    pub hidden: Vec<VertexId>,
 }
 
 impl Insertion {
     fn clear(&mut self) {
+        self.vertex_hidden = false;
         self.removed.clear();
         self.created.clear();
         self.boundary.clear();
+        self.hidden.clear();
     }
 }
 
@@ -125,7 +141,14 @@ impl Insertion {
 pub struct Delaunay {
     /// Positions by vertex id; entry 0 (the infinite vertex) is unused.
     points: Vec<DVec3>,
-    /// Some alive tetrahedron incident to each vertex (`NO_TET` while buffered).
+    /// Weights by vertex id, parallel to `points`, once the triangulation is regular
+    /// ([`Delaunay::is_regular`]); empty while every weight is 0 (the Delaunay case, which
+    /// then runs the unweighted predicates).
+    weights: Vec<f64>,
+    /// Number of hidden vertices (weighted points with an empty power cell).
+    hidden: usize,
+    /// Some alive tetrahedron incident to each vertex (`NO_TET` while buffered, and for
+    /// hidden vertices once the set is 3-dimensional).
     vertex_tet: Vec<TetId>,
     tds: Tds,
     /// Points buffered while the set spans fewer than 3 dimensions (see the module doc).
@@ -141,8 +164,9 @@ pub struct Delaunay {
 /// The buffered points of a set of dimension < 3.
 #[derive(Clone, Debug, Default)]
 struct Flat {
-    /// Exact coordinates (bit patterns) of the buffered points, for duplicate detection.
-    seen: HashMap<[u64; 3], VertexId>,
+    /// Exact coordinates and weight (bit patterns) of the buffered points, for duplicate
+    /// detection (one position with two weights is no duplicate: one of them will be hidden).
+    seen: HashMap<[u64; 4], VertexId>,
     /// Affinely independent buffered points found so far (at most 3).
     basis: Vec<VertexId>,
 }
@@ -167,6 +191,8 @@ impl Delaunay {
         vertex_tet.push(NO_TET);
         Delaunay {
             points,
+            weights: Vec::new(),
+            hidden: 0,
             vertex_tet,
             tds: Tds::with_capacity(vertices.saturating_mul(7)),
             flat: Some(Flat::default()),
@@ -176,12 +202,49 @@ impl Delaunay {
         }
     }
 
+    /// An empty regular triangulation: weighted from the start, so that every conflict is
+    /// decided by the power predicates even while all weights are 0 (with all weights 0 it
+    /// gives exactly the tetrahedra of [`Delaunay::new`]). A [`Delaunay::new`] one becomes
+    /// regular by itself at its first nonzero weight.
+    pub fn regular(vertices: usize) -> Self {
+        let mut dt = Self::with_capacity(vertices);
+        dt.weights = Vec::with_capacity(vertices + 1);
+        dt.weights.push(0.0);
+        dt
+    }
+
+    /// True when conflicts are decided by the power predicates (see [`Delaunay::regular`]).
+    pub fn is_regular(&self) -> bool {
+        !self.weights.is_empty()
+    }
+
+    /// Weight (squared radius) of vertex `v`; 0 for unweighted ones.
+    pub fn weight(&self, v: VertexId) -> f64 {
+        self.weights.get(v as usize).copied().unwrap_or(0.0)
+    }
+
+    /// Vertex `v` as a weighted point.
+    pub fn weighted_point(&self, v: VertexId) -> WeightedPoint {
+        WeightedPoint::new(self.position(v), self.weight(v))
+    }
+
+    /// True when `v` is a hidden vertex: a weighted point with an empty power cell, stored but
+    /// in no tetrahedron (see [`Insertion::vertex_hidden`] and [`Insertion::hidden`]).
+    pub fn is_hidden(&self, v: VertexId) -> bool {
+        self.is_3d() && v != INFINITE && self.vertex_tet[v as usize] == NO_TET
+    }
+
+    /// Number of hidden vertices (counted in [`Delaunay::num_vertices`]).
+    pub fn num_hidden(&self) -> usize {
+        self.hidden
+    }
+
     /// True once four non-coplanar points exist and the tetrahedra are built.
     pub fn is_3d(&self) -> bool {
         self.flat.is_none()
     }
 
-    /// Number of finite vertices.
+    /// Number of finite vertices, hidden ones included.
     pub fn num_vertices(&self) -> usize {
         self.points.len() - 1
     }

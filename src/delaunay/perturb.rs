@@ -24,6 +24,7 @@
 //! the plane in the facet's circumcircle, and the perturbation above restricted to the plane
 //! does not depend on the fourth vertex), as geogram and CGAL do.
 
+pub use crate::geom::power::power_test_perturbed as power_perturbed;
 use crate::geom::predicates::{insphere_filtered, lifted_tie, orient3d_filtered, Sign};
 use glam::DVec3;
 

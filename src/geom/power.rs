@@ -209,6 +209,7 @@ pub fn power_test_exact(
 /// vertex of `t` again (same position, same weight: at the same position with another
 /// weight the exact test already decides). With all weights zero this is exactly the
 /// Delaunay core's perturbed in-sphere test.
+#[inline]
 pub fn power_test_perturbed(t: [WeightedPoint; 4], e: WeightedPoint) -> Sign {
     let s = power_test(t[0], t[1], t[2], t[3], e);
     if s != Sign::Zero {
