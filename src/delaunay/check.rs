@@ -23,7 +23,7 @@
 //! included, against every tetrahedron's orthosphere (global regularity: no vertex has
 //! negative power to any of them).
 
-use super::insert::in_conflict;
+use super::insert::{in_conflict, in_conflict_weighted};
 use super::perturb::orient_replacing;
 use super::{Delaunay, TetId, VertexId, INFINITE, NO_TET};
 use crate::geom::predicates::{orient3d, Sign};
@@ -38,14 +38,24 @@ impl Delaunay {
         let mut alive = 0;
         let mut infinite = 0;
         let mut edges: HashSet<(VertexId, VertexId)> = HashSet::new();
-        let mut in_tets = vec![false; self.points.len()];
+        // Which vertices are in a tetrahedron (only needed with hidden vertices).
+        let mut in_tets = vec![
+            false;
+            if self.is_regular() {
+                self.points.len()
+            } else {
+                0
+            }
+        ];
         for t in self.tets() {
             alive += 1;
             let v = self.tet_vertices(t);
-            if v.iter().any(|&u| u as usize >= self.points.len()) {
-                return Err(format!("tet {t} {v:?} has an unknown vertex"));
+            if self.is_regular() {
+                if v.iter().any(|&u| u as usize >= self.points.len()) {
+                    return Err(format!("tet {t} {v:?} has an unknown vertex"));
+                }
+                v.iter().for_each(|&u| in_tets[u as usize] = true);
             }
-            v.iter().for_each(|&u| in_tets[u as usize] = true);
             if v.iter().filter(|&&u| u == INFINITE).count() > 1 {
                 return Err(format!("tet {t} {v:?} has two infinite vertices"));
             }
@@ -91,8 +101,20 @@ impl Delaunay {
     }
 
     /// Does the (weighted) vertex `u` conflict with `t`?
+    #[inline(always)]
     fn conflicts_vertex(&self, t: TetId, u: VertexId) -> bool {
-        in_conflict(&self.tds, self.sites(), t, self.position(u), self.weight(u))
+        if self.is_regular() {
+            self.conflicts_weighted_vertex(t, u)
+        } else {
+            in_conflict(&self.tds, &self.points, t, self.position(u))
+        }
+    }
+
+    /// The regular case of [`Delaunay::conflicts_vertex`], out of line so that the Delaunay
+    /// check keeps its code.
+    #[inline(never)]
+    fn conflicts_weighted_vertex(&self, t: TetId, u: VertexId) -> bool {
+        in_conflict_weighted(&self.tds, self.sites(), t, self.weighted_point(u))
     }
 
     /// Symmetry of face `i` of `t` and the local Delaunay property across it.

@@ -7,10 +7,13 @@
 //! points are collinear), a fourth with non-zero `orient3d`. The fourth builds one finite
 //! tetrahedron and its four infinite neighbours, then every other buffered point is inserted
 //! normally; that insertion reports every alive tetrahedron as created and every other finite
-//! vertex as boundary.
+//! vertex as boundary, or as hidden when weights made it redundant (then the new vertex itself
+//! may be hidden too).
 
+use super::insert::in_conflict_weighted;
 use super::tds::FACET;
 use super::{Delaunay, Flat, Insertion, TetId, VertexId, INFINITE};
+use crate::geom::power::WeightedPoint;
 use crate::geom::predicates::{orient2d, orient3d, Sign};
 use glam::DVec3;
 
@@ -103,8 +106,8 @@ impl Delaunay {
             let t = self.walk(p, self.last, &mut rng).unwrap_or_else(|t| t);
             self.rng = rng;
             if self.is_regular() {
-                let w = self.weights[v as usize];
-                if !super::insert::in_conflict(&self.tds, self.sites(), t, p, w) {
+                let e = WeightedPoint::new(p, self.weights[v as usize]);
+                if !in_conflict_weighted(&self.tds, self.sites(), t, e) {
                     // Hidden: its power cell is empty (see `perturb`).
                     self.hidden += 1;
                     continue;
@@ -140,7 +143,12 @@ impl Delaunay {
         // A heavier point buffered before, at the same position, may hide `v`.
         out.vertex_hidden = self.is_hidden(v);
         out.created.extend(self.tds.iter());
-        out.boundary
-            .extend((1..self.points.len() as VertexId).filter(|&u| u != v && !self.is_hidden(u)));
+        for u in (1..self.points.len() as VertexId).filter(|&u| u != v) {
+            if self.is_hidden(u) {
+                out.hidden.push(u);
+            } else {
+                out.boundary.push(u);
+            }
+        }
     }
 }

@@ -127,57 +127,119 @@ pub(super) struct Sites<'a> {
     pub weights: &'a [f64],
 }
 
-/// Does the weighted point `(p, w)` conflict with tetrahedron `t`: inside its circumsphere
-/// (Delaunay) or of negative power to its orthosphere (regular; see `perturb` for the
-/// infinite case and the ties)? Picks the unweighted predicates while `sites.weights` is empty
-/// (then `w` must be 0).
+/// Does `p` conflict with tetrahedron `t`: inside its circumsphere (see `perturb` for the
+/// infinite case and the ties)? The Delaunay test, for triangulations that are not regular.
 #[inline]
-pub(super) fn in_conflict(tds: &Tds, sites: Sites, t: TetId, p: DVec3, w: f64) -> bool {
-    if sites.weights.is_empty() {
-        conflicts::<false>(tds, sites, t, tds.v(t), p, w)
-    } else {
-        conflicts::<true>(tds, sites, t, tds.v(t), p, w)
-    }
+pub(super) fn in_conflict(tds: &Tds, points: &[DVec3], t: TetId, p: DVec3) -> bool {
+    conflicts(tds, points, t, tds.v(t), p)
 }
 
-/// The conflict test of the tetrahedron with vertices `v` (of which the fourth may carry the
-/// cavity mark), weighted when `W`.
-#[inline(always)]
-fn sphere_conflict<const W: bool>(sites: Sites, mut v: [VertexId; 4], p: DVec3, w: f64) -> bool {
-    v[3] &= !CAVITY_BIT;
-    let q = v.map(|x| sites.points[x as usize]);
-    if W {
-        let t = [0, 1, 2, 3].map(|i| WeightedPoint::new(q[i], sites.weights[v[i] as usize]));
-        power_perturbed(t, WeightedPoint::new(p, w)) == Sign::Positive
-    } else {
-        insphere_perturbed(q, p) == Sign::Positive
-    }
+/// Does the weighted point `e` conflict with tetrahedron `t`: of negative power to its
+/// orthosphere (see `perturb` for the infinite case and the ties)? The test of regular
+/// triangulations (`sites.weights` parallel to `sites.points`).
+#[inline]
+pub(super) fn in_conflict_weighted(tds: &Tds, sites: Sites, t: TetId, e: WeightedPoint) -> bool {
+    conflicts_weighted(tds, sites, t, tds.v(t), e)
 }
 
 /// [`in_conflict`] with the vertices `v` of `t` already loaded.
 #[inline]
-fn conflicts<const W: bool>(
+fn conflicts(tds: &Tds, points: &[DVec3], t: TetId, mut v: [VertexId; 4], p: DVec3) -> bool {
+    // The fourth vertex may carry the cavity mark (a finite neighbour read below may be in
+    // the cavity).
+    v[3] &= !CAVITY_BIT;
+    let q = v.map(|x| points[x as usize]);
+    match v.iter().position(|&x| x == INFINITE) {
+        None => insphere_perturbed(q, p) == Sign::Positive,
+        Some(k) => match orient_replacing(q, k, p) {
+            Sign::Positive => true,
+            Sign::Negative => false,
+            Sign::Zero => {
+                let n = tds.neighbor(t, k);
+                let mut r = tds.v(n);
+                r[3] &= !CAVITY_BIT;
+                let r = r.map(|x| points[x as usize]);
+                insphere_perturbed(r, p) == Sign::Positive
+            }
+        },
+    }
+}
+
+/// [`in_conflict_weighted`] with the vertices `v` of `t` already loaded: the same case
+/// analysis with the power test in place of the in-sphere test.
+#[inline]
+fn conflicts_weighted(
     tds: &Tds,
     sites: Sites,
     t: TetId,
     mut v: [VertexId; 4],
-    p: DVec3,
-    w: f64,
+    e: WeightedPoint,
 ) -> bool {
-    // The fourth vertex may carry the cavity mark (a finite neighbour read below may be in
-    // the cavity).
+    let weighted = |mut u: [VertexId; 4]| {
+        u[3] &= !CAVITY_BIT;
+        u.map(|x| WeightedPoint::new(sites.points[x as usize], sites.weights[x as usize]))
+    };
     v[3] &= !CAVITY_BIT;
     match v.iter().position(|&x| x == INFINITE) {
-        None => sphere_conflict::<W>(sites, v, p, w),
+        None => power_perturbed(weighted(v), e) == Sign::Positive,
         Some(k) => {
             let q = v.map(|x| sites.points[x as usize]);
-            match orient_replacing(q, k, p) {
+            match orient_replacing(q, k, e.position) {
                 Sign::Positive => true,
                 Sign::Negative => false,
-                Sign::Zero => sphere_conflict::<W>(sites, tds.v(tds.neighbor(t, k)), p, w),
+                Sign::Zero => {
+                    power_perturbed(weighted(tds.v(tds.neighbor(t, k))), e) == Sign::Positive
+                }
             }
         }
     }
+}
+
+/// Collects the cavity of the new vertex `$v` from `$t0` (in conflict) and its boundary
+/// facets into `$dt.work`: a breadth-first search across faces, `$conflict` deciding whether
+/// the neighbour `$n` with vertices `$vs` joins. One text for the Delaunay and the regular
+/// search, expanded into each (a macro rather than a generic function taking a closure: that
+/// one measured 1.5% more instructions per insertion, its four-face loop no longer unrolled).
+macro_rules! dig_cavity_with {
+    ($dt:tt, $v:expr, $t0:expr, |$n:ident, $vs:ident| $conflict:expr) => {{
+        let (v, t0) = ($v, $t0);
+        let w = &mut $dt.work;
+        w.begin($dt.points.len());
+        $dt.tds.mark_cavity(t0);
+        w.cavity.push(t0);
+        // Breadth first, with the cavity list itself as the queue.
+        let mut next = 0;
+        while let Some(&c) = w.cavity.get(next) {
+            next += 1;
+            // Load the four neighbours at once so that their cache misses overlap.
+            let corners = $dt.tds.adj_of(c);
+            let around = corners.map(|x| $dt.tds.v(x >> 2));
+            for i in 0..4 {
+                let corner = corners[i];
+                let $n = corner >> 2;
+                // Neighbours of one tetrahedron are distinct, so `around` is not stale.
+                if around[i][3] & CAVITY_BIT != 0 {
+                    continue;
+                }
+                // A tetrahedron outside next to two cavity faces is tested twice: rarer and
+                // cheaper than a mark array's cache miss on every test.
+                let $vs = around[i];
+                if $conflict {
+                    $dt.tds.mark_cavity($n);
+                    w.cavity.push($n);
+                    continue;
+                }
+                let mut verts = $dt.tds.v(c);
+                verts[3] &= !CAVITY_BIT;
+                verts[i] = v;
+                w.facets.push(Facet {
+                    verts,
+                    apex: i,
+                    outer: corner,
+                });
+            }
+        }
+    }};
 }
 
 impl Delaunay {
@@ -323,13 +385,13 @@ impl Delaunay {
         if self.is_regular() {
             return self.insert_regular(p, w, t, walked.is_err(), min_distance, report);
         }
-        if walked.is_err() && !in_conflict(&self.tds, self.sites(), t, p, 0.0) {
+        if walked.is_err() && !in_conflict(&self.tds, &self.points, t, p) {
             // Only reachable when the walk was cut short by inconsistent predicates (see
             // `is_in_range`); a scan keeps the structure valid instead of corrupting it.
             t = self
                 .tds
                 .iter()
-                .find(|&s| in_conflict(&self.tds, self.sites(), s, p, 0.0))
+                .find(|&s| in_conflict(&self.tds, &self.points, s, p))
                 .ok_or(InsertError::NonFinite)?;
         }
         let v = self.points.len() as VertexId;
@@ -367,13 +429,14 @@ impl Delaunay {
         min_distance: f64,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, InsertError> {
-        let mut conflict = in_conflict(&self.tds, self.sites(), t, p, w);
+        let e = WeightedPoint::new(p, w);
+        let mut conflict = in_conflict_weighted(&self.tds, self.sites(), t, e);
         if cut_short && !conflict {
             // As in the unweighted case: a scan instead of trusting a walk cut short.
             if let Some(s) = self
                 .tds
                 .iter()
-                .find(|&s| in_conflict(&self.tds, self.sites(), s, p, w))
+                .find(|&s| in_conflict_weighted(&self.tds, self.sites(), s, e))
             {
                 (t, conflict) = (s, true);
             }
@@ -483,48 +546,29 @@ impl Delaunay {
 
     /// Collects the cavity of `v` from `t0` and its boundary facets, with the power test when
     /// `W`.
-    #[inline(always)]
+    #[inline]
     fn dig_cavity_of<const W: bool>(&mut self, v: VertexId, t0: TetId) {
         let p = self.points[v as usize];
-        let pw = if W { self.weights[v as usize] } else { 0.0 };
-        let sites = Sites {
-            points: &self.points,
-            weights: &self.weights,
-        };
-        let w = &mut self.work;
-        w.begin(self.points.len());
-        self.tds.mark_cavity(t0);
-        w.cavity.push(t0);
-        // Breadth first, with the cavity list itself as the queue.
-        let mut next = 0;
-        while let Some(&c) = w.cavity.get(next) {
-            next += 1;
-            // Load the four neighbours at once so that their cache misses overlap.
-            let corners = self.tds.adj_of(c);
-            let around = corners.map(|x| self.tds.v(x >> 2));
-            for i in 0..4 {
-                let corner = corners[i];
-                let n = corner >> 2;
-                // Neighbours of one tetrahedron are distinct, so `around` is not stale.
-                if around[i][3] & CAVITY_BIT != 0 {
-                    continue;
-                }
-                // A tetrahedron outside next to two cavity faces is tested twice: rarer and
-                // cheaper than a mark array's cache miss on every test.
-                if conflicts::<W>(&self.tds, sites, n, around[i], p, pw) {
-                    self.tds.mark_cavity(n);
-                    w.cavity.push(n);
-                    continue;
-                }
-                let mut verts = self.tds.v(c);
-                verts[3] &= !CAVITY_BIT;
-                verts[i] = v;
-                w.facets.push(Facet {
-                    verts,
-                    apex: i,
-                    outer: corner,
-                });
-            }
+        if W {
+            let e = WeightedPoint::new(p, self.weights[v as usize]);
+            dig_cavity_with!(self, v, t0, |n, vs| conflicts_weighted(
+                &self.tds,
+                Sites {
+                    points: &self.points,
+                    weights: &self.weights
+                },
+                n,
+                vs,
+                e
+            ));
+        } else {
+            dig_cavity_with!(self, v, t0, |n, vs| conflicts(
+                &self.tds,
+                &self.points,
+                n,
+                vs,
+                p
+            ));
         }
     }
 
