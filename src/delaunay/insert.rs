@@ -55,6 +55,7 @@ pub(super) struct Work {
 
 impl Work {
     /// Starts a new insertion: fresh vertex marks sized for `vertices` vertices.
+    #[inline]
     fn begin(&mut self, vertices: usize) {
         if self.epoch == u32::MAX {
             self.vertex_mark.iter_mut().for_each(|m| *m = 0);
@@ -347,7 +348,7 @@ impl Delaunay {
     }
 
     /// Insertion of `(p, w)` with an optional report, refusing points within `min_distance`
-    /// of a vertex (`0`: only duplicates; unweighted points only) once the set is
+    /// of a vertex (`0`: only duplicates; Euclidean distance) once the set is
     /// 3-dimensional.
     pub(super) fn insert_point(
         &mut self,
@@ -357,7 +358,7 @@ impl Delaunay {
         min_distance: f64,
         report: Option<&mut Insertion>,
     ) -> Result<VertexId, InsertError> {
-        if !is_in_range(p) || !(w.abs() <= MAX_WEIGHT) {
+        if !is_in_range(p) || !w.is_finite() || w.abs() > MAX_WEIGHT {
             return Err(InsertError::NonFinite);
         }
         // -0.0 becomes +0.0, so that equal points have equal bits (duplicates, lexicographic

@@ -21,6 +21,56 @@
 //! [`Delaunay::insert_apart`] refuses a point too close to an existing vertex without a
 //! search: the nearest vertex is a vertex of the cavity, which is dug before anything changes.
 //!
+//! **Regular triangulations** (weighted Delaunay; issue 14's protecting balls, after
+//! Cheng–Dey–Ramos 2007, Dey–Levine's DelPSC 2009 and CGAL's `Regular_triangulation_3`). A
+//! weighted point `(p, w)` is the ball of centre `p` and squared radius `w` (squared length
+//! units; negative weights are allowed); the *power distance* of `x` to it is
+//! `π_p(x) = |x − p|² − w`, and the power cell of `p` is where `π_p` is smallest. The lifting
+//! map `p ↦ (p, |p|² − w)` in R⁴ makes the regular triangulation the projection of the lower
+//! convex hull of the lifted points, as the Delaunay one is of the lifted unweighted points:
+//! four weighted points have one *orthosphere* (the sphere orthogonal to their four balls,
+//! centre the power-diagram vertex, see [`Delaunay::orthocenter`]), whose lift is the
+//! hyperplane through their lifts, and `(e, w_e)` *conflicts* with a tetrahedron when its
+//! power to the orthosphere is below `w_e`, i.e. when its lift is below that hyperplane
+//! (`geom::power::power_test`, exact). Insertion is the same Bowyer–Watson step with that test
+//! ([`Delaunay::insert_weighted`], [`Delaunay::from_weighted_points`]), with two cases that
+//! cannot happen without weights:
+//!
+//! * a point whose lift is above the lower hull at its position has an empty power cell: it
+//!   is no vertex. It is **hidden**: the tetrahedron containing it is not in conflict (all
+//!   tetrahedra whose closure holds it decide alike: their orthospheres meet a shared face's
+//!   plane in the face's orthocircle, and the perturbation below does not depend on the
+//!   vertex off that plane). It keeps a vertex id and its position and weight
+//!   ([`Delaunay::is_hidden`], [`Insertion::vertex_hidden`]) but no tetrahedron, and stays
+//!   hidden: later points only shrink power cells.
+//! * the cavity can contain vertices in its interior: their lifts are above the new lower
+//!   hull, so the new point makes them redundant. They are the cavity's vertices on none of
+//!   its boundary facets, become hidden, and are reported in [`Insertion::hidden`].
+//!
+//! The cavity is still a topological ball star-shaped from the new point `p`: its
+//! tetrahedra are the lower-hull facets visible from the lifted `p` (those whose hyperplane
+//! it is below), a connected set whose boundary is a sphere made of the horizon ridges, and
+//! the new lower hull is the cone from the lifted `p` to that horizon, which projects to the
+//! star of `p` over the cavity's boundary facets; so the breadth-first search from the
+//! located tetrahedron (in conflict, or `p` would be hidden) and the star step are the
+//! unweighted ones. Hull facets keep their rule (beyond the plane: conflict; on it: the
+//! finite tetrahedron across decides, whose orthosphere meets the plane in the facet's
+//! orthocircle), so a point outside the hull is never hidden. Ties are broken by the same
+//! symbolic perturbation of the lifts as without weights (see `perturb`; one implementation,
+//! `geom::predicates::lifted_tie`, behind both `insphere_perturbed` and
+//! `geom::power::power_test_perturbed`): it perturbs lifts, not weights' meaning, so a weight
+//! `w` acts as `w − ε_p` and the triangulation is unique and order-independent. One position
+//! with two weights is no duplicate: the exact power test keeps the heavier one. Weight 0
+//! everywhere is the Delaunay triangulation: a triangulation becomes regular
+//! ([`Delaunay::is_regular`]) at its first nonzero weight (or from the start,
+//! [`Delaunay::regular`]), and until then the unweighted predicates run, with exactly today's
+//! code; a regular one with all weights 0 decides every conflict as the Delaunay one does
+//! (with weights 0 the power test is the in-sphere determinant term by term), so it has the
+//! same tetrahedra in the same slots. [`Delaunay::insert_apart`] inserts weight-0 points
+//! and measures Euclidean distances, also in a regular triangulation; the Voronoi queries of
+//! `dual` and [`Delaunay::nearest_vertex`] are unweighted; `power_dual` has the
+//! power-diagram vertices.
+//!
 //! Building from many points sorts them first (BRIO rounds, Amenta–Choi–Rote 2003, each in
 //! Hilbert order) so that each walk is short.
 //!
@@ -42,7 +92,8 @@
 //! lattices fall back to the exact predicates often and run 5-10 times slower.
 //!
 //! Module layout: `tds` (topology only), `perturb` (the tie-breaking predicates), `locate`,
-//! `insert`, `dual` (Voronoi queries), `check` (validators), `sort` (spatial sort).
+//! `insert`, `dual` (Voronoi queries), `power_dual` (orthocentres: power-diagram vertices),
+//! `check` (validators), `sort` (spatial sort).
 
 mod check;
 mod dual;

@@ -18,6 +18,13 @@
 //! cube corners). The order is lexicographic rather than by insertion, so the result does not
 //! depend on the insertion order: a bulk build and a one-by-one build give the same tets.
 //!
+//! **Weights.** A regular triangulation lifts `p` to `|p|² − w_p + ε_p`: the same
+//! infinitesimals, so the derivatives above, which do not involve the lifts' values, are the
+//! same; `geom::power::power_test_perturbed` ([`power_perturbed`]) is the exact power test
+//! followed by the same tie-break (`lifted_tie`), and with all weights 0 it is
+//! [`insphere_perturbed`]. At one position with two weights the exact test is never zero (the
+//! heavier point conflicts); equal position and weight is a duplicate.
+//!
 //! A tetrahedron with the infinite vertex `∞` stands for the half-space beyond its hull facet.
 //! `p` conflicts with it when `p` is strictly beyond the facet's plane; when `p` is on that
 //! plane the decision is the one of the finite tetrahedron across the facet (its sphere meets
