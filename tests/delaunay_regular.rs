@@ -342,3 +342,18 @@ fn orthocentres_are_power_diagram_vertices() {
         assert_eq!(plain.orthocenter(t), plain.circumcenter(t));
     }
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn many_weighted_points_one_by_one_and_in_bulk() {
+    // 8k points about 0.1 apart: weights up to 0.006 hide a few percent. The validators
+    // (local regularity, hidden vertices redundant) instead of the enumeration; both builds
+    // the same triangulation (unique under the perturbation, whatever the order).
+    let mut r = Rng(40);
+    let points = weighted(&cube(40, 8_000), |_, _| r.unit() * 0.006);
+    let one = build_weighted(&points, 2_000);
+    let (bulk, _) = Delaunay::from_weighted_points(&points);
+    bulk.check().unwrap();
+    assert!(bulk.num_hidden() > 100, "{} hidden", bulk.num_hidden());
+    assert_eq!(regular_view(&one), regular_view(&bulk));
+}
