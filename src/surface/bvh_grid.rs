@@ -118,7 +118,10 @@ impl EntryGrid {
     #[inline]
     fn cell(&self, v: DVec3, level: u32) -> [usize; 3] {
         let top = (1i64 << self.log_res) - 1;
-        let f = ((v - self.origin) * self.inv).floor();
+        // `as i64` truncates towards zero (NaN to 0): on `[0, ∞)` that is `floor`, and every
+        // value below 0 is clamped to cell 0 either way, so no `floor` call is needed (without
+        // SSE4.1 it is a libm call, ~1 % of a run).
+        let f = (v - self.origin) * self.inv;
         [f.x, f.y, f.z].map(|c| ((c as i64).clamp(0, top) >> level) as usize)
     }
 
