@@ -80,6 +80,10 @@ pub struct Refiner<'a> {
     /// The absolute distance bound of GeomRecov (`refine::deviation`), if any.
     pub distance_bound: Option<f64>,
     insertion: Insertion,
+    /// Circumcentres by tetrahedron slot, computed on first use (a finite tetrahedron is in the
+    /// stars of four samples, each clipped about once); `x` is NaN until then. An insertion
+    /// resets the slots it (re)creates, the only ones whose tetrahedron changes.
+    centers: Vec<DVec3>,
     clip_scratch: ClipScratch,
     star_scratch: StarScratch,
     cell_scratch: CellScratch,
@@ -113,6 +117,7 @@ impl<'a> Refiner<'a> {
             sizing: None,
             distance_bound: None,
             insertion: Insertion::default(),
+            centers: Vec::new(),
             clip_scratch: ClipScratch::default(),
             star_scratch: StarScratch::reused(),
             cell_scratch: CellScratch::reused(),
@@ -205,6 +210,11 @@ impl<'a> Refiner<'a> {
             }
         }
         let v = self.insertion.vertex;
+        for &t in &self.insertion.created {
+            if let Some(c) = self.centers.get_mut(t as usize) {
+                *c = UNKNOWN_CENTER;
+            }
+        }
         self.duals.forget_removed(&self.insertion.removed);
         self.duals
             .add_created(&self.dt, self.oracle, &self.insertion.created);
@@ -241,7 +251,16 @@ impl<'a> Refiner<'a> {
             return c.clone();
         }
         let meeting = self.meeting[q as usize].take();
-        let (clip, list) = clip_cell_of(&self.dt, self.oracle, q, meeting, &mut self.cell_scratch);
+        let (dt, centers) = (&self.dt, &mut self.centers);
+        let mut center = |t| cached_center(dt, centers, t);
+        let (clip, list) = clip_cell_of(
+            &self.dt,
+            self.oracle,
+            q,
+            meeting,
+            &mut self.cell_scratch,
+            &mut center,
+        );
         self.meeting[q as usize] = Some(list);
         self.cells[q as usize] = Some(clip.clone());
         clip
@@ -265,7 +284,8 @@ impl<'a> Refiner<'a> {
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs
                 .into_par_iter()
                 .map_init(CellScratch::default, |scratch, (q, meeting)| {
-                    let (clip, list) = clip_cell_of(dt, oracle, q, meeting, scratch);
+                    let mut center = |t| dt.circumcenter(t);
+                    let (clip, list) = clip_cell_of(dt, oracle, q, meeting, scratch, &mut center);
                     (q, clip, list)
                 })
                 .collect();
@@ -299,7 +319,7 @@ impl<'a> Refiner<'a> {
                 }
             }
             if !self.dt.is_infinite(r) {
-                let c = self.dt.circumcenter(r);
+                let c = cached_center(&self.dt, &mut self.centers, r);
                 if c.is_finite() {
                     fbox = fbox.include(c);
                 } else {
@@ -317,6 +337,26 @@ impl<'a> Refiner<'a> {
         self.oracle
             .clip_facet(qp, pp, &self.points, fbox, &mut self.clip_scratch)
     }
+}
+
+/// Marks a slot of `Refiner::centers` not computed yet.
+const UNKNOWN_CENTER: DVec3 = DVec3::new(f64::NAN, 0.0, 0.0);
+
+/// The circumcentre of `t` from `centers` (computing and storing it on first use): the same
+/// bits as `dt.circumcenter(t)`, which orders the corners canonically.
+#[inline]
+fn cached_center(dt: &Delaunay, centers: &mut Vec<DVec3>, t: TetId) -> DVec3 {
+    let i = t as usize;
+    if i >= centers.len() {
+        centers.resize((i + 1).max(2 * centers.len()), UNKNOWN_CENTER);
+    }
+    let c = centers[i];
+    if !c.x.is_nan() {
+        return c;
+    }
+    let c = dt.circumcenter(t);
+    centers[i] = c;
+    c
 }
 
 /// Buffers of one cell clip ([`clip_cell_of`]); one per thread in a parallel batch.
@@ -343,13 +383,16 @@ impl CellScratch {
 /// triangles meeting the cell (those that met it at its last clip: cells only shrink), or
 /// `None` for a first clip, which asks the BVH with the box of the cell's Voronoi vertices:
 /// the neighbours' lists are no help, since in GeomRecov they are themselves stale (cells are
-/// clipped last, see `queues`), and their union grows with every generation.
+/// clipped last, see `queues`), and their union grows with every generation. `center(t)` is
+/// the circumcentre of the finite tetrahedron `t` (the refiner's cache, or
+/// `Delaunay::circumcenter` itself on the thread pool).
 pub fn clip_cell_of(
     dt: &Delaunay,
     oracle: &SurfaceOracle,
     q: VertexId,
     meeting: Option<Vec<u32>>,
     s: &mut CellScratch,
+    center: &mut impl FnMut(TetId) -> DVec3,
 ) -> (CellClip, Vec<u32>) {
     let site = dt.position(q);
     let bounds = oracle.bounds();
@@ -366,7 +409,7 @@ pub fn clip_cell_of(
         if vs.contains(&INFINITE) {
             unbounded = true;
         } else {
-            let c = dt.circumcenter(t);
+            let c = center(t);
             if c.is_finite() {
                 cell_box = cell_box.include(c);
             } else {

@@ -77,15 +77,17 @@ impl Bvh {
     /// `[a, b]`;
     /// `leaf_index` indexes [`Bvh::order`] and [`Bvh::leaf_corners`].
     pub fn for_each_on_segment(&self, a: DVec3, b: DVec3, mut visit: impl FnMut(usize)) {
+        // Most short queries end at the grid: ask it with the segment's box before the
+        // reciprocals of the slab test are computed.
+        let Some(range) = self.grid.leaves(&Aabb::from_points([a, b])) else {
+            return;
+        };
         let seg = SlabSegment::new(a, b);
         // Leaves hold several triangles; testing each one's own (equally enlarged, precomputed)
         // box first is cheaper than the exact predicates it saves (measured: about 10% fewer
         // microseconds per query on mc_genus2).
         // Start at the deepest node holding every triangle whose box can overlap the
         // segment's (`bvh_grid`: the same triangles in the same order as from the root).
-        let Some(range) = self.grid.leaves(&seg.bbox) else {
-            return;
-        };
         let start = self.entry_node(range);
         self.traverse_from(start, |bbox| seg.meets(bbox), &mut |i| {
             if seg.meets(&self.leaf_boxes[i]) {
