@@ -21,6 +21,17 @@
 //! tetrahedralization — the incremental one and one rebuilt from scratch (`refine::verify`).
 //! Only then is the interval cut at the bounding box of G and the surface asked for its hits.
 //!
+//! **Cavity-boundary facets that missed G are not asked again.** An insertion re-creates the
+//! facets on its cavity's boundary (about 24 of the ~59 facets it computes); each existed
+//! before, with the same three vertices, and its Voronoi edge `{x : |x − a| = |x − b| =
+//! |x − c| ≤ |x − s| for every site s}` only loses points when a site is added. So when the
+//! surviving outer tetrahedron's slot says the old dual missed G (no record), the new one
+//! misses too and is stored as a miss without a segment query (bunny at 11.5k samples: 7 % of
+//! a run's instructions; outputs bit-identical on bunny, spot, fandisk and mc_genus2, and
+//! `refine::verify`'s from-scratch table agrees). Only the computed segments are rounded:
+//! the new one lies within rounding of a part of the old one, which G would have to pass
+//! within an ulp of to tell them apart.
+//!
 //! Storage: the table is indexed by tetrahedron slot and local facet index, and points into a
 //! pool of records, one per restricted (or VEdge-suspect) facet, shared by the two tetrahedra of
 //! the facet. Facets whose dual misses G store nothing. Each vertex keeps the ids of the live
@@ -228,14 +239,19 @@ impl DualTable {
                     continue;
                 }
                 let has_infinite = (0..4).any(|k| k != i && verts[k] == INFINITE);
-                let rec = if has_infinite {
+                let j = dt.mirror_index(t, i);
+                self.ensure(n);
+                // A facet on the cavity's boundary (its other tetrahedron survived) existed
+                // before the insertion, and its Voronoi edge can only have shrunk (one more
+                // site): if the old one missed G, so does the new one (see the module docs).
+                let missed_before =
+                    self.stamp[n as usize] != self.current && self.slots[n as usize][j] == NONE;
+                let rec = if has_infinite || missed_before {
                     NONE
                 } else {
                     self.compute(dt, oracle, t, i)
                 };
-                self.ensure(n);
                 self.set_slot(t, i, rec);
-                let j = dt.mirror_index(t, i);
                 self.set_slot(n, j, rec);
             }
         }
