@@ -30,7 +30,11 @@
 //! a run's instructions; outputs bit-identical on bunny, spot, fandisk and mc_genus2, and
 //! `refine::verify`'s from-scratch table agrees). Only the computed segments are rounded:
 //! the new one lies within rounding of a part of the old one, which G would have to pass
-//! within an ulp of to tell them apart.
+//! within an ulp of to tell them apart. Likewise, when the old dual crossed G exactly once,
+//! transversally, the new one can only meet G at that crossing: only the triangle of G holding
+//! it is asked (`SurfaceOracle::segment_hits_among`), not the BVH. The records released by an
+//! insertion are reused only after its new facets are computed, so the old records are still
+//! there to read (another 8 % of bunny's instructions, outputs again bit-identical).
 //!
 //! Storage: the table is indexed by tetrahedron slot and local facet index, and points into a
 //! pool of records, one per restricted (or VEdge-suspect) facet, shared by the two tetrahedra of
@@ -85,6 +89,9 @@ pub struct DualTable {
     records: Vec<DualHit>,
     live: Vec<bool>,
     free: Vec<u32>,
+    /// Records released by the last `forget_removed`, reused only after `add_created`: until
+    /// then they still describe the old duals of the cavity's boundary facets.
+    released: Vec<u32>,
     stamp: Vec<u32>,
     current: u32,
     hits: Vec<Hit>,
@@ -211,7 +218,7 @@ impl DualTable {
             for r in std::mem::replace(slot, [NONE; 4]) {
                 if r != NONE && self.live[r as usize] {
                     self.live[r as usize] = false;
-                    self.free.push(r);
+                    self.released.push(r);
                     self.unlink(r);
                 }
             }
@@ -244,17 +251,27 @@ impl DualTable {
                 // A facet on the cavity's boundary (its other tetrahedron survived) existed
                 // before the insertion, and its Voronoi edge can only have shrunk (one more
                 // site): if the old one missed G, so does the new one (see the module docs).
-                let missed_before =
-                    self.stamp[n as usize] != self.current && self.slots[n as usize][j] == NONE;
-                let rec = if has_infinite || missed_before {
+                let old = if self.stamp[n as usize] != self.current {
+                    Some(self.slots[n as usize][j])
+                } else {
+                    None
+                };
+                let rec = if has_infinite || old == Some(NONE) {
                     NONE
                 } else {
-                    self.compute(dt, oracle, t, i)
+                    // An old dual that crossed G once, transversally: the new one can only
+                    // meet G there, so only the triangle holding that crossing is asked.
+                    let only = old
+                        .map(|r| &self.records[r as usize])
+                        .filter(|r| r.is_simple())
+                        .map(|r| r.triangle);
+                    self.compute(dt, oracle, t, i, only)
                 };
                 self.set_slot(t, i, rec);
                 self.set_slot(n, j, rec);
             }
         }
+        self.free.append(&mut self.released);
     }
 
     /// Overwrites a slot without releasing what it held: a boundary facet's surviving outer
@@ -272,7 +289,16 @@ impl DualTable {
         }
     }
 
-    fn compute(&mut self, dt: &Delaunay, oracle: &SurfaceOracle, t: TetId, i: usize) -> u32 {
+    /// The record of facet `i` of `t`; `only`: the one triangle of G its dual can meet (see
+    /// `add_created`), else every triangle is a candidate.
+    fn compute(
+        &mut self,
+        dt: &Delaunay,
+        oracle: &SurfaceOracle,
+        t: TetId,
+        i: usize,
+        only: Option<u32>,
+    ) -> u32 {
         let mut v = dt.facet_vertices(t, i);
         v.sort_unstable();
         // The facet as seen from `t`: its normal points away from `t`'s apex (vertex `i`).
@@ -301,7 +327,11 @@ impl DualTable {
             return NONE;
         };
         let mut hits = std::mem::take(&mut self.hits);
-        oracle.segment_hits(center + s0 * n, center + s1 * n, &mut hits);
+        let (p0, p1) = (center + s0 * n, center + s1 * n);
+        match only {
+            Some(tri) => oracle.segment_hits_among(p0, p1, &[tri], &mut hits),
+            None => oracle.segment_hits(p0, p1, &mut hits),
+        }
         let rec = summarize(v, a, &hits);
         self.hits = hits;
         let Some(mut rec) = rec else { return NONE };

@@ -119,6 +119,17 @@ impl SurfaceOracle {
         });
     }
 
+    /// [`SurfaceOracle::segment_hits`] with only the triangles `among` as candidates: the same
+    /// hits when every triangle of G meeting the segment is among them (the classification
+    /// is exact and per triangle; the BVH only culls).
+    pub fn segment_hits_among(&self, a: DVec3, b: DVec3, among: &[u32], out: &mut Vec<Hit>) {
+        self.segment_hits_with(a, b, out, |oracle, _, _, visit| {
+            for &t in among {
+                visit(t, &oracle.surface.corners(t as usize))
+            }
+        });
+    }
+
     /// [`SurfaceOracle::segment_hits`] by a loop over all triangles (for tests).
     pub fn segment_hits_brute(&self, a: DVec3, b: DVec3, out: &mut Vec<Hit>) {
         self.segment_hits_with(a, b, out, |oracle, _, _, visit| {
