@@ -300,3 +300,35 @@ fn lines_through_vertices_cross_or_touch_consistently_seed_15() {
         check_lines_through_vertices(name, &o, &mut rng, 300);
     }
 }
+
+/// `segment_hits_among` with the one triangle of a simple crossing (what `restricted::duals`
+/// asks for a cavity-boundary facet whose old dual crossed G once) gives the full answer, on
+/// the segment and on parts of it (the new dual is a part of the old one).
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn hits_among_the_crossing_triangle_equal_full_answers_seed_15() {
+    let mut rng = Rng(15);
+    let mut simple = 0;
+    let mut among = Vec::new();
+    for (name, o) in test_surfaces() {
+        for i in 0..400 {
+            let (a, b) = random_segment(&o, &mut rng);
+            let full = hits(&o, a, b);
+            if full.len() != 1 || full[0].kind != HitKind::Crossing {
+                continue;
+            }
+            simple += 1;
+            let tri = full[0].triangle;
+            o.segment_hits_among(a, b, &[tri], &mut among);
+            assert_eq!(among, full, "{name} segment {i}");
+            for _ in 0..4 {
+                // A part of the segment, from either end: it keeps the crossing or loses it.
+                let (s, u) = (rng.range(0.0, 1.0), rng.range(0.0, 1.0));
+                let (p, q) = (a + s.min(u) * (b - a), a + s.max(u) * (b - a));
+                o.segment_hits_among(p, q, &[tri], &mut among);
+                assert_eq!(among, hits(&o, p, q), "{name} segment {i} part {s} {u}");
+            }
+        }
+    }
+    assert!(simple > 100, "too few simple crossings: {simple}");
+}
