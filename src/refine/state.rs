@@ -1,5 +1,7 @@
 //! The refinement state: the tetrahedralization of the sample Q, the dual table, the queues, and
-//! the one operation that changes them — inserting a point of G.
+//! the one operation that changes them — inserting a point of G. It keeps the circumcentres of
+//! the tetrahedra per slot (computed on first use, reset for the slots an insertion creates),
+//! read by the cell and facet clips.
 
 use super::queues::Queues;
 use super::report::{Insertions, Skipped};
