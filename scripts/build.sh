@@ -5,7 +5,12 @@
 #      (`lto = true` only takes effect when the cdylib is the sole crate type: ~20% smaller)
 #   2. wasm-bindgen --target web: ES-module glue; the wrapper's Node entry hands it the bytes,
 #      so Node never fetches a file: URL
-#   3. wasm-opt -O3 from npm's binaryen (Debian's binaryen 108 breaks the module)
+#   3. wasm-opt -O3 from npm's binaryen (Debian's binaryen 108 breaks the module), inlining
+#      a function with one caller only when it is small (-ocimfs 100): V8 compiles each
+#      function on its own and optimises it only between calls, so merging big once-called
+#      functions (the export shims absorbing all of `remesh`, `parseMesh`) made it optimise
+#      code that never runs again (measured: 0.12 s less background compile CPU, bunny 30k).
+#      DR_WASM_NAMES=1 keeps the name section (-g), for profiles with `node --cpu-prof`.
 #   4. the JS wrapper, index.d.ts, README and package.json from js/
 #   5. prints the size of the .wasm, raw and gzipped
 set -euo pipefail
@@ -35,7 +40,9 @@ wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name delaunay_r
 
 say "wasm-opt -O3 (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{print $3}'))"
 # The features rustc enables by default for wasm32-unknown-unknown; wasm-opt must keep them.
-node_modules/.bin/wasm-opt -O3 \
+names=()
+[[ "${DR_WASM_NAMES:-0}" == 1 ]] && names=(-g)
+node_modules/.bin/wasm-opt -O3 --one-caller-inline-max-function-size 100 "${names[@]}" \
     --enable-bulk-memory --enable-mutable-globals --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-reference-types --enable-multivalue --enable-simd \
     "$out/delaunay_remesh_bg.wasm" -o "$out/delaunay_remesh_bg.wasm"
