@@ -25,6 +25,14 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const repo = resolve(fileURLToPath(new URL('.', import.meta.url)), '..');
 const args = process.argv.slice(2);
 
+// CPU seconds of this process's main thread (Linux: /proc/self/task/PID/stat, in clock ticks
+// of 1/100 s): the remesh call without V8's background compile threads.
+function mainThreadCpu() {
+    const stat = readFileSync(`/proc/self/task/${process.pid}/stat`, 'utf8');
+    const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+    return (Number(fields[11]) + Number(fields[12])) / 100;
+}
+
 if (args[0] === '--child') {
     // One wasm run: --child MODEL LAMBDA MAX_RADIUS WARM; prints {seconds, report} as JSON.
     const [, model, lambda, maxRadius, warm] = args;
@@ -33,12 +41,14 @@ if (args[0] === '--child') {
     const options = { maxRadius: Number(maxRadius) };
     if (warm === '1') api.remesh(mesh.vertices, mesh.faces, Number(lambda), options);
     const cpu0 = process.cpuUsage();
+    const main0 = mainThreadCpu();
     const start = performance.now();
     const out = api.remesh(mesh.vertices, mesh.faces, Number(lambda), options);
     const seconds = (performance.now() - start) / 1000;
     const used = process.cpuUsage(cpu0);
     const cpu = (used.user + used.system) / 1e6;
-    process.stdout.write(JSON.stringify({ seconds, cpu, report: out.report }));
+    const main = mainThreadCpu() - main0;
+    process.stdout.write(JSON.stringify({ seconds, cpu, main, report: out.report }));
     process.exit(0);
 }
 
@@ -144,13 +154,17 @@ for (const model of models) {
     }
     row('core total', coreN, coreW);
     row('CPU s*', best('native', (x) => x.cpu), best('wasm', (x) => x.cpu));
+    row('main CPU s*', best('native', (x) => x.cpu), best('wasm', (x) => x.main));
     row('call wall*', best('native', (x) => x.seconds), best('wasm', (x) => x.seconds));
-    summary.push([basename(model), n, coreN, coreW, best('native', (x) => x.cpu), best('wasm', (x) => x.cpu)]);
+    summary.push([basename(model), n, coreN, coreW, best('native', (x) => x.cpu),
+        best('wasm', (x) => x.cpu), best('wasm', (x) => x.main)]);
 }
-console.log('\nratio = native time / wasm time (wall: the report\'s timings.total less read/write;'
-    + ' CPU: user+sys of the native process less read/write, of the remesh call in Node)');
-console.log('model          vertices  native s  wasm s  ratio  native CPU  wasm CPU  ratio');
-for (const [name, n, a, b, ca, cb] of summary) {
+console.log('\nratio = native time / wasm time. wall: the report\'s timings.total less read/write.'
+    + ' CPU: user+sys of the native process less read/write; of the remesh call in Node, all'
+    + ' threads (with V8\'s background compiles) and its main thread alone.');
+console.log('model          vertices  native s  wasm s  ratio  native CPU  wasm CPU  ratio  main CPU  ratio');
+for (const [name, n, a, b, ca, cb, cm] of summary) {
     console.log(`${name.padEnd(14)} ${String(n).padStart(8)} ${fmt(a).padStart(9)} ${fmt(b).padStart(7)}`
-        + ` ${fmt(a / b, 2).padStart(6)} ${fmt(ca).padStart(11)} ${fmt(cb).padStart(9)} ${fmt(ca / cb, 2).padStart(6)}`);
+        + ` ${fmt(a / b, 2).padStart(6)} ${fmt(ca).padStart(11)} ${fmt(cb).padStart(9)} ${fmt(ca / cb, 2).padStart(6)}`
+        + ` ${fmt(cm).padStart(9)} ${fmt(ca / cm, 2).padStart(6)}`);
 }
