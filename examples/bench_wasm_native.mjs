@@ -14,8 +14,11 @@
 // each native run is a fresh process (V8 compiles the module with Liftoff and tiers hot
 // functions up to TurboFan while it runs; that is part of what a user waits for); --warm runs
 // the model once more in the same process first and times the second run.
-// Times are wall-clock (the report's own `timings`, the same clock::now() on both sides), so
-// on a busy machine run it when the machine is quiet, or with more rounds.
+// Step times are wall-clock (the report's own `timings`, the same clock::now() on both sides),
+// so on a busy machine compare the CPU lines: the native process's user+sys (less reading and
+// writing), the wasm call's CPU over all of Node's threads (with V8's background TurboFan
+// compiles) and over its main thread alone (Linux /proc). Figures: README "Performance",
+// ARCHITECTURE.md "The JavaScript side".
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
