@@ -22,30 +22,45 @@ fn max_distance(
     oracle: &SurfaceOracle,
     points: impl Iterator<Item = (DVec3, f64, [u32; 3])>,
 ) -> f64 {
-    let bvh = oracle.bvh();
-    let s = oracle.surface();
-    let distance = |p: DVec3, i: usize| {
-        let [a, b, c] = bvh.leaf_corners[i];
-        point_triangle_distance(p, a, b, c)
-    };
     let mut worst = 0.0f64;
     let mut previous = None;
     for (p, bound, near) in points {
-        let mut seed = previous.map_or(bound, |i| distance(p, i).min(bound));
-        for t in near.into_iter().filter(|&t| t != u32::MAX) {
-            let [a, b, c] = s.corners(t as usize);
-            seed = seed.min(point_triangle_distance(p, a, b, c));
-        }
-        let best = match bvh.nearest(p, seed, |i| distance(p, i)) {
-            Some((d, i)) => {
-                previous = Some(i);
-                d
-            }
-            None => seed,
-        };
-        worst = worst.max(best);
+        worst = worst.max(distance_to(oracle, p, bound, near, &mut previous));
     }
     worst
+}
+
+/// The distance from `p` to the surface of `oracle` (one point of [`max_distance`]); `previous`
+/// is the leaf of the last point's nearest triangle, a seed, updated to this point's. Never
+/// inlined: in wasm, V8 moves a function to optimised code only between calls, so the search
+/// inlined into the once-called estimate ran in the baseline compiler's code for a whole first
+/// run (0.4–0.6 of native for this step instead of 0.65–0.8).
+#[inline(never)]
+fn distance_to(
+    oracle: &SurfaceOracle,
+    p: DVec3,
+    bound: f64,
+    near: [u32; 3],
+    previous: &mut Option<usize>,
+) -> f64 {
+    let bvh = oracle.bvh();
+    let s = oracle.surface();
+    let distance = |i: usize| {
+        let [a, b, c] = bvh.leaf_corners[i];
+        point_triangle_distance(p, a, b, c)
+    };
+    let mut seed = previous.map_or(bound, |i| distance(i).min(bound));
+    for t in near.into_iter().filter(|&t| t != u32::MAX) {
+        let [a, b, c] = s.corners(t as usize);
+        seed = seed.min(point_triangle_distance(p, a, b, c));
+    }
+    match bvh.nearest(p, seed, distance) {
+        Some((d, i)) => {
+            *previous = Some(i);
+            d
+        }
+        None => seed,
+    }
 }
 
 /// The two-sided distance estimate between G (in `oracle`) and the closed, oriented manifold
