@@ -95,6 +95,45 @@ pub fn run_with_sizing<'a>(
             break;
         }
     }
+    conclude(&mut r, end, last, report);
+    r
+}
+
+/// Continues the converged state `r` under `params`, which may only be tighter than the
+/// settings it converged at: a smaller distance bound or size scale, nothing else changed
+/// (a target search, `refine::target`). Those settings change the geometry test alone, so
+/// the converged state still passes every other test: every sample is queued for the geometry
+/// test again and GeomRecov runs until all its queues are empty, as in [`run_with_sizing`]
+/// (every insertion queues the changed cells for every test). The final state therefore
+/// passes every test at `params`; `report` is updated like a whole run's.
+pub fn refine_further(
+    r: &mut Refiner,
+    params: &Params,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    report: &mut Report,
+) {
+    r.distance_bound = params.distance_bound(r.oracle.surface().bbox.diagonal());
+    for v in 1..r.sample_triangle.len() {
+        if r.sample_triangle[v] != u32::MAX {
+            r.queues.push(Test::Geometry, v as VertexId);
+        }
+    }
+    let start = clock::now();
+    let bounds = Bounds {
+        on_progress: &mut *on_progress,
+        deadline: params.max_seconds.map(|t| start + t),
+    };
+    let mut inserted = 0usize;
+    let end = phase_loop(r, params, Phase::Geometry, GEOMETRY, bounds, &mut inserted);
+    report.phase_seconds.geometry += clock::now() - start;
+    if end != End::Done {
+        evaluate_queued(r, params, GEOMETRY);
+    }
+    conclude(r, end, Phase::Geometry, report);
+}
+
+/// The end of a run: the tests not run, the samples left bad, convergence and the stop reason.
+fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
     report.last_phase = last.name().into();
     let run = match last {
         Phase::Manifold => 2,
@@ -102,7 +141,7 @@ pub fn run_with_sizing<'a>(
         Phase::Geometry => 5,
     };
     r.skipped.tests_not_run = Test::ALL[run..].iter().map(|t| t.name().into()).collect();
-    summarize_left_bad(&mut r);
+    summarize_left_bad(r);
     let skipped = r.skipped.left_bad;
     (report.converged, report.stop_reason) = match end {
         End::Budget => (false, "max vertices reached".into()),
@@ -112,7 +151,6 @@ pub fn run_with_sizing<'a>(
         End::Done if last < Phase::Geometry => (true, format!("stopped after {}", last.name())),
         End::Done => (true, "converged".into()),
     };
-    r
 }
 
 /// What can end a phase loop early besides the vertex budget.
@@ -299,6 +337,8 @@ fn evaluate_queued(r: &mut Refiner, params: &Params, order: &[Test]) {
 }
 
 fn summarize_left_bad(r: &mut Refiner) {
+    (r.skipped.left_bad, r.skipped.example) = (0, None);
+    r.skipped.left_bad_samples.clear();
     let mut by: Vec<(String, usize)> = Vec::new();
     for (v, &bits) in r.left_bad.iter().enumerate() {
         if bits == 0 {

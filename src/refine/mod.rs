@@ -125,6 +125,31 @@ pub fn run_once(
     sizing: &std::sync::Arc<sizing::SizingField>,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Remeshed {
+    finish_run(
+        start_run(oracle, params, sizing, on_progress),
+        params,
+        sizing,
+    )
+}
+
+/// A run's refinement state and report before its output is extracted: what a target
+/// search continues under tighter settings ([`driver::refine_further`], [`target`]).
+pub struct Unfinished<'a> {
+    /// The refinement state.
+    pub refiner: state::Refiner<'a>,
+    /// The report so far (insertions, phase seconds, convergence).
+    pub report: Report,
+    /// `clock::now()` when the run started.
+    pub start: f64,
+}
+
+/// The refinement of [`run_once`], without the output.
+pub fn start_run<'a>(
+    oracle: &'a SurfaceOracle,
+    params: &Params,
+    sizing: &std::sync::Arc<sizing::SizingField>,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Unfinished<'a> {
     let start = clock::now();
     let surface = oracle.surface();
     let mut report = Report {
@@ -133,7 +158,28 @@ pub fn run_once(
         input_triangles: surface.triangles.len(),
         ..Report::default()
     };
-    let mut r = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
+    let refiner = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
+    Unfinished {
+        refiner,
+        report,
+        start,
+    }
+}
+
+/// The output of a run ([`start_run`], maybe continued by [`driver::refine_further`]) and its
+/// report, measured at the settings `params` it ended with.
+pub fn finish_run(
+    run: Unfinished,
+    params: &Params,
+    sizing: &std::sync::Arc<sizing::SizingField>,
+) -> Remeshed {
+    let Unfinished {
+        refiner: mut r,
+        mut report,
+        start,
+    } = run;
+    let oracle = r.oracle;
+    let surface = oracle.surface();
     let out_start = clock::now();
     // The cell caches serve the refinement only: free them before the output phase builds
     // its own arrays, so that the run's peak memory is the refinement's.
@@ -175,6 +221,7 @@ pub fn run_once(
         }),
         target_vertices: params.target_vertices,
         target_runs: Vec::new(),
+        target_continued: Vec::new(),
     };
     if report.last_phase == Phase::Geometry.name() {
         (

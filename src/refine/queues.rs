@@ -93,16 +93,21 @@ pub struct Queues {
 impl Queues {
     /// Pushes `v` to every queue it is not already in.
     pub fn push_all(&mut self, v: VertexId) {
+        for t in Test::ALL {
+            self.push(t, v);
+        }
+    }
+
+    /// Pushes `v` to `t`'s queue unless it is already there.
+    pub fn push(&mut self, t: Test, v: VertexId) {
         let i = v as usize;
         if self.queued.len() <= i {
             self.queued.resize(i + 1, 0);
         }
-        for t in Test::ALL {
-            let bit = 1u8 << t as u8;
-            if self.queued[i] & bit == 0 {
-                self.queued[i] |= bit;
-                self.queues[t as usize].push_back(v);
-            }
+        let bit = 1u8 << t as u8;
+        if self.queued[i] & bit == 0 {
+            self.queued[i] |= bit;
+            self.queues[t as usize].push_back(v);
         }
     }
 

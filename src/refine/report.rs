@@ -260,4 +260,7 @@ pub struct DensityReport {
     /// Output vertex counts of the whole runs the target search made, in order (the result is
     /// the converged one closest to the target).
     pub target_runs: Vec<usize>,
+    /// Per entry of `targetRuns`: true when that step continued the state before it under a
+    /// tighter bound (`refine::target`), false for a run from scratch.
+    pub target_continued: Vec<bool>,
 }

@@ -49,7 +49,8 @@
 //! in all.
 
 use super::sizing::SizingField;
-use super::{run_once, Params, Progress, Remeshed};
+use super::state::Refiner;
+use super::{finish_run, start_run, Params, Phase, Progress, Remeshed, Unfinished};
 use crate::surface::{Surface, SurfaceOracle};
 use std::sync::Arc;
 
@@ -63,10 +64,19 @@ pub const DISTANCE_CONSTANT: f64 = 0.0165;
 pub const DISTANCE_EXPONENT: f64 = 1.3;
 /// The size scale of a target run, over the scale at which `H` alone would give N vertices.
 pub const SIZE_SLACK: f64 = 3.0;
-/// Whole runs at most.
-pub const MAX_RUNS: usize = 4;
+/// Steps (whole runs or continuations) at most per knob; `MAX_STEPS + 2` in all.
+pub const MAX_STEPS: usize = 6;
 /// Accepted relative distance from the target (the issue asks ±5 %; we aim inside it).
 pub const TOLERANCE: f64 = 0.03;
+/// The relative distance from the target promised (a state this close is kept when the search
+/// goes on from scratch).
+pub const PROMISE: f64 = 0.05;
+/// The share of the target the first run aims at: low, so that later steps continue it.
+pub const FIRST_AIM: f64 = 0.4;
+/// The share the second step aims at (its slope is the prediction's, not yet measured).
+pub const SECOND_AIM: f64 = 0.93;
+/// The share later steps aim at (inside the tolerance, below the target).
+pub const AIM: f64 = 0.985;
 
 /// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
@@ -129,6 +139,38 @@ enum Knob {
     Scale,
 }
 
+/// The current state of a search: a run, maybe continued, with the settings it ended at.
+struct Chain<'a> {
+    run: Unfinished<'a>,
+    params: Params,
+}
+
+/// The output vertex count of a refinement state: the samples on a restricted facet (what
+/// [`super::output::extract`] keeps).
+fn output_count(r: &Refiner) -> usize {
+    let mut seen = vec![false; r.sample_triangle.len()];
+    let mut count = 0;
+    for f in r.duals.iter() {
+        for v in f.vertices {
+            if !std::mem::replace(&mut seen[v as usize], true) {
+                count += 1;
+            }
+        }
+    }
+    count
+}
+
+/// Whether the converged state of `chain` can be refined further to `p` (module docs): only a
+/// tighter distance bound and size scale, everything else as it was.
+fn continues(chain: &Chain, p: &Params) -> bool {
+    let q = &chain.params;
+    let bound = |x: &Params| x.max_distance.unwrap_or(f64::INFINITY);
+    chain.run.report.converged
+        && chain.run.report.last_phase == Phase::Geometry.name()
+        && p.size_scale <= q.size_scale
+        && bound(p) <= bound(q)
+}
+
 /// Remeshes with the distance bound chosen for `n` output vertices (module docs).
 pub fn remesh_to_target(
     oracle: &SurfaceOracle,
@@ -143,13 +185,15 @@ pub fn remesh_to_target(
     let h_scale = predicted_scale(oracle, params, sizing, n);
     let loose = clamp_scale(SIZE_SLACK * h_scale);
     let mut knob = Knob::Distance;
-    let mut x = predicted_distance(oracle.surface(), n);
+    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM));
     // The distance bound kept in the runs of the size scale: twice the last one that floored.
     let mut relaxed = f64::INFINITY;
-    // (knob, value, count) of every run; the secant reads the runs of the current knob.
-    let mut runs: Vec<(Knob, f64, usize)> = Vec::new();
-    let mut best: Option<Remeshed> = None;
-    let mut total = 0usize;
+    // (knob, value, count, continued) of every step; the secant reads the current knob's.
+    let mut runs: Vec<(Knob, f64, usize, bool)> = Vec::new();
+    let mut chain: Option<Chain> = None;
+    // A finished state kept when a chain that already met the target ±PROMISE was dropped.
+    let mut kept: Option<Remeshed> = None;
+    let rank = |count: usize, converged: bool| (!converged, (count as f64 / goal).ln().abs());
     loop {
         let p = match knob {
             Knob::Distance => Params {
@@ -169,44 +213,59 @@ pub fn remesh_to_target(
             Knob::Distance => p.max_distance.unwrap_or(x),
             Knob::Scale => x,
         };
-        let out = run_once(oracle, &p, sizing, on_progress);
-        total += 1;
-        let count = out.report.output_vertices;
-        let converged = out.report.converged;
-        runs.push((knob, value, count));
-        let cancelled = out.report.stop_reason == "cancelled";
+        let continued = chain.as_ref().is_some_and(|c| continues(c, &p));
+        if continued {
+            let c = chain.as_mut().expect("a chain to continue");
+            super::driver::refine_further(&mut c.run.refiner, &p, on_progress, &mut c.run.report);
+            c.params = p;
+        } else {
+            if let Some(old) = chain.take() {
+                let count = output_count(&old.run.refiner);
+                let converged = old.run.report.converged;
+                let better = kept.as_ref().map_or(true, |k| {
+                    rank(count, converged) < rank(k.report.output_vertices, k.report.converged)
+                });
+                if converged && better && (count as f64 / goal - 1.0).abs() <= PROMISE {
+                    kept = Some(finish_run(old.run, &old.params, sizing));
+                }
+            }
+            chain = Some(Chain {
+                run: start_run(oracle, &p, sizing, on_progress),
+                params: p,
+            });
+        }
+        let c = chain.as_ref().expect("a chain");
+        let count = output_count(&c.run.refiner);
+        let report = &c.run.report;
+        let converged = report.converged;
+        runs.push((knob, value, count, continued));
+        let cancelled = report.stop_reason == "cancelled";
         // δ refined down to the size floor (on a coarse G at a high count: creases): that δ is
         // out of reach, so the density comes from `H` instead.
-        let floored = !out.report.converged && out.report.skipped.below_size_floor > 0;
-        // Converged runs first, then the count closest to the goal.
-        let rank = |o: &Remeshed| {
-            let off = (o.report.output_vertices as f64 / goal).ln().abs();
-            (!o.report.converged, off)
-        };
-        if best.as_ref().map_or(true, |b| rank(&out) < rank(b)) {
-            best = Some(out);
-        }
+        let floored = !converged && report.skipped.below_size_floor > 0;
         let error = (count as f64 / goal - 1.0).abs();
         let done = converged && error <= TOLERANCE;
-        if cancelled || done || total >= MAX_RUNS + 2 || count == 0 {
+        let steps = |k: Knob| runs.iter().filter(|r| r.0 == k).count();
+        if cancelled || done || runs.len() >= MAX_STEPS + 2 || count == 0 {
             break;
         }
-        if knob == Knob::Distance && (floored || runs.len() >= MAX_RUNS) {
+        if knob == Knob::Distance && (floored || steps(knob) >= MAX_STEPS) {
             if !floored {
                 break;
             }
             knob = Knob::Scale;
             relaxed = (2.0 * value).min(diag);
-            x = h_scale;
+            x = predicted_scale(oracle, params, sizing, aimed(n, FIRST_AIM));
             continue;
         }
         if knob == Knob::Scale && floored {
             relaxed = (2.0 * relaxed).min(diag);
         }
-        if knob == Knob::Scale && runs.iter().filter(|r| r.0 == Knob::Scale).count() >= MAX_RUNS {
+        if knob == Knob::Scale && steps(knob) >= MAX_STEPS {
             break;
         }
-        // Secant on log N(log x) through the two most recent runs of this knob.
+        // Secant on log N(log x) through the two most recent steps of this knob, aimed a
+        // little below the goal so that the next step can continue this one.
         let (lo, hi, first) = match knob {
             Knob::Distance => (-2.0, -0.5, -DISTANCE_EXPONENT),
             Knob::Scale => (-3.0, -0.5, -2.0),
@@ -230,7 +289,8 @@ pub fn remesh_to_target(
                 }
             }
         };
-        let step = ((goal / count as f64).ln() / slope).exp();
+        let aim = if mine.len() == 1 { SECOND_AIM } else { AIM };
+        let step = ((aim * goal / count as f64).ln() / slope).exp();
         let next = match knob {
             Knob::Distance => (value * step).min(diag),
             Knob::Scale => clamp_scale(value * step),
@@ -243,9 +303,21 @@ pub fn remesh_to_target(
         }
         x = next;
     }
-    let mut out = best.expect("at least one run");
+    let c = chain.expect("at least one run");
+    let count = output_count(&c.run.refiner);
+    let last_rank = rank(count, c.run.report.converged);
+    let mut out = match kept {
+        Some(k) if rank(k.report.output_vertices, k.report.converged) < last_rank => k,
+        _ => finish_run(c.run, &c.params, sizing),
+    };
     out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
+    out.report.density.target_continued = runs.iter().map(|r| r.3).collect();
     out
+}
+
+/// `n` scaled by `aim`, at least 1.
+fn aimed(n: usize, aim: f64) -> usize {
+    ((n as f64 * aim).round() as usize).max(1)
 }
 
 #[cfg(test)]
