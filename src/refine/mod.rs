@@ -222,6 +222,7 @@ pub fn finish_run(
         target_vertices: params.target_vertices,
         target_runs: Vec::new(),
         target_continued: Vec::new(),
+        target_fallback: false,
     };
     if report.last_phase == Phase::Geometry.name() {
         (

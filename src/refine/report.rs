@@ -263,4 +263,7 @@ pub struct DensityReport {
     /// Per entry of `targetRuns`: true when that step continued the state before it under a
     /// tighter bound (`refine::target`), false for a run from scratch.
     pub target_continued: Vec<bool>,
+    /// With `targetVertices`: true when the distance bound could not be met above the size
+    /// floor and the count came from the size scale of `H` (`refine::target`).
+    pub target_fallback: bool,
 }

@@ -72,11 +72,12 @@ pub const TOLERANCE: f64 = 0.03;
 /// goes on from scratch).
 pub const PROMISE: f64 = 0.05;
 /// The share of the target the first run aims at: low, so that later steps continue it.
-pub const FIRST_AIM: f64 = 0.4;
-/// The share the second step aims at (its slope is the prediction's, not yet measured).
-pub const SECOND_AIM: f64 = 0.93;
+pub const FIRST_AIM: f64 = 0.5;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
+/// How far a secant step's slope may be off: a step in `log N` is at most
+/// `log((1 + TOLERANCE)·N / count) / SAFETY`, so that it stays below the band.
+pub const SAFETY: f64 = 1.25;
 
 /// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
@@ -214,6 +215,11 @@ pub fn remesh_to_target(
             Knob::Scale => x,
         };
         let continued = chain.as_ref().is_some_and(|c| continues(c, &p));
+        // Elements left at the size floor before this step (a continued state's count goes on).
+        let floor_before = match &chain {
+            Some(c) if continued => c.run.refiner.skipped.below_size_floor,
+            _ => 0,
+        };
         if continued {
             let c = chain.as_mut().expect("a chain to continue");
             super::driver::refine_further(&mut c.run.refiner, &p, on_progress, &mut c.run.report);
@@ -242,7 +248,7 @@ pub fn remesh_to_target(
         let cancelled = report.stop_reason == "cancelled";
         // δ refined down to the size floor (on a coarse G at a high count: creases): that δ is
         // out of reach, so the density comes from `H` instead.
-        let floored = !converged && report.skipped.below_size_floor > 0;
+        let floored = !converged && c.run.refiner.skipped.below_size_floor > floor_before;
         let error = (count as f64 / goal - 1.0).abs();
         let done = converged && error <= TOLERANCE;
         let steps = |k: Knob| runs.iter().filter(|r| r.0 == k).count();
@@ -289,8 +295,12 @@ pub fn remesh_to_target(
                 }
             }
         };
-        let aim = if mine.len() == 1 { SECOND_AIM } else { AIM };
-        let step = ((aim * goal / count as f64).ln() / slope).exp();
+        // The planned step in log N, short enough that a slope off by SAFETY still lands
+        // below (1 + TOLERANCE)·N (the slope steepens as δ falls).
+        let reach = (AIM * goal / count as f64)
+            .ln()
+            .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / SAFETY);
+        let step = (reach / slope).exp();
         let next = match knob {
             Knob::Distance => (value * step).min(diag),
             Knob::Scale => clamp_scale(value * step),
@@ -312,6 +322,7 @@ pub fn remesh_to_target(
     };
     out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out.report.density.target_continued = runs.iter().map(|r| r.3).collect();
+    out.report.density.target_fallback = knob == Knob::Scale;
     out
 }
 

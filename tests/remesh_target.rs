@@ -1,0 +1,104 @@
+//! The target vertex count's search paths (`refine::target`, issue 12): continuing a converged
+//! state under a tighter bound, the fallback to the sizing field's size scale when the distance
+//! bound is out of reach above the size floor, and a distance bound below the size floor. Every
+//! output goes through `refine::verify` (`common::remesh_checked`), which tests the final state
+//! from scratch at the settings it reports.
+
+mod common;
+
+use common::{oracle, remesh_checked};
+use delaunay_remesh::refine::{Params, Remeshed};
+
+#[cfg(target_arch = "wasm32")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
+/// A coarse bumpy sphere (gen_surface.py --seed 7 --res 10 --amp 0.2: 182 vertices, 360
+/// triangles): G's creases are large, so a high count asks for a δ below the size floor.
+const COARSE: &str = include_str!("data/coarse_bumpy_sphere.obj");
+
+fn within(out: &Remeshed, n: usize, share: f64) -> bool {
+    (out.report.output_vertices as f64 / n as f64 - 1.0).abs() <= share
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_tighter_bound_continues_the_converged_state_and_the_result_is_deterministic() {
+    let g = oracle(COARSE);
+    let n = 1000;
+    let params = Params {
+        target_vertices: Some(n),
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let d = &out.report.density;
+    assert!(out.report.converged && out.report.topology.preserved);
+    assert!(
+        within(&out, n, 0.05),
+        "{} for {n}",
+        out.report.output_vertices
+    );
+    assert_eq!(d.target_runs.last(), Some(&out.report.output_vertices));
+    assert_eq!(d.target_runs.len(), d.target_continued.len());
+    // The first run aims low, so the next step continues it instead of starting over.
+    assert!(
+        !d.target_continued[0] && d.target_continued[1..].contains(&true),
+        "{d:?}"
+    );
+    assert!(!d.target_fallback);
+    let bound = d.max_distance.expect("the search chose a distance bound");
+    assert!(d.max_deviation.unwrap() <= bound);
+    // Same input, same parameters: the same mesh.
+    let again = remesh_checked(&g, &params);
+    assert_eq!(again.positions, out.positions);
+    assert_eq!(again.triangles, out.triangles);
+    assert_eq!(again.report.density.target_runs, d.target_runs);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_distance_bound_out_of_reach_falls_back_to_the_size_scale() {
+    let g = oracle(COARSE);
+    let n = 3000;
+    // At this size floor the δ predicted for 3,000 vertices cannot be met at G's creases: the
+    // δ run leaves elements at the floor and does not converge.
+    let params = Params {
+        target_vertices: Some(n),
+        size_floor: 0.005,
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let r = &out.report;
+    let d = &r.density;
+    assert!(d.target_fallback, "{d:?}");
+    assert!(r.converged && r.topology.preserved, "{r:#?}");
+    assert!(
+        within(&out, n, 0.05),
+        "{} for {n} ({d:?})",
+        r.output_vertices
+    );
+    // The size scale was chosen below the loose cap of the δ runs, and the kept distance
+    // bound holds.
+    assert!(d.size_scale < 1.0, "{d:?}");
+    assert!(d.max_deviation.unwrap() <= d.max_distance.unwrap());
+    assert!(r.density.max_size_ratio <= d.size_bound * (1.0 + 1e-9));
+    assert!(r.quality.max_radius_edge <= params.radius_edge_bound() * (1.0 + 1e-9));
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_distance_bound_below_the_size_floor_still_converges() {
+    // A far point of G is checked against the floor by its distance from the sample, not from
+    // the umbrella (which is at most about the bound): a bound below the floor converges.
+    let g = oracle(include_str!("data/bumpy_sphere_482.obj"));
+    let params = Params {
+        size_floor: 0.005,
+        max_distance_relative: Some(0.003),
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let r = &out.report;
+    assert!(r.converged && r.topology.preserved, "{r:#?}");
+    assert!(r.insertions.max_distance > 0);
+    let bound = 0.003 * g.surface().bbox.diagonal();
+    assert!(r.density.max_deviation.unwrap() <= bound * (1.0 + 1e-12));
+}
