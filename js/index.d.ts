@@ -390,8 +390,12 @@ export interface DensityReport {
     maxDeviation: number | null;
     /** The target vertex count, or null. */
     targetVertices: number | null;
-    /** Output vertex counts of the whole runs the target search made (the last one chosen is the closest). */
+    /** Output vertex counts of the steps the target search made: whole runs, or converged states refined further under a tighter bound (the one chosen is the converged one closest to the target). */
     targetRuns: number[];
+    /** Per entry of `targetRuns`: true when that step continued the state before it, false for a run from scratch. */
+    targetContinued: boolean[];
+    /** True when the distance bound could not be met above the size floor and the count came from the sizing field's size scale. */
+    targetFallback: boolean;
 }
 
 /** Bad elements that were left as they are. */

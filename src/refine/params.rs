@@ -80,7 +80,7 @@ pub struct Params {
     /// The same bound as a fraction of G's bounding-box diagonal; with both, the smaller wins.
     pub max_distance_relative: Option<f64>,
     /// Optional target vertex count: a distance bound (capped by `max_distance` if given) and a
-    /// loose size scale are chosen (by whole runs, see `refine::target`) so the converged output
+    /// loose size scale are chosen (by converged runs, each continuing the last where it can, see `refine::target`) so the converged output
     /// has about this many vertices, spent where G bends. Range `[8, max_vertices]`.
     pub target_vertices: Option<usize>,
 }

@@ -134,7 +134,7 @@ pub struct Timings {
     pub hausdorff: f64,
     /// Mapping the output back to the user's coordinates.
     pub deliver: f64,
-    /// With `targetVertices`: the whole runs of the search other than the one returned.
+    /// With `targetVertices`: the runs of the search that the returned state did not continue.
     pub other_runs: f64,
     /// Writing the output file (set by the CLI; 0 through the library).
     pub write: f64,
@@ -257,8 +257,8 @@ pub struct DensityReport {
     pub max_deviation: Option<f64>,
     /// The target vertex count, when one was given.
     pub target_vertices: Option<usize>,
-    /// Output vertex counts of the whole runs the target search made, in order (the result is
-    /// the converged one closest to the target).
+    /// Output vertex counts of the steps the target search made, in order: whole runs, or
+    /// converged states refined further (the result is the converged one closest to the target).
     pub target_runs: Vec<usize>,
     /// Per entry of `targetRuns`: true when that step continued the state before it under a
     /// tighter bound (`refine::target`), false for a run from scratch.

@@ -1,7 +1,8 @@
 //! A target vertex count (`Params::target_vertices`): choose the density so that the
 //! *converged* output has about N vertices, spending them where G bends. No run is cut short:
-//! every candidate is a whole run, so the result keeps every guarantee at its own settings, and
-//! the radius-edge bound `1 + 8λ` does not depend on them at all.
+//! every candidate converges (a whole run, or a converged state refined further, below), so the
+//! result keeps every guarantee at its own settings, and the radius-edge bound `1 + 8λ` does
+//! not depend on them at all.
 //!
 //! # What the search sets: the distance bound δ
 //! For a given count the two-sided Hausdorff distance is smallest when the error is spread
@@ -30,11 +31,28 @@
 //! # Correction
 //! The radius-edge bound, `H` and topology recovery add vertices the prediction does not see,
 //! so the count is corrected by a secant on `log N` against `log δ` (slope clamped to
-//! `[-2, -0.5]`, `-k` before two runs exist), for at most [`MAX_RUNS`] runs, stopping as soon
-//! as a converged run lands within [`TOLERANCE`] of N. The converged run closest to N is
-//! returned (an unconverged one only if none converged); the report lists
-//! the counts of all runs (`density.targetRuns`) and the chosen bound (`density.maxDistance`).
-//! A user's own distance bound caps δ.
+//! `[-2, -0.5]`, `-k` before two steps exist), stopping as soon as a converged state lands
+//! within [`TOLERANCE`] of N, at most [`MAX_STEPS`] steps. The converged state closest to N is
+//! returned (an unconverged one only if none converged); the report lists the counts of all
+//! steps (`density.targetRuns`), which of them continued the state before
+//! (`density.targetContinued`), and the chosen bound (`density.maxDistance`). A user's own
+//! distance bound caps δ.
+//!
+//! # Continuing instead of starting over
+//! A tighter δ (or a smaller size scale) changes the geometry test alone: VEdge, Disk, FCycle
+//! and VCell read only `Del Q` and G. So a state that converged at δ₀ still passes all of them at
+//! δ₁ < δ₀, and [`super::driver::refine_further`] continues it: every sample is queued for the
+//! geometry test again and GeomRecov runs until all queues are empty, each insertion queueing
+//! the changed cells for every test as in a whole run. The final state passes every test of the
+//! paper at the final settings (`refine::verify` checks it from scratch), and the result is
+//! deterministic (the sequence of settings is). Refinement only adds samples, so the search
+//! approaches N from below: the first run aims at [`FIRST_AIM`]·N (the prediction is off by up
+//! to 3× on a CAD model), and each secant step aims at [`AIM`]·N but goes at most
+//! `log((1 + TOLERANCE)·N / count) / SAFETY` in `log N` ([`SAFETY`]: the slope steepens as δ
+//! falls). Only a step that overshoots starts from scratch, at the secant's δ between the last
+//! states below and above. A continuation costs its new insertions plus one geometry test per
+//! existing sample (about a tenth of a whole run at that count, mostly the far-vertex probes of
+//! [`super::deviation`]).
 //!
 //! # When δ is out of reach
 //! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
@@ -45,8 +63,8 @@
 //! local feature size and converges at any density (the λ-halving figures of the README), and
 //! keeps twice the failed δ as its distance bound (doubled again after a run that still
 //! floors): H alone reads nothing of G's creases, and the bunny at 500k vertices by H alone was
-//! 2.8× further from G than at 100k by δ. At most [`MAX_RUNS`] runs per knob and `MAX_RUNS + 2`
-//! in all.
+//! 2.8× further from G than at 100k by δ. Its steps continue each other too (a smaller size
+//! scale, the same kept δ). At most [`MAX_STEPS`] steps per knob and `MAX_STEPS + 2` in all.
 
 use super::sizing::SizingField;
 use super::state::Refiner;
@@ -77,7 +95,7 @@ pub const FIRST_AIM: f64 = 0.5;
 pub const AIM: f64 = 0.985;
 /// How far a secant step's slope may be off: a step in `log N` is at most
 /// `log((1 + TOLERANCE)·N / count) / SAFETY`, so that it stays below the band.
-pub const SAFETY: f64 = 1.25;
+pub const SAFETY: f64 = 1.5;
 
 /// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
