@@ -47,9 +47,10 @@
 //! paper at the final settings (`refine::verify` checks it from scratch), and the result is
 //! deterministic (the sequence of settings is). Refinement only adds samples, so the search
 //! approaches N from below: the first run aims at [`FIRST_AIM`]·N (the prediction is off by up
-//! to 3× on a CAD model), and each secant step aims at [`AIM`]·N but goes at most
-//! `log((1 + TOLERANCE)·N / count) / SAFETY` in `log N` ([`SAFETY`]: the slope steepens as δ
-//! falls). Only a step that overshoots starts from scratch, at the secant's δ between the last
+//! to 3× on a CAD model), and each later step aims at [`AIM`]·N: the second on the guessed
+//! slope `-k`, steeper than the measured one on every model tried (so it lands at or below its
+//! aim), the later ones on the secant, going at most `log((1 + TOLERANCE)·N / count) / SAFETY`
+//! in `log N` ([`SAFETY`]: the slope steepens as δ falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the secant's δ between the last
 //! states below and above. A continuation costs its new insertions plus one geometry test per
 //! existing sample (about a tenth of a whole run at that count, mostly the far-vertex probes of
 //! [`super::deviation`]).
@@ -313,11 +314,13 @@ pub fn remesh_to_target(
                 }
             }
         };
-        // The planned step in log N, short enough that a slope off by SAFETY still lands
-        // below (1 + TOLERANCE)·N (the slope steepens as δ falls).
+        // The planned step in log N, short enough that a measured slope off by SAFETY still
+        // lands below (1 + TOLERANCE)·N (the slope steepens as δ falls; the first guess, -k,
+        // is steeper than measured on every model, module docs).
+        let safety = if mine.len() == 1 { 1.0 } else { SAFETY };
         let reach = (AIM * goal / count as f64)
             .ln()
-            .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / SAFETY);
+            .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / safety);
         let step = (reach / slope).exp();
         let next = match knob {
             Knob::Distance => (value * step).min(diag),
