@@ -586,8 +586,14 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
             d.max_deviation.unwrap_or(0.0)
         )),
         d.target_vertices.map_or(String::new(), |n| format!(
-            ", target {n} vertices, runs {:?}",
-            d.target_runs
+            ", target {n} vertices, runs {:?} ({} continued{})",
+            d.target_runs,
+            d.target_continued.iter().filter(|&&c| c).count(),
+            if d.target_fallback {
+                ", by the size scale"
+            } else {
+                ""
+            }
         ))
     );
     let s = &r.phase_seconds;
