@@ -87,7 +87,7 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
                 let range = na.first as usize..(na.first + na.count) as usize;
                 for i in range.clone() {
                     for j in i + 1..range.end {
-                        tree.test(positions, triangles, i, j, &mut out);
+                        tree.test(i, j, &mut out);
                     }
                 }
             } else {
@@ -99,7 +99,7 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
                 (true, true) => {
                     for i in na.first..na.first + na.count {
                         for j in nb.first..nb.first + nb.count {
-                            tree.test(positions, triangles, i as usize, j as usize, &mut out);
+                            tree.test(i as usize, j as usize, &mut out);
                         }
                     }
                 }
@@ -137,84 +137,118 @@ struct Node {
     count: u32,
 }
 
-/// A BVH over triangle boxes, built by median splits of the centroids.
+/// A BVH over triangle boxes: the triangles sorted along a Morton curve of their box centres,
+/// each node's range split at its middle (a linear BVH; no median selection), boxes filled in
+/// from the leaves up. The triangles' ids and corners are copied in leaf order, so the tests
+/// of a leaf pair read consecutive memory.
 struct Tree {
     nodes: Vec<Node>,
     /// Triangle ids in leaf order.
     order: Vec<u32>,
     /// Box of `order[i]`.
     boxes: Vec<Aabb>,
+    /// Vertex ids of `order[i]`.
+    tris: Vec<[u32; 3]>,
+    /// Corners of `order[i]`.
+    corners: Vec<[DVec3; 3]>,
+}
+
+/// Spreads the low 21 bits of `x` to every third bit (Morton interleave).
+fn spread3(x: u64) -> u64 {
+    let mut x = x & 0x1f_ffff;
+    x = (x | x << 32) & 0x1f_0000_0000_ffff;
+    x = (x | x << 16) & 0x1f_0000_ff00_00ff;
+    x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
+    x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
+    (x | x << 2) & 0x1249_2492_4924_9249
 }
 
 impl Tree {
     fn build(positions: &[DVec3], triangles: &[[u32; 3]]) -> Tree {
         let box_of = |t: &[u32; 3]| Aabb::from_points(t.map(|v| positions[v as usize]));
         let all: Vec<Aabb> = triangles.iter().map(box_of).collect();
-        let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
+        let span = all
+            .iter()
+            .fold(Aabb::EMPTY, |b, x| b.include(0.5 * (x.min + x.max)));
+        let scale = (span.max - span.min).max_element();
+        let cells = ((1u64 << 21) - 1) as f64;
+        let key = |b: &Aabb| {
+            let c = (0.5 * (b.min + b.max) - span.min) / scale * cells;
+            let q = |x: f64| {
+                if x.is_finite() {
+                    x.clamp(0.0, cells) as u64
+                } else {
+                    0
+                }
+            };
+            spread3(q(c.x)) | spread3(q(c.y)) << 1 | spread3(q(c.z)) << 2
+        };
+        let mut keyed: Vec<(u64, u32)> = all
+            .iter()
+            .enumerate()
+            .map(|(t, b)| (key(b), t as u32))
+            .collect();
+        keyed.sort_unstable();
+        let order: Vec<u32> = keyed.into_iter().map(|(_, t)| t).collect();
+        let boxes: Vec<Aabb> = order.iter().map(|&t| all[t as usize]).collect();
         let mut nodes = Vec::new();
         if !order.is_empty() {
-            nodes.push(Node {
-                bbox: all[0],
+            let blank = Node {
+                bbox: Aabb::EMPTY,
                 first: 0,
                 count: 0,
-            });
-            let mut todo = vec![(0usize, 0usize, order.len())];
-            while let Some((node, lo, hi)) = todo.pop() {
-                let slice = &mut order[lo..hi];
-                let bbox = slice
-                    .iter()
-                    .fold(all[slice[0] as usize], |b, &t| b.union(all[t as usize]));
-                nodes[node].bbox = bbox;
+            };
+            nodes.push(blank);
+            // (node, lo, hi) in creation order: a parent comes before its children.
+            let mut ranges = vec![(0usize, 0usize, order.len())];
+            let mut next = 0;
+            while next < ranges.len() {
+                let (node, lo, hi) = ranges[next];
+                next += 1;
                 if hi - lo <= LEAF {
                     nodes[node].first = lo as u32;
                     nodes[node].count = (hi - lo) as u32;
                     continue;
                 }
-                let centre = |t: u32| all[t as usize].min + all[t as usize].max;
-                let spread = slice.iter().fold(Aabb::EMPTY, |b, &t| b.include(centre(t)));
-                let extent = spread.max - spread.min;
-                let axis = if extent.x >= extent.y && extent.x >= extent.z {
-                    0
-                } else if extent.y >= extent.z {
-                    1
-                } else {
-                    2
-                };
-                let mid = slice.len() / 2;
-                slice.select_nth_unstable_by(mid, |&s, &t| {
-                    centre(s)[axis].total_cmp(&centre(t)[axis])
-                });
+                let mid = lo + (hi - lo) / 2;
                 let first = nodes.len();
                 nodes[node].first = first as u32;
-                let blank = nodes[node];
                 nodes.extend([blank, blank]);
-                todo.push((first, lo, lo + mid));
-                todo.push((first + 1, lo + mid, hi));
+                ranges.push((first, lo, mid));
+                ranges.push((first + 1, mid, hi));
+            }
+            for &(node, lo, hi) in ranges.iter().rev() {
+                let n = nodes[node];
+                nodes[node].bbox = if n.count > 0 {
+                    boxes[lo..hi].iter().fold(Aabb::EMPTY, |b, &x| b.union(x))
+                } else {
+                    let (l, r) = (nodes[n.first as usize], nodes[n.first as usize + 1]);
+                    l.bbox.union(r.bbox)
+                };
             }
         }
-        let boxes = order.iter().map(|&t| all[t as usize]).collect();
+        let tris: Vec<[u32; 3]> = order.iter().map(|&t| triangles[t as usize]).collect();
+        let corners = tris
+            .iter()
+            .map(|t| t.map(|v| positions[v as usize]))
+            .collect();
         Tree {
             nodes,
             order,
             boxes,
+            tris,
+            corners,
         }
     }
 
     /// Tests the triangles in leaf slots `i` and `j`.
-    fn test(
-        &self,
-        positions: &[DVec3],
-        triangles: &[[u32; 3]],
-        i: usize,
-        j: usize,
-        out: &mut Crossings,
-    ) {
+    fn test(&self, i: usize, j: usize, out: &mut Crossings) {
         if !overlaps(&self.boxes[i], &self.boxes[j]) {
             return;
         }
         out.examined += 1;
-        let (t, u) = (self.order[i], self.order[j]);
-        if triangles_meet(positions, triangles[t as usize], triangles[u as usize]) {
+        if corners_meet(self.tris[i], self.corners[i], self.tris[j], self.corners[j]) {
+            let (t, u) = (self.order[i], self.order[j]);
             out.pairs.push((t.min(u), t.max(u)));
         }
     }
@@ -223,6 +257,11 @@ impl Tree {
 /// Whether triangles `t` and `u` meet away from the vertices and edges they share by index.
 pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
     let p = |v: u32| positions[v as usize];
+    corners_meet(t, t.map(p), u, u.map(p))
+}
+
+/// [`triangles_meet`] on triangles `t`, `u` given with their corners `tp`, `up`.
+fn corners_meet(t: [u32; 3], tp: [DVec3; 3], u: [u32; 3], up: [DVec3; 3]) -> bool {
     let mut shared = [0usize; 3];
     let mut count = 0;
     for (k, v) in t.iter().enumerate() {
@@ -234,32 +273,36 @@ pub fn triangles_meet(positions: &[DVec3], t: [u32; 3], u: [u32; 3]) -> bool {
     match count {
         3 => true,
         2 => {
-            let (a, b) = (t[shared[0]], t[shared[1]]);
-            let c = t[3 - shared[0] - shared[1]];
-            let d = u.into_iter().find(|v| !t.contains(v)).unwrap_or(u[0]);
-            if orient3d(p(a), p(b), p(c), p(d)) != Sign::Zero {
+            let (a, b) = (tp[shared[0]], tp[shared[1]]);
+            let c = tp[3 - shared[0] - shared[1]];
+            let d = up[(0..3).find(|&m| !t.contains(&u[m])).unwrap_or(0)];
+            if orient3d(a, b, c, d) != Sign::Zero {
                 return false;
             }
-            let Some(axis) = projection(p(a), p(b), p(c)) else {
+            let Some(axis) = projection(a, b, c) else {
                 return false;
             };
-            let q = |v: u32| project(p(v), axis);
+            let q = |x: DVec3| project(x, axis);
             let side_c = orient2d(q(a), q(b), q(c));
             let side_d = orient2d(q(a), q(b), q(d));
             side_c != Sign::Zero && side_c == side_d
         }
         1 => {
-            let v = t[shared[0]];
             let k = shared[0];
-            let (a, b) = (t[(k + 1) % 3], t[(k + 2) % 3]);
-            let m = (0..3).find(|&m| u[m] == v).unwrap_or(0);
-            let (c, d) = (u[(m + 1) % 3], u[(m + 2) % 3]);
-            let tp = t.map(p);
-            let up = u.map(p);
-            segment_meets_triangle(p(a), p(b), up) || segment_meets_triangle(p(c), p(d), tp)
+            let m = (0..3).find(|&m| u[m] == t[k]).unwrap_or(0);
+            let (a, b) = (tp[(k + 1) % 3], tp[(k + 2) % 3]);
+            let (sa, sb) = (
+                orient3d(up[0], up[1], up[2], a),
+                orient3d(up[0], up[1], up[2], b),
+            );
+            if sa == sb && sa != Sign::Zero {
+                // `ab` strictly on one side of `u`'s plane: `t` meets that plane in `v` only.
+                return false;
+            }
+            segment_meets_triangle(a, b, up)
+                || segment_meets_triangle(up[(m + 1) % 3], up[(m + 2) % 3], tp)
         }
         _ => {
-            let (tp, up) = (t.map(p), u.map(p));
             if all_one_side(tp, up) || all_one_side(up, tp) {
                 return false;
             }
