@@ -35,7 +35,7 @@
 //! Cost: one Delaunay build of G's vertices, one pass over its tetrahedra (each circumcentre
 //! computed once) and a Dijkstra over G's edges, once per run.
 
-use crate::delaunay::{Delaunay, INFINITE};
+use crate::delaunay::{spatial_order, Delaunay, Insertion, StarScratch, INFINITE};
 use crate::geom::DVec3;
 use crate::surface::Surface;
 use std::cmp::Ordering;
@@ -52,20 +52,14 @@ impl SizingField {
     /// Estimates `H` from the poles of G's vertices (module docs, steps 1–4).
     pub fn from_surface(s: &Surface) -> SizingField {
         let n = s.positions.len();
-        let mut normal = vec![DVec3::ZERO; n];
-        for tri in &s.triangles {
-            let [a, b, c] = tri.map(|v| s.positions[v as usize]);
-            let area_normal = (b - a).cross(c - a);
-            for &v in tri {
-                normal[v as usize] += area_normal;
-            }
-        }
         let edge = vertex_edge_length(s);
-        let (dt, ids) = Delaunay::from_points(&jittered(s, &edge));
+        let unit = unit_normals(s);
+        let points = jittered(s, &edge);
+        let (dt, ids) = adaptive_sample(s, &points, &unit, &edge);
         let mut id_normal = vec![DVec3::ZERO; dt.num_vertices() + 1];
         for (v, id) in ids.iter().enumerate() {
-            if let Ok(id) = *id {
-                id_normal[id as usize] = normal[v].normalize_or_zero();
+            if let Some(id) = *id {
+                id_normal[id as usize] = unit[v];
             }
         }
         let lfs = if dt.is_3d() {
@@ -75,12 +69,14 @@ impl SizingField {
         };
         let mut h = vec![f64::INFINITY; n];
         for v in 0..n {
-            let floor = edge[v];
-            let lfs = match ids[v] {
-                Ok(id) if dt.is_3d() => lfs[id as usize],
-                _ => f64::INFINITY,
-            };
-            h[v] = lfs.max(floor);
+            if let Some(id) = ids[v] {
+                let lfs = if dt.is_3d() {
+                    lfs[id as usize]
+                } else {
+                    f64::INFINITY
+                };
+                h[v] = lfs.max(edge[v]);
+            }
         }
         lipschitz(s, &mut h);
         // A component with no bounded estimate at all (a single flat piece): its diagonal.
@@ -122,6 +118,19 @@ impl SizingField {
             })
             .sum()
     }
+}
+
+/// The unit area-weighted normal of G at each vertex (module docs, step 2).
+fn unit_normals(s: &Surface) -> Vec<DVec3> {
+    let mut normal = vec![DVec3::ZERO; s.positions.len()];
+    for tri in &s.triangles {
+        let [a, b, c] = tri.map(|v| s.positions[v as usize]);
+        let area_normal = (b - a).cross(c - a);
+        for &v in tri {
+            normal[v as usize] += area_normal;
+        }
+    }
+    normal.iter().map(|n| n.normalize_or_zero()).collect()
 }
 
 /// The jitter of step 1, as a fraction of `e(v)`.
@@ -183,56 +192,209 @@ pub fn resolution_scale(s: &Surface) -> Vec<f64> {
         .collect()
 }
 
+/// The furthest Voronoi vertex of a site's cell on each side of its normal (module docs, step
+/// 2).
+#[derive(Clone, Copy, Default)]
+struct Far {
+    plus: f64,
+    minus: f64,
+}
+
+impl Far {
+    /// Offers a Voronoi vertex in direction `dir` at distance `dist` from a site with unit
+    /// normal `normal`.
+    fn offer(&mut self, normal: DVec3, dir: DVec3, dist: f64) {
+        let side = dir.dot(normal);
+        if side > 0.0 {
+            self.plus = self.plus.max(dist);
+        } else if side < 0.0 {
+            self.minus = self.minus.max(dist);
+        }
+    }
+
+    /// The distance to the nearer pole (infinite when neither side has a Voronoi vertex).
+    fn distance(self) -> f64 {
+        match (self.plus > 0.0, self.minus > 0.0) {
+            (true, true) => self.plus.min(self.minus),
+            (true, false) => self.plus,
+            (false, true) => self.minus,
+            (false, false) => f64::INFINITY,
+        }
+    }
+}
+
+/// The Voronoi vertex dual to tetrahedron `t`, offered to each of its sites `v` as
+/// `f(v, direction, distance)`: a finite tetrahedron's circumcentre, or, for a hull facet, the
+/// facet's outward normal at infinite distance (the cells of its vertices are unbounded that
+/// way).
+fn offer_tet(dt: &Delaunay, t: u32, mut f: impl FnMut(u32, DVec3, f64)) {
+    let verts = dt.tet_vertices(t);
+    if let Some(inf) = verts.iter().position(|&v| v == INFINITE) {
+        let facet = dt.facet_vertices(t, inf);
+        let [a, b, c] = facet.map(|v| dt.position(v));
+        let nb = dt.tet_neighbors(t)[inf];
+        let apex = dt.position(dt.tet_vertices(nb)[dt.mirror_index(t, inf)]);
+        let mut d = (b - a).cross(c - a);
+        if d.dot(apex - a) > 0.0 {
+            d = -d;
+        }
+        for v in facet {
+            f(v, d, f64::INFINITY);
+        }
+    } else {
+        let c = dt.circumcenter(t);
+        if !c.is_finite() {
+            return;
+        }
+        for v in verts {
+            let p = dt.position(v);
+            f(v, c - p, (c - p).length());
+        }
+    }
+}
+
 /// Per vertex `id` of `dt` (indexed by id), the distance to the nearer of its two poles
 /// (module docs, step 2), with `normal[id]` the unit normal of G there. One pass over the
 /// tetrahedra: each Voronoi vertex (circumcentre) is computed once and offered to its four
 /// sites, instead of once per site in a walk around each vertex.
 fn pole_distances(dt: &Delaunay, normal: &[DVec3]) -> Vec<f64> {
-    let mut far = vec![(0.0f64, 0.0f64); dt.num_vertices() + 1];
-    let mut offer = |v: u32, dir: DVec3, dist: f64| {
-        let side = dir.dot(normal[v as usize]);
-        let f = &mut far[v as usize];
-        if side > 0.0 {
-            f.0 = f.0.max(dist);
-        } else if side < 0.0 {
-            f.1 = f.1.max(dist);
+    let mut far = vec![Far::default(); dt.num_vertices() + 1];
+    for t in dt.tets() {
+        offer_tet(dt, t, |v, dir, dist| {
+            far[v as usize].offer(normal[v as usize], dir, dist)
+        });
+    }
+    far.into_iter().map(Far::distance).collect()
+}
+
+/// The pole distance of one vertex `v` of `dt` with unit normal `normal`, from its star.
+fn pole_distance(
+    dt: &Delaunay,
+    v: u32,
+    normal: DVec3,
+    scratch: &mut StarScratch,
+    star: &mut Vec<u32>,
+) -> f64 {
+    dt.star_into(v, scratch, star);
+    let mut far = Far::default();
+    for &t in star.iter() {
+        offer_tet(dt, t, |u, dir, dist| {
+            if u == v {
+                far.offer(normal, dir, dist)
+            }
+        });
+    }
+    far.distance()
+}
+
+/// The coarsest grid of the adaptive sample: cells of `1/2^COARSEST` of G's largest extent.
+const COARSEST: u32 = 3;
+
+/// A cell of side `a` is resolved by its representative `u` when `lfs(u) ≥ RESOLVED·a`.
+const RESOLVED: f64 = 8.0;
+
+/// ... and when every normal of G in the cell is within `acos(BEND)` of `u`'s.
+const BEND: f64 = 0.9;
+
+/// A cell of side at most `WHOLE·e(u)` is taken whole (all its vertices).
+const WHOLE: f64 = 2.0;
+
+/// The finest grid level (21 bits per axis in a cell key).
+const FINEST: u32 = 21;
+
+/// `Del P` of the adaptive sample `P ⊆ V(G)` (module docs, step 1) and, per vertex of G, its
+/// id in it (`None`: not in `P`).
+fn adaptive_sample(
+    s: &Surface,
+    points: &[DVec3],
+    normal: &[DVec3],
+    edge: &[f64],
+) -> (Delaunay, Vec<Option<u32>>) {
+    let n = points.len();
+    let mut dt = Delaunay::with_capacity(n);
+    let mut ids: Vec<Option<u32>> = vec![None; n];
+    let mut report = Insertion::default();
+    let mut insert = |dt: &mut Delaunay, ids: &mut Vec<Option<u32>>, new: &[u32]| {
+        let pts: Vec<DVec3> = new.iter().map(|&v| points[v as usize]).collect();
+        for i in spatial_order(&pts) {
+            let v = new[i] as usize;
+            if dt.insert_into(points[v], None, &mut report).is_ok() {
+                ids[v] = Some(report.vertex);
+            }
         }
     };
-    for t in dt.tets() {
-        let verts = dt.tet_vertices(t);
-        if let Some(inf) = verts.iter().position(|&v| v == INFINITE) {
-            // A hull facet: the cells of its vertices are unbounded in the direction of its
-            // outward normal.
-            let facet = dt.facet_vertices(t, inf);
-            let [a, b, c] = facet.map(|v| dt.position(v));
-            let nb = dt.tet_neighbors(t)[inf];
-            let apex = dt.position(dt.tet_vertices(nb)[dt.mirror_index(t, inf)]);
-            let mut d = (b - a).cross(c - a);
-            if d.dot(apex - a) > 0.0 {
-                d = -d;
+    let origin = s.bbox.min;
+    let extent = (s.bbox.max - s.bbox.min).max_element();
+    let mut active: Vec<u32> = (0..n as u32).collect();
+    let mut scratch = StarScratch::default();
+    let mut star = Vec::new();
+    let mut sampled = 0;
+    for level in COARSEST..=FINEST {
+        if active.is_empty() {
+            break;
+        }
+        let side = extent / (1u64 << level) as f64;
+        let cells = (1u64 << level) as f64;
+        let key = |v: u32| {
+            let q = (s.positions[v as usize] - origin) / extent * cells;
+            let c = |x: f64| (x.max(0.0) as u64).min((1 << level) - 1);
+            c(q.x) | c(q.y) << 21 | c(q.z) << 42
+        };
+        let mut keyed: Vec<(u64, u32)> = active.iter().map(|&v| (key(v), v)).collect();
+        keyed.sort_unstable();
+        let groups: Vec<&[(u64, u32)]> = keyed.chunk_by(|a, b| a.0 == b.0).collect();
+        let reps: Vec<u32> = groups
+            .iter()
+            .map(|g| g[0].1)
+            .filter(|&u| ids[u as usize].is_none())
+            .collect();
+        if sampled + reps.len() > n / 4 {
+            // G is not much denser than its features need: the rest of the levels would cost
+            // more than they save. One bulk build of what is sampled and what is left (all of
+            // V(G) when nothing was resolved: the full field).
+            let mut keep = vec![false; n];
+            for &v in &active {
+                keep[v as usize] = true;
             }
-            for v in facet {
-                offer(v, d, f64::INFINITY);
+            let all: Vec<u32> = (0..n as u32)
+                .filter(|&v| keep[v as usize] || ids[v as usize].is_some())
+                .collect();
+            let pts: Vec<DVec3> = all.iter().map(|&v| points[v as usize]).collect();
+            let (bulk, bulk_ids) = Delaunay::from_points(&pts);
+            let mut ids = vec![None; n];
+            for (&v, id) in all.iter().zip(bulk_ids) {
+                ids[v as usize] = id.ok();
             }
-        } else {
-            let c = dt.circumcenter(t);
-            if !c.is_finite() {
+            return (bulk, ids);
+        }
+        insert(&mut dt, &mut ids, &reps);
+        let mut whole = Vec::new();
+        let mut next = Vec::new();
+        for g in &groups {
+            let u = g[0].1;
+            if g.len() == 1 {
                 continue;
             }
-            for v in verts {
-                let p = dt.position(v);
-                offer(v, c - p, (c - p).length());
+            if side <= WHOLE * edge[u as usize] || level == FINEST {
+                whole.extend(g[1..].iter().map(|x| x.1));
+                continue;
+            }
+            let nu = normal[u as usize];
+            let flat = g.iter().all(|x| normal[x.1 as usize].dot(nu) >= BEND);
+            let resolved = flat
+                && dt.is_3d()
+                && ids[u as usize].is_some_and(|id| {
+                    pole_distance(&dt, id, nu, &mut scratch, &mut star) >= RESOLVED * side
+                });
+            if !resolved {
+                next.extend(g.iter().map(|x| x.1));
             }
         }
+        insert(&mut dt, &mut ids, &whole);
+        sampled += reps.len() + whole.len();
+        active = next;
     }
-    far.into_iter()
-        .map(|(plus, minus)| match (plus > 0.0, minus > 0.0) {
-            (true, true) => plus.min(minus),
-            (true, false) => plus,
-            (false, true) => minus,
-            (false, false) => f64::INFINITY,
-        })
-        .collect()
+    (dt, ids)
 }
 
 /// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).
@@ -383,6 +545,43 @@ mod tests {
             assert!((h - 2.0).abs() < 0.1, "H {h} on a sphere of radius 2");
         }
         assert_eq!(f, SizingField::from_surface(&s));
+    }
+
+    #[test]
+    fn a_dense_sphere_is_subsampled_and_still_gives_the_radius() {
+        // 60k vertices on a sphere of radius 1.5: the adaptive sample of step 1 keeps a small
+        // part of them, and the field is still the radius (the full build gives it too).
+        let s = uv_sphere(1.5, 180, 340, 5e-5);
+        let n = s.positions.len();
+        let edge = vertex_edge_length(&s);
+        let unit = unit_normals(&s);
+        let (_, ids) = adaptive_sample(&s, &jittered(&s, &edge), &unit, &edge);
+        let sampled = ids.iter().filter(|id| id.is_some()).count();
+        assert!(sampled < n / 4, "{sampled} of {n} vertices sampled");
+        let f = SizingField::from_surface(&s);
+        let mut sorted = f.vertex.clone();
+        sorted.sort_by(f64::total_cmp);
+        let median = sorted[sorted.len() / 2];
+        assert!((median - 1.5).abs() < 0.05 * 1.5, "median H {median}");
+        for &h in &f.vertex {
+            assert!(
+                (h - 1.5).abs() < 0.25 * 1.5,
+                "H {h} on a sphere of radius 1.5"
+            );
+        }
+    }
+
+    #[test]
+    fn the_field_scales_exactly_with_powers_of_two() {
+        // The grid of the adaptive sample, the jitter and the poles are all relative to G: a
+        // power-of-two scaling of G scales H bit for bit.
+        let s = uv_sphere(1.0, 120, 240, 5e-5);
+        let f = SizingField::from_surface(&s);
+        for k in [0.125, 4.0] {
+            let g = SizingField::from_surface(&uv_sphere(k, 120, 240, 5e-5));
+            let scaled: Vec<f64> = f.vertex.iter().map(|h| h * k).collect();
+            assert_eq!(g.vertex, scaled, "scale {k}");
+        }
     }
 
     #[test]
