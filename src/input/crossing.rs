@@ -7,7 +7,9 @@
 //! and the output is not a manifold. So such inputs are refused up front.
 //!
 //! **Pairs.** The triangles' boxes (exact minima and maxima of their corners, so no rounding
-//! can cull a touching pair) go into a BVH built by median splits; a self-join of the tree
+//! can cull a touching pair) go into a linear BVH (triangles sorted along a Morton curve of
+//! their box centres, each range split at its middle, boxes filled in from the leaves up; the
+//! ids and corners copied in leaf order); a self-join of the tree
 //! (node pairs whose boxes overlap, descending the larger) yields every pair of triangles whose
 //! boxes overlap. A [`Budget`] bounds the number of pairs examined, so that a pathological
 //! input (every box overlapping every other) cannot take quadratic time.
@@ -17,7 +19,9 @@
 //! * three shared vertices: the same triangle twice — they meet;
 //! * a shared edge `ab` with opposite corners `c`, `d`: they meet elsewhere only when
 //!   `orient3d(a, b, c, d) = 0` and `c`, `d` lie on the same side of `ab` (a fold);
-//! * a shared vertex `v`, triangles `vab` and `vcd`: they meet elsewhere if and only if the
+//! * a shared vertex `v`, triangles `vab` and `vcd`: when `a`, `b` lie strictly on one side
+//!   of the plane of `vcd`, `vab` meets that plane in `v` only (the usual case, two
+//!   `orient3d`); otherwise they meet elsewhere if and only if the
 //!   segment `ab` meets `vcd` or `cd` meets `vab` (the intersection of two convex sets through
 //!   `v` is a convex set through `v`; its far end lies on one triangle's boundary away from
 //!   `v`, so on an opposite edge, or on an edge through `v` that then reaches the other's

@@ -12,14 +12,39 @@
 //! ([`super::Params::size_scale`], 1 unless a target vertex count chose another).
 //!
 //! # How (Amenta–Bern, *Surface reconstruction by Voronoi filtering*, 1999; Dey's cocone work)
-//! 1. `Del V(G)`, the Delaunay tetrahedralization of G's vertices ([`crate::delaunay`]), each
-//!    moved by less than `10⁻⁶ e(v)` per coordinate (`e(v)` of step 3) in a direction drawn
-//!    from a hash of its index. Marching-cubes and grid-like samplings are full of exactly
-//!    cospherical points, on which the in-sphere test falls to its exact stage and the symbolic
-//!    perturbation; the jitter keeps almost all tests in the floating-point filter (mc_genus2:
-//!    the build 10–30 % faster). A pole moves by about the jitter, far below the field's own
-//!    tolerance, and the jitter depends only on the working coordinates and the index, so it
-//!    scales with the frame (power-of-two scaling is exact) and the field stays bit-identical.
+//! 1. `Del P`, the Delaunay tetrahedralization ([`crate::delaunay`]) of an *adaptive sample*
+//!    `P ⊆ V(G)`, each point moved by less than `10⁻⁶ e(v)` per coordinate (`e(v)` of step 3)
+//!    in a direction drawn from a hash of its index. Marching-cubes and grid-like samplings
+//!    are full of exactly cospherical points, on which the in-sphere test falls to its exact
+//!    stage and the symbolic perturbation; the jitter keeps almost all tests in the
+//!    floating-point filter (mc_genus2: the build 10–30 % faster). A pole moves by about the
+//!    jitter, far below the field's own tolerance.
+//!
+//!    **The adaptive sample.** The poles of an ε-sample approximate the medial axis once ε is a
+//!    small fraction of the local feature size (Amenta–Bern), so where G is much denser than
+//!    its features, most of its vertices add nothing to the field but the cost of a
+//!    tetrahedralization of all of them (14–50 % of a default run on such inputs). `P` is
+//!    chosen on nested grids over G's box, from cells of 1/8 of its largest extent down by
+//!    halves: each cell holding vertices still *active* is represented by its
+//!    smallest-indexed vertex `u` (so the samples of a coarser level stay in the finer ones),
+//!    the representatives are inserted, and a cell of side `a` is settled when `lfs(u)` read
+//!    from the poles of the current `Del P` is at least `8a` and every normal of G in the cell
+//!    is within 25.8° of `u`'s (a smooth patch, sampled at an eighth of its feature size);
+//!    else its vertices stay active for the next level. A cell with one vertex, or of side at
+//!    most `2e(u)`, is taken whole. The vertices of settled cells are not in `P`; they get `H`
+//!    from step 4. When more than a quarter of V(G) would be sampled, the levels stop and `P`
+//!    becomes what is sampled plus every active vertex, built in one bulk build: all of V(G)
+//!    when nothing was settled, the field of the full tetrahedralization bit for bit (bunny,
+//!    spot, fandisk, mc_genus2 and two_spheres: their features are within a few of G's edges,
+//!    the outputs are unchanged). On a dense smooth input it samples 4–20 % of V(G) (bumpy
+//!    torus, 250k triangles: 0.86 → 0.29 CPU s, median `H` +5 %, `∫1/H²` −8 %; bumpy sphere,
+//!    638k triangles: 2.14 → 0.39 s, `∫1/H²` −1 %). The settling test is the one place where
+//!    the field is coarser than the full one: a sparser sample's poles lie slightly further
+//!    out, so `H` there is a few per cent larger.
+//!
+//!    Everything here depends only on the working coordinates (cells relative to G's box) and
+//!    the vertex indices, so it scales with the frame (power-of-two scaling is exact) and the
+//!    field stays bit-identical; insertion order is the spatial order of each level's batch.
 //! 2. At each vertex `v` with area-weighted normal `n`, the poles are the Voronoi vertices of
 //!    `v`'s cell (circumcentres of the tetrahedra around it) furthest from `v` on the side `n`
 //!    points to and on the other side (an unbounded cell is unbounded on the side its hull
@@ -32,8 +57,9 @@
 //!    its size from its neighbours.
 //! 5. At a point of G, `H` is read barycentrically on the triangle of G that contains it.
 //!
-//! Cost: one Delaunay build of G's vertices, one pass over its tetrahedra (each circumcentre
-//! computed once) and a Dijkstra over G's edges, once per run.
+//! Cost: one Delaunay build of the adaptive sample (at most about a quarter of G's vertices,
+//! else all of them), a star walk per representative of each level, one pass over the final
+//! tetrahedra (each circumcentre computed once) and a Dijkstra over G's edges, once per run.
 
 use crate::delaunay::{spatial_order, Delaunay, Insertion, StarScratch, INFINITE};
 use crate::geom::DVec3;
