@@ -102,6 +102,9 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
             match (na.count > 0, nb.count > 0) {
                 (true, true) => {
                     for i in na.first..na.first + na.count {
+                        if !overlaps(&tree.boxes[i as usize], &nb.bbox) {
+                            continue;
+                        }
                         for j in nb.first..nb.first + nb.count {
                             tree.test(i as usize, j as usize, &mut out);
                         }
@@ -128,6 +131,7 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
 }
 
 /// Closed boxes overlap (exact: the boxes are exact minima and maxima).
+#[inline(always)]
 fn overlaps(a: &Aabb, b: &Aabb) -> bool {
     a.min.cmple(b.max).all() && b.min.cmple(a.max).all()
 }
@@ -245,11 +249,19 @@ impl Tree {
         }
     }
 
-    /// Tests the triangles in leaf slots `i` and `j`.
+    /// Tests the triangles in leaf slots `i` and `j` when their boxes overlap. The box test is
+    /// inlined into the join's loops (most slot pairs of overlapping leaves fail it); the
+    /// exact test stays out of line.
+    #[inline(always)]
     fn test(&self, i: usize, j: usize, out: &mut Crossings) {
-        if !overlaps(&self.boxes[i], &self.boxes[j]) {
-            return;
+        if overlaps(&self.boxes[i], &self.boxes[j]) {
+            self.test_exact(i, j, out);
         }
+    }
+
+    /// The exact test of the triangles in leaf slots `i` and `j`, whose boxes overlap.
+    #[inline(never)]
+    fn test_exact(&self, i: usize, j: usize, out: &mut Crossings) {
         out.examined += 1;
         if corners_meet(self.tris[i], self.corners[i], self.tris[j], self.corners[j]) {
             let (t, u) = (self.order[i], self.order[j]);
