@@ -16,6 +16,11 @@ pub enum FeatureErrorKind {
     /// `features::detect` was given a triangle naming a vertex beyond the count or repeating
     /// one (the crate's own callers pass validated triangles).
     FeatureTriangle,
+    /// Protection parameters out of range (`features::protect`).
+    InvalidProtectParams,
+    /// No protecting ball fits somewhere on a feature polyline (zero-length feature edges,
+    /// a feature touching itself).
+    ProtectionFailed,
 }
 
 /// A feature detection error.
@@ -40,6 +45,8 @@ impl FeatureError {
             FeatureErrorKind::FeatureEdgeCollapsed => "FeatureEdgeCollapsed",
             FeatureErrorKind::FeatureEdgeNotOnSurface => "FeatureEdgeNotOnSurface",
             FeatureErrorKind::FeatureTriangle => "FeatureTriangle",
+            FeatureErrorKind::InvalidProtectParams => "InvalidProtectParams",
+            FeatureErrorKind::ProtectionFailed => "ProtectionFailed",
         }
     }
 }

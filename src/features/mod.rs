@@ -43,11 +43,16 @@ mod chain;
 mod detect;
 mod error;
 mod inspect;
+pub mod protect;
 
 pub use chain::chain;
 pub use detect::{detect, detect_on, is_sharp, SharpTest};
 pub use error::{FeatureError, FeatureErrorKind};
 pub use inspect::{inspect, FeatureSummary};
+pub use protect::{
+    check_protection, protect, Ball, Home, Place, ProtectParams, Protection, ProtectionViolation,
+    ViolationKind,
+};
 
 /// Default `featureAngle` in degrees (CGAL's `detect_features` default).
 pub const DEFAULT_FEATURE_ANGLE: f64 = 60.0;
