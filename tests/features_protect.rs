@@ -495,3 +495,21 @@ fn bad_parameters_and_degenerate_features_are_errors() {
         .expect("protects");
     assert!(p.balls.is_empty() && p.chains.is_empty());
 }
+
+#[test]
+fn debug_prism() {
+    let _ = 0;
+    let deg = 20f64.to_radians();
+    let base = [
+        DVec3::ZERO,
+        DVec3::new(2.0, 0.0, 0.0),
+        DVec3::new(2.0 * deg.cos(), 2.0 * deg.sin(), 0.0) * 0.9,
+    ];
+    let m = prism(base, 1.0, 6);
+    let f = m.features();
+    println!("corners {:?}", f.corners);
+    for p in &f.polylines { println!("{:?}", p); }
+    for (i, p) in m.positions.iter().enumerate() { if p.length() < 1e-9 { println!("zero {i}"); } }
+    let r = protect(&m.positions, &m.triangles, &f, &ProtectParams::default(), None);
+    println!("{:?}", r.err());
+}

@@ -62,7 +62,7 @@ pub fn check_protection(
     features: &Features,
     sizing: Option<&dyn Fn(Place) -> f64>,
 ) -> Result<(), ProtectionViolation> {
-    let geo = Geometry::new(positions, triangles, features);
+    let geo = Geometry::new(positions, triangles, features, protection.params.kink_angle);
     let balls = &protection.balls;
     let params = &protection.params;
     let fail = |kind, balls: Vec<usize>, message: String| {
@@ -103,8 +103,25 @@ pub fn check_protection(
             "a corner without a ball, or a chain count other than the polylines'".into(),
         );
     }
-    let mut consecutive = BTreeSet::new();
     let mut listed = vec![0usize; balls.len()];
+    for &i in protection.chains.iter().flatten() {
+        if i >= balls.len() {
+            return fail(ViolationKind::Structure, vec![i], "no such ball".into());
+        }
+        listed[i] += 1;
+    }
+    if let Some(i) = listed
+        .iter()
+        .enumerate()
+        .position(|(i, &c)| c == 0 || (c > 1 && !matches!(balls[i].home, Home::Corner { .. })))
+    {
+        return fail(
+            ViolationKind::Structure,
+            vec![i],
+            "a ball in no chain, or off a corner in several".into(),
+        );
+    }
+    let mut consecutive = BTreeSet::new();
     for (p, chain) in protection.chains.iter().enumerate() {
         let line = &features.polylines[p];
         let n = geo.seg_count(p) as f64;
@@ -137,7 +154,6 @@ pub fn check_protection(
                     )
                 }
             }
-            listed[i] += 1;
         }
         let least = match line.closed {
             true => 3,
@@ -194,17 +210,6 @@ pub fn check_protection(
                 );
             }
         }
-    }
-    if let Some(i) = listed
-        .iter()
-        .enumerate()
-        .position(|(i, &c)| c == 0 || (c > 1 && !matches!(balls[i].home, Home::Corner { .. })))
-    {
-        return fail(
-            ViolationKind::Structure,
-            vec![i],
-            "a ball in no chain, or off a corner in several".into(),
-        );
     }
     // Conditions 2 and 3, every pair.
     for i in 0..balls.len() {
@@ -286,9 +291,25 @@ fn arc_covered(geo: &Geometry, p: usize, s0: f64, s1: f64, a: &super::Ball, b: &
 /// tree (an arc, or a star at a corner) connected to the centre, with no corner but the home.
 fn one_arc(geo: &Geometry, c: DVec3, rho: f64, home: &Home) -> Result<(), String> {
     let features = geo.features;
+    // The vertex the ball is centred on, when a corner or a kink (the arcs' ends).
     let home_corner = match *home {
         Home::Corner { vertex } => Some(vertex),
-        Home::Polyline { .. } => None,
+        Home::Polyline {
+            polyline,
+            segment,
+            u,
+        } => match (u == 0.0 && geo.is_kink(polyline, segment), u == 1.0 && geo.is_kink(polyline, segment + 1)) {
+            (true, _) => Some(geo.vertex(polyline, segment)),
+            (_, true) => Some(geo.vertex(polyline, segment + 1)),
+            _ => None,
+        },
+    };
+    let is_end = |p: usize, k: usize, end: u32| {
+        let at = match geo.vertex(p, k) == end {
+            true => k,
+            false => k + 1,
+        };
+        features.corners.binary_search(&end).is_ok() || geo.is_kink(p, at)
     };
     let mut node_of: BTreeMap<u32, u32> = BTreeMap::new();
     let mut nodes = 1u32; // node 0: the centre
@@ -305,8 +326,8 @@ fn one_arc(geo: &Geometry, c: DVec3, rho: f64, home: &Home) -> Result<(), String
                 if (geo.positions[end as usize] - c).length() >= rho {
                     continue;
                 }
-                if features.corners.binary_search(&end).is_ok() && Some(end) != home_corner {
-                    return Err(format!("contains corner {end}"));
+                if is_end(p, k, end) && Some(end) != home_corner {
+                    return Err(format!("contains corner or kink {end}"));
                 }
                 let node = match Some(end) == home_corner {
                     true => 0,
@@ -321,7 +342,7 @@ fn one_arc(geo: &Geometry, c: DVec3, rho: f64, home: &Home) -> Result<(), String
                 polyline, segment, ..
             } = *home
             {
-                if polyline == p && segment == k {
+                if polyline == p && segment == k && home_corner.is_none() {
                     links.push((piece, 0));
                 }
             }

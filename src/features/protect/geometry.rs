@@ -43,6 +43,11 @@ pub struct Geometry<'a> {
     pub corner_patches: Vec<Vec<u32>>,
     /// For each corner, the polyline ends there: `(polyline, at_start)`.
     pub corner_ends: Vec<Vec<(usize, bool)>>,
+    /// For each polyline, the vertex indices where it turns by more than the kink angle
+    /// (sorted): they end local arcs as corners do.
+    pub kinks: Vec<Vec<usize>>,
+    /// Radii below this (`10⁻⁹` of the feature graph's bounding-box diagonal) count as none.
+    pub tiny: f64,
     segment_index: Index,
     triangle_index: Index,
 }
@@ -53,6 +58,7 @@ impl<'a> Geometry<'a> {
         positions: &'a [DVec3],
         triangles: &'a [[u32; 3]],
         features: &'a Features,
+        kink_angle: f64,
     ) -> Geometry<'a> {
         let mut segments = Vec::new();
         for (p, line) in features.polylines.iter().enumerate() {
@@ -129,6 +135,8 @@ impl<'a> Geometry<'a> {
             poly_patches,
             corner_patches,
             corner_ends,
+            kinks: Vec::new(),
+            tiny: 0.0,
             segment_index: Index::default(),
             triangle_index: Index::default(),
         };
@@ -141,12 +149,46 @@ impl<'a> Geometry<'a> {
             })
             .collect();
         geometry.segment_index = Index::build(&boxes);
+        let all = boxes.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
+        geometry.tiny = match all.is_empty() {
+            true => 0.0,
+            false => 1e-9 * all.diagonal(),
+        };
+        geometry.kinks = features
+            .polylines
+            .iter()
+            .enumerate()
+            .map(|(p, line)| {
+                let inner = match line.closed {
+                    true => 0..line.vertices.len(),
+                    false => 1..line.vertices.len() - 1,
+                };
+                inner.filter(|&i| geometry.turns(p, i, kink_angle)).collect()
+            })
+            .collect();
         let boxes: Vec<Aabb> = triangles
             .iter()
             .map(|t| Aabb::from_points(t.map(|v| positions[v as usize])))
             .collect();
         geometry.triangle_index = Index::build(&boxes);
         geometry
+    }
+
+    /// Whether polyline `p` turns at its vertex `i` by more than `angle` degrees.
+    fn turns(&self, p: usize, i: usize, angle: f64) -> bool {
+        let n = self.features.polylines[p].vertices.len();
+        let prev = self.vpos(p, (i + n - 1) % n);
+        let here = self.vpos(p, i);
+        let next = self.vpos(p, (i + 1) % n);
+        let (a, b) = (here - prev, next - here);
+        let scale = a.length() * b.length();
+        scale > 0.0 && a.dot(b) < angle.to_radians().cos() * scale
+    }
+
+    /// Whether vertex index `i` of polyline `p` is a kink.
+    pub fn is_kink(&self, p: usize, i: usize) -> bool {
+        let n = self.features.polylines[p].vertices.len();
+        self.kinks[p].binary_search(&(i % n)).is_ok()
     }
 
     /// Number of segments of polyline `p`.
@@ -234,7 +276,7 @@ impl<'a> Geometry<'a> {
                 count,
                 forward,
             };
-            let at_end = !line.closed && (ahead == 0 || ahead == n);
+            let at_end = (!line.closed && (ahead == 0 || ahead == n)) || self.is_kink(p, ahead);
             if at_end {
                 return (covered, Some(f), far);
             }
@@ -271,7 +313,26 @@ impl<'a> Geometry<'a> {
                     seg: segment,
                     u,
                 };
-                vec![(loc, true), (loc, false)]
+                // At a vertex, each walk starts on the segment on its own side.
+                let n = self.seg_count(polyline);
+                let closed = self.features.polylines[polyline].closed;
+                let forward = match u >= 1.0 && (closed || segment + 1 < n) {
+                    true => Loc {
+                        seg: (segment + 1) % n,
+                        u: 0.0,
+                        ..loc
+                    },
+                    false => loc,
+                };
+                let backward = match u <= 0.0 && (closed || segment > 0) {
+                    true => Loc {
+                        seg: (segment + n - 1) % n,
+                        u: 1.0,
+                        ..loc
+                    },
+                    false => loc,
+                };
+                vec![(forward, true), (backward, false)]
             }
             Home::Corner { vertex } => {
                 let c = self.features.corners.binary_search(&vertex).unwrap_or(0);
@@ -333,8 +394,10 @@ impl<'a> Geometry<'a> {
                 .filter(|d| d.poly == c.poly)
                 .map(|d| d.count)
                 .sum();
-            if covered[..i].iter().all(|d| d.poly != c.poly) && total >= n {
-                let far = (0..n)
+            let line = &self.features.polylines[c.poly];
+            let is_loop = line.closed || line.vertices[0] == line.vertices[line.vertices.len() - 1];
+            if is_loop && covered[..i].iter().all(|d| d.poly != c.poly) && total >= n {
+                let far = (0..line.vertices.len())
                     .map(|k| (self.vpos(c.poly, k) - x).length())
                     .fold(0.0, f64::max);
                 bound = bound.min(far);

@@ -180,7 +180,7 @@ impl March<'_, '_> {
         }
         let s = 0.5 * (lo + hi);
         let r = (0.5 * g + 0.75 * m).min(self.bound(s));
-        (r > 0.0).then(|| Front { s, x: self.x(s), r })
+        (r > self.geo.tiny).then(|| Front { s, x: self.x(s), r })
     }
 
     /// The next ball of front `own` (towards `other`): at distance `r₀ + r/2` from the last
@@ -252,7 +252,7 @@ impl March<'_, '_> {
                     }
                 }
                 let (e, r) = excess(hi);
-                if e < 0.0 || r <= 0.0 || hi == limit {
+                if e < 0.0 || r <= self.geo.tiny || hi == limit {
                     return None;
                 }
                 return Some(Front {

@@ -213,7 +213,7 @@ pub fn protect(
     sizing: Option<&dyn Fn(Place) -> f64>,
 ) -> Result<Protection, FeatureError> {
     params.validate()?;
-    let geo = Geometry::new(positions, triangles, features);
+    let geo = Geometry::new(positions, triangles, features, params.kink_angle);
     let failed = |p: usize, why: String| FeatureError {
         kind: FeatureErrorKind::ProtectionFailed,
         edge: None,
@@ -243,7 +243,7 @@ pub fn protect(
             false => 1..v.len() - 1,
         };
         for i in inner {
-            if kink(&geo, p, i, params.kink_angle) {
+            if geo.is_kink(p, i) {
                 list.push((i, homes.len()));
                 homes.push(Home::Polyline {
                     polyline: p,
@@ -314,7 +314,7 @@ pub fn protect(
             (j != i).then(|| (centres[j] - x).length())
         });
         let radius = bound.min(params.separation * near * (1.0 - 1e-9));
-        if !(radius > 0.0 && radius.is_finite()) {
+        if !(radius > geo.tiny && radius.is_finite()) {
             let p = match *home {
                 Home::Polyline { polyline, .. } => polyline,
                 Home::Corner { vertex } => features
@@ -397,16 +397,4 @@ pub fn protect(
 /// The ball id of corner `v` (corners are the first anchors, in `features.corners` order).
 fn corner_id(features: &Features, v: u32) -> usize {
     features.corners.binary_search(&v).unwrap_or(0)
-}
-
-/// Whether polyline `p` turns at its vertex `i` by more than `angle` degrees (an interior
-/// vertex; on a loop any).
-fn kink(geo: &Geometry, p: usize, i: usize, angle: f64) -> bool {
-    let n = geo.features.polylines[p].vertices.len();
-    let prev = geo.vpos(p, (i + n - 1) % n);
-    let here = geo.vpos(p, i);
-    let next = geo.vpos(p, (i + 1) % n);
-    let (a, b) = (here - prev, next - here);
-    let scale = a.length() * b.length();
-    scale > 0.0 && a.dot(b) < angle.to_radians().cos() * scale
 }
