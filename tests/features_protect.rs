@@ -9,6 +9,7 @@ use delaunay_remesh::features::{
 };
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::weld::weld_exact;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -37,14 +38,21 @@ impl Mesh {
     }
 }
 
-/// OBJ text fan-triangulated (no welding).
-fn obj(text: &str) -> Mesh {
+/// OBJ text fan-triangulated, coincident vertices welded when `weld`.
+fn obj(text: &str, weld: bool) -> Mesh {
     let obj = parse_obj(text).expect("parses");
     let m = &obj.mesh;
+    let ids: Vec<u32> = match weld {
+        true => weld_exact(&m.positions).0,
+        false => (0..m.positions.len() as u32).collect(),
+    };
     let mut triangles = Vec::new();
     let mut at = 0usize;
     for &size in &m.face_sizes {
-        let f = &m.face_indices[at..at + size as usize];
+        let f: Vec<u32> = m.face_indices[at..at + size as usize]
+            .iter()
+            .map(|&v| ids[v as usize])
+            .collect();
         for k in 1..f.len() - 1 {
             triangles.push([f[0], f[k], f[k + 1]]);
         }
@@ -306,8 +314,18 @@ fn a_sheet_with_a_hole_protects_two_loops_with_anchors_at_their_turns() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_zero_length_boundary_edge_is_covered_by_its_neighbours() {
+    let mut s = sheet(2, |_, _| false);
+    s.positions[1] = s.positions[0];
+    let (p, f) = protected(&s, &ProtectParams::default(), None);
+    assert_eq!(f.polylines.len(), 1);
+    assert!(p.chains[0].len() >= 4);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn fandisk_is_protected() {
-    let m = obj(include_str!("data/fandisk.obj"));
+    let m = obj(include_str!("data/fandisk.obj"), false);
     let (p, f) = protected(&m, &ProtectParams::default(), None);
     assert_eq!(corner_balls(&p), f.corners.len());
     assert!(p.balls.len() > f.polylines.len() * 2);
@@ -315,10 +333,41 @@ fn fandisk_is_protected() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
-fn suzanne_open_and_non_manifold_is_protected() {
-    let m = obj(include_str!("data/suzanne.obj"));
+fn a_book_of_three_pages_protects_its_non_manifold_spine() {
+    // Three 3 × 3 sheets sharing the edge x = z = 0 (the spine), at 0°, 120° and 240°.
+    let mut m = Mesh {
+        positions: Vec::new(),
+        triangles: Vec::new(),
+    };
+    let n = 3u32;
+    for j in 0..=n {
+        m.positions.push(DVec3::new(0.0, j as f64 / n as f64, 0.0));
+    }
+    for page in 0..3 {
+        let a = std::f64::consts::TAU * page as f64 / 3.0;
+        let dir = DVec3::new(a.cos(), 0.0, a.sin());
+        let base = m.positions.len() as u32;
+        for j in 0..=n {
+            for i in 1..=n {
+                m.positions
+                    .push(dir * (i as f64 / n as f64) + DVec3::new(0.0, j as f64 / n as f64, 0.0));
+            }
+        }
+        let id = |i: u32, j: u32| match i {
+            0 => j,
+            _ => base + j * n + (i - 1),
+        };
+        for j in 0..n {
+            for i in 0..n {
+                m.quad([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+    }
     let (p, f) = protected(&m, &ProtectParams::default(), None);
-    assert!(f.boundary_loops > 0 && !p.balls.is_empty());
+    assert_eq!(f.count(features::kind::NON_MANIFOLD), n as usize);
+    // The spine's two ends are corners where four feature polylines meet.
+    assert_eq!(corner_balls(&p), f.corners.len());
+    assert!(f.corners.contains(&0) && f.corners.contains(&n));
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -454,7 +503,7 @@ fn the_checker_catches_a_ball_reaching_another_patch() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
-fn bad_parameters_and_degenerate_features_are_errors() {
+fn bad_parameters_and_touching_features_are_errors() {
     let m = boxed(DVec3::ONE, 1, false);
     let f = m.features();
     for params in [
@@ -479,12 +528,16 @@ fn bad_parameters_and_degenerate_features_are_errors() {
         assert_eq!(e.kind, FeatureErrorKind::InvalidProtectParams, "{e}");
         assert_eq!(e.code(), "InvalidProtectParams");
     }
-    // A sheet whose boundary has an edge of length zero (two vertices at one position).
-    let mut s = sheet(2, |_, _| false);
-    s.positions[1] = s.positions[0];
-    let f = s.features();
-    let e = protect(&s.positions, &s.triangles, &f, &ProtectParams::default(), None).unwrap_err();
-    assert_eq!(e.code(), "ProtectionFailed", "{e}");
+    // Suzanne's feature polylines (its eyes' rims, its open boundary) touch each other at
+    // points that are no vertex of both, welded or not: no ball fits there.
+    for weld in [false, true] {
+        let m = obj(include_str!("data/suzanne.obj"), weld);
+        let f = m.features();
+        let e = protect(&m.positions, &m.triangles, &f, &ProtectParams::default(), None)
+            .unwrap_err();
+        assert_eq!(e.code(), "ProtectionFailed", "{e}");
+        assert!(e.message.contains("feature polyline"), "{e}");
+    }
     // No features, no balls.
     let flat = sheet(1, |_, _| false);
     let mut none = flat.features();
@@ -494,22 +547,4 @@ fn bad_parameters_and_degenerate_features_are_errors() {
     let p = protect(&flat.positions, &flat.triangles, &none, &ProtectParams::default(), None)
         .expect("protects");
     assert!(p.balls.is_empty() && p.chains.is_empty());
-}
-
-#[test]
-fn debug_prism() {
-    let _ = 0;
-    let deg = 20f64.to_radians();
-    let base = [
-        DVec3::ZERO,
-        DVec3::new(2.0, 0.0, 0.0),
-        DVec3::new(2.0 * deg.cos(), 2.0 * deg.sin(), 0.0) * 0.9,
-    ];
-    let m = prism(base, 1.0, 6);
-    let f = m.features();
-    println!("corners {:?}", f.corners);
-    for p in &f.polylines { println!("{:?}", p); }
-    for (i, p) in m.positions.iter().enumerate() { if p.length() < 1e-9 { println!("zero {i}"); } }
-    let r = protect(&m.positions, &m.triangles, &f, &ProtectParams::default(), None);
-    println!("{:?}", r.err());
 }

@@ -9,6 +9,7 @@ use crate::geom::aabb::Aabb;
 use crate::geom::construct::point_triangle_distance;
 use crate::geom::DVec3;
 use crate::input::topology::{dense_labels, DisjointSets, Topology};
+use std::collections::BTreeMap;
 
 /// A point on a polyline: segment `seg` (from `vertices[seg]` to the next) at parameter `u`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,8 +40,8 @@ pub struct Geometry<'a> {
     pub patch: Vec<u32>,
     /// Patches next to each polyline's edges, sorted.
     pub poly_patches: Vec<Vec<u32>>,
-    /// Patches of the triangles at each corner (parallel to `features.corners`), sorted.
-    pub corner_patches: Vec<Vec<u32>>,
+    /// Patches of the triangles at each vertex of the feature graph, sorted.
+    pub vertex_patches: BTreeMap<u32, Vec<u32>>,
     /// For each corner, the polyline ends there: `(polyline, at_start)`.
     pub corner_ends: Vec<Vec<(usize, bool)>>,
     /// For each polyline, the vertex indices where it turns by more than the kink angle
@@ -48,6 +49,8 @@ pub struct Geometry<'a> {
     pub kinks: Vec<Vec<usize>>,
     /// Radii below this (`10⁻⁹` of the feature graph's bounding-box diagonal) count as none.
     pub tiny: f64,
+    /// The diagonal of the feature graph's bounding box.
+    pub diagonal: f64,
     segment_index: Index,
     triangle_index: Index,
 }
@@ -102,17 +105,22 @@ impl<'a> Geometry<'a> {
             poly_patches.push(patches);
         }
         let corners = &features.corners;
-        let mut corner_patches = vec![Vec::new(); corners.len()];
+        let mut vertex_patches: BTreeMap<u32, Vec<u32>> = features
+            .edges
+            .iter()
+            .flat_map(|e| e.ends)
+            .map(|v| (v, Vec::new()))
+            .collect();
         for (t, tri) in triangles.iter().enumerate() {
             for &v in tri {
-                if let Ok(c) = corners.binary_search(&v) {
-                    corner_patches[c].push(patch[t]);
+                if let Some(list) = vertex_patches.get_mut(&v) {
+                    list.push(patch[t]);
                 }
             }
         }
-        for c in &mut corner_patches {
-            c.sort_unstable();
-            c.dedup();
+        for list in vertex_patches.values_mut() {
+            list.sort_unstable();
+            list.dedup();
         }
         let mut corner_ends = vec![Vec::new(); corners.len()];
         for (p, line) in features.polylines.iter().enumerate() {
@@ -133,10 +141,11 @@ impl<'a> Geometry<'a> {
             segments,
             patch,
             poly_patches,
-            corner_patches,
+            vertex_patches,
             corner_ends,
             kinks: Vec::new(),
             tiny: 0.0,
+            diagonal: 0.0,
             segment_index: Index::default(),
             triangle_index: Index::default(),
         };
@@ -150,10 +159,11 @@ impl<'a> Geometry<'a> {
             .collect();
         geometry.segment_index = Index::build(&boxes);
         let all = boxes.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
-        geometry.tiny = match all.is_empty() {
+        geometry.diagonal = match all.is_empty() {
             true => 0.0,
-            false => 1e-9 * all.diagonal(),
+            false => all.diagonal(),
         };
+        geometry.tiny = 1e-9 * geometry.diagonal;
         geometry.kinks = features
             .polylines
             .iter()
@@ -163,7 +173,9 @@ impl<'a> Geometry<'a> {
                     true => 0..line.vertices.len(),
                     false => 1..line.vertices.len() - 1,
                 };
-                inner.filter(|&i| geometry.turns(p, i, kink_angle)).collect()
+                inner
+                    .filter(|&i| geometry.turns(p, i, kink_angle) || geometry.pinched(p, i))
+                    .collect()
             })
             .collect();
         let boxes: Vec<Aabb> = triangles
@@ -185,7 +197,16 @@ impl<'a> Geometry<'a> {
         scale > 0.0 && a.dot(b) < angle.to_radians().cos() * scale
     }
 
-    /// Whether vertex index `i` of polyline `p` is a kink.
+    /// Whether triangles of a patch not next to polyline `p` meet at its vertex `i` (a
+    /// non-manifold vertex where another sheet touches the polyline).
+    fn pinched(&self, p: usize, i: usize) -> bool {
+        let own = &self.poly_patches[p];
+        self.vertex_patches
+            .get(&self.vertex(p, i))
+            .is_some_and(|list| list.iter().any(|q| own.binary_search(q).is_err()))
+    }
+
+    /// Whether vertex index `i` of polyline `p` is a kink (a sharp turn or a pinch).
     pub fn is_kink(&self, p: usize, i: usize) -> bool {
         let n = self.features.polylines[p].vertices.len();
         self.kinks[p].binary_search(&(i % n)).is_ok()
@@ -361,14 +382,28 @@ impl<'a> Geometry<'a> {
         }
     }
 
-    /// The patches a ball at `home` may meet.
-    pub fn incident_patches(&self, home: &Home) -> &[u32] {
+    /// The patches a ball at `home` may meet: those around its corner; those next to its
+    /// polyline, and around the vertex it is centred on, if it is.
+    pub fn incident_patches(&self, home: &Home) -> Vec<u32> {
+        let around = |v: u32| self.vertex_patches.get(&v).cloned().unwrap_or_default();
         match *home {
-            Home::Polyline { polyline, .. } => &self.poly_patches[polyline],
-            Home::Corner { vertex } => match self.features.corners.binary_search(&vertex) {
-                Ok(c) => &self.corner_patches[c],
-                Err(_) => &[],
-            },
+            Home::Corner { vertex } => around(vertex),
+            Home::Polyline {
+                polyline,
+                segment,
+                u,
+            } => {
+                let mut list = self.poly_patches[polyline].clone();
+                if u <= 0.0 {
+                    list.extend(around(self.vertex(polyline, segment)));
+                }
+                if u >= 1.0 {
+                    list.extend(around(self.vertex(polyline, segment + 1)));
+                }
+                list.sort_unstable();
+                list.dedup();
+                list
+            }
         }
     }
 
@@ -445,9 +480,10 @@ impl<'a> Geometry<'a> {
         if let Some(size) = sizing {
             r = r.min(size(self.place(home)));
         }
+        // No ball is wider than the feature graph's bounding box.
         let cap = match r.is_finite() {
             true => r / params.separation,
-            false => f64::INFINITY,
+            false => self.diagonal,
         };
         let d = self.clearance(home, cap);
         r.min(params.separation * d) * (1.0 - 1e-9)

@@ -109,8 +109,16 @@ impl Index {
                     }
                 }
             } else {
-                stack.push(node.start as usize);
-                stack.push(node.start as usize + 1);
+                // The nearer child last, so that it is searched first.
+                let (a, b) = (node.start as usize, node.start as usize + 1);
+                let (da, db) = (
+                    box_distance(&self.nodes[a].bounds, p),
+                    box_distance(&self.nodes[b].bounds, p),
+                );
+                match da <= db {
+                    true => stack.extend([b, a]),
+                    false => stack.extend([a, b]),
+                }
             }
         }
         best

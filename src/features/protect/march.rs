@@ -244,7 +244,7 @@ impl March<'_, '_> {
             }
             if excess(next).0 >= 0.0 {
                 let (mut lo, mut hi) = (prev, next);
-                for _ in 0..60 {
+                for _ in 0..32 {
                     let mid = 0.5 * (lo + hi);
                     match excess(mid).0 >= 0.0 {
                         true => hi = mid,
