@@ -16,6 +16,34 @@ fn info_prints_the_features_of_fandisk() {
     ] {
         assert!(text.contains(line), "{text}");
     }
+    // At least a ball per corner and one inside each of the 34 polylines.
+    let balls: usize = text
+        .lines()
+        .find_map(|l| l.strip_prefix("protection:"))
+        .and_then(|l| l.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .expect("a protection line");
+    assert!(balls >= 24 + 34, "{text}");
+}
+
+#[test]
+fn info_reports_protection_and_why_it_failed() {
+    let json = |name: &str| {
+        let out = remesh(&["info", "--json", &data(name)]);
+        serde_json::from_str::<serde_json::Value>(&stdout(&out)).expect("JSON")["features"]
+            .clone()
+    };
+    let fandisk = json("fandisk.obj");
+    assert!(fandisk["protectingBalls"].as_u64().unwrap() >= 24 + 34);
+    assert!(fandisk["protectionProblem"].is_null());
+    let suzanne = json("suzanne.obj");
+    assert!(suzanne["protectingBalls"].is_null());
+    assert_eq!(suzanne["protectionProblem"]["code"], "ProtectionFailed");
+    let text = stdout(&remesh(&["info", &data("suzanne.obj")]));
+    assert!(
+        text.contains("protection:      none (ProtectionFailed: protection failed on feature"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -189,7 +189,12 @@ fn cylinder(k: u32, rows: u32, h: f64) -> Mesh {
     for row in 0..rows {
         for i in 0..k {
             let j = (i + 1) % k;
-            m.quad([row * k + i, row * k + j, (row + 1) * k + j, (row + 1) * k + i]);
+            m.quad([
+                row * k + i,
+                row * k + j,
+                (row + 1) * k + j,
+                (row + 1) * k + i,
+            ]);
         }
     }
     for i in 0..k {
@@ -385,15 +390,24 @@ fn a_sizing_function_bounds_every_radius() {
     let check = |place: Place| {
         let [a, b] = place.edge.map(|v| m.positions[v as usize]);
         assert!((a + (b - a) * place.t - place.point).length() < 1e-12);
-        assert!(f
-            .edges
-            .iter()
-            .any(|e| e.ends == [place.edge[0].min(place.edge[1]), place.edge[0].max(place.edge[1])])
-            || place.edge[0] == place.edge[1]);
+        assert!(
+            f.edges.iter().any(|e| e.ends
+                == [
+                    place.edge[0].min(place.edge[1]),
+                    place.edge[0].max(place.edge[1])
+                ])
+                || place.edge[0] == place.edge[1]
+        );
         1.0
     };
-    protect(&m.positions, &m.triangles, &f, &ProtectParams::default(), Some(&check))
-        .expect("protects");
+    protect(
+        &m.positions,
+        &m.triangles,
+        &f,
+        &ProtectParams::default(),
+        Some(&check),
+    )
+    .expect("protects");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -438,7 +452,10 @@ fn the_checker_catches_broken_protections() {
         p.balls[next].radius = reach;
     });
     assert!(
-        matches!(r, Err(ViolationKind::Overlap | ViolationKind::ContainsCentre)),
+        matches!(
+            r,
+            Err(ViolationKind::Overlap | ViolationKind::ContainsCentre)
+        ),
         "{r:?}"
     );
     // The chain out of order.
@@ -462,7 +479,10 @@ fn the_checker_catches_broken_protections() {
     // other edges.
     let r = mutate(&|p| p.params.separation = 0.05);
     assert!(
-        matches!(r, Err(ViolationKind::NotOneArc | ViolationKind::ReachesPatch)),
+        matches!(
+            r,
+            Err(ViolationKind::NotOneArc | ViolationKind::ReachesPatch)
+        ),
         "{r:?}"
     );
     assert_eq!(
@@ -496,7 +516,10 @@ fn the_checker_catches_a_ball_reaching_another_patch() {
     bad.params.separation = 0.45 * 0.02;
     let r = check_protection(&bad, &m.positions, &m.triangles, &f, None).map_err(|v| v.kind);
     assert!(
-        matches!(r, Err(ViolationKind::NotOneArc | ViolationKind::ReachesPatch)),
+        matches!(
+            r,
+            Err(ViolationKind::NotOneArc | ViolationKind::ReachesPatch)
+        ),
         "{r:?}"
     );
 }
@@ -533,8 +556,14 @@ fn bad_parameters_and_touching_features_are_errors() {
     for weld in [false, true] {
         let m = obj(include_str!("data/suzanne.obj"), weld);
         let f = m.features();
-        let e = protect(&m.positions, &m.triangles, &f, &ProtectParams::default(), None)
-            .unwrap_err();
+        let e = protect(
+            &m.positions,
+            &m.triangles,
+            &f,
+            &ProtectParams::default(),
+            None,
+        )
+        .unwrap_err();
         assert_eq!(e.code(), "ProtectionFailed", "{e}");
         assert!(e.message.contains("feature polyline"), "{e}");
     }
@@ -544,7 +573,13 @@ fn bad_parameters_and_touching_features_are_errors() {
     none.edges.clear();
     none.polylines.clear();
     none.corners.clear();
-    let p = protect(&flat.positions, &flat.triangles, &none, &ProtectParams::default(), None)
-        .expect("protects");
+    let p = protect(
+        &flat.positions,
+        &flat.triangles,
+        &none,
+        &ProtectParams::default(),
+        None,
+    )
+    .expect("protects");
     assert!(p.balls.is_empty() && p.chains.is_empty());
 }

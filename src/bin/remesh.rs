@@ -230,6 +230,11 @@ fn print_features(f: &FeatureSummary) {
     for p in &f.problems {
         println!("feature problem {}: {}", p.code, p.message);
     }
+    match (&f.protecting_balls, &f.protection_problem) {
+        (Some(n), _) => println!("protection:      {n} protecting balls"),
+        (None, Some(p)) => println!("protection:      none ({}: {})", p.code, p.message),
+        (None, None) => {}
+    }
 }
 
 /// The output format by the extension of `path`: OBJ without an extension; an error for an

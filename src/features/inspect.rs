@@ -2,6 +2,7 @@
 
 use super::detect::detect_on;
 use super::error::FeatureError;
+use super::protect::{protect, ProtectParams, Protection};
 use super::{kind, FeatureOptions, Features, UserEdge};
 use crate::input::info::{inspect_with, Problem};
 use crate::input::weld::{no_weld, weld_exact};
@@ -34,6 +35,11 @@ pub struct FeatureSummary {
     pub boundary_loops: usize,
     /// Bad user edges, one entry per kind (the first named, with the count).
     pub problems: Vec<Problem>,
+    /// Protecting balls `features::protect` places with its defaults (corners, sharp turns and
+    /// along every polyline); `None` when protection failed (see `protection_problem`).
+    pub protecting_balls: Option<usize>,
+    /// Why protection failed (`ProtectionFailed`), if it did.
+    pub protection_problem: Option<Problem>,
 }
 
 impl FeatureSummary {
@@ -66,6 +72,8 @@ impl FeatureSummary {
             corners: features.corners.len(),
             boundary_loops: features.boundary_loops,
             problems: summary,
+            protecting_balls: None,
+            protection_problem: None,
         }
     }
 }
@@ -80,21 +88,56 @@ pub fn inspect(
     validate: &ValidateOptions,
     options: &FeatureOptions,
 ) -> Result<(MeshInfo, Features, FeatureSummary), FeatureError> {
+    inspect_protected(mesh, face_lines, user_edges, validate, options)
+        .map(|(info, features, summary, _)| (info, features, summary))
+}
+
+/// [`inspect`], and the protecting balls of the features (`features::protect` with its
+/// defaults; `None` when it failed, the summary says why).
+pub fn inspect_protected(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    user_edges: &[UserEdge],
+    validate: &ValidateOptions,
+    options: &FeatureOptions,
+) -> Result<(MeshInfo, Features, FeatureSummary, Option<Protection>), FeatureError> {
     options.validate()?;
-    let (info, (features, problems)) = inspect_with(mesh, face_lines, validate, |tris, topo| {
-        let representative = match validate.weld && !user_edges.is_empty() {
-            true => weld_exact(&mesh.positions).0,
-            false => no_weld(mesh.positions.len()),
-        };
-        detect_on(
-            &mesh.positions,
-            tris,
-            topo,
-            user_edges,
-            &representative,
-            options,
-        )
-    });
-    let summary = FeatureSummary::of(&features, options.angle, &problems);
-    Ok((info, features, summary))
+    let (info, (features, problems, protection)) =
+        inspect_with(mesh, face_lines, validate, |tris, topo| {
+            let representative = match validate.weld && !user_edges.is_empty() {
+                true => weld_exact(&mesh.positions).0,
+                false => no_weld(mesh.positions.len()),
+            };
+            let (features, problems) = detect_on(
+                &mesh.positions,
+                tris,
+                topo,
+                user_edges,
+                &representative,
+                options,
+            );
+            let protection = protect(
+                &mesh.positions,
+                tris,
+                &features,
+                &ProtectParams::default(),
+                None,
+            );
+            (features, problems, protection)
+        });
+    let mut summary = FeatureSummary::of(&features, options.angle, &problems);
+    let protection = match protection {
+        Ok(p) => {
+            summary.protecting_balls = Some(p.balls.len());
+            Some(p)
+        }
+        Err(e) => {
+            summary.protection_problem = Some(Problem {
+                code: e.code().to_string(),
+                message: e.to_string(),
+            });
+            None
+        }
+    };
+    Ok((info, features, summary, protection))
 }

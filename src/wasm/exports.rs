@@ -5,9 +5,10 @@ use super::arrays::{
 };
 use super::error::{js_error, obj_error};
 use crate::features::{self, FeatureOptions, UserEdge, DEFAULT_FEATURE_ANGLE};
+use crate::geom::DVec3;
 use crate::input::obj::{parse_obj_bytes, write_obj};
 use crate::input::ValidateOptions;
-use js_sys::{Reflect, Uint8Array};
+use js_sys::{Float64Array, Reflect, Uint8Array};
 use wasm_bindgen::prelude::*;
 
 /// Reads OBJ text (UTF-8 bytes): `{ positions: Float64Array, faceIndices: Uint32Array,
@@ -48,7 +49,10 @@ pub fn write_obj_text(
 /// `sharpEdges`, ..., `problems`) and the feature graph in input vertex ids: `edges`
 /// (`Uint32Array` of pairs), `edgeKinds` (`Uint8Array`, bits 1 sharp, 2 boundary,
 /// 4 non-manifold, 8 user), `polylineVertices` / `polylineSizes` (`Uint32Array`s),
-/// `polylineClosed` (`Uint8Array`, 1 for a loop without corners), `cornerVertices`.
+/// `polylineClosed` (`Uint8Array`, 1 for a loop without corners), `cornerVertices`; and the
+/// protecting balls (`features::protect` with its defaults): `protectingBalls` (count, `null`
+/// when protection failed, `protectionProblem` says why), `ballCentres` (`Float64Array` of
+/// `x, y, z`) and `ballRadii` (`Float64Array`).
 /// `feature_angle` defaults to 60°; `feature_edges` are flat vertex pairs (0-based) with the
 /// OBJ line of each pair in `feature_edge_lines`. Errors: `"InvalidFeatureAngle"`,
 /// `"InvalidFeatureEdges"` (an odd number of ids, or lines not one per pair).
@@ -69,7 +73,7 @@ pub fn inspect(
     let options = FeatureOptions {
         angle: feature_angle.unwrap_or(DEFAULT_FEATURE_ANGLE),
     };
-    let (info, features, summary) = features::inspect(
+    let (info, features, summary, protection) = features::inspect_protected(
         &mesh,
         face_lines.as_deref(),
         &user_edges,
@@ -99,6 +103,15 @@ pub fn inspect(
         ("polylineSizes", u32_array(&sizes)),
         ("polylineClosed", Uint8Array::from(&closed[..]).into()),
         ("cornerVertices", u32_array(&features.corners)),
+    ] {
+        let _ = Reflect::set(&graph, &key.into(), &value);
+    }
+    let balls = protection.map(|p| p.balls).unwrap_or_default();
+    let centres: Vec<DVec3> = balls.iter().map(|b| b.centre).collect();
+    let radii: Vec<f64> = balls.iter().map(|b| b.radius).collect();
+    for (key, value) in [
+        ("ballCentres", JsValue::from(flat_positions(&centres))),
+        ("ballRadii", Float64Array::from(&radii[..]).into()),
     ] {
         let _ = Reflect::set(&graph, &key.into(), &value);
     }

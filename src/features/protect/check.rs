@@ -49,7 +49,11 @@ pub struct ProtectionViolation {
 
 impl fmt::Display for ProtectionViolation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{:?} (balls {:?}): {}", self.kind, self.balls, self.message)
+        write!(
+            f,
+            "{:?} (balls {:?}): {}",
+            self.kind, self.balls, self.message
+        )
     }
 }
 
@@ -269,7 +273,14 @@ pub fn check_protection(
 
 /// Whether the polyline `p` from position `s0` to `s1` (`s = segment + u`, `s1 ≤ s0 + n`)
 /// lies in the union of the two balls.
-fn arc_covered(geo: &Geometry, p: usize, s0: f64, s1: f64, a: &super::Ball, b: &super::Ball) -> bool {
+fn arc_covered(
+    geo: &Geometry,
+    p: usize,
+    s0: f64,
+    s1: f64,
+    a: &super::Ball,
+    b: &super::Ball,
+) -> bool {
     let j0 = s0.floor() as usize;
     let j1 = (s1.ceil() as usize).max(j0 + 1);
     (j0..j1).all(|j| {
@@ -298,7 +309,10 @@ fn one_arc(geo: &Geometry, c: DVec3, rho: f64, home: &Home) -> Result<(), String
             polyline,
             segment,
             u,
-        } => match (u == 0.0 && geo.is_kink(polyline, segment), u == 1.0 && geo.is_kink(polyline, segment + 1)) {
+        } => match (
+            u == 0.0 && geo.is_kink(polyline, segment),
+            u == 1.0 && geo.is_kink(polyline, segment + 1),
+        ) {
             (true, _) => Some(geo.vertex(polyline, segment)),
             (_, true) => Some(geo.vertex(polyline, segment + 1)),
             _ => None,

@@ -259,7 +259,10 @@ impl<'a> Geometry<'a> {
                 };
                 Place {
                     point: self.point(loc),
-                    edge: [self.vertex(polyline, segment), self.vertex(polyline, segment + 1)],
+                    edge: [
+                        self.vertex(polyline, segment),
+                        self.vertex(polyline, segment + 1),
+                    ],
                     t: u,
                 }
             }
@@ -364,7 +367,14 @@ impl<'a> Geometry<'a> {
                             .map(|&(p, at_start)| {
                                 let n = self.seg_count(p);
                                 match at_start {
-                                    true => (Loc { poly: p, seg: 0, u: 0.0 }, true),
+                                    true => (
+                                        Loc {
+                                            poly: p,
+                                            seg: 0,
+                                            u: 0.0,
+                                        },
+                                        true,
+                                    ),
                                     false => (
                                         Loc {
                                             poly: p,

@@ -52,7 +52,11 @@ impl Index {
                 continue;
             }
             let extent = bounds.max - bounds.min;
-            let axis = match (extent.x >= extent.y, extent.x >= extent.z, extent.y >= extent.z) {
+            let axis = match (
+                extent.x >= extent.y,
+                extent.x >= extent.z,
+                extent.y >= extent.z,
+            ) {
                 (true, true, _) => 0,
                 (false, _, true) => 1,
                 _ => 2,
@@ -62,8 +66,7 @@ impl Index {
                 let b = boxes[*i as usize];
                 (b.min + b.max)[axis]
             };
-            index.items[lo..hi]
-                .select_nth_unstable_by(mid - lo, |a, b| key(a).total_cmp(&key(b)));
+            index.items[lo..hi].select_nth_unstable_by(mid - lo, |a, b| key(a).total_cmp(&key(b)));
             let child = index.nodes.len();
             for _ in 0..2 {
                 index.nodes.push(Node {

@@ -114,7 +114,7 @@ impl March<'_, '_> {
                 if let Some(c) = self.join(&a, &b, g, m) {
                     if self.consecutive(&a, &c)
                         && self.closes(&c, &b, Some(&a), b2.as_ref())
-                        && a2.is_none_or(|p| disjoint(&p, &c))
+                        && a2.map_or(true, |p| disjoint(&p, &c))
                     {
                         fa.push(c);
                         break;
@@ -155,8 +155,8 @@ impl March<'_, '_> {
     /// front, `pb` after it) can be consecutive.
     fn closes(&self, a: &Front, b: &Front, pa: Option<&Front>, pb: Option<&Front>) -> bool {
         self.consecutive(a, b)
-            && pa.is_none_or(|p| disjoint(p, b))
-            && pb.is_none_or(|p| disjoint(p, a))
+            && pa.map_or(true, |p| disjoint(p, b))
+            && pb.map_or(true, |p| disjoint(p, a))
             && match (pa, pb) {
                 (Some(p), Some(q)) => disjoint(p, q),
                 _ => true,
@@ -196,11 +196,11 @@ impl March<'_, '_> {
             if let Some(n) = candidate {
                 let (p, q) = order(&last, &n, forward);
                 let ok = self.consecutive(p, q)
-                    && prev.is_none_or(|p| disjoint(&p, &n))
+                    && prev.map_or(true, |p| disjoint(&p, &n))
                     && (disjoint(&n, &b) || {
                         let (p, q) = order(&n, &b, forward);
                         self.consecutive(p, q)
-                            && b2.is_none_or(|p| disjoint(&p, &n))
+                            && b2.map_or(true, |p| disjoint(&p, &n))
                             && disjoint(&last, &b)
                     });
                 if ok {

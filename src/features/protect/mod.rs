@@ -125,7 +125,7 @@ impl ProtectParams {
                 message: format!("protection: {what}, got {value}"),
             })
         };
-        if !(self.max_radius > 0.0) {
+        if self.max_radius.is_nan() || self.max_radius <= 0.0 {
             return bad("maxRadius must be positive", self.max_radius);
         }
         if !(self.separation > 0.0 && self.separation < 0.5) {
@@ -137,7 +137,7 @@ impl ProtectParams {
         if !(self.kink_angle > 0.0 && self.kink_angle <= 90.0) {
             return bad("kinkAngle must be in (0, 90] degrees", self.kink_angle);
         }
-        if !(self.lipschitz > 0.0) {
+        if !(self.lipschitz > 0.0 && self.lipschitz.is_finite()) {
             return bad("lipschitz must be positive", self.lipschitz);
         }
         Ok(())
@@ -213,6 +213,20 @@ pub fn protect(
     sizing: Option<&dyn Fn(Place) -> f64>,
 ) -> Result<Protection, FeatureError> {
     params.validate()?;
+    if let Some(t) = triangles
+        .iter()
+        .position(|t| t.iter().any(|&v| !positions[v as usize].is_finite()))
+    {
+        return Err(FeatureError {
+            kind: FeatureErrorKind::ProtectionFailed,
+            edge: None,
+            line: None,
+            message: format!(
+                "protection failed: triangle {} has a non-finite vertex",
+                t + 1
+            ),
+        });
+    }
     let geo = Geometry::new(positions, triangles, features, params.kink_angle);
     let failed = |p: usize, why: String| FeatureError {
         kind: FeatureErrorKind::ProtectionFailed,
