@@ -190,6 +190,14 @@ export interface FeatureInfo {
     boundaryLoops: number;
     /** Bad user edges, one per kind: codes `"FeatureEdgeIndex"`, `"FeatureEdgeCollapsed"`, `"FeatureEdgeNotOnSurface"`. */
     problems: { code: string; message: string }[];
+    /** Protecting balls placed on the features (a ball at every corner and sharp turn, chains along every polyline; radii from the local feature size); `null` when protection failed. */
+    protectingBalls: number | null;
+    /** Why protection failed: code `"ProtectionFailed"` (features or sheets touching without sharing a vertex) or `"ProtectionTooDense"` (more than 10 000 balls plus 4 per feature edge); `null` otherwise. */
+    protectionProblem: { code: string; message: string } | null;
+    /** The protecting balls' centres, flat `x, y, z` (empty when protection failed). */
+    ballCentres: Float64Array;
+    /** The protecting balls' radii. */
+    ballRadii: Float64Array;
     /** The feature edges as flat vertex pairs. */
     edges: Uint32Array;
     /** Per edge, bits: 1 sharp, 2 boundary, 4 non-manifold, 8 user. */

@@ -30,8 +30,7 @@ fn info_prints_the_features_of_fandisk() {
 fn info_reports_protection_and_why_it_failed() {
     let json = |name: &str| {
         let out = remesh(&["info", "--json", &data(name)]);
-        serde_json::from_str::<serde_json::Value>(&stdout(&out)).expect("JSON")["features"]
-            .clone()
+        serde_json::from_str::<serde_json::Value>(&stdout(&out)).expect("JSON")["features"].clone()
     };
     let fandisk = json("fandisk.obj");
     assert!(fandisk["protectingBalls"].as_u64().unwrap() >= 24 + 34);

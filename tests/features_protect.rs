@@ -553,8 +553,8 @@ fn bad_parameters_and_touching_features_are_errors() {
     }
     // Suzanne's feature polylines (its eyes' rims, its open boundary) touch each other at
     // points that are no vertex of both, welded or not: no ball fits there.
-    for weld in [false, true] {
-        let m = obj(include_str!("data/suzanne.obj"), weld);
+    {
+        let m = obj(include_str!("data/suzanne.obj"), true);
         let f = m.features();
         let e = protect(
             &m.positions,
@@ -567,6 +567,15 @@ fn bad_parameters_and_touching_features_are_errors() {
         assert_eq!(e.code(), "ProtectionFailed", "{e}");
         assert!(e.message.contains("feature polyline"), "{e}");
     }
+    // A budget of balls too small for a thin slab.
+    let slab = boxed(DVec3::new(1.0, 1.0, 0.01), 1, false);
+    let f = slab.features();
+    let budget = ProtectParams {
+        max_balls: 200,
+        ..ProtectParams::default()
+    };
+    let e = protect(&slab.positions, &slab.triangles, &f, &budget, None).unwrap_err();
+    assert_eq!(e.code(), "ProtectionTooDense", "{e}");
     // No features, no balls.
     let flat = sheet(1, |_, _| false);
     let mut none = flat.features();

@@ -85,6 +85,18 @@ fn inspect_returns_a_plain_object_with_the_info_fields() {
     let warnings = get(&info, "warnings");
     assert!(js_sys::Array::is_array(&warnings));
     assert_eq!(js_sys::Array::from(&warnings).length(), 0);
+    // The protecting balls of its 8 corners and 12 edges, centres and radii as typed arrays.
+    let features = get(&info, "features");
+    let balls = get(&features, "protectingBalls").as_f64().expect("a count");
+    assert!(balls >= 20.0, "{balls}");
+    assert!(get(&features, "protectionProblem").is_null());
+    let centres = Float64Array::new(&get(&features, "ballCentres")).to_vec();
+    let radii = Float64Array::new(&get(&features, "ballRadii")).to_vec();
+    assert_eq!(
+        (centres.len() as f64, radii.len() as f64),
+        (3.0 * balls, balls)
+    );
+    assert!(radii.iter().all(|&r| r > 0.0 && r < 0.5));
 }
 
 #[wasm_bindgen_test]

@@ -21,6 +21,8 @@ pub enum FeatureErrorKind {
     /// No protecting ball fits somewhere on a feature polyline (zero-length feature edges,
     /// a feature touching itself).
     ProtectionFailed,
+    /// Protection would need more balls than allowed (`ProtectParams::max_balls`).
+    ProtectionTooDense,
 }
 
 /// A feature detection error.
@@ -47,6 +49,7 @@ impl FeatureError {
             FeatureErrorKind::FeatureTriangle => "FeatureTriangle",
             FeatureErrorKind::InvalidProtectParams => "InvalidProtectParams",
             FeatureErrorKind::ProtectionFailed => "ProtectionFailed",
+            FeatureErrorKind::ProtectionTooDense => "ProtectionTooDense",
         }
     }
 }

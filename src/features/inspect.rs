@@ -38,7 +38,7 @@ pub struct FeatureSummary {
     /// Protecting balls `features::protect` places with its defaults (corners, sharp turns and
     /// along every polyline); `None` when protection failed (see `protection_problem`).
     pub protecting_balls: Option<usize>,
-    /// Why protection failed (`ProtectionFailed`), if it did.
+    /// Why protection failed (`ProtectionFailed`, `ProtectionTooDense`), if it did.
     pub protection_problem: Option<Problem>,
 }
 
@@ -92,8 +92,13 @@ pub fn inspect(
         .map(|(info, features, summary, _)| (info, features, summary))
 }
 
+/// Balls `inspect` places at most, beyond four per feature edge (a thin part needs balls as
+/// small as it is thin; counting them all would make `remesh info` slow).
+pub const INFO_BALLS: usize = 10_000;
+
 /// [`inspect`], and the protecting balls of the features (`features::protect` with its
-/// defaults; `None` when it failed, the summary says why).
+/// defaults, at most [`INFO_BALLS`] + 4 per feature edge; `None` when it failed, the summary
+/// says why: `ProtectionFailed` or `ProtectionTooDense`).
 pub fn inspect_protected(
     mesh: &PolygonMesh,
     face_lines: Option<&[u32]>,
@@ -116,13 +121,11 @@ pub fn inspect_protected(
                 &representative,
                 options,
             );
-            let protection = protect(
-                &mesh.positions,
-                tris,
-                &features,
-                &ProtectParams::default(),
-                None,
-            );
+            let params = ProtectParams {
+                max_balls: INFO_BALLS + 4 * features.edges.len(),
+                ..ProtectParams::default()
+            };
+            let protection = protect(&mesh.positions, tris, &features, &params, None);
             (features, problems, protection)
         });
     let mut summary = FeatureSummary::of(&features, options.angle, &problems);

@@ -30,9 +30,6 @@ pub struct March<'g, 'a> {
     pub sizing: Option<&'g dyn Fn(Place) -> f64>,
 }
 
-/// Most balls one piece may get before the march gives up (a degenerate input).
-const MAX_BALLS: usize = 1 << 20;
-
 impl March<'_, '_> {
     /// The location of piece coordinate `s`.
     pub fn loc(&self, s: f64) -> Loc {
@@ -95,12 +92,13 @@ impl March<'_, '_> {
 
     /// Fills the piece between anchors `a` (at `s = 0`) and `b` (at `s = count`); returns the
     /// balls between them in order.
-    pub fn fill(&self, a: Front, b: Front) -> Result<Vec<Front>, String> {
+    /// Errors: `None` beyond `budget` balls, else why no ball fits.
+    pub fn fill(&self, a: Front, b: Front, budget: usize) -> Result<Vec<Front>, Option<String>> {
         let mut fa = vec![a];
         let mut fb = vec![b];
         loop {
-            if fa.len() + fb.len() > MAX_BALLS {
-                return Err("more balls than a piece may have".into());
+            if fa.len() + fb.len() - 2 > budget {
+                return Err(None);
             }
             let (a, b) = (*fa.last().unwrap(), *fb.last().unwrap());
             let a2 = fa.len().checked_sub(2).map(|i| fa[i]);
@@ -138,10 +136,10 @@ impl March<'_, '_> {
                 }
             }
             if !stepped {
-                return Err(format!(
+                return Err(Some(format!(
                     "no protecting ball fits between s = {:.6} and s = {:.6}",
                     a.s, b.s
-                ));
+                )));
             }
         }
         fb.remove(0);

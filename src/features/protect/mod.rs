@@ -100,6 +100,9 @@ pub struct ProtectParams {
     pub kink_angle: f64,
     /// The bound `L` of condition 7 that [`check_protection`] verifies.
     pub lipschitz: f64,
+    /// Most balls to place: beyond, `ProtectionTooDense` (a surface thinner than its
+    /// features are long needs balls as small as it is thin).
+    pub max_balls: usize,
 }
 
 impl Default for ProtectParams {
@@ -110,6 +113,7 @@ impl Default for ProtectParams {
             growth: 0.25,
             kink_angle: 60.0,
             lipschitz: 0.5,
+            max_balls: usize::MAX,
         }
     }
 }
@@ -203,8 +207,9 @@ pub struct Protection {
 
 /// Protecting balls on the polylines and corners of `features`, detected on `triangles` over
 /// `positions`, bounded by `params` and the optional sizing `sizing` (see the module docs).
-/// Errors: `InvalidProtectParams`, and `ProtectionFailed` naming the polyline when no ball
-/// fits (zero-length feature edges, a feature touching itself).
+/// Errors: `InvalidProtectParams`; `ProtectionFailed` naming the polyline when no ball fits
+/// (features or sheets touching without sharing a vertex); `ProtectionTooDense` beyond
+/// `max_balls`.
 pub fn protect(
     positions: &[DVec3],
     triangles: &[[u32; 3]],
@@ -320,6 +325,18 @@ pub fn protect(
         .map(|&c| crate::geom::aabb::Aabb::from_points([c]))
         .collect();
     let anchor_index = index::Index::build(&boxes);
+    if homes.len() > params.max_balls {
+        return Err(FeatureError {
+            kind: FeatureErrorKind::ProtectionTooDense,
+            edge: None,
+            line: None,
+            message: format!(
+                "protection needs more than {} balls ({} anchors)",
+                params.max_balls,
+                homes.len()
+            ),
+        });
+    }
     let mut balls: Vec<Ball> = Vec::with_capacity(homes.len());
     for (i, home) in homes.iter().enumerate() {
         let x = centres[i];
@@ -381,9 +398,22 @@ pub fn protect(
                 x: balls[id].centre,
                 r: balls[id].radius,
             };
+            let budget = params.max_balls.saturating_sub(balls.len());
             let inner = march
-                .fill(front(a, 0.0), front(b, count as f64))
-                .map_err(|why| failed(p, why))?;
+                .fill(front(a, 0.0), front(b, count as f64), budget)
+                .map_err(|why| match why {
+                    None => FeatureError {
+                        kind: FeatureErrorKind::ProtectionTooDense,
+                        edge: None,
+                        line: None,
+                        message: format!(
+                            "protection needs more than {} balls (on feature polyline {})",
+                            params.max_balls,
+                            p + 1
+                        ),
+                    },
+                    Some(why) => failed(p, why),
+                })?;
             chain.push(a);
             for f in inner {
                 let home = march.home(f.s);
