@@ -10,6 +10,9 @@ use delaunay_remesh::features::{
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::input::weld::weld_exact;
+use delaunay_remesh::input::ValidateOptions;
+use delaunay_remesh::refine::sizing::SizingField;
+use delaunay_remesh::surface::Surface;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -412,6 +415,29 @@ fn a_sizing_function_bounds_every_radius() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn fandisk_follows_the_refinements_sizing_field() {
+    // `H` of `refine::sizing` (a local feature size estimate from G's poles), read along the
+    // edge of G a centre lies on; half of it bounds the radii.
+    let m = obj(include_str!("data/fandisk.obj"), false);
+    let surface = Surface::from_oriented_triangles(
+        m.positions.clone(),
+        m.triangles.clone(),
+        (0..m.triangles.len() as u32).collect(),
+        m.triangles.len(),
+    );
+    let h = SizingField::from_surface(&surface).vertex;
+    let size = |p: Place| {
+        let [a, b] = p.edge.map(|v| h[v as usize]);
+        0.5 * (a + (b - a) * p.t)
+    };
+    let (sized, f) = protected(&m, &ProtectParams::default(), Some(&size));
+    let (free, _) = protected(&m, &ProtectParams::default(), None);
+    assert!(sized.balls.len() > free.balls.len());
+    assert_eq!(corner_balls(&sized), f.corners.len());
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn the_checker_catches_broken_protections() {
     let m = boxed(DVec3::ONE, 2, false);
     let params = ProtectParams {
@@ -551,22 +577,26 @@ fn bad_parameters_and_touching_features_are_errors() {
         assert_eq!(e.kind, FeatureErrorKind::InvalidProtectParams, "{e}");
         assert_eq!(e.code(), "InvalidProtectParams");
     }
-    // Suzanne's feature polylines (its eyes' rims, its open boundary) touch each other at
-    // points that are no vertex of both, welded or not: no ball fits there.
-    {
-        let m = obj(include_str!("data/suzanne.obj"), true);
-        let f = m.features();
-        let e = protect(
-            &m.positions,
-            &m.triangles,
-            &f,
-            &ProtectParams::default(),
-            None,
-        )
-        .unwrap_err();
-        assert_eq!(e.code(), "ProtectionFailed", "{e}");
-        assert!(e.message.contains("feature polyline"), "{e}");
-    }
+    // Suzanne's feature polylines and sheets (its eyes' rims, its open boundary, the eyes
+    // nearly tangent to the head) touch without sharing vertices: no ball fits there. Through
+    // the `remesh info` path (welding on), which reports the problem instead of failing.
+    let parsed = parse_obj(include_str!("data/suzanne.obj")).expect("parses");
+    let (_, _, summary, protection) = features::inspect_protected(
+        &parsed.mesh,
+        Some(&parsed.face_lines),
+        &[],
+        &ValidateOptions { weld: true },
+        &FeatureOptions::default(),
+    )
+    .expect("valid angle");
+    assert!(protection.is_none() && summary.protecting_balls.is_none());
+    let problem = summary.protection_problem.expect("a problem");
+    assert_eq!(problem.code, "ProtectionFailed");
+    assert!(
+        problem.message.contains("feature polyline"),
+        "{}",
+        problem.message
+    );
     // A budget of balls too small for a thin slab.
     let slab = boxed(DVec3::new(1.0, 1.0, 0.01), 1, false);
     let f = slab.features();

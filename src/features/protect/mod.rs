@@ -25,11 +25,11 @@
 //!    corner ball are consecutive to it, not to each other).
 //! 4. **One arc, with room** (Cheng–Dey–Ramos' ball property on the curves): the enlarged open
 //!    ball `B(c, r/φ)` meets `F` in one arc of its home polyline through `c` containing no
-//!    corner (a *star* of one arc per polyline end for a corner ball: a tree, no other
-//!    corner), never in a whole loop.
+//!    corner and no kink (below) (a *star* of one arc per polyline end for a ball at a corner
+//!    or kink: a tree, no other corner or kink), never in a whole loop.
 //! 5. **Away from other patches**: `B(c, r/φ)` meets no triangle of a patch of G (a
 //!    component of G cut along `F`) other than those next to the home polyline, or around
-//!    the home corner.
+//!    the home corner (or the vertex the centre is on).
 //! 6. **Size**: `r ≤ maxRadius` and `r ≤ σ(c)` for a sizing function `σ` given by the caller
 //!    (e.g. `λ·H` of `refine::sizing`, read on the edge of G `c` lies on; see [`Place`]).
 //! 7. **Smooth radii**: consecutive balls that are not anchors (below) satisfy
@@ -47,12 +47,15 @@
 //! * `D(c)` is computed by walking from `c` along its polyline, in both directions (along
 //!   every incident polyline from a corner), while the distance to `c` grows: on a segment the
 //!   distance is convex, so it stops at the first vertex where it starts to decrease, at the
-//!   polyline's end, or beyond the cap. The rest of `F` and the non-incident triangles are
+//!   polyline's end or a kink (whose distance bounds `D`), or beyond the cap. The rest of `F` and the non-incident triangles are
 //!   searched in a bounding-volume hierarchy ([`index`]) for the nearest, cut off at the cap.
 //!   The bound at `c` is `min(maxRadius, σ(c), φ·D(c))`.
-//! * **Anchors**: every corner; every polyline vertex where the polyline turns by more than
-//!   [`ProtectParams::kink_angle`] (default 60°; DelPSC assumes smooth curves, a sharp turn
-//!   of a polyline is a corner for the balls); and, so that every piece between anchors has
+//! * **Anchors**: every corner; every *kink*, a polyline vertex where the polyline turns by
+//!   more than [`ProtectParams::kink_angle`] (default 60°; DelPSC assumes smooth curves, a
+//!   sharp turn of a polyline is a corner for the balls) or where triangles of a patch not
+//!   next to the polyline meet (a non-manifold vertex pinching another sheet onto it); kinks
+//!   end local arcs as corners do, so the balls on either side of one are disjoint by the
+//!   argument below; and, so that every piece between anchors has
 //!   two different ends, on a loop with fewer than two anchors its smallest vertex (its first,
 //!   see `chain`) and the vertex nearest half its length from the first anchor; on a polyline
 //!   from a corner back to itself with no turn, the vertex nearest its middle. An anchor ball
@@ -66,10 +69,22 @@
 //!   does); a ball that breaks a local condition is shrunk (×0.6) and placed again. The
 //!   fronts close when their last balls can be consecutive, or with a join ball where the
 //!   gaps to both are equal, when the gap is at most half the smaller radius.
-//! * Interior balls of different polylines are disjoint because both radii are at most `φ`
-//!   times the distance between the centres (`φ < 1/2`); [`check_protection`] verifies it all
+//! * Interior balls of different polylines (or on either side of a kink) are disjoint
+//!   because both radii are at most `φ` times the distance between the centres (each centre
+//!   lies outside the other's local arc, `φ < 1/2`); [`check_protection`] verifies it all
 //!   anyway, in floating point (the construction keeps margins, and a tangency is measure
 //!   zero).
+//! * A piece whose bound falls to zero (a feature or sheet touching it without a shared
+//!   vertex) cannot be covered: `ProtectionFailed` names the polyline. Radii below `10⁻⁹` of
+//!   the feature graph's diagonal count as zero. `max_balls` bounds the work
+//!   (`ProtectionTooDense`): a slab of thickness `t` needs balls of radius `≤ φt` along its
+//!   edges.
+//!
+//! Cost: per ball, a few dozen evaluations of the bound (a short walk and two nearest
+//! queries in the hierarchies), so about `O(balls · log n)`: `remesh info` (dev profile,
+//! everything included) on fandisk (700 feature edges, 12 946 triangles, 251 balls) takes
+//! 0.24 s, on the open Stanford bunny (5 boundary loops, 58 polylines, 69 451 triangles,
+//! 603 balls) 0.5 s, as long as without protection within the noise.
 //!
 //! The result is deterministic: it depends on the vertex ids and positions only.
 
