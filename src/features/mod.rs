@@ -48,7 +48,7 @@ pub mod protect;
 pub use chain::chain;
 pub use detect::{detect, detect_on, is_sharp, SharpTest};
 pub use error::{FeatureError, FeatureErrorKind};
-pub use inspect::{inspect, inspect_protected, FeatureSummary};
+pub use inspect::{inspect, inspect_protected, FeatureSummary, INFO_BALLS};
 pub use protect::{
     check_protection, protect, Ball, Home, Place, ProtectParams, Protection, ProtectionViolation,
     ViolationKind,

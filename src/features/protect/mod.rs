@@ -48,7 +48,7 @@
 //!   every incident polyline from a corner), while the distance to `c` grows: on a segment the
 //!   distance is convex, so it stops at the first vertex where it starts to decrease, at the
 //!   polyline's end or a kink (whose distance bounds `D`), or beyond the cap. The rest of `F` and the non-incident triangles are
-//!   searched in a bounding-volume hierarchy ([`index`]) for the nearest, cut off at the cap.
+//!   searched in a bounding-volume hierarchy (`index`) for the nearest, cut off at the cap.
 //!   The bound at `c` is `min(maxRadius, σ(c), φ·D(c))`.
 //! * **Anchors**: every corner; every *kink*, a polyline vertex where the polyline turns by
 //!   more than [`ProtectParams::kink_angle`] (default 60°; DelPSC assumes smooth curves, a
