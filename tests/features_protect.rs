@@ -5,7 +5,7 @@
 
 use delaunay_remesh::features::{
     self, check_protection, protect, FeatureErrorKind, FeatureOptions, Features, Home, Place,
-    ProtectParams, Protection, ViolationKind,
+    ProtectParams, Protection, UserEdge, ViolationKind,
 };
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj;
@@ -244,6 +244,23 @@ fn a_box_gets_a_ball_at_each_corner_and_chains_along_its_twelve_edges() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn the_balls_do_not_depend_on_the_order_of_the_triangles() {
+    let m = cylinder(24, 3, 1.0);
+    let (p, _) = protected(&m, &ProtectParams::default(), None);
+    let mut shuffled = Mesh {
+        positions: m.positions.clone(),
+        triangles: m.triangles.clone(),
+    };
+    shuffled.triangles.reverse();
+    for t in shuffled.triangles.iter_mut().step_by(3) {
+        t.rotate_left(1);
+    }
+    let (q, _) = protected(&shuffled, &ProtectParams::default(), None);
+    assert_eq!(p, q);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn a_max_radius_gives_more_smaller_balls() {
     let m = boxed(DVec3::ONE, 2, false);
     let (coarse, _) = protected(&m, &ProtectParams::default(), None);
@@ -297,6 +314,45 @@ fn a_cylinder_protects_its_two_rims_as_loops() {
     for chain in &p.chains {
         assert!(chain.len() >= 6, "{chain:?}");
     }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_seam_given_by_the_user_turns_each_rim_into_a_polyline_from_a_corner_to_itself() {
+    let (k, rows) = (32u32, 4u32);
+    let m = cylinder(k, rows, 1.5);
+    let seam: Vec<UserEdge> = (0..rows)
+        .map(|row| UserEdge {
+            ends: [row * k, (row + 1) * k],
+            line: None,
+        })
+        .collect();
+    let f = features::detect(
+        &m.positions,
+        &m.triangles,
+        &seam,
+        &FeatureOptions::default(),
+    )
+    .expect("detects");
+    assert_eq!(f.corners, vec![0, rows * k]);
+    let rims: Vec<_> = f
+        .polylines
+        .iter()
+        .filter(|l| l.vertices[0] == l.vertices[l.vertices.len() - 1])
+        .collect();
+    assert_eq!(rims.len(), 2);
+    let p = protect(
+        &m.positions,
+        &m.triangles,
+        &f,
+        &ProtectParams::default(),
+        None,
+    )
+    .expect("protects");
+    check_protection(&p, &m.positions, &m.triangles, &f, None).expect("valid");
+    // The corner's ball is both ends of its rim's chain; the rim got a second anchor.
+    assert_eq!(corner_balls(&p), 2);
+    assert_eq!(p.balls.iter().filter(|b| b.anchor).count(), 4);
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

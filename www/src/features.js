@@ -1,7 +1,8 @@
 // The input's features (issue 14) as drawn over the input view: sharp, non-manifold and the
 // file's own (OBJ `l`) feature edges in one colour, boundary loops in another, as wide screen-
 // space lines (LineSegments2: WebGL's own lines are one pixel wide). The edges come from the
-// package's inspect (`features.edges`, `features.edgeKinds`); nothing is computed here.
+// package's inspect (`features.edges`, `features.edgeKinds`, and the protecting balls'
+// `features.ballCentres`, drawn as points); nothing is computed here.
 import * as THREE from 'three';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
@@ -13,8 +14,23 @@ export const FEATURE_COLOUR = 0xd62828;
 export const BOUNDARY_COLOUR = 0x1565c0;
 const WIDTH_PX = 3;
 
-/** Line segments for the feature edges of `positions` (flat xyz), coloured by kind. */
-export function buildFeatureLines(positions, { edges, edgeKinds }) {
+export const BALL_COLOUR = 0x2a9d8f;
+const BALL_PX = 5;
+
+/** Points at the protecting balls' centres (`features.ballCentres`, flat xyz), or null. */
+function buildBallCentres(ballCentres) {
+  if (!ballCentres || ballCentres.length === 0) return null;
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(Float32Array.from(ballCentres), 3));
+  const material = new THREE.PointsMaterial({ color: BALL_COLOUR, size: BALL_PX, sizeAttenuation: false });
+  const points = new THREE.Points(geometry, material);
+  points.renderOrder = 2;
+  return points;
+}
+
+/** Line segments for the feature edges of `positions` (flat xyz), coloured by kind, with the
+ * protecting balls' centres as points (a child, shown and hidden with the lines). */
+export function buildFeatureLines(positions, { edges, edgeKinds, ballCentres }) {
   const count = edgeKinds.length;
   const ends = new Float32Array(count * 6);
   const colours = new Float32Array(count * 6);
@@ -35,6 +51,8 @@ export function buildFeatureLines(positions, { edges, edgeKinds }) {
   const lines = new LineSegments2(geometry, material);
   // Drawn after the surface, whose polygon offset keeps the lines on its edges visible.
   lines.renderOrder = 1;
+  const centres = buildBallCentres(ballCentres);
+  if (centres) lines.add(centres);
   return lines;
 }
 

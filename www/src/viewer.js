@@ -33,6 +33,10 @@ class View {
       this.scene.remove(this.features);
       this.features.geometry.dispose();
       this.features.material.dispose();
+      for (const child of this.features.children) {
+        child.geometry.dispose();
+        child.material.dispose();
+      }
     }
     this.features = lines;
     if (lines) this.scene.add(lines);

@@ -162,7 +162,8 @@ impl March<'_, '_> {
     }
 
     /// The ball closing a gap `g ≤ m/2` between `a` and `b`: centred where the two gaps are
-    /// equal, radius `g/2 + 3m/4` (within the bound).
+    /// equal, radius the mean of theirs but below `g/2 + 0.9m` (so it contains neither centre)
+    /// and within the bound.
     fn join(&self, a: &Front, b: &Front, g: f64, m: f64) -> Option<Front> {
         let excess = |s: f64| {
             let x = self.x(s);
@@ -177,7 +178,8 @@ impl March<'_, '_> {
             }
         }
         let s = 0.5 * (lo + hi);
-        let r = (0.5 * g + 0.75 * m).min(self.bound(s));
+        let mean = 0.5 * (a.r + b.r);
+        let r = mean.min(0.5 * g + 0.9 * m).min(self.bound(s));
         (r > self.geo.tiny).then(|| Front { s, x: self.x(s), r })
     }
 
@@ -189,7 +191,7 @@ impl March<'_, '_> {
         let b = *other.last().unwrap();
         let b2 = other.len().checked_sub(2).map(|i| other[i]);
         let mut fixed: Option<f64> = None;
-        for _ in 0..48 {
+        for _ in 0..64 {
             let candidate = self.search(&last, b.s, forward, fixed);
             if let Some(n) = candidate {
                 let (p, q) = order(&last, &n, forward);
@@ -204,9 +206,9 @@ impl March<'_, '_> {
                 if ok {
                     return Some(n);
                 }
-                fixed = Some(0.6 * n.r);
+                fixed = Some(0.75 * n.r);
             } else {
-                fixed = Some(0.6 * fixed.unwrap_or(last.r));
+                fixed = Some(0.75 * fixed.unwrap_or(last.r));
             }
         }
         None

@@ -66,9 +66,10 @@
 //!   `r = min(bound, r₀ + growth·d)` and its centre at distance `d = r₀ + r/2` along the
 //!   polyline from the last centre (so consecutive balls overlap by `r/2`, radii grow by at
 //!   most [`ProtectParams::growth`] per unit distance, default 1/4, and shrink as the bound
-//!   does); a ball that breaks a local condition is shrunk (×0.6) and placed again. The
+//!   does); a ball that breaks a local condition is shrunk (×3/4) and placed again. The
 //!   fronts close when their last balls can be consecutive, or with a join ball where the
-//!   gaps to both are equal, when the gap is at most half the smaller radius.
+//!   gaps to both are equal (radius the mean of theirs, below `g/2 + 0.9·min`), when the gap
+//!   `g` is at most half the smaller radius.
 //! * Interior balls of different polylines (or on either side of a kink) are disjoint
 //!   because both radii are at most `φ` times the distance between the centres (each centre
 //!   lies outside the other's local arc, `φ < 1/2`); [`check_protection`] verifies it all
