@@ -34,6 +34,10 @@
 //!    (e.g. `λ·H` of `refine::sizing`, read on the edge of G `c` lies on; see [`Place`]).
 //! 7. **Smooth radii**: consecutive balls that are not anchors (below) satisfy
 //!    `|r_i − r_j| ≤ L·|c_i − c_j|` with `L` = [`ProtectParams::lipschitz`] (default 1/2).
+//!    The construction aims at it (growth ≤ 1/4, shrinking as the bound does, the join ball
+//!    at the mean radius) but does not guarantee it: where the bound drops faster than `L`,
+//!    or the fronts meet with unequal balls, the checker reports it (the decimated bunny at
+//!    `featureAngle` 20° has one such pair among 2 345 balls; every test output holds it).
 //!    (Next to a corner of angle `θ` no bound below `1 − 2φ sin θ` is possible: the corner
 //!    ball reaches along every incident polyline while its neighbours must stay `φ`-clear of
 //!    the others; so pairs with an anchor are bound by 2 only.)
