@@ -300,6 +300,13 @@ function featureChecks(api, check) {
         assert(sum([...f.polylineSizes]) === f.polylineVertices.length && f.polylineSizes.length === 12, 'polylines');
         assert(f.cornerVertices.length === 8 && f.polylineClosed.every((c) => c === 0), 'corners');
     });
+    check('inspect features: protecting balls at the corners and along the edges', () => {
+        const f = api.inspect(CUBE_VERTICES, CUBE_QUADS).features;
+        assert(f.protectingBalls >= 20 && f.protectionProblem === null, JSON.stringify(f.protectingBalls));
+        assert(f.ballCentres instanceof Float64Array && f.ballCentres.length === 3 * f.protectingBalls, 'centres');
+        assert(f.ballRadii instanceof Float64Array && f.ballRadii.length === f.protectingBalls, 'radii');
+        assert(f.ballRadii.every((r) => r > 0), 'positive radii');
+    });
     check('inspect features: featureAngle above 90° finds none on the cube', () => {
         const f = api.inspect(CUBE_VERTICES, CUBE_QUADS, { featureAngle: 90.001 }).features;
         assert(f.sharpEdges === 0 && f.polylines === 0, JSON.stringify(f));
