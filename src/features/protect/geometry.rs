@@ -9,7 +9,6 @@ use crate::geom::aabb::Aabb;
 use crate::geom::construct::point_triangle_distance;
 use crate::geom::DVec3;
 use crate::input::topology::{dense_labels, DisjointSets, Topology};
-use std::collections::BTreeMap;
 
 /// A point on a polyline: segment `seg` (from `vertices[seg]` to the next) at parameter `u`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,8 +39,10 @@ pub struct Geometry<'a> {
     pub patch: Vec<u32>,
     /// Patches next to each polyline's edges, sorted.
     pub poly_patches: Vec<Vec<u32>>,
-    /// Patches of the triangles at each vertex of the feature graph, sorted.
-    pub vertex_patches: BTreeMap<u32, Vec<u32>>,
+    /// The vertices of the feature graph, sorted.
+    patch_vertices: Vec<u32>,
+    /// Patches of the triangles at each of them, sorted.
+    vertex_patches: Vec<Vec<u32>>,
     /// For each corner, the polyline ends there: `(polyline, at_start)`.
     pub corner_ends: Vec<Vec<(usize, bool)>>,
     /// For each polyline, the vertex indices where it turns by more than the kink angle
@@ -105,20 +106,18 @@ impl<'a> Geometry<'a> {
             poly_patches.push(patches);
         }
         let corners = &features.corners;
-        let mut vertex_patches: BTreeMap<u32, Vec<u32>> = features
-            .edges
-            .iter()
-            .flat_map(|e| e.ends)
-            .map(|v| (v, Vec::new()))
-            .collect();
+        let mut patch_vertices: Vec<u32> = features.edges.iter().flat_map(|e| e.ends).collect();
+        patch_vertices.sort_unstable();
+        patch_vertices.dedup();
+        let mut vertex_patches = vec![Vec::new(); patch_vertices.len()];
         for (t, tri) in triangles.iter().enumerate() {
             for &v in tri {
-                if let Some(list) = vertex_patches.get_mut(&v) {
-                    list.push(patch[t]);
+                if let Ok(i) = patch_vertices.binary_search(&v) {
+                    vertex_patches[i].push(patch[t]);
                 }
             }
         }
-        for list in vertex_patches.values_mut() {
+        for list in &mut vertex_patches {
             list.sort_unstable();
             list.dedup();
         }
@@ -141,6 +140,7 @@ impl<'a> Geometry<'a> {
             segments,
             patch,
             poly_patches,
+            patch_vertices,
             vertex_patches,
             corner_ends,
             kinks: Vec::new(),
@@ -197,13 +197,21 @@ impl<'a> Geometry<'a> {
         scale > 0.0 && a.dot(b) < angle.to_radians().cos() * scale
     }
 
+    /// The patches around feature vertex `v` (none for another vertex).
+    fn patches_at(&self, v: u32) -> &[u32] {
+        match self.patch_vertices.binary_search(&v) {
+            Ok(i) => &self.vertex_patches[i],
+            Err(_) => &[],
+        }
+    }
+
     /// Whether triangles of a patch not next to polyline `p` meet at its vertex `i` (a
     /// non-manifold vertex where another sheet touches the polyline).
     fn pinched(&self, p: usize, i: usize) -> bool {
         let own = &self.poly_patches[p];
-        self.vertex_patches
-            .get(&self.vertex(p, i))
-            .is_some_and(|list| list.iter().any(|q| own.binary_search(q).is_err()))
+        self.patches_at(self.vertex(p, i))
+            .iter()
+            .any(|q| own.binary_search(q).is_err())
     }
 
     /// Whether vertex index `i` of polyline `p` is a kink (a sharp turn or a pinch).
@@ -395,7 +403,7 @@ impl<'a> Geometry<'a> {
     /// The patches a ball at `home` may meet: those around its corner; those next to its
     /// polyline, and around the vertex it is centred on, if it is.
     pub fn incident_patches(&self, home: &Home) -> Vec<u32> {
-        let around = |v: u32| self.vertex_patches.get(&v).cloned().unwrap_or_default();
+        let around = |v: u32| self.patches_at(v).to_vec();
         match *home {
             Home::Corner { vertex } => around(vertex),
             Home::Polyline {

@@ -23,7 +23,7 @@ pub struct Index {
 const LEAF: usize = 4;
 
 impl Index {
-    /// The hierarchy of `boxes` (item `i` has box `boxes[i]`), split at the median of the
+    /// The hierarchy of `boxes` (item `i` has box `boxes[i]`), split at the middle of the
     /// longest axis.
     pub fn build(boxes: &[Aabb]) -> Index {
         let mut index = Index {
@@ -61,12 +61,26 @@ impl Index {
                 (false, _, true) => 1,
                 _ => 2,
             };
-            let mid = (lo + hi) / 2;
-            let key = |i: &u32| {
-                let b = boxes[*i as usize];
+            // Split at the box's middle along its longest axis (an in-place partition, no
+            // sort: the package's size budget); in halves when all centres fall on one side.
+            let centre = |i: u32| {
+                let b = boxes[i as usize];
                 (b.min + b.max)[axis]
             };
-            index.items[lo..hi].select_nth_unstable_by(mid - lo, |a, b| key(a).total_cmp(&key(b)));
+            let split = bounds.min[axis] + bounds.max[axis];
+            let (mut i, mut j) = (lo, hi);
+            while i < j {
+                if centre(index.items[i]) < split {
+                    i += 1;
+                } else {
+                    j -= 1;
+                    index.items.swap(i, j);
+                }
+            }
+            let mid = match i == lo || i == hi {
+                true => (lo + hi) / 2,
+                false => i,
+            };
             let child = index.nodes.len();
             for _ in 0..2 {
                 index.nodes.push(Node {
