@@ -469,7 +469,7 @@ impl<'a> Geometry<'a> {
                 offset < c.count
             })
         };
-        bound = self.segment_index.nearest(x, bound, |i| {
+        bound = self.segment_index.nearest(x, bound, &mut |i| {
             let (p, k) = self.segments[i];
             if excluded(p as usize, k as usize) {
                 return None;
@@ -478,7 +478,7 @@ impl<'a> Geometry<'a> {
             Some(point_segment_distance(x, a, b))
         });
         let incident = self.incident_patches(home);
-        self.triangle_index.nearest(x, bound, |t| {
+        self.triangle_index.nearest(x, bound, &mut |t| {
             if incident.binary_search(&self.patch[t]).is_ok() {
                 return None;
             }

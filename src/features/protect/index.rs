@@ -102,11 +102,13 @@ impl Index {
 
     /// `min(limit, min over admitted items of distance(item))`, visiting only the boxes closer
     /// than the best distance so far.
+    /// (`distance` is a trait object: one copy of the search serves every query, for the
+    /// package's size.)
     pub fn nearest(
         &self,
         p: DVec3,
         limit: f64,
-        mut distance: impl FnMut(usize) -> Option<f64>,
+        distance: &mut dyn FnMut(usize) -> Option<f64>,
     ) -> f64 {
         let mut best = limit;
         if self.nodes.is_empty() {

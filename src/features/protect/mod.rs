@@ -325,13 +325,14 @@ pub fn protect(
             if best == usize::MAX {
                 return Err(failed(p, "a loop needs at least two edges".into()));
             }
-            list.push((best, homes.len()));
+            // In order along the polyline (an insertion, not a sort: the package's size).
+            let at = list.partition_point(|&(i, _)| i < best);
+            list.insert(at, (best, homes.len()));
             homes.push(Home::Polyline {
                 polyline: p,
                 segment: best % n,
                 u: 0.0,
             });
-            list.sort_unstable();
         }
         if !line.closed {
             list.push((v.len() - 1, corner_id(features, v[v.len() - 1])));
@@ -361,7 +362,7 @@ pub fn protect(
     for (i, home) in homes.iter().enumerate() {
         let x = centres[i];
         let bound = geo.radius_bound(home, params, sizing);
-        let near = anchor_index.nearest(x, bound / params.separation, |j| {
+        let near = anchor_index.nearest(x, bound / params.separation, &mut |j| {
             (j != i).then(|| (centres[j] - x).length())
         });
         let radius = bound.min(params.separation * near * (1.0 - 1e-9));
