@@ -88,8 +88,8 @@
 //! Cost: per ball, a few dozen evaluations of the bound (a short walk and two nearest
 //! queries in the hierarchies), so about `O(balls · log n)`: `remesh info` (dev profile,
 //! everything included) on fandisk (700 feature edges, 12 946 triangles, 251 balls) takes
-//! 0.24 s, on the open Stanford bunny (5 boundary loops, 58 polylines, 69 451 triangles,
-//! 603 balls) 0.5 s, as long as without protection within the noise.
+//! 0.09 s, on the open Stanford bunny (5 boundary loops, 58 polylines, 69 451 triangles,
+//! 603 balls) 0.24 s, wall clock on a shared machine.
 //!
 //! The result is deterministic: it depends on the vertex ids and positions only.
 
