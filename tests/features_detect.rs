@@ -200,6 +200,33 @@ fn a_cube_has_12_sharp_edges_8_corners_and_12_polylines() {
     assert_eq!(inspect_obj(CUBE, 0.0).1.sharp_edges, 18);
 }
 
+/// The cube with every face reversed (inside out) or with some faces reversed: validation
+/// reorients them after building the topology, and the features must not change.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn reoriented_faces_keep_their_features() {
+    let flip = |line: &str| match line.strip_prefix("f ") {
+        Some(ids) => format!("f {}", ids.split(' ').rev().collect::<Vec<_>>().join(" ")),
+        None => line.to_string(),
+    };
+    let inside_out: String = CUBE.lines().map(|l| flip(l) + "\n").collect();
+    let mixed: String = CUBE
+        .lines()
+        .enumerate()
+        .map(|(i, l)| if i % 3 == 0 { flip(l) } else { l.to_string() } + "\n")
+        .collect();
+    for (name, text) in [("inside out", &inside_out), ("mixed", &mixed)] {
+        let (f, s) = inspect_obj(text, 60.0);
+        assert_eq!(
+            (s.sharp_edges, s.polylines, s.corners),
+            (12, 12, 8),
+            "{name}"
+        );
+        assert_eq!(f.corners, (0..8).collect::<Vec<u32>>(), "{name}");
+        assert_eq!(inspect_obj(text, 0.0).1.sharp_edges, 18, "{name}");
+    }
+}
+
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn angle_ties_at_rounded_coordinates_count_as_sharp() {
