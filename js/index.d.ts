@@ -354,7 +354,7 @@ export interface RemeshOptions {
     maxDistance?: number | null;
     /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
     maxDistanceRelative?: number | null;
-    /** Target output vertex count: the density is chosen by whole runs (1–4) so the converged output has about this many vertices, spent where the input bends (the runs calibrate a distance bound, reported as `density.maxDistance`; `maxDistance` given as well caps it); λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
+    /** Target output vertex count: the density is chosen by a first run aimed low and converged states refined further (a new run only after an overshoot) so the converged output has about this many vertices, spent where the input bends (the runs calibrate a distance bound, reported as `density.maxDistance`; `maxDistance` given as well caps it); λ still bounds the radius-edge ratio. Between 8 and `maxVertices`. */
     targetVertices?: number | null;
     /** Check the output after the run with the invariant checker the crate's tests call (the restricted Delaunay triangulation of the output's vertices, rebuilt from scratch, is the output; closed, oriented, manifold, the input's topology per component, ρ ≤ 1 + 8λ, the pole and size bounds — for a converged run; and for every run, that the report's figures are the output's own and that an unconverged run names what is left). Costs about as much again as the run. The verdict is the result's `verification`. Default false. */
     verify?: boolean;

@@ -87,7 +87,7 @@ density and fidelity (remeshing):
                               <= 12L times the local feature size (default 0.02, range
                               [0.001, 1]; halving L gives about 4x the vertices)
   --target-vertices N         choose the density so the converged output has about N vertices
-                              (whole runs, L still bounds quality)
+                              (runs refined further, L still bounds quality)
   --max-distance D            refine until every output triangle is within D of the input
                               (absolute, in the input's units)
   --max-distance-relative F   the same as a fraction of the bounding-box diagonal
