@@ -160,6 +160,20 @@ fn a_sphere_with_two_holes_closes_into_a_sphere_and_the_patch_follows_it() {
     }
 }
 
+/// An inside-out open mesh (every face reversed, as scans with inward normals come):
+/// validation reorients it after building the topology, and the holes must still be found
+/// as simple loops and filled (the edge uses follow the flips).
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn an_inside_out_sphere_with_two_holes_is_filled_too() {
+    let (p, t) = sphere(32, 16);
+    let inside_out: Vec<[u32; 3]> = t.iter().map(|&[a, b, c]| [a, c, b]).collect();
+    let centres = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(1.0, 0.0, 0.0)];
+    let mesh = without_near(&(p, inside_out), &centres, 0.45);
+    assert!(inspect(&mesh, None, &ValidateOptions::default()).reoriented_faces > 0);
+    fill_and_check(&mesh, 2, 0);
+}
+
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn a_torus_with_holes_keeps_its_genus() {

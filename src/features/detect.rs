@@ -122,13 +122,9 @@ pub fn detect_on(
             1 => kind::BOUNDARY,
             2 => {
                 let [u, v] = topology.edges[e];
-                // The corner of each triangle off the edge, found by its ids, not by the use's
-                // slot: validation may have flipped the triangles after it built the topology
-                // (an inside-out component is reoriented), so a slot can name the other
-                // direction of the edge.
                 let third = |i: usize| {
                     let t = triangles[uses[i].triangle as usize];
-                    t.into_iter().find(|&w| w != u && w != v).unwrap_or(u)
+                    t[(uses[i].slot as usize + 2) % 3]
                 };
                 let p = |v: u32| positions[v as usize];
                 match test.edge(p(u), p(v), p(third(0)), p(third(1))) {

@@ -731,6 +731,9 @@ fn apply_orientation(cx: &Context, orientation: Orientation, checked: &mut Check
             component_flipped[checked.topology.triangle_component[t] as usize] = true;
         }
     }
+    // The topology was built before the flips: its edge uses must name the flipped corners
+    // (feature detection, hole loops and every later reader of `slot` rely on it).
+    checked.topology.flip_triangles(&orientation.flip);
     checked.reoriented_faces = polygon_flipped.iter().filter(|&&f| f).count();
     checked.reoriented_components = component_flipped.iter().filter(|&&f| f).count();
 }

@@ -87,6 +87,18 @@ impl Topology {
         &self.uses[self.use_start[e] as usize..self.use_start[e + 1] as usize]
     }
 
+    /// Keeps the uses true to triangles that were flipped by swapping corners 1 and 2
+    /// (`flipped[t]`; validation's reorientation): `[a, b, c]` becomes `[a, c, b]`, so its
+    /// edge from slot `s` (`ab`, `bc`, `ca`) is now the one from slot `2 - s` (`ba`, `cb`,
+    /// `ac`). Everything else here is undirected and stays as it is.
+    pub fn flip_triangles(&mut self, flipped: &[bool]) {
+        for u in &mut self.uses {
+            if flipped[u.triangle as usize] {
+                u.slot = 2 - u.slot;
+            }
+        }
+    }
+
     fn collect_edges(&mut self, triangles: &[[u32; 3]]) {
         let mut keyed: Vec<(u64, EdgeUse)> = Vec::with_capacity(triangles.len() * 3);
         for (t, tri) in triangles.iter().enumerate() {
