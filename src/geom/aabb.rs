@@ -80,8 +80,8 @@ impl Aabb {
         }
     }
 
-    /// True when the closed boxes share a point.
-    #[inline]
+    /// True when the closed boxes share a point (exact on exact minima and maxima).
+    #[inline(always)]
     pub fn overlaps(&self, o: &Aabb) -> bool {
         self.min.cmple(o.max).all() && o.min.cmple(self.max).all()
     }

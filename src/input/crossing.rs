@@ -98,11 +98,11 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
                 let (l, r) = (na.first, na.first + 1);
                 stack.extend([(l, l), (r, r), (l, r)]);
             }
-        } else if overlaps(&na.bbox, &nb.bbox) {
+        } else if na.bbox.overlaps(&nb.bbox) {
             match (na.count > 0, nb.count > 0) {
                 (true, true) => {
                     for i in na.first..na.first + na.count {
-                        if !overlaps(&tree.boxes[i as usize], &nb.bbox) {
+                        if !tree.boxes[i as usize].overlaps(&nb.bbox) {
                             continue;
                         }
                         for j in nb.first..nb.first + nb.count {
@@ -128,12 +128,6 @@ pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budge
         }
     }
     out
-}
-
-/// Closed boxes overlap (exact: the boxes are exact minima and maxima).
-#[inline(always)]
-fn overlaps(a: &Aabb, b: &Aabb) -> bool {
-    a.min.cmple(b.max).all() && b.min.cmple(a.max).all()
 }
 
 #[derive(Clone, Copy)]
@@ -254,7 +248,7 @@ impl Tree {
     /// exact test stays out of line.
     #[inline(always)]
     fn test(&self, i: usize, j: usize, out: &mut Crossings) {
-        if overlaps(&self.boxes[i], &self.boxes[j]) {
+        if self.boxes[i].overlaps(&self.boxes[j]) {
             self.test_exact(i, j, out);
         }
     }
