@@ -134,10 +134,30 @@ fn params(json: &str) -> JsValue {
     js_sys::JSON::parse(json).unwrap()
 }
 
+/// `json`'s parameters with `verify: true`: the export then checks its output with the tests'
+/// invariant checker (`verify_remeshed`), converged or not.
+fn verifying(json: &str) -> JsValue {
+    let p = params(json);
+    Reflect::set(&p, &"verify".into(), &JsValue::TRUE).unwrap();
+    p
+}
+
+/// `out` after asserting that the export's own verification of it passed.
+fn verified(out: JsValue) -> JsValue {
+    let verification = get(&out, "verification");
+    assert_eq!(
+        get(&verification, "ok"),
+        JsValue::TRUE,
+        "verify failed: {:?}",
+        get(&verification, "message").as_string()
+    );
+    out
+}
+
 #[wasm_bindgen_test]
 fn remesh_returns_typed_arrays_and_a_plain_report() {
     let (p, i, s) = cube();
-    let out = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.2}"#), None).unwrap();
+    let out = verified(wasm::remesh(&p, &i, &s, verifying(r#"{"lambda": 0.2}"#), None).unwrap());
     let positions: Float64Array = get(&out, "positions").dyn_into().unwrap();
     let triangles: Uint32Array = get(&out, "triangles").dyn_into().unwrap();
     let report = get(&out, "report");
@@ -154,6 +174,13 @@ fn remesh_returns_typed_arrays_and_a_plain_report() {
     // Default parameters when none are given.
     let default = wasm::remesh(&p, &i, &s, JsValue::UNDEFINED, None).unwrap();
     assert_eq!(get(&get(&default, "report"), "lambda").as_f64(), Some(0.02));
+    // Without `verify` there is no verdict; with it alone, the same defaults, checked.
+    assert!(get(&default, "verification").is_undefined());
+    let checked = verified(wasm::remesh(&p, &i, &s, verifying("{}"), None).unwrap());
+    assert_eq!(
+        get(&get(&checked, "report"), "outputVertices"),
+        get(&get(&default, "report"), "outputVertices")
+    );
 }
 
 #[wasm_bindgen_test]
@@ -167,14 +194,17 @@ fn progress_reaches_the_callback_and_false_stops_the_run() {
         .unwrap()
         .dyn_into()
         .unwrap();
-    let full = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.05}"#), Some(record)).unwrap();
+    let full =
+        verified(wasm::remesh(&p, &i, &s, verifying(r#"{"lambda": 0.05}"#), Some(record)).unwrap());
     assert!(seen.length() > 0, "the callback was never called");
     let first = seen.get(0);
     assert!(get(&first, "phase").as_string().is_some());
     assert!(get(&first, "vertices").as_f64().unwrap() >= 1.0);
 
     let stop = js_sys::Function::new_no_args("return false;");
-    let stopped = wasm::remesh(&p, &i, &s, params(r#"{"lambda": 0.05}"#), Some(stop)).unwrap();
+    // Stopped early, the output is unconverged and its report must still tell the truth.
+    let stopped =
+        verified(wasm::remesh(&p, &i, &s, verifying(r#"{"lambda": 0.05}"#), Some(stop)).unwrap());
     let report = get(&stopped, "report");
     assert_eq!(get(&report, "converged"), JsValue::FALSE);
     let vertices = |out: &JsValue| get(&get(out, "report"), "outputVertices").as_f64().unwrap();

@@ -19,7 +19,7 @@ before(async () => {
   page = await browser.context.newPage();
   page.on('pageerror', (error) => pageErrors.push(error.message));
   // A coarse λ keeps the runs short.
-  await page.goto(`${server.url}?lambda=0.1`);
+  await page.goto(`${server.url}?verify&lambda=0.1`);
   await page.waitForFunction(() => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > 0,
     null, { timeout: RUN_TIMEOUT });
 });

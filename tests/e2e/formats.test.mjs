@@ -20,7 +20,7 @@ before(async () => {
   page = await browser.context.newPage();
   page.on('pageerror', (error) => pageErrors.push(error.message));
   // A small example at a coarse λ, so the page's first run is short.
-  await page.goto(`${server.url}?example=genus2&lambda=0.05`);
+  await page.goto(`${server.url}?verify&example=genus2&lambda=0.05`);
   await page.waitForFunction(() => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > 0,
     null, { timeout: RUN_TIMEOUT });
 });

@@ -18,7 +18,7 @@ before(async () => {
   page = await browser.context.newPage();
   page.on('pageerror', (error) => pageErrors.push(error.message));
   // A coarse λ keeps the first run (the default example) short.
-  await page.goto(`${server.url}?lambda=0.1`);
+  await page.goto(`${server.url}?verify&lambda=0.1`);
 });
 
 after(async () => {

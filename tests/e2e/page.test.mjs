@@ -23,7 +23,7 @@ before(async () => {
   browser = await launch();
   page = await browser.context.newPage();
   page.on('pageerror', (error) => pageErrors.push(error.message));
-  await page.goto(server.url);
+  await page.goto(`${server.url}?verify`);
 });
 
 after(async () => {
@@ -125,6 +125,10 @@ function assertPreserved(s, { vertices, faces, genus }) {
 describe('the page', () => {
   test('opens with the built-in bunny remeshed at λ = 0.02, both views drawn', async () => {
     assert.equal(await settled(), 'done');
+    // The tests open the page with ?verify: every output is checked by the package's invariant
+    // checker, and a failed check would have settled as an error instead of 'done'.
+    const verified = await page.locator('#output-caption').evaluate((c) => Number(c.dataset.verified ?? 0));
+    assert.equal(verified, 1, 'the first output was verified');
     assert.equal(await page.getByTestId('lambda').inputValue(), '0.02');
     const s = await stats();
     assert.equal(s.rows.vertices[0], 1839, s.text);
@@ -181,7 +185,7 @@ describe('the page', () => {
     assert.ok(Math.abs(s.rows.vertices[1] / 1200 - 1) <= 0.05, `${s.rows.vertices[1]} vertices for a target of 1200`);
     // A second tab of the same origin opens in the mode chosen here.
     const other = await browser.context.newPage();
-    await other.goto(server.url);
+    await other.goto(`${server.url}?verify`);
     assert.equal(await other.getByTestId('density-mode').inputValue(), 'targetVertices');
     assert.equal(await other.getByTestId('density-value').inputValue(), '1200');
     await other.close();
@@ -357,7 +361,7 @@ describe('the page', () => {
 
   test('a model with more vertices than the page takes is refused', async () => {
     // The default model (bunny, 1,839 vertices) over a lowered limit; then a small one is fine.
-    await page.goto(`${server.url}?maxInputVertices=1000&lambda=${COARSE}`);
+    await page.goto(`${server.url}?verify&maxInputVertices=1000&lambda=${COARSE}`);
     assert.match(await settled(), /^error: bunny\.obj: too many vertices: 1,839 \(the page takes at most 1,000\)/);
     assert.equal(await page.locator('#input-caption').textContent(), 'Input');
     const text = await settledAfter(() => page.getByTestId('file-input').setInputFiles(torusFile()));

@@ -42,10 +42,10 @@ export class RemeshClient {
     return this.send({ type: 'features', vertices, faces, featureAngle, featureEdges }, []);
   }
 
-  /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }`. */
-  remesh(vertices, faces, lambda, maxVertices, onProgress, density = {}, fillHoles = false) {
+  /** Remeshes; resolves to `{ vertices, faces, report, description, obj, seconds }` (and `verification` when `verify`). */
+  remesh(vertices, faces, lambda, maxVertices, onProgress, density = {}, fillHoles = false, verify = false) {
     // Copies, not transfers: the page keeps the input for the next run.
-    const message = { type: 'remesh', vertices, faces, lambda, maxVertices, density, fillHoles };
+    const message = { type: 'remesh', vertices, faces, lambda, maxVertices, density, fillHoles, verify };
     return this.send(message, [], onProgress);
   }
 

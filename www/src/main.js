@@ -32,6 +32,11 @@ const PAGE_HINTS = {
 // of stalling (`?maxInputVertices=N` lowers the limit, e.g. for tests).
 const requested = new URLSearchParams(location.search);
 const MAX_INPUT_VERTICES = Number(requested.get('maxInputVertices')) || 2_000_000;
+// `?verify` checks every output with the package's invariant checker (`verify: true`: the
+// restricted Delaunay triangulation rebuilt from scratch, topology, bounds, the report's honesty)
+// and turns a failed check into an error; the page tests run this way. Each passed check bumps
+// `data-verified` on the output caption.
+const VERIFY = requested.has('verify');
 
 const $ = (id) => document.getElementById(id);
 const ui = {
@@ -213,7 +218,8 @@ async function runRemesh() {
   };
   try {
     const fillHoles = (input.holes ?? 0) > 0;
-    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density, fillHoles);
+    const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density, fillHoles, VERIFY);
+    if (VERIFY) checkVerification(result.verification);
     state.previous = null;
     showOutput({ ...result, lambda, densityLabel: densityText(density), inputName: input.name, inputSerial: input.serial });
     showHolesFilled(result.report);
@@ -231,6 +237,15 @@ async function runRemesh() {
     const hint = PAGE_HINTS[error.code];
     showError(`${input.name}: ${error.message}${hint ? ` (${hint})` : ''}`);
   }
+}
+
+/** Throws (code 'VerifyFailed') unless the output passed the package's invariant checker. */
+function checkVerification(verification) {
+  if (verification?.ok !== true) {
+    const message = `the output failed verification: ${verification?.message ?? 'no verdict'}`;
+    throw Object.assign(new Error(message), { code: 'VerifyFailed' });
+  }
+  ui.outputCaption.dataset.verified = String(Number(ui.outputCaption.dataset.verified ?? 0) + 1);
 }
 
 /** After a new model failed its first run for a reason of its own, show the one before again. */

@@ -96,7 +96,7 @@ function topologyOf(info) {
   return Object.fromEntries(Object.entries(figures).filter(([, v]) => Number.isFinite(v)));
 }
 
-function run({ job, vertices, faces, lambda, maxVertices, density = {}, fillHoles }) {
+function run({ job, vertices, faces, lambda, maxVertices, density = {}, fillHoles, verify }) {
   const started = performance.now();
   let lastProgress = 0;
   const onProgress = ({ phase, vertices: count, inserted }) => {
@@ -108,7 +108,9 @@ function run({ job, vertices, faces, lambda, maxVertices, density = {}, fillHole
     return true;
   };
   // Float64 positions for the OBJ (no precision lost on the way out), Float32 for the views.
-  const options = { ...density, maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}) };
+  const options = {
+    ...density, maxVertices, onProgress, float64: true, ...(fillHoles ? { fillHoles: true } : {}), ...(verify ? { verify: true } : {}),
+  };
   const out = api.remesh(vertices, faces, lambda, options);
   const seconds = (performance.now() - started) / 1000;
   const outFaces = { indices: Uint32Array.from(out.faces), sizes: new Uint32Array(out.faces.length / 3).fill(3) };
@@ -118,7 +120,10 @@ function run({ job, vertices, faces, lambda, maxVertices, density = {}, fillHole
   // The float64 positions go back too, so that a download in another format loses nothing.
   const vertices64 = Float64Array.from(out.vertices);
   post(
-    { type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, vertices64, seconds },
+    {
+      type: 'result', job, vertices: outVertices, faces: outFaces, report: out.report, description, obj, vertices64, seconds,
+      verification: out.verification,
+    },
     [...transfers(outVertices, outFaces, description), vertices64.buffer],
   );
 }

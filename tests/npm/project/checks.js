@@ -410,7 +410,23 @@ function checkOutput(out, what) {
     assert(problem === null, `${what}: ${problem}`);
 }
 
-function remeshChecks(api, check) {
+/**
+ * `api` whose `remesh` asks for `verify: true` on every call and throws unless the output
+ * passed the invariant checker: every output these checks make is verified, converged or not.
+ */
+function verifying(api) {
+    return {
+        ...api,
+        remesh(vertices, faces, lambda, options) {
+            const out = api.remesh(vertices, faces, lambda, { ...options, verify: true });
+            assert(out.verification?.ok === true, `verify: ${out.verification?.message}`);
+            return out;
+        },
+    };
+}
+
+function remeshChecks(plainApi, check) {
+    const api = verifying(plainApi);
     const shapes = {
         'number[] + quads': [CUBE_VERTICES, CUBE_QUADS],
         'Float32Array + flat triangles': [new Float32Array(CUBE_VERTICES), new Uint32Array(CUBE_TRIANGLES)],
