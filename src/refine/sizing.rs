@@ -50,8 +50,10 @@
 //!    points to and on the other side (an unbounded cell is unbounded on the side its hull
 //!    facets face). For a sample of a smooth surface the poles approximate the medial axis, so
 //!    the distance to the nearer pole, `lfs(v)`, estimates the local feature size.
-//! 3. `H(v) = max(lfs(v), e(v))` with `e(v)` the mean length of G's edges at `v`: G carries no
-//!    information below its own edges, and this floor keeps the field from chasing G's creases.
+//! 3. `H(v) = max(lfs(v), ρ(v))` with `ρ(v)` G's local resolution ([`resolution`]): the mean
+//!    length `e(v)` of G's edges at `v`, lifted to a ½-Lipschitz envelope where G's vertices
+//!    cluster. G carries no information below its own edges, and this floor keeps the field
+//!    from chasing G's creases and the noise of its clustered vertices.
 //! 4. `H` is made 1-Lipschitz along G's edges, `H(v) ≤ H(u) + |uv|` (a multi-source Dijkstra
 //!    pass), as the true local feature size is; an unbounded side (a flat region, the hull) gets
 //!    its size from its neighbours.
@@ -79,6 +81,7 @@ impl SizingField {
     pub fn from_surface(s: &Surface) -> SizingField {
         let n = s.positions.len();
         let edge = vertex_edge_length(s);
+        let rho = resolution(s);
         let unit = unit_normals(s);
         let points = jittered(s, &edge);
         let (dt, ids) = adaptive_sample(s, &points, &unit, &edge);
@@ -101,7 +104,7 @@ impl SizingField {
                 } else {
                     f64::INFINITY
                 };
-                h[v] = lfs.max(edge[v]);
+                h[v] = lfs.max(rho[v]);
             }
         }
         lipschitz(s, &mut h);
@@ -205,13 +208,14 @@ pub fn vertex_edge_length(s: &Surface) -> Vec<f64> {
 }
 
 /// G's local edge length on each of its triangles, the scale of the pole criterion's
-/// resolution floor (`refine::geometry`): the largest `e(v)` of its corners. Not the
+/// resolution floor (`refine::geometry`): the largest resolution `ρ(v)` ([`resolution`]) of
+/// its corners. Not the
 /// triangle's own mean edge: a tiny or sliver facet (marching cubes makes many) sits among
 /// facets of the usual size, and the creases it makes with them — which `Vor Q` sees once the
 /// sample is finer — are at their scale; with its own edges as the floor, the pole criterion
 /// chased those creases down to the size floor (mc_genus2 at λ 0.0025, one triangle left).
 pub fn resolution_scale(s: &Surface) -> Vec<f64> {
-    let e = vertex_edge_length(s);
+    let e = resolution(s);
     s.triangles
         .iter()
         .map(|t| t.iter().map(|&v| e[v as usize]).fold(0.0, f64::max))
@@ -426,22 +430,7 @@ fn adaptive_sample(
 /// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).
 fn lipschitz(s: &Surface, h: &mut [f64]) {
     let n = s.positions.len();
-    let mut start = vec![0u32; n + 1];
-    for &[a, b] in &s.edges {
-        start[a as usize + 1] += 1;
-        start[b as usize + 1] += 1;
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut adj = vec![0u32; start[n] as usize];
-    for &[a, b] in &s.edges {
-        adj[fill[a as usize] as usize] = b;
-        fill[a as usize] += 1;
-        adj[fill[b as usize] as usize] = a;
-        fill[b as usize] += 1;
-    }
+    let (start, adj) = adjacency(s);
     let mut heap: BinaryHeap<Entry> = (0..n)
         .filter(|&v| h[v].is_finite())
         .map(|v| Entry(h[v], v as u32))
@@ -459,6 +448,70 @@ fn lipschitz(s: &Surface, h: &mut [f64]) {
             }
         }
     }
+}
+
+/// G's vertex adjacency along its edges, compressed: the neighbours of `v` are
+/// `adj[start[v]..start[v + 1]]`.
+fn adjacency(s: &Surface) -> (Vec<u32>, Vec<u32>) {
+    let n = s.positions.len();
+    let mut start = vec![0u32; n + 1];
+    for &[a, b] in &s.edges {
+        start[a as usize + 1] += 1;
+        start[b as usize + 1] += 1;
+    }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut adj = vec![0u32; start[n] as usize];
+    for &[a, b] in &s.edges {
+        adj[fill[a as usize] as usize] = b;
+        fill[a as usize] += 1;
+        adj[fill[b as usize] as usize] = a;
+        fill[b as usize] += 1;
+    }
+    (start, adj)
+}
+
+/// G's local resolution `ρ(v)`: the smallest function above the mean edge length `e` that is
+/// ½-Lipschitz along G's edges, `ρ(v) = max_u (e(u) − ½ d_G(u, v))` (a Dijkstra pass from the
+/// longest edges down).
+///
+/// `e(v)` alone is not G's resolution where G's vertices cluster: marching cubes and marching
+/// tetrahedra put several vertices within a tiny distance of a grid point when the surface
+/// passes close to it, joined by edges thousands of times shorter than the grid's, and their
+/// positions carry the interpolation error of the grid (about `h²κ`), far more than their
+/// spacing. Their poles then sit at the scale of that noise, so with `e(v)` as the floor the
+/// field (and the pole criterion's resolution floor) asked for elements far below the size
+/// floor around each cluster, and a run on a smooth marching-tetrahedra blob (1 % of its
+/// edges below 10⁻⁴ of the diagonal) ended unconverged with 833 samples left bad. Clusters
+/// are at most a few edges across, and next to them G has edges of its usual length, so the
+/// envelope lifts them to about half that length; where G's edges grade smoothly (every shared
+/// model) `ρ` is `e` or within a few per cent of it.
+pub fn resolution(s: &Surface) -> Vec<f64> {
+    let mut rho = vertex_edge_length(s);
+    let (start, adj) = adjacency(s);
+    // `Entry` is a min-heap: the negated value pops the largest first.
+    let mut heap: BinaryHeap<Entry> = rho
+        .iter()
+        .enumerate()
+        .map(|(v, &e)| Entry(-e, v as u32))
+        .collect();
+    while let Some(Entry(d, v)) = heap.pop() {
+        let value = -d;
+        if value < rho[v as usize] {
+            continue;
+        }
+        let pv = s.positions[v as usize];
+        for &u in &adj[start[v as usize] as usize..start[v as usize + 1] as usize] {
+            let lifted = value - 0.5 * (s.positions[u as usize] - pv).length();
+            if lifted > rho[u as usize] {
+                rho[u as usize] = lifted;
+                heap.push(Entry(-lifted, u));
+            }
+        }
+    }
+    rho
 }
 
 /// A min-heap entry (smallest size first).
