@@ -36,6 +36,11 @@
 //! (the last vertex joins the first). Everything is ordered by vertex ids, so the result does
 //! not depend on face order.
 //!
+//! **Patches** (`patch_labels`): the components of G's triangles across edges that are not
+//! features, the smooth pieces protection keeps apart and the output must keep one by one.
+//! **Output** (`output`): the independent checker that an output mesh keeps corners, polylines
+//! (as chains of output edges), patches and their topology, and the report's feature figures.
+//!
 //! `inspect` runs detection beside `input::inspect` (one pass of the checks) for `remesh info`
 //! and the JS `inspect`.
 
@@ -43,12 +48,18 @@ mod chain;
 mod detect;
 mod error;
 mod inspect;
+pub mod output;
+mod patches;
 pub mod protect;
 
 pub use chain::chain;
 pub use detect::{detect, detect_on, is_sharp, SharpTest};
 pub use error::{FeatureError, FeatureErrorKind};
 pub use inspect::{inspect, inspect_protected, FeatureSummary, INFO_BALLS};
+pub use output::{
+    check_output, FeatureFigures, Ground, OutputCheck, OutputFailure, OutputFailureKind,
+};
+pub use patches::patch_labels;
 pub use protect::{
     check_protection, protect, Ball, Home, Place, ProtectParams, Protection, ProtectionViolation,
     ViolationKind,

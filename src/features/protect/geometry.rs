@@ -4,11 +4,12 @@
 
 use super::index::Index;
 use super::{Home, Place, ProtectParams};
+use crate::features::patch_labels;
 use crate::features::Features;
 use crate::geom::aabb::Aabb;
 use crate::geom::construct::point_triangle_distance;
 use crate::geom::DVec3;
-use crate::input::topology::{dense_labels, DisjointSets, Topology};
+use crate::input::topology::Topology;
 
 /// A point on a polyline: segment `seg` (from `vertices[seg]` to the next) at parameter `u`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,20 +72,7 @@ impl<'a> Geometry<'a> {
             }
         }
         let topology = Topology::of(triangles, positions.len());
-        let is_feature = |e: [u32; 2]| features.edges.binary_search_by(|f| f.ends.cmp(&e)).is_ok();
-        let mut sets = DisjointSets::new(triangles.len());
-        let mut edge_feature = vec![false; topology.edges.len()];
-        for (e, ends) in topology.edges.iter().enumerate() {
-            edge_feature[e] = is_feature(*ends);
-            if edge_feature[e] {
-                continue;
-            }
-            let uses = topology.uses_of(e);
-            for w in uses.windows(2) {
-                sets.union(w[0].triangle, w[1].triangle);
-            }
-        }
-        let (patch, _) = dense_labels(&mut sets, triangles.len());
+        let (patch, _) = patch_labels(triangles, &topology, features);
         let mut poly_patches = Vec::new();
         for line in &features.polylines {
             let mut patches = Vec::new();

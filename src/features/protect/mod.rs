@@ -95,7 +95,7 @@
 
 mod check;
 mod geometry;
-mod index;
+pub(crate) mod index;
 mod march;
 
 pub use check::{check_protection, ProtectionViolation, ViolationKind};
