@@ -52,7 +52,7 @@ impl FeatureFigures {
         positions: &[DVec3],
         triangles: &[[u32; 3]],
     ) -> FeatureFigures {
-        let located = Located::new(ground, positions);
+        let located = Located::new(ground, positions, triangles);
         FeatureFigures::of(ground, feature_angle, &located, positions, triangles)
     }
 

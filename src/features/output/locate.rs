@@ -55,8 +55,15 @@ pub struct Located {
 }
 
 impl Located {
-    /// Locates every vertex of `positions` on G.
-    pub fn new(ground: &Ground, positions: &[DVec3]) -> Located {
+    /// Locates every vertex of `positions` used by `triangles` on G (a vertex of no triangle
+    /// is no part of the output: it is on nothing and at no corner).
+    pub fn new(ground: &Ground, positions: &[DVec3], triangles: &[[u32; 3]]) -> Located {
+        let mut used = vec![false; positions.len()];
+        for t in triangles {
+            for &v in t {
+                used[v as usize] = true;
+            }
+        }
         let f = ground.features;
         let gp = ground.positions;
         let diagonal = Aabb::from_points(gp.iter().copied()).diagonal();
@@ -103,7 +110,12 @@ impl Located {
         let reach = 2.0 * tol;
         let (mut loc_start, mut locs) = (vec![0u32], Vec::new());
         let (mut patch_start, mut patch_sets) = (vec![0u32], Vec::new());
-        for &q in positions {
+        for (&q, &used) in positions.iter().zip(&used) {
+            if !used {
+                loc_start.push(locs.len() as u32);
+                patch_start.push(patch_sets.len() as u32);
+                continue;
+            }
             let first = locs.len();
             segment_index.nearest(q, reach, &mut |i| {
                 let (p, k) = segments[i];
@@ -154,7 +166,15 @@ impl Located {
             patch_sets.truncate(kept);
             patch_start.push(patch_sets.len() as u32);
         }
-        let vertex_boxes: Vec<Aabb> = positions.iter().map(|&p| Aabb::from_points([p])).collect();
+        // Unused vertices get empty boxes, which no search reaches.
+        let vertex_boxes: Vec<Aabb> = positions
+            .iter()
+            .zip(&used)
+            .map(|(&p, &u)| match u {
+                true => Aabb::from_points([p]),
+                false => Aabb::EMPTY,
+            })
+            .collect();
         let vertex_index = Index::build(&vertex_boxes);
         let corner_vertex = f
             .corners
@@ -163,6 +183,9 @@ impl Located {
                 let pc = gp[c as usize];
                 let mut best = (u32::MAX, f64::INFINITY);
                 vertex_index.nearest(pc, f64::INFINITY, &mut |i| {
+                    if !used[i] {
+                        return None;
+                    }
                     let d = (positions[i] - pc).length();
                     if d < best.1 || (d == best.1 && (i as u32) < best.0) {
                         best = (i as u32, d);

@@ -207,7 +207,7 @@ pub fn check_output(
     if let Some(f) = bad_triangle(positions, triangles) {
         return Err(f);
     }
-    let located = locate::Located::new(ground, positions);
+    let located = locate::Located::new(ground, positions, triangles);
     check_located(ground, &located, positions, triangles)
 }
 
@@ -223,7 +223,7 @@ pub fn check_and_measure(
     if let Some(f) = bad_triangle(positions, triangles) {
         return (Err(f), None);
     }
-    let located = locate::Located::new(ground, positions);
+    let located = locate::Located::new(ground, positions, triangles);
     let figures = FeatureFigures::of(ground, feature_angle, &located, positions, triangles);
     let check = check_located(ground, &located, positions, triangles);
     (check, Some(figures))

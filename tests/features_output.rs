@@ -1,0 +1,704 @@
+//! The output checker of feature protection (`features::output`): finer triangulations of a
+//! box, a 20° prism, an open box, a sheet with a hole and fandisk (creases are mesh edges)
+//! keep their features; every kind of mutation of them fails with its own code, naming the
+//! element; the report's figures match a brute-force classification; the patch labelling
+//! matches a brute-force flood fill on random meshes. Runs natively and in Chromium.
+
+use delaunay_remesh::features::output::check_and_measure;
+use delaunay_remesh::features::{
+    self, check_output, kind, patch_labels, FeatureEdge, FeatureFigures, FeatureOptions, Features,
+    Ground, OutputCheck, OutputFailure, OutputFailureKind,
+};
+use delaunay_remesh::geom::DVec3;
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::topology::Topology;
+use std::collections::BTreeMap;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test;
+
+/// A triangle mesh.
+#[derive(Clone)]
+struct Mesh {
+    positions: Vec<DVec3>,
+    triangles: Vec<[u32; 3]>,
+}
+
+impl Mesh {
+    fn new() -> Mesh {
+        Mesh {
+            positions: Vec::new(),
+            triangles: Vec::new(),
+        }
+    }
+
+    fn quad(&mut self, [a, b, c, d]: [u32; 4]) {
+        self.triangles.push([a, b, c]);
+        self.triangles.push([a, c, d]);
+    }
+
+    fn features(&self) -> Features {
+        features::detect(
+            &self.positions,
+            &self.triangles,
+            &[],
+            &FeatureOptions::default(),
+        )
+        .expect("detects")
+    }
+}
+
+/// Checks `out` against `g` and its detected features.
+fn check(g: &Mesh, out: &Mesh) -> Result<OutputCheck, OutputFailure> {
+    let f = g.features();
+    let ground = Ground {
+        positions: &g.positions,
+        triangles: &g.triangles,
+        features: &f,
+    };
+    check_output(&ground, &out.positions, &out.triangles)
+}
+
+fn passes(g: &Mesh, out: &Mesh) -> OutputCheck {
+    check(g, out).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn fails(g: &Mesh, out: &Mesh, kind: OutputFailureKind) -> OutputFailure {
+    match check(g, out) {
+        Ok(c) => panic!("expected {kind:?}, passed: {c:?}"),
+        Err(e) => {
+            assert_eq!(e.kind, kind, "{e}");
+            assert_eq!(e.code(), format!("{kind:?}"));
+            e
+        }
+    }
+}
+
+/// Each triangle cut into `k²` (linear subdivision: G's edges stay paths of edges, creases
+/// mesh edges). A point is named by its barycentric weights on the vertices of G, so the
+/// triangles sharing an edge share its points bit for bit.
+fn subdivide(m: &Mesh, k: u32) -> Mesh {
+    let mut out = Mesh::new();
+    let mut ids: BTreeMap<Vec<(u32, u32)>, u32> = BTreeMap::new();
+    for t in &m.triangles {
+        let mut id = |i: u32, j: u32| {
+            let mut key: Vec<(u32, u32)> = [(t[0], k - i - j), (t[1], i), (t[2], j)]
+                .into_iter()
+                .filter(|x| x.1 > 0)
+                .collect();
+            key.sort_unstable();
+            *ids.entry(key.clone()).or_insert_with(|| {
+                let p = key.iter().fold(DVec3::ZERO, |p, &(v, w)| {
+                    p + m.positions[v as usize] * (w as f64 / k as f64)
+                });
+                out.positions.push(p);
+                out.positions.len() as u32 - 1
+            })
+        };
+        for j in 0..k {
+            for i in 0..k - j {
+                let (a, b, c) = (id(i, j), id(i + 1, j), id(i, j + 1));
+                out.triangles.push([a, b, c]);
+                if i + j + 1 < k {
+                    let d = id(i + 1, j + 1);
+                    out.triangles.push([b, d, c]);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A box `[0,a]×[0,b]×[0,c]`, `n` quads along each edge of each face, without its top when
+/// `open`.
+fn boxed(size: DVec3, n: u32, open: bool) -> Mesh {
+    let mut m = Mesh::new();
+    let mut ids = BTreeMap::new();
+    let mut vertex = |m: &mut Mesh, g: [u32; 3]| {
+        *ids.entry(g).or_insert_with(|| {
+            m.positions.push(DVec3::new(
+                size.x * g[0] as f64 / n as f64,
+                size.y * g[1] as f64 / n as f64,
+                size.z * g[2] as f64 / n as f64,
+            ));
+            m.positions.len() as u32 - 1
+        })
+    };
+    let faces: [(usize, u32, usize, usize); 6] = [
+        (2, 0, 1, 0),
+        (2, n, 0, 1),
+        (1, 0, 0, 2),
+        (1, n, 2, 0),
+        (0, 0, 2, 1),
+        (0, n, 1, 2),
+    ];
+    for (axis, value, u, v) in faces {
+        if open && axis == 2 && value == n {
+            continue;
+        }
+        for j in 0..n {
+            for i in 0..n {
+                let mut corner = |di: u32, dj: u32| {
+                    let mut g = [0u32; 3];
+                    g[axis] = value;
+                    g[u] = i + di;
+                    g[v] = j + dj;
+                    vertex(&mut m, g)
+                };
+                let q = [corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)];
+                m.quad(q);
+            }
+        }
+    }
+    m
+}
+
+/// A prism of height 1 over a triangle with a `apex`° angle at the origin (sides of length 1
+/// from it): 5 faces, 2 of them triangles.
+fn prism(apex: f64) -> Mesh {
+    let h = (apex / 2.0).to_radians();
+    let base = [
+        DVec3::ZERO,
+        DVec3::new(h.cos(), -h.sin(), 0.0),
+        DVec3::new(h.cos(), h.sin(), 0.0),
+    ];
+    let mut m = Mesh::new();
+    for z in [0.0, 1.0] {
+        for p in base {
+            m.positions.push(DVec3::new(p.x, p.y, z));
+        }
+    }
+    m.triangles.push([0, 2, 1]);
+    m.triangles.push([3, 4, 5]);
+    for i in 0..3u32 {
+        let j = (i + 1) % 3;
+        m.quad([i, j, 3 + j, 3 + i]);
+    }
+    m
+}
+
+/// A unit square sheet in `z = 0`, `n × n` quads, without those for which `hole(i, j)`.
+fn sheet(n: u32, hole: impl Fn(u32, u32) -> bool) -> Mesh {
+    let mut m = Mesh::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            m.positions
+                .push(DVec3::new(i as f64 / n as f64, j as f64 / n as f64, 0.0));
+        }
+    }
+    let id = |i: u32, j: u32| j * (n + 1) + i;
+    for j in 0..n {
+        for i in 0..n {
+            if !hole(i, j) {
+                m.quad([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+    }
+    m
+}
+
+fn fandisk() -> Mesh {
+    let obj = parse_obj(include_str!("data/fandisk.obj")).expect("parses");
+    let m = &obj.mesh;
+    let mut triangles = Vec::new();
+    let mut at = 0usize;
+    for &size in &m.face_sizes {
+        let f = &m.face_indices[at..at + size as usize];
+        for k in 1..f.len() - 1 {
+            triangles.push([f[0], f[k], f[k + 1]]);
+        }
+        at += size as usize;
+    }
+    Mesh {
+        positions: m.positions.clone(),
+        triangles,
+    }
+}
+
+/// The vertex of `m` at `p`.
+fn vertex_at(m: &Mesh, p: DVec3) -> u32 {
+    m.positions
+        .iter()
+        .position(|&q| q == p)
+        .expect("a vertex there") as u32
+}
+
+/// The two triangles of the edge `ab` (the one running a → b first).
+fn triangles_of_edge(m: &Mesh, a: u32, b: u32) -> [usize; 2] {
+    let runs = |t: &[u32; 3], x: u32, y: u32| (0..3).any(|k| t[k] == x && t[(k + 1) % 3] == y);
+    let find = |x, y| m.triangles.iter().position(|t| runs(t, x, y)).unwrap();
+    [find(a, b), find(b, a)]
+}
+
+fn third(t: [u32; 3], a: u32, b: u32) -> u32 {
+    *t.iter().find(|&&v| v != a && v != b).unwrap()
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_finer_box_keeps_its_corners_edges_and_faces() {
+    let size = DVec3::new(1.0, 2.0, 0.5);
+    let g = boxed(size, 1, false);
+    let c = passes(&g, &boxed(size, 8, false));
+    assert_eq!((c.corners, c.polylines, c.patches), (8, 12, 6));
+    // 12 edges of 8 output edges each; the vertices on them: 8 corners and 7 per edge.
+    assert_eq!(c.chain_edges, 96);
+    assert_eq!(c.feature_vertices, 8 + 12 * 7);
+    assert_eq!(c.max_chord_deviation, 0.0);
+    // The linear subdivision of the same box passes too, and so does G itself.
+    passes(&g, &subdivide(&g, 5));
+    passes(&g, &g);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_finer_twenty_degree_prism_keeps_its_features() {
+    let g = prism(20.0);
+    let f = g.features();
+    assert_eq!((f.corners.len(), f.polylines.len()), (6, 9));
+    let c = passes(&g, &subdivide(&g, 6));
+    assert_eq!((c.corners, c.polylines, c.patches), (6, 9, 5));
+    assert_eq!(c.chain_edges, 9 * 6);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn an_open_box_keeps_its_boundary_loop() {
+    let size = DVec3::new(1.0, 1.0, 1.0);
+    let g = boxed(size, 1, true);
+    let f = g.features();
+    assert_eq!(f.boundary_loops, 1);
+    let out = boxed(size, 6, true);
+    let c = passes(&g, &out);
+    assert_eq!((c.corners, c.polylines, c.patches), (8, 12, 5));
+    // Closing the top is refused: the lid is not on G.
+    let closed = boxed(size, 6, false);
+    let e = fails(&g, &closed, OutputFailureKind::VertexOffSurface);
+    assert_eq!(e.position.unwrap().z, 1.0, "{e}");
+    // Opening the closed box is refused: the rim of the removed face is G's crease, not its
+    // boundary, and the face is missing.
+    let gc = boxed(size, 1, false);
+    let e = fails(&gc, &out, OutputFailureKind::PatchMissing);
+    assert!(e.patch.is_some() && e.position.unwrap().z == 1.0, "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_sheet_with_a_hole_keeps_both_loops() {
+    let hole = |i: u32, j: u32| (1..3).contains(&i) && (1..3).contains(&j);
+    let g = sheet(4, hole);
+    let f = g.features();
+    assert_eq!(
+        (f.corners.len(), f.polylines.len(), f.boundary_loops),
+        (0, 2, 2)
+    );
+    let c = passes(&g, &subdivide(&g, 3));
+    assert_eq!((c.corners, c.polylines, c.patches), (0, 2, 1));
+    // Without its outer ring of quads, the output has no vertex on the outer loop.
+    let inner = sheet(12, |i, j| {
+        i == 0 || j == 0 || i == 11 || j == 11 || (3..9).contains(&i) && (3..9).contains(&j)
+    });
+    let e = fails(&g, &inner, OutputFailureKind::PolylineMissing);
+    assert!(e.polyline.is_some(), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn fandisk_keeps_its_features_against_itself() {
+    let g = fandisk();
+    let f = g.features();
+    let c = passes(&g, &g);
+    assert_eq!(
+        (c.corners, c.polylines),
+        (f.corners.len(), f.polylines.len())
+    );
+    assert!(c.patches > 10 && c.corners > 10, "{c:?}");
+    // Every feature edge of G is a chain edge of the output, and no other.
+    assert_eq!(c.chain_edges, f.edges.len());
+    assert_eq!(c.max_chord_deviation, 0.0);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn an_edge_flipped_across_a_crease_breaks_its_chain() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    // The crease along x at y = z = 0, between (0.25, 0, 0) and (0.5, 0, 0).
+    let (a, b) = (
+        vertex_at(&out, DVec3::new(0.25, 0.0, 0.0)),
+        vertex_at(&out, DVec3::new(0.5, 0.0, 0.0)),
+    );
+    let [t1, t2] = triangles_of_edge(&out, a, b);
+    let (c, d) = (
+        third(out.triangles[t1], a, b),
+        third(out.triangles[t2], a, b),
+    );
+    out.triangles[t1] = [a, d, c];
+    out.triangles[t2] = [b, c, d];
+    let e = fails(&g, &out, OutputFailureKind::PolylineBroken);
+    let f = g.features();
+    let line = &f.polylines[e.polyline.unwrap() as usize];
+    let ends = [line.vertices[0], *line.vertices.last().unwrap()].map(|v| g.positions[v as usize]);
+    assert!(ends.iter().all(|p| p.y == 0.0 && p.z == 0.0), "{e}");
+    assert_eq!(e.position, Some(DVec3::new(0.25, 0.0, 0.0)), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_corner_moved_off_is_missing() {
+    let g = prism(20.0);
+    let mut out = subdivide(&g, 4);
+    let v = vertex_at(&out, DVec3::new(0.0, 0.0, 1.0));
+    out.positions[v as usize] += DVec3::new(0.01, 0.0, 0.0);
+    let e = fails(&g, &out, OutputFailureKind::CornerMissing);
+    let f = g.features();
+    let corner = f.corners[e.corner.unwrap() as usize];
+    assert_eq!(g.positions[corner as usize], DVec3::new(0.0, 0.0, 1.0));
+    assert_eq!(e.vertex, Some(v), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_crease_vertex_removed_breaks_the_chain() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    let w = vertex_at(&out, DVec3::new(0.5, 0.0, 0.0));
+    // Its link, in order, from its triangles `w p q` (edges p → q).
+    let around: Vec<usize> = (0..out.triangles.len())
+        .filter(|&t| out.triangles[t].contains(&w))
+        .collect();
+    let next: BTreeMap<u32, u32> = around
+        .iter()
+        .map(|&t| {
+            let mut tri = out.triangles[t];
+            while tri[0] != w {
+                tri.rotate_left(1);
+            }
+            (tri[1], tri[2])
+        })
+        .collect();
+    // Fan the hole from a link vertex off the crease (on the face z = 0, y > 0).
+    let x = *next
+        .keys()
+        .find(|&&v| out.positions[v as usize].y > 0.0)
+        .unwrap();
+    let mut fan = Vec::new();
+    let mut p = x;
+    loop {
+        let q = next[&p];
+        if p != x && q != x {
+            fan.push([x, p, q]);
+        }
+        p = q;
+        if p == x {
+            break;
+        }
+    }
+    let mut kept: Vec<[u32; 3]> = (0..out.triangles.len())
+        .filter(|t| !around.contains(t))
+        .map(|t| out.triangles[t])
+        .collect();
+    kept.extend(fan);
+    out.triangles = kept;
+    let e = fails(&g, &out, OutputFailureKind::PolylineBroken);
+    assert_eq!(e.position, Some(DVec3::new(0.25, 0.0, 0.0)), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_triangle_spanning_two_patches_straddles() {
+    let g = prism(20.0);
+    let mut out = subdivide(&g, 4);
+    // A triangle from a point inside the bottom face to two points inside a side face.
+    let inside = |m: &Mesh, z: f64| {
+        (0..m.positions.len() as u32)
+            .find(|&v| {
+                let p = m.positions[v as usize];
+                p.z == z
+                    && p.y.abs() < 0.9 * p.x * 10f64.to_radians().tan()
+                    && p.x < 0.9
+                    && p.x > 0.1
+            })
+            .unwrap()
+    };
+    let a = inside(&out, 0.0);
+    let side: Vec<u32> = (0..out.positions.len() as u32)
+        .filter(|&v| {
+            let p = out.positions[v as usize];
+            p.z > 0.1 && p.z < 0.9 && p.x > 0.1 && p.x < 0.9 && p.y > 0.0
+        })
+        .take(2)
+        .collect();
+    out.triangles.push([a, side[0], side[1]]);
+    let e = fails(&g, &out, OutputFailureKind::TriangleStraddles);
+    assert_eq!(e.triangle, Some(out.triangles.len() as u32 - 1), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn an_output_patch_across_a_crease_is_mixed() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    // The chain goes a → m → b; two triangles on an extra edge a b join the faces y = 0 and
+    // z = 0 across the crease, each on one face.
+    let p = |x, y, z| vertex_at(&out, DVec3::new(x, y, z));
+    let (a, b) = (p(0.25, 0.0, 0.0), p(0.75, 0.0, 0.0));
+    let (x, y) = (p(0.5, 0.5, 0.0), p(0.5, 0.0, 0.5));
+    out.triangles.push([a, b, x]);
+    out.triangles.push([b, a, y]);
+    let e = fails(&g, &out, OutputFailureKind::PatchMixed);
+    assert!(
+        e.triangle.unwrap() as usize >= out.triangles.len() - 2,
+        "{e}"
+    );
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_stray_piece_splits_its_patch() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    let n = out.positions.len() as u32;
+    out.positions.extend([
+        DVec3::new(0.3, 0.3, 1.0),
+        DVec3::new(0.4, 0.3, 1.0),
+        DVec3::new(0.3, 0.4, 1.0),
+    ]);
+    out.triangles.push([n, n + 1, n + 2]);
+    let e = fails(&g, &out, OutputFailureKind::PatchSplit);
+    assert_eq!(e.triangle, Some(out.triangles.len() as u32 - 1), "{e}");
+    assert!(e.patch.is_some());
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_handle_on_a_face_changes_its_topology() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 6, false);
+    // Two square holes in the top face, joined by a flat tube (its vertices on the face).
+    let p = |i: u32, j: u32| vertex_at(&out, DVec3::new(i as f64 / 6.0, j as f64 / 6.0, 1.0));
+    let square = |i, j| [p(i, j), p(i + 1, j), p(i + 1, j + 1), p(i, j + 1)];
+    let (q1, q2) = (square(1, 1), square(4, 4));
+    let inside = |t: &[u32; 3], q: &[u32; 4]| t.iter().all(|v| q.contains(v));
+    out.triangles.retain(|t| !inside(t, &q1) && !inside(t, &q2));
+    for k in 0..4 {
+        let (a, b) = (q1[k], q1[(k + 1) % 4]);
+        let (c, d) = (q2[(8 - k - 1) % 4], q2[(8 - k) % 4]);
+        out.quad([a, b, c, d]);
+    }
+    let e = fails(&g, &out, OutputFailureKind::PatchTopology);
+    assert!(e.message.contains("Euler characteristic 1"), "{e}");
+    assert!(e.message.contains(" -1 and 1"), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_split_crease_edge_opens_a_boundary() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    // A T-junction: the vertex m in the middle of a crease edge ab splits one triangle only.
+    let (a, b) = (
+        vertex_at(&out, DVec3::new(0.25, 0.0, 0.0)),
+        vertex_at(&out, DVec3::new(0.5, 0.0, 0.0)),
+    );
+    let [t1, _] = triangles_of_edge(&out, a, b);
+    let c = third(out.triangles[t1], a, b);
+    let m = out.positions.len() as u32;
+    out.positions.push(DVec3::new(0.375, 0.0, 0.0));
+    out.triangles[t1] = [a, m, c];
+    out.triangles.push([m, b, c]);
+    fails(&g, &out, OutputFailureKind::BoundaryMismatch);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_crease_vertex_passed_by_is_off_the_chain() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    // A stray triangle with a vertex on the crease inside a chain edge.
+    let n = out.positions.len() as u32;
+    out.positions.extend([
+        DVec3::new(0.375, 0.0, 0.0),
+        DVec3::new(0.4, 0.1, 0.0),
+        DVec3::new(0.35, 0.1, 0.0),
+    ]);
+    out.triangles.push([n, n + 1, n + 2]);
+    let e = fails(&g, &out, OutputFailureKind::VertexOffChain);
+    assert_eq!(e.vertex, Some(n), "{e}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_vertex_off_g_and_a_bad_triangle_are_named() {
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let mut out = boxed(size, 4, false);
+    let v = vertex_at(&out, DVec3::new(0.5, 0.5, 1.0));
+    out.positions[v as usize].z += 1e-3;
+    let e = fails(&g, &out, OutputFailureKind::VertexOffSurface);
+    assert_eq!(e.vertex, Some(v), "{e}");
+    // Within the tolerance (1e-9 of the diagonal) the vertex is still on G.
+    out.positions[v as usize].z = 1.0 + 1e-10;
+    passes(&g, &out);
+    out.triangles.push([0, 0, 1]);
+    let e = fails(&g, &out, OutputFailureKind::BadOutputTriangle);
+    assert_eq!(e.triangle, Some(out.triangles.len() as u32 - 1));
+    let k = out.triangles.len() - 1;
+    out.triangles[k] = [0, 1, out.positions.len() as u32];
+    fails(&g, &out, OutputFailureKind::BadOutputTriangle);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn the_figures_split_angles_at_and_away_from_features() {
+    let g = prism(20.0);
+    let out = subdivide(&g, 5);
+    let f = g.features();
+    let ground = Ground {
+        positions: &g.positions,
+        triangles: &g.triangles,
+        features: &f,
+    };
+    let (check, figures) = check_and_measure(&ground, 60.0, &out.positions, &out.triangles);
+    check.expect("passes");
+    let figures = figures.expect("figures");
+    assert_eq!(
+        figures,
+        FeatureFigures::measure(&ground, 60.0, &out.positions, &out.triangles)
+    );
+    // Brute force: a vertex is on a feature when it is on an edge of the prism, i.e. on two
+    // of its faces' planes (z = 0, z = 1, and the three sides).
+    let h = 10f64.to_radians();
+    let on_planes = |p: DVec3| {
+        let planes = [
+            p.z.abs(),
+            (p.z - 1.0).abs(),
+            (p.x * h.sin() + p.y * h.cos()).abs(),
+            (p.x * h.sin() - p.y * h.cos()).abs(),
+            (p.x - h.cos()).abs(),
+        ];
+        planes.iter().filter(|&&d| d < 1e-12).count()
+    };
+    let on = |v: u32| on_planes(out.positions[v as usize]) >= 2;
+    let min_angle = |t: &[u32; 3]| {
+        let [a, b, c] = t.map(|v| out.positions[v as usize]);
+        let ang = |p: DVec3, q: DVec3, r: DVec3| (q - p).angle_between(r - p).to_degrees();
+        ang(a, b, c).min(ang(b, c, a)).min(ang(c, a, b))
+    };
+    let (at, away): (Vec<_>, Vec<_>) = out.triangles.iter().partition(|t| t.iter().any(|&v| on(v)));
+    assert_eq!(figures.triangles_at_features, at.len());
+    assert_eq!(figures.triangles_away, away.len());
+    let fold = |ts: &[&[u32; 3]]| {
+        ts.iter()
+            .map(|t| min_angle(t))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    assert!(close(figures.min_angle_at_features_deg.unwrap(), fold(&at)));
+    assert!(close(figures.min_angle_away_deg.unwrap(), fold(&away)));
+    // The side of 2 sin 10° by 1 is cut into right triangles of its shape, at features and
+    // away: both smallest angles are its atan(2 sin 10°) = 19.1°.
+    let side = (2.0 * 10f64.to_radians().sin()).atan().to_degrees();
+    assert!(close(figures.min_angle_at_features_deg.unwrap(), side));
+    assert!(close(figures.min_angle_away_deg.unwrap(), side));
+    assert_eq!(
+        (
+            figures.polylines,
+            figures.corners,
+            figures.patches,
+            figures.feature_edges
+        ),
+        (9, 6, 5, 9)
+    );
+    assert_eq!(
+        figures.feature_vertices,
+        (0..out.positions.len() as u32).filter(|&v| on(v)).count()
+    );
+}
+
+/// A small deterministic generator (xorshift).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn patch_labels_match_a_brute_force_flood_fill() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for round in 0..60 {
+        // A random soup of triangles on few vertices (non-manifold edges happen), and a random
+        // share of its edges as features.
+        let n = 4 + rng.below(12) as u32;
+        let count = 1 + rng.below(40) as usize;
+        let mut triangles = Vec::new();
+        while triangles.len() < count {
+            let t = [0, 1, 2].map(|_| rng.below(n as u64) as u32);
+            if t[0] != t[1] && t[1] != t[2] && t[0] != t[2] {
+                triangles.push(t);
+            }
+        }
+        let topology = Topology::of(&triangles, n as usize);
+        let share = rng.below(4);
+        let edges: Vec<FeatureEdge> = topology
+            .edges
+            .iter()
+            .filter(|_| rng.below(4) < share)
+            .map(|&ends| FeatureEdge {
+                ends,
+                kinds: kind::USER,
+            })
+            .collect();
+        let f = Features {
+            edges,
+            ..Features::default()
+        };
+        let (labels, patches) = patch_labels(&triangles, &topology, &f);
+        // Brute force: flood fill over every pair of triangles sharing a non-feature edge.
+        let key = |a: u32, b: u32| [a.min(b), a.max(b)];
+        let edges_of = |t: &[u32; 3]| [key(t[0], t[1]), key(t[1], t[2]), key(t[2], t[0])];
+        let feature = |e: &[u32; 2]| f.edges.iter().any(|x| &x.ends == e);
+        let linked = |s: usize, t: usize| {
+            edges_of(&triangles[s])
+                .iter()
+                .any(|e| !feature(e) && edges_of(&triangles[t]).contains(e))
+        };
+        let mut brute = vec![u32::MAX; triangles.len()];
+        let mut next = 0;
+        for s in 0..triangles.len() {
+            if brute[s] != u32::MAX {
+                continue;
+            }
+            brute[s] = next;
+            let mut stack = vec![s];
+            while let Some(x) = stack.pop() {
+                for y in 0..triangles.len() {
+                    if brute[y] == u32::MAX && linked(x, y) {
+                        brute[y] = next;
+                        stack.push(y);
+                    }
+                }
+            }
+            next += 1;
+        }
+        assert_eq!(labels, brute, "round {round}: {triangles:?}");
+        assert_eq!(patches, next as usize);
+    }
+}
