@@ -600,6 +600,38 @@ export interface Report {
     holesFilled: HoleFilled[];
     /** Seconds per step of the whole run. */
     timings: Timings;
+    /** With features on: the feature counts of the input and the output's smallest angles at features and away from them; absent when features are off. */
+    features?: FeatureFigures;
+}
+
+/** The feature figures of a run with features on (`report.features`). A triangle is at a feature when a vertex of it lies on a feature polyline (within 1e-9 of the diagonal), away otherwise. */
+export interface FeatureFigures {
+    /** The `featureAngle` the features were detected at, degrees. */
+    featureAngle: number;
+    /** Feature edges of the input (every kind). */
+    featureEdges: number;
+    /** Of these, sharp edges. */
+    sharpEdges: number;
+    /** Of these, boundary edges. */
+    boundaryEdges: number;
+    /** Feature polylines (corner to corner, or closed loops). */
+    polylines: number;
+    /** Corners (vertices where a number of feature edges other than two meet). */
+    corners: number;
+    /** Boundary loops of the input. */
+    boundaryLoops: number;
+    /** Patches of the input (its triangles cut along the feature edges). */
+    patches: number;
+    /** Output vertices on a feature polyline. */
+    featureVertices: number;
+    /** Output triangles with a vertex on a feature polyline. */
+    trianglesAtFeatures: number;
+    /** The other output triangles. */
+    trianglesAway: number;
+    /** Smallest angle of a triangle at features, degrees (null without one). */
+    minAngleAtFeaturesDeg: number | null;
+    /** Smallest angle of a triangle away from features, degrees (null without one). */
+    minAngleAwayDeg: number | null;
 }
 
 /** One hole closed by `fillHoles`. */

@@ -702,3 +702,91 @@ fn patch_labels_match_a_brute_force_flood_fill() {
         assert_eq!(patches, next as usize);
     }
 }
+
+/// A result whose output is `m` itself, with the feature figures of `m` on `g`.
+fn as_result(g: &Mesh, m: &Mesh) -> delaunay_remesh::refine::Remeshed {
+    let f = g.features();
+    let ground = Ground {
+        positions: &g.positions,
+        triangles: &g.triangles,
+        features: &f,
+    };
+    let mut report = delaunay_remesh::refine::report::Report::default();
+    report.features = Some(FeatureFigures::measure(
+        &ground,
+        60.0,
+        &m.positions,
+        &m.triangles,
+    ));
+    delaunay_remesh::refine::Remeshed {
+        positions: m.positions.clone(),
+        triangles: m.triangles.clone(),
+        report,
+        working_positions: None,
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn verify_checks_features_only_when_the_run_had_them() {
+    use delaunay_remesh::input::PolygonMesh;
+    use delaunay_remesh::refine::verify::verify_features;
+    use delaunay_remesh::refine::Params;
+    // The feature check: a finer box passes; the report's figures must be the output's.
+    let size = DVec3::ONE;
+    let g = boxed(size, 1, false);
+    let s = delaunay_remesh::surface::Surface::from_oriented_triangles(
+        g.positions.clone(),
+        g.triangles.clone(),
+        (0..g.triangles.len() as u32).collect(),
+        g.triangles.len(),
+    );
+    let f = g.features();
+    let out = as_result(&g, &boxed(size, 4, false));
+    verify_features(&s, &f, &out).expect("a finer box keeps the features");
+    let mut lying = out.clone();
+    lying.report.features.as_mut().unwrap().min_angle_away_deg = Some(50.0);
+    let e = verify_features(&s, &f, &lying).unwrap_err();
+    assert!(e.contains("feature figures"), "{e}");
+    let mut lying = out.clone();
+    lying.report.features.as_mut().unwrap().corners = 7;
+    assert!(verify_features(&s, &f, &lying).is_err());
+    let mut flipped = boxed(size, 4, false);
+    flipped
+        .triangles
+        .retain(|t| !t.iter().all(|&v| flipped.positions[v as usize].z == 1.0));
+    let e = verify_features(&s, &f, &as_result(&g, &flipped)).unwrap_err();
+    assert!(e.contains("PatchMissing"), "{e}");
+
+    // Through the remesher: a run without features is verified as before; the same result
+    // claiming features on is checked against them (the remesher does not protect them yet,
+    // so at least one crease is not a chain: refused either way, with a named failure).
+    let positions = (0..8)
+        .map(|i| DVec3::new((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2) as f64))
+        .collect();
+    let face_indices = vec![
+        0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 1, 3, 7, 5, 0, 4, 6, 2,
+    ];
+    let mesh = PolygonMesh {
+        positions,
+        face_indices,
+        face_sizes: vec![4; 6],
+    };
+    let params = Params {
+        lambda: 0.2,
+        max_vertices: 5000,
+        ..Params::default()
+    };
+    let run = delaunay_remesh::remesh(&mesh, &params, &mut |_| true).expect("remeshes");
+    assert!(run.report.features.is_none());
+    delaunay_remesh::verify_remeshed(&mesh, &params, &run).expect("verifies");
+    let json = serde_json::to_string(&run.report).unwrap();
+    assert!(!json.contains("\"features\""), "{json}");
+    let mut claimed = run.clone();
+    claimed.report.features = Some(FeatureFigures {
+        feature_angle: 60.0,
+        ..FeatureFigures::default()
+    });
+    let e = delaunay_remesh::verify_remeshed(&mesh, &params, &claimed).unwrap_err();
+    assert!(e.contains("does not keep G's features"), "{e}");
+}

@@ -235,6 +235,12 @@ pub struct Report {
     pub density: DensityReport,
     /// Seconds per step of the whole run, finer than `phaseSeconds`.
     pub timings: Timings,
+    /// With features on: G's feature counts and the output's smallest angles at features and
+    /// away from them (`features::output::FeatureFigures`); `None`, and absent from the JSON,
+    /// when features are off. When set, `refine::verify` checks the output against G's
+    /// features (`features::check_output`) and these figures against it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub features: Option<crate::features::FeatureFigures>,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).

@@ -11,6 +11,12 @@
 //!   vertices recomputed from scratch (a fresh tetrahedralization, every facet's dual
 //!   intersected with G; the duals are canonical, so the two agree exactly).
 //!
+//! **A run with features on** (`report.features` set) — the output keeps G's features
+//! (`features::check_output`: every corner an output vertex, every polyline a chain of output
+//! edges on it, each output triangle on one patch, each patch's topology), and the report's
+//! feature figures are the output's ([`verify_features`]). A run without features skips this,
+//! so the default path checks what it did before.
+//!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a closed, consistently oriented 2-manifold with G's topology (per
 //! component) once TopoRecov ran; and after GeomRecov every triangle has radius-edge ratio at
@@ -22,12 +28,14 @@
 use super::queues::Test;
 use super::{Params, Phase, Remeshed};
 use crate::delaunay::{Delaunay, VertexId};
+use crate::features::output::check_and_measure;
+use crate::features::{FeatureOptions, Features, Ground};
 use crate::geom::construct::{point_triangle_distance, tri_circumradius};
 use crate::geom::{Aabb, DVec3};
 use crate::quality::{quality, topology};
 use crate::restricted::poles::{poles, PoleScratch};
 use crate::restricted::DualTable;
-use crate::surface::SurfaceOracle;
+use crate::surface::{Surface, SurfaceOracle};
 
 /// The restricted triangles of the Delaunay tetrahedralization of `points` (indices into
 /// `points`), each with the number of crossings and whether its dual touches G, computed from
@@ -90,6 +98,15 @@ fn is_bound(stop_reason: &str) -> bool {
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
+    if let Some(figures) = &out.report.features {
+        let s = oracle.surface();
+        let options = FeatureOptions {
+            angle: figures.feature_angle,
+        };
+        let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
+            .map_err(|e| format!("features on G: {e}"))?;
+        verify_features(s, &features, out)?;
+    }
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
         let s = Scratch::build(oracle, &out.positions)?;
@@ -128,6 +145,61 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     }
     if params.stop_after == Phase::Geometry {
         check_geometry(oracle, params, out, &scratch)?;
+    }
+    Ok(())
+}
+
+/// The feature check of a run with features on (`report.features` set; [`verify`] calls it
+/// with G's features detected at the reported `featureAngle`, a caller with user feature
+/// edges passes its own): the output keeps `features` (`features::check_output`: corners,
+/// chains along every polyline, one output patch per patch of G with its Euler characteristic
+/// and boundary loops, G's boundary) and the report's figures are the output's (counts
+/// exactly; angles within `1e-9` relative, as they may be measured in the other frame).
+pub fn verify_features(
+    surface: &Surface,
+    features: &Features,
+    out: &Remeshed,
+) -> Result<(), String> {
+    let ground = Ground {
+        positions: &surface.positions,
+        triangles: &surface.triangles,
+        features,
+    };
+    let reported = out.report.features.clone().unwrap_or_default();
+    let (check, figures) = check_and_measure(
+        &ground,
+        reported.feature_angle,
+        &out.positions,
+        &out.triangles,
+    );
+    check.map_err(|e| format!("the output does not keep G's features: {e}"))?;
+    let Some(mut figures) = figures else {
+        return Err("the output has a bad triangle".into());
+    };
+    let close = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs()),
+        (a, b) => a == b,
+    };
+    if !close(
+        figures.min_angle_at_features_deg,
+        reported.min_angle_at_features_deg,
+    ) || !close(figures.min_angle_away_deg, reported.min_angle_away_deg)
+    {
+        return Err(format!(
+            "the report's feature figures {reported:?} are not the output's {figures:?}"
+        ));
+    }
+    (
+        figures.min_angle_at_features_deg,
+        figures.min_angle_away_deg,
+    ) = (
+        reported.min_angle_at_features_deg,
+        reported.min_angle_away_deg,
+    );
+    if figures != reported {
+        return Err(format!(
+            "the report's feature figures {reported:?} are not the output's {figures:?}"
+        ));
     }
     Ok(())
 }
