@@ -589,6 +589,21 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
         q.hausdorff_relative
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
     );
+    if let Some(f) = &r.features {
+        let deg = |a: Option<f64>| a.map_or("none".into(), |a| format!("{a:.2}°"));
+        println!(
+            "  features {} edges at {}°, {} polylines, {} corners, {} patches; min angle at features {} ({} triangles), away {} ({} triangles)",
+            f.feature_edges,
+            f.feature_angle,
+            f.polylines,
+            f.corners,
+            f.patches,
+            deg(f.min_angle_at_features_deg),
+            f.triangles_at_features,
+            deg(f.min_angle_away_deg),
+            f.triangles_away
+        );
+    }
     let i = &r.insertions;
     let total = i.initial
         + i.vedge
