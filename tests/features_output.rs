@@ -689,11 +689,12 @@ fn patch_labels_match_a_brute_force_flood_fill() {
             brute[s] = next;
             let mut stack = vec![s];
             while let Some(x) = stack.pop() {
-                for y in 0..triangles.len() {
-                    if brute[y] == u32::MAX && linked(x, y) {
-                        brute[y] = next;
-                        stack.push(y);
-                    }
+                let reached: Vec<usize> = (0..triangles.len())
+                    .filter(|&y| brute[y] == u32::MAX && linked(x, y))
+                    .collect();
+                for y in reached {
+                    brute[y] = next;
+                    stack.push(y);
                 }
             }
             next += 1;
@@ -711,13 +712,15 @@ fn as_result(g: &Mesh, m: &Mesh) -> delaunay_remesh::refine::Remeshed {
         triangles: &g.triangles,
         features: &f,
     };
-    let mut report = delaunay_remesh::refine::report::Report::default();
-    report.features = Some(FeatureFigures::measure(
-        &ground,
-        60.0,
-        &m.positions,
-        &m.triangles,
-    ));
+    let report = delaunay_remesh::refine::report::Report {
+        features: Some(FeatureFigures::measure(
+            &ground,
+            60.0,
+            &m.positions,
+            &m.triangles,
+        )),
+        ..Default::default()
+    };
     delaunay_remesh::refine::Remeshed {
         positions: m.positions.clone(),
         triangles: m.triangles.clone(),
