@@ -793,3 +793,123 @@ fn verify_checks_features_only_when_the_run_had_them() {
     let e = delaunay_remesh::verify_remeshed(&mesh, &params, &claimed).unwrap_err();
     assert!(e.contains("does not keep G's features"), "{e}");
 }
+
+/// A closed cylinder of radius 1 and height 1: `k` sides starting at angle `phase · 2π/k`,
+/// `rows` rows, a centre vertex on each cap.
+fn cylinder(k: u32, rows: u32, phase: f64) -> Mesh {
+    let mut m = Mesh::new();
+    for row in 0..=rows {
+        for i in 0..k {
+            let a = std::f64::consts::TAU * (i as f64 + phase) / k as f64;
+            m.positions
+                .push(DVec3::new(a.cos(), a.sin(), row as f64 / rows as f64));
+        }
+    }
+    m.positions.push(DVec3::ZERO);
+    m.positions.push(DVec3::new(0.0, 0.0, 1.0));
+    let (bottom, top) = (k * (rows + 1), k * (rows + 1) + 1);
+    for row in 0..rows {
+        for i in 0..k {
+            let j = (i + 1) % k;
+            m.quad([
+                row * k + i,
+                row * k + j,
+                (row + 1) * k + j,
+                (row + 1) * k + i,
+            ]);
+        }
+    }
+    for i in 0..k {
+        let j = (i + 1) % k;
+        m.triangles.push([bottom, j, i]);
+        m.triangles.push([top, rows * k + i, rows * k + j]);
+    }
+    m
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn chains_may_skip_polyline_vertices_and_report_their_chord_deviation() {
+    // G: 24 sides; its two circles are closed loops without corners. The outputs keep every
+    // other vertex of them, starting at G's first vertex or not (then the loop's chain starts
+    // past it and its closing edge wraps around it).
+    let g = cylinder(24, 1, 0.0);
+    let f = g.features();
+    assert_eq!((f.corners.len(), f.polylines.len()), (0, 2));
+    assert!(f.polylines.iter().all(|p| p.closed));
+    // The chord over 30° passes 1 − cos 15° inside the skipped vertex; the diagonal is √9.
+    let expected = (1.0 - 15f64.to_radians().cos()) / 3.0;
+    for phase in [0.0, 0.5] {
+        let c = passes(&g, &cylinder(12, 3, phase));
+        assert_eq!((c.polylines, c.patches, c.chain_edges), (2, 3, 24));
+        assert!(
+            (c.max_chord_deviation - expected).abs() < 1e-12,
+            "{} against {expected}",
+            c.max_chord_deviation
+        );
+    }
+    // With all 24 vertices the chords are G's edges.
+    assert!(passes(&g, &cylinder(24, 2, 0.0)).max_chord_deviation < 1e-15);
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn feature_vertices_match_a_brute_force_distance_test() {
+    // Points on fandisk's feature edges, triangles and vertices, moved off by half or twice
+    // the tolerance; on a feature when within the tolerance of a feature edge by brute force.
+    let g = fandisk();
+    let f = g.features();
+    let ground = Ground {
+        positions: &g.positions,
+        triangles: &g.triangles,
+        features: &f,
+    };
+    let lo = g.positions.iter().fold(DVec3::INFINITY, |a, &p| a.min(p));
+    let hi = g
+        .positions
+        .iter()
+        .fold(DVec3::NEG_INFINITY, |a, &p| a.max(p));
+    let tol = 1e-9 * (hi - lo).length();
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let mut unit = || (rng.next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut points = Vec::new();
+    for i in 0..1500 {
+        let p = match i % 3 {
+            0 => {
+                let e = f.edges[(unit() * f.edges.len() as f64) as usize % f.edges.len()];
+                let [a, b] = e.ends.map(|v| g.positions[v as usize]);
+                a + (b - a) * unit()
+            }
+            1 => {
+                let t =
+                    g.triangles[(unit() * g.triangles.len() as f64) as usize % g.triangles.len()];
+                let [a, b, c] = t.map(|v| g.positions[v as usize]);
+                let (u, v) = (unit(), unit());
+                let (u, v) = if u + v > 1.0 {
+                    (1.0 - u, 1.0 - v)
+                } else {
+                    (u, v)
+                };
+                a + (b - a) * u + (c - a) * v
+            }
+            _ => g.positions[(unit() * g.positions.len() as f64) as usize % g.positions.len()],
+        };
+        let dir = DVec3::new(unit() - 0.5, unit() - 0.5, unit() - 0.5).normalize_or_zero();
+        let off = [0.0, 0.5, 2.0][(i / 3) % 3] * tol;
+        points.push(p + dir * off);
+    }
+    let on = |q: DVec3| {
+        f.edges.iter().any(|e| {
+            let [a, b] = e.ends.map(|v| g.positions[v as usize]);
+            let t = ((q - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
+            (q - (a + (b - a) * t)).length() <= tol
+        })
+    };
+    let brute = points.iter().filter(|&&q| on(q)).count();
+    // Every point is a vertex of some triangle (the checker looks at used vertices only).
+    let n = points.len() as u32;
+    let triangles: Vec<[u32; 3]> = (0..n).map(|i| [i, (i + 1) % n, (i + 2) % n]).collect();
+    let figures = FeatureFigures::measure(&ground, 60.0, &points, &triangles);
+    assert_eq!(figures.feature_vertices, brute);
+    assert!(brute > 300 && brute < 1200, "{brute}");
+}
