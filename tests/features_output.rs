@@ -850,6 +850,21 @@ fn chains_may_skip_polyline_vertices_and_report_their_chord_deviation() {
     }
     // With all 24 vertices the chords are G's edges.
     assert!(passes(&g, &cylinder(24, 2, 0.0)).max_chord_deviation < 1e-15);
+    // Caps fanned from a vertex of their circle (the centres left unused): every vertex of a
+    // cap is on the circle, on both the cap's and the side's closure; the cap's triangles are
+    // the cap's, the nearest to their centroid.
+    let mut fanned = cylinder(12, 2, 0.0);
+    let (k, rows) = (12u32, 2u32);
+    fanned
+        .triangles
+        .retain(|t| t.iter().all(|&v| v < k * (rows + 1)));
+    for i in 1..k - 1 {
+        fanned.triangles.push([0, i + 1, i]);
+        let top = rows * k;
+        fanned.triangles.push([top, top + i, top + i + 1]);
+    }
+    let c = passes(&g, &fanned);
+    assert_eq!((c.patches, c.chain_edges), (3, 24));
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -912,4 +927,56 @@ fn feature_vertices_match_a_brute_force_distance_test() {
     let figures = FeatureFigures::measure(&ground, 60.0, &points, &triangles);
     assert_eq!(figures.feature_vertices, brute);
     assert!(brute > 300 && brute < 1200, "{brute}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_smooth_model_has_one_patch_and_a_converged_remesh_keeps_it() {
+    // Without features the check is G's topology patch by patch: one patch, the sphere.
+    let obj = parse_obj(include_str!("data/coarse_bumpy_sphere.obj")).expect("parses");
+    let g = Mesh {
+        positions: obj.mesh.positions.clone(),
+        triangles: obj
+            .mesh
+            .face_indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]])
+            .collect(),
+    };
+    assert!(obj.mesh.face_sizes.iter().all(|&s| s == 3));
+    let f = g.features();
+    assert!(f.edges.is_empty());
+    let params = delaunay_remesh::refine::Params {
+        lambda: 0.1,
+        ..Default::default()
+    };
+    let mut run = delaunay_remesh::remesh(&obj.mesh, &params, &mut |_| true).expect("remeshes");
+    assert!(run.report.converged && run.report.topology.preserved);
+    let out = Mesh {
+        positions: run.positions.clone(),
+        triangles: run.triangles.clone(),
+    };
+    let c = passes(&g, &out);
+    assert_eq!(
+        (c.corners, c.polylines, c.patches, c.chain_edges),
+        (0, 0, 1, 0)
+    );
+    // Claimed as a run with features, it passes `verify` with its figures, not with others.
+    let ground = Ground {
+        positions: &g.positions,
+        triangles: &g.triangles,
+        features: &f,
+    };
+    let figures = FeatureFigures::measure(&ground, 60.0, &out.positions, &out.triangles);
+    assert_eq!(figures.triangles_at_features, 0);
+    assert_eq!(figures.min_angle_at_features_deg, None);
+    assert_eq!(
+        figures.min_angle_away_deg,
+        Some(run.report.quality.min_angle_deg)
+    );
+    run.report.features = Some(figures);
+    delaunay_remesh::verify_remeshed(&obj.mesh, &params, &run).expect("verifies");
+    run.report.features.as_mut().unwrap().patches = 2;
+    let e = delaunay_remesh::verify_remeshed(&obj.mesh, &params, &run).unwrap_err();
+    assert!(e.contains("feature figures"), "{e}");
 }

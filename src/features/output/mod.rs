@@ -5,7 +5,8 @@
 //!
 //! # What is checked, in this order ([`check_output`]; the first failure is returned)
 //! Let `F` be G's feature graph (polylines between corners, closed loops, see `features`),
-//! `D` the diagonal of G's bounding box and `ε = OUTPUT_TOLERANCE · D`.
+//! `D` the diagonal of G's bounding box and `ε = OUTPUT_TOLERANCE · D`. The output's vertices
+//! are those its triangles use (an unused position is on nothing and at no corner).
 //! 1. **Corners**: every corner `c` of G has an output vertex within `ε` of it.
 //! 2. **Chains**: every polyline `P` of length `L`, parametrised by arc length `s ∈ [0, L]`,
 //!    appears in T as a *chain*: output vertices `w₀, …, w_m` within `ε` of `P` at
