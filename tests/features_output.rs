@@ -848,6 +848,14 @@ fn chains_may_skip_polyline_vertices_and_report_their_chord_deviation() {
             c.max_chord_deviation
         );
     }
+    // G's first vertex on each circle pushed out to radius 1.1: the chord over it is the
+    // closing edge of each loop's chain (which starts at 15°), and the farthest.
+    let mut bulged = g.clone();
+    bulged.positions[0].x = 1.1;
+    bulged.positions[24].x = 1.1;
+    let c = passes(&bulged, &cylinder(12, 3, 0.5));
+    let expected = (1.1 - 15f64.to_radians().cos()) / 9.41f64.sqrt();
+    assert!((c.max_chord_deviation - expected).abs() < 1e-12, "{c:?}");
     // With all 24 vertices the chords are G's edges.
     assert!(passes(&g, &cylinder(24, 2, 0.0)).max_chord_deviation < 1e-15);
     // Caps fanned from a vertex of their circle (the centres left unused): every vertex of a

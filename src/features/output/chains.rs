@@ -188,11 +188,13 @@ impl Chains {
                 worst = worst.max(segment_distance(g, pa, pb).0);
             }
         };
+        // `visit(lo, hi)` measures the vertices strictly inside `(lo + ε, hi − ε)`.
         match sb > length {
             false => visit(sa, sb),
             true => {
-                visit(sa, length + tol);
-                visit(-tol, sb - length);
+                // Up to and with the first vertex at the length, then on from it.
+                visit(sa, length + 2.0 * tol);
+                visit(0.0, sb - length);
             }
         }
         self.max_chord_deviation = self
