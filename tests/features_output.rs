@@ -492,6 +492,12 @@ fn a_handle_on_a_face_changes_its_topology() {
         out.quad([a, b, c, d]);
     }
     let e = fails(&g, &out, OutputFailureKind::PatchTopology);
+    // The counts before the failure: G's, and the chains, all found.
+    assert_eq!(
+        (e.counts.corners, e.counts.polylines, e.counts.patches),
+        (8, 12, 6)
+    );
+    assert_eq!(e.counts.chain_edges, 12 * 6);
     assert!(e.message.contains("Euler characteristic 1"), "{e}");
     assert!(e.message.contains(" -1 and 1"), "{e}");
 }

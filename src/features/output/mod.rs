@@ -168,6 +168,9 @@ pub struct OutputFailure {
     pub position: Option<DVec3>,
     /// What and where, in words.
     pub message: String,
+    /// What was counted before the failure: G's corners, polylines and (once located)
+    /// patches always, the chains' counts when they were all found.
+    pub counts: Box<OutputCheck>,
 }
 
 impl OutputFailure {
@@ -181,6 +184,7 @@ impl OutputFailure {
             patch: None,
             position: None,
             message,
+            counts: Box::default(),
         }
     }
 
@@ -205,7 +209,7 @@ pub fn check_output(
     positions: &[DVec3],
     triangles: &[[u32; 3]],
 ) -> Result<OutputCheck, OutputFailure> {
-    if let Some(f) = bad_triangle(positions, triangles) {
+    if let Some(f) = bad_triangle(ground, positions, triangles) {
         return Err(f);
     }
     let located = locate::Located::new(ground, positions, triangles);
@@ -221,7 +225,7 @@ pub fn check_and_measure(
     positions: &[DVec3],
     triangles: &[[u32; 3]],
 ) -> (Result<OutputCheck, OutputFailure>, Option<FeatureFigures>) {
-    if let Some(f) = bad_triangle(positions, triangles) {
+    if let Some(f) = bad_triangle(ground, positions, triangles) {
         return (Err(f), None);
     }
     let located = locate::Located::new(ground, positions, triangles);
@@ -241,7 +245,11 @@ fn ground_counts(ground: &Ground) -> OutputCheck {
 
 /// `BadOutputTriangle` for the first triangle naming a vertex beyond the count or repeating
 /// one.
-fn bad_triangle(positions: &[DVec3], triangles: &[[u32; 3]]) -> Option<OutputFailure> {
+fn bad_triangle(
+    ground: &Ground,
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+) -> Option<OutputFailure> {
     let t = triangles.iter().position(|t| {
         t.iter().any(|&v| v as usize >= positions.len())
             || t[0] == t[1]
@@ -255,6 +263,7 @@ fn bad_triangle(positions: &[DVec3], triangles: &[[u32; 3]]) -> Option<OutputFai
     );
     let mut f = OutputFailure::new(OutputFailureKind::BadOutputTriangle, message);
     f.triangle = Some(t as u32);
+    f.counts = Box::new(ground_counts(ground));
     Some(f)
 }
 
@@ -267,11 +276,17 @@ fn check_located(
 ) -> Result<OutputCheck, OutputFailure> {
     let mut counts = ground_counts(ground);
     counts.patches = located.patch_count;
-    located.check_corners()?;
-    let chains = chains::Chains::find(ground, located, positions, triangles)?;
+    let with = |mut f: OutputFailure, counts: &OutputCheck| {
+        f.counts = Box::new(counts.clone());
+        f
+    };
+    located.check_corners().map_err(|f| with(f, &counts))?;
+    let chains = chains::Chains::find(ground, located, positions, triangles)
+        .map_err(|f| with(f, &counts))?;
     counts.chain_edges = chains.edges.len();
     counts.feature_vertices = located.feature_vertex_count();
     counts.max_chord_deviation = chains.max_chord_deviation;
-    cut::check_patches(ground, located, &chains, positions, triangles)?;
+    cut::check_patches(ground, located, &chains, positions, triangles)
+        .map_err(|f| with(f, &counts))?;
     Ok(counts)
 }
