@@ -47,7 +47,9 @@
 //! (about `10⁻¹⁶ D` per coordinate in the working frame, where `D = 1`), the same margin as
 //! `refine::verify`'s "on G", and far below any feature a mesh keeps: two parts of `F` closer
 //! than `ε` without sharing a vertex already make protection fail (`ProtectionFailed`). Every
-//! "within `ε`" is decided in floating point on distances; nothing else is measured.
+//! "within `ε`" is a floating-point distance against `ε`; apart from the tie-break of check 3
+//! every other decision is combinatorial (parameters along a polyline are compared with a
+//! margin of `ε`, chains and patches are graph searches).
 //!
 //! **Figures** ([`FeatureFigures`]): the feature counts of G and the smallest angle of T's
 //! triangles away from features and at them, separately (angles at a sharp corner of G cannot
