@@ -12,7 +12,13 @@
 //! read like a user's input (`input::validate`: welded, checked closed, manifold, free of
 //! self-intersections, oriented) and its components and Euler characteristic compared with the
 //! input's; an output that fails validation has not kept the topology (`invalid` names why).
+//! Away from features (issue 14): `minAngleAwayDeg` is the smallest angle of the output
+//! triangles none of whose vertices lies within one mean output edge length of a feature edge of
+//! G (`features::detect` at 60°: sharp, boundary and non-manifold edges), `awayShare` the share
+//! of triangles that count; a triangle that cuts across a crease has a vertex that close, so
+//! what is left is the part of the mesh the features do not touch.
 
+use delaunay_remesh::features::{detect, FeatureOptions};
 use delaunay_remesh::geom::construct::point_triangle_distance;
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj_bytes;
@@ -115,6 +121,84 @@ fn distances(target: &SurfaceOracle, points: &[DVec3]) -> (f64, f64, usize) {
     (worst, sum2, points.len())
 }
 
+/// Distance from `p` to the segment `ab`.
+fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let e = b - a;
+    let len2 = e.length_squared();
+    let t = match len2 > 0.0 {
+        true => ((p - a).dot(e) / len2).clamp(0.0, 1.0),
+        false => 0.0,
+    };
+    (p - (a + e * t)).length()
+}
+
+/// `(smallest angle, share of triangles)` over the output triangles with no vertex within one
+/// mean output edge length of a feature edge of G (see the module docs); the angle is 180 when
+/// no triangle counts. Feature edges are cut into pieces no longer than that reach and hashed
+/// into a grid of cells of that size, so each vertex looks at the pieces of its 27 cells.
+fn away_from_features(
+    gp: &[DVec3],
+    gt: &[[u32; 3]],
+    tp: &[DVec3],
+    tt: &[[u32; 3]],
+) -> (f64, f64, usize) {
+    let features = detect(gp, gt, &[], &FeatureOptions::default()).expect("detectable features");
+    let mut total = 0.0;
+    for t in tt {
+        for k in 0..3 {
+            total += (tp[t[k] as usize] - tp[t[(k + 1) % 3] as usize]).length();
+        }
+    }
+    let reach = total / (3 * tt.len()).max(1) as f64;
+    let cell = |p: DVec3| (p / reach).floor().to_array().map(|x| x as i64);
+    let mut grid: std::collections::HashMap<[i64; 3], Vec<(DVec3, DVec3)>> = Default::default();
+    for e in &features.edges {
+        let (a, b) = (gp[e.ends[0] as usize], gp[e.ends[1] as usize]);
+        let pieces = ((b - a).length() / reach).ceil().max(1.0) as usize;
+        for i in 0..pieces {
+            let (pa, pb) = (
+                a + (b - a) * (i as f64 / pieces as f64),
+                a + (b - a) * ((i + 1) as f64 / pieces as f64),
+            );
+            grid.entry(cell(pa)).or_default().push((pa, pb));
+        }
+    }
+    let near: Vec<bool> = tp
+        .iter()
+        .map(|&p| {
+            let c = cell(p);
+            // Pieces start within 2 cells of any point they come within `reach` of.
+            (-2..=2).any(|dx| {
+                (-2..=2).any(|dy| {
+                    (-2..=2).any(|dz| {
+                        grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz])
+                            .is_some_and(|v| {
+                                v.iter()
+                                    .any(|&(a, b)| point_segment_distance(p, a, b) <= reach)
+                            })
+                    })
+                })
+            })
+        })
+        .collect();
+    let away: Vec<[u32; 3]> = tt
+        .iter()
+        .filter(|t| t.iter().all(|&v| !near[v as usize]))
+        .copied()
+        .collect();
+    let q = quality(tp, &away);
+    let min = if away.is_empty() {
+        180.0
+    } else {
+        q.min_angle_deg
+    };
+    (
+        min,
+        away.len() as f64 / tt.len().max(1) as f64,
+        features.edges.len(),
+    )
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.len() < 2 {
@@ -130,6 +214,7 @@ fn main() {
     let (m1, s1, n1) = distances(&t, &samples(&gp, &gt, count));
     let (m2, s2, n2) = distances(&g, &samples(&tp, &tt, count));
     let q = quality(&tp, &tt);
+    let (away_min, away_share, feature_edges) = away_from_features(&gp, &gt, &tp, &tt);
     let opts = ValidateOptions::default();
     let gs = validate(&gmesh, None, &opts)
         .expect("a valid input")
@@ -149,7 +234,8 @@ fn main() {
     };
     println!(
         "{{\"vertices\":{},\"triangles\":{},\"hausdorff\":{:.6e},\"rms\":{:.6e},\"minAngleDeg\":{:.3},\
-         \"below30\":{:.5},\"topologyKept\":{},\"euler\":{},\"components\":{},\"invalid\":{:?}}}",
+         \"below30\":{:.5},\"topologyKept\":{},\"euler\":{},\"components\":{},\"invalid\":{:?},\
+         \"minAngleAwayDeg\":{:.3},\"awayShare\":{:.5},\"featureEdges\":{}}}",
         tp.len(),
         tt.len(),
         m1.max(m2) / diag,
@@ -160,5 +246,8 @@ fn main() {
         euler,
         components,
         invalid,
+        away_min,
+        away_share,
+        feature_edges,
     );
 }

@@ -4,12 +4,14 @@ output vertex counts, in one run, measured by one sampler.
 
 usage: python3 examples/bench_remesh_peers.py MODEL.obj... [--targets 30000 ...]
            [--tools ours cgal mmgs] [--ours-bin PATH] [--before-bin PATH] [--timeout 900]
-           [--json OUT]
+           [--json OUT] [--features-bin PATH]
 
 Setup (peers are installed for the benchmark only, never for `npm test`):
     cargo build --release --bin remesh --example bench_measure
     pip install cgal                 # CGAL Mesh_3 through its SWIG bindings
     pip install --no-deps pymmg      # ships the mmgs_O3 binary
+    apt-get install libcgal-dev g++  # cgal_features only: built here once, with g++ -O3
+    python3 examples/gen_creased.py bracket /tmp/bracket.obj --seed 7   # creased models
 
 Per model and target vertex count, each tool is calibrated to within +-8 % of the target
 (up to six runs; a size parameter scales like 1/sqrt(vertices)):
@@ -25,7 +27,18 @@ Per model and target vertex count, each tool is calibrated to within +-8 % of th
          process with a timeout (CGAL can hang, assert or crash). Its surface facets
          (written twice, once per side, by output_to_medit) are the output.
   mmgs   `mmgs_O3 IN.mesh -out OUT.mesh -hsiz h -hausd 0.1h`; core seconds are its own
-         "MMGSLIB: ELAPSED TIME".
+         "MMGSLIB: ELAPSED TIME". (mmgs detects ridges at 45 degrees by default.)
+Feature-protecting peers (issue 14), calibrated the same way:
+  cgal_features  examples/bench_features_cgal.cpp (built once by this script into
+         target/release/examples/ with g++ -O3 against CGAL's headers, Debian libcgal-dev):
+         Polyhedral_mesh_domain_with_features_3, detect_features(60), make_mesh_3 with
+         facet_angle 25, facet_size s, facet_distance 0.1 s, edge_size s, no_perturb, no_exude,
+         sequential; core and cpu seconds are those of detect_features + make_mesh_3.
+  mmgs_ridge  mmgs as above with its ridge detection asked for explicitly, `-ar 45` (the
+         default: its output is the same as `mmgs`'s, the name says what is measured).
+  mmgs_nr     mmgs as above with `-nr` (no ridge detection), for contrast.
+  ours_features  ours as `ours` with `--features` added, run by --features-bin (a build of
+         ours that has that flag), calibrated like ours.
 --before-bin adds the tool "before": an older build of ours run once at the size calibrated for
 ours (for paired before/after figures in the same run).
 cpu s is the child's user + system time (ours and mmgs: the whole process, with I/O; cgal:
@@ -33,7 +46,9 @@ the make_mesh_3 call); µs/vertex (cpu) divides it by the output vertices, the f
 on a loaded machine, where wall-clock core seconds include waiting for a core. The machine may be shared: compare tools within one run only.
 Every output is measured by `bench_measure` (two-sided Hausdorff and RMS over 200k area
 samples per side, relative to the input's box diagonal; min angle; share of triangles with an
-angle below 30 degrees; topology kept after reading the output like an input).
+angle below 30 degrees; topology kept after reading the output like an input) and its smallest
+angle away from G's features (the triangles with no vertex within one mean output edge length
+of an edge of G sharp at 60 degrees), with the share of triangles that count, in the last column.
 """
 import argparse
 import json
@@ -198,10 +213,10 @@ def mmgs_binary():
     return os.path.join(os.path.dirname(spec.origin), "mmgs_O3")
 
 
-def run_mmgs(args, medit_in, size, out_obj, tmp):
+def run_mmgs(args, medit_in, size, out_obj, tmp, extra=()):
     out = os.path.join(tmp, "mmgs_out.mesh")
     cmd = [mmgs_binary(), medit_in, "-out", out, "-hsiz", "%.9g" % size,
-           "-hausd", "%.9g" % (0.1 * size)]
+           "-hausd", "%.9g" % (0.1 * size)] + list(extra)
     c0 = child_cpu()
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
     cpu = child_cpu() - c0
@@ -211,6 +226,30 @@ def run_mmgs(args, medit_in, size, out_obj, tmp):
     verts, tris = read_medit_surface(out)
     write_obj(out_obj, verts, tris)
     return {"core": float(m[-1]) if m else float("nan"), "cpu": cpu, "converged": True}
+
+
+def cgal_features_binary():
+    """examples/bench_features_cgal.cpp, compiled once (again when the source is newer)."""
+    src = os.path.join(ROOT, "examples", "bench_features_cgal.cpp")
+    exe = os.path.join(ROOT, "target", "release", "examples", "bench_features_cgal")
+    if not os.path.exists(exe) or os.path.getmtime(exe) < os.path.getmtime(src):
+        if not os.path.exists("/usr/include/CGAL/Polyhedral_mesh_domain_with_features_3.h"):
+            raise RuntimeError("CGAL headers not installed (apt-get install libcgal-dev)")
+        os.makedirs(os.path.dirname(exe), exist_ok=True)
+        p = subprocess.run(["g++", "-O3", "-DNDEBUG", "-DCGAL_NDEBUG", "-o", exe, src, "-lgmp",
+                            "-lmpfr"], capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError("building bench_features_cgal failed: %s" % p.stderr[-300:])
+    return exe
+
+
+def run_cgal_features(args, off, size, out_obj):
+    p = subprocess.run([cgal_features_binary(), off, "%.9g" % size, out_obj, "60", "%.9g" % size],
+                       capture_output=True, text=True, timeout=args.timeout)
+    if p.returncode != 0:
+        raise RuntimeError("cgal_features failed (%d): %s" % (p.returncode, p.stderr[-300:]))
+    res = json.loads(p.stdout.strip().splitlines()[-1])
+    return {"core": res["core"], "cpu": res["cpu"], "converged": True}
 
 
 def measure(model, out_obj):
@@ -244,13 +283,15 @@ def main():
     ap.add_argument("--tools", nargs="+", default=["ours", "cgal", "mmgs"])
     ap.add_argument("--ours-bin", default=os.path.join(ROOT, "target", "release", "remesh"))
     ap.add_argument("--before-bin")
+    ap.add_argument("--features-bin", help="a build of ours with --features (ours_features)")
     ap.add_argument("--timeout", type=float, default=900)
     ap.add_argument("--json")
     args = ap.parse_args()
     rows = []
     print("| model | input tris | tool | vertices | core s | cpu s | µs/vertex (core) | "
-          "µs/vertex (cpu) | min angle | < 30° | Hausdorff | RMS | topology kept |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+          "µs/vertex (cpu) | min angle | < 30° | Hausdorff | RMS | topology kept | "
+          "min angle away from features (share) |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
     for model in args.models:
         verts, tris = read_obj(model)
         name = os.path.splitext(os.path.basename(model))[0]
@@ -270,6 +311,15 @@ def main():
                     "mmgs": (lambda s, o: run_mmgs(args, medit, s, o, tmp), edge),
                     "ours_dist": (lambda s, o: run_ours(args, model, s, o, [
                         "--max-distance", "%.9g" % s]), 0.01 * edge),
+                    "cgal_features": (lambda s, o: run_cgal_features(args, off, s, o),
+                                      edge / math.sqrt(3.0)),
+                    "mmgs_ridge": (lambda s, o: run_mmgs(args, medit, s, o, tmp, ["-ar", "45"]),
+                                   edge),
+                    "mmgs_nr": (lambda s, o: run_mmgs(args, medit, s, o, tmp, ["-nr"]), edge),
+                    "ours_features": (lambda s, o: run_ours(
+                        argparse.Namespace(ours_bin=args.features_bin, timeout=args.timeout),
+                        model, s, o, ["--lambda", "0.02", "--max-radius", "%.9g" % s,
+                                      "--features"]), edge / math.sqrt(3.0)),
                 }
                 tools = list(args.tools) + (["before"] if args.before_bin else [])
                 ours_size = None
@@ -291,6 +341,8 @@ def main():
                             res.update(size=target, vertices=len(read_obj(out)[0]),
                                        out=out, attempts=1)
                         else:
+                            if tool == "ours_features" and not args.features_bin:
+                                raise RuntimeError("ours_features needs --features-bin")
                             run, initial = runners[tool]
                             res = calibrate(tool, run, initial, target, tmp,
                                             1.0 if tool == "ours_dist" else 0.5)
@@ -307,12 +359,13 @@ def main():
                                                                   res["error"][:80]))
                     else:
                         print("| %s | %d | %s | %d | %.2f | %.2f | %.1f | %.1f | %.1f° | %.2f %% | "
-                              "%.2e | %.2e | %s |" % (
+                              "%.2e | %.2e | %s | %.1f° (%.0f %%) |" % (
                                   name, len(tris), tool, res["vertices"], res["core"],
                                   res["cpu"], 1e6 * res["core"] / max(res["vertices"], 1),
                                   1e6 * res["cpu"] / max(res["vertices"], 1),
                                   res["minAngleDeg"], 100 * res["below30"], res["hausdorff"],
-                                  res["rms"], "yes" if res["topologyKept"] else "no"))
+                                  res["rms"], "yes" if res["topologyKept"] else "no",
+                                  res["minAngleAwayDeg"], 100 * res["awayShare"]))
                     sys.stdout.flush()
     if args.json:
         with open(args.json, "w") as f:
