@@ -12,6 +12,7 @@
 //! read like a user's input (`input::validate`: welded, checked closed, manifold, free of
 //! self-intersections, oriented) and its components and Euler characteristic compared with the
 //! input's; an output that fails validation has not kept the topology (`invalid` names why).
+//! Output coordinates below 1e-30 of the input's diagonal are read as 0 first (see `flush_tiny`).
 //! Away from features (issue 14): `minAngleAwayDeg` is the smallest angle of the output
 //! triangles none of whose vertices lies within one mean output edge length of a feature edge of
 //! G (`features::detect` at 60°: sharp, boundary and non-manifold edges), `awayShare` the share
@@ -121,6 +122,17 @@ fn distances(target: &SurfaceOracle, points: &[DVec3]) -> (f64, f64, usize) {
     (worst, sum2, points.len())
 }
 
+/// Sets to zero the output coordinates below 1e-30 of the input's diagonal: a peer writes
+/// rounding noise such as 1e-48 where a coordinate is 0 (mmgs on fandisk's symmetry plane), which
+/// `validate` refuses as `CoordinateRange` (below the range the exact predicates take), although
+/// it moves no vertex measurably.
+fn flush_tiny(positions: &mut [DVec3], input: impl Iterator<Item = DVec3>) {
+    let limit = 1e-30 * delaunay_remesh::geom::Aabb::from_points(input).diagonal();
+    for p in positions.iter_mut() {
+        *p = DVec3::from_array(p.to_array().map(|x| if x.abs() < limit { 0.0 } else { x }));
+    }
+}
+
 /// Distance from `p` to the segment `ab`.
 fn point_segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
     let e = b - a;
@@ -206,7 +218,8 @@ fn main() {
         std::process::exit(2);
     }
     let count: usize = args.get(2).map_or(200_000, |s| s.parse().expect("a count"));
-    let (gmesh, tmesh) = (read(&args[0]), read(&args[1]));
+    let (gmesh, mut tmesh) = (read(&args[0]), read(&args[1]));
+    flush_tiny(&mut tmesh.positions, gmesh.positions.iter().copied());
     let (gp, gt) = triangles(&gmesh);
     let (tp, tt) = triangles(&tmesh);
     let (g, t) = (oracle(&gp, &gt), oracle(&tp, &tt));
