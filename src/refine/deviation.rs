@@ -26,8 +26,10 @@
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
 
+use super::state::Refiner;
 use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
 use crate::geom::DVec3;
+use crate::restricted::DualHit;
 use crate::surface::SurfaceOracle;
 
 /// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
@@ -75,12 +77,7 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
         .fold(centre_gap([a, b, c], dual_point), f64::max)
 }
 
-/// Whether [`deviation`] exceeds `bound` — the criterion's question, answered faster: a probe
-/// within `bound` of `hint` (the triangle of G holding `dual_point`; once T is finer than G,
-/// nearly always) passes at once, any other asks G's BVH only within `bound` (a query pruned
-/// at `bound` visits a few nodes, one pruned at the triangle's longest edge many), and the
-/// answer comes at the first probe beyond it. A probe exactly at `bound` counts as beyond (a
-/// tie of measure zero).
+/// Whether [`deviation`] exceeds `bound` — the criterion's question ([`deviation_within`]).
 pub fn deviates(
     oracle: &SurfaceOracle,
     abc: [DVec3; 3],
@@ -88,12 +85,75 @@ pub fn deviates(
     hint: u32,
     bound: f64,
 ) -> bool {
+    deviation_within(oracle, abc, dual_point, hint, bound).is_none()
+}
+
+/// [`deviation`] against `bound`, answered faster than computing it: `None` when it exceeds
+/// `bound`, else an upper bound of it, found on the way at no extra cost (what a target search
+/// caches per sample to know which samples a tighter bound can fail, see
+/// [`super::driver::refine_further`]). A probe within `bound` of `hint` (the triangle of G
+/// holding `dual_point`; once T is finer than G, nearly always) passes at once with that
+/// distance as its upper bound, any other asks G's BVH only within `bound` (a query pruned at
+/// `bound` visits a few nodes, one pruned at the triangle's longest edge many), and the answer
+/// comes at the first probe beyond it. A probe exactly at `bound` counts as beyond (a tie of
+/// measure zero).
+pub fn deviation_within(
+    oracle: &SurfaceOracle,
+    abc: [DVec3; 3],
+    dual_point: DVec3,
+    hint: u32,
+    bound: f64,
+) -> Option<f64> {
     let [ha, hb, hc] = oracle.surface().corners(hint as usize);
-    centre_gap(abc, dual_point) > bound
-        || probes(abc).into_iter().any(|p| {
-            point_triangle_distance(p, ha, hb, hc) > bound
-                && distance_to_g(oracle, p, bound) >= bound
+    let mut upper = centre_gap(abc, dual_point);
+    if upper > bound {
+        return None;
+    }
+    for p in probes(abc) {
+        let mut d = point_triangle_distance(p, ha, hb, hc);
+        if d > bound {
+            d = distance_to_g(oracle, p, bound);
+            if d >= bound {
+                return None;
+            }
+        }
+        upper = upper.max(d);
+    }
+    Some(upper)
+}
+
+/// The largest [`deviation`] over the simple restricted triangles of `r` (the report's
+/// `density.maxDeviation`). The upper bounds cached per sample by the geometry tests
+/// (`Refiner::deviation_upper`, valid while the sample's cell is unchanged, and a triangle's
+/// record changes only with the cells of all three of its vertices) bound each triangle through
+/// a vertex whose bound is valid; triangles are measured exactly in decreasing order of that
+/// bound, and the scan stops at the first bound not above the maximum found: the same value as
+/// measuring every triangle.
+pub fn max_deviation(r: &Refiner) -> f64 {
+    let mut facets: Vec<(f64, &DualHit)> = r
+        .duals
+        .iter()
+        .filter(|f| f.is_simple())
+        .map(|f| {
+            let bound = f
+                .vertices
+                .map(|v| r.deviation_upper[v as usize][0])
+                .into_iter()
+                .filter(|b| !b.is_nan())
+                .fold(f64::INFINITY, f64::min);
+            (bound, f)
         })
+        .collect();
+    facets.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+    let mut worst = 0.0f64;
+    for (bound, f) in facets {
+        if bound <= worst {
+            break;
+        }
+        let corners = f.vertices.map(|v| r.position(v));
+        worst = worst.max(deviation(r.oracle, corners, f.point));
+    }
+    worst
 }
 
 /// Most probes per edge of G in [`far_input_vertex`].
@@ -108,12 +168,17 @@ const EDGE_PROBES: usize = 16;
 /// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
 /// become the furthest): a point nearer another sample — an existing sample itself, above
 /// all — is that sample's to judge, and inserting it would be refused as too close.
+///
+/// `upper` is raised to the largest distance within `bound` among the candidates: when the
+/// answer is `None`, every candidate beyond `bound` was found outside `q`'s cell, so `upper`
+/// bounds the distance of every candidate in it (for as long as the cell does not change).
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
     facets: &[[DVec3; 3]],
     near: &[u32],
     bound: f64,
+    upper: &mut f64,
     mut in_cell: impl FnMut(DVec3) -> bool,
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
@@ -151,7 +216,9 @@ pub fn far_input_vertex(
                 .iter()
                 .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
                 .fold(f64::INFINITY, f64::min);
-            if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
+            if d <= bound {
+                *upper = upper.max(d);
+            } else if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
                 best = Some((x, t, d));
             }
         }

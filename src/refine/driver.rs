@@ -102,19 +102,28 @@ pub fn run_with_sizing<'a>(
 /// Continues the converged state `r` under `params`, which may only be tighter than the
 /// settings it converged at: a smaller distance bound or size scale, nothing else changed
 /// (a target search, `refine::target`). Those settings change the geometry test alone, so
-/// the converged state still passes every other test: every sample is queued for the geometry
-/// test again and GeomRecov runs until all its queues are empty, as in [`run_with_sizing`]
-/// (every insertion queues the changed cells for every test). The final state therefore
-/// passes every test at `params`; `report` is updated like a whole run's.
+/// the converged state still passes every other test: the samples the tighter settings can
+/// fail are queued for the geometry test again and GeomRecov runs until all its queues are
+/// empty, as in [`run_with_sizing`] (every insertion queues the changed cells for every test).
+/// With the same size scale (`same_scale`) only the distance bound fell, and a sample can
+/// fail only where an upper bound of its deviations found by its last passing test
+/// (`Refiner::deviation_upper`, kept until its cell changes) is above the new bound; otherwise
+/// every sample is queued. The final state therefore passes every test at `params`; `report`
+/// is updated like a whole run's.
 pub fn refine_further(
     r: &mut Refiner,
     params: &Params,
+    same_scale: bool,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) {
     r.distance_bound = params.distance_bound(r.oracle.surface().bbox.diagonal());
+    let bound = r.distance_bound.unwrap_or(f64::INFINITY);
     for v in 1..r.sample_triangle.len() {
-        if r.sample_triangle[v] != u32::MAX {
+        let [facets, far] = r.deviation_upper[v];
+        // NaN (no passing test under a distance bound since the cell changed) compares false.
+        let passes = same_scale && facets <= bound && far <= bound;
+        if r.sample_triangle[v] != u32::MAX && !passes {
             r.queues.push(Test::Geometry, v as VertexId);
         }
     }

@@ -23,7 +23,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviates, far_input_vertex};
+use super::deviation::{deviation_within, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -92,6 +92,9 @@ pub fn geometry(
         params.pole_ratio_bound() * s.at(r.oracle.surface(), t, r.position(q))
     });
     let distance_bound = r.distance_bound;
+    // Upper bounds of the umbrella's deviations and of its far points' distances, found by the
+    // distance tests on the way (`Refiner::deviation_upper`).
+    let (mut upper, mut far_upper) = (0.0f64, 0.0f64);
     for f in facets.iter() {
         let [a, b, c] = f.vertices.map(|v| r.position(v));
         let radius = tri_circumradius(a, b, c);
@@ -102,9 +105,15 @@ pub fn geometry(
             Some(Criterion::MaxRadius)
         } else if radius > size_bound {
             Some(Criterion::Sizing)
-        } else if distance_bound
-            .is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d))
-        {
+        } else if distance_bound.is_some_and(|d| {
+            match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
+                Some(u) => {
+                    upper = upper.max(u);
+                    false
+                }
+                None => true,
+            }
+        }) {
             Some(Criterion::MaxDistance)
         } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
             None
@@ -130,11 +139,15 @@ pub fn geometry(
             .map(|f| f.vertices.map(|v| r.position(v)))
             .collect();
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
-        if let Some((point, triangle, size)) =
-            far_input_vertex(r.oracle, r.position(q), &corners, near, bound, |x| {
-                r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q
-            })
-        {
+        if let Some((point, triangle, size)) = far_input_vertex(
+            r.oracle,
+            r.position(q),
+            &corners,
+            near,
+            bound,
+            &mut far_upper,
+            |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+        ) {
             let out = Outcome::Insert {
                 point,
                 triangle,
@@ -142,6 +155,9 @@ pub fn geometry(
             };
             return (out, Some(Criterion::MaxDistance));
         }
+    }
+    if distance_bound.is_some() {
+        r.deviation_upper[q as usize] = [upper, far_upper];
     }
     (Outcome::Pass, None)
 }

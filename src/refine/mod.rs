@@ -208,16 +208,7 @@ pub fn finish_run(
         }),
         max_distance: r.distance_bound,
         max_deviation: timed(&mut timings.deviation, || {
-            r.distance_bound.map(|_| {
-                r.duals
-                    .iter()
-                    .filter(|f| f.is_simple())
-                    .map(|f| {
-                        let corners = f.vertices.map(|v| r.position(v));
-                        deviation::deviation(oracle, corners, f.point)
-                    })
-                    .fold(0.0, f64::max)
-            })
+            r.distance_bound.map(|_| deviation::max_deviation(&r))
         }),
         target_vertices: params.target_vertices,
         target_runs: Vec::new(),

@@ -64,6 +64,11 @@ pub struct Refiner<'a> {
     pub meeting: Vec<Option<Vec<u32>>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
+    /// Per sample, upper bounds of the deviations of its umbrella's triangles and of its far
+    /// points' distances from the umbrella, found by its last passing geometry test under a
+    /// distance bound (`refine::deviation::deviation_within`); NaN once the cell changed. A
+    /// tighter bound can fail only the samples above it (`driver::refine_further`).
+    pub deviation_upper: Vec<[f64; 2]>,
     /// Insertions per test.
     pub insertions: Insertions,
     /// Elements left bad.
@@ -110,6 +115,7 @@ impl<'a> Refiner<'a> {
             cells: vec![None],
             meeting: vec![None],
             pole_h: vec![f64::NAN],
+            deviation_upper: vec![[f64::NAN; 2]],
             insertions: Insertions::default(),
             skipped: Skipped::default(),
             left_bad: vec![0],
@@ -226,6 +232,7 @@ impl<'a> Refiner<'a> {
             self.cells.resize(need, None);
             self.meeting.resize(need, None);
             self.pole_h.resize(need, f64::NAN);
+            self.deviation_upper.resize(need, [f64::NAN; 2]);
             self.left_bad.resize(need, 0);
         }
         self.sample_triangle[v as usize] = triangle;
@@ -243,6 +250,7 @@ impl<'a> Refiner<'a> {
     fn changed(&mut self, v: VertexId) {
         self.cells[v as usize] = None;
         self.pole_h[v as usize] = f64::NAN;
+        self.deviation_upper[v as usize] = [f64::NAN; 2];
         self.left_bad[v as usize] = 0;
         self.queues.push_all(v);
     }

@@ -241,7 +241,14 @@ pub fn remesh_to_target(
         };
         if continued {
             let c = chain.as_mut().expect("a chain to continue");
-            super::driver::refine_further(&mut c.run.refiner, &p, on_progress, &mut c.run.report);
+            let same_scale = p.size_scale == c.params.size_scale;
+            super::driver::refine_further(
+                &mut c.run.refiner,
+                &p,
+                same_scale,
+                on_progress,
+                &mut c.run.report,
+            );
             c.params = p;
         } else {
             if let Some(old) = chain.take() {
