@@ -129,7 +129,7 @@ fn the_distance_bound_holds_on_the_output_measured_exactly() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
-fn a_target_vertex_count_is_met_by_whole_converged_runs() {
+fn a_target_vertex_count_converges_within_five_percent_closer_to_g_than_lambda_grading() {
     let g = oracle(include_str!("data/spot.obj"));
     let n = 1000;
     let params = Params {

@@ -102,3 +102,46 @@ fn a_distance_bound_below_the_size_floor_still_converges() {
     let bound = 0.003 * g.surface().bbox.diagonal();
     assert!(r.density.max_deviation.unwrap() <= bound * (1.0 + 1e-12));
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_time_limit_bounds_the_whole_search_and_the_report_says_so() {
+    // A limit far below one run's time: the first step is cut (each step gets what is left of
+    // the limit, not a fresh one), the search takes no further step, and the result is the
+    // state so far, reported as not converged by the time limit (`remesh_checked` verifies
+    // that the report tells the truth about it).
+    let g = oracle(COARSE);
+    let params = Params {
+        target_vertices: Some(1000),
+        max_seconds: Some(1e-9),
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let r = &out.report;
+    assert_eq!(r.stop_reason, "time limit", "{r:#?}");
+    assert!(!r.converged);
+    assert_eq!(r.density.target_runs.len(), 1, "{:?}", r.density);
+    assert_eq!(r.density.target_runs[0], r.output_vertices);
+    assert!(r.output_vertices < 1000);
+    // A limit the search cannot use up: the same result as without one.
+    let free = remesh_checked(
+        &g,
+        &Params {
+            max_seconds: Some(1e6),
+            ..params.clone()
+        },
+    );
+    let unlimited = remesh_checked(
+        &g,
+        &Params {
+            max_seconds: None,
+            ..params
+        },
+    );
+    assert!(free.report.converged, "{:#?}", free.report);
+    assert_eq!(free.positions, unlimited.positions);
+    assert_eq!(
+        free.report.density.target_runs,
+        unlimited.report.density.target_runs
+    );
+}

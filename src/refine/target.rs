@@ -70,6 +70,7 @@
 use super::sizing::SizingField;
 use super::state::Refiner;
 use super::{finish_run, start_run, Params, Phase, Progress, Remeshed, Unfinished};
+use crate::clock;
 use crate::surface::{Surface, SurfaceOracle};
 use std::sync::Arc;
 
@@ -214,18 +215,24 @@ pub fn remesh_to_target(
     // A finished state kept when a chain that already met the target ±PROMISE was dropped.
     let mut kept: Option<Remeshed> = None;
     let rank = |count: usize, converged: bool| (!converged, (count as f64 / goal).ln().abs());
+    // The user's time limit bounds the whole search: each step gets what is left of it.
+    let deadline = params.max_seconds.map(|t| clock::now() + t);
+    let mut timed_out;
     loop {
+        let max_seconds = deadline.map(|d| (d - clock::now()).max(0.0));
         let p = match knob {
             Knob::Distance => Params {
                 size_scale: loose,
                 max_distance: Some(cap.map_or(x, |c| c.min(x))),
                 max_distance_relative: None,
+                max_seconds,
                 ..params.clone()
             },
             Knob::Scale => Params {
                 size_scale: x,
                 max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
                 max_distance_relative: None,
+                max_seconds,
                 ..params.clone()
             },
         };
@@ -278,7 +285,12 @@ pub fn remesh_to_target(
         let error = (count as f64 / goal - 1.0).abs();
         let done = converged && error <= TOLERANCE;
         let steps = |k: Knob| runs.iter().filter(|r| r.0 == k).count();
-        if cancelled || done || runs.len() >= MAX_STEPS + 2 || count == 0 {
+        timed_out = report.stop_reason == "time limit";
+        if cancelled || timed_out || done || runs.len() >= MAX_STEPS + 2 || count == 0 {
+            break;
+        }
+        if deadline.is_some_and(|d| clock::now() >= d) {
+            timed_out = true;
             break;
         }
         if knob == Knob::Distance && (floored || steps(knob) >= MAX_STEPS) {
@@ -348,6 +360,12 @@ pub fn remesh_to_target(
         Some(k) if rank(k.report.output_vertices, k.report.converged) < last_rank => k,
         _ => finish_run(c.run, &c.params, sizing),
     };
+    if timed_out {
+        // The time limit ended the search: the result says so, and `converged` stays what
+        // the returned state is (a converged state kept from an earlier step, or the last
+        // one, cut by the limit or converged short of N).
+        out.report.stop_reason = "time limit".into();
+    }
     out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out.report.density.target_continued = runs.iter().map(|r| r.3).collect();
     out.report.density.target_fallback = knob == Knob::Scale;
