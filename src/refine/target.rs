@@ -41,19 +41,36 @@
 //! # Continuing instead of starting over
 //! A tighter δ (or a smaller size scale) changes the geometry test alone: VEdge, Disk, FCycle
 //! and VCell read only `Del Q` and G. So a state that converged at δ₀ still passes all of them at
-//! δ₁ < δ₀, and [`super::driver::refine_further`] continues it: every sample is queued for the
-//! geometry test again and GeomRecov runs until all queues are empty, each insertion queueing
-//! the changed cells for every test as in a whole run. The final state passes every test of the
-//! paper at the final settings (`refine::verify` checks it from scratch), and the result is
-//! deterministic (the sequence of settings is). Refinement only adds samples, so the search
-//! approaches N from below: the first run aims at [`FIRST_AIM`]·N (the prediction is off by up
-//! to 3× on a CAD model), and each later step aims at [`AIM`]·N: the second on the guessed
-//! slope `-k`, steeper than the measured one on every model tried (so it lands at or below its
-//! aim), the later ones on the secant, going at most `log((1 + TOLERANCE)·N / count) / SAFETY`
-//! in `log N` ([`SAFETY`]: the slope steepens as δ falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the secant's δ between the last
-//! states below and above. A continuation costs its new insertions plus one geometry test per
-//! existing sample (about a tenth of a whole run at that count, mostly the far-vertex probes of
-//! [`super::deviation`]).
+//! δ₁ < δ₀, and [`super::driver::refine_further`] continues it: the samples that δ₁ can fail
+//! are queued for the geometry test again and GeomRecov runs until all queues are empty, each
+//! insertion queueing the changed cells for every test as in a whole run. Which samples: every
+//! passing geometry test under a distance bound leaves, at its sample, upper bounds of its
+//! umbrella's deviations and of its far points' distances, found on the way at no extra cost
+//! ([`super::deviation::deviation_within`]: the distance to the hint triangle of G, or the
+//! BVH's answer within the bound; `Refiner::deviation_upper`), valid until the sample's cell
+//! changes (a triangle's record and a far point's cell change only with it); a sample whose
+//! bounds are within δ₁ passes at δ₁ and is not queued (a smaller size scale queues every
+//! sample). The final state passes every test of the paper at the final settings
+//! (`refine::verify` checks it from scratch), and the result is deterministic (the sequence of
+//! settings is). The same bounds let the report's `maxDeviation` measure only the triangles
+//! that can raise the maximum ([`super::deviation::max_deviation`]; same value).
+//!
+//! Refinement only adds samples, so the search approaches N from below: the first run aims at
+//! [`FIRST_AIM`]·N (the prediction is off by up to 3× either way: high on a CAD model such as
+//! fandisk, low on smooth dense models whose local slope is nearer `-1`), and each later step
+//! aims at [`AIM`]·N: the second on the guessed slope `-k`, going at most
+//! `log((1 + TOLERANCE)·N / count) / GUESS_SAFETY` in `log N` ([`GUESS_SAFETY`]: where the
+//! output is finer than G the local slope reaches about `-1.4`), the later ones on the secant,
+//! going at most `log((1 + TOLERANCE)·N / count) / SAFETY` ([`SAFETY`]: the slope steepens as δ
+//! falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the
+//! secant's δ between the last states below and above.
+//!
+//! # A time limit
+//! `Params::max_seconds` bounds the whole search, not each step: every step gets what is left
+//! of it. A step cut by the limit ends the search with that state (not converged, stop reason
+//! "time limit"); a limit that runs out between steps ends it with the converged state so far,
+//! whose stop reason is then "time limit" too (it is converged at its own settings, but the
+//! search for N was cut). Either way the closest converged state is preferred, as above.
 //!
 //! # When δ is out of reach
 //! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
@@ -87,17 +104,20 @@ pub const SIZE_SLACK: f64 = 3.0;
 /// Steps (whole runs or continuations) at most per knob; `MAX_STEPS + 2` in all.
 pub const MAX_STEPS: usize = 6;
 /// Accepted relative distance from the target (the issue asks ±5 %; we aim inside it).
-pub const TOLERANCE: f64 = 0.03;
+pub const TOLERANCE: f64 = 0.04;
 /// The relative distance from the target promised (a state this close is kept when the search
 /// goes on from scratch).
 pub const PROMISE: f64 = 0.05;
 /// The share of the target the first run aims at: low, so that later steps continue it.
-pub const FIRST_AIM: f64 = 0.5;
+pub const FIRST_AIM: f64 = 0.4;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
 /// How far a secant step's slope may be off: a step in `log N` is at most
 /// `log((1 + TOLERANCE)·N / count) / SAFETY`, so that it stays below the band.
 pub const SAFETY: f64 = 1.5;
+/// [`SAFETY`] of the second step, planned on the guessed slope `-k` (the local slope reaches
+/// about `-1.4` where the output is finer than G).
+pub const GUESS_SAFETY: f64 = 1.15;
 
 /// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
@@ -336,7 +356,11 @@ pub fn remesh_to_target(
         // The planned step in log N, short enough that a measured slope off by SAFETY still
         // lands below (1 + TOLERANCE)·N (the slope steepens as δ falls; the first guess, -k,
         // is steeper than measured on every model, module docs).
-        let safety = if mine.len() == 1 { 1.0 } else { SAFETY };
+        let safety = if mine.len() == 1 {
+            GUESS_SAFETY
+        } else {
+            SAFETY
+        };
         let reach = (AIM * goal / count as f64)
             .ln()
             .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / safety);
