@@ -330,7 +330,7 @@ export interface Progress {
 export interface RemeshOptions {
     /** Hard bound on the number of samples; the run stops (not converged) there. Default 1,000,000; at least 8, at most 2,684,354 in wasm32 (its 4 GiB at about 1,600 bytes per sample). */
     maxVertices?: number;
-    /** Time limit in seconds: refinement stops there and returns the mesh so far, `converged: false`, `stopReason: "time limit"`. Default none. */
+    /** Time limit in seconds: refinement stops there and returns the mesh so far, `converged: false`, `stopReason: "time limit"`. Default none. With `targetVertices` it bounds the whole search, not each step: a step cut by it ends the search unconverged; a limit that runs out between steps returns the converged state so far (`converged: true`, `stopReason: "time limit"`, the count short of the target). */
     maxSeconds?: number | null;
     /** Absolute cap on the circumradius of output triangles (a uniform size bound on top of the graded one). */
     maxRadius?: number | null;
