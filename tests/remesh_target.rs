@@ -145,3 +145,53 @@ fn a_time_limit_bounds_the_whole_search_and_the_report_says_so() {
         unlimited.report.density.target_runs
     );
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_continuation_skips_only_samples_that_pass_and_the_deviation_maximum_is_exact() {
+    use delaunay_remesh::refine::deviation::{deviation, max_deviation};
+    use delaunay_remesh::refine::driver::{refine_further, run};
+    use delaunay_remesh::refine::geometry::geometry;
+    use delaunay_remesh::refine::state::Outcome;
+    use delaunay_remesh::refine::Report;
+    use delaunay_remesh::restricted::poles::PoleScratch;
+    // A converged state at one bound, continued at half of it: the continuation queues only
+    // the samples whose cached deviation bounds exceed the new bound, so every other sample
+    // must pass the geometry test at the new bound, tested afresh here.
+    let g = oracle(include_str!("data/bumpy_sphere_482.obj"));
+    let diag = g.surface().bbox.diagonal();
+    let loose = Params {
+        size_floor: 0.005,
+        max_distance: Some(0.006 * diag),
+        ..Params::default()
+    };
+    let mut report = Report::default();
+    let mut r = run(&g, &loose, &mut |_| true, &mut report);
+    assert!(report.converged, "{report:#?}");
+    let before = r.dt.num_vertices();
+    let tight = Params {
+        max_distance: Some(0.003 * diag),
+        ..loose
+    };
+    refine_further(&mut r, &tight, true, &mut |_| true, &mut report);
+    assert!(report.converged, "{report:#?}");
+    assert!(r.dt.num_vertices() > before, "the tighter bound refines");
+    let (mut facets, mut poles) = (Vec::new(), PoleScratch::default());
+    for q in 1..r.sample_triangle.len() as u32 {
+        if r.sample_triangle[q as usize] == u32::MAX {
+            continue;
+        }
+        r.umbrella(q, &mut facets);
+        let (outcome, criterion) = geometry(&mut r, &tight, q, &facets, &mut poles);
+        assert_eq!(outcome, Outcome::Pass, "sample {q}: {criterion:?}");
+    }
+    // The report's maximum, pruned by the cached bounds, is the maximum over every triangle.
+    let every = r
+        .duals
+        .iter()
+        .filter(|f| f.is_simple())
+        .map(|f| deviation(r.oracle, f.vertices.map(|v| r.position(v)), f.point))
+        .fold(0.0, f64::max);
+    assert_eq!(max_deviation(&r), every);
+    assert!(every <= 0.003 * diag && every > 0.0);
+}
