@@ -58,7 +58,8 @@
 //! Refinement only adds samples, so the search approaches N from below: the first run aims at
 //! [`FIRST_AIM`]·N (the prediction is off by up to 3× either way: high on a CAD model such as
 //! fandisk, low on smooth dense models whose local slope is nearer `-1`), and each later step
-//! aims at [`AIM`]·N: the second on the guessed slope `-k`, going at most
+//! aims at [`AIM`]·N: the second on a guessed slope (`-1` where N is at most G's vertex count,
+//! [`SMOOTH_EXPONENT`]: G's facets then look smooth to T; `-k` where T will be finer), going at most
 //! `log((1 + TOLERANCE)·N / count) / GUESS_SAFETY` in `log N` ([`GUESS_SAFETY`]: where the
 //! output is finer than G the local slope reaches about `-1.4`), the later ones on the secant,
 //! going at most `log((1 + TOLERANCE)·N / count) / SAFETY` ([`SAFETY`]: the slope steepens as δ
@@ -99,6 +100,8 @@ pub const DISTANCE_CONSTANT: f64 = 0.0165;
 /// `k` of the distance prediction: the measured slope of `log N` against `-log δ` (1 on a
 /// smooth surface; the grading away from G's creases adds a little).
 pub const DISTANCE_EXPONENT: f64 = 1.3;
+/// `k` of a smooth surface (`N ∝ 1/δ`), planned on where the output is no finer than G.
+pub const SMOOTH_EXPONENT: f64 = 1.0;
 /// The size scale of a target run, over the scale at which `H` alone would give N vertices.
 pub const SIZE_SLACK: f64 = 3.0;
 /// Steps (whole runs or continuations) at most per knob; `MAX_STEPS + 2` in all.
@@ -331,7 +334,7 @@ pub fn remesh_to_target(
         // Secant on log N(log x) through the two most recent steps of this knob, aimed a
         // little below the goal so that the next step can continue this one.
         let (lo, hi, first) = match knob {
-            Knob::Distance => (-2.0, -0.5, -DISTANCE_EXPONENT),
+            Knob::Distance => (-2.0, -0.5, -guessed_exponent(oracle.surface(), n)),
             Knob::Scale => (-3.0, -0.5, -2.0),
         };
         let mine: Vec<(f64, usize)> = runs
@@ -394,6 +397,18 @@ pub fn remesh_to_target(
     out.report.density.target_continued = runs.iter().map(|r| r.3).collect();
     out.report.density.target_fallback = knob == Knob::Scale;
     out
+}
+
+/// The slope `k` the second step of the distance knob plans on (module docs): `1` where the
+/// output will be no finer than G (G's facets then look smooth to T, and `N ∝ 1/δ` as on a
+/// smooth surface), [`DISTANCE_EXPONENT`] where it will be finer (the grading away from G's
+/// creases adds vertices faster).
+fn guessed_exponent(s: &Surface, n: usize) -> f64 {
+    if n <= s.positions.len() {
+        SMOOTH_EXPONENT
+    } else {
+        DISTANCE_EXPONENT
+    }
 }
 
 /// `n` scaled by `aim`, at least 1.
