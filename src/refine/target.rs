@@ -41,19 +41,37 @@
 //! # Continuing instead of starting over
 //! A tighter δ (or a smaller size scale) changes the geometry test alone: VEdge, Disk, FCycle
 //! and VCell read only `Del Q` and G. So a state that converged at δ₀ still passes all of them at
-//! δ₁ < δ₀, and [`super::driver::refine_further`] continues it: every sample is queued for the
-//! geometry test again and GeomRecov runs until all queues are empty, each insertion queueing
-//! the changed cells for every test as in a whole run. The final state passes every test of the
-//! paper at the final settings (`refine::verify` checks it from scratch), and the result is
-//! deterministic (the sequence of settings is). Refinement only adds samples, so the search
-//! approaches N from below: the first run aims at [`FIRST_AIM`]·N (the prediction is off by up
-//! to 3× on a CAD model), and each later step aims at [`AIM`]·N: the second on the guessed
-//! slope `-k`, steeper than the measured one on every model tried (so it lands at or below its
-//! aim), the later ones on the secant, going at most `log((1 + TOLERANCE)·N / count) / SAFETY`
-//! in `log N` ([`SAFETY`]: the slope steepens as δ falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the secant's δ between the last
-//! states below and above. A continuation costs its new insertions plus one geometry test per
-//! existing sample (about a tenth of a whole run at that count, mostly the far-vertex probes of
-//! [`super::deviation`]).
+//! δ₁ < δ₀, and [`super::driver::refine_further`] continues it: the samples that δ₁ can fail
+//! are queued for the geometry test again and GeomRecov runs until all queues are empty, each
+//! insertion queueing the changed cells for every test as in a whole run. Which samples: every
+//! passing geometry test under a distance bound leaves, at its sample, upper bounds of its
+//! umbrella's deviations and of its far points' distances, found on the way at no extra cost
+//! ([`super::deviation::deviation_within`]: the distance to the hint triangle of G, or the
+//! BVH's answer within the bound; `Refiner::deviation_upper`), valid until the sample's cell
+//! changes (a triangle's record and a far point's cell change only with it); a sample whose
+//! bounds are within δ₁ passes at δ₁ and is not queued (a smaller size scale queues every
+//! sample). The final state passes every test of the paper at the final settings
+//! (`refine::verify` checks it from scratch), and the result is deterministic (the sequence of
+//! settings is). The same bounds let the report's `maxDeviation` measure only the triangles
+//! that can raise the maximum ([`super::deviation::max_deviation`]; same value).
+//!
+//! Refinement only adds samples, so the search approaches N from below: the first run aims at
+//! [`FIRST_AIM`]·N (the prediction is off by up to 3× either way: high on a CAD model such as
+//! fandisk, low on smooth dense models whose local slope is nearer `-1`), and each later step
+//! aims at [`AIM`]·N: the second on a guessed slope (`-1` where N is at most G's vertex count,
+//! [`SMOOTH_EXPONENT`]: G's facets then look smooth to T; `-k` where T will be finer), going at most
+//! `log((1 + TOLERANCE)·N / count) / GUESS_SAFETY` in `log N` ([`GUESS_SAFETY`]: where the
+//! output is finer than G the local slope reaches about `-1.4`), the later ones on the secant,
+//! going at most `log((1 + TOLERANCE)·N / count) / SAFETY` ([`SAFETY`]: the slope steepens as δ
+//! falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the
+//! secant's δ between the last states below and above.
+//!
+//! # A time limit
+//! `Params::max_seconds` bounds the whole search, not each step: every step gets what is left
+//! of it. A step cut by the limit ends the search with that state (not converged, stop reason
+//! "time limit"); a limit that runs out between steps ends it with the converged state so far,
+//! whose stop reason is then "time limit" too (it is converged at its own settings, but the
+//! search for N was cut). Either way the closest converged state is preferred, as above.
 //!
 //! # When δ is out of reach
 //! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
@@ -70,6 +88,7 @@
 use super::sizing::SizingField;
 use super::state::Refiner;
 use super::{finish_run, start_run, Params, Phase, Progress, Remeshed, Unfinished};
+use crate::clock;
 use crate::surface::{Surface, SurfaceOracle};
 use std::sync::Arc;
 
@@ -81,22 +100,27 @@ pub const DISTANCE_CONSTANT: f64 = 0.0165;
 /// `k` of the distance prediction: the measured slope of `log N` against `-log δ` (1 on a
 /// smooth surface; the grading away from G's creases adds a little).
 pub const DISTANCE_EXPONENT: f64 = 1.3;
+/// `k` of a smooth surface (`N ∝ 1/δ`), planned on where the output is no finer than G.
+pub const SMOOTH_EXPONENT: f64 = 1.0;
 /// The size scale of a target run, over the scale at which `H` alone would give N vertices.
 pub const SIZE_SLACK: f64 = 3.0;
 /// Steps (whole runs or continuations) at most per knob; `MAX_STEPS + 2` in all.
 pub const MAX_STEPS: usize = 6;
 /// Accepted relative distance from the target (the issue asks ±5 %; we aim inside it).
-pub const TOLERANCE: f64 = 0.03;
+pub const TOLERANCE: f64 = 0.04;
 /// The relative distance from the target promised (a state this close is kept when the search
 /// goes on from scratch).
 pub const PROMISE: f64 = 0.05;
 /// The share of the target the first run aims at: low, so that later steps continue it.
-pub const FIRST_AIM: f64 = 0.5;
+pub const FIRST_AIM: f64 = 0.4;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
 /// How far a secant step's slope may be off: a step in `log N` is at most
 /// `log((1 + TOLERANCE)·N / count) / SAFETY`, so that it stays below the band.
 pub const SAFETY: f64 = 1.5;
+/// [`SAFETY`] of the second step, planned on the guessed slope `-k` (the local slope reaches
+/// about `-1.4` where the output is finer than G).
+pub const GUESS_SAFETY: f64 = 1.15;
 
 /// The size scale at which the sizing criterion alone gives about `n` vertices.
 pub fn predicted_scale(
@@ -214,18 +238,24 @@ pub fn remesh_to_target(
     // A finished state kept when a chain that already met the target ±PROMISE was dropped.
     let mut kept: Option<Remeshed> = None;
     let rank = |count: usize, converged: bool| (!converged, (count as f64 / goal).ln().abs());
+    // The user's time limit bounds the whole search: each step gets what is left of it.
+    let deadline = params.max_seconds.map(|t| clock::now() + t);
+    let mut timed_out;
     loop {
+        let max_seconds = deadline.map(|d| (d - clock::now()).max(0.0));
         let p = match knob {
             Knob::Distance => Params {
                 size_scale: loose,
                 max_distance: Some(cap.map_or(x, |c| c.min(x))),
                 max_distance_relative: None,
+                max_seconds,
                 ..params.clone()
             },
             Knob::Scale => Params {
                 size_scale: x,
                 max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
                 max_distance_relative: None,
+                max_seconds,
                 ..params.clone()
             },
         };
@@ -241,7 +271,14 @@ pub fn remesh_to_target(
         };
         if continued {
             let c = chain.as_mut().expect("a chain to continue");
-            super::driver::refine_further(&mut c.run.refiner, &p, on_progress, &mut c.run.report);
+            let same_scale = p.size_scale == c.params.size_scale;
+            super::driver::refine_further(
+                &mut c.run.refiner,
+                &p,
+                same_scale,
+                on_progress,
+                &mut c.run.report,
+            );
             c.params = p;
         } else {
             if let Some(old) = chain.take() {
@@ -271,7 +308,12 @@ pub fn remesh_to_target(
         let error = (count as f64 / goal - 1.0).abs();
         let done = converged && error <= TOLERANCE;
         let steps = |k: Knob| runs.iter().filter(|r| r.0 == k).count();
-        if cancelled || done || runs.len() >= MAX_STEPS + 2 || count == 0 {
+        timed_out = report.stop_reason == "time limit";
+        if cancelled || timed_out || done || runs.len() >= MAX_STEPS + 2 || count == 0 {
+            break;
+        }
+        if deadline.is_some_and(|d| clock::now() >= d) {
+            timed_out = true;
             break;
         }
         if knob == Knob::Distance && (floored || steps(knob) >= MAX_STEPS) {
@@ -292,7 +334,7 @@ pub fn remesh_to_target(
         // Secant on log N(log x) through the two most recent steps of this knob, aimed a
         // little below the goal so that the next step can continue this one.
         let (lo, hi, first) = match knob {
-            Knob::Distance => (-2.0, -0.5, -DISTANCE_EXPONENT),
+            Knob::Distance => (-2.0, -0.5, -guessed_exponent(oracle.surface(), n)),
             Knob::Scale => (-3.0, -0.5, -2.0),
         };
         let mine: Vec<(f64, usize)> = runs
@@ -317,7 +359,11 @@ pub fn remesh_to_target(
         // The planned step in log N, short enough that a measured slope off by SAFETY still
         // lands below (1 + TOLERANCE)·N (the slope steepens as δ falls; the first guess, -k,
         // is steeper than measured on every model, module docs).
-        let safety = if mine.len() == 1 { 1.0 } else { SAFETY };
+        let safety = if mine.len() == 1 {
+            GUESS_SAFETY
+        } else {
+            SAFETY
+        };
         let reach = (AIM * goal / count as f64)
             .ln()
             .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / safety);
@@ -341,10 +387,28 @@ pub fn remesh_to_target(
         Some(k) if rank(k.report.output_vertices, k.report.converged) < last_rank => k,
         _ => finish_run(c.run, &c.params, sizing),
     };
+    if timed_out {
+        // The time limit ended the search: the result says so, and `converged` stays what
+        // the returned state is (a converged state kept from an earlier step, or the last
+        // one, cut by the limit or converged short of N).
+        out.report.stop_reason = "time limit".into();
+    }
     out.report.density.target_runs = runs.iter().map(|r| r.2).collect();
     out.report.density.target_continued = runs.iter().map(|r| r.3).collect();
     out.report.density.target_fallback = knob == Knob::Scale;
     out
+}
+
+/// The slope `k` the second step of the distance knob plans on (module docs): `1` where the
+/// output will be no finer than G (G's facets then look smooth to T, and `N ∝ 1/δ` as on a
+/// smooth surface), [`DISTANCE_EXPONENT`] where it will be finer (the grading away from G's
+/// creases adds vertices faster).
+fn guessed_exponent(s: &Surface, n: usize) -> f64 {
+    if n <= s.positions.len() {
+        SMOOTH_EXPONENT
+    } else {
+        DISTANCE_EXPONENT
+    }
 }
 
 /// `n` scaled by `aim`, at least 1.
