@@ -13,7 +13,6 @@
 //! normals inward; only the convention differs.)
 
 use crate::geom::{Aabb, DVec3};
-use std::collections::HashMap;
 
 /// A closed, oriented 2-manifold triangle mesh (see the module docs for the conventions).
 #[derive(Clone, Debug)]
@@ -43,6 +42,57 @@ pub struct Surface {
     pub bbox: Aabb,
 }
 
+/// The undirected edges of `triangles` (over `n` vertices) numbered in the order of their
+/// first use (triangle by triangle, corner `k` to `k + 1`), each as `[lo, hi]`, and per
+/// triangle the ids of its three edges. The uses of each edge are found in a table of the
+/// edges by their lower vertex (a counting sort, no hashing): a vertex has a handful of
+/// edges, so each lookup scans a few entries.
+fn number_edges(triangles: &[[u32; 3]], n: usize) -> (Vec<[u32; 2]>, Vec<[u32; 3]>) {
+    let key = |t: usize, k: usize| {
+        let (a, b) = (triangles[t][k], triangles[t][(k + 1) % 3]);
+        (a.min(b), a.max(b))
+    };
+    // Half-edges grouped by their lower vertex, in use order within a group.
+    let mut start = vec![0u32; n + 1];
+    for t in 0..triangles.len() {
+        for k in 0..3 {
+            start[key(t, k).0 as usize + 1] += 1;
+        }
+    }
+    for v in 0..n {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut by_lo = vec![(0u32, 0u32); 3 * triangles.len()];
+    for t in 0..triangles.len() {
+        for k in 0..3 {
+            let (lo, hi) = key(t, k);
+            by_lo[fill[lo as usize] as usize] = (hi, (3 * t + k) as u32);
+            fill[lo as usize] += 1;
+        }
+    }
+    let mut id = vec![u32::MAX; 3 * triangles.len()];
+    let mut edges = Vec::with_capacity(triangles.len() * 3 / 2);
+    for t in 0..triangles.len() {
+        for k in 0..3 {
+            if id[3 * t + k] != u32::MAX {
+                continue;
+            }
+            let (lo, hi) = key(t, k);
+            let e = edges.len() as u32;
+            edges.push([lo, hi]);
+            let group = &by_lo[start[lo as usize] as usize..start[lo as usize + 1] as usize];
+            for &(other, h) in group {
+                if other == hi {
+                    id[h as usize] = e;
+                }
+            }
+        }
+    }
+    let triangle_edges = id.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    (edges, triangle_edges)
+}
+
 impl Surface {
     /// Builds adjacency and components for triangles that already form a closed, consistently
     /// oriented 2-manifold (as `surface::validate` guarantees). Panics in debug builds when an
@@ -53,30 +103,29 @@ impl Surface {
         triangle_polygon: Vec<u32>,
         polygon_count: usize,
     ) -> Surface {
-        let mut edge_id: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 2);
-        let mut edges = Vec::with_capacity(triangles.len() * 3 / 2);
-        let mut edge_triangles: Vec<[u32; 2]> = Vec::with_capacity(triangles.len() * 3 / 2);
-        let mut triangle_edges = Vec::with_capacity(triangles.len());
-        for (t, tri) in triangles.iter().enumerate() {
-            let mut te = [0u32; 3];
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                let key = (a.min(b), a.max(b));
-                let id = *edge_id.entry(key).or_insert_with(|| {
-                    edges.push([key.0, key.1]);
-                    edge_triangles.push([u32::MAX, u32::MAX]);
-                    (edges.len() - 1) as u32
-                });
+        // Ids out of range are `check`'s to report, not a panic here.
+        let n = triangles
+            .iter()
+            .flatten()
+            .map(|&v| v as usize + 1)
+            .fold(positions.len(), usize::max);
+        let (edges, triangle_edges) = number_edges(&triangles, n);
+        let mut edge_triangles = vec![[u32::MAX, u32::MAX]; edges.len()];
+        for (t, te) in triangle_edges.iter().enumerate() {
+            for &id in te {
                 let slot = &mut edge_triangles[id as usize];
                 if slot[0] == u32::MAX {
                     slot[0] = t as u32;
                 } else {
-                    debug_assert_eq!(slot[1], u32::MAX, "non-manifold edge {key:?}");
+                    debug_assert_eq!(
+                        slot[1],
+                        u32::MAX,
+                        "non-manifold edge {:?}",
+                        edges[id as usize]
+                    );
                     slot[1] = t as u32;
                 }
-                te[k] = id;
             }
-            triangle_edges.push(te);
         }
         debug_assert!(
             edge_triangles.iter().all(|s| s[1] != u32::MAX),
