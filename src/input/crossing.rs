@@ -77,58 +77,39 @@ pub struct Crossings {
 
 /// Every pair of triangles of `triangles` (ids into `positions`) that meet away from their
 /// shared vertices and edges, within `budget` (see the module docs).
+///
+/// The self-join is a depth-first search over pairs of nodes. Its first levels, down to the
+/// pairs that hold at most [`TASK`] triangles between them (and every leaf pair met on the
+/// way), are expanded first, in the search's own order, into a list of tasks; each task is
+/// then searched to the end before the next. That is the same search, event for event: a
+/// depth-first search finishes everything below a popped pair before it pops the pair
+/// under it. Natively with the `parallel` feature the tasks run on the thread pool, each
+/// with its own findings, concatenated in task order: the same pairs in the same order and
+/// the same count, unless a budget could have stopped the search, in which case it is run
+/// again serially (a shared count makes the pool give up once the budget is spent, so that
+/// costs at most the budget twice).
 pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budget) -> Crossings {
     let tree = Tree::build(positions, triangles);
-    let mut out = Crossings::default();
     if tree.nodes.is_empty() {
-        return out;
+        return Crossings::default();
     }
-    let mut stack = vec![(0u32, 0u32)];
-    while let Some((a, b)) = stack.pop() {
-        let (na, nb) = (tree.nodes[a as usize], tree.nodes[b as usize]);
-        if a == b {
-            if na.count > 0 {
-                let range = na.first as usize..(na.first + na.count) as usize;
-                for i in range.clone() {
-                    for j in i + 1..range.end {
-                        tree.test(i, j, &mut out);
-                    }
-                }
-            } else {
-                let (l, r) = (na.first, na.first + 1);
-                stack.extend([(l, l), (r, r), (l, r)]);
-            }
-        } else if na.bbox.overlaps(&nb.bbox) {
-            match (na.count > 0, nb.count > 0) {
-                (true, true) => {
-                    for i in na.first..na.first + na.count {
-                        if !tree.boxes[i as usize].overlaps(&nb.bbox) {
-                            continue;
-                        }
-                        for j in nb.first..nb.first + nb.count {
-                            tree.test(i as usize, j as usize, &mut out);
-                        }
-                    }
-                }
-                (false, true) => stack.extend([(na.first, b), (na.first + 1, b)]),
-                (true, false) => stack.extend([(a, nb.first), (a, nb.first + 1)]),
-                (false, false) => {
-                    if na.bbox.diagonal() >= nb.bbox.diagonal() {
-                        stack.extend([(na.first, b), (na.first + 1, b)]);
-                    } else {
-                        stack.extend([(a, nb.first), (a, nb.first + 1)]);
-                    }
-                }
-            }
-        }
-        let over_pairs = out.examined > budget.pairs && out.pairs.is_empty();
-        if over_pairs || out.pairs.len() >= budget.crossings {
+    let tasks = tree.tasks();
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+    if let Some(found) = tree.search_parallel(&tasks, budget) {
+        return found;
+    }
+    let mut out = Crossings::default();
+    for &task in &tasks {
+        if tree.search(task, budget, &mut out, &|| false) {
             out.stopped = true;
             break;
         }
     }
     out
 }
+
+/// The most triangles in the two nodes of a pair that [`Tree::tasks`] leaves to one task.
+const TASK: u32 = 2048;
 
 #[derive(Clone, Copy)]
 struct Node {
@@ -145,6 +126,8 @@ struct Node {
 /// of a leaf pair read consecutive memory.
 struct Tree {
     nodes: Vec<Node>,
+    /// Triangles under each node.
+    size: Vec<u32>,
     /// Triangle ids in leaf order.
     order: Vec<u32>,
     /// Box of `order[i]`.
@@ -194,6 +177,7 @@ impl Tree {
         let order: Vec<u32> = keyed.into_iter().map(|(_, t)| t).collect();
         let boxes: Vec<Aabb> = order.iter().map(|&t| all[t as usize]).collect();
         let mut nodes = Vec::new();
+        let mut size = Vec::new();
         if !order.is_empty() {
             let blank = Node {
                 bbox: Aabb::EMPTY,
@@ -203,6 +187,7 @@ impl Tree {
             nodes.push(blank);
             // (node, lo, hi) in creation order: a parent comes before its children.
             let mut ranges = vec![(0usize, 0usize, order.len())];
+            size.push(order.len() as u32);
             let mut next = 0;
             while next < ranges.len() {
                 let (node, lo, hi) = ranges[next];
@@ -216,6 +201,7 @@ impl Tree {
                 let first = nodes.len();
                 nodes[node].first = first as u32;
                 nodes.extend([blank, blank]);
+                size.extend([(mid - lo) as u32, (hi - mid) as u32]);
                 ranges.push((first, lo, mid));
                 ranges.push((first + 1, mid, hi));
             }
@@ -236,11 +222,134 @@ impl Tree {
             .collect();
         Tree {
             nodes,
+            size,
             order,
             boxes,
             tris,
             corners,
         }
+    }
+
+    /// The pairs a node pair `(a, b)` expands to in the self-join (pushed in this order, so
+    /// popped in reverse), or `None` for a pair whose search ends here (a leaf pair, or boxes
+    /// apart).
+    fn children(&self, a: u32, b: u32) -> Option<([(u32, u32); 3], usize)> {
+        let (na, nb) = (self.nodes[a as usize], self.nodes[b as usize]);
+        if a == b {
+            let (l, r) = (na.first, na.first + 1);
+            return (na.count == 0).then_some(([(l, l), (r, r), (l, r)], 3));
+        }
+        if !na.bbox.overlaps(&nb.bbox) {
+            return None;
+        }
+        let split_a = [(na.first, b), (na.first + 1, b), (0, 0)];
+        let split_b = [(a, nb.first), (a, nb.first + 1), (0, 0)];
+        match (na.count > 0, nb.count > 0) {
+            (true, true) => None,
+            (false, true) => Some((split_a, 2)),
+            (true, false) => Some((split_b, 2)),
+            (false, false) => {
+                if na.bbox.diagonal() >= nb.bbox.diagonal() {
+                    Some((split_a, 2))
+                } else {
+                    Some((split_b, 2))
+                }
+            }
+        }
+    }
+
+    /// The tasks of [`find_crossings`]: the node pairs of the self-join's first levels that
+    /// hold at most [`TASK`] triangles, or end the search, in the order the depth-first search
+    /// pops them.
+    fn tasks(&self) -> Vec<(u32, u32)> {
+        let mut tasks = Vec::new();
+        let mut stack = vec![(0u32, 0u32)];
+        while let Some((a, b)) = stack.pop() {
+            let small = self.size[a as usize] + if a == b { 0 } else { self.size[b as usize] };
+            match self.children(a, b) {
+                Some((pairs, k)) if small > TASK => stack.extend_from_slice(&pairs[..k]),
+                _ => tasks.push((a, b)),
+            }
+        }
+        tasks
+    }
+
+    /// The self-join below the node pair `start`, adding to `out`; true when `budget` stops
+    /// it (checked after every pair, as the whole search would) or `give_up()` says so.
+    fn search(
+        &self,
+        start: (u32, u32),
+        budget: Budget,
+        out: &mut Crossings,
+        give_up: &dyn Fn() -> bool,
+    ) -> bool {
+        let mut stack = vec![start];
+        while let Some((a, b)) = stack.pop() {
+            let (na, nb) = (self.nodes[a as usize], self.nodes[b as usize]);
+            match self.children(a, b) {
+                Some((pairs, k)) => stack.extend_from_slice(&pairs[..k]),
+                None if a == b => {
+                    let range = na.first as usize..(na.first + na.count) as usize;
+                    for i in range.clone() {
+                        for j in i + 1..range.end {
+                            self.test(i, j, out);
+                        }
+                    }
+                }
+                None if na.count > 0 && nb.count > 0 && na.bbox.overlaps(&nb.bbox) => {
+                    for i in na.first..na.first + na.count {
+                        if !self.boxes[i as usize].overlaps(&nb.bbox) {
+                            continue;
+                        }
+                        for j in nb.first..nb.first + nb.count {
+                            self.test(i as usize, j as usize, out);
+                        }
+                    }
+                }
+                None => {}
+            }
+            let over_pairs = out.examined > budget.pairs && out.pairs.is_empty();
+            if over_pairs || out.pairs.len() >= budget.crossings || give_up() {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// [`find_crossings`] on the thread pool; `None` when a budget could have stopped the
+    /// serial search (run it then, for the same answer).
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+    fn search_parallel(&self, tasks: &[(u32, u32)], budget: Budget) -> Option<Crossings> {
+        use rayon::prelude::*;
+        use std::sync::atomic::{AtomicBool, AtomicU64, Ordering::Relaxed};
+        let (spent, quit) = (AtomicU64::new(0), AtomicBool::new(false));
+        let parts: Vec<Crossings> = tasks
+            .par_iter()
+            .map(|&task| {
+                let mut part = Crossings::default();
+                let unbounded = Budget {
+                    pairs: u64::MAX,
+                    crossings: usize::MAX,
+                };
+                let give_up = || quit.load(Relaxed);
+                if !self.search(task, unbounded, &mut part, &give_up) {
+                    let total = spent.fetch_add(part.examined, Relaxed) + part.examined;
+                    if total > budget.pairs {
+                        quit.store(true, Relaxed);
+                    }
+                }
+                part
+            })
+            .collect();
+        let mut out = Crossings::default();
+        for part in parts {
+            out.examined += part.examined;
+            out.pairs.extend(part.pairs);
+        }
+        let unstopped = !quit.load(Relaxed)
+            && out.examined <= budget.pairs
+            && out.pairs.len() < budget.crossings;
+        unstopped.then_some(out)
     }
 
     /// Tests the triangles in leaf slots `i` and `j` when their boxes overlap. The box test is
@@ -428,6 +537,51 @@ mod tests {
         found.sort();
         assert!(!brute.is_empty());
         assert_eq!(found, brute);
+    }
+
+    /// The search split into tasks (run on the pool with `parallel`) finds the same pairs in
+    /// the same order, examines the same count and stops where the single depth-first search
+    /// from the root stops, under every kind of budget.
+    #[test]
+    fn tasks_search_as_one_depth_first_search() {
+        let mut seed = 99u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // 12,000 small triangles in a unit cube, many crossing: far more than one task.
+        let mut positions = Vec::new();
+        let mut triangles = Vec::new();
+        for t in 0..12_000u32 {
+            let c = v(rnd(), rnd(), rnd());
+            for _ in 0..3 {
+                positions.push(c + 0.03 * v(rnd(), rnd(), rnd()));
+            }
+            triangles.push([3 * t, 3 * t + 1, 3 * t + 2]);
+        }
+        let tree = Tree::build(&positions, &triangles);
+        assert!(tree.tasks().len() > 10);
+        let budgets = [
+            Budget::for_triangles(triangles.len()),
+            Budget {
+                pairs: 1000,
+                crossings: usize::MAX,
+            },
+            Budget {
+                pairs: u64::MAX,
+                crossings: 37,
+            },
+        ];
+        for budget in budgets {
+            let mut one = Crossings::default();
+            one.stopped = tree.search((0, 0), budget, &mut one, &|| false);
+            let split = find_crossings(&positions, &triangles, budget);
+            assert!(one.pairs.len() > 30);
+            assert_eq!(split.pairs, one.pairs);
+            assert_eq!((split.examined, split.stopped), (one.examined, one.stopped));
+        }
     }
 
     /// A fan of slivers round one vertex: every pair of boxes overlaps, so a small budget

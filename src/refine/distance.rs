@@ -15,19 +15,31 @@ use crate::geom::construct::point_triangle_distance;
 use crate::geom::DVec3;
 use crate::surface::{Surface, SurfaceOracle};
 
+/// Points per chunk of [`max_distance`]: each chunk's first search starts without a seed from
+/// a previous point, in the serial and the parallel path alike, so both give the same value.
+const CHUNK: usize = 2048;
+
 /// Largest distance from any of `points` to the surface of `oracle`, where each point comes
 /// with a known upper bound of its distance and up to three triangles of `oracle` near it
-/// (`u32::MAX` for none) whose distances tighten that bound before the search.
-fn max_distance(
-    oracle: &SurfaceOracle,
-    points: impl Iterator<Item = (DVec3, f64, [u32; 3])>,
-) -> f64 {
-    let mut worst = 0.0f64;
-    let mut previous = None;
-    for (p, bound, near) in points {
-        worst = worst.max(distance_to(oracle, p, bound, near, &mut previous));
-    }
-    worst
+/// (`u32::MAX` for none) whose distances tighten that bound before the search. The points
+/// are taken in chunks of [`CHUNK`], each seeded by its own previous point; natively with the
+/// `parallel` feature the chunks run on the thread pool, and their maxima are combined in
+/// chunk order (the maximum of the same numbers either way).
+fn max_distance(oracle: &SurfaceOracle, points: &[(DVec3, f64, [u32; 3])]) -> f64 {
+    let chunk = |part: &[(DVec3, f64, [u32; 3])]| {
+        let mut previous = None;
+        part.iter().fold(0.0f64, |worst, &(p, bound, near)| {
+            worst.max(distance_to(oracle, p, bound, near, &mut previous))
+        })
+    };
+    #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+    let maxima: Vec<f64> = {
+        use rayon::prelude::*;
+        points.par_chunks(CHUNK).map(chunk).collect()
+    };
+    #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
+    let maxima: Vec<f64> = points.chunks(CHUNK).map(chunk).collect();
+    maxima.into_iter().fold(0.0, f64::max)
 }
 
 /// The distance from `p` to the surface of `oracle` (one point of [`max_distance`]); `previous`
@@ -79,9 +91,9 @@ pub fn hausdorff_relative(
     // T → G: centroids and edge midpoints of the output triangles; each edge once (T is a
     // closed oriented manifold, so an edge `(u, w)` with `u < w` occurs in exactly one of its
     // two triangles in that direction). The bounds are distances to vertices, which lie on G.
-    let t_to_g = max_distance(
-        oracle,
-        triangles.iter().flat_map(|t| {
+    let t_points: Vec<(DVec3, f64, [u32; 3])> = triangles
+        .iter()
+        .flat_map(|t| {
             let [a, b, c] = t.map(|v| positions[v as usize]);
             let r = (a - b).length().max((b - c).length()).max((c - a).length());
             let mid = |k: usize| {
@@ -96,8 +108,9 @@ pub fn hausdorff_relative(
             };
             let near = t.map(|v| vertex_triangle[v as usize]);
             std::iter::once(((a + b + c) / 3.0, r, near)).chain((0..3).filter_map(mid))
-        }),
-    );
+        })
+        .collect();
+    let t_to_g = max_distance(oracle, &t_points);
     // G → T: every vertex of G, bounded by the distance to the nearest output vertex found by
     // a box search in T's BVH.
     let t_surface = Surface::from_oriented_triangles(
@@ -108,12 +121,12 @@ pub fn hausdorff_relative(
     );
     let t_oracle = SurfaceOracle::new(t_surface);
     let g = oracle.surface();
-    let g_to_t = max_distance(
-        &t_oracle,
-        g.positions
-            .iter()
-            .map(|&p| (p, f64::INFINITY, [u32::MAX; 3])),
-    );
+    let g_points: Vec<(DVec3, f64, [u32; 3])> = g
+        .positions
+        .iter()
+        .map(|&p| (p, f64::INFINITY, [u32::MAX; 3]))
+        .collect();
+    let g_to_t = max_distance(&t_oracle, &g_points);
     let diag = g.bbox.diagonal();
     Some(t_to_g.max(g_to_t) / diag)
 }
