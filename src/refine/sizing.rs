@@ -284,11 +284,32 @@ fn offer_tet(dt: &Delaunay, t: u32, mut f: impl FnMut(u32, DVec3, f64)) {
 /// tetrahedra: each Voronoi vertex (circumcentre) is computed once and offered to its four
 /// sites, instead of once per site in a walk around each vertex.
 fn pole_distances(dt: &Delaunay, normal: &[DVec3]) -> Vec<f64> {
+    let tets: Vec<u32> = dt.tets().collect();
     let mut far = vec![Far::default(); dt.num_vertices() + 1];
-    for t in dt.tets() {
-        offer_tet(dt, t, |v, dir, dist| {
-            far[v as usize].offer(normal[v as usize], dir, dist)
-        });
+    // The Voronoi vertices are computed in chunks (on the pool with `parallel`) and offered
+    // serially in tetrahedron order; a maximum does not depend on the order anyway.
+    for part in tets.chunks(1 << 14) {
+        let offers = |&t: &u32| {
+            let mut out = [(0u32, DVec3::ZERO, 0.0f64); 4];
+            let mut k = 0;
+            offer_tet(dt, t, |v, dir, dist| {
+                out[k] = (v, dir, dist);
+                k += 1;
+            });
+            (out, k)
+        };
+        #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
+        let offered: Vec<_> = {
+            use rayon::prelude::*;
+            part.par_iter().map(offers).collect()
+        };
+        #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
+        let offered: Vec<_> = part.iter().map(offers).collect();
+        for (out, k) in offered {
+            for &(v, dir, dist) in &out[..k] {
+                far[v as usize].offer(normal[v as usize], dir, dist);
+            }
+        }
     }
     far.into_iter().map(Far::distance).collect()
 }
@@ -396,6 +417,8 @@ fn adaptive_sample(
         insert(&mut dt, &mut ids, &reps);
         let mut whole = Vec::new();
         let mut next = Vec::new();
+        // The groups whose representative's pole distance decides them.
+        let mut tested = Vec::new();
         for g in &groups {
             let u = g[0].1;
             if g.len() == 1 {
@@ -407,12 +430,32 @@ fn adaptive_sample(
             }
             let nu = normal[u as usize];
             let flat = g.iter().all(|x| normal[x.1 as usize].dot(nu) >= BEND);
-            let resolved = flat
-                && dt.is_3d()
-                && ids[u as usize].is_some_and(|id| {
-                    pole_distance(&dt, id, nu, &mut scratch, &mut star) >= RESOLVED * side
-                });
-            if !resolved {
+            match ids[u as usize] {
+                Some(id) if flat && dt.is_3d() => tested.push((g, id)),
+                _ => next.extend(g.iter().map(|x| x.1)),
+            }
+        }
+        // A star walk per tested representative, or, when they are many, one pass over all
+        // tetrahedra (each circumcentre once instead of once per star it is in): the same
+        // offers, so the same distances.
+        let distance: Vec<f64> = if 4 * tested.len() > dt.num_vertices() {
+            let mut id_normal = vec![DVec3::ZERO; dt.num_vertices() + 1];
+            for (g, id) in &tested {
+                id_normal[*id as usize] = normal[g[0].1 as usize];
+            }
+            let all = pole_distances(&dt, &id_normal);
+            tested.iter().map(|(_, id)| all[*id as usize]).collect()
+        } else {
+            tested
+                .iter()
+                .map(|(g, id)| {
+                    let nu = normal[g[0].1 as usize];
+                    pole_distance(&dt, *id, nu, &mut scratch, &mut star)
+                })
+                .collect()
+        };
+        for ((g, _), d) in tested.iter().zip(distance) {
+            if d < RESOLVED * side {
                 next.extend(g.iter().map(|x| x.1));
             }
         }
