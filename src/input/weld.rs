@@ -6,19 +6,25 @@
 //! join vertices that are meant to be apart, such as the two sides of a thin slit.
 
 use crate::geom::DVec3;
-use std::collections::HashMap;
 
 /// For each vertex, the first vertex (in input order) at exactly the same position, and the
-/// number of vertices that were merged into an earlier one.
+/// number of vertices that were merged into an earlier one. One sort of `(bits, index)` keys
+/// (no hashing): each run of equal bits starts at its first vertex.
 pub fn weld_exact(positions: &[DVec3]) -> (Vec<u32>, usize) {
-    let mut first_at: HashMap<[u64; 3], u32> = HashMap::with_capacity(positions.len());
-    let mut representative = Vec::with_capacity(positions.len());
+    let mut keyed: Vec<([u64; 3], u32)> = positions
+        .iter()
+        .enumerate()
+        .map(|(i, p)| ([bits(p.x), bits(p.y), bits(p.z)], i as u32))
+        .collect();
+    keyed.sort_unstable();
+    let mut representative = vec![0u32; positions.len()];
     let mut welded = 0usize;
-    for (i, p) in positions.iter().enumerate() {
-        let key = [bits(p.x), bits(p.y), bits(p.z)];
-        let first = *first_at.entry(key).or_insert(i as u32);
-        welded += usize::from(first != i as u32);
-        representative.push(first);
+    for run in keyed.chunk_by(|a, b| a.0 == b.0) {
+        let first = run[0].1;
+        welded += run.len() - 1;
+        for &(_, i) in run {
+            representative[i as usize] = first;
+        }
     }
     (representative, welded)
 }

@@ -9,10 +9,11 @@
 //! contiguous range of leaf positions below it (`node_range`), and an entry grid
 //! (`bvh_grid`) lets short queries start at the deepest node that can matter.
 //!
-//! Build: the triangles of a node are split at the median of their centroids along the
-//! longest axis of the centroid box (`select_nth_unstable`, linear per level), so the tree is
-//! balanced, its depth is at most `ceil(log2(n / LEAF_SIZE)) + 1` and the build is
-//! `O(n log n)`. Every box is enlarged by a tiny absolute margin (`1e-12` of the diagonal)
+//! Build: the triangles of a node (32-byte items: id and centroid) are split at the median of
+//! their centroids along the longest axis of the centroid box (`select_nth_unstable`, linear
+//! per level), so the tree is balanced, its depth is at most `ceil(log2(n / LEAF_SIZE)) + 1`
+//! and the build is `O(n log n)`; the node boxes are filled in afterwards from the leaves up
+//! (the same unions as a fold over each node's triangles, without one per node and level). Every box is enlarged by a tiny absolute margin (`1e-12` of the diagonal)
 //! so that floating-point box tests never cull a triangle that an exact predicate would hit.
 
 use crate::geom::{Aabb, DVec3};
@@ -63,10 +64,11 @@ pub struct Bvh {
     pub(crate) grid: super::bvh_grid::EntryGrid,
 }
 
+/// A triangle during the build: what the splits read (32 bytes; the boxes are filled in
+/// afterwards, from the leaves up).
 struct Item {
     triangle: u32,
     centroid: DVec3,
-    bbox: Aabb,
 }
 
 impl Bvh {
@@ -79,7 +81,6 @@ impl Bvh {
                 Item {
                     triangle: t as u32,
                     centroid: (c[0] + c[1] + c[2]) / 3.0,
-                    bbox: Aabb::from_points(c).expand(margin),
                 }
             })
             .collect();
@@ -104,6 +105,20 @@ impl Bvh {
             .iter()
             .map(|&t| surface.corners(t as usize))
             .collect();
+        // Node boxes from the leaves up (a child's id is above its parent's): the union of
+        // the same enlarged triangle boxes as a fold over a node's triangles, bit for bit.
+        for n in (0..bvh.nodes.len()).rev() {
+            let node = bvh.nodes[n];
+            bvh.nodes[n].bbox = if node.is_leaf() {
+                let leaves = node.first as usize..(node.first + node.count) as usize;
+                bvh.order[leaves].iter().fold(Aabb::EMPTY, |b, &t| {
+                    b.union(Aabb::from_points(surface.corners(t as usize)).expand(margin))
+                })
+            } else {
+                let (l, r) = (node.first as usize, node.first as usize + 1);
+                bvh.nodes[l].bbox.union(bvh.nodes[r].bbox)
+            };
+        }
         let margin = DVec3::splat(margin);
         bvh.leaf_boxes = bvh
             .leaf_corners
@@ -117,10 +132,9 @@ impl Bvh {
         bvh
     }
 
-    /// Fills node `node` with the items `items`, which start at `offset` in the final order.
+    /// Fills node `node` (all but its box) with the items `items`, which start at `offset` in
+    /// the final order.
     fn split(&mut self, node: usize, items: &mut [Item], offset: usize) {
-        let bbox = items.iter().fold(Aabb::EMPTY, |b, i| b.union(i.bbox));
-        self.nodes[node].bbox = bbox;
         self.node_range[node] = (offset as u32, (offset + items.len()) as u32);
         if items.len() <= LEAF_SIZE {
             self.nodes[node].first = offset as u32;
