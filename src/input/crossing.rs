@@ -78,37 +78,35 @@ pub struct Crossings {
 /// Every pair of triangles of `triangles` (ids into `positions`) that meet away from their
 /// shared vertices and edges, within `budget` (see the module docs).
 ///
-/// The self-join is a depth-first search over pairs of nodes. Its first levels, down to the
-/// pairs that hold at most [`TASK`] triangles between them (and every leaf pair met on the
-/// way), are expanded first, in the search's own order, into a list of tasks; each task is
-/// then searched to the end before the next. That is the same search, event for event: a
-/// depth-first search finishes everything below a popped pair before it pops the pair
-/// under it. Natively with the `parallel` feature the tasks run on the thread pool, each
-/// with its own findings, concatenated in task order: the same pairs in the same order and
-/// the same count, unless a budget could have stopped the search, in which case it is run
-/// again serially (a shared count makes the pool give up once the budget is spent, so that
-/// costs at most the budget twice).
+/// The self-join is a depth-first search over pairs of nodes. Natively with the `parallel`
+/// feature, its first levels, down to the pairs that hold at most [`TASK`] triangles between
+/// them (and every leaf pair met on the way), are expanded first, in the search's own order,
+/// into a list of tasks, searched on the thread pool, each with its own findings,
+/// concatenated in task order. That is the same search, event for event (a depth-first
+/// search finishes everything below a popped pair before it pops the pair under it): the
+/// same pairs in the same order and the same count, unless a budget could have stopped the
+/// search, in which case it is run again serially (a shared count makes the pool give up
+/// once the budget is spent, so that costs at most the budget twice).
 pub fn find_crossings(positions: &[DVec3], triangles: &[[u32; 3]], budget: Budget) -> Crossings {
     let tree = Tree::build(positions, triangles);
     if tree.nodes.is_empty() {
         return Crossings::default();
     }
-    let tasks = tree.tasks();
     #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
-    if let Some(found) = tree.search_parallel(&tasks, budget) {
+    if let Some(found) = tree.search_parallel(&tree.tasks(), budget) {
         return found;
     }
     let mut out = Crossings::default();
-    for &task in &tasks {
-        if tree.search(task, budget, &mut out, &|| false) {
-            out.stopped = true;
-            break;
-        }
-    }
+    out.stopped = tree.search((0, 0), budget, &mut out, || false);
     out
 }
 
 /// The most triangles in the two nodes of a pair that [`Tree::tasks`] leaves to one task.
+/// (The tasks serve the thread pool; serially, and in wasm, the search runs from the root.)
+#[cfg_attr(
+    not(all(feature = "parallel", not(target_arch = "wasm32"))),
+    allow(dead_code)
+)]
 const TASK: u32 = 2048;
 
 #[derive(Clone, Copy)]
@@ -127,6 +125,10 @@ struct Node {
 struct Tree {
     nodes: Vec<Node>,
     /// Triangles under each node.
+    #[cfg_attr(
+        not(all(feature = "parallel", not(target_arch = "wasm32"))),
+        allow(dead_code)
+    )]
     size: Vec<u32>,
     /// Triangle ids in leaf order.
     order: Vec<u32>,
@@ -233,6 +235,10 @@ impl Tree {
     /// The pairs a node pair `(a, b)` expands to in the self-join (pushed in this order, so
     /// popped in reverse), or `None` for a pair whose search ends here (a leaf pair, or boxes
     /// apart).
+    #[cfg_attr(
+        not(all(feature = "parallel", not(target_arch = "wasm32"))),
+        allow(dead_code)
+    )]
     fn children(&self, a: u32, b: u32) -> Option<([(u32, u32); 3], usize)> {
         let (na, nb) = (self.nodes[a as usize], self.nodes[b as usize]);
         if a == b {
@@ -261,6 +267,10 @@ impl Tree {
     /// The tasks of [`find_crossings`]: the node pairs of the self-join's first levels that
     /// hold at most [`TASK`] triangles, or end the search, in the order the depth-first search
     /// pops them.
+    #[cfg_attr(
+        not(all(feature = "parallel", not(target_arch = "wasm32"))),
+        allow(dead_code)
+    )]
     fn tasks(&self) -> Vec<(u32, u32)> {
         let mut tasks = Vec::new();
         let mut stack = vec![(0u32, 0u32)];
@@ -281,32 +291,45 @@ impl Tree {
         start: (u32, u32),
         budget: Budget,
         out: &mut Crossings,
-        give_up: &dyn Fn() -> bool,
+        give_up: impl Fn() -> bool,
     ) -> bool {
         let mut stack = vec![start];
         while let Some((a, b)) = stack.pop() {
             let (na, nb) = (self.nodes[a as usize], self.nodes[b as usize]);
-            match self.children(a, b) {
-                Some((pairs, k)) => stack.extend_from_slice(&pairs[..k]),
-                None if a == b => {
+            if a == b {
+                if na.count > 0 {
                     let range = na.first as usize..(na.first + na.count) as usize;
                     for i in range.clone() {
                         for j in i + 1..range.end {
                             self.test(i, j, out);
                         }
                     }
+                } else {
+                    let (l, r) = (na.first, na.first + 1);
+                    stack.extend([(l, l), (r, r), (l, r)]);
                 }
-                None if na.count > 0 && nb.count > 0 && na.bbox.overlaps(&nb.bbox) => {
-                    for i in na.first..na.first + na.count {
-                        if !self.boxes[i as usize].overlaps(&nb.bbox) {
-                            continue;
+            } else if na.bbox.overlaps(&nb.bbox) {
+                match (na.count > 0, nb.count > 0) {
+                    (true, true) => {
+                        for i in na.first..na.first + na.count {
+                            if !self.boxes[i as usize].overlaps(&nb.bbox) {
+                                continue;
+                            }
+                            for j in nb.first..nb.first + nb.count {
+                                self.test(i as usize, j as usize, out);
+                            }
                         }
-                        for j in nb.first..nb.first + nb.count {
-                            self.test(i as usize, j as usize, out);
+                    }
+                    (false, true) => stack.extend([(na.first, b), (na.first + 1, b)]),
+                    (true, false) => stack.extend([(a, nb.first), (a, nb.first + 1)]),
+                    (false, false) => {
+                        if na.bbox.diagonal() >= nb.bbox.diagonal() {
+                            stack.extend([(na.first, b), (na.first + 1, b)]);
+                        } else {
+                            stack.extend([(a, nb.first), (a, nb.first + 1)]);
                         }
                     }
                 }
-                None => {}
             }
             let over_pairs = out.examined > budget.pairs && out.pairs.is_empty();
             if over_pairs || out.pairs.len() >= budget.crossings || give_up() {
@@ -332,7 +355,7 @@ impl Tree {
                     crossings: usize::MAX,
                 };
                 let give_up = || quit.load(Relaxed);
-                if !self.search(task, unbounded, &mut part, &give_up) {
+                if !self.search(task, unbounded, &mut part, give_up) {
                     let total = spent.fetch_add(part.examined, Relaxed) + part.examined;
                     if total > budget.pairs {
                         quit.store(true, Relaxed);
@@ -576,9 +599,19 @@ mod tests {
         ];
         for budget in budgets {
             let mut one = Crossings::default();
-            one.stopped = tree.search((0, 0), budget, &mut one, &|| false);
+            one.stopped = tree.search((0, 0), budget, &mut one, || false);
             let split = find_crossings(&positions, &triangles, budget);
             assert!(one.pairs.len() > 30);
+            // The tasks, searched one after the other, are the same search.
+            let mut tasks = Crossings::default();
+            for &task in &tree.tasks() {
+                if tree.search(task, budget, &mut tasks, || false) {
+                    tasks.stopped = true;
+                    break;
+                }
+            }
+            assert_eq!(tasks.pairs, one.pairs);
+            assert_eq!((tasks.examined, tasks.stopped), (one.examined, one.stopped));
             assert_eq!(split.pairs, one.pairs);
             assert_eq!((split.examined, split.stopped), (one.examined, one.stopped));
         }
