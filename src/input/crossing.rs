@@ -21,7 +21,8 @@
 //!   `orient3d(a, b, c, d) = 0` and `c`, `d` lie on the same side of `ab` (a fold);
 //! * a shared vertex `v`, triangles `vab` and `vcd`: when `a`, `b` lie strictly on one side
 //!   of the plane of `vcd`, `vab` meets that plane in `v` only (the usual case, two
-//!   `orient3d`); otherwise they meet elsewhere if and only if the
+//!   `orient3d`), and likewise when `c`, `d` lie strictly on one side of the plane of `vab`
+//!   (two more, where the surface bends both ways); otherwise they meet elsewhere if and only if the
 //!   segment `ab` meets `vcd` or `cd` meets `vab` (the intersection of two convex sets through
 //!   `v` is a convex set through `v`; its far end lies on one triangle's boundary away from
 //!   `v`, so on an opposite edge, or on an edge through `v` that then reaches the other's
@@ -441,8 +442,16 @@ fn corners_meet(t: [u32; 3], tp: [DVec3; 3], u: [u32; 3], up: [DVec3; 3]) -> boo
                 // `ab` strictly on one side of `u`'s plane: `t` meets that plane in `v` only.
                 return false;
             }
-            segment_meets_triangle(a, b, up)
-                || segment_meets_triangle(up[(m + 1) % 3], up[(m + 2) % 3], tp)
+            let (c, d) = (up[(m + 1) % 3], up[(m + 2) % 3]);
+            let (sc, sd) = (
+                orient3d(tp[0], tp[1], tp[2], c),
+                orient3d(tp[0], tp[1], tp[2], d),
+            );
+            if sc == sd && sc != Sign::Zero {
+                // The same with the roles swapped: `u` meets `t`'s plane in `v` only.
+                return false;
+            }
+            segment_meets_triangle(a, b, up) || segment_meets_triangle(c, d, tp)
         }
         _ => {
             if all_one_side(tp, up) || all_one_side(up, tp) {

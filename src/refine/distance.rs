@@ -7,8 +7,10 @@
 //! nearest to the previous point (consecutive points are neighbours on their surface) and, for
 //! T → G, to the triangles of G that contain the output triangle's vertices: the seed is tight
 //! and a query visits `O(log n)` nodes. The whole estimate costs
-//! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. These are samples
-//! of the supremum, so the figure is a lower bound of the true Hausdorff distance that is tight
+//! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. The points go
+//! in chunks of 2,048, each chunk's seed chain starting afresh (natively with the `parallel`
+//! feature the chunks run on the thread pool; the maximum is the same either way). These are
+//! samples of the supremum, so the figure is a lower bound of the true Hausdorff distance that is tight
 //! for meshes whose triangles are small compared with their curvature.
 
 use crate::geom::construct::point_triangle_distance;

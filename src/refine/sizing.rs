@@ -58,8 +58,15 @@
 //! 5. At a point of G, `H` is read barycentrically on the triangle of G that contains it.
 //!
 //! Cost: one Delaunay build of the adaptive sample (at most about a quarter of G's vertices,
-//! else all of them), a star walk per representative of each level, one pass over the final
-//! tetrahedra (each circumcentre computed once) and a Dijkstra over G's edges, once per run.
+//! else all of them), per level a star walk per tested representative or, when they are more
+//! than a quarter of the level's sample, one pass over its tetrahedra (each circumcentre once
+//! instead of once per star it is in; the same offers, so the same decisions), one pass over
+//! the final tetrahedra (natively with the `parallel` feature their circumcentres are computed
+//! on the thread pool, in chunks, and offered in order) and a Dijkstra over G's edges, once per
+//! run. Where nothing settles (mc_genus2: levels 3–6 insert 6,282 representatives and test
+//! 7,309 flat cells, settling 324 vertices, before level 7 would pass a quarter of V(G)), the
+//! levels' tetrahedralization is discarded for the bulk build: that is the 0.31 → 0.40 s of
+//! the adaptive sample on that model, now less by the one pass at level 6 (5,853 tests).
 
 use crate::delaunay::{spatial_order, Delaunay, Insertion, StarScratch, INFINITE};
 use crate::geom::DVec3;
