@@ -650,6 +650,39 @@ mod tests {
         assert!(all.examined >= (k * (k - 1) / 2) as u64 / 2);
     }
 
+    /// The plane-side rejects of a shared-vertex pair never change the answer of the segment
+    /// tests alone (the module docs' rule), on pairs with small integer corners, where
+    /// coplanar and collinear cases are common.
+    #[test]
+    fn shared_vertex_rejects_agree_with_the_segment_rule() {
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) % 5) as f64 - 2.0
+        };
+        let (mut met, mut apart) = (0, 0);
+        for _ in 0..20_000 {
+            let p: Vec<DVec3> = (0..5).map(|_| v(rnd(), rnd(), rnd())).collect();
+            let distinct = (0..5).all(|i| (i + 1..5).all(|j| p[i] != p[j]));
+            let flat = |a: DVec3, b: DVec3, c: DVec3| (b - a).cross(c - a) == DVec3::ZERO;
+            if !distinct || flat(p[0], p[1], p[2]) || flat(p[0], p[3], p[4]) {
+                continue;
+            }
+            let (t, u) = ([0, 1, 2], [3, 0, 4]);
+            let rule = segment_meets_triangle(p[1], p[2], [p[3], p[0], p[4]])
+                || segment_meets_triangle(p[4], p[3], [p[0], p[1], p[2]]);
+            assert_eq!(triangles_meet(&p, t, u), rule, "{p:?}");
+            if rule {
+                met += 1;
+            } else {
+                apart += 1;
+            }
+        }
+        assert!(met > 100 && apart > 100, "{met} {apart}");
+    }
+
     #[test]
     fn shared_features() {
         let p = vec![
