@@ -99,17 +99,64 @@ impl Topology {
         }
     }
 
+    /// The uses sorted by `(edge, triangle)`: a counting sort by the edge's lower vertex (in
+    /// triangle order), then each vertex's few uses by the upper one, keeping that order.
     fn collect_edges(&mut self, triangles: &[[u32; 3]]) {
-        let mut keyed: Vec<(u64, EdgeUse)> = Vec::with_capacity(triangles.len() * 3);
-        for (t, tri) in triangles.iter().enumerate() {
-            for slot in 0..3u8 {
-                let (a, b) = (tri[slot as usize], tri[(slot as usize + 1) % 3]);
-                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
-                let triangle = t as u32;
-                keyed.push((key, EdgeUse { triangle, slot }));
+        let key = |t: usize, slot: usize| {
+            let (a, b) = (triangles[t][slot], triangles[t][(slot + 1) % 3]);
+            (a.min(b), a.max(b))
+        };
+        let n = triangles
+            .iter()
+            .flatten()
+            .map(|&v| v as usize + 1)
+            .max()
+            .unwrap_or(0);
+        let mut start = vec![0u32; n + 1];
+        for t in 0..triangles.len() {
+            for slot in 0..3 {
+                start[key(t, slot).0 as usize + 1] += 1;
             }
         }
-        keyed.sort_unstable_by_key(|&(key, u)| (key, u.triangle));
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let blank = (
+            0u64,
+            EdgeUse {
+                triangle: 0,
+                slot: 0,
+            },
+        );
+        let mut keyed = vec![blank; 3 * triangles.len()];
+        for t in 0..triangles.len() {
+            for slot in 0..3u8 {
+                let (lo, hi) = key(t, slot as usize);
+                let triangle = t as u32;
+                keyed[fill[lo as usize] as usize] = (
+                    (u64::from(lo) << 32) | u64::from(hi),
+                    EdgeUse { triangle, slot },
+                );
+                fill[lo as usize] += 1;
+            }
+        }
+        for v in 0..n {
+            let group = &mut keyed[start[v] as usize..start[v + 1] as usize];
+            // By the upper vertex, stably: an insertion sort for the usual handful of uses, a
+            // merge sort for a vertex with many (a fan of slivers).
+            if group.len() > 32 {
+                group.sort_by_key(|u| u.0);
+                continue;
+            }
+            for i in 1..group.len() {
+                let mut j = i;
+                while j > 0 && group[j - 1].0 > group[j].0 {
+                    group.swap(j - 1, j);
+                    j -= 1;
+                }
+            }
+        }
         for (i, &(key, edge_use)) in keyed.iter().enumerate() {
             if i == 0 || keyed[i - 1].0 != key {
                 self.edges.push([(key >> 32) as u32, key as u32]);
@@ -204,4 +251,53 @@ pub fn dense_labels(sets: &mut DisjointSets, n: usize) -> (Vec<u32>, usize) {
         labels.push(label_of_root[root]);
     }
     (labels, count)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The edges and uses are those of a plain sort of `(edge, triangle)` keys, on a soup
+    /// with boundary, non-manifold and repeated edges and a fan of 60 triangles round one
+    /// vertex (more uses than the insertion sort takes).
+    #[test]
+    fn uses_are_sorted_by_edge_then_triangle() {
+        let mut seed = 5u64;
+        let mut rnd = |n: u64| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) % n) as u32
+        };
+        let mut triangles: Vec<[u32; 3]> = (1..=60).map(|i| [0, i, i % 60 + 1]).collect();
+        while triangles.len() < 3000 {
+            let t = [rnd(400), rnd(400), rnd(400)];
+            if t[0] != t[1] && t[1] != t[2] && t[0] != t[2] {
+                triangles.push(t);
+            }
+        }
+        let topo = Topology::of(&triangles, 400);
+        let mut reference = Vec::new();
+        for (t, tri) in triangles.iter().enumerate() {
+            for slot in 0..3 {
+                let (a, b) = (tri[slot], tri[(slot + 1) % 3]);
+                reference.push(([a.min(b), a.max(b)], t as u32, slot as u8));
+            }
+        }
+        reference.sort_unstable_by_key(|&(e, t, _)| (e, t));
+        let mut edges: Vec<[u32; 2]> = reference.iter().map(|r| r.0).collect();
+        edges.dedup();
+        assert_eq!(topo.edges, edges);
+        let uses: Vec<(u32, u8)> = topo.uses.iter().map(|u| (u.triangle, u.slot)).collect();
+        let expected: Vec<(u32, u8)> = reference.iter().map(|r| (r.1, r.2)).collect();
+        assert_eq!(uses, expected);
+        for e in 0..topo.edges.len() {
+            for u in topo.uses_of(e) {
+                let tri = triangles[u.triangle as usize];
+                let (a, b) = (tri[u.slot as usize], tri[(u.slot as usize + 1) % 3]);
+                assert_eq!([a.min(b), a.max(b)], topo.edges[e]);
+            }
+        }
+        assert!(!topo.nonmanifold_edges.is_empty() && !topo.boundary_edges.is_empty());
+    }
 }
