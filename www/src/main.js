@@ -49,7 +49,7 @@ const ui = {
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
   holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
   densityMode: $('density-mode'), densityValue: $('density-value'), densityUnit: $('density-unit'),
-  showFeatures: $('show-features'), featureAngle: $('feature-angle'), featureAngleValue: $('feature-angle-value'),
+  keepFeatures: $('keep-features'), showFeatures: $('show-features'), featureAngle: $('feature-angle'), featureAngleValue: $('feature-angle-value'),
   featureSummary: $('feature-summary'),
 };
 const viewer = new Viewer($('input-view'), $('output-view'));
@@ -205,7 +205,7 @@ async function runRemesh() {
   const input = state.input;
   const lambda = Number(ui.lambda.value);
   const maxVertices = Number(ui.maxVertices.value);
-  const density = densityOptions();
+  const density = { ...densityOptions(), ...featureOptions() };
   setRunning(true);
   setStatus(`remeshing ${input.name} at λ = ${lambda}${densityText(density)}`);
   const started = performance.now();
@@ -324,9 +324,34 @@ function densityOptions() {
 }
 
 function densityText(density) {
-  if (density.targetVertices !== undefined) return `, target ${density.targetVertices.toLocaleString('en')} vertices`;
-  if (density.maxDistanceRelative !== undefined) return `, max distance ${Number((100 * density.maxDistanceRelative).toPrecision(6))}% of the diagonal`;
-  return '';
+  const kept = density.features === 'auto' ? `, keeping sharp edges at ${density.featureAngle}°` : '';
+  if (density.targetVertices !== undefined) return `, target ${density.targetVertices.toLocaleString('en')} vertices${kept}`;
+  if (density.maxDistanceRelative !== undefined) return `, max distance ${Number((100 * density.maxDistanceRelative).toPrecision(6))}% of the diagonal${kept}`;
+  return kept;
+}
+
+// "Keep sharp edges": feature protection (the package's `features: 'auto'`) at the slider's
+// feature angle, the angle the drawn features are of. The choice is remembered in localStorage.
+const FEATURES_KEY = 'delaunay-remesh.keepFeatures';
+
+function featureOptions() {
+  return ui.keepFeatures.checked ? { features: 'auto', featureAngle: Number(ui.featureAngle.value) } : {};
+}
+
+function saveKeepFeatures() {
+  try {
+    localStorage.setItem(FEATURES_KEY, ui.keepFeatures.checked ? '1' : '0');
+  } catch {
+    // Storage may be unavailable (private mode); the choice then lasts for this visit.
+  }
+}
+
+function restoreKeepFeatures() {
+  try {
+    ui.keepFeatures.checked = localStorage.getItem(FEATURES_KEY) === '1';
+  } catch {
+    // Keep the default (off).
+  }
 }
 
 function showDensityMode() {
@@ -382,6 +407,7 @@ function wireControls() {
     saveDensity();
   });
   ui.densityValue.addEventListener('change', saveDensity);
+  ui.keepFeatures.addEventListener('change', saveKeepFeatures);
   for (const field of [ui.lambda, ui.maxVertices, ui.densityValue]) {
     field.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') runRemesh();
@@ -452,6 +478,7 @@ function wireDrop() {
 wireControls();
 wireDrop();
 restoreDensity();
+restoreKeepFeatures();
 syncSliderFromLambda();
 refreshPanel();
 if (requested.has('lambda')) {

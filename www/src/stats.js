@@ -69,6 +69,8 @@ function runLines(output, sameInput, diagonal) {
   const stopped = report.stopReason && report.stopReason !== 'converged';
   const reason = stopped ? ` (${escape(report.stopReason)}${leftBad(report.skipped)})` : '';
   lines.push(`<p>Converged: <span class="${converged}">${converged}</span>${reason}</p>`);
+  const features = featuresLine(report.features);
+  if (features) lines.push(`<p data-testid="features-kept">${features}</p>`);
   const insertions = countsOf(report.insertions);
   if (insertions) lines.push(`<p>Insertions: ${insertions}</p>`);
   return lines.join('');
@@ -102,6 +104,16 @@ function leftBad(skipped) {
   const byTest = skipped?.leftBadByTest;
   if (!Array.isArray(byTest) || byTest.length === 0) return '';
   return `; left bad: ${byTest.map(([test, n]) => `${escape(test)} ${count(n)}`).join(', ')}`;
+}
+
+/** A protected run's features (report.features), e.g. "Features kept at 60°: 34 polylines,
+ * 24 corners (251 protecting balls); smallest angle away from them 26.3°, at them 13.3°". */
+function featuresLine(f) {
+  if (!f || typeof f !== 'object') return '';
+  const balls = Number.isFinite(f.protectingBalls) ? ` (${count(f.protectingBalls)} protecting balls)` : '';
+  const angle = (x) => (Number.isFinite(x) ? `${x.toFixed(1)}°` : '—');
+  return `Features kept at ${escape(f.featureAngle)}°: ${count(f.polylines)} polylines, ${count(f.corners)} corners${balls}; `
+    + `smallest angle away from them ${angle(f.minAngleAwayDeg)}, at them ${angle(f.minAngleAtFeaturesDeg)}`;
 }
 
 /** "maxVertices" → "max vertices". */
