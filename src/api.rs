@@ -230,9 +230,15 @@ fn deliver(out: &mut Remeshed, frame: &Frame, params: &Params) {
     timed(&mut shape_seconds, || remeasure_shape(out));
     out.report.timings.quality += shape_seconds;
     let r = &mut out.report;
+    // With feature protection the bound holds away from the features only (the report's
+    // `features`); triangles at them are measured in the working frame.
+    let max_radius_edge = match &r.features {
+        Some(f) => f.max_radius_edge_away,
+        None => r.quality.max_radius_edge,
+    };
     if r.converged
         && params.stop_after == Phase::Geometry
-        && r.quality.max_radius_edge > params.radius_edge_bound() * (1.0 + 1e-9)
+        && max_radius_edge > params.radius_edge_bound() * (1.0 + 1e-9)
     {
         r.converged = false;
         r.stop_reason = ROUNDED_OUTPUT.into();

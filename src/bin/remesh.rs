@@ -8,6 +8,7 @@
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
 //!        [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
+//!        [--features [--feature-angle DEG]]
 //! ```
 //!
 //! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
@@ -61,6 +62,7 @@ usage:
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
          [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
+         [--features [--feature-angle DEG]]
       remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
       the output format by the extension of OUTPUT)
   remesh --help
@@ -75,6 +77,9 @@ options:
   --fill-holes          close the holes of an open mesh first (Liepa's minimum-weight
                         patch, refined and faired), then remesh the closed result
   --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
+  --features  keep sharp edges and corners: protect them with balls (weighted points) and
+              refine in the power diagram; --feature-angle DEG: edges whose normals are at
+              least DEG apart are sharp (default 60)
   --timings   print the seconds of every step of the run, reading to writing, with its
               share of the total (the report's `timings`)
   --verify    check the output independently before exiting (the tests' invariant
@@ -134,12 +139,9 @@ fn run_info(args: &[String]) -> ExitCode {
     while let Some(arg) = it.next() {
         match arg.as_str() {
             "--json" => json = true,
-            "--feature-angle" => match it.next().map(|a| a.parse::<f64>()) {
-                Some(Ok(angle)) if FeatureOptions { angle }.validate().is_ok() => {
-                    feature_options.angle = angle
-                }
-                Some(_) => return usage_error("--feature-angle must be degrees in [0, 180]"),
-                None => return usage_error("--feature-angle needs a value"),
+            "--feature-angle" => match feature_angle(it.next()) {
+                Ok(angle) => feature_options.angle = angle,
+                Err(message) => return usage_error(&message),
             },
             "--format" => match it.next().map(|f| input_format(f)) {
                 Some(Ok(f)) => format = Some(f),
@@ -298,6 +300,10 @@ struct RemeshArgs {
     timings: bool,
     /// `--verify`: run `verify_remeshed` on the output.
     verify: bool,
+    /// `--features`: protect sharp edges and corners (`Params::features`).
+    features: bool,
+    /// `--feature-angle DEG` (with `--features`).
+    feature_angle: Option<f64>,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -322,6 +328,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         resolution_floor: None,
         timings: false,
         verify: false,
+        features: false,
+        feature_angle: None,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -368,6 +376,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             }
             "--timings" => parsed.timings = true,
             "--verify" => parsed.verify = true,
+            "--features" => parsed.features = true,
+            "--feature-angle" => parsed.feature_angle = Some(feature_angle(it.next())?),
             "--target-vertices" => {
                 parsed.target_vertices =
                     Some(number(&value("--target-vertices")?, "--target-vertices")?)
@@ -385,6 +395,15 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
     }
     parsed.output_format = output_format(&parsed.output)?;
     Ok(parsed)
+}
+
+/// The value of `--feature-angle` (`info` and remeshing share it).
+fn feature_angle(text: Option<&String>) -> Result<f64, String> {
+    match text.map(|a| a.parse::<f64>()) {
+        Some(Ok(angle)) if FeatureOptions { angle }.validate().is_ok() => Ok(angle),
+        Some(_) => Err("--feature-angle must be degrees in [0, 180]".into()),
+        None => Err("--feature-angle needs a value".into()),
+    }
 }
 
 fn number<T: std::str::FromStr>(text: &str, name: &str) -> Result<T, String> {
@@ -428,6 +447,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
         target_vertices: args.target_vertices,
         size_floor: args.size_floor.unwrap_or(defaults.size_floor),
         resolution_floor: args.resolution_floor.unwrap_or(defaults.resolution_floor),
+        features: args.features,
+        feature_angle: args.feature_angle.unwrap_or(defaults.feature_angle),
         ..defaults
     };
     let quiet = args.json;

@@ -60,6 +60,17 @@ impl Delaunay {
         tet_orthocenter(p[0], p[1], p[2], p[3])
     }
 
+    /// The vertex of the diagram dual to the finite tetrahedron `t` that the refinement
+    /// reads: the orthocentre once the triangulation is regular, else the circumcentre (the
+    /// same bits at weight 0: an unweighted run computes exactly what it did before weights).
+    #[inline]
+    pub fn dual_center(&self, t: TetId) -> DVec3 {
+        match self.is_regular() {
+            true => self.orthocenter(t),
+            false => self.circumcenter(t),
+        }
+    }
+
     /// Squared radius of the orthosphere of the finite tetrahedron `t` (the power of its
     /// orthocentre to each of its vertices; negative when the weights are large enough that
     /// no real sphere is orthogonal to all four), `f64::INFINITY` for an infinite one.

@@ -39,6 +39,20 @@ pub fn tri_circumcenter(a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
         / (2.0 * n.length_squared())
 }
 
+/// The weighted circumcentre (orthocentre) of the triangle `abc` with weights `w`: the point
+/// of its plane with equal power `|x − p|² − w_p` to the three corners, where the power-diagram
+/// edge dual to the triangle crosses its plane. [`tri_circumcenter`]'s formula with each
+/// `|u|²` lowered by the weight difference, so with equal weights it is the circumcentre bit
+/// for bit.
+#[inline]
+pub fn tri_orthocenter(a: DVec3, b: DVec3, c: DVec3, w: [f64; 3]) -> DVec3 {
+    let (u, v) = (b - a, c - a);
+    let n = u.cross(v);
+    let ru = u.length_squared() - (w[1] - w[0]);
+    let rv = v.length_squared() - (w[2] - w[0]);
+    a + (ru * v.cross(n) + rv * n.cross(u)) / (2.0 * n.length_squared())
+}
+
 /// Circumradius of the triangle `abc`: `|ab| |bc| |ca| / (4 area)`.
 #[inline]
 pub fn tri_circumradius(a: DVec3, b: DVec3, c: DVec3) -> f64 {

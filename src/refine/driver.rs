@@ -26,6 +26,8 @@ pub enum End {
     Cancelled,
     /// `Params::max_seconds` has passed.
     TimeLimit,
+    /// An internal error (`Refiner::internal_error`): a vertex was hidden.
+    Internal,
 }
 
 /// Runs the algorithm on `oracle`'s surface; fills `report` (insertions, skips, phase times,
@@ -54,7 +56,19 @@ pub fn run_with_sizing<'a>(
     r.sizing = Some(sizing.clone());
     r.distance_bound = params.distance_bound(diag);
     let surface = oracle.surface();
+    if params.features {
+        protect(&mut r, params, sizing);
+    }
+    let (centres, weights): (Vec<_>, Vec<_>) = r
+        .ball_vertices
+        .iter()
+        .map(|&v| (r.dt.position(v), r.dt.weight(v)))
+        .unzip();
     for v in initial_sample(surface) {
+        let p = surface.positions[v as usize];
+        if super::protection::inside_some_ball(p, &centres, &weights) {
+            continue;
+        }
         if r.insert(
             surface.positions[v as usize],
             oracle.vertex_triangle[v as usize],
@@ -147,6 +161,12 @@ fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
         End::Budget => (false, "max vertices reached".into()),
         End::Cancelled => (false, "cancelled".into()),
         End::TimeLimit => (false, "time limit".into()),
+        End::Internal => (
+            false,
+            r.internal_error
+                .clone()
+                .unwrap_or_else(|| "internal error".into()),
+        ),
         End::Done if skipped > 0 => (false, "bad elements left (see skipped)".into()),
         End::Done if last < Phase::Geometry => (true, format!("stopped after {}", last.name())),
         End::Done => (true, "converged".into()),
@@ -242,6 +262,8 @@ fn phase_loop(
         }
         let result = if size < r.floor {
             Err(Refusal::BelowFloor)
+        } else if inside_ball(r, q, point) {
+            Err(Refusal::InsideBall)
         } else {
             r.insert(point, triangle, Some(q))
         };
@@ -261,9 +283,57 @@ fn phase_loop(
                 r.skipped.too_close += 1;
                 note_skip(r, q, test);
             }
+            Err(Refusal::InsideBall) => {
+                r.skipped.inside_ball += 1;
+                note_skip(r, q, test);
+            }
+            Err(Refusal::Hidden) => return End::Internal,
         }
     }
     End::Done
+}
+
+/// Feature protection (`refine::protection`): the balls of G's features inserted as weighted
+/// points, before anything else. A protection that fails here was refused by
+/// [`super::remesh_surface`] already (it computes the same one first); a run started
+/// otherwise goes on unprotected.
+fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField) {
+    let Ok(p) = super::protection::protect_surface(r.oracle.surface(), params, sizing) else {
+        return;
+    };
+    for (k, b) in p.protection.balls.iter().enumerate() {
+        match r.insert_ball(b.centre, b.radius * b.radius, p.ball_triangle[k]) {
+            Ok(v) => {
+                r.ball_vertices.push(v);
+                if r.ball_of.len() <= v as usize {
+                    r.ball_of.resize(v as usize + 1, u32::MAX);
+                }
+                r.ball_of[v as usize] = k as u32;
+            }
+            Err(_) if r.internal_error.is_some() => break,
+            Err(_) => {}
+        }
+    }
+    r.protection = Some(p);
+}
+
+/// True when `point`, asked for at sample `q`, lies in `q`'s closed protecting ball: its
+/// power to `q` is its least power to any sample (it lies in `q`'s power cell, see
+/// `refine::protection`), so it is outside every ball exactly when that power is positive.
+/// Decided by the exact power comparison with the weight-0 point at `point` itself.
+fn inside_ball(r: &Refiner, q: VertexId, point: crate::geom::DVec3) -> bool {
+    if r.dt.weight(q) == 0.0 {
+        // Power `|x − q|² > 0` to the nearest sample in power: outside every ball.
+        return false;
+    }
+    use crate::geom::power::{power_compare, WeightedPoint};
+    use crate::geom::predicates::Sign;
+    // Sign of π_q(x) − π_x(x) = π_q(x): not positive means inside (or on) the ball.
+    power_compare(
+        r.dt.weighted_point(q),
+        WeightedPoint::unweighted(point),
+        point,
+    ) != Sign::Positive
 }
 
 /// Most cells clipped in one parallel batch, and the fewest worth a batch.

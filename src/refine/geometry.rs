@@ -71,6 +71,27 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
     h
 }
 
+/// Feature protection: the size of a restricted facet with a protecting ball among its
+/// vertices, the radius of its *surface power ball*: the square root of the power of its dual
+/// point `c` (on G) to its vertices (all equal), `|c − v|` for a weight-0 vertex `v`. A
+/// point inserted for it lies at least that far from every weight-0 sample and with at least
+/// its square as power to every ball, so the size criteria (sizing, cap, poles, distance)
+/// terminate as without weights. The radius-edge ratio is not asked of such facets: next to a
+/// ball, a triangle with the ball's centre and two samples near its sphere is skinny
+/// whatever is inserted (the refinement then piles samples onto the sphere), and angles at
+/// creases and corners of G cannot be bounded anyway.
+fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
+    match f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0) {
+        Some(&v) => (f.point - r.position(v)).length(),
+        None => {
+            r.dt.weighted_point(f.vertices[0])
+                .power(f.point)
+                .max(0.0)
+                .sqrt()
+        }
+    }
+}
+
 /// The GeomRecov test at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
 pub fn geometry(
     r: &mut Refiner,
@@ -94,9 +115,13 @@ pub fn geometry(
     let distance_bound = r.distance_bound;
     for f in facets.iter() {
         let [a, b, c] = f.vertices.map(|v| r.position(v));
-        let radius = tri_circumradius(a, b, c);
+        let weighted = f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0);
+        let radius = match weighted {
+            false => tri_circumradius(a, b, c),
+            true => power_radius(r, f),
+        };
         let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
-        let fired = if radius > params.radius_edge_bound() * shortest {
+        let fired = if !weighted && radius > params.radius_edge_bound() * shortest {
             Some(Criterion::RadiusEdge)
         } else if params.max_radius.is_some_and(|m| radius > m) {
             Some(Criterion::MaxRadius)

@@ -44,6 +44,7 @@ pub mod geometry;
 pub mod initial;
 pub mod output;
 pub mod params;
+pub mod protection;
 pub mod queues;
 pub mod report;
 pub mod sizing;
@@ -104,10 +105,26 @@ pub fn remesh_surface(
     let start = clock::now();
     let sizing = std::sync::Arc::new(sizing::SizingField::from_surface(oracle.surface()));
     let sizing_seconds = clock::now() - start;
+    if params.features {
+        // The run computes the same protection again (`driver`); its failure is refused here.
+        if let Err(e) = protection::protect_surface(oracle.surface(), params, &sizing) {
+            return Err(ParamError {
+                code: e.code(),
+                message: e.message,
+            });
+        }
+    }
     let mut out = match params.target_vertices {
         Some(n) => target::remesh_to_target(oracle, params, &sizing, n, on_progress),
         None => run_once(oracle, params, &sizing, on_progress),
     };
+    if out.report.stop_reason.starts_with("internal error") {
+        // A hidden vertex (`refine::protection`): typed, never a panic.
+        return Err(ParamError {
+            code: "HiddenVertex",
+            message: out.report.stop_reason,
+        });
+    }
     let runs = clock::now() - start - sizing_seconds;
     if out.report.density.target_runs.len() > 1 {
         out.report.timings.other_runs = (runs - out.report.phase_seconds.total).max(0.0);
@@ -199,6 +216,10 @@ pub fn finish_run(
     report.insertions = r.insertions.clone();
     report.skipped = r.skipped.clone();
     report.quality = timed(&mut timings.quality, || quality(&positions, &triangles));
+    report.features = r
+        .protection
+        .as_ref()
+        .map(|p| protection::feature_report(p, params, &r, &positions, &triangles, &samples));
     report.density = report::DensityReport {
         control: params.control().into(),
         size_scale: params.size_scale,

@@ -83,6 +83,14 @@ pub struct Params {
     /// loose size scale are chosen (by converged runs, each continuing the last where it can, see `refine::target`) so the converged output
     /// has about this many vertices, spent where G bends. Range `[8, max_vertices]`.
     pub target_vertices: Option<usize>,
+    /// Feature protection (issue 14, `refine::features`): detect G's sharp edges (normals at
+    /// least `feature_angle` apart), boundary and non-manifold edges, protect them with
+    /// balls inserted as weighted points, and refine in the power diagram, so that creases
+    /// and corners are kept. Default false (the unweighted run, unchanged).
+    pub features: bool,
+    /// The dihedral angle, in degrees, at which an edge of G is sharp (with `features`).
+    /// Range `(0, 180]`; default 60 (`features::DEFAULT_FEATURE_ANGLE`).
+    pub feature_angle: f64,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -123,6 +131,8 @@ impl Default for Params {
             max_distance: None,
             max_distance_relative: None,
             target_vertices: None,
+            features: false,
+            feature_angle: crate::features::DEFAULT_FEATURE_ANGLE,
         }
     }
 }
@@ -133,7 +143,7 @@ pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
     /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"`,
     /// `"InvalidMaxHoleEdges"`, `"InvalidSizeScale"`, `"InvalidMaxDistance"` or
-    /// `"InvalidTargetVertices"`.
+    /// `"InvalidTargetVertices"`, `"InvalidFeatureAngle"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -242,6 +252,12 @@ impl Params {
                     ),
                 );
             }
+        }
+        let angle = crate::features::FeatureOptions {
+            angle: self.feature_angle,
+        };
+        if let Err(e) = angle.validate() {
+            return err("InvalidFeatureAngle", e.message);
         }
         Ok(())
     }

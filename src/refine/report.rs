@@ -48,6 +48,10 @@ pub struct Skipped {
     pub too_close: usize,
     /// The test had no point to insert (an empty intersection where one was expected).
     pub no_point: usize,
+    /// Feature protection: the point lay in the protecting ball of its sample
+    /// (`refine::protection`). Not serialized when 0 (every run without features).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub inside_ball: usize,
     /// Samples at which a test still fails at the end (their element was left bad and their
     /// cell did not change since).
     pub left_bad: usize,
@@ -235,6 +239,36 @@ pub struct Report {
     pub density: DensityReport,
     /// Seconds per step of the whole run, finer than `phaseSeconds`.
     pub timings: Timings,
+    /// Feature protection (`Params::features`): what was protected and the angles at and
+    /// away from the features. Absent (not serialized) without it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub features: Option<FeatureReport>,
+}
+
+/// The features of a protected run (`refine::protection`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FeatureReport {
+    /// The feature angle used, in degrees.
+    pub angle: f64,
+    /// Feature edges of G (sharp, boundary, non-manifold).
+    pub edges: usize,
+    /// Feature polylines.
+    pub polylines: usize,
+    /// Corners (vertices where other than two feature edges meet).
+    pub corners: usize,
+    /// Protecting balls inserted.
+    pub protecting_balls: usize,
+    /// Output vertices that are ball centres (on the feature graph).
+    pub feature_vertices: usize,
+    /// Smallest angle of an output triangle with no vertex on the feature graph, degrees.
+    pub min_angle_away_deg: f64,
+    /// Smallest angle of an output triangle with a vertex on it (not bounded: angles at
+    /// sharp corners of G are what G gives), degrees.
+    pub min_angle_at_deg: f64,
+    /// Largest radius-edge ratio of a triangle with no vertex on the feature graph (the
+    /// bound `1 + 8λ` holds for these when converged).
+    pub max_radius_edge_away: f64,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).
@@ -266,4 +300,9 @@ pub struct DensityReport {
     /// With `targetVertices`: true when the distance bound could not be met above the size
     /// floor and the count came from the size scale of `H` (`refine::target`).
     pub target_fallback: bool,
+}
+
+/// For `skip_serializing_if`.
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }

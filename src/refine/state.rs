@@ -40,6 +40,11 @@ pub enum Refusal {
     BelowFloor,
     /// The point coincides with an existing sample.
     TooClose,
+    /// Feature protection: the point lies in the closed protecting ball of the sample it was
+    /// asked for at (see `refine::protection`); it would be hidden.
+    InsideBall,
+    /// A vertex was hidden by an insertion (an internal error, `Refiner::internal_error`).
+    Hidden,
 }
 
 /// Everything the refinement works on.
@@ -81,6 +86,16 @@ pub struct Refiner<'a> {
     pub sizing: Option<std::sync::Arc<super::sizing::SizingField>>,
     /// The absolute distance bound of GeomRecov (`refine::deviation`), if any.
     pub distance_bound: Option<f64>,
+    /// Feature protection (`refine::protection`): the features and balls of the run.
+    pub protection: Option<super::protection::RunProtection>,
+    /// Per ball of `protection`, its vertex id (in ball order).
+    pub ball_vertices: Vec<VertexId>,
+    /// Per vertex id, the index of its ball in `protection` (`u32::MAX`: not a ball; the
+    /// ids past the end are no balls either).
+    pub ball_of: Vec<u32>,
+    /// An internal error that stopped the run (`HiddenVertex`: a vertex was hidden, which the
+    /// protection conditions exclude), with its message.
+    pub internal_error: Option<String>,
     insertion: Insertion,
     /// Circumcentres by tetrahedron slot, computed on first use (a finite tetrahedron is in the
     /// stars of four samples, each clipped about once); `x` is NaN until then. An insertion
@@ -118,6 +133,10 @@ impl<'a> Refiner<'a> {
             triangle_scale: super::sizing::resolution_scale(oracle.surface()),
             sizing: None,
             distance_bound: None,
+            protection: None,
+            ball_vertices: Vec::new(),
+            ball_of: Vec::new(),
+            internal_error: None,
             insertion: Insertion::default(),
             centers: Vec::new(),
             clip_scratch: ClipScratch::default(),
@@ -178,6 +197,20 @@ impl<'a> Refiner<'a> {
         }
     }
 
+    /// Feature protection: true when sample `v` lies on the closure of `patch` — a ball
+    /// bordering it, or a weight-0 sample in one of its triangles (such samples lie outside
+    /// every ball, hence off the feature graph, inside one patch). Always true without
+    /// protection.
+    pub fn on_patch(&self, v: VertexId, patch: u32) -> bool {
+        let Some(p) = &self.protection else {
+            return true;
+        };
+        match self.ball_of.get(v as usize) {
+            Some(&b) if b != u32::MAX => p.ball_patches[b as usize].binary_search(&patch).is_ok(),
+            _ => p.triangle_patch[self.sample_triangle[v as usize] as usize] == patch,
+        }
+    }
+
     /// G's local edge length at the triangle of G that sample `v` lies in.
     pub fn input_edge(&self, v: VertexId) -> f64 {
         self.triangle_scale[self.sample_triangle[v as usize] as usize]
@@ -211,7 +244,57 @@ impl<'a> Refiner<'a> {
                 return Err(Refusal::TooClose)
             }
         }
+        self.record_insertion(triangle)
+    }
+
+    /// Inserts the protecting ball of centre `c` (on G, in `triangle`) and weight `w` (its
+    /// radius²) as a weighted point (`refine::protection`).
+    pub fn insert_ball(&mut self, c: DVec3, w: f64, triangle: u32) -> Result<VertexId, Refusal> {
+        match self
+            .dt
+            .insert_weighted_into(c, w, None, &mut self.insertion)
+        {
+            Ok(()) => {}
+            Err(InsertError::Duplicate(_) | InsertError::NonFinite | InsertError::TooClose(_)) => {
+                return Err(Refusal::TooClose)
+            }
+        }
+        self.record_insertion(triangle)
+    }
+
+    /// The bookkeeping after `self.insertion`: the dual table, the per-sample arrays and the
+    /// queues. A hidden vertex (the new one or an old one) stops the run with an internal
+    /// error: the protection conditions exclude it (`refine::protection`).
+    fn record_insertion(&mut self, triangle: u32) -> Result<VertexId, Refusal> {
         let v = self.insertion.vertex;
+        if self.insertion.vertex_hidden || !self.insertion.hidden.is_empty() {
+            let which = match self.insertion.vertex_hidden {
+                true => v,
+                false => self.insertion.hidden[0],
+            };
+            self.internal_error = Some(format!(
+                "internal error: vertex {which} at {:?} was hidden by a protecting ball",
+                self.dt.position(which).to_array()
+            ));
+            let need = v as usize + 1;
+            if self.sample_triangle.len() < need {
+                self.sample_triangle.resize(need, u32::MAX);
+                self.cells.resize(need, None);
+                self.meeting.resize(need, None);
+                self.pole_h.resize(need, f64::NAN);
+                self.left_bad.resize(need, 0);
+            }
+            if !self.insertion.vertex_hidden {
+                // The triangulation changed: keep the tables consistent with it.
+                self.refresh_after(v, triangle);
+            }
+            return Err(Refusal::Hidden);
+        }
+        self.refresh_after(v, triangle);
+        Ok(v)
+    }
+
+    fn refresh_after(&mut self, v: VertexId, triangle: u32) {
         for &t in &self.insertion.created {
             if let Some(c) = self.centers.get_mut(t as usize) {
                 *c = UNKNOWN_CENTER;
@@ -237,7 +320,6 @@ impl<'a> Refiner<'a> {
                 self.changed(b);
             }
         }
-        Ok(v)
     }
 
     fn changed(&mut self, v: VertexId) {
@@ -286,7 +368,7 @@ impl<'a> Refiner<'a> {
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs
                 .into_par_iter()
                 .map_init(CellScratch::default, |scratch, (q, meeting)| {
-                    let mut center = |t| dt.circumcenter(t);
+                    let mut center = |t| dt.dual_center(t);
                     let (clip, list) = clip_cell_of(dt, oracle, q, meeting, scratch, &mut center);
                     (q, clip, list)
                 })
@@ -309,6 +391,13 @@ impl<'a> Refiner<'a> {
         let mut fbox = Aabb::EMPTY;
         let mut unbounded = false;
         self.points.clear();
+        // Power weights `[q, p, others…]` in a regular triangulation (power facets).
+        let weights = &mut self.clip_scratch.weights;
+        weights.clear();
+        let regular = self.dt.is_regular();
+        if regular {
+            weights.extend([self.dt.weight(q), self.dt.weight(p)]);
+        }
         for &r in &ring {
             for v in self.dt.tet_vertices(r) {
                 if v == INFINITE {
@@ -317,6 +406,9 @@ impl<'a> Refiner<'a> {
                     let pos = self.dt.position(v);
                     if !self.points.contains(&pos) {
                         self.points.push(pos);
+                        if regular {
+                            weights.push(self.dt.weight(v));
+                        }
                     }
                 }
             }
@@ -356,7 +448,7 @@ fn cached_center(dt: &Delaunay, centers: &mut Vec<DVec3>, t: TetId) -> DVec3 {
     if !c.x.is_nan() {
         return c;
     }
-    let c = dt.circumcenter(t);
+    let c = dt.dual_center(t);
     centers[i] = c;
     c
 }
@@ -423,6 +515,12 @@ pub fn clip_cell_of(
     s.verts.dedup();
     s.points.clear();
     s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
+    // A power cell in a regular triangulation: the planes are power bisectors.
+    s.clip.weights.clear();
+    if dt.is_regular() {
+        s.clip.weights.push(dt.weight(q));
+        s.clip.weights.extend(s.verts.iter().map(|&v| dt.weight(v)));
+    }
     let cell_box = if unbounded {
         bounds
     } else {

@@ -24,10 +24,23 @@ use crate::delaunay::{VertexId, INFINITE};
 use crate::restricted::umbrella::is_disk;
 use crate::restricted::DualHit;
 
-/// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
+/// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]). With feature
+/// protection, per patch (DelPSC): a restricted facet belongs to the patch its dual meets,
+/// and fails when one of its vertices is not on that patch's closure
+/// ([`Refiner::on_patch`]); its dual point is inserted as for a dual meeting G twice.
 pub fn vedge(r: &Refiner, q: VertexId, facets: &[DualHit]) -> Outcome {
     let site = r.position(q);
-    match facets.iter().find(|f| !f.is_simple()) {
+    let bad = |f: &&DualHit| {
+        !f.is_simple()
+            || (r.protection.is_some() && {
+                let patch = r
+                    .protection
+                    .as_ref()
+                    .map_or(0, |p| p.triangle_patch[f.triangle as usize]);
+                f.vertices.iter().any(|&v| !r.on_patch(v, patch))
+            })
+    };
+    match facets.iter().find(bad) {
         Some(f) => Outcome::Insert {
             point: f.point,
             triangle: f.triangle,

@@ -43,7 +43,7 @@
 //! without a walk around `q`.
 
 use crate::delaunay::{Delaunay, TetId, VertexId, INFINITE};
-use crate::geom::construct::tri_circumcenter;
+use crate::geom::construct::tri_orthocenter;
 use crate::geom::{Aabb, DVec3};
 use crate::surface::{Hit, HitKind, SurfaceOracle};
 
@@ -302,13 +302,14 @@ impl DualTable {
         let mut v = dt.facet_vertices(t, i);
         v.sort_unstable();
         // The facet as seen from `t`: its normal points away from `t`'s apex (vertex `i`).
-        let outward = dt.facet_vertices(t, i).map(|x| dt.position(x));
-        let Some(facet) = FacetFrame::new(outward) else {
+        let fv = dt.facet_vertices(t, i);
+        let outward = fv.map(|x| dt.position(x));
+        let Some(facet) = FacetFrame::new(outward, fv.map(|x| dt.weight(x))) else {
             return NONE;
         };
         let apex = |u: TetId, k: usize| {
             let x = dt.tet_vertices(u)[k];
-            (x != INFINITE).then(|| dt.position(x))
+            (x != INFINITE).then(|| (dt.position(x), dt.weight(x)))
         };
         let n_tet = dt.tet_neighbors(t)[i];
         // `t`'s apex lies on the side opposite to the outward normal, the neighbour's on its side.
@@ -400,6 +401,13 @@ fn summarize(vertices: [VertexId; 3], site: DVec3, hits: &[Hit]) -> Option<DualH
 /// A Delaunay facet in its own frame: its corners in lexicographic order of their positions
 /// (so the same facet gives the same bits whichever tetrahedralization it comes from), their
 /// circumcenter `c`, circumradius² `r²` and unit normal `n = (b - a) × (c - a) / |…|`.
+///
+/// **Weights** (feature protection, a regular triangulation): the dual is the power-diagram
+/// edge, on the line through the corners' *orthocentre* `c` (the point of their plane with
+/// equal power `|c − p|² − w_p` to the three, `geom::construct::tri_orthocenter`),
+/// perpendicular to their plane; an apex `d` bounds it at
+/// `s_d = (|d − c|² − w_d − |a − c|² + w_a) / (2 (d − c)·n)`. With weights 0 every figure is
+/// the unweighted one bit for bit.
 #[derive(Clone, Copy, Debug)]
 pub struct FacetFrame {
     /// The corners in lexicographic `(x, y, z)` order.
@@ -408,6 +416,8 @@ pub struct FacetFrame {
     pub center: DVec3,
     /// Unit normal of the corners in the order above.
     pub normal: DVec3,
+    /// The corners' weights, in the order of `corners`.
+    pub weights: [f64; 3],
     /// Relative error bound of `normal` (grows as the triangle gets skinny).
     normal_error: f64,
     /// True when the lexicographic order is an odd permutation of the order given to
@@ -416,9 +426,9 @@ pub struct FacetFrame {
 }
 
 impl FacetFrame {
-    /// The frame of the triangle with corners `p` (any order); `None` when it is degenerate
-    /// in floating point.
-    pub fn new(p: [DVec3; 3]) -> Option<FacetFrame> {
+    /// The frame of the triangle with corners `p` (any order) of weights `w`; `None` when it is
+    /// degenerate in floating point.
+    pub fn new(p: [DVec3; 3], w: [f64; 3]) -> Option<FacetFrame> {
         let key = |x: &DVec3| (x.x, x.y, x.z);
         let lt = |x: &DVec3, y: &DVec3| {
             let (a, b) = (key(x), key(y));
@@ -429,15 +439,17 @@ impl FacetFrame {
         };
         // Sort three items, counting swaps for the parity.
         let mut c = p;
+        let mut weights = w;
         let mut swaps = 0;
         for (i, j) in [(0, 1), (1, 2), (0, 1)] {
             if lt(&c[j], &c[i]) {
                 c.swap(i, j);
+                weights.swap(i, j);
                 swaps += 1;
             }
         }
         let [a, b, cc] = c;
-        let center = tri_circumcenter(a, b, cc);
+        let center = tri_orthocenter(a, b, cc, weights);
         let (u, w) = (b - a, cc - a);
         let cross = u.cross(w);
         let len = cross.length();
@@ -450,6 +462,7 @@ impl FacetFrame {
             corners: c,
             center,
             normal,
+            weights,
             normal_error,
             flipped: swaps % 2 == 1,
         })
@@ -457,8 +470,8 @@ impl FacetFrame {
 
     /// The Voronoi edge dual to the facet as an interval `[s0, s1]` of the line
     /// `center + s normal`, given the apexes of its two tetrahedra: `below` on the side opposite
-    /// to `normal`, `above` on its side (`None` for the infinite vertex). `None` when the
-    /// interval is empty in floating point.
+    /// to `normal`, `above` on its side (`None` for the infinite vertex), each with its weight.
+    /// `None` when the interval is empty in floating point.
     ///
     /// A point `x = c + s n` is at squared distance `r² + s²` from the corners and at
     /// `|d - c|² - 2 s (d - c)·n + s²` from an apex `d`; it is no nearer to `d` than to the
@@ -472,11 +485,16 @@ impl FacetFrame {
     /// with the rounding. (Pushing it to `±∞` instead made the duals of nearly cocircular
     /// coplanar samples run across the model: a far crossing that VEdge asks for, already a
     /// sample, with a record that never changes.) An infinite apex leaves its side unbounded.
-    pub fn dual_interval(&self, below: Option<DVec3>, above: Option<DVec3>) -> Option<(f64, f64)> {
-        let end = |d: DVec3, side: f64| {
+    pub fn dual_interval(
+        &self,
+        below: Option<(DVec3, f64)>,
+        above: Option<(DVec3, f64)>,
+    ) -> Option<(f64, f64)> {
+        let end = |(d, wd): (DVec3, f64), side: f64| {
             let [a, ..] = self.corners;
-            // |d - c|² - |a - c|² and 2 (d - a)·n ((a - c)·n = 0 exactly in the plane).
-            let num = (d - a).dot((d - self.center) + (a - self.center));
+            // |d - c|² - w_d - |a - c|² + w_a and 2 (d - a)·n ((a - c)·n = 0 exactly in the
+            // plane); `x - 0.0` is `x`, so weights 0 change nothing.
+            let num = (d - a).dot((d - self.center) + (a - self.center)) - (wd - self.weights[0]);
             let rel = d - a;
             let den = 2.0 * rel.dot(self.normal);
             let bound = 2.0 * rel.length() * (self.normal_error + 4.0 * f64::EPSILON);

@@ -90,7 +90,7 @@ pub fn poles(
             }
             (p + d * far, f64::INFINITY)
         } else {
-            let c = dt.circumcenter(t);
+            let c = dt.dual_center(t);
             if !c.is_finite() {
                 continue;
             }

@@ -106,7 +106,7 @@ impl SurfaceOracle {
                 ..CellClip::default()
             };
         }
-        set_planes(scratch, site, neighbors);
+        set_planes(scratch, site, neighbors, 1);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
         let query = cell_box.expand(1e-9 * self.bounds.diagonal());
@@ -145,7 +145,7 @@ impl SurfaceOracle {
                 ..CellClip::default()
             };
         }
-        set_planes(scratch, site, neighbors);
+        set_planes(scratch, site, neighbors, 1);
         let mut codes = std::mem::take(&mut scratch.candidates);
         codes.clear();
         codes.extend(candidates.iter().map(|&t| t << 1));
@@ -182,7 +182,7 @@ impl SurfaceOracle {
         neighbors: &[DVec3],
         scratch: &mut ClipScratch,
     ) -> CellClip {
-        set_planes(scratch, site, neighbors);
+        set_planes(scratch, site, neighbors, 1);
         let all: Vec<u32> = (0..self.surface.triangles.len() as u32)
             .map(|t| t << 1)
             .collect();

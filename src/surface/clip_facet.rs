@@ -23,6 +23,15 @@ use super::halfspace::{clip_interval, crossing, find, inside_all, set_planes, Ha
 use super::oracle::{ClipScratch, FacetClip, SurfaceOracle};
 use crate::geom::{Aabb, DVec3};
 
+/// The plane of the facet of `(q, p)`: their bisector, or their power bisector when the
+/// scratch holds weights (`[q, p, others…]`).
+fn facet_plane(scratch: &ClipScratch, q: DVec3, p: DVec3) -> HalfSpace {
+    match scratch.weights.as_slice() {
+        [] => HalfSpace::bisector(q, p),
+        w => HalfSpace::power_bisector(q, w[0], p, w[1]),
+    }
+}
+
 /// One triangle's segment of `β = 0` between its two crossed edges.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FacetSegment {
@@ -51,9 +60,9 @@ impl SurfaceOracle {
                 ..FacetClip::default()
             };
         }
-        set_planes(scratch, q, others);
+        set_planes(scratch, q, others, 2);
         scratch.planes.retain(|h| h.normal != p - q);
-        let plane = HalfSpace::bisector(q, p);
+        let plane = facet_plane(scratch, q, p);
         let query = facet_box.expand(1e-9 * self.bounds.diagonal());
         let mut segments = std::mem::take(&mut scratch.segments);
         segments.clear();
@@ -80,9 +89,9 @@ impl SurfaceOracle {
         others: &[DVec3],
         scratch: &mut ClipScratch,
     ) -> FacetClip {
-        set_planes(scratch, q, others);
+        set_planes(scratch, q, others, 2);
         scratch.planes.retain(|h| h.normal != p - q);
-        let plane = HalfSpace::bisector(q, p);
+        let plane = facet_plane(scratch, q, p);
         let mut segments = Vec::new();
         for t in 0..self.surface.triangles.len() as u32 {
             self.push_segment(t, &plane, &scratch.planes, &mut segments);

@@ -30,6 +30,26 @@ impl HalfSpace {
         }
     }
 
+    /// The halfspace of points with power to the weighted `site` (`|x − s|² − w_s`) at most
+    /// their power to the weighted `other`: `2x·(o − s) ≤ |o|² − |s|² − w_o + w_s`, the
+    /// bisector moved along `o − s` by `(w_s − w_o) / (2|o − s|²)` of it. Equal weights give
+    /// [`HalfSpace::bisector`] bit for bit; the two sides of one pair still evaluate exactly
+    /// negated values (the shift `k·(o − s)` is the same product from either side).
+    #[inline]
+    pub fn power_bisector(
+        site: DVec3,
+        site_weight: f64,
+        other: DVec3,
+        other_weight: f64,
+    ) -> HalfSpace {
+        let mut h = HalfSpace::bisector(site, other);
+        if site_weight != other_weight {
+            let k = (site_weight - other_weight) / (2.0 * h.normal.length_squared());
+            h.point += k * h.normal;
+        }
+        h
+    }
+
     /// Signed value: `<= 0` inside.
     #[inline]
     pub fn value(&self, x: DVec3) -> f64 {
@@ -103,11 +123,29 @@ pub(crate) fn clip_polygon(
 
 /// The bisector halfspaces of `site` against every neighbour; coincident or non-finite
 /// neighbours (and the site itself) are skipped, so no two planes are equal and none is NaN.
-pub(crate) fn set_planes(scratch: &mut ClipScratch, site: DVec3, neighbors: &[DVec3]) {
+/// With `scratch.weights` (site first, then one per neighbour) the planes are power
+/// bisectors; `offset` is the index of the first neighbour's weight (1 for a cell, 2 for a
+/// facet, whose second weight is `p`'s).
+pub(crate) fn set_planes(
+    scratch: &mut ClipScratch,
+    site: DVec3,
+    neighbors: &[DVec3],
+    offset: usize,
+) {
     scratch.planes.clear();
+    let weighted = !scratch.weights.is_empty();
+    debug_assert!(!weighted || scratch.weights.len() == neighbors.len() + offset);
     for (k, &n) in neighbors.iter().enumerate() {
         if n != site && n.is_finite() && !neighbors[..k].contains(&n) {
-            scratch.planes.push(HalfSpace::bisector(site, n));
+            scratch.planes.push(match weighted {
+                false => HalfSpace::bisector(site, n),
+                true => HalfSpace::power_bisector(
+                    site,
+                    scratch.weights[0],
+                    n,
+                    scratch.weights[k + offset],
+                ),
+            });
         }
     }
 }

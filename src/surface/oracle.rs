@@ -136,6 +136,12 @@ pub struct ClipScratch {
     pub(crate) index: super::halfspace::StampedIndex,
     /// Whether the current cell clip counts boundary cycles.
     pub(crate) count_cycles: bool,
+    /// Power weights of the next clip's sites, for a power cell or facet (feature
+    /// protection, `delaunay::power_dual`): empty for a Voronoi clip (every weight 0); else
+    /// the site's weight first, then one per neighbour in order (`clip_facet`: `q`, `p`, then
+    /// the others). Set by the caller before each clip; the planes become power bisectors
+    /// ([`super::halfspace::HalfSpace::power_bisector`]).
+    pub weights: Vec<f64>,
 }
 
 /// Everything the refinement asks of G. Built once; immutable; `Sync`.

@@ -225,6 +225,24 @@ pub struct Protection {
     pub params: ProtectParams,
 }
 
+/// The patches of G (components of its triangles across edges that are not feature edges):
+/// the label of each triangle, `0..count`, and for each polyline of `features` the sorted
+/// patches next to its edges. The labelling protection uses (condition 5), for the
+/// refinement's per-patch tests (`refine::protection`).
+pub fn patches(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    features: &Features,
+) -> (Vec<u32>, Vec<Vec<u32>>) {
+    let geo = Geometry::new(
+        positions,
+        triangles,
+        features,
+        ProtectParams::default().kink_angle,
+    );
+    (geo.patch, geo.poly_patches)
+}
+
 /// Protecting balls on the polylines and corners of `features`, detected on `triangles` over
 /// `positions`, bounded by `params` and the optional sizing `sizing` (see the module docs).
 /// Errors: `InvalidProtectParams`; `ProtectionFailed` naming the polyline when no ball fits

@@ -1,0 +1,199 @@
+//! Feature protection inside the refinement (issue 14, item 2): the protecting balls of
+//! [`crate::features::protect`] inserted as weighted points before the initial sample, so that
+//! the refinement runs in the regular triangulation and its power diagram (Cheng–Dey–Ramos,
+//! *Delaunay refinement for piecewise smooth complexes*, SODA 2007; Dey–Levine, DelPSC, 2009).
+//!
+//! # What changes with weights
+//! Nothing is forked: every figure the refiner computes from the Voronoi diagram is computed
+//! from the power diagram once the triangulation is regular, through the same code with the
+//! weight threaded in (weight 0 is the unweighted case, bit for bit):
+//! * diagram vertices are orthocentres (`Delaunay::dual_center`);
+//! * the dual of a facet is its power-diagram edge, on the line through the facet's weighted
+//!   circumcentre perpendicular to it (`restricted::duals::FacetFrame`); a hull facet's ray
+//!   has the same direction as before; restricted facets are those whose power edge meets G;
+//! * cells and facets are clipped by power bisectors (`surface::halfspace::HalfSpace::
+//!   power_bisector`, read from `ClipScratch::weights`).
+//!
+//! # Points inserted by the refinement lie outside every ball
+//! Every point a test asks for lies in the closed power cell of the sample `q` it is tested
+//! at (a dual point of a facet through `q`, a point of a power facet of an edge through `q`,
+//! or a point of `G ∩ V_q`), so its power to `q` is its least power to any sample. If `q` has
+//! weight 0 that power is `|x − q|² > 0`: `x` is outside every ball, and a weight-0 point
+//! outside every ball is never hidden. If `q` is a ball centre, `x` may lie inside `q`'s ball;
+//! such a point is not inserted (it would be hidden or hide a ball): the element is left as
+//! it is ([`Refusal::InsideBall`](super::state::Refusal::InsideBall), counted in
+//! `skipped.inside_ball`), the refinement of protecting balls themselves (DelPSC's ball
+//! shrinking) is not done. A hidden vertex is then an internal error, reported with the
+//! stable code `HiddenVertex` by [`super::remesh_surface`], never a panic.
+//!
+//! # The size of the balls
+//! `σ(c) = 12λ·s·H(c)` (the circumradius bound of GeomRecov at the centre, `H` of
+//! [`super::sizing`] read along the edge of G the centre lies on), capped by `Params::max_radius`:
+//! consecutive centres are `1.5 r` apart, so the output edges along a feature are about as
+//! long as the edges of the triangles next to it.
+
+use super::params::Params;
+use super::report::FeatureReport;
+use super::sizing::SizingField;
+use super::state::Refiner;
+use crate::delaunay::VertexId;
+use crate::features::{self, FeatureError, FeatureOptions, Features, Home, Place, ProtectParams};
+use crate::geom::DVec3;
+use crate::surface::Surface;
+
+/// The protection of one run: the feature graph and its balls, each with a triangle of G
+/// containing its centre.
+#[derive(Clone, Debug)]
+pub struct RunProtection {
+    /// The feature graph of G.
+    pub features: Features,
+    /// The protecting balls.
+    pub protection: features::Protection,
+    /// Per ball, a triangle of G containing its centre (one next to its edge, or at its
+    /// corner).
+    pub ball_triangle: Vec<u32>,
+    /// The patch of each triangle of G (`features::protect::patches`).
+    pub triangle_patch: Vec<u32>,
+    /// Per ball, the patches it borders, sorted: those next to its polyline, or around its
+    /// corner.
+    pub ball_patches: Vec<Vec<u32>>,
+}
+
+/// Detects G's features at `params.feature_angle` and protects them with balls sized by
+/// `sizing` (module docs). Errors as [`features::protect`] (`ProtectionFailed`,
+/// `ProtectionTooDense`).
+pub fn protect_surface(
+    surface: &Surface,
+    params: &Params,
+    sizing: &SizingField,
+) -> Result<RunProtection, FeatureError> {
+    let options = FeatureOptions {
+        angle: params.feature_angle,
+    };
+    let features = features::detect(&surface.positions, &surface.triangles, &[], &options)?;
+    let h = &sizing.vertex;
+    let scale = params.pole_ratio_bound();
+    let size = |p: Place| {
+        let [a, b] = p.edge.map(|v| h[v as usize]);
+        scale * (a + (b - a) * p.t)
+    };
+    let protect_params = ProtectParams {
+        max_radius: params.max_radius.unwrap_or(f64::INFINITY),
+        max_balls: crate::features::INFO_BALLS + 4 * features.edges.len(),
+        ..ProtectParams::default()
+    };
+    let protection = features::protect(
+        &surface.positions,
+        &surface.triangles,
+        &features,
+        &protect_params,
+        Some(&size),
+    )?;
+    // Each ball's triangle: one of the edge of G its centre lies on, or one at its corner.
+    let mut at_vertex = vec![u32::MAX; surface.positions.len()];
+    for (t, tri) in surface.triangles.iter().enumerate() {
+        for &v in tri {
+            at_vertex[v as usize] = at_vertex[v as usize].min(t as u32);
+        }
+    }
+    let edge_triangle: std::collections::HashMap<[u32; 2], u32> = surface
+        .edges
+        .iter()
+        .zip(&surface.edge_triangles)
+        .map(|(&e, t)| (e, t[0]))
+        .collect();
+    let ball_triangle = protection
+        .balls
+        .iter()
+        .map(|b| match b.home {
+            Home::Corner { vertex } => at_vertex[vertex as usize],
+            Home::Polyline {
+                polyline, segment, ..
+            } => {
+                let v = &features.polylines[polyline].vertices;
+                let (a, b) = (v[segment], v[(segment + 1) % v.len()]);
+                let key = [a.min(b), a.max(b)];
+                edge_triangle
+                    .get(&key)
+                    .copied()
+                    .unwrap_or(at_vertex[a as usize])
+            }
+        })
+        .collect();
+    let (triangle_patch, poly_patches) =
+        features::protect::patches(&surface.positions, &surface.triangles, &features);
+    let ball_patches = protection
+        .balls
+        .iter()
+        .map(|b| match b.home {
+            Home::Polyline { polyline, .. } => poly_patches[polyline].clone(),
+            Home::Corner { vertex } => {
+                let mut list: Vec<u32> = surface
+                    .triangles
+                    .iter()
+                    .zip(&triangle_patch)
+                    .filter(|(t, _)| t.contains(&vertex))
+                    .map(|(_, &p)| p)
+                    .collect();
+                list.sort_unstable();
+                list.dedup();
+                list
+            }
+        })
+        .collect();
+    Ok(RunProtection {
+        features,
+        protection,
+        ball_triangle,
+        triangle_patch,
+        ball_patches,
+    })
+}
+
+/// True when `x` lies in the closed ball of some centre in `centres` (radius² `weights`): a
+/// weight-0 point there could be hidden, so the initial sample skips it.
+pub fn inside_some_ball(x: DVec3, centres: &[DVec3], weights: &[f64]) -> bool {
+    centres
+        .iter()
+        .zip(weights)
+        .any(|(&c, &w)| (x - c).length_squared() <= w)
+}
+
+/// The report's feature figures of an output (`positions`, `triangles`, whose vertex `i` is
+/// sample `samples[i]`).
+pub fn feature_report(
+    p: &RunProtection,
+    params: &Params,
+    r: &Refiner,
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    samples: &[VertexId],
+) -> FeatureReport {
+    let on_feature: Vec<bool> = samples.iter().map(|&q| r.dt.weight(q) != 0.0).collect();
+    let (mut away, mut at, mut ratio) = (180.0f64, 180.0f64, 0.0f64);
+    for t in triangles {
+        let [a, b, c] = t.map(|v| positions[v as usize]);
+        let min = crate::geom::construct::tri_angles(a, b, c)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min)
+            .to_degrees();
+        if t.iter().any(|&v| on_feature[v as usize]) {
+            at = at.min(min);
+        } else {
+            away = away.min(min);
+            let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
+            ratio = ratio.max(crate::geom::construct::tri_circumradius(a, b, c) / shortest);
+        }
+    }
+    FeatureReport {
+        angle: params.feature_angle,
+        edges: p.features.edges.len(),
+        polylines: p.features.polylines.len(),
+        corners: p.features.corners.len(),
+        protecting_balls: r.ball_vertices.len(),
+        feature_vertices: on_feature.iter().filter(|&&f| f).count(),
+        min_angle_away_deg: away,
+        min_angle_at_deg: at,
+        max_radius_edge_away: ratio,
+    }
+}
