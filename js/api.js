@@ -14,7 +14,7 @@ const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
     'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
-    'verify',
+    'verify', 'features', 'featureAngle',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines', 'featureAngle', 'featureEdges', 'featureEdgeLines'];
 const PARSE_MESH_OPTIONS = ['format', 'name'];
@@ -372,6 +372,14 @@ function remeshParams(lambda, opts) {
         throw fail('InvalidOptions', 'onProgress must be a function');
     }
     if (opts.verify) params.verify = true;
+    if (opts.features !== undefined && opts.features !== null) {
+        if (opts.features !== 'auto' && opts.features !== 'none') {
+            throw fail('InvalidOptions', `features must be 'auto' or 'none', got ${String(opts.features)}`);
+        }
+        params.features = opts.features === 'auto';
+    }
+    const featureAngle = featureAngleOf(opts);
+    if (featureAngle !== undefined) params.featureAngle = featureAngle;
     return params;
 }
 

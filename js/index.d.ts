@@ -350,6 +350,10 @@ export interface RemeshOptions {
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
     float64?: boolean;
+    /** `'auto'`: keep sharp edges and corners — detect the edges whose normals are at least `featureAngle` apart, protect them with balls (weighted points) and refine in the power diagram; the report then has `features`. Default `'none'` (the remesher without features, unchanged). */
+    features?: 'auto' | 'none';
+    /** With `features: 'auto'`: the dihedral angle in degrees from which an edge is sharp. Range [0, 180]; default 60. */
+    featureAngle?: number;
     /** Distance bound, absolute (input units): output triangles are refined while they stray further than this from the input (circumcentre to surface Delaunay ball centre, centroid and edge midpoints, and the input's vertices near them). Positive. */
     maxDistance?: number | null;
     /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
@@ -600,6 +604,8 @@ export interface Report {
     holesFilled: HoleFilled[];
     /** Seconds per step of the whole run. */
     timings: Timings;
+    /** With `features: 'auto'`: what was protected, and the angles at and away from the features. */
+    features?: FeatureReport;
 }
 
 /** One hole closed by `fillHoles`. */
@@ -725,4 +731,26 @@ export interface RemeshError extends Error {
     format?: InputFormat;
     /** For read errors: the file name given (`options.name`), possibly empty. */
     file?: string;
+}
+
+/** The features of a protected run (`features: 'auto'`). */
+export interface FeatureReport {
+    /** The feature angle used, in degrees. */
+    angle: number;
+    /** Feature edges of the input (sharp, boundary, non-manifold). */
+    edges: number;
+    /** Feature polylines. */
+    polylines: number;
+    /** Corners (vertices where other than two feature edges meet). */
+    corners: number;
+    /** Protecting balls inserted. */
+    protectingBalls: number;
+    /** Output vertices that are ball centres (on the features). */
+    featureVertices: number;
+    /** Smallest angle of an output triangle with no vertex on a feature, degrees. */
+    minAngleAwayDeg: number;
+    /** Smallest angle of an output triangle with a vertex on a feature (not bounded: sharp input corners), degrees. */
+    minAngleAtDeg: number;
+    /** Largest radius-edge ratio of a triangle with no vertex on a feature (at most 1 + 8λ when converged). */
+    maxRadiusEdgeAway: number;
 }

@@ -11,7 +11,8 @@ use wasm_bindgen::prelude::*;
 /// `params` is a plain object with the camelCase fields of `Params` (`lambda`, `maxVertices`,
 /// `maxRadius`, `stopAfter`: `"manifold" | "topology" | "geometry"`, `weld`, `sizeFloor`,
 /// `fillHoles`, `maxHoleEdges`, `maxSeconds`, `resolutionFloor`, `maxDistance`,
-/// `maxDistanceRelative`, `targetVertices`);
+/// `maxDistanceRelative`, `targetVertices`, `features` (a boolean here; JS `'auto' | 'none'`),
+/// `featureAngle`);
 /// missing fields take their defaults. `verify: true` (read here, not a `Params` field) checks
 /// the output with the tests' invariant checker (`crate::verify_remeshed`) after the run and
 /// adds `verification: { ok, message }` to the result. `on_progress`, when given, is called regularly with

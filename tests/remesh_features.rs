@@ -1,0 +1,356 @@
+//! Remeshing with feature protection (`Params::features`, issue 14): on polyhedra made at test
+//! time (a box, a prism with a 20° edge) every crease of the input comes out as a chain of
+//! output edges lying on it, every corner as an output vertex, every output triangle in one
+//! face, the topology is kept and the output lies on the input; away from the features the
+//! radius-edge bound holds. Fandisk keeps its corners and gets much closer to the input than
+//! without features. A smooth model with no sharp edge remeshes exactly as without features.
+//! Runs natively and in Chromium (fandisk natively only).
+
+use delaunay_remesh::geom::DVec3;
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::PolygonMesh;
+use delaunay_remesh::refine::{Params, Remeshed};
+use delaunay_remesh::remesh;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test;
+
+/// A convex polyhedron: its corners, triangulated faces (each face a grid of `n`×`n` cells, or
+/// a triangular grid), and the planes of its faces (`normal · x = offset`, outward).
+struct Polyhedron {
+    mesh: PolygonMesh,
+    planes: Vec<(DVec3, f64)>,
+    corners: Vec<DVec3>,
+}
+
+/// Adds the vertex `p` (welded by exact position) and returns its id.
+fn vertex(positions: &mut Vec<DVec3>, p: DVec3) -> u32 {
+    match positions.iter().position(|&q| q == p) {
+        Some(i) => i as u32,
+        None => {
+            positions.push(p);
+            (positions.len() - 1) as u32
+        }
+    }
+}
+
+fn push_triangle(mesh: &mut PolygonMesh, t: [u32; 3]) {
+    mesh.face_indices.extend(t);
+    mesh.face_sizes.push(3);
+}
+
+/// Adds the quad `a b c d` (counter-clockwise from outside) as an `n`×`n` grid of triangles.
+fn grid_quad(mesh: &mut PolygonMesh, [a, b, c, d]: [DVec3; 4], n: u32) {
+    let at = |i: u32, j: u32| {
+        let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+        a + (b - a) * u + (d - a) * v + (a - b + c - d) * (u * v)
+    };
+    for i in 0..n {
+        for j in 0..n {
+            let p = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+                .map(|p| vertex(&mut mesh.positions, p));
+            push_triangle(mesh, [p[0], p[1], p[2]]);
+            push_triangle(mesh, [p[0], p[2], p[3]]);
+        }
+    }
+}
+
+/// Adds the triangle `a b c` (counter-clockwise from outside) as a triangular grid of `n²`.
+fn grid_triangle(mesh: &mut PolygonMesh, [a, b, c]: [DVec3; 3], n: u32) {
+    let at = |i: u32, j: u32| a + (b - a) * (i as f64 / n as f64) + (c - a) * (j as f64 / n as f64);
+    for i in 0..n {
+        for j in 0..n - i {
+            let p = [at(i, j), at(i + 1, j), at(i, j + 1)].map(|p| vertex(&mut mesh.positions, p));
+            push_triangle(mesh, p);
+            if i + j + 1 < n {
+                let q = [at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+                    .map(|p| vertex(&mut mesh.positions, p));
+                push_triangle(mesh, q);
+            }
+        }
+    }
+}
+
+fn empty_mesh() -> PolygonMesh {
+    PolygonMesh {
+        positions: Vec::new(),
+        face_indices: Vec::new(),
+        face_sizes: Vec::new(),
+    }
+}
+
+/// The box `[0, s]` with `n`×`n` cells per face.
+fn boxed(s: DVec3, n: u32) -> Polyhedron {
+    let mut mesh = empty_mesh();
+    let p = |x: f64, y: f64, z: f64| DVec3::new(x * s.x, y * s.y, z * s.z);
+    let faces = [
+        [p(0., 0., 0.), p(0., 1., 0.), p(1., 1., 0.), p(1., 0., 0.)],
+        [p(0., 0., 1.), p(1., 0., 1.), p(1., 1., 1.), p(0., 1., 1.)],
+        [p(0., 0., 0.), p(1., 0., 0.), p(1., 0., 1.), p(0., 0., 1.)],
+        [p(0., 1., 0.), p(0., 1., 1.), p(1., 1., 1.), p(1., 1., 0.)],
+        [p(0., 0., 0.), p(0., 0., 1.), p(0., 1., 1.), p(0., 1., 0.)],
+        [p(1., 0., 0.), p(1., 1., 0.), p(1., 1., 1.), p(1., 0., 1.)],
+    ];
+    for f in faces {
+        grid_quad(&mut mesh, f, n);
+    }
+    let planes = vec![
+        (DVec3::NEG_Z, 0.0),
+        (DVec3::Z, s.z),
+        (DVec3::NEG_Y, 0.0),
+        (DVec3::Y, s.y),
+        (DVec3::NEG_X, 0.0),
+        (DVec3::X, s.x),
+    ];
+    let mut corners = Vec::new();
+    for i in 0..8 {
+        corners.push(p((i & 1) as f64, (i >> 1 & 1) as f64, (i >> 2 & 1) as f64));
+    }
+    Polyhedron {
+        mesh,
+        planes,
+        corners,
+    }
+}
+
+/// A prism of height `h` over the triangle with a corner of `angle` degrees at the origin
+/// (sides 1 along x and along the direction at `angle`), `n` cells per side.
+fn prism(angle: f64, h: f64, n: u32) -> Polyhedron {
+    let a = angle.to_radians();
+    let base = [DVec3::ZERO, DVec3::X, DVec3::new(a.cos(), a.sin(), 0.0)];
+    let up = DVec3::new(0.0, 0.0, h);
+    let mut mesh = empty_mesh();
+    let mut planes = Vec::new();
+    for k in 0..3 {
+        let (p, q) = (base[k], base[(k + 1) % 3]);
+        grid_quad(&mut mesh, [p, q, q + up, p + up], n);
+        let normal = (q - p).cross(DVec3::Z).normalize();
+        planes.push((normal, normal.dot(p)));
+    }
+    grid_triangle(&mut mesh, [base[0], base[2], base[1]], n);
+    grid_triangle(&mut mesh, [base[0] + up, base[1] + up, base[2] + up], n);
+    planes.push((DVec3::NEG_Z, 0.0));
+    planes.push((DVec3::Z, h));
+    let corners = base.iter().flat_map(|&b| [b, b + up]).collect();
+    Polyhedron {
+        mesh,
+        planes,
+        corners,
+    }
+}
+
+fn with_features() -> Params {
+    Params {
+        features: true,
+        ..Params::default()
+    }
+}
+
+fn run(mesh: &PolygonMesh, params: &Params) -> Remeshed {
+    remesh(mesh, params, &mut |_| true).expect("remeshes")
+}
+
+/// The faces of `shape` a point lies on (within `eps`).
+fn faces_at(shape: &Polyhedron, p: DVec3, eps: f64) -> Vec<usize> {
+    (0..shape.planes.len())
+        .filter(|&k| (shape.planes[k].0.dot(p) - shape.planes[k].1).abs() <= eps)
+        .collect()
+}
+
+/// Checks the output of a protected run on `shape`: converged with the topology kept, every
+/// vertex on the surface, every triangle in one face, every corner an output vertex, and
+/// every edge of the polyhedron (a pair of faces meeting) a chain of output edges: the output
+/// vertices on it, in order along it, are joined consecutively by output edges, from corner
+/// to corner.
+fn check_protected_polyhedron(shape: &Polyhedron, out: &Remeshed) {
+    let r = &out.report;
+    assert!(r.converged && r.topology.preserved, "{}", r.stop_reason);
+    let eps = 1e-9;
+    let p = &out.positions;
+    for (i, &x) in p.iter().enumerate() {
+        assert!(
+            !faces_at(shape, x, eps).is_empty(),
+            "vertex {i} {x} off the surface"
+        );
+    }
+    let mut edges = std::collections::HashSet::new();
+    for t in &out.triangles {
+        let common: Vec<usize> = faces_at(shape, p[t[0] as usize], eps)
+            .into_iter()
+            .filter(|k| {
+                t[1..]
+                    .iter()
+                    .all(|&v| faces_at(shape, p[v as usize], eps).contains(k))
+            })
+            .collect();
+        assert!(!common.is_empty(), "triangle {t:?} spans two faces");
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edges.insert((a.min(b), a.max(b)));
+        }
+    }
+    // The working frame snaps G's coordinates (`geom::frame`): positions come back within
+    // its rounding, far below `eps`.
+    for &c in &shape.corners {
+        assert!(
+            p.iter().any(|&x| (x - c).length() <= eps),
+            "corner {c} is no output vertex"
+        );
+    }
+    let n = shape.planes.len();
+    let mut creases = 0;
+    for i in 0..n {
+        for j in i + 1..n {
+            // The corners on both faces i and j are the ends of their common edge.
+            let ends: Vec<DVec3> = shape
+                .corners
+                .iter()
+                .copied()
+                .filter(|&c| {
+                    let f = faces_at(shape, c, eps);
+                    f.contains(&i) && f.contains(&j)
+                })
+                .collect();
+            if ends.len() != 2 {
+                continue;
+            }
+            creases += 1;
+            let dir = ends[1] - ends[0];
+            let mut on: Vec<(f64, u32)> = (0..p.len() as u32)
+                .filter(|&v| {
+                    let f = faces_at(shape, p[v as usize], eps);
+                    f.contains(&i) && f.contains(&j)
+                })
+                .map(|v| ((p[v as usize] - ends[0]).dot(dir) / dir.length_squared(), v))
+                .collect();
+            on.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert!(on.len() >= 2, "edge {i}-{j}: {} vertices on it", on.len());
+            assert!(on[0].0.abs() < eps && (on[on.len() - 1].0 - 1.0).abs() < eps);
+            for w in on.windows(2) {
+                let (a, b) = (w[0].1, w[1].1);
+                assert!(
+                    edges.contains(&(a.min(b), a.max(b))),
+                    "edge {i}-{j}: output vertices {a} and {b}, consecutive on it, not joined"
+                );
+            }
+        }
+    }
+    // Euler: E = V + F − 2.
+    let expected = shape.corners.len() + shape.planes.len() - 2;
+    assert_eq!(creases, expected, "every edge of the polyhedron checked");
+    let f = r.features.as_ref().expect("feature report");
+    assert_eq!(f.corners, shape.corners.len());
+    assert!(f.protecting_balls > 0 && f.feature_vertices == f.protecting_balls);
+    assert!(f.max_radius_edge_away <= Params::default().radius_edge_bound() + 1e-9);
+    assert!(f.min_angle_away_deg > 25.0, "{f:?}");
+    let h = r.quality.hausdorff_relative.expect("measured");
+    assert!(h < 1e-9, "Hausdorff {h}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_box_keeps_its_edges_and_corners() {
+    let shape = boxed(DVec3::new(1.0, 0.8, 0.6), 6);
+    let out = run(&shape.mesh, &with_features());
+    check_protected_polyhedron(&shape, &out);
+    // Without features the creases are cut: the output leaves the box's surface.
+    let plain = run(&shape.mesh, &Params::default());
+    let h = plain.report.quality.hausdorff_relative.expect("measured");
+    assert!(h > 1e-3, "without features: {h}");
+    assert!(plain.report.features.is_none());
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_prism_with_a_20_degree_edge_keeps_it() {
+    let shape = prism(20.0, 0.7, 8);
+    let out = run(&shape.mesh, &with_features());
+    check_protected_polyhedron(&shape, &out);
+    let f = out.report.features.as_ref().expect("feature report");
+    // The 20° wedge: angles at the features are what the input gives.
+    assert!(f.min_angle_at_deg < 25.0, "{f:?}");
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_smooth_model_remeshes_as_without_features() {
+    // No edge of the bumpy sphere reaches 60°: no balls, the unweighted run exactly.
+    let obj = parse_obj(include_str!("data/coarse_bumpy_sphere.obj")).expect("parses");
+    let plain = run(&obj.mesh, &Params::default());
+    let featured = run(&obj.mesh, &with_features());
+    assert_eq!(plain.positions, featured.positions);
+    assert_eq!(plain.triangles, featured.triangles);
+    let f = featured.report.features.as_ref().expect("feature report");
+    assert_eq!((f.edges, f.protecting_balls), (0, 0));
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_bad_feature_angle_is_refused() {
+    let shape = boxed(DVec3::ONE, 2);
+    for angle in [-1.0, 181.0, f64::NAN] {
+        let params = Params {
+            feature_angle: angle,
+            ..with_features()
+        };
+        let e = remesh(&shape.mesh, &params, &mut |_| true).unwrap_err();
+        assert_eq!(e.code(), "InvalidFeatureAngle");
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn fandisk_keeps_its_corners_and_gets_closer_to_the_input() {
+    use delaunay_remesh::features::{detect, FeatureOptions};
+    let obj = parse_obj(include_str!("data/fandisk.obj")).expect("parses");
+    let mesh = &obj.mesh;
+    let params = with_features();
+    let out = run(mesh, &params);
+    let r = &out.report;
+    assert!(r.converged && r.topology.preserved, "{}", r.stop_reason);
+    let plain = run(
+        mesh,
+        &Params {
+            features: false,
+            ..params.clone()
+        },
+    );
+    let (h, h0) = (
+        r.quality.hausdorff_relative.expect("measured"),
+        plain.report.quality.hausdorff_relative.expect("measured"),
+    );
+    assert!(h < 0.5 * h0, "with features {h}, without {h0}");
+    // The corners of fandisk's feature graph are output vertices.
+    let mut triangles = Vec::new();
+    let mut k = 0;
+    for &s in &mesh.face_sizes {
+        let f = &mesh.face_indices[k..k + s as usize];
+        for i in 1..f.len() - 1 {
+            triangles.push([f[0], f[i], f[i + 1]]);
+        }
+        k += s as usize;
+    }
+    let features = detect(&mesh.positions, &triangles, &[], &FeatureOptions::default()).unwrap();
+    let (lo, hi) = mesh
+        .positions
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        });
+    let tolerance = 1e-9 * (hi - lo).length();
+    for &c in &features.corners {
+        let x = mesh.positions[c as usize];
+        let near = out
+            .positions
+            .iter()
+            .map(|&p| (p - x).length())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            near <= tolerance,
+            "corner {c} at {x}: nearest output vertex {near} away"
+        );
+    }
+    let f = r.features.as_ref().expect("feature report");
+    assert_eq!(f.corners, features.corners.len());
+    assert!(f.min_angle_away_deg > 25.0, "{f:?}");
+}
