@@ -263,7 +263,13 @@ fn phase_loop(
         let result = if size < r.floor {
             Err(Refusal::BelowFloor)
         } else if inside_ball(r, q, point) {
-            Err(Refusal::InsideBall)
+            // At a ball centre the test's point may lie in the ball: refine the umbrella's
+            // facets instead, whose weight-0 corners keep their dual points outside every
+            // ball (`refine::protection`).
+            match outside_point(r, q, &mut facets) {
+                Some((p, t, s)) if s >= r.floor => r.insert(p, t, Some(q)),
+                _ => Err(Refusal::InsideBall),
+            }
         } else {
             r.insert(point, triangle, Some(q))
         };
@@ -315,6 +321,24 @@ fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField
         }
     }
     r.protection = Some(p);
+}
+
+/// At a ball centre `q` whose test asked for a point inside its ball: the dual point of the
+/// restricted facet through `q` with a weight-0 corner whose surface power ball is largest
+/// (its point lies outside every ball: `refine::protection`), with its triangle and size.
+fn outside_point(
+    r: &mut Refiner,
+    q: VertexId,
+    facets: &mut Vec<crate::restricted::DualHit>,
+) -> Option<(crate::geom::DVec3, u32, f64)> {
+    r.umbrella(q, facets);
+    facets
+        .iter()
+        .filter_map(|f| {
+            let v = *f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0)?;
+            Some((f.point, f.triangle, (f.point - r.position(v)).length()))
+        })
+        .max_by(|a, b| a.2.total_cmp(&b.2))
 }
 
 /// True when `point`, asked for at sample `q`, lies in `q`'s closed protecting ball: its

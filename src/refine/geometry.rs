@@ -79,7 +79,10 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
 /// terminate as without weights. The radius-edge ratio is not asked of such facets: next to a
 /// ball, a triangle with the ball's centre and two samples near its sphere is skinny
 /// whatever is inserted (the refinement then piles samples onto the sphere), and angles at
-/// creases and corners of G cannot be bounded anyway.
+/// creases and corners of G cannot be bounded anyway. Nor is the distance bound: a triangle
+/// with an edge between consecutive ball centres deviates from a curved crease by that
+/// chord's sagitta whatever is inserted next to it (the balls are not refined), so a
+/// target search's runs under a distance bound refined there without end.
 fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
     match f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0) {
         Some(&v) => (f.point - r.position(v)).length(),
@@ -127,8 +130,8 @@ pub fn geometry(
             Some(Criterion::MaxRadius)
         } else if radius > size_bound {
             Some(Criterion::Sizing)
-        } else if distance_bound
-            .is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d))
+        } else if !weighted
+            && distance_bound.is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d))
         {
             Some(Criterion::MaxDistance)
         } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {

@@ -19,15 +19,20 @@
 //! at (a dual point of a facet through `q`, a point of a power facet of an edge through `q`,
 //! or a point of `G ∩ V_q`), so its power to `q` is its least power to any sample. If `q` has
 //! weight 0 that power is `|x − q|² > 0`: `x` is outside every ball, and a weight-0 point
-//! outside every ball is never hidden. If `q` is a ball centre, `x` may lie inside `q`'s ball;
-//! such a point is not inserted (it would be hidden or hide a ball): the element is left as
-//! it is ([`Refusal::InsideBall`](super::state::Refusal::InsideBall), counted in
-//! `skipped.inside_ball`), the refinement of protecting balls themselves (DelPSC's ball
-//! shrinking) is not done. A hidden vertex is then an internal error, reported with the
-//! stable code `HiddenVertex` by [`super::remesh_surface`], never a panic.
+//! outside every ball is never hidden (checked: a hidden point is refused, below). If `q` is
+//! a ball centre, `x` may lie inside `q`'s ball; then the driver inserts instead the dual
+//! point of the umbrella facet of `q` with a weight-0 corner whose surface power ball is
+//! largest (outside every ball by the same argument), and when there is none the element is
+//! left as it is (`Refusal::InsideBall`, counted in `skipped.insideBall`): the refinement of
+//! the balls themselves (DelPSC's ball shrinking) is not done. A point that does not come
+//! from `q`'s cell (an input vertex asked for by the distance test) may still fall in a ball:
+//! the insertion reports it hidden, nothing else changed, and it is refused the same way. An
+//! old vertex hidden by an insertion, or a ball hidden by another, breaks the protection
+//! conditions: an internal error, reported with the stable code `HiddenVertex` by
+//! [`super::remesh_surface`], never a panic.
 //!
 //! # The size of the balls
-//! `σ(c) = 12λ·s·H(c)` (the circumradius bound of GeomRecov at the centre, `H` of
+//! `σ(c) = 12λ·min(s, 1)·H(c)` (the circumradius bound of GeomRecov at the centre, `H` of
 //! [`super::sizing`] read along the edge of G the centre lies on), capped by `Params::max_radius`:
 //! consecutive centres are `1.5 r` apart, so the output edges along a feature are about as
 //! long as the edges of the triangles next to it.
@@ -72,7 +77,9 @@ pub fn protect_surface(
     };
     let features = features::detect(&surface.positions, &surface.triangles, &[], &options)?;
     let h = &sizing.vertex;
-    let scale = params.pole_ratio_bound();
+    // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
+    // distance bound sets the density) must not make the balls coarser than a default run's.
+    let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
     let size = |p: Place| {
         let [a, b] = p.edge.map(|v| h[v as usize]);
         scale * (a + (b - a) * p.t)

@@ -43,7 +43,8 @@ pub enum Refusal {
     /// Feature protection: the point lies in the closed protecting ball of the sample it was
     /// asked for at (see `refine::protection`); it would be hidden.
     InsideBall,
-    /// A vertex was hidden by an insertion (an internal error, `Refiner::internal_error`).
+    /// An old vertex was hidden by an insertion (an internal error,
+    /// `Refiner::internal_error`).
     Hidden,
 }
 
@@ -225,6 +226,11 @@ impl<'a> Refiner<'a> {
         near: Option<VertexId>,
     ) -> Result<VertexId, Refusal> {
         let hint = near.map(|v| self.dt.vertex_tet(v));
+        if let Some(q) = near.filter(|_| self.dt.is_regular()) {
+            if self.in_ball_near(point, q) {
+                return Err(Refusal::InsideBall);
+            }
+        }
         if !self.dt.is_3d() && self.dt.num_vertices() > 0 {
             let nearest =
                 self.dt
@@ -247,6 +253,33 @@ impl<'a> Refiner<'a> {
         self.record_insertion(triangle)
     }
 
+    /// Feature protection: true when `x` lies in the closed ball of `q` or of a ball among
+    /// `q`'s Delaunay neighbours. A point the tests ask for at `q` lies in `q`'s power cell
+    /// (only `q` can hold it, see `refine::protection`), one of the distance test's input
+    /// vertices near it: a weight-0 point inside a ball whose cell is not empty would be
+    /// hidden by a later insertion, so it is refused before (decided by the exact power
+    /// comparison with the weight-0 point at `x`).
+    fn in_ball_near(&mut self, x: DVec3, q: VertexId) -> bool {
+        use crate::geom::power::{power_compare, WeightedPoint};
+        use crate::geom::predicates::Sign;
+        let inside = |dt: &Delaunay, v: VertexId| {
+            v != INFINITE
+                && dt.weight(v) > 0.0
+                && power_compare(dt.weighted_point(v), WeightedPoint::unweighted(x), x)
+                    != Sign::Positive
+        };
+        if inside(&self.dt, q) {
+            return true;
+        }
+        self.star(q);
+        self.tets.iter().any(|&t| {
+            self.dt
+                .tet_vertices(t)
+                .into_iter()
+                .any(|v| inside(&self.dt, v))
+        })
+    }
+
     /// Inserts the protecting ball of centre `c` (on G, in `triangle`) and weight `w` (its
     /// radius²) as a weighted point (`refine::protection`).
     pub fn insert_ball(&mut self, c: DVec3, w: f64, triangle: u32) -> Result<VertexId, Refusal> {
@@ -259,7 +292,15 @@ impl<'a> Refiner<'a> {
                 return Err(Refusal::TooClose)
             }
         }
-        self.record_insertion(triangle)
+        let result = self.record_insertion(triangle);
+        if self.insertion.vertex_hidden {
+            self.internal_error = Some(format!(
+                "internal error: the protecting ball at {:?} was hidden by another",
+                c.to_array()
+            ));
+            return Err(Refusal::Hidden);
+        }
+        result
     }
 
     /// The bookkeeping after `self.insertion`: the dual table, the per-sample arrays and the
@@ -267,11 +308,21 @@ impl<'a> Refiner<'a> {
     /// error: the protection conditions exclude it (`refine::protection`).
     fn record_insertion(&mut self, triangle: u32) -> Result<VertexId, Refusal> {
         let v = self.insertion.vertex;
-        if self.insertion.vertex_hidden || !self.insertion.hidden.is_empty() {
-            let which = match self.insertion.vertex_hidden {
-                true => v,
-                false => self.insertion.hidden[0],
-            };
+        if self.insertion.vertex_hidden {
+            // The new point fell in a ball (a point not from `q`'s power cell, e.g. an input
+            // vertex of the distance test): nothing changed but a dead id; refused.
+            let need = v as usize + 1;
+            if self.sample_triangle.len() < need {
+                self.sample_triangle.resize(need, u32::MAX);
+                self.cells.resize(need, None);
+                self.meeting.resize(need, None);
+                self.pole_h.resize(need, f64::NAN);
+                self.left_bad.resize(need, 0);
+            }
+            return Err(Refusal::InsideBall);
+        }
+        if !self.insertion.hidden.is_empty() {
+            let which = self.insertion.hidden[0];
             self.internal_error = Some(format!(
                 "internal error: vertex {which} at {:?} was hidden by a protecting ball",
                 self.dt.position(which).to_array()
@@ -284,10 +335,8 @@ impl<'a> Refiner<'a> {
                 self.pole_h.resize(need, f64::NAN);
                 self.left_bad.resize(need, 0);
             }
-            if !self.insertion.vertex_hidden {
-                // The triangulation changed: keep the tables consistent with it.
-                self.refresh_after(v, triangle);
-            }
+            // The triangulation changed: keep the tables consistent with it.
+            self.refresh_after(v, triangle);
             return Err(Refusal::Hidden);
         }
         self.refresh_after(v, triangle);
