@@ -1,6 +1,6 @@
 //! Feature detection on the input surface G: sharp edges, boundary and non-manifold edges and
 //! the user's feature edges, chained into polylines between corners (issue 14, the first
-//! foundation of feature protection; nothing in the refinement uses it yet).
+//! foundation of feature protection, used by `refine::protection`).
 //!
 //! The paper (Dey–Li–Ray 2005) assumes G approximates a smooth surface. A piecewise smooth
 //! surface is protected instead by sampling its *feature graph* first (Cheng–Dey–Ramos,

@@ -1,5 +1,5 @@
 //! Protecting balls on the feature graph of G (issue 14, item 2, first half: the balls; the
-//! weighted Delaunay refinement that uses them is the next step).
+//! weighted Delaunay refinement that uses them is `refine::protection`).
 //!
 //! A piecewise smooth surface is meshed by Delaunay refinement only if its feature curves are
 //! *protected* first: balls centred on the curves, inserted as weighted points (centre, radius²),
