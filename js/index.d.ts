@@ -420,6 +420,8 @@ export interface Skipped {
     tooClose: number;
     /** The test had no point to insert. */
     noPoint: number;
+    /** With `features: 'auto'`: points that fell in a protecting ball and were not inserted (absent when 0). */
+    insideBall?: number;
     /** Samples at which a test still fails at the end (distinct samples). */
     leftBad: number;
     /** Those samples per test, as `[testName, count]` pairs. */

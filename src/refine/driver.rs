@@ -323,22 +323,15 @@ fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField
     r.protection = Some(p);
 }
 
-/// At a ball centre `q` whose test asked for a point inside its ball: the dual point of the
-/// restricted facet through `q` with a weight-0 corner whose surface power ball is largest
-/// (its point lies outside every ball: `refine::protection`), with its triangle and size.
+/// At a ball centre `q` whose test asked for a point inside its ball:
+/// [`super::topology::outside_point`] of its umbrella.
 fn outside_point(
     r: &mut Refiner,
     q: VertexId,
     facets: &mut Vec<crate::restricted::DualHit>,
 ) -> Option<(crate::geom::DVec3, u32, f64)> {
     r.umbrella(q, facets);
-    facets
-        .iter()
-        .filter_map(|f| {
-            let v = *f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0)?;
-            Some((f.point, f.triangle, (f.point - r.position(v)).length()))
-        })
-        .max_by(|a, b| a.2.total_cmp(&b.2))
+    super::topology::outside_point(r, facets)
 }
 
 /// True when `point`, asked for at sample `q`, lies in `q`'s closed protecting ball: its

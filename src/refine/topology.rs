@@ -63,6 +63,20 @@ pub fn disk(
     furthest_of_cell(r, q)
 }
 
+/// The dual point of the umbrella facet with a weight-0 corner whose surface power ball is
+/// largest, with its triangle and that radius: a point outside every ball
+/// (`refine::protection`), the refinement's answer at a ball centre whose test asks for a
+/// point inside its ball.
+pub fn outside_point(r: &Refiner, facets: &[DualHit]) -> Option<(crate::geom::DVec3, u32, f64)> {
+    facets
+        .iter()
+        .filter_map(|f| {
+            let v = *f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0)?;
+            Some((f.point, f.triangle, (f.point - r.position(v)).length()))
+        })
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+}
+
 /// FCycle at `q`.
 pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
     let cell = r.cell(q);
