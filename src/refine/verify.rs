@@ -89,6 +89,10 @@ fn is_bound(stop_reason: &str) -> bool {
 
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
+    if params.features {
+        // The from-scratch rebuild is unweighted: it cannot see the protecting balls.
+        return Err("verification of feature-protected outputs is not implemented yet".into());
+    }
     check_report(oracle, params, out)?;
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
