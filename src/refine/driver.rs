@@ -290,6 +290,13 @@ fn phase_loop(
                 note_skip(r, q, test);
             }
             Err(Refusal::InsideBall) => {
+                // The key fact of `refine::protection`: a point of the power cell of a
+                // weight-0 sample has positive power to every ball. Only the distance test's
+                // input vertices (GeomRecov) come from elsewhere.
+                debug_assert!(
+                    r.dt.weight(q) != 0.0 || test == Test::Geometry,
+                    "{test:?} at weight-0 sample {q} asked for a point in a ball"
+                );
                 r.skipped.inside_ball += 1;
                 note_skip(r, q, test);
             }

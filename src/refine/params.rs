@@ -83,13 +83,13 @@ pub struct Params {
     /// loose size scale are chosen (by converged runs, each continuing the last where it can, see `refine::target`) so the converged output
     /// has about this many vertices, spent where G bends. Range `[8, max_vertices]`.
     pub target_vertices: Option<usize>,
-    /// Feature protection (issue 14, `refine::features`): detect G's sharp edges (normals at
+    /// Feature protection (issue 14, `refine::protection`): detect G's sharp edges (normals at
     /// least `feature_angle` apart), boundary and non-manifold edges, protect them with
     /// balls inserted as weighted points, and refine in the power diagram, so that creases
     /// and corners are kept. Default false (the unweighted run, unchanged).
     pub features: bool,
     /// The dihedral angle, in degrees, at which an edge of G is sharp (with `features`).
-    /// Range `(0, 180]`; default 60 (`features::DEFAULT_FEATURE_ANGLE`).
+    /// Range `[0, 180]`; default 60 (`features::DEFAULT_FEATURE_ANGLE`).
     pub feature_angle: f64,
 }
 
