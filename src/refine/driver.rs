@@ -298,7 +298,13 @@ fn phase_loop(
                     "{test:?} at weight-0 sample {q} asked for a point in a ball"
                 );
                 r.skipped.inside_ball += 1;
-                note_skip(r, q, test);
+                // An input vertex far from T that lies in a protecting ball (the distance
+                // test's, on a curved crease) is the balls' resolution: the distance bound
+                // does not apply inside them, as it does not to facets at a ball
+                // (`refine::geometry`). Anything else is left bad.
+                if criterion != Some(Criterion::MaxDistance) {
+                    note_skip(r, q, test);
+                }
             }
             Err(Refusal::Hidden) => return End::Internal,
         }

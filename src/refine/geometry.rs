@@ -82,7 +82,9 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
 /// creases and corners of G cannot be bounded anyway. Nor is the distance bound: a triangle
 /// with an edge between consecutive ball centres deviates from a curved crease by that
 /// chord's sagitta whatever is inserted next to it (the balls are not refined), so a
-/// target search's runs under a distance bound refined there without end.
+/// target search's runs under a distance bound refined there without end. Nor is the pole
+/// ratio: G's medial axis reaches its creases, so the poles of a sample on one are as near
+/// as the sampling (the size there follows `H` and the balls).
 fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
     match f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0) {
         Some(&v) => (f.point - r.position(v)).length(),
@@ -134,7 +136,8 @@ pub fn geometry(
             && distance_bound.is_some_and(|d| deviates(r.oracle, [a, b, c], f.point, f.triangle, d))
         {
             Some(Criterion::MaxDistance)
-        } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
+        } else if weighted || radius <= resolution || radius <= params.pole_ratio_bound() * h_lower
+        {
             None
         } else {
             let hq = *h.get_or_insert_with(|| pole_distance(r, q, scratch));
