@@ -755,4 +755,6 @@ export interface FeatureReport {
     minAngleAtDeg: number;
     /** Largest radius-edge ratio of a triangle with no vertex on a feature (at most 1 + 8λ when converged). */
     maxRadiusEdgeAway: number;
+    /** Ball centres whose triangles are not one fan per bordering patch ending at two other ball centres (not refined for yet: counts where it fails). */
+    brokenFans: number;
 }

@@ -241,6 +241,7 @@ fn check_protected_polyhedron(shape: &Polyhedron, out: &Remeshed) {
     let f = r.features.as_ref().expect("feature report");
     assert_eq!(f.corners, shape.corners.len());
     assert!(f.protecting_balls > 0 && f.feature_vertices == f.protecting_balls);
+    assert_eq!(f.broken_fans, 0, "per-patch fans at the ball centres");
     assert!(f.max_radius_edge_away <= Params::default().radius_edge_bound() + 1e-9);
     assert!(f.min_angle_away_deg > 25.0, "{f:?}");
     let h = r.quality.hausdorff_relative.expect("measured");
@@ -353,4 +354,6 @@ fn fandisk_keeps_its_corners_and_gets_closer_to_the_input() {
     let f = r.features.as_ref().expect("feature report");
     assert_eq!(f.corners, features.corners.len());
     assert!(f.min_angle_away_deg > 25.0, "{f:?}");
+    // Fandisk's creases that fade out inside a patch have a whole disk there.
+    assert_eq!(f.broken_fans, 0, "per-patch fans at the ball centres");
 }

@@ -193,6 +193,7 @@ pub fn feature_report(
         }
     }
     FeatureReport {
+        broken_fans: broken_fans(p, r),
         angle: params.feature_angle,
         edges: p.features.edges.len(),
         polylines: p.features.polylines.len(),
@@ -203,4 +204,72 @@ pub fn feature_report(
         min_angle_at_deg: at,
         max_radius_edge_away: ratio,
     }
+}
+
+/// The ball centres whose restricted facets are not [`fans_ok`].
+fn broken_fans(p: &RunProtection, r: &Refiner) -> usize {
+    // Each ball vertex's umbrella, from one pass over the table.
+    let mut by_vertex: Vec<(VertexId, crate::restricted::DualHit)> = Vec::new();
+    for f in r.duals.iter() {
+        for &v in &f.vertices {
+            if r.dt.weight(v) != 0.0 {
+                by_vertex.push((v, *f));
+            }
+        }
+    }
+    by_vertex.sort_unstable_by_key(|e| (e.0, e.1.vertices));
+    let mut umbrella = Vec::new();
+    r.ball_vertices
+        .iter()
+        .filter(|&&v| {
+            let start = by_vertex.partition_point(|e| e.0 < v);
+            let end = by_vertex.partition_point(|e| e.0 <= v);
+            umbrella.clear();
+            umbrella.extend(by_vertex[start..end].iter().map(|e| e.1));
+            !fans_ok(p, r, v, &umbrella)
+        })
+        .count()
+}
+
+/// The per-patch half of Disk at a ball centre `q` (DelPSC's topological ball property per
+/// patch), given its umbrella `facets`: on every patch the ball borders, the facets of that
+/// patch (a facet's patch is that of the triangle of G its dual meets) form one fan — their
+/// link edges a single path — whose two ends are ball centres (the feature edges to the
+/// neighbouring balls bound it), or one whole disk where the patch lies on both sides of the
+/// feature (a crease fading out inside a patch). True at a sample that is no ball: per-patch
+/// VEdge puts all its facets in its own patch, and Disk makes them a disk.
+pub fn fans_ok(
+    p: &RunProtection,
+    r: &Refiner,
+    q: VertexId,
+    facets: &[crate::restricted::DualHit],
+) -> bool {
+    let Some(&ball) = r.ball_of.get(q as usize).filter(|&&b| b != u32::MAX) else {
+        return true;
+    };
+    let mut corners: Vec<VertexId> = Vec::new();
+    p.ball_patches[ball as usize].iter().all(|&patch| {
+        corners.clear();
+        for f in facets {
+            if p.triangle_patch[f.triangle as usize] == patch {
+                corners.extend(f.vertices.iter().filter(|&&v| v != q));
+            }
+        }
+        corners.sort_unstable();
+        // Each facet gives two corners; a path of e edges has e + 1 vertices, its two ends
+        // used once and the others twice; a cycle has e vertices, each used twice.
+        let edges = corners.len() / 2;
+        let (mut distinct, mut ends) = (0, Vec::new());
+        for run in corners.chunk_by(|a, b| a == b) {
+            distinct += 1;
+            match run.len() {
+                1 => ends.push(run[0]),
+                2 => {}
+                _ => return false,
+            }
+        }
+        let fan =
+            distinct == edges + 1 && ends.len() == 2 && ends.iter().all(|&u| r.dt.weight(u) != 0.0);
+        edges > 0 && (fan || (distinct == edges && ends.is_empty()))
+    })
 }

@@ -269,6 +269,11 @@ pub struct FeatureReport {
     /// Largest radius-edge ratio of a triangle with no vertex on the feature graph (the
     /// bound `1 + 8λ` holds for these when converged).
     pub max_radius_edge_away: f64,
+    /// Output vertices at ball centres whose triangles do not form, on every patch the ball
+    /// borders, one fan ending at two other ball centres or a whole disk (a patch on both
+    /// sides of the feature) (DelPSC's per-patch disk; the
+    /// refinement does not test it yet, so this counts where it fails).
+    pub broken_fans: usize,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).

@@ -57,16 +57,27 @@ pub fn disk(
     facets: &[DualHit],
     link: &mut Vec<(VertexId, VertexId)>,
 ) -> Outcome {
-    if is_disk(q, facets, link) {
-        return Outcome::Pass;
+    if !is_disk(q, facets, link) {
+        return furthest_of_cell(r, q);
     }
-    furthest_of_cell(r, q)
+    // Feature protection: per patch at a ball centre (`refine::protection::fans_ok`).
+    match &r.protection {
+        Some(p) if !super::protection::fans_ok(p, r, q, facets) => match outside_point(r, facets) {
+            Some((point, triangle, size)) => Outcome::Insert {
+                point,
+                triangle,
+                size,
+            },
+            None => Outcome::NoPoint,
+        },
+        _ => Outcome::Pass,
+    }
 }
 
 /// The dual point of the umbrella facet with a weight-0 corner whose surface power ball is
 /// largest, with its triangle and that radius: a point outside every ball
 /// (`refine::protection`), the refinement's answer at a ball centre whose test asks for a
-/// point inside its ball.
+/// point inside its ball or whose per-patch fans are wrong.
 pub fn outside_point(r: &Refiner, facets: &[DualHit]) -> Option<(crate::geom::DVec3, u32, f64)> {
     facets
         .iter()
