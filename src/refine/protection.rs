@@ -1,5 +1,5 @@
 //! Feature protection inside the refinement (issue 14, item 2): the protecting balls of
-//! [`crate::features::protect`] inserted as weighted points before the initial sample, so that
+//! [`crate::features::protect`](mod@crate::features::protect) inserted as weighted points before the initial sample, so that
 //! the refinement runs in the regular triangulation and its power diagram (Cheng–Dey–Ramos,
 //! *Delaunay refinement for piecewise smooth complexes*, SODA 2007; Dey–Levine, DelPSC, 2009).
 //!
@@ -65,7 +65,7 @@ pub struct RunProtection {
 }
 
 /// Detects G's features at `params.feature_angle` and protects them with balls sized by
-/// `sizing` (module docs). Errors as [`features::protect`] (`ProtectionFailed`,
+/// `sizing` (module docs). Errors as [`features::protect()`] (`ProtectionFailed`,
 /// `ProtectionTooDense`).
 pub fn protect_surface(
     surface: &Surface,
