@@ -350,6 +350,10 @@ export interface RemeshOptions {
     onProgress?: (progress: Progress) => boolean | void;
     /** Return vertices as a Float64Array instead of a Float32Array. */
     float64?: boolean;
+    /** `'auto'`: keep sharp edges and corners — detect the edges whose normals are at least `featureAngle` apart, protect them with balls (weighted points) and refine in the power diagram; the report then has `features`. Default `'none'` (the remesher without features, unchanged). */
+    features?: 'auto' | 'none';
+    /** With `features: 'auto'`: the dihedral angle in degrees from which an edge is sharp. Range [0, 180]; default 60. */
+    featureAngle?: number;
     /** Distance bound, absolute (input units): output triangles are refined while they stray further than this from the input (circumcentre to surface Delaunay ball centre, centroid and edge midpoints, and the input's vertices near them). Positive. */
     maxDistance?: number | null;
     /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
@@ -416,6 +420,8 @@ export interface Skipped {
     tooClose: number;
     /** The test had no point to insert. */
     noPoint: number;
+    /** With `features: 'auto'`: points that fell in a protecting ball and were not inserted (absent when 0). */
+    insideBall?: number;
     /** Samples at which a test still fails at the end (distinct samples). */
     leftBad: number;
     /** Those samples per test, as `[testName, count]` pairs. */
@@ -600,8 +606,8 @@ export interface Report {
     holesFilled: HoleFilled[];
     /** Seconds per step of the whole run. */
     timings: Timings;
-    /** With features on: the feature counts of the input and the output's smallest angles at features and away from them; absent when features are off. */
-    features?: FeatureFigures;
+    /** With `features: 'auto'`: the feature counts of the input, the output's smallest angles at features and away from them, and what the protection did; absent when features are off. */
+    features?: FeatureReport;
 }
 
 /** The feature figures of a run with features on (`report.features`). A triangle is at a feature when a vertex of it lies on a feature polyline (within 1e-9 of the diagonal), away otherwise. */
@@ -757,4 +763,14 @@ export interface RemeshError extends Error {
     format?: InputFormat;
     /** For read errors: the file name given (`options.name`), possibly empty. */
     file?: string;
+}
+
+/** The features of a protected run (`features: 'auto'`). */
+export interface FeatureReport extends FeatureFigures {
+    /** Protecting balls inserted. */
+    protectingBalls: number;
+    /** Largest radius-edge ratio of a triangle with no ball centre for a vertex (at most 1 + 8λ when converged). */
+    maxRadiusEdgeAway: number;
+    /** Ball centres whose triangles are not one fan per bordering patch ending at two other ball centres (not refined for yet: counts where it fails). */
+    brokenFans: number;
 }

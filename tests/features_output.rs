@@ -719,12 +719,10 @@ fn as_result(g: &Mesh, m: &Mesh) -> delaunay_remesh::refine::Remeshed {
         features: &f,
     };
     let report = delaunay_remesh::refine::report::Report {
-        features: Some(FeatureFigures::measure(
-            &ground,
-            60.0,
-            &m.positions,
-            &m.triangles,
-        )),
+        features: Some(delaunay_remesh::refine::report::FeatureReport {
+            figures: FeatureFigures::measure(&ground, 60.0, &m.positions, &m.triangles),
+            ..Default::default()
+        }),
         ..Default::default()
     };
     delaunay_remesh::refine::Remeshed {
@@ -754,11 +752,17 @@ fn verify_checks_features_only_when_the_run_had_them() {
     let out = as_result(&g, &boxed(size, 4, false));
     verify_features(&s, &f, &out).expect("a finer box keeps the features");
     let mut lying = out.clone();
-    lying.report.features.as_mut().unwrap().min_angle_away_deg = Some(50.0);
+    lying
+        .report
+        .features
+        .as_mut()
+        .unwrap()
+        .figures
+        .min_angle_away_deg = Some(50.0);
     let e = verify_features(&s, &f, &lying).unwrap_err();
     assert!(e.contains("feature figures"), "{e}");
     let mut lying = out.clone();
-    lying.report.features.as_mut().unwrap().corners = 7;
+    lying.report.features.as_mut().unwrap().figures.corners = 7;
     assert!(verify_features(&s, &f, &lying).is_err());
     let mut flipped = boxed(size, 4, false);
     flipped
@@ -792,9 +796,12 @@ fn verify_checks_features_only_when_the_run_had_them() {
     let json = serde_json::to_string(&run.report).unwrap();
     assert!(!json.contains("\"features\""), "{json}");
     let mut claimed = run.clone();
-    claimed.report.features = Some(FeatureFigures {
-        feature_angle: 60.0,
-        ..FeatureFigures::default()
+    claimed.report.features = Some(delaunay_remesh::refine::report::FeatureReport {
+        figures: FeatureFigures {
+            feature_angle: 60.0,
+            ..FeatureFigures::default()
+        },
+        ..Default::default()
     });
     let e = delaunay_remesh::verify_remeshed(&mesh, &params, &claimed).unwrap_err();
     assert!(e.contains("does not keep G's features"), "{e}");
@@ -988,9 +995,12 @@ fn a_smooth_model_has_one_patch_and_a_converged_remesh_keeps_it() {
         figures.min_angle_away_deg,
         Some(run.report.quality.min_angle_deg)
     );
-    run.report.features = Some(figures);
+    run.report.features = Some(delaunay_remesh::refine::report::FeatureReport {
+        figures,
+        ..Default::default()
+    });
     delaunay_remesh::verify_remeshed(&obj.mesh, &params, &run).expect("verifies");
-    run.report.features.as_mut().unwrap().patches = 2;
+    run.report.features.as_mut().unwrap().figures.patches = 2;
     let e = delaunay_remesh::verify_remeshed(&obj.mesh, &params, &run).unwrap_err();
     assert!(e.contains("feature figures"), "{e}");
 }

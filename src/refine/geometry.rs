@@ -23,7 +23,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviation_within, far_input_vertex};
+use super::deviation::{deviation, deviation_within, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -71,6 +71,32 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
     h
 }
 
+/// Feature protection: the size of a restricted facet with a protecting ball among its
+/// vertices, the radius of its *surface power ball*: the square root of the power of its dual
+/// point `c` (on G) to its vertices (all equal), `|c − v|` for a weight-0 vertex `v`. A
+/// point inserted for it lies at least that far from every weight-0 sample and with at least
+/// its square as power to every ball, so the size criteria (sizing, cap, poles, distance)
+/// terminate as without weights. The radius-edge ratio is not asked of such facets: next to a
+/// ball, a triangle with the ball's centre and two samples near its sphere is skinny
+/// whatever is inserted (the refinement then piles samples onto the sphere), and angles at
+/// creases and corners of G cannot be bounded anyway. Nor is the distance bound: a triangle
+/// with an edge between consecutive ball centres deviates from a curved crease by that
+/// chord's sagitta whatever is inserted next to it (the balls are not refined), so a
+/// target search's runs under a distance bound refined there without end. Nor is the pole
+/// ratio: G's medial axis reaches its creases, so the poles of a sample on one are as near
+/// as the sampling (the size there follows `H` and the balls).
+fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
+    match f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0) {
+        Some(&v) => (f.point - r.position(v)).length(),
+        None => {
+            r.dt.weighted_point(f.vertices[0])
+                .power(f.point)
+                .max(0.0)
+                .sqrt()
+        }
+    }
+}
+
 /// The GeomRecov test at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
 pub fn geometry(
     r: &mut Refiner,
@@ -97,15 +123,26 @@ pub fn geometry(
     let (mut upper, mut far_upper) = (0.0f64, 0.0f64);
     for f in facets.iter() {
         let [a, b, c] = f.vertices.map(|v| r.position(v));
-        let radius = tri_circumradius(a, b, c);
+        let weighted = f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0);
+        let radius = match weighted {
+            false => tri_circumradius(a, b, c),
+            true => power_radius(r, f),
+        };
         let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
-        let fired = if radius > params.radius_edge_bound() * shortest {
+        let fired = if !weighted && radius > params.radius_edge_bound() * shortest {
             Some(Criterion::RadiusEdge)
         } else if params.max_radius.is_some_and(|m| radius > m) {
             Some(Criterion::MaxRadius)
         } else if radius > size_bound {
             Some(Criterion::Sizing)
         } else if distance_bound.is_some_and(|d| {
+            if weighted {
+                // Exempt next to the balls (a chord of a curved crease deviates by its sagitta
+                // whatever is inserted), but measured: the sample's cached bound
+                // (`Refiner::deviation_upper`) must cover every triangle of its umbrella.
+                upper = upper.max(deviation(r.oracle, [a, b, c], f.point));
+                return false;
+            }
             match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
                 Some(u) => {
                     upper = upper.max(u);
@@ -115,7 +152,8 @@ pub fn geometry(
             }
         }) {
             Some(Criterion::MaxDistance)
-        } else if radius <= resolution || radius <= params.pole_ratio_bound() * h_lower {
+        } else if weighted || radius <= resolution || radius <= params.pole_ratio_bound() * h_lower
+        {
             None
         } else {
             let hq = *h.get_or_insert_with(|| pole_distance(r, q, scratch));

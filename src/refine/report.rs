@@ -48,6 +48,10 @@ pub struct Skipped {
     pub too_close: usize,
     /// The test had no point to insert (an empty intersection where one was expected).
     pub no_point: usize,
+    /// Feature protection: the point lay in the protecting ball of its sample
+    /// (`refine::protection`). Not serialized when 0 (every run without features).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub inside_ball: usize,
     /// Samples at which a test still fails at the end (their element was left bad and their
     /// cell did not change since).
     pub left_bad: usize,
@@ -235,12 +239,34 @@ pub struct Report {
     pub density: DensityReport,
     /// Seconds per step of the whole run, finer than `phaseSeconds`.
     pub timings: Timings,
-    /// With features on: G's feature counts and the output's smallest angles at features and
-    /// away from them (`features::output::FeatureFigures`); `None`, and absent from the JSON,
-    /// when features are off. When set, `refine::verify` checks the output against G's
-    /// features (`features::check_output`) and these figures against it.
+    /// With feature protection (`Params::features`): G's feature counts, the output's smallest
+    /// angles at features and away from them, and what the protection did; `None`, and absent
+    /// from the JSON, when features are off. When set, `refine::verify` checks the output
+    /// against G's features (`features::check_output`) and these figures against it.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub features: Option<crate::features::FeatureFigures>,
+    pub features: Option<FeatureReport>,
+}
+
+/// The features of a protected run (`refine::protection`): the figures any output can be
+/// measured by (`features::FeatureFigures`, flattened into this object in the JSON) and what
+/// only the run knows.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FeatureReport {
+    /// G's feature counts and the output's angles at and away from features, measured by
+    /// `FeatureFigures::measure` (a triangle is at a feature when a vertex lies on one).
+    #[serde(flatten)]
+    pub figures: crate::features::FeatureFigures,
+    /// Protecting balls inserted.
+    pub protecting_balls: usize,
+    /// Largest radius-edge ratio of a triangle with no ball centre for a vertex (the bound
+    /// `1 + 8λ` holds for these when converged).
+    pub max_radius_edge_away: f64,
+    /// Output vertices at ball centres whose triangles do not form, on every patch the ball
+    /// borders, one fan ending at two other ball centres or a whole disk (a patch on both
+    /// sides of the feature) (DelPSC's per-patch disk; the
+    /// refinement does not test it yet, so this counts where it fails).
+    pub broken_fans: usize,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).
@@ -272,4 +298,9 @@ pub struct DensityReport {
     /// With `targetVertices`: true when the distance bound could not be met above the size
     /// floor and the count came from the size scale of `H` (`refine::target`).
     pub target_fallback: bool,
+}
+
+/// For `skip_serializing_if`.
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }

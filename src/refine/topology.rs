@@ -24,10 +24,23 @@ use crate::delaunay::{VertexId, INFINITE};
 use crate::restricted::umbrella::is_disk;
 use crate::restricted::DualHit;
 
-/// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
+/// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]). With feature
+/// protection, per patch (DelPSC): a restricted facet belongs to the patch its dual meets,
+/// and fails when one of its vertices is not on that patch's closure
+/// ([`Refiner::on_patch`]); its dual point is inserted as for a dual meeting G twice.
 pub fn vedge(r: &Refiner, q: VertexId, facets: &[DualHit]) -> Outcome {
     let site = r.position(q);
-    match facets.iter().find(|f| !f.is_simple()) {
+    let bad = |f: &&DualHit| {
+        !f.is_simple()
+            || (r.protection.is_some() && {
+                let patch = r
+                    .protection
+                    .as_ref()
+                    .map_or(0, |p| p.triangle_patch[f.triangle as usize]);
+                f.vertices.iter().any(|&v| !r.on_patch(v, patch))
+            })
+    };
+    match facets.iter().find(bad) {
         Some(f) => Outcome::Insert {
             point: f.point,
             triangle: f.triangle,
@@ -44,10 +57,35 @@ pub fn disk(
     facets: &[DualHit],
     link: &mut Vec<(VertexId, VertexId)>,
 ) -> Outcome {
-    if is_disk(q, facets, link) {
-        return Outcome::Pass;
+    if !is_disk(q, facets, link) {
+        return furthest_of_cell(r, q);
     }
-    furthest_of_cell(r, q)
+    // Feature protection: per patch at a ball centre (`refine::protection::fans_ok`).
+    match &r.protection {
+        Some(p) if !super::protection::fans_ok(p, r, q, facets) => match outside_point(r, facets) {
+            Some((point, triangle, size)) => Outcome::Insert {
+                point,
+                triangle,
+                size,
+            },
+            None => Outcome::NoPoint,
+        },
+        _ => Outcome::Pass,
+    }
+}
+
+/// The dual point of the umbrella facet with a weight-0 corner whose surface power ball is
+/// largest, with its triangle and that radius: a point outside every ball
+/// (`refine::protection`), the refinement's answer at a ball centre whose test asks for a
+/// point inside its ball or whose per-patch fans are wrong.
+pub fn outside_point(r: &Refiner, facets: &[DualHit]) -> Option<(crate::geom::DVec3, u32, f64)> {
+    facets
+        .iter()
+        .filter_map(|f| {
+            let v = *f.vertices.iter().find(|&&v| r.dt.weight(v) == 0.0)?;
+            Some((f.point, f.triangle, (f.point - r.position(v)).length()))
+        })
+        .max_by(|a, b| a.2.total_cmp(&b.2))
 }
 
 /// FCycle at `q`.

@@ -97,11 +97,15 @@ fn is_bound(stop_reason: &str) -> bool {
 
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
+    if params.features {
+        // The from-scratch rebuild is unweighted: it cannot see the protecting balls.
+        return Err("verification of feature-protected outputs is not implemented yet".into());
+    }
     check_report(oracle, params, out)?;
-    if let Some(figures) = &out.report.features {
+    if let Some(features) = &out.report.features {
         let s = oracle.surface();
         let options = FeatureOptions {
-            angle: figures.feature_angle,
+            angle: features.figures.feature_angle,
         };
         let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
             .map_err(|e| format!("features on G: {e}"))?;
@@ -165,7 +169,12 @@ pub fn verify_features(
         triangles: &surface.triangles,
         features,
     };
-    let reported = out.report.features.clone().unwrap_or_default();
+    let reported = out
+        .report
+        .features
+        .as_ref()
+        .map(|f| f.figures.clone())
+        .unwrap_or_default();
     let (check, figures) = check_and_measure(
         &ground,
         reported.feature_angle,

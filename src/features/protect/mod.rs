@@ -1,5 +1,5 @@
 //! Protecting balls on the feature graph of G (issue 14, item 2, first half: the balls; the
-//! weighted Delaunay refinement that uses them is the next step).
+//! weighted Delaunay refinement that uses them is `refine::protection`).
 //!
 //! A piecewise smooth surface is meshed by Delaunay refinement only if its feature curves are
 //! *protected* first: balls centred on the curves, inserted as weighted points (centre, radius²),
@@ -223,6 +223,24 @@ pub struct Protection {
     pub chains: Vec<Vec<usize>>,
     /// The parameters used.
     pub params: ProtectParams,
+}
+
+/// The patches of G (components of its triangles across edges that are not feature edges):
+/// the label of each triangle, `0..count`, and for each polyline of `features` the sorted
+/// patches next to its edges. The labelling protection uses (condition 5), for the
+/// refinement's per-patch tests (`refine::protection`).
+pub fn patches(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    features: &Features,
+) -> (Vec<u32>, Vec<Vec<u32>>) {
+    let geo = Geometry::new(
+        positions,
+        triangles,
+        features,
+        ProtectParams::default().kink_angle,
+    );
+    (geo.patch, geo.poly_patches)
 }
 
 /// Protecting balls on the polylines and corners of `features`, detected on `triangles` over
