@@ -84,6 +84,27 @@ test('fandisk: its sharp edges are counted and drawn; the slider detects them ag
   assert.ok(await pixelsNear(RED) > 500);
 });
 
+test('keep sharp edges: fandisk remeshed with its creases protected; the stats say so; the choice is remembered', async () => {
+  // fandisk is the model of the test before; the page runs with ?verify, so the protected
+  // output is checked too (the rebuilt regular triangulation, its features kept).
+  assert.equal(await page.getByTestId('keep-features').isChecked(), false, 'off by default');
+  await page.getByTestId('keep-features').check();
+  assert.equal(await settledAfter(() => page.getByTestId('remesh').click()), 'done');
+  const kept = await page.getByTestId('features-kept').textContent();
+  const m = kept.match(/^Features kept at 60°: 34 polylines, 24 corners \(([\d,]+) protecting balls\); smallest angle away from them ([\d.]+)°, at them ([\d.]+)°$/);
+  assert.ok(m, kept);
+  assert.ok(Number(m[1].replaceAll(',', '')) > 24, kept);
+  // λ = 0.1 bounds the radius-edge ratio by 1.8 away from the features: angles of at least 16.1°.
+  assert.ok(Number(m[2]) >= 16.1, kept);
+  assert.match(await page.getByTestId('status').textContent(), /^done/);
+  await page.reload();
+  await page.waitForFunction(() => Number(document.querySelector('[data-testid=status]').dataset.settled ?? 0) > 0,
+    null, { timeout: RUN_TIMEOUT });
+  assert.equal(await page.getByTestId('keep-features').isChecked(), true, 'remembered across a reload');
+  await page.getByTestId('keep-features').uncheck();
+  assert.deepEqual(pageErrors, []);
+});
+
 test('an open box: its rim is a boundary loop, drawn in the boundary colour', async () => {
   const box = { name: 'open_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
   assert.equal(await settledAfter(() => page.getByTestId('file-input').setInputFiles(box)), 'loaded; 1 hole — fill it and remesh?');
