@@ -10,7 +10,7 @@ use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::input::PolygonMesh;
 use delaunay_remesh::refine::{Params, Remeshed};
-use delaunay_remesh::remesh;
+use delaunay_remesh::{remesh, verify_remeshed};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -146,8 +146,13 @@ fn with_features() -> Params {
     }
 }
 
+/// Remeshes and checks the result from scratch (`verify_remeshed`: with features, the
+/// restricted regular triangulation of the output's weighted vertices, the protecting balls
+/// recomputed from G).
 fn run(mesh: &PolygonMesh, params: &Params) -> Remeshed {
-    remesh(mesh, params, &mut |_| true).expect("remeshes")
+    let out = remesh(mesh, params, &mut |_| true).expect("remeshes");
+    verify_remeshed(mesh, params, &out).unwrap_or_else(|e| panic!("{e}\n{:#?}", out.report));
+    out
 }
 
 /// The faces of `shape` a point lies on (within `eps`).

@@ -25,17 +25,22 @@
 //! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
 //! `refine::sizing::resolution_scale`).
 
+use super::deviation::deviation;
+use super::protection::protect_surface;
 use super::queues::Test;
+use super::sizing::SizingField;
 use super::{Params, Phase, Remeshed};
 use crate::delaunay::{Delaunay, VertexId};
 use crate::features::output::check_and_measure;
 use crate::features::{FeatureOptions, Features, Ground};
 use crate::geom::construct::{point_triangle_distance, tri_circumradius};
+use crate::geom::power::WeightedPoint;
 use crate::geom::{Aabb, DVec3};
 use crate::quality::{quality, topology};
 use crate::restricted::poles::{poles, PoleScratch};
 use crate::restricted::DualTable;
 use crate::surface::{Surface, SurfaceOracle};
+use std::collections::HashMap;
 
 /// The restricted triangles of the Delaunay tetrahedralization of `points` (indices into
 /// `points`), each with the number of crossings and whether its dual touches G, computed from
@@ -44,7 +49,7 @@ pub fn restricted_from_scratch(
     oracle: &SurfaceOracle,
     points: &[DVec3],
 ) -> Result<Vec<([u32; 3], u8, bool)>, String> {
-    Ok(Scratch::build(oracle, points)?.restricted)
+    Ok(Scratch::build(oracle, points, None)?.restricted)
 }
 
 /// The tetrahedralization of the output vertices and its restricted triangles, built from
@@ -55,15 +60,40 @@ struct Scratch {
     ids: Vec<VertexId>,
     /// Restricted triangles by point index, sorted, with crossings and touch.
     restricted: Vec<([u32; 3], u8, bool)>,
+    /// Per entry of `restricted`, the point where its dual meets G (the first crossing).
+    dual_points: Vec<DVec3>,
 }
 
 impl Scratch {
-    fn build(oracle: &SurfaceOracle, points: &[DVec3]) -> Result<Scratch, String> {
-        let (dt, ids) = Delaunay::from_points(points);
+    /// The Delaunay tetrahedralization of `points`, or with `weights` (one per point) their
+    /// regular triangulation, and its restricted triangles by the (power) duals.
+    fn build(
+        oracle: &SurfaceOracle,
+        points: &[DVec3],
+        weights: Option<&[f64]>,
+    ) -> Result<Scratch, String> {
+        let (dt, ids) = match weights {
+            None => Delaunay::from_points(points),
+            Some(w) => {
+                let weighted: Vec<WeightedPoint> = points
+                    .iter()
+                    .zip(w)
+                    .map(|(&p, &w)| WeightedPoint::new(p, w))
+                    .collect();
+                Delaunay::from_weighted_points(&weighted)
+            }
+        };
         let mut index = vec![u32::MAX; dt.num_vertices() + 1];
         let mut vertex = Vec::with_capacity(points.len());
         for (i, id) in ids.iter().enumerate() {
             let id = *id.as_ref().map_err(|e| format!("output vertex {i}: {e}"))?;
+            if dt.is_hidden(id) {
+                return Err(format!(
+                    "output vertex {i} at {} is hidden in the regular triangulation of the \
+                     output's weighted vertices",
+                    points[i]
+                ));
+            }
             index[id as usize] = i as u32;
             vertex.push(id);
         }
@@ -75,16 +105,68 @@ impl Scratch {
             .map(|f| {
                 let mut t = f.vertices.map(|v| index[v as usize]);
                 t.sort_unstable();
-                (t, f.crossings, f.touch)
+                ((t, f.crossings, f.touch), f.point)
             })
             .collect();
-        restricted.sort_unstable();
+        restricted.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        let (restricted, dual_points) = restricted.into_iter().unzip();
         Ok(Scratch {
             dt,
             ids: vertex,
             restricted,
+            dual_points,
         })
     }
+
+    /// The weight of output vertex `v` in the rebuilt triangulation.
+    fn weight(&self, v: usize) -> f64 {
+        self.dt.weight(self.ids[v])
+    }
+}
+
+/// The weights of a protected run's output vertices (`refine::protection`): the protection
+/// recomputed from G and `params` at the reported size scale exactly as the run computed it
+/// (`protect_surface` with the sizing field of G, deterministic), each ball's weight `r²` on
+/// the output vertex at its centre (positions compared exactly), 0 on the others. `Err` when
+/// a ball centre is no output vertex or the report's ball count is not the protection's.
+fn protection_weights(
+    oracle: &SurfaceOracle,
+    params: &Params,
+    out: &Remeshed,
+) -> Result<Vec<f64>, String> {
+    let s = oracle.surface();
+    let sizing = SizingField::from_surface(s);
+    let run_params = Params {
+        size_scale: out.report.density.size_scale,
+        ..params.clone()
+    };
+    let p = protect_surface(s, &run_params, &sizing)
+        .map_err(|e| format!("the protection of G fails: {}", e.message))?;
+    let key = |x: DVec3| [x.x, x.y, x.z].map(f64::to_bits);
+    let at: HashMap<[u64; 3], usize> = out
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| (key(x), i))
+        .collect();
+    let mut weights = vec![0.0; out.positions.len()];
+    for (k, b) in p.protection.balls.iter().enumerate() {
+        let Some(&v) = at.get(&key(b.centre)) else {
+            return Err(format!(
+                "the centre {} of protecting ball {k} (radius {}) is no output vertex",
+                b.centre, b.radius
+            ));
+        };
+        weights[v] = b.radius * b.radius;
+    }
+    let reported = out.report.features.as_ref().map(|f| f.protecting_balls);
+    if reported != Some(p.protection.balls.len()) {
+        return Err(format!(
+            "the report counts {reported:?} protecting balls, G's protection has {}",
+            p.protection.balls.len()
+        ));
+    }
+    Ok(weights)
 }
 
 /// A stop reason that names the bound that ended the run (or the rounding of its delivery).
@@ -97,10 +179,6 @@ fn is_bound(stop_reason: &str) -> bool {
 
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
-    if params.features {
-        // The from-scratch rebuild is unweighted: it cannot see the protecting balls.
-        return Err("verification of feature-protected outputs is not implemented yet".into());
-    }
     check_report(oracle, params, out)?;
     if let Some(features) = &out.report.features {
         let s = oracle.surface();
@@ -112,8 +190,13 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         verify_features(s, &features, out)?;
     }
     let report = &out.report;
+    // With features, the output's weighted vertices: the protecting balls recomputed from G.
+    let weights = match params.features {
+        true => Some(protection_weights(oracle, params, out)?),
+        false => None,
+    };
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
-        let s = Scratch::build(oracle, &out.positions)?;
+        let s = Scratch::build(oracle, &out.positions, weights.as_deref())?;
         compare_with_scratch(out, &s)?;
         Some(s)
     } else {
@@ -348,6 +431,15 @@ fn compare_with_scratch(out: &Remeshed, scratch: &Scratch) -> Result<(), String>
 }
 
 /// GeomRecov's bounds on every triangle, the pole ratio from poles recomputed from scratch.
+///
+/// With feature protection (the rebuilt triangulation has weights) a triangle with a ball
+/// centre for a corner is held to what `refine::geometry` asks of it, no more: its size, the
+/// radius of its surface power ball (the square root of the dual point's power to its
+/// corners), is at most `maxRadius` and `12λ·s·H` at each corner; it is exempt from the
+/// radius-edge ratio, the pole ratio and the distance bound. Every other triangle keeps all
+/// bounds, its radius-edge ratio read from `report.features.maxRadiusEdgeAway` (recomputed
+/// here), and the size and distance bounds are checked per triangle from scratch instead of
+/// by the report's figures (which measure every triangle, the exempt ones too).
 fn check_geometry(
     oracle: &SurfaceOracle,
     params: &Params,
@@ -355,7 +447,33 @@ fn check_geometry(
     scratch: &Scratch,
 ) -> Result<(), String> {
     let q = &out.report.quality;
-    if q.max_radius_edge > params.radius_edge_bound() * (1.0 + 1e-9) {
+    let protected = scratch.dt.is_regular();
+    let weighted = |t: &[u32; 3]| t.iter().any(|&v| scratch.weight(v as usize) != 0.0);
+    if protected {
+        let away = out.report.features.as_ref().map(|f| f.max_radius_edge_away);
+        let measured = out
+            .triangles
+            .iter()
+            .filter(|t| !weighted(t))
+            .map(|t| {
+                let [a, b, c] = t.map(|v| out.positions[v as usize]);
+                let shortest = (b - a).length().min((c - b).length()).min((a - c).length());
+                tri_circumradius(a, b, c) / shortest
+            })
+            .fold(0.0f64, f64::max);
+        if away != Some(measured) {
+            return Err(format!(
+                "the report's radius-edge ratio away from the balls {away:?} is not the \
+                 output's {measured}"
+            ));
+        }
+        if measured > params.radius_edge_bound() * (1.0 + 1e-9) {
+            return Err(format!(
+                "radius-edge ratio {measured} away from the balls exceeds 1 + 8λ = {}",
+                params.radius_edge_bound()
+            ));
+        }
+    } else if q.max_radius_edge > params.radius_edge_bound() * (1.0 + 1e-9) {
         return Err(format!(
             "radius-edge ratio {} exceeds 1 + 8λ = {}",
             q.max_radius_edge,
@@ -368,7 +486,7 @@ fn check_geometry(
         Some(_) => 12.0 * params.lambda * d.size_scale,
         None => params.pole_ratio_bound(),
     };
-    if q.max_pole_ratio > density_bound * (1.0 + 1e-9) {
+    if !protected && q.max_pole_ratio > density_bound * (1.0 + 1e-9) {
         return Err(format!(
             "the report's r/h_q {} exceeds 12λ·s = {density_bound}",
             q.max_pole_ratio
@@ -396,6 +514,10 @@ fn check_geometry(
     };
     let scale = super::sizing::resolution_scale(s);
     let mean_edge = |t: usize| scale[t];
+    // Protected runs: the sizing field, and `H` at each output vertex (the largest over the
+    // triangles of G holding it: the refinement read it in one of them).
+    let sizing = protected.then(|| SizingField::from_surface(s));
+    let mut size_at = vec![f64::NAN; out.positions.len()];
     // The largest circumradius at each vertex among triangles the resolution floor does not
     // exempt there (exempt when below the floor of some triangle of G at the vertex: the
     // refinement read the floor from one of them).
@@ -405,13 +527,46 @@ fn check_geometry(
     let mut exempted = 0usize;
     for (k, t) in out.triangles.iter().enumerate() {
         let [a, b, c] = t.map(|v| out.positions[v as usize]);
-        let radius = tri_circumradius(a, b, c);
+        let at_ball = protected && weighted(t);
+        let radius = match at_ball {
+            false => tri_circumradius(a, b, c),
+            true => power_radius(out, scratch, t)?,
+        };
         if let Some(m) = params.max_radius {
             if radius > m * (1.0 + 1e-9) {
                 return Err(format!(
                     "triangle {k} has circumradius {radius} above maxRadius {m}"
                 ));
             }
+        }
+        if let Some(sizing) = &sizing {
+            for &v in t {
+                let v = v as usize;
+                if size_at[v].is_nan() {
+                    let p = out.positions[v];
+                    size_at[v] = holders(p)
+                        .into_iter()
+                        .map(|h| sizing.at(s, h as u32, p))
+                        .fold(0.0, f64::max);
+                }
+                if radius > density_bound * size_at[v] * (1.0 + 1e-9) {
+                    return Err(format!(
+                        "triangle {k} of size {radius} exceeds 12λ·s·H = {} at its vertex {v}",
+                        density_bound * size_at[v]
+                    ));
+                }
+            }
+            if let (Some(bound), false) = (d.max_distance, at_ball) {
+                let dev = deviation(oracle, [a, b, c], dual_point(scratch, t)?);
+                if dev > bound * (1.0 + 1e-9) {
+                    return Err(format!(
+                        "triangle {k} deviates {dev} from G, above the bound {bound}"
+                    ));
+                }
+            }
+        }
+        if at_ball {
+            continue;
         }
         let mut exempt = false;
         for &v in t {
@@ -433,7 +588,7 @@ fn check_geometry(
         }
         exempted += usize::from(exempt);
     }
-    if q.exempted_by_resolution_floor > exempted {
+    if q.exempted_by_resolution_floor > exempted && !protected {
         return Err(format!(
             "the report exempts {} triangles by the resolution floor, at most {exempted} are",
             q.exempted_by_resolution_floor
@@ -470,6 +625,9 @@ fn check_geometry(
             ));
         }
     }
+    if protected {
+        return Ok(());
+    }
     if d.max_size_ratio > density_bound * (1.0 + 1e-9) {
         return Err(format!(
             "r/H {} exceeds 12λ·s = {density_bound} (sizing field)",
@@ -482,4 +640,33 @@ fn check_geometry(
         }
     }
     Ok(())
+}
+
+/// The point where the dual of output triangle `t` meets G, from the rebuilt table.
+fn dual_point(scratch: &Scratch, t: &[u32; 3]) -> Result<DVec3, String> {
+    let mut key = *t;
+    key.sort_unstable();
+    let i = scratch
+        .restricted
+        .binary_search_by(|x| x.0.cmp(&key))
+        .map_err(|_| format!("output triangle {t:?} is not restricted"))?;
+    Ok(scratch.dual_points[i])
+}
+
+/// The radius of the surface power ball of output triangle `t` (`refine::geometry`): the
+/// square root of its dual point's power to a corner, `|c − v|` at a weight-0 corner `v`.
+fn power_radius(out: &Remeshed, scratch: &Scratch, t: &[u32; 3]) -> Result<f64, String> {
+    let c = dual_point(scratch, t)?;
+    Ok(
+        match t.iter().find(|&&v| scratch.weight(v as usize) == 0.0) {
+            Some(&v) => (c - out.positions[v as usize]).length(),
+            None => {
+                let v = t[0] as usize;
+                WeightedPoint::new(out.positions[v], scratch.weight(v))
+                    .power(c)
+                    .max(0.0)
+                    .sqrt()
+            }
+        },
+    )
 }
