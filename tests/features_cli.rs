@@ -1,5 +1,6 @@
 //! `remesh info` reports features: the text lines, the JSON `features` object (documented in
-//! docs/cli.md), `--feature-angle`, OBJ `l` lines with their problems.
+//! docs/cli.md), `--feature-angle`, OBJ `l` lines with their problems; `--features` on a
+//! box remeshes and passes `--verify`.
 #![cfg(not(target_arch = "wasm32"))]
 
 mod cli_support;
@@ -100,4 +101,58 @@ fn info_takes_obj_l_lines_and_names_the_bad_ones_by_line() {
         text.contains("feature problem FeatureEdgeNotOnSurface: feature edge 3 (line 16):"),
         "{text}"
     );
+}
+
+#[test]
+fn remesh_with_features_passes_verify() {
+    // A box of 4×4 cells per face (the helper adds `--verify`, which exits 3 on a wrong
+    // output): the protected output checked from scratch, balls recomputed from G.
+    let path = temp("box_features.obj");
+    let mut obj = String::new();
+    let n = 4;
+    let mut index = std::collections::HashMap::new();
+    let mut faces = Vec::new();
+    let corner = |axis: usize, side: f64, u: f64, v: f64| {
+        let mut p = [0.0; 3];
+        p[axis] = side;
+        p[(axis + 1) % 3] = u;
+        p[(axis + 2) % 3] = v;
+        p
+    };
+    for axis in 0..3 {
+        for side in [0.0, 1.0] {
+            for i in 0..n {
+                for j in 0..n {
+                    let at = |i: usize, j: usize| {
+                        corner(axis, side, i as f64 / n as f64, j as f64 / n as f64)
+                    };
+                    let mut q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+                    if side == 0.0 {
+                        q.reverse();
+                    }
+                    let ids: Vec<usize> = q
+                        .iter()
+                        .map(|p| {
+                            let key = p.map(f64::to_bits);
+                            let next = index.len() + 1;
+                            *index.entry(key).or_insert_with(|| {
+                                obj.push_str(&format!("v {} {} {}\n", p[0], p[1], p[2]));
+                                next
+                            })
+                        })
+                        .collect();
+                    faces.push(format!("f {} {} {} {}\n", ids[0], ids[1], ids[2], ids[3]));
+                }
+            }
+        }
+    }
+    obj.extend(faces);
+    std::fs::write(&path, obj).unwrap();
+    let out_path = temp("box_features_out.obj");
+    let out = remesh(&[&path, "-o", &out_path, "--features", "--json"]);
+    assert_exit(&out, 0);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON report");
+    assert_eq!(report["converged"], true);
+    assert!(report["features"]["protectingBalls"].as_u64().unwrap() >= 8);
+    assert_eq!(report["features"]["corners"], 8);
 }
