@@ -362,3 +362,147 @@ fn fandisk_keeps_its_corners_and_gets_closer_to_the_input() {
     // Fandisk's creases that fade out inside a patch have a whole disk there.
     assert_eq!(f.broken_fans, 0, "per-patch fans at the ball centres");
 }
+
+/// `out` with the report's counts, topology and shape figures remeasured after a mutation,
+/// so that the check meant to catch it is not pre-empted by the report's own checks.
+fn remeasured(mut out: Remeshed) -> Remeshed {
+    use delaunay_remesh::quality::{quality, topology};
+    let r = &mut out.report;
+    r.output_vertices = out.positions.len();
+    r.output_triangles = out.triangles.len();
+    r.topology.output = topology(out.positions.len(), &out.triangles);
+    r.topology.preserved = r.topology.output.same_surface_as(&r.topology.input);
+    let q = quality(&out.positions, &out.triangles);
+    let rq = &mut r.quality;
+    (rq.triangles, rq.min_angle_deg, rq.max_angle_deg) =
+        (q.triangles, q.min_angle_deg, q.max_angle_deg);
+    (rq.max_radius_edge, rq.below30_fraction) = (q.max_radius_edge, q.below30_fraction);
+    out
+}
+
+/// `out` without output vertex `v`, its umbrella replaced by a fan from one of its
+/// neighbours (same orientation): still a closed oriented manifold.
+fn without_vertex(out: &Remeshed, v: u32) -> Remeshed {
+    let mut next = std::collections::HashMap::new();
+    let mut kept = Vec::new();
+    for &t in &out.triangles {
+        match t.iter().position(|&x| x == v) {
+            Some(k) => {
+                next.insert(t[(k + 1) % 3], t[(k + 2) % 3]);
+            }
+            None => kept.push(t),
+        }
+    }
+    let start = *next.keys().min().expect("an umbrella");
+    let mut ring = vec![start];
+    while next[ring.last().unwrap()] != start {
+        ring.push(next[ring.last().unwrap()]);
+    }
+    assert_eq!(ring.len(), next.len(), "the umbrella is one cycle");
+    for w in ring[1..].windows(2) {
+        kept.push([ring[0], w[0], w[1]]);
+    }
+    let renumber = |x: u32| if x > v { x - 1 } else { x };
+    let mut mutated = out.clone();
+    mutated.positions.remove(v as usize);
+    mutated.triangles = kept.into_iter().map(|t| t.map(renumber)).collect();
+    remeasured(mutated)
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn verify_rebuilds_the_protected_output_and_catches_mutations() {
+    use delaunay_remesh::input::{validate, ValidateOptions};
+    use delaunay_remesh::refine::remesh_surface;
+    use delaunay_remesh::refine::verify::verify;
+    use delaunay_remesh::surface::SurfaceOracle;
+    let shape = boxed(DVec3::new(1.0, 0.8, 0.6), 4);
+    let valid = validate(&shape.mesh, None, &ValidateOptions { weld: true }).expect("valid");
+    let oracle = SurfaceOracle::new(valid.surface);
+    let params = with_features();
+    let out = remesh_surface(&oracle, &params, &mut |_| true).expect("remeshes");
+    assert!(out.report.converged, "{}", out.report.stop_reason);
+    verify(&oracle, &params, &out).unwrap_or_else(|e| panic!("{e}"));
+    let fails = |mutated: &Remeshed, params: &Params, expected: &str| {
+        let e = verify(&oracle, params, mutated).expect_err(expected);
+        assert!(e.contains(expected), "expected {expected:?}, got: {e}");
+    };
+    // Unweighted, the rebuild is the Delaunay triangulation: not the protected output.
+    let unweighted = Params {
+        features: false,
+        ..params.clone()
+    };
+    fails(&out, &unweighted, "computed from scratch");
+    // A ball centre dropped: a box corner (a corner ball), its hole closed by a fan.
+    let p = &out.positions;
+    let corner = (0..p.len() as u32)
+        .find(|&v| faces_at(&shape, p[v as usize], 1e-12).len() == 3)
+        .expect("a corner vertex");
+    fails(
+        &without_vertex(&out, corner),
+        &params,
+        "is no output vertex",
+    );
+    // An edge flipped inside a face, next to a ball: two triangles (a, b, c), (b, a, d) with
+    // `a` on a crease and b, c, d inside the same face become (a, d, c), (b, c, d).
+    let inside = |v: u32| faces_at(&shape, p[v as usize], 1e-12).len() == 1;
+    let edges: std::collections::HashSet<(u32, u32)> = out
+        .triangles
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
+        .collect();
+    let (i, j, flipped) = (0..out.triangles.len())
+        .flat_map(|i| (0..3).map(move |k| (i, k)))
+        .find_map(|(i, k)| {
+            let t = out.triangles[i];
+            let (a, b, c) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+            let j = out
+                .triangles
+                .iter()
+                .position(|u| (0..3).any(|m| u[m] == b && u[(m + 1) % 3] == a))?;
+            let u = out.triangles[j];
+            let d = u.into_iter().find(|&x| x != a && x != b)?;
+            let ok = faces_at(&shape, p[a as usize], 1e-12).len() == 2
+                && [b, c, d].into_iter().all(inside)
+                && faces_at(&shape, p[b as usize], 1e-12) == faces_at(&shape, p[c as usize], 1e-12)
+                && faces_at(&shape, p[b as usize], 1e-12) == faces_at(&shape, p[d as usize], 1e-12)
+                && !edges.contains(&(c, d))
+                && !edges.contains(&(d, c));
+            ok.then_some((i, j, [[a, d, c], [b, c, d]]))
+        })
+        .expect("an edge to flip");
+    let mut mutated = out.clone();
+    (mutated.triangles[i], mutated.triangles[j]) = (flipped[0], flipped[1]);
+    let mut mutated = remeasured(mutated);
+    {
+        use delaunay_remesh::features::{detect, FeatureFigures, FeatureOptions, Ground};
+        let s = oracle.surface();
+        let features =
+            detect(&s.positions, &s.triangles, &[], &FeatureOptions::default()).expect("features");
+        let ground = Ground {
+            positions: &s.positions,
+            triangles: &s.triangles,
+            features: &features,
+        };
+        let f = mutated.report.features.as_mut().unwrap();
+        f.figures = FeatureFigures::measure(
+            &ground,
+            f.figures.feature_angle,
+            &mutated.positions,
+            &mutated.triangles,
+        );
+    }
+    fails(&mutated, &params, "computed from scratch");
+    // Report figures changed.
+    let mut mutated = out.clone();
+    mutated
+        .report
+        .features
+        .as_mut()
+        .unwrap()
+        .max_radius_edge_away *= 1.5;
+    fails(&mutated, &params, "radius-edge ratio away from the balls");
+    let mut mutated = out.clone();
+    mutated.report.features.as_mut().unwrap().protecting_balls += 1;
+    fails(&mutated, &params, "protecting balls");
+}

@@ -180,6 +180,11 @@ fn is_bound(stop_reason: &str) -> bool {
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
+    // With features, the output's weighted vertices: the protecting balls recomputed from G.
+    let weights = match params.features {
+        true => Some(protection_weights(oracle, params, out)?),
+        false => None,
+    };
     if let Some(features) = &out.report.features {
         let s = oracle.surface();
         let options = FeatureOptions {
@@ -190,11 +195,6 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         verify_features(s, &features, out)?;
     }
     let report = &out.report;
-    // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let weights = match params.features {
-        true => Some(protection_weights(oracle, params, out)?),
-        false => None,
-    };
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
         let s = Scratch::build(oracle, &out.positions, weights.as_deref())?;
         compare_with_scratch(out, &s)?;
