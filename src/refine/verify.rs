@@ -108,7 +108,7 @@ impl Scratch {
                 ((t, f.crossings, f.touch), f.point)
             })
             .collect();
-        restricted.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        restricted.sort_unstable_by_key(|a| a.0);
         let (restricted, dual_points) = restricted.into_iter().unzip();
         Ok(Scratch {
             dt,
