@@ -17,6 +17,24 @@
 //! feature figures are the output's ([`verify_features`]). A run without features skips this,
 //! so the default path checks what it did before.
 //!
+//! **A protected run** (`Params::features`, `refine::protection`) — its protecting balls are
+//! recomputed from G and the params alone (`protection::protect_surface` with G's sizing field
+//! at the reported `density.sizeScale`, deterministic): every ball centre must be an output
+//! vertex (positions compared exactly), which gets the ball's weight `r²`, the others 0, and
+//! the report's `features.protectingBalls` must be the protection's count. The rebuild from
+//! scratch is then the *regular* triangulation of these weighted vertices
+//! (`Delaunay::from_weighted_points`; none may be hidden) and its restricted facets those whose
+//! power-diagram edge meets G (the same `DualTable` code, which reads the weights from the
+//! triangulation): T must be exactly that. When converged, the duals meet G once, T is a closed
+//! oriented manifold with G's topology, and GeomRecov's bounds hold as `refine::geometry`
+//! states them for the balls, no more (see `check_geometry`): a triangle with a ball centre for
+//! a corner is sized by its surface power ball (at most `maxRadius` and `12λ·s·H` at each
+//! corner) and exempt from the radius-edge ratio, the pole ratio and the distance bound; the
+//! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
+//! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
+//! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
+//! they are not bounds there).
+//!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a closed, consistently oriented 2-manifold with G's topology (per
 //! component) once TopoRecov ran; and after GeomRecov every triangle has radius-edge ratio at
@@ -152,8 +170,17 @@ fn protection_weights(
     let mut weights = vec![0.0; out.positions.len()];
     for (k, b) in p.protection.balls.iter().enumerate() {
         let Some(&v) = at.get(&key(b.centre)) else {
+            // A target search may continue a run from a larger size scale: below 1 its balls
+            // differ, and the report gives only the last scale.
+            let target = match params.target_vertices {
+                Some(_) => {
+                    " (with targetVertices: the balls of the run's first size scale \
+                            may differ from the reported scale's when it is below 1)"
+                }
+                None => "",
+            };
             return Err(format!(
-                "the centre {} of protecting ball {k} (radius {}) is no output vertex",
+                "the centre {} of protecting ball {k} (radius {}) is no output vertex{target}",
                 b.centre, b.radius
             ));
         };
