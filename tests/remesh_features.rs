@@ -4,6 +4,10 @@
 //! face, the topology is kept and the output lies on the input; away from the features the
 //! radius-edge bound holds. Fandisk keeps its corners and gets much closer to the input than
 //! without features. A smooth model with no sharp edge remeshes exactly as without features.
+//! Every output goes through `verify_remeshed` (the protecting balls recomputed from G, the
+//! restricted regular triangulation of the output's weighted vertices rebuilt from scratch),
+//! and mutated protected outputs (a ball centre dropped, an edge flipped next to a ball, report
+//! figures changed, the rebuild without weights) fail it.
 //! Runs natively and in Chromium (fandisk natively only).
 
 use delaunay_remesh::geom::DVec3;

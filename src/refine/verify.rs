@@ -571,7 +571,11 @@ fn check_geometry(
                 let v = v as usize;
                 if size_at[v].is_nan() {
                     let p = out.positions[v];
-                    size_at[v] = holders(p)
+                    let h = holders(p);
+                    if h.is_empty() {
+                        return Err(format!("output vertex {v} at {p} is not on G"));
+                    }
+                    size_at[v] = h
                         .into_iter()
                         .map(|h| sizing.at(s, h as u32, p))
                         .fold(0.0, f64::max);
