@@ -447,6 +447,15 @@ fn verify_rebuilds_the_protected_output_and_catches_mutations() {
         &params,
         "is no output vertex",
     );
+    // And a ball centre inside a crease (every output vertex on a crease is one).
+    let on_crease = (0..p.len() as u32)
+        .find(|&v| faces_at(&shape, p[v as usize], 1e-12).len() == 2)
+        .expect("a crease vertex");
+    fails(
+        &without_vertex(&out, on_crease),
+        &params,
+        "is no output vertex",
+    );
     // An edge flipped inside a face, next to a ball: two triangles (a, b, c), (b, a, d) with
     // `a` on a crease and b, c, d inside the same face become (a, d, c), (b, c, d).
     let inside = |v: u32| faces_at(&shape, p[v as usize], 1e-12).len() == 1;
