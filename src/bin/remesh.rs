@@ -522,12 +522,17 @@ fn run_remesh(args: &[String]) -> ExitCode {
             Ok(()) => eprintln!(
                 "remesh: verify: ok ({:.2} s): {}",
                 started.elapsed().as_secs_f64(),
-                match out.report.converged {
-                    true =>
+                match (out.report.converged, out.report.features.is_some()) {
+                    (true, false) =>
                         "recomputed from scratch, the output is the restricted Delaunay \
                              triangulation of its vertices with the paper's guarantees, and \
                              the report's figures are its own",
-                    false =>
+                    (true, true) =>
+                        "recomputed from scratch (the protecting balls from G), the output \
+                             is the restricted regular triangulation of its weighted vertices, \
+                             keeps G's features, meets the bounds away from the balls, and the \
+                             report's figures are its own",
+                    (false, _) =>
                         "the report's figures are the output's own and it names what \
                               is left unfinished (the output carries no guarantee)",
                 }
