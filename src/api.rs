@@ -164,17 +164,18 @@ fn working_copy(
     let frame = Frame::of(&closed.positions);
     let work_mesh = in_frame(closed, &frame);
     let opts = ValidateOptions { weld: params.weld };
-    let validated = match validate(&work_mesh, None, &opts) {
+    // With feature protection an open G is remeshed as it is: its boundary loops are
+    // feature polylines (`input::validate::validate_open`).
+    let validate = |m: &PolygonMesh, o: &ValidateOptions| match params.features {
+        true => crate::input::validate::validate_open(m, None, o),
+        false => validate(m, None, o),
+    };
+    let validated = match validate(&work_mesh, &opts) {
         Ok(v) => v,
         // The snap of the frame can merge points closer than a step (2^-32 of the diagonal):
         // an input that is bad as given gets the error the validator gives it (as `remesh
         // info` does).
-        Err(snapped) => {
-            return Err(validate(closed, None, &opts)
-                .err()
-                .unwrap_or(snapped)
-                .into())
-        }
+        Err(snapped) => return Err(validate(closed, &opts).err().unwrap_or(snapped).into()),
     };
     timings.self_crossing = validated.self_crossing_seconds;
     timings.validate = clock::now() - start - timings.fill_holes - timings.self_crossing;

@@ -75,7 +75,9 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     let stderr = String::from_utf8_lossy(&refused.stderr);
     assert!(
         stderr.contains(
-            "(hole filling, --fill-holes / fillHoles, closes these holes) [BoundaryEdges]"
+            "(hole filling, --fill-holes / fillHoles, closes these holes) or feature \
+             protection, which keeps the boundary (--features / features: 'auto') \
+             [BoundaryEdges]"
         ),
         "{stderr}"
     );

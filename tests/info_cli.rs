@@ -125,8 +125,9 @@ fn the_boundary_problem_does_not_promise_what_the_hole_check_denies() {
         .find(|l| l.starts_with("problem BoundaryEdges: "))
         .expect("BoundaryEdges line");
     assert!(
-        line.ends_with(
-            "(hole filling, --fill-holes / fillHoles, cannot close these holes as the mesh is)"
+        line.contains(
+            "(hole filling, --fill-holes / fillHoles, cannot close these holes as the mesh is) \
+             or feature protection, which keeps the boundary (--features / features: 'auto')"
         ),
         "{line}"
     );

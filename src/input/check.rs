@@ -3,7 +3,8 @@
 //!
 //! Order: face buffer layout, empty mesh, non-finite coordinates, (welding), per face: index
 //! out of range, fewer than 3 distinct vertices, zero area; (triangulation), non-manifold
-//! edges, non-manifold vertices, boundary edges, non-orientable components; (orientation);
+//! edges, non-manifold vertices, boundary edges (unless an open G is allowed: `validate_open`,
+//! for feature protection), non-orientable components; (orientation);
 //! flat components (all vertices in one plane, exact `orient3d`), self-intersections
 //! (`input::crossing`). Coordinate range (beyond ±1e40, or a model under 1e-40 across) is
 //! checked with finiteness.
@@ -75,6 +76,8 @@ struct Context<'a> {
     mesh: &'a PolygonMesh,
     face_lines: Option<&'a [u32]>,
     mode: Mode,
+    /// Boundary edges are accepted (an open G for feature protection, `validate_open`).
+    open: bool,
 }
 
 impl Context<'_> {
@@ -97,11 +100,13 @@ pub(crate) fn check(
     face_lines: Option<&[u32]>,
     opts: &ValidateOptions,
     mode: Mode,
+    open: bool,
 ) -> Checked {
     let cx = Context {
         mesh,
         face_lines,
         mode,
+        open,
     };
     let mut checked = Checked::default();
     check_buffers(&cx, &mut checked);
@@ -650,7 +655,7 @@ fn check_topology(cx: &Context, checked: &mut Checked) {
             count: topo.nonmanifold_vertices.len(),
         });
     }
-    if let Some(&e) = topo.boundary_edges.first() {
+    if let Some(&e) = topo.boundary_edges.first().filter(|_| !cx.open) {
         let [a, b] = topo.edges[e as usize];
         problems.push(InputError::BoundaryEdges {
             edges: topo.boundary_edges.len(),

@@ -135,7 +135,7 @@ pub(crate) fn inspect_with<T>(
     opts: &ValidateOptions,
     then: impl FnOnce(&[[u32; 3]], &super::topology::Topology) -> T,
 ) -> (MeshInfo, T) {
-    let checked = check(mesh, face_lines, opts, Mode::AllProblems);
+    let checked = check(mesh, face_lines, opts, Mode::AllProblems, false);
     let extra = then(&checked.triangles, &checked.topology);
     let mut info = describe(mesh, &checked);
     if checked.problems.is_empty() {

@@ -324,7 +324,8 @@ impl fmt::Display for InputError {
                 f,
                 "open surface: {edges} boundary edges in {loops} loops, for example the edge \
                  between vertices {a} and {b} of {at}; the remesher needs a closed surface \
-                 (hole filling, --fill-holes / fillHoles, {FILL_HINT})"
+                 (hole filling, --fill-holes / fillHoles, {FILL_HINT}) or feature protection, \
+                 which keeps the boundary (--features / features: 'auto')"
             ),
             InputError::NonOrientable {
                 component,

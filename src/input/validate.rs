@@ -58,7 +58,30 @@ pub fn validate(
     face_lines: Option<&[u32]>,
     opts: &ValidateOptions,
 ) -> Result<Validated, InputError> {
-    let mut checked = check(mesh, face_lines, opts, Mode::FirstProblem);
+    validate_checked(
+        mesh,
+        check(mesh, face_lines, opts, Mode::FirstProblem, false),
+    )
+}
+
+/// As [`validate`], but an open G (boundary edges, each used by one triangle) is accepted:
+/// every other check is the same (manifold edges and vertices, orientable, not flat, no
+/// self-intersection). Feature protection keeps G's boundary loops as feature polylines
+/// (`features::detect`), so the remesher takes an open surface only with features on.
+/// The surface's `edge_triangles` then hold `u32::MAX` as the second triangle of a
+/// boundary edge.
+pub fn validate_open(
+    mesh: &PolygonMesh,
+    face_lines: Option<&[u32]>,
+    opts: &ValidateOptions,
+) -> Result<Validated, InputError> {
+    validate_checked(
+        mesh,
+        check(mesh, face_lines, opts, Mode::FirstProblem, true),
+    )
+}
+
+fn validate_checked(mesh: &PolygonMesh, mut checked: Checked) -> Result<Validated, InputError> {
     if !checked.problems.is_empty() {
         return Err(checked.problems.swap_remove(0));
     }

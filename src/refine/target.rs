@@ -148,6 +148,7 @@ pub fn total_bending(s: &Surface) -> f64 {
     s.edges
         .iter()
         .zip(&s.edge_triangles)
+        .filter(|(_, &[_, t1])| t1 != u32::MAX) // boundary edges of an open G bend nothing
         .map(|(&[a, b], &[t0, t1])| {
             let len = (s.positions[a as usize] - s.positions[b as usize]).length();
             let (n0, n1) = (

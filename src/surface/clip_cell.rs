@@ -406,7 +406,11 @@ impl SurfaceOracle {
             let e = self.surface.triangle_edges[t as usize][k];
             let [t0, t1] = self.surface.edge_triangles[e as usize];
             let other = if t0 == t { t1 } else { t0 };
-            if let Some(j) = scratch.index.get(other) {
+            // `u32::MAX`: a boundary edge of an open G, no neighbour.
+            if let Some(j) = (other != u32::MAX)
+                .then(|| scratch.index.get(other))
+                .flatten()
+            {
                 let parent = &mut scratch.parent;
                 let (ra, rb) = (find(parent, me), find(parent, j));
                 parent[ra as usize] = rb;

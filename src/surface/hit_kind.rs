@@ -28,6 +28,11 @@ impl SurfaceOracle {
     /// Crossing iff the segment passes both planes at edge `e` in the same direction.
     pub(crate) fn edge_kind(&self, a: DVec3, b: DVec3, e: u32) -> HitKind {
         let mut dirs = [Sign::Zero; 2];
+        if self.surface.edge_triangles[e as usize][1] == u32::MAX {
+            // A boundary edge of an open G: the segment touches G's boundary, it does not
+            // cross from one side to the other.
+            return HitKind::Touch;
+        }
         for (k, &t) in self.surface.edge_triangles[e as usize].iter().enumerate() {
             let p = self.surface.corners(t as usize);
             let sa = orient3d(p[0], p[1], p[2], a);
@@ -51,7 +56,7 @@ impl SurfaceOracle {
         };
         let mut turn = 0.0f64;
         let mut coplanar = false;
-        self.for_each_link_edge(v, |t, x, y| {
+        let closed = self.for_each_link_edge(v, |t, x, y| {
             let p = self.surface.corners(t as usize);
             if orient3d(p[0], p[1], p[2], a) == Sign::Zero
                 && orient3d(p[0], p[1], p[2], b) == Sign::Zero
@@ -70,7 +75,8 @@ impl SurfaceOracle {
             let (u, w) = (project(px), project(py));
             turn += sign * u.cross(w).length().atan2(u.dot(w));
         });
-        if !coplanar && turn.abs() > std::f64::consts::PI {
+        // At a boundary vertex of an open G (an open fan) the segment touches the boundary.
+        if closed && !coplanar && turn.abs() > std::f64::consts::PI {
             HitKind::Crossing
         } else {
             HitKind::Touch
@@ -78,8 +84,9 @@ impl SurfaceOracle {
     }
 
     /// Calls `visit(triangle, x, y)` for the triangles around vertex `v` in order, where
-    /// `x -> y` is the link edge of `v` in that triangle.
-    pub(crate) fn for_each_link_edge(&self, v: u32, mut visit: impl FnMut(u32, u32, u32)) {
+    /// `x -> y` is the link edge of `v` in that triangle. Returns false when the walk meets a
+    /// boundary edge of an open G (`v` is on the boundary; part of its fan was visited).
+    pub(crate) fn for_each_link_edge(&self, v: u32, mut visit: impl FnMut(u32, u32, u32)) -> bool {
         let s = &self.surface;
         let start = self.vertex_triangle[v as usize];
         let mut t = start;
@@ -93,10 +100,14 @@ impl SurfaceOracle {
             let e = s.triangle_edges[t as usize][(k + 2) % 3];
             let [t0, t1] = s.edge_triangles[e as usize];
             t = if t0 == t { t1 } else { t0 };
+            if t == u32::MAX {
+                return false;
+            }
             if t == start {
                 break;
             }
         }
+        true
     }
 }
 

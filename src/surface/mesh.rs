@@ -94,9 +94,11 @@ fn number_edges(triangles: &[[u32; 3]], n: usize) -> (Vec<[u32; 2]>, Vec<[u32; 3
 }
 
 impl Surface {
-    /// Builds adjacency and components for triangles that already form a closed, consistently
-    /// oriented 2-manifold (as `surface::validate` guarantees). Panics in debug builds when an
-    /// edge does not have exactly two triangles; use validation for untrusted input.
+    /// Builds adjacency and components for triangles that already form a consistently
+    /// oriented 2-manifold (as `surface::validate` guarantees), closed or, for feature
+    /// protection (`input::validate::validate_open`), with boundary: a boundary edge has
+    /// `u32::MAX` as its second triangle. Panics in debug builds when an edge has more than
+    /// two triangles; use validation for untrusted input.
     pub fn from_oriented_triangles(
         positions: Vec<DVec3>,
         triangles: Vec<[u32; 3]>,
@@ -127,10 +129,6 @@ impl Surface {
                 }
             }
         }
-        debug_assert!(
-            edge_triangles.iter().all(|s| s[1] != u32::MAX),
-            "open surface passed to Surface::from_oriented_triangles"
-        );
         // Components by flood fill over edge adjacency.
         let mut triangle_component = vec![u32::MAX; triangles.len()];
         let mut component_count = 0usize;
@@ -210,8 +208,12 @@ impl Surface {
         }
         for (e, [a, b]) in self.edges.iter().enumerate() {
             let [t0, t1] = self.edge_triangles[e];
-            if t0 == u32::MAX || t1 == u32::MAX {
-                return Err(format!("edge {e} ({a}, {b}) has fewer than two triangles"));
+            if t0 == u32::MAX {
+                return Err(format!("edge {e} ({a}, {b}) has no triangle"));
+            }
+            if t1 == u32::MAX {
+                // A boundary edge of an open G (`validate_open`).
+                continue;
             }
             let dir = |t: u32| {
                 let tri = self.triangles[t as usize];

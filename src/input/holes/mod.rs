@@ -98,6 +98,7 @@ pub fn fill_holes(mesh: &PolygonMesh, opts: &FillOptions) -> Result<Option<Fille
         None,
         &ValidateOptions { weld: opts.weld },
         Mode::AllProblems,
+        false,
     );
     if checked.topology.boundary_edges.is_empty() {
         return Ok(None);
