@@ -471,11 +471,17 @@ fn run_remesh(args: &[String]) -> ExitCode {
             // not after hole filling, which validated a patched copy).
             let opts = ValidateOptions { weld: args.weld };
             let e = match (&obj.face_lines, args.fill_holes) {
-                (Some(lines), false) => {
-                    delaunay_remesh::input::validate(&obj.mesh, Some(lines), &opts)
-                        .err()
-                        .unwrap_or(e)
+                (Some(lines), false) => match args.features {
+                    // With features an open G is remeshed as it is (`validate_open`).
+                    true => delaunay_remesh::input::validate::validate_open(
+                        &obj.mesh,
+                        Some(lines),
+                        &opts,
+                    ),
+                    false => delaunay_remesh::input::validate(&obj.mesh, Some(lines), &opts),
                 }
+                .err()
+                .unwrap_or(e),
                 _ => e,
             };
             // An open surface: say whether --fill-holes would close it (`inspect` decides).

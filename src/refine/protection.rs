@@ -62,6 +62,9 @@ pub struct RunProtection {
     /// Per ball, the patches it borders, sorted: those next to its polyline, or around its
     /// corner.
     pub ball_patches: Vec<Vec<u32>>,
+    /// Per ball, whether its centre is on the boundary of an open G (on a boundary edge, or a
+    /// corner with one): its umbrella is a half-disk there, not a disk (`topology::disk`).
+    pub ball_on_boundary: Vec<bool>,
 }
 
 /// Detects G's features at `params.feature_angle` and protects them with balls sized by
@@ -103,11 +106,11 @@ pub fn protect_surface(
             at_vertex[v as usize] = at_vertex[v as usize].min(t as u32);
         }
     }
-    let edge_triangle: std::collections::HashMap<[u32; 2], u32> = surface
+    let edge_triangle: std::collections::HashMap<[u32; 2], [u32; 2]> = surface
         .edges
         .iter()
-        .zip(&surface.edge_triangles)
-        .map(|(&e, t)| (e, t[0]))
+        .copied()
+        .zip(surface.edge_triangles.iter().copied())
         .collect();
     let ball_triangle = protection
         .balls
@@ -122,8 +125,7 @@ pub fn protect_surface(
                 let key = [a.min(b), a.max(b)];
                 edge_triangle
                     .get(&key)
-                    .copied()
-                    .unwrap_or(at_vertex[a as usize])
+                    .map_or(at_vertex[a as usize], |t| t[0])
             }
         })
         .collect();
@@ -148,12 +150,37 @@ pub fn protect_surface(
             }
         })
         .collect();
+    let mut boundary_vertex = vec![false; surface.positions.len()];
+    for (e, t) in surface.edges.iter().zip(&surface.edge_triangles) {
+        if t[1] == u32::MAX {
+            for v in e {
+                boundary_vertex[*v as usize] = true;
+            }
+        }
+    }
+    let ball_on_boundary = protection
+        .balls
+        .iter()
+        .map(|b| match b.home {
+            Home::Corner { vertex } => boundary_vertex[vertex as usize],
+            Home::Polyline {
+                polyline, segment, ..
+            } => {
+                let v = &features.polylines[polyline].vertices;
+                let (a, b) = (v[segment], v[(segment + 1) % v.len()]);
+                edge_triangle
+                    .get(&[a.min(b), a.max(b)])
+                    .is_some_and(|t| t[1] == u32::MAX)
+            }
+        })
+        .collect();
     Ok(RunProtection {
         features,
         protection,
         ball_triangle,
         triangle_patch,
         ball_patches,
+        ball_on_boundary,
     })
 }
 

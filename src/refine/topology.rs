@@ -21,7 +21,7 @@
 
 use super::state::{Outcome, Refiner};
 use crate::delaunay::{VertexId, INFINITE};
-use crate::restricted::umbrella::is_disk;
+use crate::restricted::umbrella::{is_disk, is_half_disk};
 use crate::restricted::DualHit;
 
 /// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]). With feature
@@ -57,7 +57,20 @@ pub fn disk(
     facets: &[DualHit],
     link: &mut Vec<(VertexId, VertexId)>,
 ) -> Outcome {
-    if !is_disk(q, facets, link) {
+    // At a ball centre on the boundary of an open G the umbrella is a half-disk (its link a
+    // path between the two neighbouring boundary balls, checked per patch by `fans_ok`).
+    let on_boundary = |r: &Refiner| {
+        r.protection.as_ref().is_some_and(|p| {
+            r.ball_of
+                .get(q as usize)
+                .is_some_and(|&b| b != u32::MAX && p.ball_on_boundary[b as usize])
+        })
+    };
+    let ok = match on_boundary(r) {
+        true => is_half_disk(q, facets),
+        false => is_disk(q, facets, link),
+    };
+    if !ok {
         return furthest_of_cell(r, q);
     }
     // Feature protection: per patch at a ball centre (`refine::protection::fans_ok`).

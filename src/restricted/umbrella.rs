@@ -90,9 +90,74 @@ pub fn link_is_cycle(edges: &[(VertexId, VertexId)]) -> bool {
     steps == n
 }
 
+/// True when the umbrella `facets` of `q` is a topological half-disk: its link edges form
+/// exactly one simple path (not closed). The umbrella of a sample on the boundary of an
+/// open G (a ball centre on a boundary loop, `refine::protection`).
+pub fn is_half_disk(q: VertexId, facets: &[DualHit]) -> bool {
+    let mut edges = Vec::with_capacity(facets.len());
+    for f in facets {
+        let mut other = f.vertices.iter().copied().filter(|&v| v != q);
+        let (Some(a), Some(b)) = (other.next(), other.next()) else {
+            return false;
+        };
+        edges.push((a, b));
+    }
+    link_is_path(&edges)
+}
+
+/// True when the undirected edges form exactly one simple path through all their vertices
+/// (two ends used once, every other vertex twice, connected, at least one edge).
+pub fn link_is_path(edges: &[(VertexId, VertexId)]) -> bool {
+    let n = edges.len();
+    if n == 0 || edges.iter().any(|&(a, b)| a == b) {
+        return false;
+    }
+    let mut ends: Vec<VertexId> = edges.iter().flat_map(|&(a, b)| [a, b]).collect();
+    ends.sort_unstable();
+    let mut once = Vec::new();
+    for run in ends.chunk_by(|a, b| a == b) {
+        match run.len() {
+            1 => once.push(run[0]),
+            2 => {}
+            _ => return false,
+        }
+    }
+    if once.len() != 2 {
+        return false;
+    }
+    // Connected: walk from one end; a path visits all n edges.
+    let (mut cur, mut prev_edge, mut steps) = (once[0], usize::MAX, 0usize);
+    while let Some(next) =
+        (0..n).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))
+    {
+        cur = if edges[next].0 == cur {
+            edges[next].1
+        } else {
+            edges[next].0
+        };
+        prev_edge = next;
+        steps += 1;
+        if steps > n {
+            return false;
+        }
+    }
+    steps == n && cur == once[1]
+}
+
 #[cfg(test)]
 mod tests {
-    use super::link_is_cycle;
+    use super::{link_is_cycle, link_is_path};
+
+    #[test]
+    fn paths_and_non_paths() {
+        assert!(link_is_path(&[(1, 2)]));
+        assert!(link_is_path(&[(2, 3), (1, 2), (3, 4)]));
+        assert!(!link_is_path(&[(1, 2), (2, 3), (3, 1)]));
+        assert!(!link_is_path(&[(1, 2), (3, 4)]));
+        assert!(!link_is_path(&[(1, 2), (2, 3), (3, 4), (2, 5)]));
+        assert!(!link_is_path(&[(1, 2), (3, 4), (4, 5), (5, 3)]));
+        assert!(!link_is_path(&[]));
+    }
 
     #[test]
     fn cycles_and_non_cycles() {

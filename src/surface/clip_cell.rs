@@ -228,11 +228,18 @@ impl SurfaceOracle {
             out.triangles += 1;
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
-                if clip.corner_in[k] && self.vertex_triangle[v as usize] == t {
+                // An open G's boundary vertices and edges are left out (`CellClip::vertices`).
+                if clip.corner_in[k]
+                    && self.vertex_triangle[v as usize] == t
+                    && !self.boundary_vertex[v as usize]
+                {
                     out.vertices += 1;
                 }
                 let e = s.triangle_edges[t as usize][k];
-                if clip.edge_meets[k] && self.edge_triangle(e) == t {
+                if clip.edge_meets[k]
+                    && self.edge_triangle(e) == t
+                    && s.edge_triangles[e as usize][1] != u32::MAX
+                {
                     out.edges += 1;
                 }
             }

@@ -76,7 +76,10 @@ pub struct CellClip {
     pub furthest: Option<(DVec3, u32)>,
     /// Distance from the site to `furthest` (0 when empty).
     pub furthest_dist: f64,
-    /// `#v`: vertices of G inside `V` (closed).
+    /// `#v`: vertices of G inside `V` (closed). On an open G only interior vertices count,
+    /// and `#e` counts only interior edges: then `#v − #e + #g` is still `χ(W)` (each
+    /// crossing of a boundary edge with `∂V` ends one arc of `G ∩ ∂V` instead of two, which
+    /// cancels the boundary vertices and edges: `χ = v − e + g + c_∂/2` over all of them).
     pub vertices: usize,
     /// `#e`: edges of G meeting `V`.
     pub edges: usize,
@@ -153,6 +156,9 @@ pub struct SurfaceOracle {
     pub(crate) bounds: Aabb,
     /// For each vertex, the smallest triangle id containing it (canonical triangle of a vertex).
     pub(crate) vertex_triangle: Vec<u32>,
+    /// For each vertex, whether it is on the boundary of an open G (feature protection,
+    /// `input::validate::validate_open`); all false for a closed G.
+    pub(crate) boundary_vertex: Vec<bool>,
 }
 
 impl SurfaceOracle {
@@ -166,6 +172,14 @@ impl SurfaceOracle {
                 *slot = (*slot).min(t as u32);
             }
         }
+        let mut boundary_vertex = vec![false; surface.positions.len()];
+        for (e, t) in surface.edges.iter().zip(&surface.edge_triangles) {
+            if t[1] == u32::MAX {
+                for &v in e {
+                    boundary_vertex[v as usize] = true;
+                }
+            }
+        }
         let diagonal = surface.bbox.diagonal();
         let bounds = surface.bbox.expand(0.01 * diagonal + f64::MIN_POSITIVE);
         SurfaceOracle {
@@ -173,6 +187,7 @@ impl SurfaceOracle {
             bvh,
             bounds,
             vertex_triangle,
+            boundary_vertex,
         }
     }
 
