@@ -72,16 +72,20 @@ pub struct ComponentTopology {
     pub euler: i64,
     /// Every edge of the component has exactly two triangles.
     pub closed: bool,
+    /// Connected components of the edges with one triangle (0 when closed): with the Euler
+    /// characteristic, what classifies an orientable surface with boundary.
+    pub boundary_loops: usize,
 }
 
 impl Topology {
-    /// True when both are closed oriented manifolds with the same multiset of per-component
-    /// Euler characteristics (hence homeomorphic, by the classification of surfaces).
+    /// True when both are oriented manifolds with the same multiset of per-component Euler
+    /// characteristics, closedness and boundary loops (hence homeomorphic, by the
+    /// classification of compact orientable surfaces with boundary). Closed inputs need
+    /// closed outputs (the per-component flags); an open G (feature protection) an output
+    /// with as many boundary loops per component.
     pub fn same_surface_as(&self, o: &Topology) -> bool {
-        self.closed
-            && self.manifold
+        self.manifold
             && self.oriented
-            && o.closed
             && o.manifold
             && o.oriented
             && self.components == o.components
@@ -146,6 +150,8 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
     uses.sort_unstable();
     // Undirected edges: (lo, forward uses, backward uses).
     let mut edges: Vec<(u32, u32, u32)> = Vec::with_capacity(uses.len() / 2 + 1);
+    // Edges with one triangle (an open surface's boundary), as (lo, hi).
+    let mut boundary: Vec<(u32, u32)> = Vec::new();
     let mut i = 0;
     while i < uses.len() {
         let key = uses[i] >> 1;
@@ -158,6 +164,9 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
             i += 1;
         }
         edges.push(((key >> 32) as u32, f, b));
+        if f + b == 1 {
+            boundary.push(((key >> 32) as u32, (key & 0xffff_ffff) as u32));
+        }
     }
     drop(uses);
     let vertices = used.iter().filter(|&&u| u).count();
@@ -171,7 +180,7 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
     let manifold =
         edges.iter().all(|&(_, f, b)| f + b <= 2) && single_fans(vertex_count, triangles);
     let euler = vertices as i64 - edges.len() as i64 + triangles.len() as i64;
-    let per_component = per_component(&mut parent, &used, &edges, triangles);
+    let per_component = per_component(&mut parent, &used, &edges, &boundary, triangles);
     Topology {
         vertices,
         edges: edges.len(),
@@ -186,12 +195,14 @@ pub fn topology(vertex_count: usize, triangles: &[[u32; 3]]) -> Topology {
     }
 }
 
-/// Sorted per-component Euler characteristics and closedness (components by `parent`;
-/// `edges` as `(lo, forward uses, backward uses)`).
+/// Sorted per-component Euler characteristics, closedness and boundary loops (components by
+/// `parent`; `edges` as `(lo, forward uses, backward uses)`, `boundary` the edges with one
+/// triangle).
 fn per_component(
     parent: &mut [u32],
     used: &[bool],
     edges: &[(u32, u32, u32)],
+    boundary: &[(u32, u32)],
     triangles: &[[u32; 3]],
 ) -> Vec<ComponentTopology> {
     let mut slot = vec![u32::MAX; parent.len()];
@@ -203,6 +214,7 @@ fn per_component(
             out.push(ComponentTopology {
                 euler: 0,
                 closed: true,
+                boundary_loops: 0,
             });
         }
         slot[r] as usize
@@ -221,6 +233,22 @@ fn per_component(
     for t in triangles {
         let c = comp(parent, t[0], &mut out);
         out[c].euler += 1;
+    }
+    // Boundary loops: connected components of the boundary edges, each in one component.
+    if !boundary.is_empty() {
+        let mut loop_parent: Vec<u32> = (0..parent.len() as u32).collect();
+        let mut on_boundary = vec![false; parent.len()];
+        for &(a, b) in boundary {
+            union(&mut loop_parent, a, b);
+            on_boundary[a as usize] = true;
+            on_boundary[b as usize] = true;
+        }
+        for v in 0..parent.len() as u32 {
+            if on_boundary[v as usize] && find(&mut loop_parent, v) == v {
+                let c = comp(parent, v, &mut out);
+                out[c].boundary_loops += 1;
+            }
+        }
     }
     out.sort_unstable();
     out

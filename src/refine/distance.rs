@@ -77,8 +77,10 @@ fn distance_to(
     }
 }
 
-/// The two-sided distance estimate between G (in `oracle`) and the closed, oriented manifold
-/// T, divided by G's bounding-box diagonal; `None` when T is empty.
+/// The two-sided distance estimate between G (in `oracle`) and the oriented manifold T
+/// (closed, or open when G is: feature protection), divided by G's bounding-box diagonal;
+/// `None` when T is empty. On an open T the midpoints of boundary edges running `u > w` in
+/// their one triangle are not sampled (the estimate stays a lower bound).
 /// `vertex_triangle[v]` is a triangle of G containing output vertex `v` (the triangles of a
 /// point's triangle's vertices seed its search towards G).
 pub fn hausdorff_relative(

@@ -251,7 +251,9 @@ pub fn finish_run(
         )
     });
     let out_topo = &report.topology.output;
-    if out_topo.closed && out_topo.manifold && out_topo.oriented {
+    // An open output is measured when G is open too (feature protection keeps its boundary).
+    let open_input = !report.topology.input.closed;
+    if (out_topo.closed || open_input) && out_topo.manifold && out_topo.oriented {
         report.quality.hausdorff_relative = timed(&mut timings.hausdorff, || {
             distance::hausdorff_relative(oracle, &positions, &triangles, &vertex_triangle)
         });
