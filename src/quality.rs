@@ -336,7 +336,8 @@ mod tests {
             topo.per_component,
             vec![ComponentTopology {
                 euler: 2,
-                closed: true
+                closed: true,
+                boundary_loops: 0,
             }]
         );
         let q = quality(&p, &t);
@@ -437,6 +438,39 @@ mod tests {
     /// A sphere plus a genus-2 surface has the totals of two tori (2 components, χ 0) but is
     /// not homeomorphic to them.
     #[test]
+    fn boundary_loops_tell_open_surfaces_apart() {
+        let (p, mut t) = tetrahedron();
+        let closed = topology(p.len(), &t);
+        t.pop();
+        let disk = topology(p.len(), &t);
+        assert_eq!(
+            disk.per_component,
+            vec![ComponentTopology {
+                euler: 1,
+                closed: false,
+                boundary_loops: 1,
+            }]
+        );
+        assert!(disk.same_surface_as(&disk));
+        assert!(!disk.same_surface_as(&closed) && !closed.same_surface_as(&disk));
+        // A torus less a disk and a sphere less three disks: both χ = -1, one loop or three.
+        let fake = |loops: usize| Topology {
+            manifold: true,
+            oriented: true,
+            components: 1,
+            euler: -1,
+            per_component: vec![ComponentTopology {
+                euler: -1,
+                closed: false,
+                boundary_loops: loops,
+            }],
+            ..Topology::default()
+        };
+        assert!(!fake(1).same_surface_as(&fake(3)));
+        assert!(fake(3).same_surface_as(&fake(3)));
+    }
+
+    #[test]
     fn per_component_topology_tells_sphere_plus_genus_two_from_two_tori() {
         let fake = |eulers: &[i64]| Topology {
             closed: true,
@@ -449,6 +483,7 @@ mod tests {
                 .map(|&euler| ComponentTopology {
                     euler,
                     closed: true,
+                    boundary_loops: 0,
                 })
                 .collect(),
             ..Topology::default()
