@@ -544,8 +544,8 @@ export interface Topology {
     manifold: boolean;
     /** Every edge with two triangles is traversed in opposite directions by them. */
     oriented: boolean;
-    /** Euler characteristic and closedness of each component, sorted: two closed surfaces are homeomorphic exactly when these agree. */
-    perComponent: { euler: number; closed: boolean }[];
+    /** Euler characteristic, closedness and boundary loops of each component, sorted: two orientable surfaces are homeomorphic exactly when these agree. */
+    perComponent: { euler: number; closed: boolean; boundaryLoops: number }[];
 }
 
 /** What a run did: counts, insertions per test, times, convergence, quality, topology. */
@@ -597,7 +597,7 @@ export interface Report {
         input: Topology;
         /** The output mesh. */
         output: Topology;
-        /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset). When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
+        /** The output is a closed oriented 2-manifold whose components have the input's Euler characteristics (`perComponent` agrees as a multiset); for an open input (with `features`), an oriented manifold with as many boundary loops per component. When false, a topology test is named in `skipped.leftBadSamples` or `skipped.testsNotRun`. */
         preserved: boolean;
     };
     /** The density and fidelity controls of the run. */
