@@ -11,6 +11,8 @@
 //! convex `F`, and since `F` is convex a segment whose two nodes lie in `F` lies in `F` entirely.
 //! Pieces are the components of the node graph (union–find) plus segments cut at both ends
 //! (whose middle crosses `F`); a piece is a cycle iff every node of it has two whole segments.
+//! On an open G (feature protection) a crossed boundary edge has one triangle, so its node has
+//! at most one segment and a piece through it is an arc ending on G's boundary, never a cycle.
 //!
 //! Tie-break on the plane: a vertex of G with `β <= 0` (evaluated in `f64`, always from the same
 //! inputs) counts as on `q`'s side, so the plane never passes through a vertex; it is as if the
