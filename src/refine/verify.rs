@@ -36,7 +36,8 @@
 //! they are not bounds there).
 //!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
-//! transversally; T is a closed, consistently oriented 2-manifold with G's topology (per
+//! transversally; T is a consistently oriented 2-manifold, closed when G is (an open G, accepted
+//! with feature protection, keeps its boundary loops), with G's topology (per
 //! component) once TopoRecov ran; and after GeomRecov every triangle has radius-edge ratio at
 //! most `1 + 8λ`, circumradius at most `maxRadius`, and `r(t) ≤ 12λ h_q` at each vertex `q`
 //! with `h_q` from poles recomputed from scratch — except where the resolution floor exempts
@@ -246,9 +247,13 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         ));
     }
     let topo = &report.topology.output;
-    if !(topo.closed && topo.manifold && topo.oriented) {
+    // An open G (accepted with feature protection only) gives an open output: its boundary
+    // loops are compared per component with G's by the preserved flag below.
+    let must_close = report.topology.input.closed;
+    if !((topo.closed || !must_close) && topo.manifold && topo.oriented) {
         return Err(format!(
-            "converged, but the output is not a closed oriented manifold: {topo:?}"
+            "converged, but the output is not a {}oriented manifold: {topo:?}",
+            if must_close { "closed " } else { "" }
         ));
     }
     if params.stop_after >= Phase::Topology && !report.topology.preserved {
