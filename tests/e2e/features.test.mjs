@@ -114,3 +114,18 @@ test('an open box: its rim is a boundary loop, drawn in the boundary colour', as
   assert.ok(await pixelsNear(BLUE) > 50, 'blue boundary lines');
   assert.deepEqual(pageErrors, []);
 });
+
+test('an open box with sharp edges kept: remeshed open, its rim kept, no hole filled', async () => {
+  await page.getByTestId('keep-features').check();
+  const box = { name: 'open_cube_kept.obj', mimeType: 'text/plain', buffer: Buffer.from(openCubeObj()) };
+  // Loaded and remeshed at once (no prompt to wait for); ?verify checks the open output too.
+  assert.equal(await settledAfter(() => page.getByTestId('file-input').setInputFiles(box)), 'done');
+  const stats = (await page.getByTestId('stats').innerText()).replace(/\s+/g, ' ');
+  assert.match(stats, /Topology preserved: yes/, stats);
+  assert.doesNotMatch(stats, /hole filled|holes filled|with its/, stats);
+  assert.match(await page.getByTestId('features-kept').textContent(), /^Features kept at 60°: 12 polylines, 8 corners/);
+  // The fill button still offers the other way.
+  assert.equal(await page.getByTestId('fill-holes').isVisible(), true);
+  await page.getByTestId('keep-features').uncheck();
+  assert.deepEqual(pageErrors, []);
+});

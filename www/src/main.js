@@ -47,7 +47,7 @@ const ui = {
   wireframe: $('wireframe'), angleColours: $('angle-colours'), legend: $('legend'),
   fileInput: $('file-input'), overlay: $('drop-overlay'), histogram: $('histogram'),
   inputCaption: $('input-caption'), outputCaption: $('output-caption'),
-  holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'),
+  holesPrompt: $('holes-prompt'), holesText: $('holes-text'), fillHoles: $('fill-holes'), holesOpenHint: $('holes-open-hint'),
   densityMode: $('density-mode'), densityValue: $('density-value'), densityUnit: $('density-unit'),
   keepFeatures: $('keep-features'), showFeatures: $('show-features'), featureAngle: $('feature-angle'), featureAngleValue: $('feature-angle-value'),
   featureSummary: $('feature-summary'),
@@ -164,7 +164,7 @@ async function loadModel(name, bytes) {
   state.previous = { input: state.input, output: state.output };
   showInput({ name, serial: ++state.serial, ...loaded });
   showHolesPrompt(loaded.holes ?? 0);
-  if (loaded.canRemesh && loaded.holes > 0) {
+  if (loaded.canRemesh && loaded.holes > 0 && !ui.keepFeatures.checked) {
     // An open mesh: the remesher needs it closed; one click fills the holes and remeshes. The
     // previous output would only mislead beside it (and share its camera), so it goes; a failed
     // fill brings it back (state.previous).
@@ -183,6 +183,7 @@ async function loadModel(name, bytes) {
 function showHolesPrompt(holes) {
   ui.holesPrompt.hidden = holes === 0;
   ui.fillHoles.hidden = false;
+  ui.holesOpenHint.hidden = false;
   ui.holesText.textContent = holes === 1 ? '1 hole — fill it and remesh?' : `${holes} holes — fill them and remesh?`;
 }
 
@@ -195,10 +196,14 @@ function showHolesFilled(report) {
   ui.holesText.textContent = `filled ${filled.length} hole${filled.length === 1 ? '' : 's'} `
     + `(${edges} boundary edges, ${added.toLocaleString('en')} patch triangles) before remeshing`;
   ui.fillHoles.hidden = true;
+  ui.holesOpenHint.hidden = true;
   ui.holesPrompt.hidden = false;
 }
 
-async function runRemesh() {
+/** Remeshes the input. An open input is filled first (`fillHoles`) when `fill` is asked for
+ * (the prompt's button) or when sharp edges are not kept; with them kept it is remeshed open,
+ * its boundary loops protected like any other feature. */
+async function runRemesh({ fill = false } = {}) {
   if (!state.input?.canRemesh) return;
   client.cancel();
   clearError();
@@ -217,7 +222,7 @@ async function runRemesh() {
       + `${inserted.toLocaleString('en')} inserted · ${seconds} s`);
   };
   try {
-    const fillHoles = (input.holes ?? 0) > 0;
+    const fillHoles = (input.holes ?? 0) > 0 && (fill === true || !ui.keepFeatures.checked);
     const result = await client.remesh(input.vertices, input.faces, lambda, maxVertices, onProgress, density, fillHoles, VERIFY);
     if (VERIFY) checkVerification(result.verification);
     state.previous = null;
@@ -413,8 +418,8 @@ function wireControls() {
       if (event.key === 'Enter') runRemesh();
     });
   }
-  ui.remesh.addEventListener('click', runRemesh);
-  ui.fillHoles.addEventListener('click', runRemesh);
+  ui.remesh.addEventListener('click', () => runRemesh());
+  ui.fillHoles.addEventListener('click', () => runRemesh({ fill: true }));
   ui.cancel.addEventListener('click', cancelRun);
   ui.download.addEventListener('click', download);
   ui.downloadFormat?.addEventListener('change', () => {
