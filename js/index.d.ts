@@ -296,6 +296,8 @@ export interface MeshInfo {
     holes: number;
     /** True when the mesh is open and `remesh` with `fillHoles: true` would take it: holes are its only problem, each a simple loop of at most 1000 edges (the patches are not computed by `inspect`). */
     fillHolesWouldClose: boolean;
+    /** The mesh is open and its boundary is its only problem: `features: 'auto'` remeshes it as it is, its boundary loops kept. */
+    remeshableWithFeatures: boolean;
     /** Every problem found, one per kind, in validation order. */
     problems: Problem[];
     /** For a remeshable mesh, what would still refuse `remesh` at its default options: code `"ThinComponent"` at the default size floor (1e-4 of the diagonal). Empty otherwise. */

@@ -68,6 +68,12 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     let info: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(info["holes"], 2);
     assert_eq!(info["fillHolesWouldClose"], true);
+    // Its boundary is its only problem: feature protection would remesh it open.
+    assert_eq!(info["remeshableWithFeatures"], true);
+    assert!(
+        text.contains("remeshable:      no (yes with --features, which keeps the boundary)"),
+        "{text}"
+    );
 
     assert!(text.contains("(hole filling, --fill-holes / fillHoles, closes these holes)"));
     let refused = remesh(&[&input, "-o", &temp("x.obj")]);

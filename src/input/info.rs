@@ -73,6 +73,9 @@ pub struct MeshInfo {
     /// its only problem, each a simple loop of at most 1000 edges (see `input::holes`; the
     /// patches themselves are not computed here).
     pub fill_holes_would_close: bool,
+    /// True when the mesh is open and its boundary is its only problem: feature protection
+    /// (`--features` / `features: 'auto'`) remeshes it as it is, its boundary loops kept.
+    pub remeshable_with_features: bool,
     /// Every problem found, one per kind, in validation order.
     pub problems: Vec<Problem>,
     /// For a remeshable mesh, what would still refuse a run at the default parameters: a
@@ -185,6 +188,8 @@ fn describe(mesh: &PolygonMesh, checked: &Checked) -> MeshInfo {
         remeshable: checked.problems.is_empty(),
         holes: topo.loop_count,
         fill_holes_would_close: fillable,
+        remeshable_with_features: !checked.problems.is_empty()
+            && checked.problems.iter().all(|p| p.code() == "BoundaryEdges"),
         warnings: Vec::new(),
         problems: checked
             .problems

@@ -71,7 +71,16 @@ impl fmt::Display for MeshInfo {
             "reoriented:      {} faces in {} components",
             self.reoriented_faces, self.reoriented_components
         )?;
-        writeln!(f, "remeshable:      {}", yes_no(self.remeshable))?;
+        writeln!(
+            f,
+            "remeshable:      {}{}",
+            yes_no(self.remeshable),
+            if self.remeshable_with_features {
+                " (yes with --features, which keeps the boundary)"
+            } else {
+                ""
+            }
+        )?;
         if self.holes > 0 {
             writeln!(
                 f,

@@ -547,6 +547,8 @@ function remeshChecks(plainApi, check) {
         assert(info.holes === 1 && info.fillHolesWouldClose === true, `holes ${info.holes} ${info.fillHolesWouldClose}`);
         const closed = api.inspect(CUBE_VERTICES, CUBE_QUADS);
         assert(closed.holes === 0 && closed.fillHolesWouldClose === false, 'closed cube: no holes');
+        assert(info.remeshableWithFeatures === true && closed.remeshableWithFeatures === false,
+            `remeshableWithFeatures ${info.remeshableWithFeatures} ${closed.remeshableWithFeatures}`);
         const out = api.remesh(CUBE_VERTICES, open, 0.2, { fillHoles: true });
         checkOutput(out, 'fillHoles');
         assert(euler(out.vertices.length / 3, out.faces) === 2, 'Euler characteristic is not 2');
