@@ -1,14 +1,14 @@
 //! A dense run passes `refine::verify` (through `common::remesh_checked`): most insertions come
 //! from the size cap in GeomRecov, where the cell clips (FCycle, VCell) are served after the
 //! geometry criteria (`refine::queues`). The guarantee rests on the final state, which is
-//! checked from scratch, not on the order the tests ran in.
+//! checked from scratch, not on the order the tests ran in. Native only (a dense run).
+#![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 
 use common::{oracle, remesh_checked};
 use delaunay_remesh::refine::Params;
 
-#[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn dense_capped_output_passes_verify_from_scratch() {
     let g = oracle(include_str!("data/bunny.obj"));

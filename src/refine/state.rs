@@ -181,10 +181,7 @@ impl<'a> Refiner<'a> {
         if !self.duals.umbrella(q, facets) {
             self.star(q);
             crate::restricted::umbrella::umbrella(&self.dt, &self.duals, q, &self.tets, facets);
-            return;
-        }
-        #[cfg(debug_assertions)]
-        {
+        } else if cfg!(debug_assertions) {
             // The per-vertex lists hold exactly the records a star walk finds.
             let mut walked = Vec::new();
             self.star(q);
