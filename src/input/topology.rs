@@ -102,43 +102,21 @@ impl Topology {
     /// The uses sorted by `(edge, triangle)`: a counting sort by the edge's lower vertex (in
     /// triangle order), then each vertex's few uses by the upper one, keeping that order.
     fn collect_edges(&mut self, triangles: &[[u32; 3]]) {
-        let key = |t: usize, slot: usize| {
-            let (a, b) = (triangles[t][slot], triangles[t][(slot + 1) % 3]);
-            (a.min(b), a.max(b))
-        };
         let n = triangles
             .iter()
             .flatten()
             .map(|&v| v as usize + 1)
             .max()
             .unwrap_or(0);
-        let mut start = vec![0u32; n + 1];
-        for t in 0..triangles.len() {
-            for slot in 0..3 {
-                start[key(t, slot).0 as usize + 1] += 1;
-            }
-        }
-        for v in 0..n {
-            start[v + 1] += start[v];
-        }
-        let mut fill = start.clone();
-        let blank = (
-            0u64,
-            EdgeUse {
-                triangle: 0,
-                slot: 0,
-            },
-        );
-        let mut keyed = vec![blank; 3 * triangles.len()];
-        for t in 0..triangles.len() {
-            for slot in 0..3u8 {
-                let (lo, hi) = key(t, slot as usize);
-                let triangle = t as u32;
-                keyed[fill[lo as usize] as usize] = (
-                    (u64::from(lo) << 32) | u64::from(hi),
-                    EdgeUse { triangle, slot },
-                );
-                fill[lo as usize] += 1;
+        let (start, by_lo) = crate::surface::mesh::half_edges_by_lower_vertex(triangles, n);
+        let mut keyed: Vec<(u64, EdgeUse)> = Vec::with_capacity(by_lo.len());
+        for lo in 0..n {
+            for &(hi, h) in &by_lo[start[lo] as usize..start[lo + 1] as usize] {
+                let edge_use = EdgeUse {
+                    triangle: h / 3,
+                    slot: (h % 3) as u8,
+                };
+                keyed.push((((lo as u64) << 32) | u64::from(hi), edge_use));
             }
         }
         for v in 0..n {

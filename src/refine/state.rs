@@ -314,14 +314,7 @@ impl<'a> Refiner<'a> {
         if self.insertion.vertex_hidden {
             // The new point fell in a ball (a point not from `q`'s power cell, e.g. an input
             // vertex of the distance test): nothing changed but a dead id; refused.
-            let need = v as usize + 1;
-            if self.sample_triangle.len() < need {
-                self.sample_triangle.resize(need, u32::MAX);
-                self.cells.resize(need, None);
-                self.meeting.resize(need, None);
-                self.pole_h.resize(need, f64::NAN);
-                self.left_bad.resize(need, 0);
-            }
+            self.grow_per_sample(v);
             return Err(Refusal::InsideBall);
         }
         if !self.insertion.hidden.is_empty() {
@@ -330,20 +323,27 @@ impl<'a> Refiner<'a> {
                 "internal error: vertex {which} at {:?} was hidden by a protecting ball",
                 self.dt.position(which).to_array()
             ));
-            let need = v as usize + 1;
-            if self.sample_triangle.len() < need {
-                self.sample_triangle.resize(need, u32::MAX);
-                self.cells.resize(need, None);
-                self.meeting.resize(need, None);
-                self.pole_h.resize(need, f64::NAN);
-                self.left_bad.resize(need, 0);
-            }
+            self.grow_per_sample(v);
             // The triangulation changed: keep the tables consistent with it.
             self.refresh_after(v, triangle);
             return Err(Refusal::Hidden);
         }
         self.refresh_after(v, triangle);
         Ok(v)
+    }
+
+    /// Makes every per-sample array long enough to index vertex `v` (one place, so that no
+    /// array is left shorter than the others).
+    fn grow_per_sample(&mut self, v: VertexId) {
+        let need = v as usize + 1;
+        if self.sample_triangle.len() < need {
+            self.sample_triangle.resize(need, u32::MAX);
+            self.cells.resize(need, None);
+            self.meeting.resize(need, None);
+            self.pole_h.resize(need, f64::NAN);
+            self.deviation_upper.resize(need, [f64::NAN; 2]);
+            self.left_bad.resize(need, 0);
+        }
     }
 
     fn refresh_after(&mut self, v: VertexId, triangle: u32) {
@@ -355,15 +355,7 @@ impl<'a> Refiner<'a> {
         self.duals.forget_removed(&self.insertion.removed);
         self.duals
             .add_created(&self.dt, self.oracle, &self.insertion.created);
-        let need = v as usize + 1;
-        if self.sample_triangle.len() < need {
-            self.sample_triangle.resize(need, u32::MAX);
-            self.cells.resize(need, None);
-            self.meeting.resize(need, None);
-            self.pole_h.resize(need, f64::NAN);
-            self.deviation_upper.resize(need, [f64::NAN; 2]);
-            self.left_bad.resize(need, 0);
-        }
+        self.grow_per_sample(v);
         self.sample_triangle[v as usize] = triangle;
         self.meeting[v as usize] = None;
         self.changed(v);

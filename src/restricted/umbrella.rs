@@ -42,15 +42,34 @@ pub fn is_disk(q: VertexId, facets: &[DualHit], scratch: &mut Vec<(VertexId, Ver
     if facets.len() < 3 {
         return false;
     }
-    scratch.clear();
+    link_edges(q, facets, scratch) && link_is_cycle(scratch)
+}
+
+/// The link of `q` in its umbrella `facets`, into `out`: the edge of each facet opposite `q`;
+/// false when a facet has fewer than two other corners.
+fn link_edges(q: VertexId, facets: &[DualHit], out: &mut Vec<(VertexId, VertexId)>) -> bool {
+    out.clear();
     for f in facets {
         let mut other = f.vertices.iter().copied().filter(|&v| v != q);
         let (Some(a), Some(b)) = (other.next(), other.next()) else {
             return false;
         };
-        scratch.push((a, b));
+        out.push((a, b));
     }
-    link_is_cycle(scratch)
+    true
+}
+
+/// One step of a walk along `edges`: the first edge other than `prev_edge` at `cur`, and the
+/// vertex it leads to.
+fn next_along(
+    edges: &[(VertexId, VertexId)],
+    cur: VertexId,
+    prev_edge: usize,
+) -> Option<(usize, VertexId)> {
+    let next =
+        (0..edges.len()).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))?;
+    let (a, b) = edges[next];
+    Some((next, if a == cur { b } else { a }))
 }
 
 /// True when the undirected edges form exactly one simple cycle (through all of their vertices).
@@ -71,16 +90,10 @@ pub fn link_is_cycle(edges: &[(VertexId, VertexId)]) -> bool {
     let mut prev_edge = 0usize;
     let mut steps = 1usize;
     while cur != start {
-        let Some(next) =
-            (0..n).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))
-        else {
+        let Some((next, to)) = next_along(edges, cur, prev_edge) else {
             return false;
         };
-        cur = if edges[next].0 == cur {
-            edges[next].1
-        } else {
-            edges[next].0
-        };
+        cur = to;
         prev_edge = next;
         steps += 1;
         if steps > n {
@@ -95,14 +108,7 @@ pub fn link_is_cycle(edges: &[(VertexId, VertexId)]) -> bool {
 /// open G (a ball centre on a boundary loop, `refine::protection`).
 pub fn is_half_disk(q: VertexId, facets: &[DualHit]) -> bool {
     let mut edges = Vec::with_capacity(facets.len());
-    for f in facets {
-        let mut other = f.vertices.iter().copied().filter(|&v| v != q);
-        let (Some(a), Some(b)) = (other.next(), other.next()) else {
-            return false;
-        };
-        edges.push((a, b));
-    }
-    link_is_path(&edges)
+    link_edges(q, facets, &mut edges) && link_is_path(&edges)
 }
 
 /// True when the undirected edges form exactly one simple path through all their vertices
@@ -127,14 +133,8 @@ pub fn link_is_path(edges: &[(VertexId, VertexId)]) -> bool {
     }
     // Connected: walk from one end; a path visits all n edges.
     let (mut cur, mut prev_edge, mut steps) = (once[0], usize::MAX, 0usize);
-    while let Some(next) =
-        (0..n).find(|&e| e != prev_edge && (edges[e].0 == cur || edges[e].1 == cur))
-    {
-        cur = if edges[next].0 == cur {
-            edges[next].1
-        } else {
-            edges[next].0
-        };
+    while let Some((next, to)) = next_along(edges, cur, prev_edge) {
+        cur = to;
         prev_edge = next;
         steps += 1;
         if steps > n {

@@ -47,12 +47,16 @@ pub struct Surface {
 /// triangle the ids of its three edges. The uses of each edge are found in a table of the
 /// edges by their lower vertex (a counting sort, no hashing): a vertex has a handful of
 /// edges, so each lookup scans a few entries.
-fn number_edges(triangles: &[[u32; 3]], n: usize) -> (Vec<[u32; 2]>, Vec<[u32; 3]>) {
+/// The half-edges of `triangles` (over `n` vertices; half-edge `3t + k` runs from corner `k`
+/// of triangle `t` to corner `k + 1`) grouped by their lower vertex by a counting sort, in use
+/// order within a group: the half-edges at lower vertex `v` are `by_lo[start[v]..start[v + 1]]`,
+/// each as `(upper vertex, half-edge)`. No hashing; a vertex has a handful of entries. Shared
+/// by [`number_edges`] and `input::topology`'s edge uses.
+pub fn half_edges_by_lower_vertex(triangles: &[[u32; 3]], n: usize) -> (Vec<u32>, Vec<(u32, u32)>) {
     let key = |t: usize, k: usize| {
         let (a, b) = (triangles[t][k], triangles[t][(k + 1) % 3]);
         (a.min(b), a.max(b))
     };
-    // Half-edges grouped by their lower vertex, in use order within a group.
     let mut start = vec![0u32; n + 1];
     for t in 0..triangles.len() {
         for k in 0..3 {
@@ -71,6 +75,15 @@ fn number_edges(triangles: &[[u32; 3]], n: usize) -> (Vec<[u32; 2]>, Vec<[u32; 3
             fill[lo as usize] += 1;
         }
     }
+    (start, by_lo)
+}
+
+fn number_edges(triangles: &[[u32; 3]], n: usize) -> (Vec<[u32; 2]>, Vec<[u32; 3]>) {
+    let key = |t: usize, k: usize| {
+        let (a, b) = (triangles[t][k], triangles[t][(k + 1) % 3]);
+        (a.min(b), a.max(b))
+    };
+    let (start, by_lo) = half_edges_by_lower_vertex(triangles, n);
     let mut id = vec![u32::MAX; 3 * triangles.len()];
     let mut edges = Vec::with_capacity(triangles.len() * 3 / 2);
     for t in 0..triangles.len() {
