@@ -519,3 +519,26 @@ fn verify_rebuilds_the_protected_output_and_catches_mutations() {
     mutated.report.features.as_mut().unwrap().protecting_balls += 1;
     fails(&mutated, &params, "protecting balls");
 }
+
+/// A protected run stopped early (`maxVertices`) carries no guarantee: verify holds only its
+/// report to the truth, as for any unconverged run, and does not ask that the output keep G's
+/// features (a scan whose run ends unconverged with features on, the Stanford bunny at 60°,
+/// was shown as an error by the page's `?verify` and `--verify` before). fandisk: native only,
+/// as above.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn an_unconverged_protected_run_is_verified_for_its_report() {
+    let mesh = parse_obj(include_str!("data/fandisk.obj"))
+        .expect("parses")
+        .mesh;
+    let mut params = with_features();
+    params.max_vertices = 2_000;
+    let out = run(&mesh, &params);
+    assert!(!out.report.converged, "{}", out.report.stop_reason);
+    assert_eq!(out.report.stop_reason, "max vertices reached");
+    // The report still has to be the output's own.
+    let mut lying = out.clone();
+    lying.report.features.as_mut().unwrap().figures.corners += 1;
+    let e = verify_remeshed(&mesh, &params, &lying).unwrap_err();
+    assert!(e.contains("feature figures"), "{e}");
+}

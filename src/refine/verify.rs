@@ -11,10 +11,11 @@
 //!   vertices recomputed from scratch (a fresh tetrahedralization, every facet's dual
 //!   intersected with G; the duals are canonical, so the two agree exactly).
 //!
-//! **A run with features on** (`report.features` set) — the output keeps G's features
-//! (`features::check_output`: every corner an output vertex, every polyline a chain of output
-//! edges on it, each output triangle on one patch, each patch's topology), and the report's
-//! feature figures are the output's ([`verify_features`]). A run without features skips this,
+//! **A run with features on** (`report.features` set) — the report's feature figures are the
+//! output's, and a converged output keeps G's features (`features::check_output`: every corner
+//! an output vertex, every polyline a chain of output edges on it, each output triangle on one
+//! patch, each patch's topology; [`verify_features`]); an unconverged one carries no such
+//! guarantee. A run without features skips this,
 //! so the default path checks what it did before.
 //!
 //! **A protected run** (`Params::features`, `refine::protection`) — its protecting balls are
@@ -220,7 +221,7 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         };
         let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
             .map_err(|e| format!("features on G: {e}"))?;
-        verify_features(s, &features, out)?;
+        check_features(s, &features, out, out.report.converged)?;
     }
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
@@ -279,6 +280,17 @@ pub fn verify_features(
     features: &Features,
     out: &Remeshed,
 ) -> Result<(), String> {
+    check_features(surface, features, out, true)
+}
+
+/// [`verify_features`]; with `require_kept` false (a run that did not converge, whose output
+/// carries no guarantee) only the report's figures are held to the output.
+fn check_features(
+    surface: &Surface,
+    features: &Features,
+    out: &Remeshed,
+    require_kept: bool,
+) -> Result<(), String> {
     let ground = Ground {
         positions: &surface.positions,
         triangles: &surface.triangles,
@@ -296,7 +308,9 @@ pub fn verify_features(
         &out.positions,
         &out.triangles,
     );
-    check.map_err(|e| format!("the output does not keep G's features: {e}"))?;
+    if require_kept {
+        check.map_err(|e| format!("the output does not keep G's features: {e}"))?;
+    }
     let Some(mut figures) = figures else {
         return Err("the output has a bad triangle".into());
     };

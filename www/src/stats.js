@@ -69,7 +69,7 @@ function runLines(output, sameInput, diagonal) {
   const stopped = report.stopReason && report.stopReason !== 'converged';
   const reason = stopped ? ` (${escape(report.stopReason)}${leftBad(report.skipped)})` : '';
   lines.push(`<p>Converged: <span class="${converged}">${converged}</span>${reason}</p>`);
-  const features = featuresLine(report.features);
+  const features = featuresLine(report.features, report.converged === true);
   if (features) lines.push(`<p data-testid="features-kept">${features}</p>`);
   const insertions = countsOf(report.insertions);
   if (insertions) lines.push(`<p>Insertions: ${insertions}</p>`);
@@ -108,11 +108,13 @@ function leftBad(skipped) {
 
 /** A protected run's features (report.features), e.g. "Features kept at 60°: 34 polylines,
  * 24 corners (251 protecting balls); smallest angle away from them 26.3°, at them 13.3°". */
-function featuresLine(f) {
+function featuresLine(f, converged) {
   if (!f || typeof f !== 'object') return '';
+  // Only a converged run keeps them (verified); an unconverged one says what it protected.
+  const what = converged ? 'Features kept' : 'Features protected (the run did not converge: not all may be kept)';
   const balls = Number.isFinite(f.protectingBalls) ? ` (${count(f.protectingBalls)} protecting balls)` : '';
   const angle = (x) => (Number.isFinite(x) ? `${x.toFixed(1)}°` : '—');
-  return `Features kept at ${escape(f.featureAngle)}°: ${count(f.polylines)} polylines, ${count(f.corners)} corners${balls}; `
+  return `${what} at ${escape(f.featureAngle)}°: ${count(f.polylines)} polylines, ${count(f.corners)} corners${balls}; `
     + `smallest angle away from them ${angle(f.minAngleAwayDeg)}, at them ${angle(f.minAngleAtFeaturesDeg)}`;
 }
 
