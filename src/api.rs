@@ -26,6 +26,10 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// A user feature edge (`Params::feature_edges`) is not an edge of the surface
+    /// (`FeatureEdgeIndex`, `FeatureEdgeCollapsed`, `FeatureEdgeNotOnSurface`; the error names
+    /// the edge and its OBJ line).
+    Feature(crate::features::FeatureError),
 }
 
 impl Error {
@@ -34,6 +38,7 @@ impl Error {
         match self {
             Error::Input(e) => e.code(),
             Error::InvalidParameter { code, .. } => code,
+            Error::Feature(e) => e.code(),
         }
     }
 }
@@ -43,6 +48,7 @@ impl fmt::Display for Error {
         match self {
             Error::Input(e) => e.fmt(f),
             Error::InvalidParameter { message, .. } => f.write_str(message),
+            Error::Feature(e) => e.fmt(f),
         }
     }
 }
@@ -103,8 +109,11 @@ pub fn remesh(
     params.validate()?;
     let start = clock::now();
     let mut timings = Timings::default();
-    let (filled, frame, validated) = working_copy(mesh, params, &mut timings)?;
-    let work_params = params_in_frame(params, &frame);
+    let (filled, frame, validated, feature_edges) = working_copy(mesh, params, &mut timings)?;
+    let work_params = Params {
+        feature_edges,
+        ..params_in_frame(params, &frame)
+    };
     let (welded, reoriented) = (validated.welded_vertices, validated.reoriented_components);
     let oracle = timed(&mut timings.bvh, || SurfaceOracle::new(validated.surface));
     let setup = clock::now() - start;
@@ -132,7 +141,10 @@ pub fn remesh(
 
 /// The surface a run works on: `mesh` with its holes filled when `params.fill_holes` asks (in
 /// the user's coordinates, so the report's hole positions and areas are theirs), moved into the
-/// working frame and validated. `remesh` and `verify_remeshed` share it, so both see the same G.
+/// working frame and validated, and the user feature edges in its vertex ids
+/// ([`surface_feature_edges`]). `remesh` and `verify_remeshed` share it, so both see the same
+/// G and the same edges.
+#[allow(clippy::type_complexity)]
 fn working_copy(
     mesh: &PolygonMesh,
     params: &Params,
@@ -142,6 +154,7 @@ fn working_copy(
         Option<crate::input::holes::Filled>,
         Frame,
         crate::input::Validated,
+        Vec<crate::features::UserEdge>,
     ),
     Error,
 > {
@@ -182,7 +195,40 @@ fn working_copy(
     if let Some(thin) = crate::input::thin_component(&validated.surface, params.size_floor) {
         return Err(thin.into());
     }
-    Ok((filled, frame, validated))
+    let feature_edges = surface_feature_edges(&work_mesh, &validated, params)?;
+    Ok((filled, frame, validated, feature_edges))
+}
+
+/// `params.feature_edges` (ids of the mesh as given; hole filling only appends vertices) in
+/// the ids of the validated surface: through the exact welding validation did (on the same,
+/// working-frame positions) and its dropping of unused vertices, each checked to be an edge of
+/// the surface by the check `remesh info` runs (`features::user_edges_on`).
+fn surface_feature_edges(
+    mesh: &PolygonMesh,
+    validated: &crate::input::Validated,
+    params: &Params,
+) -> Result<Vec<crate::features::UserEdge>, Error> {
+    if params.feature_edges.is_empty() {
+        return Ok(Vec::new());
+    }
+    let n = mesh.positions.len();
+    let mut surface_id = vec![u32::MAX; n];
+    for (s, &v) in validated.input_vertex.iter().enumerate() {
+        surface_id[v as usize] = s as u32;
+    }
+    let welded = match params.weld {
+        true => crate::input::weld::weld_exact(&mesh.positions).0,
+        false => crate::input::weld::no_weld(n),
+    };
+    let representative: Vec<u32> = welded.iter().map(|&w| surface_id[w as usize]).collect();
+    let surface = &validated.surface;
+    crate::features::user_edges_on(
+        &surface.triangles,
+        surface.positions.len(),
+        &representative,
+        &params.feature_edges,
+    )
+    .map_err(Error::Feature)
 }
 
 /// `mesh` in the working frame (a copy of its positions; the faces are shared by value).
@@ -270,8 +316,9 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// exactly their image by the way back, see [`remesh`] for what that guarantees), or, for the
 /// identity frame, on the delivered positions themselves.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
-    let (_, frame, validated) = working_copy(mesh, params, &mut Timings::default())
-        .map_err(|e| format!("the input does not validate: {e}"))?;
+    let (_, frame, validated, feature_edges) =
+        working_copy(mesh, params, &mut Timings::default())
+            .map_err(|e| format!("the input does not validate: {e}"))?;
     let oracle = SurfaceOracle::new(validated.surface);
     let delivered = quality(&out.positions, &out.triangles);
     let rq = &out.report.quality;
@@ -314,5 +361,9 @@ pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> R
         }
     }
     remeasure_shape(&mut work);
-    refine::verify::verify(&oracle, &params_in_frame(params, &frame), &work)
+    let work_params = Params {
+        feature_edges,
+        ..params_in_frame(params, &frame)
+    };
+    refine::verify::verify(&oracle, &work_params, &work)
 }

@@ -70,8 +70,16 @@ fn info_counts_the_holes_and_fill_holes_closes_them() {
     assert_eq!(info["fillHolesWouldClose"], true);
     // Its boundary is its only problem: feature protection would remesh it open.
     assert_eq!(info["remeshableWithFeatures"], true);
+    // Said on the lines a reader looks at: still a problem, but not for --features.
     assert!(
-        text.contains("remeshable:      no (yes with --features, which keeps the boundary)"),
+        text.contains(
+            "remeshable:      no as it is, but yes with --features: its one problem is the \
+             open boundary, which feature protection keeps (as feature polylines)"
+        ),
+        "{text}"
+    );
+    assert!(
+        text.contains("problem BoundaryEdges (without --features only): open surface: "),
         "{text}"
     );
 

@@ -2,13 +2,13 @@
 //! remesh and save), after geogram's `vorpalite`.
 //!
 //! ```text
-//! remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG]
+//! remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG] [--ignore-lines]
 //! remesh INPUT -o OUTPUT [--lambda L] [--max-vertices N] [--max-seconds S]
 //!        [--max-radius R] [--max-distance D | --max-distance-relative F]
 //!        [--target-vertices N] [--size-floor F] [--resolution-floor F]
 //!        [--phase manifold|topology|geometry] [--json] [--format F]
 //!        [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
-//!        [--features [--feature-angle DEG]]
+//!        [--features [--feature-angle DEG] [--ignore-lines] | --no-features]
 //! ```
 //!
 //! INPUT may be OBJ, STL, PLY, OFF, glTF or GLB (told by content, then extension, or by
@@ -53,7 +53,7 @@ fn write_stdout(text: std::fmt::Arguments, newline: bool) {
 
 const USAGE: &str = "\
 usage:
-  remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG]
+  remesh info INPUT [--json] [--no-weld] [--format F] [--feature-angle DEG] [--ignore-lines]
       describe the mesh: counts, topology, bounding box and every problem found;
       features (sharp edges from DEG degrees, default 60; boundary edges; OBJ l lines);
       exit 0 when it can be remeshed, 1 when not, 2 when it cannot be read
@@ -62,7 +62,7 @@ usage:
          [--target-vertices N] [--size-floor F] [--resolution-floor F]
          [--phase manifold|topology|geometry] [--json] [--format F]
          [--fill-holes [--max-hole-edges N]] [--timings] [--verify]
-         [--features [--feature-angle DEG]]
+         [--features [--feature-angle DEG] [--ignore-lines] | --no-features]
       remesh INPUT by Delaunay refinement and write OUTPUT (any input format below;
       the output format by the extension of OUTPUT)
   remesh --help
@@ -79,7 +79,11 @@ options:
   --max-hole-edges N    with --fill-holes: refuse holes of more than N edges (3..1000)
   --features  keep sharp edges and corners: protect them with balls (weighted points) and
               refine in the power diagram; --feature-angle DEG: edges whose normals are at
-              least DEG apart are sharp (default 60)
+              least DEG apart are sharp (default 60); an OBJ's l lines are feature
+              edges too (each an edge of the mesh), kept with the sharp ones
+  --ignore-lines  with --features (and in info): leave the OBJ's l lines out
+  --no-features   no feature protection (the default; the last of --features and
+              --no-features wins)
   --timings   print the seconds of every step of the run, reading to writing, with its
               share of the total (the report's `timings`)
   --verify    check the output independently before exiting (the tests' invariant
@@ -135,6 +139,7 @@ fn usage_error(message: &str) -> ExitCode {
 fn run_info(args: &[String]) -> ExitCode {
     let (mut input, mut json, mut weld, mut format) = (None, false, true, None);
     let mut feature_options = FeatureOptions::default();
+    let mut ignore_lines = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
@@ -149,6 +154,7 @@ fn run_info(args: &[String]) -> ExitCode {
                 None => return usage_error("--format needs a value"),
             },
             "--no-weld" => weld = false,
+            "--ignore-lines" => ignore_lines = true,
             "--help" | "-h" => {
                 print!("{USAGE}");
                 return ExitCode::SUCCESS;
@@ -170,7 +176,10 @@ fn run_info(args: &[String]) -> ExitCode {
             return ExitCode::from(EXIT_USAGE);
         }
     };
-    let user_edges = UserEdge::from_obj_lines(&obj.obj_lines);
+    let user_edges = match ignore_lines {
+        true => Vec::new(),
+        false => UserEdge::from_obj_lines(&obj.obj_lines),
+    };
     let inspected = features::inspect(
         &obj.mesh,
         obj.face_lines.as_deref(),
@@ -304,6 +313,8 @@ struct RemeshArgs {
     features: bool,
     /// `--feature-angle DEG` (with `--features`).
     feature_angle: Option<f64>,
+    /// `--ignore-lines`: the OBJ's `l` lines are not feature edges.
+    ignore_lines: bool,
 }
 
 fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
@@ -330,6 +341,7 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
         verify: false,
         features: false,
         feature_angle: None,
+        ignore_lines: false,
     };
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -377,6 +389,8 @@ fn parse_remesh_args(args: &[String]) -> Result<RemeshArgs, String> {
             "--timings" => parsed.timings = true,
             "--verify" => parsed.verify = true,
             "--features" => parsed.features = true,
+            "--no-features" => parsed.features = false,
+            "--ignore-lines" => parsed.ignore_lines = true,
             "--feature-angle" => parsed.feature_angle = Some(feature_angle(it.next())?),
             "--target-vertices" => {
                 parsed.target_vertices =
@@ -449,6 +463,11 @@ fn run_remesh(args: &[String]) -> ExitCode {
         resolution_floor: args.resolution_floor.unwrap_or(defaults.resolution_floor),
         features: args.features,
         feature_angle: args.feature_angle.unwrap_or(defaults.feature_angle),
+        // With features, the OBJ's `l` lines are the user's feature edges.
+        feature_edges: match args.features && !args.ignore_lines {
+            true => UserEdge::from_obj_lines(&obj.obj_lines),
+            false => Vec::new(),
+        },
         ..defaults
     };
     let quiet = args.json;
@@ -464,6 +483,11 @@ fn run_remesh(args: &[String]) -> ExitCode {
         Ok(out) => out,
         Err(e @ Error::InvalidParameter { .. }) => {
             return usage_error(&format!("{e} [{}]", e.code()))
+        }
+        // An `l` line that is no edge of the mesh: named by its line, like a bad face.
+        Err(e @ Error::Feature(_)) => {
+            eprintln!("remesh: {}: {e} [{}]", args.input, e.code());
+            return ExitCode::from(1);
         }
         Err(Error::Input(e)) => {
             // Name the OBJ line of the face when the error is about one: `remesh` validated
@@ -625,9 +649,13 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
         let f = &fr.figures;
         let deg = |a: Option<f64>| a.map_or("none".into(), |a| format!("{a:.2}°"));
         println!(
-            "  features {} edges at {}°, {} polylines, {} corners, {} patches, {} protecting balls; min angle at features {} ({} triangles), away {} ({} triangles, max radius-edge {:.4}); broken fans {}",
+            "  features {} edges at {}°{}, {} polylines, {} corners, {} patches, {} protecting balls; min angle at features {} ({} triangles), away {} ({} triangles, max radius-edge {:.4}); broken fans {}",
             f.feature_edges,
             f.feature_angle,
+            match f.user_edges {
+                0 => String::new(),
+                n => format!(" ({n} given by l lines)"),
+            },
             f.polylines,
             f.corners,
             f.patches,

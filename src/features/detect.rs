@@ -159,6 +159,35 @@ pub fn detect_on(
     (features, problems)
 }
 
+/// The user edges in the ids of `triangles` (a validated surface over `vertex_count`
+/// vertices): `representative[v]` is the id there of input vertex `v` (welding and the
+/// dropping of unused vertices; `u32::MAX` for a vertex on no triangle). Each edge is checked
+/// as [`detect_on`] checks it (`remesh info` and the JS `inspect` give the same errors, naming
+/// the input's vertex ids and the OBJ line); the first bad one is the error. The edges keep
+/// their order and lines, so [`detect`] on `triangles` finds them again.
+pub fn user_edges_on(
+    triangles: &[[u32; 3]],
+    vertex_count: usize,
+    representative: &[u32],
+    user_edges: &[UserEdge],
+) -> Result<Vec<UserEdge>, FeatureError> {
+    if user_edges.is_empty() {
+        return Ok(Vec::new());
+    }
+    let topology = Topology::of(triangles, vertex_count);
+    user_edges
+        .iter()
+        .enumerate()
+        .map(|(i, user)| {
+            let e = user_edge(&topology, representative, i, user)?;
+            Ok(UserEdge {
+                ends: topology.edges[e],
+                line: user.line,
+            })
+        })
+        .collect()
+}
+
 /// The edge of G a user edge names, or why it names none.
 fn user_edge(
     topology: &Topology,
@@ -181,6 +210,16 @@ fn user_edge(
         ));
     }
     let (ra, rb) = (representative[a as usize], representative[b as usize]);
+    if ra == u32::MAX || rb == u32::MAX {
+        let lone = if ra == u32::MAX { a } else { b };
+        return Err(fail(
+            FeatureErrorKind::FeatureEdgeNotOnSurface,
+            format!(
+                "vertex {} is on no face of the (triangulated) surface",
+                lone as u64 + 1
+            ),
+        ));
+    }
     if ra == rb {
         return Err(fail(
             FeatureErrorKind::FeatureEdgeCollapsed,

@@ -53,7 +53,7 @@ mod patches;
 pub mod protect;
 
 pub use chain::chain;
-pub use detect::{detect, detect_on, is_sharp, SharpTest};
+pub use detect::{detect, detect_on, is_sharp, user_edges_on, SharpTest};
 pub use error::{FeatureError, FeatureErrorKind};
 pub use inspect::{inspect, inspect_protected, FeatureSummary, INFO_BALLS};
 pub use output::{

@@ -76,7 +76,8 @@ impl fmt::Display for MeshInfo {
             "remeshable:      {}{}",
             yes_no(self.remeshable),
             if self.remeshable_with_features {
-                " (yes with --features, which keeps the boundary)"
+                " as it is, but yes with --features: its one problem is the open boundary, \
+                 which feature protection keeps (as feature polylines)"
             } else {
                 ""
             }
@@ -94,7 +95,12 @@ impl fmt::Display for MeshInfo {
             )?;
         }
         for p in &self.problems {
-            writeln!(f, "problem {}: {}", p.code, p.message)?;
+            // An open surface is a problem for a plain run only: say so on its line.
+            let scope = match self.remeshable_with_features && p.code == "BoundaryEdges" {
+                true => " (without --features only)",
+                false => "",
+            };
+            writeln!(f, "problem {}{scope}: {}", p.code, p.message)?;
         }
         for p in &self.warnings {
             writeln!(f, "warning {}: {}", p.code, p.message)?;

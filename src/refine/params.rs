@@ -91,6 +91,17 @@ pub struct Params {
     /// The dihedral angle, in degrees, at which an edge of G is sharp (with `features`).
     /// Range `[0, 180]`; default 60 (`features::DEFAULT_FEATURE_ANGLE`).
     pub feature_angle: f64,
+    /// User feature edges (issue 14; JS `featureEdges`, the OBJ's `l` lines in the CLI),
+    /// protected with the detected ones and chained with them (`features::detect`); only with
+    /// `features` (`InvalidFeatureEdges` otherwise). At [`crate::remesh`] and
+    /// [`crate::verify_remeshed`] the ends are 0-based vertex ids of the mesh as given: each
+    /// pair must be an edge of the validated surface (`FeatureEdgeIndex`,
+    /// `FeatureEdgeCollapsed`, `FeatureEdgeNotOnSurface`, naming the edge and its OBJ line),
+    /// and the run sees them mapped to the surface's ids. `refine` (a run on a
+    /// `Surface`: `remesh_surface`, `verify`) reads them as ids of that surface. Not in the
+    /// serde form: the wasm layer reads `featureEdges` as flat pairs. Default none.
+    #[serde(skip)]
+    pub feature_edges: Vec<crate::features::UserEdge>,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -133,6 +144,7 @@ impl Default for Params {
             target_vertices: None,
             features: false,
             feature_angle: crate::features::DEFAULT_FEATURE_ANGLE,
+            feature_edges: Vec::new(),
         }
     }
 }
@@ -143,7 +155,7 @@ pub struct ParamError {
     /// Stable code: `"InvalidLambda"`, `"InvalidMaxVertices"`, `"InvalidMaxRadius"`,
     /// `"InvalidSizeFloor"`, `"InvalidResolutionFloor"`, `"InvalidMaxSeconds"`,
     /// `"InvalidMaxHoleEdges"`, `"InvalidSizeScale"`, `"InvalidMaxDistance"` or
-    /// `"InvalidTargetVertices"`, `"InvalidFeatureAngle"`.
+    /// `"InvalidTargetVertices"`, `"InvalidFeatureAngle"`, `"InvalidFeatureEdges"`.
     pub code: &'static str,
     /// What is wrong, naming the value.
     pub message: String,
@@ -258,6 +270,16 @@ impl Params {
         };
         if let Err(e) = angle.validate() {
             return err("InvalidFeatureAngle", e.message);
+        }
+        if !self.features && !self.feature_edges.is_empty() {
+            return err(
+                "InvalidFeatureEdges",
+                format!(
+                    "{} feature edges given, but features are off: they are protected only \
+                     with feature protection (features: 'auto', --features)",
+                    self.feature_edges.len()
+                ),
+            );
         }
         Ok(())
     }

@@ -67,7 +67,8 @@ pub struct RunProtection {
     pub ball_on_boundary: Vec<bool>,
 }
 
-/// Detects G's features at `params.feature_angle` and protects them with balls sized by
+/// Detects G's features at `params.feature_angle`, with the user's `params.feature_edges`
+/// (ids of `surface`), and protects them with balls sized by
 /// `sizing` (module docs). Errors as [`features::protect()`] (`ProtectionFailed`,
 /// `ProtectionTooDense`).
 pub fn protect_surface(
@@ -78,7 +79,8 @@ pub fn protect_surface(
     let options = FeatureOptions {
         angle: params.feature_angle,
     };
-    let features = features::detect(&surface.positions, &surface.triangles, &[], &options)?;
+    let user = &params.feature_edges;
+    let features = features::detect(&surface.positions, &surface.triangles, user, &options)?;
     let h = &sizing.vertex;
     // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
     // distance bound sets the density) must not make the balls coarser than a default run's.

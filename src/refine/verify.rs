@@ -209,19 +209,36 @@ fn is_bound(stop_reason: &str) -> bool {
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
+    // G's features at the reported angle, with the user edges of `params`: a run given user
+    // edges is verified with the same edges, or told it is not.
+    let features = match &out.report.features {
+        Some(reported) => {
+            let s = oracle.surface();
+            let options = FeatureOptions {
+                angle: reported.figures.feature_angle,
+            };
+            let features =
+                crate::features::detect(&s.positions, &s.triangles, &params.feature_edges, &options)
+                    .map_err(|e| format!("features on G: {e}"))?;
+            let given = features.count(crate::features::kind::USER);
+            if given != reported.figures.user_edges {
+                return Err(format!(
+                    "the run protected {} user feature edges, these parameters give {given}: \
+                     verify with the feature edges the run was given",
+                    reported.figures.user_edges
+                ));
+            }
+            Some(features)
+        }
+        None => None,
+    };
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
     let weights = match params.features {
         true => Some(protection_weights(oracle, params, out)?),
         false => None,
     };
-    if let Some(features) = &out.report.features {
-        let s = oracle.surface();
-        let options = FeatureOptions {
-            angle: features.figures.feature_angle,
-        };
-        let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
-            .map_err(|e| format!("features on G: {e}"))?;
-        check_features(s, &features, out, out.report.converged)?;
+    if let Some(features) = &features {
+        check_features(oracle.surface(), features, out, out.report.converged)?;
     }
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {

@@ -22,6 +22,8 @@ pub struct FeatureFigures {
     pub sharp_edges: usize,
     /// Of these, boundary edges.
     pub boundary_edges: usize,
+    /// Of these, user feature edges (JS `featureEdges`, OBJ `l` lines).
+    pub user_edges: usize,
     /// Polylines of G (corner to corner, or closed loops).
     pub polylines: usize,
     /// Corners of G.
@@ -69,6 +71,7 @@ impl FeatureFigures {
             feature_edges: f.edges.len(),
             sharp_edges: f.count(kind::SHARP),
             boundary_edges: f.count(kind::BOUNDARY),
+            user_edges: f.count(kind::USER),
             polylines: f.polylines.len(),
             corners: f.corners.len(),
             boundary_loops: f.boundary_loops,
