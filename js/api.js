@@ -14,7 +14,7 @@ const PHASES = ['manifold', 'topology', 'geometry'];
 const REMESH_OPTIONS = [
     'maxVertices', 'maxRadius', 'phase', 'weld', 'sizeFloor', 'resolutionFloor', 'onProgress',
     'float64', 'maxSeconds', 'fillHoles', 'maxHoleEdges', 'maxDistance', 'maxDistanceRelative', 'targetVertices',
-    'verify', 'features', 'featureAngle',
+    'verify', 'features', 'featureAngle', 'featureEdges', 'featureEdgeLines',
 ];
 const INSPECT_OPTIONS = ['weld', 'faceLines', 'featureAngle', 'featureEdges', 'featureEdgeLines'];
 const PARSE_MESH_OPTIONS = ['format', 'name'];
@@ -380,6 +380,12 @@ function remeshParams(lambda, opts) {
     }
     const featureAngle = featureAngleOf(opts);
     if (featureAngle !== undefined) params.featureAngle = featureAngle;
+    // User feature edges (with features: 'auto'; the Rust side checks that and each pair).
+    const featureEdges = featureEdgesOf(opts);
+    if (featureEdges !== undefined) params.featureEdges = featureEdges;
+    if (opts.featureEdgeLines !== undefined && opts.featureEdgeLines !== null) {
+        params.featureEdgeLines = indexArray(opts.featureEdgeLines, 'featureEdgeLines');
+    }
     return params;
 }
 

@@ -356,6 +356,10 @@ export interface RemeshOptions {
     features?: 'auto' | 'none';
     /** With `features: 'auto'`: the dihedral angle in degrees from which an edge is sharp. Range [0, 180]; default 60. */
     featureAngle?: number;
+    /** With `features: 'auto'`: the user's feature edges, flat vertex pairs (0-based ids of `vertices`) or an array of `[a, b]` (`parseMesh(...).featureEdges`: an OBJ's `l` lines). They are merged with the detected sharp edges and kept as chains of output edges, flat or not; each must be an edge of the (welded, triangulated) surface, else `"FeatureEdgeIndex"`, `"FeatureEdgeCollapsed"` or `"FeatureEdgeNotOnSurface"` naming the pair (and its line). Without `features: 'auto'`: `"InvalidFeatureEdges"`. `featureAngle: 180` keeps (nearly) only these, the boundary and folds. `verify` checks the output against the same edges. */
+    featureEdges?: Uint32Array | ArrayLike<number> | ArrayLike<[number, number]>;
+    /** The OBJ line of each pair of `featureEdges` (`parseMesh(...).featureEdgeLines`), for messages. */
+    featureEdgeLines?: Uint32Array | ArrayLike<number>;
     /** Distance bound, absolute (input units): output triangles are refined while they stray further than this from the input (circumcentre to surface Delaunay ball centre, centroid and edge midpoints, and the input's vertices near them). Positive. */
     maxDistance?: number | null;
     /** The distance bound as a fraction of the input's bounding-box diagonal (with `maxDistance` too, the smaller wins). Positive. */
@@ -622,6 +626,8 @@ export interface FeatureFigures {
     sharpEdges: number;
     /** Of these, boundary edges. */
     boundaryEdges: number;
+    /** Of these, user feature edges (`featureEdges`). */
+    userEdges: number;
     /** Feature polylines (corner to corner, or closed loops). */
     polylines: number;
     /** Corners (vertices where a number of feature edges other than two meet). */
@@ -683,7 +689,9 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  *   `"InvalidMaxHoleEdges"`, `"InvalidMaxDistance"`, `"InvalidTargetVertices"`, `"InvalidOptions"`;
  *   `"InvalidMaxVertices"` also when maxVertices exceeds what memory allows, about 1,600 bytes
  *   per sample: at most 2,684,354 in wasm32's 4 GiB), or input of the wrong
- *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`).
+ *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`); a `featureEdges` pair
+ *   that is no edge of the surface (`"FeatureEdgeIndex"`, `"FeatureEdgeCollapsed"`,
+ *   `"FeatureEdgeNotOnSurface"`) or given without `features: 'auto'` (`"InvalidFeatureEdges"`).
  */
 export function remesh(
     vertices: Vertices,
@@ -748,6 +756,9 @@ export type ErrorCode =
     | 'InvalidTargetVertices'
     | 'InvalidFeatureAngle'
     | 'InvalidFeatureEdges'
+    | 'FeatureEdgeIndex'
+    | 'FeatureEdgeCollapsed'
+    | 'FeatureEdgeNotOnSurface'
     | 'Panic'
     | 'Internal';
 

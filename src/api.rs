@@ -316,9 +316,8 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// exactly their image by the way back, see [`remesh`] for what that guarantees), or, for the
 /// identity frame, on the delivered positions themselves.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
-    let (_, frame, validated, feature_edges) =
-        working_copy(mesh, params, &mut Timings::default())
-            .map_err(|e| format!("the input does not validate: {e}"))?;
+    let (_, frame, validated, feature_edges) = working_copy(mesh, params, &mut Timings::default())
+        .map_err(|e| format!("the input does not validate: {e}"))?;
     let oracle = SurfaceOracle::new(validated.surface);
     let delivered = quality(&out.positions, &out.triangles);
     let rq = &out.report.quality;

@@ -217,9 +217,13 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
             let options = FeatureOptions {
                 angle: reported.figures.feature_angle,
             };
-            let features =
-                crate::features::detect(&s.positions, &s.triangles, &params.feature_edges, &options)
-                    .map_err(|e| format!("features on G: {e}"))?;
+            let features = crate::features::detect(
+                &s.positions,
+                &s.triangles,
+                &params.feature_edges,
+                &options,
+            )
+            .map_err(|e| format!("features on G: {e}"))?;
             let given = features.count(crate::features::kind::USER);
             if given != reported.figures.user_edges {
                 return Err(format!(

@@ -119,8 +119,11 @@ pub fn inspect(
     Ok(result)
 }
 
-/// User feature edges from flat pairs and their optional OBJ lines.
-fn user_edges(pairs: Option<&[u32]>, lines: Option<&[u32]>) -> Result<Vec<UserEdge>, JsValue> {
+/// User feature edges from flat pairs and their optional OBJ lines (`inspect`, `remesh`).
+pub(super) fn user_edges(
+    pairs: Option<&[u32]>,
+    lines: Option<&[u32]>,
+) -> Result<Vec<UserEdge>, JsValue> {
     let pairs = pairs.unwrap_or(&[]);
     if pairs.len() % 2 != 0 || lines.is_some_and(|l| l.len() * 2 != pairs.len()) {
         let message = format!(

@@ -12,7 +12,10 @@ use wasm_bindgen::prelude::*;
 /// `maxRadius`, `stopAfter`: `"manifold" | "topology" | "geometry"`, `weld`, `sizeFloor`,
 /// `fillHoles`, `maxHoleEdges`, `maxSeconds`, `resolutionFloor`, `maxDistance`,
 /// `maxDistanceRelative`, `targetVertices`, `features` (a boolean here; JS `'auto' | 'none'`),
-/// `featureAngle`);
+/// `featureAngle`, and `featureEdges`: user feature edges as flat vertex pairs, a
+/// `Uint32Array` or an array of ids, with `featureEdgeLines`, the OBJ line of each pair, when
+/// known; read here like `inspect`'s, errors `"InvalidFeatureEdges"` and those of
+/// `Params::feature_edges`);
 /// missing fields take their defaults. `verify: true` (read here, not a `Params` field) checks
 /// the output with the tests' invariant checker (`crate::verify_remeshed`) after the run and
 /// adds `verification: { ok, message }` to the result. `on_progress`, when given, is called regularly with
@@ -33,7 +36,7 @@ pub fn remesh(
     let verify = !params.is_undefined()
         && !params.is_null()
         && js_sys::Reflect::get(&params, &JsValue::from_str("verify")).is_ok_and(|v| v.is_truthy());
-    let params = params_from_js(params)?;
+    let params = params_from_js(&params)?;
     let mut thrown: Option<JsValue> = None;
     let mut report_progress = |progress: &Progress| match &on_progress {
         None => true,
@@ -61,13 +64,35 @@ pub fn remesh(
     Ok(result)
 }
 
-/// `Params` from a plain object (`undefined`/`null`: all defaults).
-fn params_from_js(params: JsValue) -> Result<Params, JsValue> {
+/// `Params` from a plain object (`undefined`/`null`: all defaults), with its `featureEdges`
+/// and `featureEdgeLines` (not serde fields: typed arrays).
+fn params_from_js(params: &JsValue) -> Result<Params, JsValue> {
     if params.is_undefined() || params.is_null() {
         return Ok(Params::default());
     }
-    serde_wasm_bindgen::from_value(params)
-        .map_err(|e| js_error("InvalidOptions", &format!("bad remesh parameters: {e}")))
+    let mut parsed: Params = serde_wasm_bindgen::from_value(params.clone())
+        .map_err(|e| js_error("InvalidOptions", &format!("bad remesh parameters: {e}")))?;
+    let ids = |name: &str| -> Result<Option<Vec<u32>>, JsValue> {
+        let value = js_sys::Reflect::get(params, &JsValue::from_str(name))?;
+        if value.is_undefined() || value.is_null() {
+            return Ok(None);
+        }
+        if let Some(array) = value.dyn_ref::<Uint32Array>() {
+            return Ok(Some(array.to_vec()));
+        }
+        if js_sys::Array::is_array(&value) {
+            return Ok(Some(Uint32Array::new(&value).to_vec()));
+        }
+        Err(js_error(
+            "InvalidFeatureEdges",
+            &format!("{name} must be a Uint32Array or an array of vertex ids"),
+        ))
+    };
+    let (pairs, lines) = (ids("featureEdges")?, ids("featureEdgeLines")?);
+    if pairs.is_some() || lines.is_some() {
+        parsed.feature_edges = super::exports::user_edges(pairs.as_deref(), lines.as_deref())?;
+    }
+    Ok(parsed)
 }
 
 /// Calls the progress callback; `false` (exactly) or an exception stops the run. The exception
