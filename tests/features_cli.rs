@@ -103,11 +103,9 @@ fn info_takes_obj_l_lines_and_names_the_bad_ones_by_line() {
     );
 }
 
-#[test]
-fn remesh_with_features_passes_verify() {
-    // A box of 4×4 cells per face (the helper adds `--verify`, which exits 3 on a wrong
-    // output): the protected output checked from scratch, balls recomputed from G.
-    let path = temp("box_features.obj");
+/// A box of 4×4 quads per face as OBJ text, and the OBJ ids of the vertices on the line
+/// `y = 0.5` across its top face (`z = 1`), in order of `x`: grid lines of a flat face.
+fn box_obj() -> (String, Vec<usize>) {
     let mut obj = String::new();
     let n = 4;
     let mut index = std::collections::HashMap::new();
@@ -147,7 +145,18 @@ fn remesh_with_features_passes_verify() {
         }
     }
     obj.extend(faces);
-    std::fs::write(&path, obj).unwrap();
+    let line = (0..=n)
+        .map(|i| index[&[i as f64 / n as f64, 0.5, 1.0].map(f64::to_bits)])
+        .collect();
+    (obj, line)
+}
+
+#[test]
+fn remesh_with_features_passes_verify() {
+    // The box (the helper adds `--verify`, which exits 3 on a wrong output): the protected
+    // output checked from scratch, balls recomputed from G.
+    let path = temp("box_features.obj");
+    std::fs::write(&path, box_obj().0).unwrap();
     let out_path = temp("box_features_out.obj");
     let out = remesh(&[&path, "-o", &out_path, "--features", "--json"]);
     assert_exit(&out, 0);
@@ -155,4 +164,106 @@ fn remesh_with_features_passes_verify() {
     assert_eq!(report["converged"], true);
     assert!(report["features"]["protectingBalls"].as_u64().unwrap() >= 8);
     assert_eq!(report["features"]["corners"], 8);
+    assert_eq!(report["features"]["userEdges"], 0);
+    // `--no-features` is the explicit default; the last of the two wins.
+    let out = remesh(&[
+        &path,
+        "-o",
+        &out_path,
+        "--features",
+        "--no-features",
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON report");
+    assert!(report.get("features").is_none(), "{report}");
+}
+
+/// Whether the output OBJ at `path` has the segment `y = 0.5, z = 1`, `0 ≤ x ≤ 1` as a chain
+/// of its edges (its vertices on it, in order, joined one to the next, end to end).
+fn keeps_the_line(path: &str) -> bool {
+    let text = std::fs::read_to_string(path).unwrap();
+    let out = delaunay_remesh::input::obj::parse_obj(&text).expect("an OBJ");
+    let (p, f) = (&out.mesh.positions, &out.mesh.face_indices);
+    let mut on: Vec<(f64, u32)> = (0..p.len() as u32)
+        .filter(|&v| {
+            let x = p[v as usize];
+            (x.y - 0.5).abs() <= 1e-9 && (x.z - 1.0).abs() <= 1e-9
+        })
+        .map(|v| (p[v as usize].x, v))
+        .collect();
+    on.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let edges: std::collections::HashSet<(u32, u32)> = f
+        .chunks_exact(3)
+        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
+        .collect();
+    on.len() >= 2
+        && on[0].0.abs() <= 1e-9
+        && (on[on.len() - 1].0 - 1.0).abs() <= 1e-9
+        && on
+            .windows(2)
+            .all(|w| edges.contains(&(w[0].1.min(w[1].1), w[0].1.max(w[1].1))))
+}
+
+#[test]
+fn remesh_with_features_keeps_the_obj_l_lines_unless_told_to_ignore_them() {
+    // An `l` line across a flat face (no dihedral angle): kept only as given.
+    let (obj, line) = box_obj();
+    let ids: Vec<String> = line.iter().map(|i| i.to_string()).collect();
+    let path = temp("box_l.obj");
+    std::fs::write(&path, format!("{obj}l {}\n", ids.join(" "))).unwrap();
+    let out_path = temp("box_l_out.obj");
+    let out = remesh(&[&path, "-o", &out_path, "--features", "--json"]);
+    assert_exit(&out, 0);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON report");
+    assert_eq!(report["features"]["userEdges"], 4);
+    assert_eq!(report["features"]["corners"], 8 + 2);
+    assert!(keeps_the_line(&out_path), "the l line is not kept");
+    let out = remesh(&[&path, "-o", &out_path, "--features"]);
+    assert_exit(&out, 0);
+    assert!(
+        stdout(&out).contains("at 60° (4 given by l lines),"),
+        "{}",
+        stdout(&out)
+    );
+    // --ignore-lines: the lines are left out (the run is that of the box alone).
+    let out = remesh(&[
+        &path,
+        "-o",
+        &out_path,
+        "--features",
+        "--ignore-lines",
+        "--json",
+    ]);
+    assert_exit(&out, 0);
+    let report: serde_json::Value = serde_json::from_str(&stdout(&out)).expect("JSON report");
+    assert_eq!(report["features"]["userEdges"], 0);
+    assert!(!keeps_the_line(&out_path), "kept though ignored");
+    let info = stdout(&remesh(&["info", &path, "--ignore-lines"]));
+    assert!(info.contains("0 given)"), "{info}");
+    // Without --features the lines are not features (the plain run).
+    assert_exit(&remesh(&[&path, "-o", &out_path]), 0);
+    assert!(!keeps_the_line(&out_path));
+    // A line that is no edge of the mesh: refused with its line and code, as by `info`.
+    let bad = temp("box_bad_l.obj");
+    let lines = obj.lines().count();
+    std::fs::write(&bad, format!("{obj}l {} {}\nl 1 99999\n", ids[0], ids[1])).unwrap();
+    let out = remesh(&[&bad, "-o", &out_path, "--features"]);
+    assert_exit(&out, 1);
+    let message = cli_support::stderr(&out);
+    assert!(
+        message.contains(&format!(
+            "feature edge 2 (line {}): vertex 99999 is beyond the 98 vertices [FeatureEdgeIndex]",
+            lines + 2
+        )),
+        "{message}"
+    );
+    let info = stdout(&remesh(&["info", &bad]));
+    assert!(
+        info.contains(&format!(
+            "feature problem FeatureEdgeIndex: feature edge 2 (line {}): vertex 99999",
+            lines + 2
+        )),
+        "{info}"
+    );
 }
