@@ -252,3 +252,43 @@ fn remesh_errors_carry_the_crate_codes() {
         "VertexLayout"
     );
 }
+
+#[wasm_bindgen_test]
+fn remesh_takes_feature_edges_as_typed_arrays_with_their_lines() {
+    let (p, i, s) = cube();
+    let with_edges = |edges: JsValue, lines: Option<&[u32]>| {
+        let params = verifying(r#"{"lambda": 0.2, "features": true}"#);
+        Reflect::set(&params, &"featureEdges".into(), &edges).unwrap();
+        if let Some(lines) = lines {
+            let lines: JsValue = Uint32Array::from(lines).into();
+            Reflect::set(&params, &"featureEdgeLines".into(), &lines).unwrap();
+        }
+        wasm::remesh(&p, &i, &s, params, None)
+    };
+    // The diagonal 1–3 of the first quad (`f 1 4 3 2`, triangulated from its first corner):
+    // an edge of the surface on a flat face; verified with it.
+    let out = verified(with_edges(Uint32Array::from(&[0u32, 2][..]).into(), None).unwrap());
+    let features = get(&get(&out, "report"), "features");
+    assert_eq!(get(&features, "userEdges").as_f64(), Some(1.0));
+    assert_eq!(get(&features, "featureEdges").as_f64(), Some(13.0));
+    // A plain array works too; a pair off the surface names its OBJ line.
+    let array: JsValue = js_sys::Array::of2(&0.into(), &6.into()).into();
+    let error: js_sys::Error = with_edges(array, Some(&[21]))
+        .unwrap_err()
+        .dyn_into()
+        .unwrap();
+    assert_eq!(
+        get(&error, "code").as_string().as_deref(),
+        Some("FeatureEdgeNotOnSurface")
+    );
+    assert!(String::from(error.message()).contains("feature edge 1 (line 21)"));
+    for bad in [
+        JsValue::from_str("0 2"),
+        Uint32Array::from(&[0u32][..]).into(),
+    ] {
+        assert_eq!(
+            code_of(with_edges(bad, None).unwrap_err()),
+            "InvalidFeatureEdges"
+        );
+    }
+}

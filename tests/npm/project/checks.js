@@ -333,6 +333,53 @@ function featureChecks(api, check) {
             assert(sameNumbers(parsed.featureEdgeLines, [5, 5]), String(parsed.featureEdgeLines));
         }
     });
+    // remesh with user feature edges: the diagonal of the cube's bottom face is flat (no
+    // dihedral angle): kept as a chain of output edges when given, verified with it.
+    const [a, , c] = CUBE_QUADS[0];
+    const diagonalKept = (out) => {
+        const p = out.vertices;
+        const on = [];
+        for (let v = 0; v < p.length / 3; v++) {
+            const [x, y, z] = [p[3 * v], p[3 * v + 1], p[3 * v + 2]];
+            if (Math.abs(z) <= 1e-9 && Math.abs(x - y) <= 1e-9) on.push([x, v]);
+        }
+        on.sort((u, w) => u[0] - w[0]);
+        const edges = new Set();
+        for (let t = 0; t < out.faces.length; t += 3) {
+            for (let k = 0; k < 3; k++) {
+                const [u, w] = [out.faces[t + k], out.faces[t + (k + 1) % 3]];
+                edges.add(`${Math.min(u, w)} ${Math.max(u, w)}`);
+            }
+        }
+        return on.length >= 2 && Math.abs(on[0][0]) <= 1e-9 && Math.abs(on[on.length - 1][0] - 1) <= 1e-9
+            && on.slice(1).every(([, w], i) => edges.has(`${Math.min(on[i][1], w)} ${Math.max(on[i][1], w)}`));
+    };
+    for (const [shape, featureEdges] of [['[a, b] pairs', [[a, c]]], ['flat Uint32Array', new Uint32Array([c, a])]]) {
+        check(`remesh features 'auto' with featureEdges as ${shape}: a flat diagonal kept, verified`, () => {
+            const out = api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2,
+                { features: 'auto', featureEdges, float64: true, verify: true });
+            assert(out.verification.ok, out.verification.message);
+            const f = out.report.features;
+            assert(out.report.converged && f.userEdges === 1 && f.featureEdges === 13 && f.corners === 8, JSON.stringify(f));
+            assert(diagonalKept(out), 'the diagonal is no chain of output edges');
+        });
+    }
+    check('remesh without featureEdges: the same cube has no user edge', () => {
+        const out = api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2, { features: 'auto', verify: true });
+        assert(out.verification.ok, out.verification.message);
+        assert(out.report.features.userEdges === 0 && out.report.features.featureEdges === 12, JSON.stringify(out.report.features));
+    });
+    check('remesh names a featureEdges pair off the surface by its line (FeatureEdgeNotOnSurface)', () => {
+        const e = expectError(() => api.remesh(CUBE_VERTICES, CUBE_QUADS, 0.2,
+            { features: 'auto', featureEdges: [0, 6], featureEdgeLines: [9] }), 'FeatureEdgeNotOnSurface');
+        assert(/feature edge 1 \(line 9\)/.test(e.message), e.message);
+    });
+    for (const [what, code, fn] of [
+        ['featureEdges without features', 'InvalidFeatureEdges', () => api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2, { featureEdges: [[a, c]] })],
+        ['remesh featureEdges of odd length', 'InvalidFeatureEdges', () => api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2, { features: 'auto', featureEdges: [a, c, a] })],
+        ['a featureEdges pair beyond the vertices', 'FeatureEdgeIndex', () => api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2, { features: 'auto', featureEdges: [[a, 8]] })],
+        ['a featureEdges pair of one vertex', 'FeatureEdgeCollapsed', () => api.remesh(CUBE_VERTICES, CUBE_TRIANGLES, 0.2, { features: 'auto', featureEdges: [[a, a]] })],
+    ]) check(`refuses ${what} (${code})`, () => expectError(fn, code));
     for (const [what, code, fn] of [
         ['featureAngle 200', 'InvalidFeatureAngle', () => api.inspect(TET_VERTICES, TET, { featureAngle: 200 })],
         ['featureAngle "60"', 'InvalidFeatureAngle', () => api.inspect(TET_VERTICES, TET, { featureAngle: '60' })],
