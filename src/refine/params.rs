@@ -394,6 +394,23 @@ mod tests {
                 "InvalidTargetVertices"
             );
         }
+        let edge = crate::features::UserEdge {
+            ends: [0, 1],
+            line: None,
+        };
+        assert_eq!(
+            bad(Params {
+                feature_edges: vec![edge],
+                ..Params::default()
+            }),
+            "InvalidFeatureEdges"
+        );
+        let protected = Params {
+            features: true,
+            feature_edges: vec![edge],
+            ..Params::default()
+        };
+        assert!(protected.validate().is_ok());
         let both = Params {
             max_distance: Some(0.5),
             max_distance_relative: Some(0.01),

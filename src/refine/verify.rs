@@ -15,7 +15,10 @@
 //! output's, and a converged output keeps G's features (`features::check_output`: every corner
 //! an output vertex, every polyline a chain of output edges on it, each output triangle on one
 //! patch, each patch's topology; [`verify_features`]); an unconverged one carries no such
-//! guarantee. A run without features skips this,
+//! guarantee. G's features include the user feature edges of the params
+//! (`Params::feature_edges`): the report's `features.userEdges` must be their count, so an
+//! output verified without the edges it was made with (or with others) is refused, saying so.
+//! A run without features skips this,
 //! so the default path checks what it did before.
 //!
 //! **A protected run** (`Params::features`, `refine::protection`) — its protecting balls are

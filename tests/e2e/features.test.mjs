@@ -1,12 +1,14 @@
 // End-to-end test of the input's features on the page (issue 14): a creased model (fandisk)
 // shows its sharp edges as lines over the input view with their count, the feature-angle
-// slider detects them again, and an open box shows its boundary loop in the boundary colour.
+// slider detects them again, and an open box shows its boundary loop in the boundary colour;
+// the holes prompt offers "tick keep sharp edges" only while it is not ticked; a file's own
+// feature edges (OBJ l lines) are kept by the remesh with the sharp ones.
 import assert from 'node:assert/strict';
 import { readFile, rm } from 'node:fs/promises';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { ROOT, buildPage, launch, serve, statusHelpers } from './harness.mjs';
-import { openCubeObj } from './meshes.mjs';
+import { boxWithLineObj, keepsTopLine, openCubeObj } from './meshes.mjs';
 
 const RUN_TIMEOUT = 240_000;
 let server, browser, page, built;
@@ -112,6 +114,13 @@ test('an open box: its rim is a boundary loop, drawn in the boundary colour', as
   assert.equal(await summaryAt(60), 'features at 60°: 8 sharp edges, 1 boundary loop (4 edges), 12 polylines, 8 corners');
   await page.waitForTimeout(300);
   assert.ok(await pixelsNear(BLUE) > 50, 'blue boundary lines');
+  // The prompt names the other way, keeping the boundary, only while it is not taken.
+  const hint = page.locator('#holes-open-hint');
+  assert.equal(await hint.isVisible(), true, 'the hint while keep sharp edges is off');
+  await page.getByTestId('keep-features').check();
+  assert.equal(await hint.isVisible(), false, 'no hint once keep sharp edges is ticked');
+  await page.getByTestId('keep-features').uncheck();
+  assert.equal(await hint.isVisible(), true, 'the hint again once unticked');
   assert.deepEqual(pageErrors, []);
 });
 
@@ -124,8 +133,26 @@ test('an open box with sharp edges kept: remeshed open, its rim kept, no hole fi
   assert.match(stats, /Topology preserved: yes/, stats);
   assert.doesNotMatch(stats, /hole filled|holes filled|with its/, stats);
   assert.match(await page.getByTestId('features-kept').textContent(), /^Features kept at 60°: 12 polylines, 8 corners/);
-  // The fill button still offers the other way.
+  // The fill button still offers the other way; the hint to tick the box, ticked, is gone.
   assert.equal(await page.getByTestId('fill-holes').isVisible(), true);
+  assert.equal(await page.locator('#holes-open-hint').isVisible(), false, 'no "tick keep sharp edges" hint');
   await page.getByTestId('keep-features').uncheck();
+  assert.deepEqual(pageErrors, []);
+});
+
+test('a box with an l line across a flat face: kept sharp edges keep the line too', async () => {
+  await page.getByTestId('keep-features').check();
+  const box = { name: 'box_line.obj', mimeType: 'text/plain', buffer: Buffer.from(boxWithLineObj()) };
+  // ?verify: the output is checked against the same edges (a mismatch shows an error).
+  assert.equal(await settledAfter(() => page.getByTestId('file-input').setInputFiles(box)), 'done');
+  assert.equal(await summaryAt(60), 'features at 60°: 48 sharp edges, 4 given edges, 15 polylines, 10 corners');
+  assert.match(await page.getByTestId('features-kept').textContent(), /^Features kept at 60°: 15 polylines \(4 given edges\), 10 corners/);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
+  assert.ok(keepsTopLine(await readFile(await download.path(), 'utf8')), 'the l line is a chain of output edges');
+  // Without keeping features the line is not kept (the plain run).
+  await page.getByTestId('keep-features').uncheck();
+  assert.equal(await settledAfter(() => page.getByTestId('remesh').click()), 'done');
+  const [plain] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
+  assert.equal(keepsTopLine(await readFile(await plain.path(), 'utf8')), false, 'kept without features');
   assert.deepEqual(pageErrors, []);
 });

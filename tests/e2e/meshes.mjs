@@ -77,3 +77,63 @@ export function pinchedCubeObj() {
   }).filter((t) => t !== '1 2 6' && t !== '5 6 8');
   return `${v.join('\n')}\n${triangles.map((f) => `f ${f}`).join('\n')}\n`;
 }
+
+/** The unit box of n × n quads per face, outward, with an `l` line across its top face
+ * (z = 1) along y = 0.5 from x = 0 to x = 1: grid edges of a flat face, which no angle finds. */
+export function boxWithLineObj(n = 4) {
+  const ids = new Map();
+  const vertices = [];
+  const id = (p) => {
+    const key = p.join(' ');
+    if (!ids.has(key)) {
+      vertices.push(`v ${key}`);
+      ids.set(key, vertices.length);
+    }
+    return ids.get(key);
+  };
+  const faces = [];
+  for (let axis = 0; axis < 3; axis++) {
+    for (const side of [0, 1]) {
+      const at = (i, j) => {
+        const p = [0, 0, 0];
+        p[axis] = side;
+        p[(axis + 1) % 3] = i / n;
+        p[(axis + 2) % 3] = j / n;
+        return id(p);
+      };
+      for (let i = 0; i < n; i++) {
+        for (let j = 0; j < n; j++) {
+          const q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+          if (side === 0) q.reverse();
+          faces.push(`f ${q.join(' ')}`);
+        }
+      }
+    }
+  }
+  const line = Array.from({ length: n + 1 }, (_, i) => ids.get(`${i / n} 0.5 1`));
+  return `${vertices.join('\n')}\n${faces.join('\n')}\nl ${line.join(' ')}\n`;
+}
+
+/** Whether the OBJ text has the segment y = 0.5, z = 1, 0 ≤ x ≤ 1 as a chain of its edges:
+ * its vertices on it, in order of x, from x = 0 to x = 1, each joined to the next. */
+export function keepsTopLine(text) {
+  const vertices = [];
+  const edges = new Set();
+  for (const line of text.split('\n')) {
+    const [tag, ...rest] = line.trim().split(/\s+/);
+    if (tag === 'v') vertices.push(rest.slice(0, 3).map(Number));
+    if (tag === 'f') {
+      const t = rest.map((s) => parseInt(s, 10) - 1);
+      t.forEach((a, k) => {
+        const b = t[(k + 1) % t.length];
+        edges.add(`${Math.min(a, b)} ${Math.max(a, b)}`);
+      });
+    }
+  }
+  const on = vertices.map((p, v) => [p, v])
+    .filter(([[, y, z]]) => Math.abs(y - 0.5) <= 1e-9 && Math.abs(z - 1) <= 1e-9)
+    .map(([[x], v]) => [x, v])
+    .sort((a, b) => a[0] - b[0]);
+  return on.length >= 2 && Math.abs(on[0][0]) <= 1e-9 && Math.abs(on[on.length - 1][0] - 1) <= 1e-9
+    && on.slice(1).every(([, w], i) => edges.has(`${Math.min(on[i][1], w)} ${Math.max(on[i][1], w)}`));
+}

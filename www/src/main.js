@@ -183,8 +183,14 @@ async function loadModel(name, bytes) {
 function showHolesPrompt(holes) {
   ui.holesPrompt.hidden = holes === 0;
   ui.fillHoles.hidden = false;
-  ui.holesOpenHint.hidden = false;
+  showHolesOpenHint();
   ui.holesText.textContent = holes === 1 ? '1 hole — fill it and remesh?' : `${holes} holes — fill them and remesh?`;
+}
+
+/** The prompt's "or tick keep sharp edges" hint: only while the box is not ticked (ticked, an
+ * open mesh is remeshed open already), and not after a fill (the fill button is gone then). */
+function showHolesOpenHint() {
+  ui.holesOpenHint.hidden = ui.keepFeatures.checked || ui.fillHoles.hidden;
 }
 
 /** After a run that filled holes: what was filled, in the prompt's place. */
@@ -210,7 +216,7 @@ async function runRemesh({ fill = false } = {}) {
   const input = state.input;
   const lambda = Number(ui.lambda.value);
   const maxVertices = Number(ui.maxVertices.value);
-  const density = { ...densityOptions(), ...featureOptions() };
+  const density = { ...densityOptions(), ...featureOptions(input) };
   setRunning(true);
   setStatus(`remeshing ${input.name} at λ = ${lambda}${densityText(density)}`);
   const started = performance.now();
@@ -339,8 +345,13 @@ function densityText(density) {
 // feature angle, the angle the drawn features are of. The choice is remembered in localStorage.
 const FEATURES_KEY = 'delaunay-remesh.keepFeatures';
 
-function featureOptions() {
-  return ui.keepFeatures.checked ? { features: 'auto', featureAngle: Number(ui.featureAngle.value) } : {};
+function featureOptions(input) {
+  if (!ui.keepFeatures.checked) return {};
+  // The file's own feature edges (OBJ l lines) are kept too, with their lines for messages.
+  const given = input?.featureEdges?.length
+    ? { featureEdges: input.featureEdges, ...(input.featureEdgeLines ? { featureEdgeLines: input.featureEdgeLines } : {}) }
+    : {};
+  return { features: 'auto', featureAngle: Number(ui.featureAngle.value), ...given };
 }
 
 function saveKeepFeatures() {
@@ -413,6 +424,7 @@ function wireControls() {
   });
   ui.densityValue.addEventListener('change', saveDensity);
   ui.keepFeatures.addEventListener('change', saveKeepFeatures);
+  ui.keepFeatures.addEventListener('change', showHolesOpenHint);
   for (const field of [ui.lambda, ui.maxVertices, ui.densityValue]) {
     field.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') runRemesh();

@@ -114,7 +114,9 @@ function featuresLine(f, converged) {
   const what = converged ? 'Features kept' : 'Features protected (the run did not converge: not all may be kept)';
   const balls = Number.isFinite(f.protectingBalls) ? ` (${count(f.protectingBalls)} protecting balls)` : '';
   const angle = (x) => (Number.isFinite(x) ? `${x.toFixed(1)}°` : '—');
-  return `${what} at ${escape(f.featureAngle)}°: ${count(f.polylines)} polylines, ${count(f.corners)} corners${balls}; `
+  // Edges the file gave (OBJ l lines), kept with the detected ones.
+  const given = f.userEdges > 0 ? ` (${count(f.userEdges)} given edge${f.userEdges === 1 ? '' : 's'})` : '';
+  return `${what} at ${escape(f.featureAngle)}°: ${count(f.polylines)} polylines${given}, ${count(f.corners)} corners${balls}; `
     + `smallest angle away from them ${angle(f.minAngleAwayDeg)}, at them ${angle(f.minAngleAtFeaturesDeg)}`;
 }
 

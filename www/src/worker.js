@@ -5,11 +5,13 @@
 //        { type: 'write', job, vertices: Float64Array, faces, format }   file bytes (stl, ply, obj, off)
 //        { type: 'features', job, vertices, faces, featureAngle, featureEdges }   re-detect features
 //        { type: 'remesh', job, vertices: Float64Array, faces: {indices, sizes}, lambda, maxVertices,
-//          density: {} | { targetVertices } | { maxDistanceRelative }, fillHoles }
+//          density: {} | { targetVertices } | { maxDistanceRelative } (and with features: 'auto',
+//          featureAngle, featureEdges, featureEdgeLines: the file's l lines), fillHoles }
 //   out: { type: 'loaded', job, vertices, faces, description, canRemesh, holes, features,
-//          featureEdges }   buffers transferred
+//          featureEdges, featureEdgeLines }   buffers transferred
 //        (holes > 0: the mesh is open and fillHoles would close it; no other problem;
-//        features: inspect's features at featureAngle, or null; featureEdges: the file's l lines)
+//        features: inspect's features at featureAngle, or null; featureEdges: the file's l lines,
+//        featureEdgeLines: the line of each pair)
 //        { type: 'features', job, features }
 //        { type: 'progress', job, phase, vertices, inserted }      at most every PROGRESS_MS
 //        { type: 'result', job, vertices, faces, report, description, obj, vertices64, seconds }
@@ -66,7 +68,8 @@ function load({ job, name, bytes, maxInputVertices, featureAngle }) {
   // The file's own feature edges (OBJ l lines) and the page's feature angle, when the
   // package knows features.
   const featureEdges = parsed.featureEdges?.length ? Uint32Array.from(parsed.featureEdges) : undefined;
-  if (featureEdges) Object.assign(options, { featureEdges, featureEdgeLines: parsed.featureEdgeLines });
+  const featureEdgeLines = featureEdges ? Uint32Array.from(parsed.featureEdgeLines ?? []) : undefined;
+  if (featureEdges) Object.assign(options, { featureEdges, featureEdgeLines });
   if (featureAngle !== undefined && parsed.featureEdges !== undefined) options.featureAngle = featureAngle;
   const info = typeof api.inspect === 'function' ? api.inspect(vertices, faces, options) : null;
   // An open mesh whose only problem is holes that fillHoles can close is loaded, not refused.
@@ -77,7 +80,7 @@ function load({ job, name, bytes, maxInputVertices, featureAngle }) {
   const canRemesh = typeof api.remesh === 'function';
   const features = info?.features ?? null;
   post(
-    { type: 'loaded', job, vertices, faces, description, canRemesh, holes, features, featureEdges },
+    { type: 'loaded', job, vertices, faces, description, canRemesh, holes, features, featureEdges, featureEdgeLines },
     transfers(vertices, faces, description),
   );
 }
