@@ -56,6 +56,13 @@ export async function typesOfTheApi(text: string, bytes: Uint8Array): Promise<nu
     const runs: number[] = controlled.targetRuns;
     const deviation: number | null = controlled.maxDeviation;
     const obj: string = toObj(out) + toObj({ vertices: [0, 0, 0], faces: { indices: [0, 0, 0] } });
+    const kept = remesh(parsed.vertices, parsed.faces, 0.02, {
+        features: 'auto', featureEdges: parsed.featureEdges, featureEdgeLines: parsed.featureEdgeLines,
+    }).report.features;
+    const given: number = (kept?.userEdges ?? 0)
+        + remesh(parsed.vertices, parsed.faces, 0.02, { features: 'auto', featureEdges: [[0, 1]] }).faces.length;
+    // @ts-expect-error feature edges are vertex ids, not text
+    remesh(parsed.vertices, parsed.faces, 0.02, { features: 'auto', featureEdges: 'l 1 2' });
     try {
         remesh([], []);
     } catch (e) {
@@ -71,5 +78,5 @@ export async function typesOfTheApi(text: string, bytes: Uint8Array): Promise<nu
     // @ts-expect-error float64 output is not a Float32Array
     const wrong: Float32Array = remesh(parsed.vertices, parsed.faces, 0.02, { float64: true }).vertices;
     return v.length + line + problems.length + quads.triangles + flat.triangles + positions.length
-        + faces.length + exact.length + minAngle + Number(preserved) + obj.length + wrong.length;
+        + faces.length + exact.length + minAngle + Number(preserved) + obj.length + wrong.length + given;
 }
