@@ -223,7 +223,7 @@ fn a_closed_input_is_left_exactly_as_it_is() {
         &mesh,
         &Params {
             fill_holes: true,
-            ..params
+            ..params.clone()
         },
         &mut |_| true,
     )
