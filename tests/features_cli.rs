@@ -266,4 +266,10 @@ fn remesh_with_features_keeps_the_obj_l_lines_unless_told_to_ignore_them() {
         )),
         "{info}"
     );
+    assert!(
+        info.contains("(remesh --features refuses these l lines;"),
+        "{info}"
+    );
+    let ignored = stdout(&remesh(&["info", &bad, "--ignore-lines"]));
+    assert!(!ignored.contains("feature problem"), "{ignored}");
 }

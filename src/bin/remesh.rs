@@ -248,6 +248,9 @@ fn print_features(f: &FeatureSummary) {
     for p in &f.problems {
         println!("feature problem {}: {}", p.code, p.message);
     }
+    if !f.problems.is_empty() {
+        println!("                 (remesh --features refuses these l lines; --ignore-lines leaves them out)");
+    }
     match (&f.protecting_balls, &f.protection_problem) {
         (Some(n), _) => println!("protection:      {n} protecting balls"),
         (None, Some(p)) => println!("protection:      none ({}: {})", p.code, p.message),
