@@ -56,9 +56,9 @@ export interface ParsedObj {
     faces: { indices: Uint32Array; sizes: Uint32Array };
     /** The 1-based line of each face in the file (pass it to `inspect` for messages naming lines). */
     faceLines: Uint32Array;
-    /** The `l` lines (polylines) as flat vertex pairs, 0-based: pass them to `inspect` as `featureEdges`. */
+    /** The `l` lines (polylines) as flat vertex pairs, 0-based: pass them to `inspect` or `remesh` (with `features: 'auto'`) as `featureEdges`. */
     featureEdges: Uint32Array;
-    /** The line of each pair of `featureEdges`: pass it to `inspect` as `featureEdgeLines`. */
+    /** The line of each pair of `featureEdges`: pass it to `inspect` or `remesh` as `featureEdgeLines`. */
     featureEdgeLines: Uint32Array;
 }
 
@@ -110,7 +110,7 @@ export interface ParsedMesh {
     format: InputFormat;
     /** What was read and what skipped, e.g. `"360 corners welded exactly to 60 vertices"`. */
     notes: string[];
-    /** OBJ `l` lines as flat vertex pairs, 0-based (empty for other formats): `inspect`'s `featureEdges`. */
+    /** OBJ `l` lines as flat vertex pairs, 0-based (empty for other formats): `inspect`'s and `remesh`'s `featureEdges`. */
     featureEdges: Uint32Array;
     /** The line of each pair of `featureEdges`. */
     featureEdgeLines: Uint32Array;
