@@ -43,11 +43,45 @@ pub fn run<'a>(
     run_with_sizing(oracle, params, &sizing, on_progress, report)
 }
 
-/// [`run`] with the sizing field `sizing` of G.
+/// [`run`] with the sizing field `sizing` of G. With feature protection, a run that leaves
+/// ball centres bad is made again with their polylines' balls shrunk, for at most
+/// [`super::protection::MAX_SHRINK_ROUNDS`] runs (`refine::protection`, "Shrinking").
 pub fn run_with_sizing<'a>(
     oracle: &'a SurfaceOracle,
     params: &Params,
     sizing: &std::sync::Arc<super::sizing::SizingField>,
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    report: &mut Report,
+) -> Refiner<'a> {
+    let mut shrink = Vec::new();
+    let mut rounds = 1;
+    loop {
+        let mut r = run_round(oracle, params, sizing, &shrink, on_progress, report);
+        let next = match rounds < super::protection::MAX_SHRINK_ROUNDS {
+            true => super::protection::shrink_next(&r, params, sizing, report),
+            false => None,
+        };
+        match next {
+            Some(levels) => {
+                shrink = levels;
+                rounds += 1;
+            }
+            None => {
+                if let Some(p) = &mut r.protection {
+                    p.rounds = rounds;
+                }
+                return r;
+            }
+        }
+    }
+}
+
+/// One run of [`run_with_sizing`] with the shrink levels `shrink`.
+fn run_round<'a>(
+    oracle: &'a SurfaceOracle,
+    params: &Params,
+    sizing: &std::sync::Arc<super::sizing::SizingField>,
+    shrink: &[u8],
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) -> Refiner<'a> {
@@ -57,7 +91,7 @@ pub fn run_with_sizing<'a>(
     r.distance_bound = params.distance_bound(diag);
     let surface = oracle.surface();
     if params.features {
-        protect(&mut r, params, sizing);
+        protect(&mut r, params, sizing, shrink);
     }
     let (centres, weights): (Vec<_>, Vec<_>) = r
         .ball_vertices
@@ -325,8 +359,9 @@ fn phase_loop(
 /// points, before anything else. A protection that fails here was refused by
 /// [`super::remesh_surface`] already (it computes the same one first); a run started
 /// otherwise goes on unprotected.
-fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField) {
-    let Ok(p) = super::protection::protect_surface(r.oracle.surface(), params, sizing) else {
+fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField, shrink: &[u8]) {
+    let surface = r.oracle.surface();
+    let Ok(p) = super::protection::protect_surface_shrunk(surface, params, sizing, shrink) else {
         return;
     };
     for (k, b) in p.protection.balls.iter().enumerate() {

@@ -65,7 +65,25 @@ pub struct RunProtection {
     /// Per ball, whether its centre is on the boundary of an open G (on a boundary edge, or a
     /// corner with one): its umbrella is a half-disk there, not a disk (`topology::disk`).
     pub ball_on_boundary: Vec<bool>,
+    /// Sharp feature edges of G left unprotected: their polylines need balls below the floor
+    /// (module docs, "The floor"); `features` is the graph without them.
+    pub unprotected_edges: usize,
+    /// The shrink level of each polyline of `features` (module docs, "Shrinking"); empty
+    /// when none is shrunk.
+    pub shrink: Vec<u8>,
+    /// Whole runs made with this protection's shrinking: 1 plus one per round.
+    pub rounds: usize,
 }
+
+/// Most whole runs a protected run makes, shrinking between them (module docs,
+/// "Shrinking").
+pub const MAX_SHRINK_ROUNDS: usize = 4;
+/// Most halvings of one polyline's balls.
+pub const MAX_SHRINK_LEVEL: u8 = 8;
+
+/// Most protections [`protect_surface`] computes to leave out the sharp polylines below the
+/// floor (each round leaves out all it finds; the balls of the others may then grow).
+pub const MAX_FLOOR_ROUNDS: usize = 8;
 
 /// Detects G's features at `params.feature_angle` and protects them with balls sized by
 /// `sizing` (module docs). Errors as [`features::protect()`] (`ProtectionFailed`,
@@ -75,10 +93,29 @@ pub fn protect_surface(
     params: &Params,
     sizing: &SizingField,
 ) -> Result<RunProtection, FeatureError> {
+    protect_surface_shrunk(surface, params, sizing, &[])
+}
+
+/// The smallest protecting ball of a run: its size floor (`Params::size_floor` times G's
+/// diagonal), below which the refinement inserts nothing (module docs, "The floor").
+pub fn ball_floor(surface: &Surface, params: &Params) -> f64 {
+    params.size_floor * surface.bbox.diagonal()
+}
+
+/// [`protect_surface`] with the shrink levels `shrink` (per polyline of the graph left after
+/// the floor; module docs, "Shrinking"), deterministic in G, `params` and `shrink`. Errors as
+/// [`protect_surface`], and `ProtectionFailed` when a shrunk polyline has no ball above the
+/// floor.
+pub fn protect_surface_shrunk(
+    surface: &Surface,
+    params: &Params,
+    sizing: &SizingField,
+    shrink: &[u8],
+) -> Result<RunProtection, FeatureError> {
     let options = FeatureOptions {
         angle: params.feature_angle,
     };
-    let features = features::detect(&surface.positions, &surface.triangles, &[], &options)?;
+    let mut features = features::detect(&surface.positions, &surface.triangles, &[], &options)?;
     let h = &sizing.vertex;
     // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
     // distance bound sets the density) must not make the balls coarser than a default run's.
@@ -87,18 +124,57 @@ pub fn protect_surface(
         let [a, b] = p.edge.map(|v| h[v as usize]);
         scale * (a + (b - a) * p.t)
     };
-    let protect_params = ProtectParams {
+    let protect_params = |features: &Features| ProtectParams {
         max_radius: params.max_radius.unwrap_or(f64::INFINITY),
         max_balls: crate::features::INFO_BALLS + 4 * features.edges.len(),
         ..ProtectParams::default()
     };
-    let protection = features::protect(
-        &surface.positions,
-        &surface.triangles,
-        &features,
-        &protect_params,
-        Some(&size),
-    )?;
+    let run = |features: &Features, shrink: &[u8]| {
+        features::protect::protect_shrunk(
+            &surface.positions,
+            &surface.triangles,
+            features,
+            &protect_params(features),
+            Some(&size),
+            shrink,
+        )
+    };
+    // The floor: the sharp polylines with a ball below it (or none at all) are left out,
+    // and the rest protected again, for at most `MAX_FLOOR_ROUNDS` rounds.
+    let floor = ball_floor(surface, params);
+    let mut unprotected_edges = 0;
+    let mut round = 0;
+    let mut protection = loop {
+        round += 1;
+        let (protection, below) = match run(&features, &[]) {
+            Ok(p) => {
+                let below: Vec<usize> = (0..features.polylines.len())
+                    .filter(|&i| {
+                        only_sharp(&features, i)
+                            && p.chains[i].iter().any(|&b| p.balls[b].radius < floor)
+                    })
+                    .collect();
+                (Some(p), below)
+            }
+            Err(f) => match f.polyline {
+                Some(i) if only_sharp(&features, i) && round < MAX_FLOOR_ROUNDS => (None, vec![i]),
+                _ => return Err(f.error),
+            },
+        };
+        match protection {
+            Some(p) if below.is_empty() || round >= MAX_FLOOR_ROUNDS => break p,
+            _ => {
+                unprotected_edges += below
+                    .iter()
+                    .map(|&i| features.polylines[i].edge_count())
+                    .sum::<usize>();
+                features = without_polylines(&features, &below);
+            }
+        }
+    };
+    if shrink.iter().any(|&l| l > 0) {
+        protection = run(&features, shrink).map_err(|f| f.error)?;
+    }
     // Each ball's triangle: one of the edge of G its centre lies on, or one at its corner.
     let mut at_vertex = vec![u32::MAX; surface.positions.len()];
     for (t, tri) in surface.triangles.iter().enumerate() {
@@ -181,7 +257,118 @@ pub fn protect_surface(
         triangle_patch,
         ball_patches,
         ball_on_boundary,
+        unprotected_edges,
+        shrink: shrink.to_vec(),
+        rounds: 1,
     })
+}
+
+/// The shrink levels of the next round after the run `r` (module docs, "Shrinking"): when it
+/// ended with samples left bad (and nothing else stopped it), every polyline through a ball
+/// centre left bad gets one level more, unless that would put one of its balls below the
+/// floor or past [`MAX_SHRINK_LEVEL`]; `None` when no polyline can shrink (the run's report
+/// stands, unconverged).
+pub fn shrink_next(
+    r: &Refiner,
+    params: &Params,
+    sizing: &SizingField,
+    report: &super::report::Report,
+) -> Option<Vec<u8>> {
+    let p = r.protection.as_ref()?;
+    if report.converged || report.stop_reason != LEFT_BAD {
+        return None;
+    }
+    let lines = &p.features.polylines;
+    let mut grow = vec![false; lines.len()];
+    for &v in &r.ball_vertices {
+        if r.left_bad.get(v as usize).is_none_or(|&bits| bits == 0) {
+            continue;
+        }
+        match p.protection.balls[r.ball_of[v as usize] as usize].home {
+            Home::Polyline { polyline, .. } => grow[polyline] = true,
+            Home::Corner { vertex } => {
+                for (i, line) in lines.iter().enumerate() {
+                    let v = &line.vertices;
+                    grow[i] |= !line.closed && (v[0] == vertex || v[v.len() - 1] == vertex);
+                }
+            }
+        }
+    }
+    let mut levels = p.shrink.clone();
+    levels.resize(lines.len(), 0);
+    let old = levels.clone();
+    for (i, g) in grow.iter().enumerate() {
+        if *g && levels[i] < MAX_SHRINK_LEVEL {
+            levels[i] += 1;
+        }
+    }
+    // A polyline whose shrunk balls fall below the floor keeps its level.
+    let surface = r.oracle.surface();
+    let floor = ball_floor(surface, params);
+    let shrunk = protect_surface_shrunk(surface, params, sizing, &levels).ok();
+    for (i, level) in levels.iter_mut().enumerate() {
+        let below = shrunk.as_ref().is_none_or(|s| {
+            s.protection.chains[i]
+                .iter()
+                .any(|&b| s.protection.balls[b].radius < floor)
+        });
+        if *level > old[i] && below {
+            *level = old[i];
+        }
+    }
+    if levels == old {
+        return None;
+    }
+    while levels.last() == Some(&0) {
+        levels.pop();
+    }
+    Some(levels)
+}
+
+/// The stop reason of a run that ended with samples left bad (`driver::conclude`).
+const LEFT_BAD: &str = "bad elements left (see skipped)";
+
+/// Whether every edge of polyline `p` is sharp and nothing else (not a boundary, non-manifold
+/// or user edge, which must be kept).
+fn only_sharp(features: &Features, p: usize) -> bool {
+    let line = &features.polylines[p];
+    let v = &line.vertices;
+    (0..line.edge_count()).all(|k| {
+        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        let key = [a.min(b), a.max(b)];
+        features
+            .edges
+            .binary_search_by_key(&key, |e| e.ends)
+            .is_ok_and(|i| features.edges[i].kinds == features::kind::SHARP)
+    })
+}
+
+/// `features` without the edges of the polylines `gone`, chained again (`features::chain`).
+fn without_polylines(features: &Features, gone: &[usize]) -> Features {
+    let mut gone: Vec<[u32; 2]> = gone
+        .iter()
+        .flat_map(|&p| {
+            let v = &features.polylines[p].vertices;
+            (0..features.polylines[p].edge_count()).map(move |k| {
+                let (a, b) = (v[k], v[(k + 1) % v.len()]);
+                [a.min(b), a.max(b)]
+            })
+        })
+        .collect();
+    gone.sort_unstable();
+    let edges: Vec<_> = features
+        .edges
+        .iter()
+        .filter(|e| gone.binary_search(&e.ends).is_err())
+        .copied()
+        .collect();
+    let (polylines, corners) = features::chain(&edges);
+    Features {
+        edges,
+        polylines,
+        corners,
+        boundary_loops: features.boundary_loops,
+    }
 }
 
 /// True when `x` lies in the closed ball of some centre in `centres` (radius² `weights`): a
@@ -229,6 +416,15 @@ pub fn feature_report(
         broken_fans: broken_fans(p, r),
         protecting_balls: r.ball_vertices.len(),
         max_radius_edge_away: ratio,
+        unprotected_edges: p.unprotected_edges,
+        shrink_levels: p
+            .shrink
+            .iter()
+            .enumerate()
+            .filter(|(_, &l)| l > 0)
+            .map(|(i, &l)| [i, l as usize])
+            .collect(),
+        shrink_rounds: p.rounds,
     }
 }
 

@@ -267,6 +267,16 @@ pub struct FeatureReport {
     /// sides of the feature) (DelPSC's per-patch disk; the
     /// refinement does not test it yet, so this counts where it fails).
     pub broken_fans: usize,
+    /// Sharp feature edges left unprotected because their polylines need balls below the
+    /// size floor (`refine::protection`, "The floor"): a scan's folds and slivers; the
+    /// figures above and the check count the graph without them.
+    pub unprotected_edges: usize,
+    /// The shrink level of every shrunk polyline of that graph, `[polyline, level]` (its
+    /// balls' radius bound divided by `2^level`; `refine::protection`, "Shrinking"): what
+    /// `verify` needs to recompute the balls.
+    pub shrink_levels: Vec<[usize; 2]>,
+    /// Whole runs made: 1, plus one per round of shrinking.
+    pub shrink_rounds: usize,
 }
 
 /// The density and fidelity controls of a run (`refine::sizing`, `deviation`, `target`).

@@ -46,7 +46,7 @@
 //! `refine::sizing::resolution_scale`).
 
 use super::deviation::deviation;
-use super::protection::protect_surface;
+use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
 use super::{Params, Phase, Remeshed};
@@ -153,15 +153,31 @@ fn protection_weights(
     oracle: &SurfaceOracle,
     params: &Params,
     out: &Remeshed,
-) -> Result<Vec<f64>, String> {
+) -> Result<(Vec<f64>, RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
     let run_params = Params {
         size_scale: out.report.density.size_scale,
         ..params.clone()
     };
-    let p = protect_surface(s, &run_params, &sizing)
+    let shrink = shrink_levels(out)?;
+    let p = protect_surface_shrunk(s, &run_params, &sizing, &shrink)
         .map_err(|e| format!("the protection of G fails: {}", e.message))?;
+    let feature_report = out.report.features.as_ref();
+    if shrink.len() > p.features.polylines.len() {
+        return Err(format!(
+            "the report shrinks polyline {}, G's protected feature graph has {}",
+            shrink.len() - 1,
+            p.features.polylines.len()
+        ));
+    }
+    let unprotected = feature_report.map(|f| f.unprotected_edges);
+    if unprotected != Some(p.unprotected_edges) {
+        return Err(format!(
+            "the report leaves {unprotected:?} sharp edges unprotected, G's protection {}",
+            p.unprotected_edges
+        ));
+    }
     let key = |x: DVec3| [x.x, x.y, x.z].map(f64::to_bits);
     let at: HashMap<[u64; 3], usize> = out
         .positions
@@ -195,7 +211,30 @@ fn protection_weights(
             p.protection.balls.len()
         ));
     }
-    Ok(weights)
+    Ok((weights, p))
+}
+
+/// The shrink levels of a protected run's report (`features.shrinkLevels`) as one level per
+/// polyline; `Err` unless the polylines are increasing and the levels in
+/// `1..=MAX_SHRINK_LEVEL`.
+fn shrink_levels(out: &Remeshed) -> Result<Vec<u8>, String> {
+    let pairs = out
+        .report
+        .features
+        .as_ref()
+        .map_or(&[][..], |f| &f.shrink_levels[..]);
+    let mut levels = Vec::new();
+    for &[p, level] in pairs {
+        if p < levels.len() || !(1..=MAX_SHRINK_LEVEL as usize).contains(&level) {
+            return Err(format!(
+                "the report's shrink levels {pairs:?} are not increasing polylines with levels \
+                 in 1..={MAX_SHRINK_LEVEL}"
+            ));
+        }
+        levels.resize(p + 1, 0);
+        levels[p] = level as u8;
+    }
+    Ok(levels)
 }
 
 /// A stop reason that names the bound that ended the run (or the rounding of its delivery).
@@ -210,17 +249,27 @@ fn is_bound(stop_reason: &str) -> bool {
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let weights = match params.features {
-        true => Some(protection_weights(oracle, params, out)?),
-        false => None,
+    let (weights, protected) = match params.features {
+        true => {
+            let (w, p) = protection_weights(oracle, params, out)?;
+            (Some(w), Some(p))
+        }
+        false => (None, None),
     };
     if let Some(features) = &out.report.features {
         let s = oracle.surface();
-        let options = FeatureOptions {
-            angle: features.figures.feature_angle,
+        // A protected run keeps the graph its protection recomputed from G (without the sharp
+        // polylines below the floor, `refine::protection`); otherwise G's at the angle.
+        let features = match protected {
+            Some(p) => p.features,
+            None => {
+                let options = FeatureOptions {
+                    angle: features.figures.feature_angle,
+                };
+                crate::features::detect(&s.positions, &s.triangles, &[], &options)
+                    .map_err(|e| format!("features on G: {e}"))?
+            }
         };
-        let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
-            .map_err(|e| format!("features on G: {e}"))?;
         check_features(s, &features, out, out.report.converged)?;
     }
     let report = &out.report;

@@ -28,6 +28,11 @@ pub struct March<'g, 'a> {
     pub piece: Piece,
     pub params: &'g ProtectParams,
     pub sizing: Option<&'g dyn Fn(Place) -> f64>,
+    /// The shrink factor of the piece's polyline (`protect_shrunk`): the bound is multiplied
+    /// by it.
+    pub scale: f64,
+    /// Radii at or below this count as none (`Geometry::tiny`).
+    pub floor: f64,
 }
 
 impl March<'_, '_> {
@@ -58,6 +63,7 @@ impl March<'_, '_> {
     fn bound(&self, s: f64) -> f64 {
         self.geo
             .radius_bound(&self.home(s), self.params, self.sizing)
+            * self.scale
     }
 
     /// Whether the arc from `p` to `q` (`p.s < q.s`) lies in the union of their balls.
@@ -180,7 +186,7 @@ impl March<'_, '_> {
         let s = 0.5 * (lo + hi);
         let mean = 0.5 * (a.r + b.r);
         let r = mean.min(0.5 * g + 0.9 * m).min(self.bound(s));
-        (r > self.geo.tiny).then(|| Front { s, x: self.x(s), r })
+        (r > self.floor).then(|| Front { s, x: self.x(s), r })
     }
 
     /// The next ball of front `own` (towards `other`): at distance `r₀ + r/2` from the last
@@ -252,7 +258,7 @@ impl March<'_, '_> {
                     }
                 }
                 let (e, r) = excess(hi);
-                if e < 0.0 || r <= self.geo.tiny || hi == limit {
+                if e < 0.0 || r <= self.floor || hi == limit {
                     return None;
                 }
                 return Some(Front {

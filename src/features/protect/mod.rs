@@ -255,12 +255,47 @@ pub fn protect(
     params: &ProtectParams,
     sizing: Option<&dyn Fn(Place) -> f64>,
 ) -> Result<Protection, FeatureError> {
-    params.validate()?;
+    protect_shrunk(positions, triangles, features, params, sizing, &[]).map_err(|f| f.error)
+}
+
+/// Why [`protect_shrunk`] failed: the error, and the polyline it names when it is
+/// `ProtectionFailed` on one (no ball fits on it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProtectFailure {
+    /// The error [`protect`] returns.
+    pub error: FeatureError,
+    /// The polyline (index into `Features::polylines`) where no ball fits, if one.
+    pub polyline: Option<usize>,
+}
+
+/// The factor `2^−level` by which a shrink level divides the radius bound.
+pub fn shrink_factor(level: u8) -> f64 {
+    0.5f64.powi(level as i32)
+}
+
+/// [`protect`] with *shrink levels* (DelPSC's ball refinement, `refine::protection`): the
+/// radius bound of every ball on polyline `p` is divided by `2^shrink[p]` (missing entries
+/// are 0), a corner's by the largest level of the polylines ending there; the pieces are
+/// marched again under the smaller bound, so the balls still satisfy every condition of the
+/// module docs (consecutive ones overlap and cover, the others are disjoint).
+pub fn protect_shrunk(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    features: &Features,
+    params: &ProtectParams,
+    sizing: Option<&dyn Fn(Place) -> f64>,
+    shrink: &[u8],
+) -> Result<Protection, ProtectFailure> {
+    let plain = |error: FeatureError| ProtectFailure {
+        error,
+        polyline: None,
+    };
+    params.validate().map_err(plain)?;
     if let Some(t) = triangles
         .iter()
         .position(|t| t.iter().any(|&v| !positions[v as usize].is_finite()))
     {
-        return Err(FeatureError {
+        return Err(plain(FeatureError {
             kind: FeatureErrorKind::ProtectionFailed,
             edge: None,
             line: None,
@@ -268,19 +303,36 @@ pub fn protect(
                 "protection failed: triangle {} has a non-finite vertex",
                 t + 1
             ),
-        });
+        }));
     }
     let geo = Geometry::new(positions, triangles, features, params.kink_angle);
-    let failed = |p: usize, why: String| FeatureError {
-        kind: FeatureErrorKind::ProtectionFailed,
-        edge: None,
-        line: None,
-        message: format!(
-            "protection failed on feature polyline {} (from vertex {}): {why}",
-            p + 1,
-            features.polylines[p].vertices[0] as u64 + 1
-        ),
+    let failed = |p: usize, why: String| ProtectFailure {
+        error: FeatureError {
+            kind: FeatureErrorKind::ProtectionFailed,
+            edge: None,
+            line: None,
+            message: format!(
+                "protection failed on feature polyline {} (from vertex {}): {why}",
+                p + 1,
+                features.polylines[p].vertices[0] as u64 + 1
+            ),
+        },
+        polyline: Some(p),
     };
+    let level = |p: usize| shrink.get(p).copied().unwrap_or(0);
+    // The shrink factor of a ball at `home` (module docs of `protect_shrunk`).
+    let factor = |home: &Home| match *home {
+        Home::Polyline { polyline, .. } => shrink_factor(level(polyline)),
+        Home::Corner { vertex } => {
+            let c = corner_id(features, vertex);
+            let top = geo.corner_ends.get(c).map_or(0, |ends| {
+                ends.iter().map(|&(p, _)| level(p)).max().unwrap_or(0)
+            });
+            shrink_factor(top)
+        }
+    };
+    // Radii below this count as none.
+    let floor = geo.tiny;
     // Anchors: corners first, then the anchors along each polyline (vertex index, home).
     let mut homes: Vec<Home> = features
         .corners
@@ -365,7 +417,7 @@ pub fn protect(
         .collect();
     let anchor_index = index::Index::build(&boxes);
     if homes.len() > params.max_balls {
-        return Err(FeatureError {
+        return Err(plain(FeatureError {
             kind: FeatureErrorKind::ProtectionTooDense,
             edge: None,
             line: None,
@@ -374,17 +426,17 @@ pub fn protect(
                 params.max_balls,
                 homes.len()
             ),
-        });
+        }));
     }
     let mut balls: Vec<Ball> = Vec::with_capacity(homes.len());
     for (i, home) in homes.iter().enumerate() {
         let x = centres[i];
-        let bound = geo.radius_bound(home, params, sizing);
+        let bound = geo.radius_bound(home, params, sizing) * factor(home);
         let near = anchor_index.nearest(x, bound / params.separation, &mut |j| {
             (j != i).then(|| (centres[j] - x).length())
         });
         let radius = bound.min(params.separation * near * (1.0 - 1e-9));
-        if !(radius > geo.tiny && radius.is_finite()) {
+        if !(radius > floor && radius.is_finite()) {
             let p = match *home {
                 Home::Polyline { polyline, .. } => polyline,
                 Home::Corner { vertex } => features
@@ -431,6 +483,8 @@ pub fn protect(
                 },
                 params,
                 sizing,
+                scale: shrink_factor(level(p)),
+                floor,
             };
             let front = |id: usize, s: f64| Front {
                 s,
@@ -441,7 +495,7 @@ pub fn protect(
             let inner = march
                 .fill(front(a, 0.0), front(b, count as f64), budget)
                 .map_err(|why| match why {
-                    None => FeatureError {
+                    None => plain(FeatureError {
                         kind: FeatureErrorKind::ProtectionTooDense,
                         edge: None,
                         line: None,
@@ -450,7 +504,7 @@ pub fn protect(
                             params.max_balls,
                             p + 1
                         ),
-                    },
+                    }),
                     Some(why) => failed(p, why),
                 })?;
             chain.push(a);
