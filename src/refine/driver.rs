@@ -53,27 +53,28 @@ pub fn run_with_sizing<'a>(
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) -> Refiner<'a> {
-    let mut shrink = Vec::new();
+    let mut r = run_round(oracle, params, sizing, &[], on_progress, report);
     let mut rounds = 1;
-    loop {
-        let mut r = run_round(oracle, params, sizing, &shrink, on_progress, report);
-        let next = match rounds < super::protection::MAX_SHRINK_ROUNDS {
-            true => super::protection::shrink_next(&r, params, sizing, report),
-            false => None,
+    // The last round stands unless the one before left fewer samples bad.
+    while rounds < super::protection::MAX_SHRINK_ROUNDS {
+        let Some(levels) = super::protection::shrink_next(&r, params, sizing, report) else {
+            break;
         };
-        match next {
-            Some(levels) => {
-                shrink = levels;
-                rounds += 1;
-            }
-            None => {
-                if let Some(p) = &mut r.protection {
-                    p.rounds = rounds;
-                }
-                return r;
-            }
+        let before = report.clone();
+        rounds += 1;
+        let next = run_round(oracle, params, sizing, &levels, on_progress, report);
+        // A round stopped otherwise (cancelled, a bound) does not replace a whole run.
+        let whole = report.converged || report.stop_reason == super::protection::LEFT_BAD;
+        if !whole || next.skipped.left_bad >= r.skipped.left_bad {
+            *report = before;
+            break;
         }
+        r = next;
     }
+    if let Some(p) = &mut r.protection {
+        p.rounds = rounds;
+    }
+    r
 }
 
 /// One run of [`run_with_sizing`] with the shrink levels `shrink`.

@@ -326,7 +326,7 @@ pub fn shrink_next(
 }
 
 /// The stop reason of a run that ended with samples left bad (`driver::conclude`).
-const LEFT_BAD: &str = "bad elements left (see skipped)";
+pub const LEFT_BAD: &str = "bad elements left (see skipped)";
 
 /// Whether every edge of polyline `p` is sharp and nothing else (not a boundary, non-manifold
 /// or user edge, which must be kept).
