@@ -678,3 +678,48 @@ fn bad_parameters_and_touching_features_are_errors() {
     .expect("protects");
     assert!(p.balls.is_empty() && p.chains.is_empty());
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
+    // DelPSC's ball shrinking (`protect_shrunk`): polyline 0 of a box at level 1, polyline 1
+    // at level 2, the others as they were; every condition still holds (the checker), the
+    // shrunk polylines' balls are at most 2^−level of the unshrunk bound and more numerous.
+    let m = boxed(DVec3::ONE, 2, false);
+    let params = ProtectParams {
+        max_radius: 0.2,
+        ..ProtectParams::default()
+    };
+    let (plain, f) = protected(&m, &params, None);
+    let shrunk = features::protect::protect_shrunk(
+        &m.positions,
+        &m.triangles,
+        &f,
+        &params,
+        None,
+        &[1, 2],
+    )
+    .expect("protects");
+    if let Err(v) = check_protection(&shrunk, &m.positions, &m.triangles, &f, None) {
+        panic!("{v}");
+    }
+    for (p, level) in [(0, 1), (1, 2), (2, 0)] {
+        let largest = |q: &Protection| {
+            q.chains[p]
+                .iter()
+                .map(|&b| q.balls[b].radius)
+                .fold(0.0, f64::max)
+        };
+        let bound = 0.2 * features::protect::shrink_factor(level);
+        assert!(largest(&shrunk) <= bound, "polyline {p}: {}", largest(&shrunk));
+        match level {
+            0 => assert_eq!(shrunk.chains[p].len(), plain.chains[p].len()),
+            _ => assert!(shrunk.chains[p].len() > plain.chains[p].len()),
+        }
+    }
+    // Level 0 everywhere is `protect` exactly.
+    let same =
+        features::protect::protect_shrunk(&m.positions, &m.triangles, &f, &params, None, &[0; 12])
+            .expect("protects");
+    assert_eq!(same, plain);
+}

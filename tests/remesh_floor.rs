@@ -1,0 +1,91 @@
+//! The floor of feature protection (`refine::protection`, "The floor" and "Shrinking"): a
+//! sharp polyline whose balls would have to be smaller than the size floor is left
+//! unprotected, since the refinement inserts nothing below the floor and would leave every
+//! ball on it bad. The fixture is a patch cut from the Stanford bunny scan around one of its
+//! two *fins* (a loop of three sharp edges, two of them about 3·10⁻⁵ of the bunny's diagonal
+//! apart over their length: a fold of the scan). With a size floor of 10⁻³ the protection
+//! without a floor puts 388 balls on it, down to well below the floor, and leaves 314 ball
+//! centres bad with the topology broken (one boundary loop becomes two); with the floor the
+//! fin's 3 edges are left out, the run converges with the topology kept, and `verify`
+//! recomputes all of it from G and the report (the unprotected edges, the shrink levels) and
+//! refuses reports that lie about them. Runs natively and in Chromium.
+
+use delaunay_remesh::input::obj::parse_obj;
+use delaunay_remesh::input::PolygonMesh;
+use delaunay_remesh::refine::{Params, Remeshed};
+use delaunay_remesh::{remesh, verify_remeshed};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn fin() -> PolygonMesh {
+    parse_obj(include_str!("data/bunny_fin.obj"))
+        .expect("parses")
+        .mesh
+}
+
+fn params() -> Params {
+    Params {
+        features: true,
+        size_floor: 1e-3,
+        ..Params::default()
+    }
+}
+
+fn run() -> (PolygonMesh, Remeshed) {
+    let mesh = fin();
+    let out = remesh(&mesh, &params(), &mut |_| true).expect("remeshes");
+    (mesh, out)
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_fin_thinner_than_the_floor_is_left_unprotected_and_the_run_converges() {
+    let (mesh, out) = run();
+    let r = &out.report;
+    assert!(r.converged, "{} ({:?})", r.stop_reason, r.skipped.left_bad_by_test);
+    assert!(r.topology.preserved, "{:?}", r.topology.output.per_component);
+    let c = &r.topology.output.per_component;
+    assert_eq!((c.len(), c[0].euler, c[0].boundary_loops), (1, 1, 1));
+    let f = r.features.as_ref().expect("feature report");
+    // The fin's three sharp edges are out; the boundary loop (56 edges) is protected.
+    assert_eq!(f.unprotected_edges, 3);
+    assert_eq!((f.figures.sharp_edges, f.figures.boundary_edges), (0, 56));
+    assert_eq!(f.broken_fans, 0);
+    assert_eq!(f.shrink_rounds, 1);
+    assert!(f.shrink_levels.is_empty());
+    verify_remeshed(&mesh, &params(), &out).unwrap_or_else(|e| panic!("verify: {e}"));
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn verify_recomputes_the_unprotected_edges_and_the_shrink_levels() {
+    let (mesh, out) = run();
+    let lie = |edit: &dyn Fn(&mut Remeshed)| {
+        let mut claimed = out.clone();
+        edit(&mut claimed);
+        verify_remeshed(&mesh, &params(), &claimed).expect_err("a lie is caught")
+    };
+    let features = |o: &mut Remeshed| o.report.features.as_mut().unwrap().clone();
+    let e = lie(&|o| {
+        let mut f = features(o);
+        f.unprotected_edges = 0;
+        o.report.features = Some(f);
+    });
+    assert!(e.contains("unprotected"), "{e}");
+    // A shrunk polyline moves its balls: their centres are no output vertices.
+    let e = lie(&|o| {
+        let mut f = features(o);
+        f.shrink_levels = vec![[0, 1]];
+        o.report.features = Some(f);
+    });
+    assert!(e.contains("no output vertex"), "{e}");
+    for bad in [vec![[0, 0]], vec![[0, 99]], vec![[0, 1], [0, 2]], vec![[1000, 1]]] {
+        let e = lie(&|o| {
+            let mut f = features(o);
+            f.shrink_levels = bad.clone();
+            o.report.features = Some(f);
+        });
+        assert!(e.contains("shrink"), "{bad:?}: {e}");
+    }
+}
