@@ -684,7 +684,8 @@ fn bad_parameters_and_touching_features_are_errors() {
 fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
     // DelPSC's ball shrinking (`protect_shrunk`): polyline 0 of a box at level 1, polyline 1
     // at level 2, the others as they were; every condition still holds (the checker), the
-    // shrunk polylines' balls are at most 2^−level of the unshrunk bound and more numerous.
+    // shrunk polylines' balls are at most 2^−level of the unshrunk bound and more numerous,
+    // a polyline away from them is as it was.
     let m = boxed(DVec3::ONE, 2, false);
     let params = ProtectParams {
         max_radius: 0.2,
@@ -703,7 +704,15 @@ fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
     if let Err(v) = check_protection(&shrunk, &m.positions, &m.triangles, &f, None) {
         panic!("{v}");
     }
-    for (p, level) in [(0, 1), (1, 2), (2, 0)] {
+    // A polyline sharing no corner with the shrunk ones keeps its balls.
+    let ends = |p: usize| {
+        let v = &f.polylines[p].vertices;
+        [v[0], v[v.len() - 1]]
+    };
+    let apart = (2..f.polylines.len())
+        .find(|&p| ends(p).iter().all(|c| !ends(0).contains(c) && !ends(1).contains(c)))
+        .expect("a box has an edge opposite");
+    for (p, level) in [(0, 1), (1, 2), (apart, 0)] {
         let largest = |q: &Protection| {
             q.chains[p]
                 .iter()
