@@ -692,15 +692,9 @@ fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
         ..ProtectParams::default()
     };
     let (plain, f) = protected(&m, &params, None);
-    let shrunk = features::protect::protect_shrunk(
-        &m.positions,
-        &m.triangles,
-        &f,
-        &params,
-        None,
-        &[1, 2],
-    )
-    .expect("protects");
+    let shrunk =
+        features::protect::protect_shrunk(&m.positions, &m.triangles, &f, &params, None, &[1, 2])
+            .expect("protects");
     if let Err(v) = check_protection(&shrunk, &m.positions, &m.triangles, &f, None) {
         panic!("{v}");
     }
@@ -710,7 +704,11 @@ fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
         [v[0], v[v.len() - 1]]
     };
     let apart = (2..f.polylines.len())
-        .find(|&p| ends(p).iter().all(|c| !ends(0).contains(c) && !ends(1).contains(c)))
+        .find(|&p| {
+            ends(p)
+                .iter()
+                .all(|c| !ends(0).contains(c) && !ends(1).contains(c))
+        })
         .expect("a box has an edge opposite");
     for (p, level) in [(0, 1), (1, 2), (apart, 0)] {
         let largest = |q: &Protection| {
@@ -720,7 +718,11 @@ fn a_shrunk_polyline_is_covered_again_by_balls_of_at_most_half_the_bound() {
                 .fold(0.0, f64::max)
         };
         let bound = 0.2 * features::protect::shrink_factor(level);
-        assert!(largest(&shrunk) <= bound, "polyline {p}: {}", largest(&shrunk));
+        assert!(
+            largest(&shrunk) <= bound,
+            "polyline {p}: {}",
+            largest(&shrunk)
+        );
         match level {
             0 => assert_eq!(shrunk.chains[p].len(), plain.chains[p].len()),
             _ => assert!(shrunk.chains[p].len() > plain.chains[p].len()),

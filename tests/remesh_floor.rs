@@ -43,8 +43,16 @@ fn run() -> (PolygonMesh, Remeshed) {
 fn a_fin_thinner_than_the_floor_is_left_unprotected_and_the_run_converges() {
     let (mesh, out) = run();
     let r = &out.report;
-    assert!(r.converged, "{} ({:?})", r.stop_reason, r.skipped.left_bad_by_test);
-    assert!(r.topology.preserved, "{:?}", r.topology.output.per_component);
+    assert!(
+        r.converged,
+        "{} ({:?})",
+        r.stop_reason, r.skipped.left_bad_by_test
+    );
+    assert!(
+        r.topology.preserved,
+        "{:?}",
+        r.topology.output.per_component
+    );
     let c = &r.topology.output.per_component;
     assert_eq!((c.len(), c[0].euler, c[0].boundary_loops), (1, 1, 1));
     let f = r.features.as_ref().expect("feature report");
@@ -80,7 +88,12 @@ fn verify_recomputes_the_unprotected_edges_and_the_shrink_levels() {
         o.report.features = Some(f);
     });
     assert!(e.contains("no output vertex"), "{e}");
-    for bad in [vec![[0, 0]], vec![[0, 99]], vec![[0, 1], [0, 2]], vec![[1000, 1]]] {
+    for bad in [
+        vec![[0, 0]],
+        vec![[0, 99]],
+        vec![[0, 1], [0, 2]],
+        vec![[1000, 1]],
+    ] {
         let e = lie(&|o| {
             let mut f = features(o);
             f.shrink_levels = bad.clone();

@@ -23,8 +23,8 @@
 //! a ball centre, `x` may lie inside `q`'s ball; then the driver inserts instead the dual
 //! point of the umbrella facet of `q` with a weight-0 corner whose surface power ball is
 //! largest (outside every ball by the same argument), and when there is none the element is
-//! left as it is (`Refusal::InsideBall`, counted in `skipped.insideBall`): the refinement of
-//! the balls themselves (DelPSC's ball shrinking) is not done. A point that does not come
+//! left as it is (`Refusal::InsideBall`, counted in `skipped.insideBall`) and its sample left
+//! bad, which shrinks its ball in the next round (below, "Shrinking"). A point that does not come
 //! from `q`'s cell (an input vertex asked for by the distance test) may still fall in a ball:
 //! the insertion reports it hidden, nothing else changed, and it is refused the same way. An
 //! old vertex hidden by an insertion, or a ball hidden by another, breaks the protection
@@ -36,6 +36,54 @@
 //! [`super::sizing`] read along the edge of G the centre lies on), capped by `Params::max_radius`:
 //! consecutive centres are `1.5 r` apart, so the output edges along a feature are about as
 //! long as the edges of the triangles next to it.
+//!
+//! # The floor
+//! The refinement inserts nothing closer than its size floor `f = Params::size_floor · diag(G)`
+//! to the sample it tests (`skipped.belowSizeFloor`), so it cannot resolve the power cells
+//! around a ball much smaller than `f`: every test there asks for a point below the floor and
+//! the ball centres are left bad. This is what kept the open Stanford bunny from converging at
+//! the default 60°: two *fins* of the scan (loops of three sharp edges, two of them
+//! 3·10⁻⁵ of the diagonal apart along their length, a fold of the scanned surface) need balls
+//! of radius down to 9·10⁻⁶ (`φ` times the distance between the two edges), 318 on one of them;
+//! 315 ball centres were left bad and the fin's boundary split (one more boundary loop). So
+//! [`protect_surface`] leaves out every polyline made only of sharp edges (not boundary,
+//! non-manifold or user edges, which must be kept) with a ball of radius below `f`, and
+//! protects the graph without them again (the balls of the others may grow where they were
+//! bounded by the ones left out), for at most [`MAX_FLOOR_ROUNDS`] protections; those edges
+//! are then ordinary surface (the patches on either side merge), and the report counts them
+//! (`features.unprotectedEdges`). Everything the run and `verify` check about the features
+//! (the output checker, the patches, the figures) reads the graph without them. Polylines that
+//! must be kept keep their balls, however small (the bunny's boundary loops have balls below
+//! `f` and converge).
+//!
+//! # Shrinking
+//! DelPSC refines a protecting ball whose neighbourhood cannot be made right (Dey–Levine 2009,
+//! section 3.3; Cheng–Dey–Ramos 2007): the ball is split into smaller ones that cover its
+//! piece of the curve again. Here that is done by whole runs: when a run ends with samples
+//! left bad (nothing else stopped it), every polyline through a ball centre left bad (a corner
+//! ball: every polyline ending there) gets one *shrink level* more, and the run is made again
+//! from scratch with the protection of [`protect_surface_shrunk`]: the radius bound of every
+//! ball on a polyline at level `k` is divided by `2^k` (a corner's by its polylines' largest
+//! level) and its pieces marched again, so consecutive balls still overlap and cover the
+//! curve and the others stay disjoint (`features::protect::protect_shrunk`). A polyline does
+//! not shrink below the floor (a level that would put one of its balls below `f` is not taken)
+//! nor past [`MAX_SHRINK_LEVEL`]; there are at most [`MAX_SHRINK_ROUNDS`] runs; a round stands
+//! only if it leaves fewer samples bad than the run before (else that run and its report are
+//! kept and the rounds stop), so the result is never worse than without shrinking and costs
+//! at most one wasted run when shrinking does not help. The balls are then a function of G,
+//! the params and the levels: the report carries the levels (`features.shrinkLevels`, `[polyline,
+//! level]` of the graph without the unprotected edges) and the number of runs
+//! (`features.shrinkRounds`), and `verify` recomputes the balls from them.
+//!
+//! Measured (18 Dec 2026; `remesh IN -o OUT --features`): the bunny at 60° converges with its
+//! topology kept once the fins are out (6 edges, no shrinking); no model of the suite
+//! (fandisk, the generated gear, bracket, tee and block, the bunny) needs shrinking at the
+//! default angle. At 30° the scan goes from 598 samples left bad and a broken topology to 9
+//! ball centres left bad (Disk) and its topology kept (16 edges out), and the small bunny
+//! (`tests/data/bunny.obj`) leaves 1 corner ball bad as before: their umbrellas stay wrong
+//! at every level tried (the small bunny's corner at 1/2, 1/4 and 1/8 of its radius; an
+//! umbrella of 169 facets, weight-0 samples piled on the ball's sphere), so shrinking takes a
+//! second run there and is discarded. What those corners need is not known yet.
 
 use super::params::Params;
 use super::report::FeatureReport;
@@ -62,6 +110,10 @@ pub struct RunProtection {
     /// Per ball, the patches it borders, sorted: those next to its polyline, or around its
     /// corner.
     pub ball_patches: Vec<Vec<u32>>,
+    /// Per ball and per entry of `ball_patches`, the *sectors* of that patch at the centre
+    /// in G: the triangles of the edge it lies on, or the classes of the triangles around
+    /// the vertex it is on joined across edges that are not features ([`fans_ok`]).
+    pub ball_sectors: Vec<Vec<u32>>,
     /// Per ball, whether its centre is on the boundary of an open G (on a boundary edge, or a
     /// corner with one): its umbrella is a half-disk there, not a disk (`topology::disk`).
     pub ball_on_boundary: Vec<bool>,
@@ -207,7 +259,7 @@ pub fn protect_surface_shrunk(
         .collect();
     let (triangle_patch, poly_patches) =
         features::protect::patches(&surface.positions, &surface.triangles, &features);
-    let ball_patches = protection
+    let ball_patches: Vec<Vec<u32>> = protection
         .balls
         .iter()
         .map(|b| match b.home {
@@ -226,6 +278,13 @@ pub fn protect_surface_shrunk(
             }
         })
         .collect();
+    let ball_sectors = sectors(
+        surface,
+        &features,
+        &protection,
+        &triangle_patch,
+        &ball_patches,
+    );
     let mut boundary_vertex = vec![false; surface.positions.len()];
     for (e, t) in surface.edges.iter().zip(&surface.edge_triangles) {
         if t[1] == u32::MAX {
@@ -256,6 +315,7 @@ pub fn protect_surface_shrunk(
         ball_triangle,
         triangle_patch,
         ball_patches,
+        ball_sectors,
         ball_on_boundary,
         unprotected_edges,
         shrink: shrink.to_vec(),
@@ -327,6 +387,110 @@ pub fn shrink_next(
 
 /// The stop reason of a run that ended with samples left bad (`driver::conclude`).
 pub const LEFT_BAD: &str = "bad elements left (see skipped)";
+
+/// The sectors of every ball ([`RunProtection::ball_sectors`]).
+fn sectors(
+    surface: &Surface,
+    features: &Features,
+    protection: &features::Protection,
+    triangle_patch: &[u32],
+    ball_patches: &[Vec<u32>],
+) -> Vec<Vec<u32>> {
+    // The vertex or the edge of G each centre is on.
+    let on = |b: &features::Ball| match b.home {
+        Home::Corner { vertex } => [vertex, vertex],
+        Home::Polyline {
+            polyline,
+            segment,
+            u,
+        } => {
+            let v = &features.polylines[polyline].vertices;
+            let (a, c) = (v[segment], v[(segment + 1) % v.len()]);
+            match u {
+                u if u <= 0.0 => [a, a],
+                u if u >= 1.0 => [c, c],
+                _ => [a.min(c), a.max(c)],
+            }
+        }
+    };
+    let places: Vec<[u32; 2]> = protection.balls.iter().map(on).collect();
+    let mut wanted: Vec<u32> = places
+        .iter()
+        .filter(|e| e[0] == e[1])
+        .map(|e| e[0])
+        .collect();
+    wanted.sort_unstable();
+    wanted.dedup();
+    let mut ring: Vec<Vec<u32>> = vec![Vec::new(); wanted.len()];
+    let mut of_edge: std::collections::HashMap<[u32; 2], Vec<u32>> = places
+        .iter()
+        .filter(|e| e[0] != e[1])
+        .map(|&e| (e, Vec::new()))
+        .collect();
+    for (t, tri) in surface.triangles.iter().enumerate() {
+        for k in 0..3 {
+            if let Ok(i) = wanted.binary_search(&tri[k]) {
+                ring[i].push(t as u32);
+            }
+            let (a, c) = (tri[k], tri[(k + 1) % 3]);
+            if let Some(list) = of_edge.get_mut(&[a.min(c), a.max(c)]) {
+                list.push(t as u32);
+            }
+        }
+    }
+    let is_feature = |a: u32, c: u32| {
+        let key = [a.min(c), a.max(c)];
+        features
+            .edges
+            .binary_search_by_key(&key, |e| e.ends)
+            .is_ok()
+    };
+    places
+        .iter()
+        .zip(ball_patches)
+        .map(|(&[a, c], patches)| {
+            // One representative triangle per sector.
+            let reps: Vec<u32> = match a == c {
+                false => of_edge[&[a, c]].clone(),
+                true => {
+                    let tris = &ring[wanted.binary_search(&a).unwrap_or(0)];
+                    let mut class: Vec<usize> = (0..tris.len()).collect();
+                    let root = |class: &[usize], mut i: usize| {
+                        while class[i] != i {
+                            i = class[i];
+                        }
+                        i
+                    };
+                    for i in 0..tris.len() {
+                        for j in i + 1..tris.len() {
+                            let [ti, tj] =
+                                [tris[i], tris[j]].map(|t| surface.triangles[t as usize]);
+                            let shared = ti.iter().find(|&&w| w != a && tj.contains(&w));
+                            if let Some(&w) = shared {
+                                if !is_feature(a, w) {
+                                    let (ri, rj) = (root(&class, i), root(&class, j));
+                                    class[ri] = rj;
+                                }
+                            }
+                        }
+                    }
+                    (0..tris.len())
+                        .filter(|&i| root(&class, i) == i)
+                        .map(|i| tris[i])
+                        .collect()
+                }
+            };
+            patches
+                .iter()
+                .map(|&patch| {
+                    reps.iter()
+                        .filter(|&&t| triangle_patch[t as usize] == patch)
+                        .count() as u32
+                })
+                .collect()
+        })
+        .collect()
+}
 
 /// Whether every edge of polyline `p` is sharp and nothing else (not a boundary, non-manifold
 /// or user edge, which must be kept).
@@ -455,11 +619,14 @@ fn broken_fans(p: &RunProtection, r: &Refiner) -> usize {
 
 /// The per-patch half of Disk at a ball centre `q` (DelPSC's topological ball property per
 /// patch), given its umbrella `facets`: on every patch the ball borders, the facets of that
-/// patch (a facet's patch is that of the triangle of G its dual meets) form one fan — their
-/// link edges a single path — whose two ends are ball centres (the feature edges to the
-/// neighbouring balls bound it), or one whole disk where the patch lies on both sides of the
-/// feature (a crease fading out inside a patch). True at a sample that is no ball: per-patch
-/// VEdge puts all its facets in its own patch, and Disk makes them a disk.
+/// patch (a facet's patch is that of the triangle of G its dual meets) have link edges (the
+/// edges opposite `q`) that form disjoint simple paths and cycles, every path ending at two
+/// ball centres (the feature edges to the neighbouring balls bound it), no more of them than
+/// the patch has sectors at the centre in G ([`RunProtection::ball_sectors`]: a patch meeting
+/// a corner in two wedges has two fans there; two fans sharing their ends, where the patch
+/// lies on both sides of the feature — a crease fading out — make one cycle), and none when
+/// it has none. True at a sample that is no ball: per-patch VEdge puts all its facets in its
+/// own patch, and Disk makes them a disk.
 pub fn fans_ok(
     p: &RunProtection,
     r: &Refiner,
@@ -469,29 +636,54 @@ pub fn fans_ok(
     let Some(&ball) = r.ball_of.get(q as usize).filter(|&&b| b != u32::MAX) else {
         return true;
     };
+    let ball = ball as usize;
+    let mut links: Vec<[VertexId; 2]> = Vec::new();
     let mut corners: Vec<VertexId> = Vec::new();
-    p.ball_patches[ball as usize].iter().all(|&patch| {
-        corners.clear();
-        for f in facets {
-            if p.triangle_patch[f.triangle as usize] == patch {
-                corners.extend(f.vertices.iter().filter(|&&v| v != q));
+    p.ball_patches[ball]
+        .iter()
+        .zip(&p.ball_sectors[ball])
+        .all(|(&patch, &sectors)| {
+            links.clear();
+            for f in facets {
+                if p.triangle_patch[f.triangle as usize] == patch {
+                    let mut it = f.vertices.iter().copied().filter(|&v| v != q);
+                    if let (Some(a), Some(b)) = (it.next(), it.next()) {
+                        links.push([a, b]);
+                    }
+                }
             }
-        }
-        corners.sort_unstable();
-        // Each facet gives two corners; a path of e edges has e + 1 vertices, its two ends
-        // used once and the others twice; a cycle has e vertices, each used twice.
-        let edges = corners.len() / 2;
-        let (mut distinct, mut ends) = (0, Vec::new());
-        for run in corners.chunk_by(|a, b| a == b) {
-            distinct += 1;
-            match run.len() {
-                1 => ends.push(run[0]),
-                2 => {}
-                _ => return false,
+            if links.is_empty() {
+                return sectors == 0;
             }
-        }
-        let fan =
-            distinct == edges + 1 && ends.len() == 2 && ends.iter().all(|&u| r.dt.weight(u) != 0.0);
-        edges > 0 && (fan || (distinct == edges && ends.is_empty()))
-    })
+            corners.clear();
+            corners.extend(links.iter().flatten());
+            corners.sort_unstable();
+            corners.dedup();
+            // Degrees at most 2, and the ends (degree 1) ball centres.
+            let mut degree = vec![0u8; corners.len()];
+            let slot = |v: VertexId| corners.binary_search(&v).unwrap_or(0);
+            for l in &links {
+                for &v in l {
+                    degree[slot(v)] += 1;
+                }
+            }
+            let simple = corners
+                .iter()
+                .zip(&degree)
+                .all(|(&v, &d)| d == 2 || (d == 1 && r.dt.weight(v) != 0.0));
+            // Components: each path has one vertex more than edges, each cycle as many.
+            let mut class: Vec<usize> = (0..corners.len()).collect();
+            let root = |class: &[usize], mut i: usize| {
+                while class[i] != i {
+                    i = class[i];
+                }
+                i
+            };
+            for l in &links {
+                let (a, b) = (root(&class, slot(l[0])), root(&class, slot(l[1])));
+                class[a] = b;
+            }
+            let components = (0..corners.len()).filter(|&i| root(&class, i) == i).count();
+            simple && components <= sectors as usize
+        })
 }
