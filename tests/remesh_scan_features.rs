@@ -1,14 +1,23 @@
-//! The floor of feature protection (`refine::protection`, "The floor" and "Shrinking"): a
-//! sharp polyline whose balls would have to be smaller than the size floor is left
-//! unprotected, since the refinement inserts nothing below the floor and would leave every
-//! ball on it bad. The fixture is a patch cut from the Stanford bunny scan around one of its
-//! two *fins* (a loop of three sharp edges, two of them about 3·10⁻⁵ of the bunny's diagonal
-//! apart over their length: a fold of the scan). With a size floor of 10⁻³ the protection
-//! without a floor puts 388 balls on it, down to well below the floor, and leaves 314 ball
-//! centres bad with the topology broken (one boundary loop becomes two); with the floor the
-//! fin's 3 edges are left out, the run converges with the topology kept, and `verify`
-//! recomputes all of it from G and the report (the unprotected edges, the shrink levels) and
-//! refuses reports that lie about them. Runs natively and in Chromium.
+//! Feature protection on patches of scans (`refine::protection`), where the features are
+//! noise rather than design, two fixtures cut from the scans:
+//!
+//! * **The floor** ("The floor" of `refine::protection`): a sharp polyline whose balls would
+//!   have to be smaller than the size floor is left unprotected, since the refinement inserts
+//!   nothing below the floor and would leave every ball on it bad. `bunny_fin.obj` is a patch
+//!   of the Stanford bunny scan around one of its two *fins* (a loop of three sharp edges, two
+//!   of them about 3·10⁻⁵ of the bunny's diagonal apart over their length: a fold of the scan).
+//!   With a size floor of 10⁻³ the protection without a floor puts 388 balls on it, down to
+//!   well below the floor, and leaves 314 ball centres bad with the topology broken (one
+//!   boundary loop becomes two); with the floor the fin's 3 edges are left out, the run
+//!   converges with the topology kept, and `verify` recomputes all of it from G and the report
+//!   (the unprotected edges, the shrink levels) and refuses reports that lie about them.
+//! * **A patch meeting a corner twice** (`protection::fans_ok`): `bunny_corner.obj`, cut from
+//!   the small bunny around a vertex where four sharp edges (at 30°) meet and one patch lies
+//!   in two of the four wedges between them. Its restricted facets there form two fans, which
+//!   the one-fan-per-patch test refused for ever (2 ball centres left bad); counted per sector
+//!   of G the run converges.
+//!
+//! Runs natively and in Chromium.
 
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::input::PolygonMesh;
@@ -22,6 +31,35 @@ fn fin() -> PolygonMesh {
     parse_obj(include_str!("data/bunny_fin.obj"))
         .expect("parses")
         .mesh
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_patch_in_two_wedges_at_a_corner_has_two_fans_there_and_the_run_converges() {
+    let mesh = parse_obj(include_str!("data/bunny_corner.obj"))
+        .expect("parses")
+        .mesh;
+    let params = Params {
+        features: true,
+        feature_angle: 30.0,
+        ..Params::default()
+    };
+    let out = remesh(&mesh, &params, &mut |_| true).expect("remeshes");
+    let r = &out.report;
+    assert!(
+        r.converged,
+        "{} ({:?})",
+        r.stop_reason, r.skipped.left_bad_by_test
+    );
+    assert!(
+        r.topology.preserved,
+        "{:?}",
+        r.topology.output.per_component
+    );
+    let f = r.features.as_ref().expect("feature report");
+    assert_eq!(f.broken_fans, 0);
+    assert!(f.figures.corners > 0 && f.figures.sharp_edges > 0, "{f:?}");
+    verify_remeshed(&mesh, &params, &out).unwrap_or_else(|e| panic!("verify: {e}"));
 }
 
 fn params() -> Params {
