@@ -775,4 +775,10 @@ export interface FeatureReport extends FeatureFigures {
     maxRadiusEdgeAway: number;
     /** Ball centres whose triangles are not one fan per bordering patch ending at two other ball centres (not refined for yet: counts where it fails). */
     brokenFans: number;
+    /** Sharp feature edges left unprotected: their polylines would need balls below the size floor (a scan's folds); the counts above are of the graph without them. */
+    unprotectedEdges: number;
+    /** `[polyline, level]` for every polyline whose balls were shrunk (radius bound divided by 2^level) after a run left ball centres bad. */
+    shrinkLevels: [number, number][];
+    /** Whole runs made: 1, plus one per round of shrinking (at most 4). */
+    shrinkRounds: number;
 }

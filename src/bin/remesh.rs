@@ -639,6 +639,12 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
             fr.max_radius_edge_away,
             fr.broken_fans
         );
+        if fr.unprotected_edges > 0 || fr.shrink_rounds > 1 {
+            println!(
+                "  features {} sharp edges left unprotected (balls below the size floor); {} runs, shrunk polylines [polyline, level] {:?}",
+                fr.unprotected_edges, fr.shrink_rounds, fr.shrink_levels
+            );
+        }
     }
     let i = &r.insertions;
     let total = i.initial

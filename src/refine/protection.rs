@@ -75,15 +75,28 @@
 //! level]` of the graph without the unprotected edges) and the number of runs
 //! (`features.shrinkRounds`), and `verify` recomputes the balls from them.
 //!
-//! Measured (18 Dec 2026; `remesh IN -o OUT --features`): the bunny at 60° converges with its
-//! topology kept once the fins are out (6 edges, no shrinking); no model of the suite
-//! (fandisk, the generated gear, bracket, tee and block, the bunny) needs shrinking at the
-//! default angle. At 30° the scan goes from 598 samples left bad and a broken topology to 9
-//! ball centres left bad (Disk) and its topology kept (16 edges out), and the small bunny
-//! (`tests/data/bunny.obj`) leaves 1 corner ball bad as before: their umbrellas stay wrong
-//! at every level tried (the small bunny's corner at 1/2, 1/4 and 1/8 of its radius; an
-//! umbrella of 169 facets, weight-0 samples piled on the ball's sphere), so shrinking takes a
-//! second run there and is discarded. What those corners need is not known yet.
+//! # Fans per sector
+//! Disk at a ball centre is per patch ([`fans_ok`]): the restricted facets of a patch around
+//! the centre must be as many fans (paths of link edges ending at ball centres) as the patch
+//! has *sectors* there in G — the wedges between consecutive feature edges around a corner
+//! vertex, the sides of a crease edge — or fewer where fans join (a patch on both sides of a
+//! crease gives one cycle). Counting one fan per patch refused for ever the corners of scans
+//! where a patch comes back between two other ones (the small bunny at 30°: four sharp edges
+//! at a vertex, patches `0, 1, 2, 1` around it; no ball size changes that).
+//!
+//! Measured (18 Dec 2026; `remesh IN -o OUT --features [--feature-angle A] [--lambda L]`,
+//! release): the Stanford bunny at 60° converges with its topology kept (−3, 5 boundary
+//! loops) and `--verify` ok, its two fins out (6 edges), 35 369 vertices; at 30° too (16 edges
+//! out; before: 598 samples left bad, topology broken). The small bunny and spot at 20° and
+//! 30°, fandisk, the generated gear, bracket, tee and block (seeds 3, 5, 7, 93, 41) at 20°,
+//! 30°, 40°, 60° and λ 0.02, 0.06 all converge in one run: no model of that suite needs
+//! shrinking any more (it was tried on the bunny's corners before the sector count, and
+//! could not help: the configuration is the same at every size), so the rounds are there for
+//! what the protection's clearance `D` does not see (a ball too large for the curvature of
+//! its patches), unmeasured. `features: 'none'` and smooth models with `--features` and no
+//! sharp edge are bit-identical to before; fandisk's outputs (default λ and
+//! `--target-vertices 30000`) too, with 443 points refused inside balls at 30k before and
+//! after (the distance test's input vertices on curved creases, which leave nothing bad).
 
 use super::params::Params;
 use super::report::FeatureReport;

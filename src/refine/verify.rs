@@ -19,8 +19,12 @@
 //! so the default path checks what it did before.
 //!
 //! **A protected run** (`Params::features`, `refine::protection`) — its protecting balls are
-//! recomputed from G and the params alone (`protection::protect_surface` with G's sizing field
-//! at the reported `density.sizeScale`, deterministic): every ball centre must be an output
+//! recomputed from G, the params and the report's shrink levels alone
+//! (`protection::protect_surface_shrunk` with G's sizing field at the reported
+//! `density.sizeScale` and `features.shrinkLevels`, deterministic; the levels must name
+//! increasing polylines of the protected graph with levels in `1..=MAX_SHRINK_LEVEL`, and the
+//! report's `features.unprotectedEdges` must be the recomputed count of sharp edges left out
+//! below the floor, whose graph is then the one the output must keep): every ball centre must be an output
 //! vertex (positions compared exactly), which gets the ball's weight `r²`, the others 0, and
 //! the report's `features.protectingBalls` must be the protection's count. The rebuild from
 //! scratch is then the *regular* triangulation of these weighted vertices
