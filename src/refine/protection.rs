@@ -354,7 +354,7 @@ pub fn shrink_next(
     let lines = &p.features.polylines;
     let mut grow = vec![false; lines.len()];
     for &v in &r.ball_vertices {
-        if r.left_bad.get(v as usize).is_none_or(|&bits| bits == 0) {
+        if r.left_bad.get(v as usize).map_or(true, |&bits| bits == 0) {
             continue;
         }
         match p.protection.balls[r.ball_of[v as usize] as usize].home {
@@ -380,7 +380,7 @@ pub fn shrink_next(
     let floor = ball_floor(surface, params);
     let shrunk = protect_surface_shrunk(surface, params, sizing, &levels).ok();
     for (i, level) in levels.iter_mut().enumerate() {
-        let below = shrunk.as_ref().is_none_or(|s| {
+        let below = shrunk.as_ref().map_or(true, |s| {
             s.protection.chains[i]
                 .iter()
                 .any(|&b| s.protection.balls[b].radius < floor)
