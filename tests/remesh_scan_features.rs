@@ -17,12 +17,23 @@
 //!   the one-fan-per-patch test refused for ever (2 ball centres left bad); counted per sector
 //!   of G the run converges.
 //!
+//! * **A shrunk run** (`driver::run_round` with shrink levels, what a round of shrinking
+//!   makes, on a cube): it converges and `verify` recomputes its balls from the reported
+//!   levels and refuses other levels.
+//!
 //! Runs natively and in Chromium.
 
+use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::input::obj::parse_obj;
-use delaunay_remesh::input::PolygonMesh;
-use delaunay_remesh::refine::{Params, Remeshed};
+use delaunay_remesh::input::validate::validate;
+use delaunay_remesh::input::{PolygonMesh, ValidateOptions};
+use delaunay_remesh::refine::driver::run_round;
+use delaunay_remesh::refine::sizing::SizingField;
+use delaunay_remesh::refine::verify::verify;
+use delaunay_remesh::refine::{finish_run, Params, Remeshed, Report, Unfinished};
+use delaunay_remesh::surface::SurfaceOracle;
 use delaunay_remesh::{remesh, verify_remeshed};
+use std::sync::Arc;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -138,5 +149,103 @@ fn verify_recomputes_the_unprotected_edges_and_the_shrink_levels() {
             o.report.features = Some(f);
         });
         assert!(e.contains("shrink"), "{bad:?}: {e}");
+    }
+}
+
+/// A unit cube with `n × n` quads per face, as triangles.
+fn cube(n: u32) -> PolygonMesh {
+    let mut positions: Vec<DVec3> = Vec::new();
+    let mut faces = Vec::new();
+    let mut vertex = |p: DVec3| match positions.iter().position(|&q| q == p) {
+        Some(i) => i as u32,
+        None => {
+            positions.push(p);
+            (positions.len() - 1) as u32
+        }
+    };
+    let f = |i: u32| i as f64 / n as f64;
+    for axis in 0..3 {
+        for side in [0.0, 1.0] {
+            let at = |i: u32, j: u32| {
+                let (u, v) = match side == 0.0 {
+                    true => (f(j), f(i)),
+                    false => (f(i), f(j)),
+                };
+                let mut p = [0.0; 3];
+                p[axis] = side;
+                p[(axis + 1) % 3] = u;
+                p[(axis + 2) % 3] = v;
+                DVec3::new(p[0], p[1], p[2])
+            };
+            for i in 0..n {
+                for j in 0..n {
+                    let q =
+                        [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)].map(&mut vertex);
+                    faces.extend([q[0], q[1], q[2], q[0], q[2], q[3]]);
+                }
+            }
+        }
+    }
+    PolygonMesh {
+        positions,
+        face_sizes: vec![3; faces.len() / 3],
+        face_indices: faces,
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_shrunk_run_is_verified_from_its_shrink_levels() {
+    // A run with polylines 0 and 1 of a cube shrunk once and twice (`driver::run_round`, what
+    // a round of shrinking makes): it converges, reports its levels, and verify recomputes
+    // the shrunk balls from them; without them, or with others, the centres are wrong.
+    let mesh = cube(4);
+    let v = validate(&mesh, None, &ValidateOptions { weld: true }).expect("valid");
+    let g = SurfaceOracle::new(v.surface);
+    let p = Params {
+        features: true,
+        ..Params::default()
+    };
+    let sizing = Arc::new(SizingField::from_surface(g.surface()));
+    let run = |shrink: &[u8]| {
+        let mut report = Report::default();
+        let refiner = run_round(&g, &p, &sizing, shrink, &mut |_| true, &mut report);
+        let start = delaunay_remesh::clock::now();
+        finish_run(
+            Unfinished {
+                refiner,
+                report,
+                start,
+            },
+            &p,
+            &sizing,
+        )
+    };
+    let plain = run(&[]);
+    let shrunk = run(&[1, 2]);
+    for out in [&plain, &shrunk] {
+        assert!(out.report.converged, "{}", out.report.stop_reason);
+        verify(&g, &p, out).unwrap_or_else(|e| panic!("verify: {e}"));
+    }
+    let (a, b) = (
+        plain.report.features.as_ref(),
+        shrunk.report.features.as_ref(),
+    );
+    let (a, b) = (a.expect("features"), b.expect("features"));
+    assert_eq!(b.shrink_levels, vec![[0, 1], [1, 2]]);
+    assert!(b.protecting_balls > a.protecting_balls);
+    for levels in [
+        vec![],
+        vec![[0, 1]],
+        vec![[0, 1], [1, 1]],
+        vec![[0, 2], [1, 2]],
+    ] {
+        let mut lie = shrunk.clone();
+        lie.report.features.as_mut().unwrap().shrink_levels = levels.clone();
+        let e = verify(&g, &p, &lie).expect_err("wrong levels are caught");
+        assert!(
+            e.contains("no output vertex") || e.contains("protecting balls"),
+            "{levels:?}: {e}"
+        );
     }
 }

@@ -77,8 +77,10 @@ pub fn run_with_sizing<'a>(
     r
 }
 
-/// One run of [`run_with_sizing`] with the shrink levels `shrink`.
-fn run_round<'a>(
+/// One run of [`run_with_sizing`] with the shrink levels `shrink` of
+/// [`super::protection::protect_surface_shrunk`] (the tests make shrunk runs with it; without
+/// features the levels are not read).
+pub fn run_round<'a>(
     oracle: &'a SurfaceOracle,
     params: &Params,
     sizing: &std::sync::Arc<super::sizing::SizingField>,
