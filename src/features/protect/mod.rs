@@ -85,6 +85,13 @@
 //!   (`ProtectionTooDense`): a slab of thickness `t` needs balls of radius `≤ φt` along its
 //!   edges.
 //!
+//! * **Shrinking** ([`protect_shrunk`], DelPSC's refinement of a ball whose neighbourhood the
+//!   mesher cannot make right; `refine::protection` decides which): per polyline a level `k`
+//!   divides the bound of its balls by `2^k` (a corner ball's by the largest level of its
+//!   polylines), and its pieces are marched again from their (shrunk) anchors, so every
+//!   condition above still holds: the balls of a shrunk piece overlap and cover it and stay
+//!   clear of everything else, as the checker verifies; level 0 everywhere is [`protect`].
+//!
 //! Cost: per ball, a few dozen evaluations of the bound (a short walk and two nearest
 //! queries in the hierarchies), so about `O(balls · log n)`: `remesh info` (dev profile,
 //! everything included) on fandisk (700 feature edges, 12 946 triangles, 251 balls) takes
