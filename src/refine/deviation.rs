@@ -169,9 +169,17 @@ const EDGE_PROBES: usize = 16;
 /// become the furthest): a point nearer another sample — an existing sample itself, above
 /// all — is that sample's to judge, and inserting it would be refused as too close.
 ///
-/// `upper` is raised to the largest distance within `bound` among the candidates: when the
-/// answer is `None`, every candidate beyond `bound` was found outside `q`'s cell, so `upper`
-/// bounds the distance of every candidate in it (for as long as the cell does not change).
+/// A candidate beyond `bound` from the umbrella for which `covered` says T is within `bound`
+/// of it elsewhere (the triangles of the neighbours' umbrellas: a point of `q`'s cell can
+/// project past the umbrella's link where its triangles are obtuse) does not count either: it
+/// is within the bound of T, and inserting it only spent a vertex (on a smooth sphere under a
+/// distance bound, about 8 % of the output's vertices were such points).
+///
+/// `upper` is raised to the largest distance within `bound` among the candidates, and to the
+/// umbrella distance of every covered one (their cover lies in other cells, which can change
+/// while `q`'s does not: so a tighter bound tests `q` again): when the answer is `None`, every
+/// other candidate beyond `bound` was found outside `q`'s cell, so `upper` bounds the distance
+/// of every candidate in it (for as long as the cell does not change).
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
@@ -180,6 +188,7 @@ pub fn far_input_vertex(
     bound: f64,
     upper: &mut f64,
     mut in_cell: impl FnMut(DVec3) -> bool,
+    mut covered: impl FnMut(DVec3) -> bool,
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
     let mut best: Option<(DVec3, u32, f64)> = None;
@@ -219,7 +228,11 @@ pub fn far_input_vertex(
             if d <= bound {
                 *upper = upper.max(d);
             } else if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
-                best = Some((x, t, d));
+                if covered(x) {
+                    *upper = upper.max(d);
+                } else {
+                    best = Some((x, t, d));
+                }
             }
         }
     }

@@ -28,7 +28,7 @@ use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
 use crate::delaunay::VertexId;
-use crate::geom::construct::tri_circumradius;
+use crate::geom::construct::{point_triangle_distance, tri_circumradius};
 use crate::restricted::poles::{poles, PoleScratch};
 use crate::restricted::DualHit;
 
@@ -177,6 +177,16 @@ pub fn geometry(
             .map(|f| f.vertices.map(|v| r.position(v)))
             .collect();
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
+        // The umbrella's other vertices, whose umbrellas cover what lies past its link.
+        let mut neighbours: Vec<VertexId> = facets
+            .iter()
+            .flat_map(|f| f.vertices)
+            .filter(|&v| v != q)
+            .collect();
+        neighbours.sort_unstable();
+        neighbours.dedup();
+        let mut theirs = Vec::new();
+        let (dt, duals) = (&r.dt, &r.duals);
         if let Some((point, triangle, size)) = far_input_vertex(
             r.oracle,
             r.position(q),
@@ -185,6 +195,16 @@ pub fn geometry(
             bound,
             &mut far_upper,
             |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+            |x| {
+                neighbours.iter().any(|&v| {
+                    theirs.clear();
+                    duals.umbrella(v, &mut theirs)
+                        && theirs.iter().any(|f| {
+                            let [a, b, c] = f.vertices.map(|u| dt.position(u));
+                            !f.vertices.contains(&q) && point_triangle_distance(x, a, b, c) <= bound
+                        })
+                })
+            },
         ) {
             let out = Outcome::Insert {
                 point,
