@@ -270,4 +270,45 @@ mod tests {
         let far = cc + DVec3::new(0.0, 0.0, 0.4);
         assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);
     }
+
+    #[test]
+    fn a_far_point_of_g_covered_by_the_neighbours_is_not_inserted() {
+        // G: the box [-5, 5]² × [-10, 0]; q's umbrella is one small triangle near the top
+        // corner (5, 5, 0), which is 0.71 from it: past the umbrella's link.
+        let s = Surface::box_between(DVec3::new(-5.0, -5.0, -10.0), DVec3::new(5.0, 5.0, 0.0));
+        let near: Vec<u32> = (0..s.triangles.len() as u32).collect();
+        let oracle = SurfaceOracle::new(s);
+        let p = |x, y| DVec3::new(x, y, 0.0);
+        let q = p(4.5, 4.5);
+        let umbrella = [[q, p(4.0, 4.4), p(4.4, 4.0)]];
+        let in_cell = |x: DVec3| (x - q).length() < 1.0;
+        let bound = 0.5;
+        // Nothing of T covers the corner: it is inserted, and the bound cached stays below.
+        let mut upper = 0.0;
+        let far = far_input_vertex(
+            &oracle,
+            q,
+            &umbrella,
+            &near,
+            bound,
+            &mut upper,
+            in_cell,
+            |_| false,
+        );
+        let (x, _, size) = far.expect("the corner is beyond the bound");
+        let [a, b, c] = umbrella[0];
+        assert!(
+            point_triangle_distance(x, a, b, c) > bound && (size - (x - q).length()).abs() < 1e-12
+        );
+        assert!(upper <= bound);
+        // The neighbours' triangles cover it (and the points of G's edges near it): not
+        // inserted, and the cached bound says that a tighter bound must test q again.
+        let mut upper = 0.0;
+        let covered = |x: DVec3| (x - p(5.0, 5.0)).length() < 1.0;
+        let far = far_input_vertex(
+            &oracle, q, &umbrella, &near, bound, &mut upper, in_cell, covered,
+        );
+        assert!(far.is_none());
+        assert!(upper > bound, "{upper}");
+    }
 }
