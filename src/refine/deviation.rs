@@ -20,7 +20,10 @@
 //! Voronoi cell), keeps those
 //! nearer to `q` than to the other vertices of its umbrella, and measures their exact distance
 //! to the umbrella's triangles; the furthest beyond the bound is inserted itself (it is a point
-//! of G).
+//! of G), unless a triangle of a neighbour's umbrella lies within the bound of it (where the
+//! umbrella's triangles are obtuse, `q`'s cell reaches past its link: such a point is close to
+//! T, and inserting it only spent a badly spaced vertex, 8–11 % of the output on a smooth
+//! sphere).
 //!
 //! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
