@@ -186,7 +186,7 @@ pub fn geometry(
         neighbours.sort_unstable();
         neighbours.dedup();
         let mut theirs = Vec::new();
-        let (dt, duals) = (&r.dt, &r.duals);
+        let (dt, duals, floor, at) = (&r.dt, &r.duals, r.floor, r.position(q));
         if let Some((point, triangle, size)) = far_input_vertex(
             r.oracle,
             r.position(q),
@@ -196,14 +196,19 @@ pub fn geometry(
             &mut far_upper,
             |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
             |x| {
-                neighbours.iter().any(|&v| {
-                    theirs.clear();
-                    duals.umbrella(v, &mut theirs)
-                        && theirs.iter().any(|f| {
-                            let [a, b, c] = f.vertices.map(|u| dt.position(u));
-                            !f.vertices.contains(&q) && point_triangle_distance(x, a, b, c) <= bound
-                        })
-                })
+                // Within the size floor of q, G's detail is below what the run resolves (a
+                // UV sphere's pole: fans of G's slivers fold at their width): x is within the
+                // floor of T (of q itself), and inserting it would be refused as too small.
+                (x - at).length() < floor
+                    || neighbours.iter().any(|&v| {
+                        theirs.clear();
+                        duals.umbrella(v, &mut theirs)
+                            && theirs.iter().any(|f| {
+                                let [a, b, c] = f.vertices.map(|u| dt.position(u));
+                                !f.vertices.contains(&q)
+                                    && point_triangle_distance(x, a, b, c) <= bound
+                            })
+                    })
             },
         ) {
             let out = Outcome::Insert {
