@@ -168,15 +168,18 @@ const EDGE_PROBES: usize = 16;
 /// is checked against, as for any refinement point (its distance from the umbrella, at most
 /// that, can be below the floor when the bound is: a bound under the size floor must not leave
 /// the run unconverged). A candidate counts only when
-/// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
-/// become the furthest): a point nearer another sample — an existing sample itself, above
-/// all — is that sample's to judge, and inserting it would be refused as too close.
+/// `in_cell`, the first of the pair, confirms that `q` is its nearest sample (asked only of a
+/// candidate that would become the furthest): a point nearer another sample — an existing
+/// sample itself, above all — is that sample's to judge, and inserting it would be refused as
+/// too close.
 ///
-/// A candidate beyond `bound` from the umbrella for which `covered` says T is within `bound`
-/// of it elsewhere (the triangles of the neighbours' umbrellas: a point of `q`'s cell can
-/// project past the umbrella's link where its triangles are obtuse) does not count either: it
-/// is within the bound of T, and inserting it only spent a vertex (on a smooth sphere under a
-/// distance bound, about 8 % of the output's vertices were such points).
+/// A candidate beyond `bound` from the umbrella for which `covered`, the second, says T is
+/// within reach of it otherwise does not count either. The caller's cover: a triangle of a
+/// neighbour's umbrella within `bound` (a point of `q`'s cell can project past the umbrella's
+/// link where its triangles are obtuse; inserting it only spent a badly spaced vertex, on a
+/// smooth sphere under a distance bound 8–11 % of the output's vertices), or `q` itself
+/// within the size floor (G's detail below what the run resolves: a UV sphere's pole, whose
+/// fans of slivers fold at their width, left δ runs there unconverged, refused as too small).
 ///
 /// `upper` is raised to the largest distance within `bound` among the candidates, and to the
 /// umbrella distance of every covered one (their cover lies in other cells, which can change
@@ -190,8 +193,7 @@ pub fn far_input_vertex(
     near: &[u32],
     bound: f64,
     upper: &mut f64,
-    mut in_cell: impl FnMut(DVec3) -> bool,
-    mut covered: impl FnMut(DVec3) -> bool,
+    (mut in_cell, mut covered): (impl FnMut(DVec3) -> bool, impl FnMut(DVec3) -> bool),
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
     let mut best: Option<(DVec3, u32, f64)> = None;
@@ -295,8 +297,7 @@ mod tests {
             &near,
             bound,
             &mut upper,
-            in_cell,
-            |_| false,
+            (in_cell, |_| false),
         );
         let (x, _, size) = far.expect("the corner is beyond the bound");
         let [a, b, c] = umbrella[0];
@@ -309,7 +310,13 @@ mod tests {
         let mut upper = 0.0;
         let covered = |x: DVec3| (x - p(5.0, 5.0)).length() < 1.0;
         let far = far_input_vertex(
-            &oracle, q, &umbrella, &near, bound, &mut upper, in_cell, covered,
+            &oracle,
+            q,
+            &umbrella,
+            &near,
+            bound,
+            &mut upper,
+            (in_cell, covered),
         );
         assert!(far.is_none());
         assert!(upper > bound, "{upper}");

@@ -194,22 +194,24 @@ pub fn geometry(
             near,
             bound,
             &mut far_upper,
-            |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
-            |x| {
-                // Within the size floor of q, G's detail is below what the run resolves (a
-                // UV sphere's pole: fans of G's slivers fold at their width): x is within the
-                // floor of T (of q itself), and inserting it would be refused as too small.
-                (x - at).length() < floor
-                    || neighbours.iter().any(|&v| {
-                        theirs.clear();
-                        duals.umbrella(v, &mut theirs)
-                            && theirs.iter().any(|f| {
-                                let [a, b, c] = f.vertices.map(|u| dt.position(u));
-                                !f.vertices.contains(&q)
-                                    && point_triangle_distance(x, a, b, c) <= bound
-                            })
-                    })
-            },
+            (
+                |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+                |x| {
+                    // Within the size floor of q, G's detail is below what the run resolves (a
+                    // UV sphere's pole: fans of G's slivers fold at their width): x is within the
+                    // floor of T (of q itself), and inserting it would be refused as too small.
+                    (x - at).length() < floor
+                        || neighbours.iter().any(|&v| {
+                            theirs.clear();
+                            duals.umbrella(v, &mut theirs)
+                                && theirs.iter().any(|f| {
+                                    let [a, b, c] = f.vertices.map(|u| dt.position(u));
+                                    !f.vertices.contains(&q)
+                                        && point_triangle_distance(x, a, b, c) <= bound
+                                })
+                        })
+                },
+            ),
         ) {
             let out = Outcome::Insert {
                 point,
