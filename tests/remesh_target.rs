@@ -195,3 +195,76 @@ fn a_continuation_skips_only_samples_that_pass_and_the_deviation_maximum_is_exac
     assert_eq!(max_deviation(&r), every);
     assert!(every <= 0.003 * diag && every > 0.0);
 }
+
+/// A UV sphere `r = 1 + bump(θ, φ)` with bumps on the parameter domain, as the shared
+/// `gen_surface.py` makes (fixed lobes here): at the poles the bump depends on φ as θ → 0, so
+/// G folds along the fans of slivers there at their width, far below the size floor.
+fn uv_sphere(n: usize, amp: f64) -> String {
+    use std::f64::consts::PI;
+    use std::fmt::Write;
+    let lobes = [
+        (0.9, 0.3, 1.1, 0.5),
+        (-0.7, 2.0, 4.0, 0.4),
+        (0.8, 4.5, 2.5, 0.6),
+    ];
+    let bump = |u: f64, v: f64| {
+        amp * lobes
+            .iter()
+            .map(|&(w, cu, cv, width): &(f64, f64, f64, f64)| {
+                let d = (1.0 - (u - cu).cos()) + (1.0 - (v - cv).cos());
+                w * (-d / (width * width)).exp()
+            })
+            .sum::<f64>()
+    };
+    let m = 2 * n;
+    let mut obj = String::new();
+    writeln!(obj, "v 0 0 {}", 1.0 + bump(0.0, 0.0)).unwrap();
+    for i in 1..n {
+        let th = PI * i as f64 / n as f64;
+        for j in 0..m {
+            let ph = 2.0 * PI * j as f64 / m as f64;
+            let r = 1.0 + bump(th, ph);
+            let (x, y, z) = (th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos());
+            writeln!(obj, "v {} {} {}", r * x, r * y, r * z).unwrap();
+        }
+    }
+    writeln!(obj, "v 0 0 {}", -(1.0 + bump(PI, 0.0))).unwrap();
+    let ring = |i: usize, j: usize| 2 + (i - 1) * m + j % m;
+    let south = 2 + (n - 1) * m;
+    for j in 0..m {
+        writeln!(obj, "f 1 {} {}", ring(1, j), ring(1, j + 1)).unwrap();
+        writeln!(obj, "f {south} {} {}", ring(n - 1, j + 1), ring(n - 1, j)).unwrap();
+    }
+    for i in 1..n - 1 {
+        for j in 0..m {
+            let q = [
+                ring(i, j),
+                ring(i + 1, j),
+                ring(i + 1, j + 1),
+                ring(i, j + 1),
+            ];
+            writeln!(obj, "f {} {} {}", q[0], q[1], q[2]).unwrap();
+            writeln!(obj, "f {} {} {}", q[0], q[2], q[3]).unwrap();
+        }
+    }
+    obj
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_distance_bound_converges_at_the_folded_poles_of_a_uv_sphere() {
+    // G's folds at the poles are below the size floor: a far point of G there within the floor
+    // of its sample is not asked for (it would be refused as too small and left bad).
+    let g = oracle(&uv_sphere(40, 0.25));
+    let diag = g.surface().bbox.diagonal();
+    let params = Params {
+        size_floor: 0.002,
+        max_distance_relative: Some(0.0008),
+        ..Params::default()
+    };
+    let out = remesh_checked(&g, &params);
+    let r = &out.report;
+    assert!(r.converged && r.topology.preserved, "{:#?}", r.skipped);
+    assert_eq!(r.skipped.below_size_floor, 0);
+    assert!(r.density.max_deviation.unwrap() <= 0.0008 * diag * (1.0 + 1e-12));
+}
