@@ -20,7 +20,10 @@
 //! Voronoi cell), keeps those
 //! nearer to `q` than to the other vertices of its umbrella, and measures their exact distance
 //! to the umbrella's triangles; the furthest beyond the bound is inserted itself (it is a point
-//! of G).
+//! of G), unless a triangle of a neighbour's umbrella lies within the bound of it (where the
+//! umbrella's triangles are obtuse, `q`'s cell reaches past its link: such a point is close to
+//! T, and inserting it only spent a badly spaced vertex, 8–11 % of the output on a smooth
+//! sphere).
 //!
 //! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
@@ -165,13 +168,24 @@ const EDGE_PROBES: usize = 16;
 /// is checked against, as for any refinement point (its distance from the umbrella, at most
 /// that, can be below the floor when the bound is: a bound under the size floor must not leave
 /// the run unconverged). A candidate counts only when
-/// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
-/// become the furthest): a point nearer another sample — an existing sample itself, above
-/// all — is that sample's to judge, and inserting it would be refused as too close.
+/// `in_cell`, the first of the pair, confirms that `q` is its nearest sample (asked only of a
+/// candidate that would become the furthest): a point nearer another sample — an existing
+/// sample itself, above all — is that sample's to judge, and inserting it would be refused as
+/// too close.
 ///
-/// `upper` is raised to the largest distance within `bound` among the candidates: when the
-/// answer is `None`, every candidate beyond `bound` was found outside `q`'s cell, so `upper`
-/// bounds the distance of every candidate in it (for as long as the cell does not change).
+/// A candidate beyond `bound` from the umbrella for which `covered`, the second, says T is
+/// within reach of it otherwise does not count either. The caller's cover: a triangle of a
+/// neighbour's umbrella within `bound` (a point of `q`'s cell can project past the umbrella's
+/// link where its triangles are obtuse; inserting it only spent a badly spaced vertex, on a
+/// smooth sphere under a distance bound 8–11 % of the output's vertices), or `q` itself
+/// within the size floor (G's detail below what the run resolves: a UV sphere's pole, whose
+/// fans of slivers fold at their width, left δ runs there unconverged, refused as too small).
+///
+/// `upper` is raised to the largest distance within `bound` among the candidates, and to the
+/// umbrella distance of every covered one (their cover lies in other cells, which can change
+/// while `q`'s does not: so a tighter bound tests `q` again): when the answer is `None`, every
+/// other candidate beyond `bound` was found outside `q`'s cell, so `upper` bounds the distance
+/// of every candidate in it (for as long as the cell does not change).
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
@@ -179,7 +193,7 @@ pub fn far_input_vertex(
     near: &[u32],
     bound: f64,
     upper: &mut f64,
-    mut in_cell: impl FnMut(DVec3) -> bool,
+    (mut in_cell, mut covered): (impl FnMut(DVec3) -> bool, impl FnMut(DVec3) -> bool),
 ) -> Option<(DVec3, u32, f64)> {
     let s = oracle.surface();
     let mut best: Option<(DVec3, u32, f64)> = None;
@@ -219,7 +233,11 @@ pub fn far_input_vertex(
             if d <= bound {
                 *upper = upper.max(d);
             } else if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
-                best = Some((x, t, d));
+                if covered(x) {
+                    *upper = upper.max(d);
+                } else {
+                    best = Some((x, t, d));
+                }
             }
         }
     }
@@ -256,5 +274,51 @@ mod tests {
         // CGAL's figure alone: the circumcentre's distance from the dual point.
         let far = cc + DVec3::new(0.0, 0.0, 0.4);
         assert!((deviation(&oracle, t, far) - 0.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_far_point_of_g_covered_by_the_neighbours_is_not_inserted() {
+        // G: the box [-5, 5]² × [-10, 0]; q's umbrella is one small triangle near the top
+        // corner (5, 5, 0), which is 0.71 from it: past the umbrella's link.
+        let s = Surface::box_between(DVec3::new(-5.0, -5.0, -10.0), DVec3::new(5.0, 5.0, 0.0));
+        let near: Vec<u32> = (0..s.triangles.len() as u32).collect();
+        let oracle = SurfaceOracle::new(s);
+        let p = |x, y| DVec3::new(x, y, 0.0);
+        let q = p(4.5, 4.5);
+        let umbrella = [[q, p(4.0, 4.4), p(4.4, 4.0)]];
+        let in_cell = |x: DVec3| (x - q).length() < 1.0;
+        let bound = 0.5;
+        // Nothing of T covers the corner: it is inserted, and the bound cached stays below.
+        let mut upper = 0.0;
+        let far = far_input_vertex(
+            &oracle,
+            q,
+            &umbrella,
+            &near,
+            bound,
+            &mut upper,
+            (in_cell, |_| false),
+        );
+        let (x, _, size) = far.expect("the corner is beyond the bound");
+        let [a, b, c] = umbrella[0];
+        assert!(
+            point_triangle_distance(x, a, b, c) > bound && (size - (x - q).length()).abs() < 1e-12
+        );
+        assert!(upper <= bound);
+        // The neighbours' triangles cover it (and the points of G's edges near it): not
+        // inserted, and the cached bound says that a tighter bound must test q again.
+        let mut upper = 0.0;
+        let covered = |x: DVec3| (x - p(5.0, 5.0)).length() < 1.0;
+        let far = far_input_vertex(
+            &oracle,
+            q,
+            &umbrella,
+            &near,
+            bound,
+            &mut upper,
+            (in_cell, covered),
+        );
+        assert!(far.is_none());
+        assert!(upper > bound, "{upper}");
     }
 }
