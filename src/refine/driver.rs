@@ -342,6 +342,11 @@ fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField
             Err(_) => {}
         }
     }
+    if !r.ball_vertices.is_empty() {
+        // FCycle and VCell per patch (`refine::topology`).
+        let table = super::topology::patch_table(r.oracle.surface(), &p);
+        r.set_patch_table(std::sync::Arc::new(table));
+    }
     r.protection = Some(p);
 }
 

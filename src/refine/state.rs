@@ -155,6 +155,20 @@ impl<'a> Refiner<'a> {
         }
     }
 
+    /// Feature protection with balls (`refine::topology`, per patch): makes every cell and
+    /// facet clip of this refiner cut `W` and `F ∩ G` into the patches of `table`
+    /// (`surface::patch_pieces`), and FCycle and VCell per patch.
+    pub fn set_patch_table(&mut self, table: std::sync::Arc<crate::surface::PatchTable>) {
+        self.clip_scratch.patch_table = Some(table.clone());
+        self.cell_scratch.clip.patch_table = Some(table);
+        self.cells.iter_mut().for_each(|c| *c = None);
+    }
+
+    /// The patch table of [`Refiner::set_patch_table`], if any.
+    pub fn patch_table(&self) -> Option<&std::sync::Arc<crate::surface::PatchTable>> {
+        self.clip_scratch.patch_table.as_ref()
+    }
+
     /// Position of sample `v`.
     #[inline]
     pub fn position(&self, v: VertexId) -> DVec3 {
@@ -411,13 +425,18 @@ impl<'a> Refiner<'a> {
                 .map(|&q| (q, self.meeting[q as usize].take()))
                 .collect();
             let (dt, oracle) = (&self.dt, self.oracle);
+            let table = self.clip_scratch.patch_table.clone();
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs
                 .into_par_iter()
-                .map_init(CellScratch::default, |scratch, (q, meeting)| {
-                    let mut center = |t| dt.dual_center(t);
-                    let (clip, list) = clip_cell_of(dt, oracle, q, meeting, scratch, &mut center);
-                    (q, clip, list)
-                })
+                .map_init(
+                    || CellScratch::with_patches(table.clone()),
+                    |scratch, (q, meeting)| {
+                        let mut center = |t| dt.dual_center(t);
+                        let (clip, list) =
+                            clip_cell_of(dt, oracle, q, meeting, scratch, &mut center);
+                        (q, clip, list)
+                    },
+                )
                 .collect();
             for (q, clip, list) in done {
                 self.cells[q as usize] = Some(clip);
@@ -516,6 +535,13 @@ impl CellScratch {
             star: StarScratch::reused(),
             ..CellScratch::default()
         }
+    }
+
+    /// Buffers whose clips cut `W` into the patches of `table` (`surface::patch_pieces`).
+    pub fn with_patches(table: Option<std::sync::Arc<crate::surface::PatchTable>>) -> CellScratch {
+        let mut s = CellScratch::default();
+        s.clip.patch_table = table;
+        s
     }
 }
 

@@ -43,6 +43,13 @@ struct TriangleClip {
 }
 
 impl TriangleClip {
+    /// Corners in the cell (bits 0–2) and edges meeting it (bits 3–5), for `patch_pieces`.
+    fn bits(&self) -> u8 {
+        (0..3).fold(0, |b, k| {
+            b | (self.corner_in[k] as u8) << k | (self.edge_meets[k] as u8) << (k + 3)
+        })
+    }
+
     const OUTSIDE: TriangleClip = TriangleClip {
         meets: false,
         edge_meets: [false; 3],
@@ -212,6 +219,8 @@ impl SurfaceOracle {
         if scratch.count_cycles {
             scratch.boundary.clear(s.edges.len());
         }
+        let record = scratch.patch_table.is_some();
+        scratch.records.clear();
         for (i, &code) in cands.iter().enumerate() {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
@@ -226,6 +235,9 @@ impl SurfaceOracle {
                 continue;
             }
             out.triangles += 1;
+            if record {
+                scratch.records.push((t, clip.bits()));
+            }
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
                 // An open G's boundary vertices and edges are left out (`CellClip::vertices`).
@@ -249,6 +261,16 @@ impl SurfaceOracle {
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
             .count();
         out.boundary_cycles = scratch.count_cycles.then(|| scratch.boundary.cycles());
+        if let Some(table) = &scratch.patch_table {
+            // Feature protection: W cut into patches (`patch_pieces`).
+            (out.patches, out.polyline_pieces) = super::patch_pieces::cell_pieces(
+                table,
+                s,
+                &self.vertex_triangle,
+                &scratch.records,
+                &mut scratch.parent,
+            );
+        }
         out.empty = out.triangles == 0;
         out.furthest_dist = best[0].max(0.0);
         out

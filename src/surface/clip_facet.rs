@@ -37,10 +37,10 @@ fn facet_plane(scratch: &ClipScratch, q: DVec3, p: DVec3) -> HalfSpace {
 /// One triangle's segment of `β = 0` between its two crossed edges.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FacetSegment {
-    triangle: u32,
-    edges: [u32; 2],
-    points: [DVec3; 2],
-    inside: [bool; 2],
+    pub(crate) triangle: u32,
+    pub(crate) edges: [u32; 2],
+    pub(crate) points: [DVec3; 2],
+    pub(crate) inside: [bool; 2],
 }
 
 impl SurfaceOracle {
@@ -78,7 +78,8 @@ impl SurfaceOracle {
             |i| self.push_segment(self.bvh.order[i], &plane, &planes, &mut segments),
         );
         scratch.planes = planes;
-        let clip = self.assemble_facet(q, &segments, scratch);
+        let mut clip = self.assemble_facet(q, &segments, scratch);
+        patch_cycles(&mut clip, q, &segments, scratch);
         scratch.segments = segments;
         clip
     }
@@ -98,7 +99,9 @@ impl SurfaceOracle {
         for t in 0..self.surface.triangles.len() as u32 {
             self.push_segment(t, &plane, &scratch.planes, &mut segments);
         }
-        self.assemble_facet(q, &segments, scratch)
+        let mut clip = self.assemble_facet(q, &segments, scratch);
+        patch_cycles(&mut clip, q, &segments, scratch);
+        clip
     }
 
     /// Adds the segment of `plane` in triangle `t`, if the plane crosses it.
@@ -224,6 +227,20 @@ impl SurfaceOracle {
         }
         out.empty = out.pieces == 0;
         out
+    }
+}
+
+/// With a patch table in `scratch` (feature protection), the cycles of `F ∩ σ` per patch
+/// (`patch_pieces::facet_cycles`).
+fn patch_cycles(
+    clip: &mut FacetClip,
+    q: DVec3,
+    segments: &[FacetSegment],
+    scratch: &mut ClipScratch,
+) {
+    if let Some(table) = &scratch.patch_table {
+        (clip.patch_cycles, clip.furthest_on_patch_cycle) =
+            super::patch_pieces::facet_cycles(table, q, segments, &mut scratch.parent);
     }
 }
 

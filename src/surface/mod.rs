@@ -19,6 +19,8 @@ pub mod halfspace;
 mod hit_kind;
 pub mod intersect;
 pub mod oracle;
+pub mod patch_pieces;
 
 pub use mesh::Surface;
 pub use oracle::{CellClip, ClipScratch, FacetClip, Feature, Hit, HitKind, SurfaceOracle};
+pub use patch_pieces::{PatchPiece, PatchTable};

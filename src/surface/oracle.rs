@@ -93,6 +93,12 @@ pub struct CellClip {
     /// `None` from the refinement's variants (`clip_cell_among`, `clip_cell_tracked`), whose
     /// callers never read it (it was a fifth of a clip's time).
     pub boundary_cycles: Option<usize>,
+    /// Feature protection (`ClipScratch::patch_table` set): `W` cut into patches, one entry
+    /// per patch of G meeting `V`, sorted by patch (`patch_pieces`); empty otherwise.
+    pub patches: Vec<super::patch_pieces::PatchPiece>,
+    /// Feature protection: the most pieces into which `V` cuts one feature polyline, and
+    /// that polyline (`(0, u32::MAX)` when none meets `V`, or without a patch table).
+    pub polyline_pieces: (u32, u32),
 }
 
 impl CellClip {
@@ -116,6 +122,12 @@ pub struct FacetClip {
     /// The point furthest from `q` among the crossings of G's edges with `F` that lie on a
     /// cycle (FCycle, paper section 2.2), and a triangle containing it.
     pub furthest_on_cycle: Option<(DVec3, u32)>,
+    /// Feature protection (`ClipScratch::patch_table` set): the closed cycles of `F ∩ σ`
+    /// over the patches `σ` of G (`patch_pieces`), and the crossing furthest from `q` on one
+    /// of them with its triangle; 0 and `None` otherwise.
+    pub patch_cycles: usize,
+    /// See `patch_cycles`.
+    pub furthest_on_patch_cycle: Option<(DVec3, u32)>,
 }
 
 /// Reusable buffers for the clipping queries; `Default` and cheap to keep per thread.
@@ -145,6 +157,12 @@ pub struct ClipScratch {
     /// the others). Set by the caller before each clip; the planes become power bisectors
     /// ([`super::halfspace::HalfSpace::power_bisector`]).
     pub weights: Vec<f64>,
+    /// Feature protection: the patches of G, when the clips should also cut `W` and `F ∩ G`
+    /// into patches (`CellClip::patches`, `FacetClip::patch_cycles`; `patch_pieces`).
+    pub patch_table: Option<std::sync::Arc<super::patch_pieces::PatchTable>>,
+    /// Per triangle meeting the last cell, `(id, corners in | edges meeting << 3)`, recorded
+    /// for `patch_pieces` when `patch_table` is set.
+    pub(crate) records: Vec<(u32, u8)>,
 }
 
 /// Everything the refinement asks of G. Built once; immutable; `Sync`.
