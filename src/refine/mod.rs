@@ -44,6 +44,7 @@ pub mod geometry;
 pub mod initial;
 pub mod output;
 pub mod params;
+pub mod patch_check;
 pub mod protection;
 pub mod queues;
 pub mod report;

@@ -450,52 +450,80 @@ impl<'a> Refiner<'a> {
     /// `F ∩ G` for the Voronoi facet dual to the Delaunay edge `(q, p)`, whose ring of
     /// tetrahedra starts at `t` (a tetrahedron containing both).
     pub fn facet(&mut self, t: TetId, q: VertexId, p: VertexId) -> crate::surface::FacetClip {
-        let mut ring = std::mem::take(&mut self.tets);
-        self.dt.edge_ring(t, q, p, &mut ring);
-        let bounds = self.oracle.bounds();
-        let mut fbox = Aabb::EMPTY;
-        let mut unbounded = false;
-        self.points.clear();
-        // Power weights `[q, p, others…]` in a regular triangulation (power facets).
-        let weights = &mut self.clip_scratch.weights;
-        weights.clear();
-        let regular = self.dt.is_regular();
-        if regular {
-            weights.extend([self.dt.weight(q), self.dt.weight(p)]);
-        }
-        for &r in &ring {
-            for v in self.dt.tet_vertices(r) {
-                if v == INFINITE {
-                    unbounded = true;
-                } else if v != q && v != p {
-                    let pos = self.dt.position(v);
-                    if !self.points.contains(&pos) {
-                        self.points.push(pos);
-                        if regular {
-                            weights.push(self.dt.weight(v));
-                        }
+        let (dt, centers) = (&self.dt, &mut self.centers);
+        let buffers = FacetBuffers {
+            ring: &mut self.tets,
+            points: &mut self.points,
+            scratch: &mut self.clip_scratch,
+        };
+        clip_facet_of(dt, self.oracle, [t, q, p], buffers, &mut |r| {
+            cached_center(dt, centers, r)
+        })
+    }
+}
+
+/// The buffers of [`clip_facet_of`].
+pub struct FacetBuffers<'b> {
+    /// The ring of tetrahedra around the edge.
+    pub ring: &'b mut Vec<TetId>,
+    /// The positions of the ring's other vertices.
+    pub points: &'b mut Vec<DVec3>,
+    /// The clip's buffers (weights, patch table).
+    pub scratch: &'b mut ClipScratch,
+}
+
+/// `F ∩ G` in `dt` for the (power) facet dual to the Delaunay edge `(q, p)`, whose ring of
+/// tetrahedra starts at `t` (`[t, q, p]`); `center(t)` is the dual centre of a finite
+/// tetrahedron (the refiner's cache, or `Delaunay::dual_center`).
+pub fn clip_facet_of(
+    dt: &Delaunay,
+    oracle: &SurfaceOracle,
+    [t, q, p]: [u32; 3],
+    b: FacetBuffers,
+    center: &mut impl FnMut(TetId) -> DVec3,
+) -> crate::surface::FacetClip {
+    dt.edge_ring(t, q, p, b.ring);
+    let bounds = oracle.bounds();
+    let mut fbox = Aabb::EMPTY;
+    let mut unbounded = false;
+    b.points.clear();
+    // Power weights `[q, p, others…]` in a regular triangulation (power facets).
+    let weights = &mut b.scratch.weights;
+    weights.clear();
+    let regular = dt.is_regular();
+    if regular {
+        weights.extend([dt.weight(q), dt.weight(p)]);
+    }
+    for &r in b.ring.iter() {
+        for v in dt.tet_vertices(r) {
+            if v == INFINITE {
+                unbounded = true;
+            } else if v != q && v != p {
+                let pos = dt.position(v);
+                if !b.points.contains(&pos) {
+                    b.points.push(pos);
+                    if regular {
+                        weights.push(dt.weight(v));
                     }
                 }
             }
-            if !self.dt.is_infinite(r) {
-                let c = cached_center(&self.dt, &mut self.centers, r);
-                if c.is_finite() {
-                    fbox = fbox.include(c);
-                } else {
-                    unbounded = true;
-                }
+        }
+        if !dt.is_infinite(r) {
+            let c = center(r);
+            if c.is_finite() {
+                fbox = fbox.include(c);
+            } else {
+                unbounded = true;
             }
         }
-        self.tets = ring;
-        let fbox = if unbounded {
-            bounds
-        } else {
-            fbox.intersection(bounds)
-        };
-        let (qp, pp) = (self.dt.position(q), self.dt.position(p));
-        self.oracle
-            .clip_facet(qp, pp, &self.points, fbox, &mut self.clip_scratch)
     }
+    let fbox = if unbounded {
+        bounds
+    } else {
+        fbox.intersection(bounds)
+    };
+    let (qp, pp) = (dt.position(q), dt.position(p));
+    oracle.clip_facet(qp, pp, b.points, fbox, b.scratch)
 }
 
 /// Marks a slot of `Refiner::centers` not computed yet.

@@ -34,7 +34,11 @@
 //! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
 //! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
 //! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
-//! they are not bounds there).
+//! they are not bounds there). With balls, a converged run (TopoRecov on) must also have the
+//! per-patch topological ball property that `refine::topology` refines for, checked on the
+//! rebuilt regular triangulation (`refine::patch_check`: every power cell meets every patch
+//! in a 2-ball and every polyline in at most one piece, no power facet meets a patch in a
+//! cycle).
 //!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a consistently oriented 2-manifold, closed when G is (an open G, accepted
@@ -82,6 +86,9 @@ struct Scratch {
     restricted: Vec<([u32; 3], u8, bool)>,
     /// Per entry of `restricted`, the point where its dual meets G (the first crossing).
     dual_points: Vec<DVec3>,
+    /// The restricted facets by vertex id, with the triangle of G their dual meets (for
+    /// `patch_check`).
+    dual_triangles: Vec<([VertexId; 3], u32)>,
 }
 
 impl Scratch {
@@ -120,6 +127,7 @@ impl Scratch {
         let tets: Vec<_> = dt.tets().collect();
         let mut table = DualTable::new();
         table.add_created(&dt, oracle, &tets);
+        let dual_triangles = table.iter().map(|f| (f.vertices, f.triangle)).collect();
         let mut restricted: Vec<_> = table
             .iter()
             .map(|f| {
@@ -135,6 +143,7 @@ impl Scratch {
             ids: vertex,
             restricted,
             dual_points,
+            dual_triangles,
         })
     }
 
@@ -153,7 +162,7 @@ fn protection_weights(
     oracle: &SurfaceOracle,
     params: &Params,
     out: &Remeshed,
-) -> Result<Vec<f64>, String> {
+) -> Result<(Vec<f64>, super::protection::RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
     let run_params = Params {
@@ -195,7 +204,7 @@ fn protection_weights(
             p.protection.balls.len()
         ));
     }
-    Ok(weights)
+    Ok((weights, p))
 }
 
 /// A stop reason that names the bound that ended the run (or the rounding of its delivery).
@@ -210,9 +219,12 @@ fn is_bound(stop_reason: &str) -> bool {
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let weights = match params.features {
-        true => Some(protection_weights(oracle, params, out)?),
-        false => None,
+    let (weights, protection) = match params.features {
+        true => {
+            let (w, p) = protection_weights(oracle, params, out)?;
+            (Some(w), Some(p))
+        }
+        false => (None, None),
     };
     if let Some(features) = &out.report.features {
         let s = oracle.surface();
@@ -262,6 +274,19 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
             "converged, but the output topology {:?} differs from the input's {:?}",
             topo.per_component, report.topology.input.per_component
         ));
+    }
+    // With protecting balls, the per-patch topological ball property (`refine::topology`).
+    if let Some(p) = protection.filter(|p| !p.protection.balls.is_empty()) {
+        if params.stop_after >= Phase::Topology {
+            let table = std::sync::Arc::new(super::topology::patch_table(oracle.surface(), &p));
+            super::patch_check::check_patch_topology(
+                oracle,
+                &scratch.dt,
+                &table,
+                &scratch.dual_triangles,
+            )
+            .map_err(|e| format!("converged, but the per-patch topology fails: {e}"))?;
+        }
     }
     if params.stop_after == Phase::Geometry {
         check_geometry(oracle, params, out, &scratch)?;
