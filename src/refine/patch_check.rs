@@ -27,26 +27,63 @@ pub fn check_patch_topology(
     table: &Arc<PatchTable>,
     restricted: &[([VertexId; 3], u32)],
 ) -> Result<(), String> {
-    // Per vertex, the patches of the duals of its restricted facets.
-    let mut anchors: Vec<(VertexId, u32)> = restricted
-        .iter()
-        .flat_map(|&(vs, t)| vs.map(|v| (v, table.triangle_patch[t as usize])))
-        .collect();
-    anchors.sort_unstable();
-    anchors.dedup();
-    let mut cells = CellScratch::with_patches(Some(table.clone()));
-    let mut facet_scratch = ClipScratch {
-        patch_table: Some(table.clone()),
-        ..ClipScratch::default()
-    };
-    let (mut ring, mut points, mut star) = (Vec::new(), Vec::new(), Vec::new());
-    let mut star_scratch = crate::delaunay::StarScratch::reused();
+    let mut c = Checker::new(table, restricted);
     for p in 1..=dt.num_vertices() as VertexId {
-        if dt.is_hidden(p) {
-            continue;
+        if !dt.is_hidden(p) {
+            c.at(oracle, dt, p)?;
         }
+    }
+    Ok(())
+}
+
+/// [`check_patch_topology`] at the vertex `p` of `dt` alone.
+pub fn check_patch_topology_at(
+    oracle: &SurfaceOracle,
+    dt: &Delaunay,
+    table: &Arc<PatchTable>,
+    restricted: &[([VertexId; 3], u32)],
+    p: VertexId,
+) -> Result<(), String> {
+    Checker::new(table, restricted).at(oracle, dt, p)
+}
+
+/// The buffers of the checks, and per vertex the patches of its restricted facets' duals.
+struct Checker {
+    anchors: Vec<(VertexId, u32)>,
+    cells: CellScratch,
+    facet_scratch: ClipScratch,
+    ring: Vec<crate::delaunay::TetId>,
+    points: Vec<crate::geom::DVec3>,
+    star: Vec<crate::delaunay::TetId>,
+    star_scratch: crate::delaunay::StarScratch,
+}
+
+impl Checker {
+    fn new(table: &Arc<PatchTable>, restricted: &[([VertexId; 3], u32)]) -> Checker {
+        let mut anchors: Vec<(VertexId, u32)> = restricted
+            .iter()
+            .flat_map(|&(vs, t)| vs.map(|v| (v, table.triangle_patch[t as usize])))
+            .collect();
+        anchors.sort_unstable();
+        anchors.dedup();
+        let mut facet_scratch = ClipScratch::default();
+        facet_scratch.patch_table = Some(table.clone());
+        Checker {
+            anchors,
+            cells: CellScratch::with_patches(Some(table.clone())),
+            facet_scratch,
+            ring: Vec::new(),
+            points: Vec::new(),
+            star: Vec::new(),
+            star_scratch: crate::delaunay::StarScratch::reused(),
+        }
+    }
+
+    fn at(&mut self, oracle: &SurfaceOracle, dt: &Delaunay, p: VertexId) -> Result<(), String> {
         let x = dt.position(p);
-        let (cell, _) = clip_cell_of(dt, oracle, p, None, &mut cells, &mut |t| dt.dual_center(t));
+        let (cell, _) = clip_cell_of(dt, oracle, p, None, &mut self.cells, &mut |t| {
+            dt.dual_center(t)
+        });
         if let Some(bad) = cell.patches.iter().find(|w| !w.is_disk()) {
             return Err(format!(
                 "vertex {p} at {x}: its power cell meets patch {} of G in {} component(s) \
@@ -61,17 +98,18 @@ pub fn check_patch_topology(
                 cell.polyline_pieces.1, cell.polyline_pieces.0
             ));
         }
+        let anchors = &self.anchors;
         let anchored = |patch: u32| anchors.binary_search(&(p, patch)).is_ok();
         if cell
             .patches
             .iter()
             .all(|w| w.reaches_cut || anchored(w.patch))
         {
-            continue;
+            return Ok(());
         }
-        dt.star_into(p, &mut star_scratch, &mut star);
+        dt.star_into(p, &mut self.star_scratch, &mut self.star);
         let mut edges: Vec<(u32, VertexId)> = Vec::new();
-        for &t in &star {
+        for &t in &self.star {
             for v in dt.tet_vertices(t) {
                 if v != p && v != INFINITE && !edges.iter().any(|&(_, u)| u == v) {
                     edges.push((t, v));
@@ -80,9 +118,9 @@ pub fn check_patch_topology(
         }
         for (t, v) in edges {
             let buffers = FacetBuffers {
-                ring: &mut ring,
-                points: &mut points,
-                scratch: &mut facet_scratch,
+                ring: &mut self.ring,
+                points: &mut self.points,
+                scratch: &mut self.facet_scratch,
             };
             let clip = clip_facet_of(dt, oracle, [t, p, v], buffers, &mut |r| dt.dual_center(r));
             if clip.patch_cycles > 0 {
@@ -92,6 +130,6 @@ pub fn check_patch_topology(
                 ));
             }
         }
+        Ok(())
     }
-    Ok(())
 }
