@@ -17,7 +17,7 @@ use delaunay_remesh::refine::patch_check::{check_patch_topology, check_patch_top
 use delaunay_remesh::refine::state::{Outcome, Refiner};
 use delaunay_remesh::refine::topology::{fcycle, vcell};
 use delaunay_remesh::restricted::DualTable;
-use delaunay_remesh::surface::{ClipScratch, PatchTable, SurfaceOracle};
+use delaunay_remesh::surface::{ClipScratch, PatchPiece, PatchTable, SurfaceOracle};
 use std::sync::Arc;
 use surface_support::surface;
 
@@ -221,4 +221,95 @@ fn the_refiners_vcell_fails_per_patch_where_the_papers_passes() {
     r.set_patch_table(table);
     // The top rim is cut in two: the balls would have to change, no point helps.
     assert_eq!(vcell(&mut r, site), Outcome::NoPoint);
+}
+
+/// The patch table of a test surface from its features at 60° (`features::protect::patches`).
+fn feature_table(o: &SurfaceOracle) -> Arc<PatchTable> {
+    let s = o.surface();
+    let features = detect(
+        &s.positions,
+        &s.triangles,
+        &[],
+        &FeatureOptions { angle: 60.0 },
+    )
+    .expect("features");
+    let (triangle_patch, _) = patches(&s.positions, &s.triangles, &features);
+    let polylines: Vec<(&[u32], bool)> = features
+        .polylines
+        .iter()
+        .map(|p| (p.vertices.as_slice(), p.closed))
+        .collect();
+    Arc::new(PatchTable::new(s, triangle_patch, &polylines))
+}
+
+/// Random cells (a site on G, 15 neighbours at 2–10 % of the diagonal around it): with one
+/// patch and no polyline the per-patch answer is the answer on G as a whole (every test
+/// surface); with the cube's faces as patches (`grid_cube`, 12 creases) each patch's piece
+/// is a 2-ball (a convex face cut by a convex cell: the Euler characteristic with cut edges
+/// and corners), its components are those of the clip among that patch's triangles alone, the triangles add
+/// up, and a cell that reaches no crease is the disjoint union of its pieces.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn per_patch_pieces_against_the_whole_and_the_patch_alone_seed_5() {
+    let mut rng = surface_support::Rng(5);
+    for (name, o) in surface_support::test_surfaces() {
+        let s = o.surface();
+        let one = Arc::new(PatchTable::new(s, vec![0; s.triangles.len()], &[]));
+        let creased = (name == "grid_cube").then(|| feature_table(&o));
+        let diag = s.bbox.diagonal();
+        for i in 0..if name == "grid_cube" { 200 } else { 40 } {
+            let (site, _) = surface_support::point_on(&o, &mut rng);
+            let h = rng.range(0.02, 0.1) * diag;
+            let neighbors: Vec<DVec3> = (0..15)
+                .map(|_| site + rng.direction() * h * rng.range(0.5, 1.5))
+                .collect();
+            let mut plain = ClipScratch::default();
+            let mut meeting = Vec::new();
+            let whole = o.clip_cell_tracked(site, &neighbors, o.bounds(), &mut plain, &mut meeting);
+            let mut cut = ClipScratch::default();
+            cut.patch_table = Some(one.clone());
+            let per = o.clip_cell(site, &neighbors, o.bounds(), &mut cut);
+            let expected = PatchPiece {
+                patch: 0,
+                euler: whole.euler(),
+                components: whole.components as u32,
+                triangles: whole.triangles as u32,
+                reaches_cut: false,
+            };
+            assert_eq!(per.patches, vec![expected], "{name} cell {i}");
+            let Some(table) = &creased else { continue };
+            cut.patch_table = Some(table.clone());
+            let per = o.clip_cell(site, &neighbors, o.bounds(), &mut cut);
+            let total: u32 = per.patches.iter().map(|p| p.triangles).sum();
+            assert_eq!(total as usize, whole.triangles, "{name} cell {i}");
+            for p in &per.patches {
+                // A face of the cube is convex, so is its intersection with the convex cell:
+                // a 2-ball however many creases and corners the cell holds.
+                assert!(p.is_disk(), "{name} cell {i}: {p:?}");
+                let alone: Vec<u32> = meeting
+                    .iter()
+                    .copied()
+                    .filter(|&t| table.triangle_patch[t as usize] == p.patch)
+                    .collect();
+                let mut scratch = ClipScratch::default();
+                let only =
+                    o.clip_cell_among(site, &neighbors, &alone, &mut scratch, &mut Vec::new());
+                assert_eq!(
+                    p.components as usize, only.components,
+                    "{name} cell {i} {p:?}"
+                );
+                assert_eq!(
+                    p.triangles as usize, only.triangles,
+                    "{name} cell {i} {p:?}"
+                );
+            }
+            if per.patches.iter().all(|p| !p.reaches_cut) {
+                // W is the disjoint union of its patches' pieces.
+                let euler: i64 = per.patches.iter().map(|p| p.euler).sum();
+                let components: u32 = per.patches.iter().map(|p| p.components).sum();
+                assert_eq!(euler, whole.euler(), "{name} cell {i}");
+                assert_eq!(components as usize, whole.components, "{name} cell {i}");
+            }
+        }
+    }
 }
