@@ -66,8 +66,10 @@ impl Checker {
             .collect();
         anchors.sort_unstable();
         anchors.dedup();
-        let mut facet_scratch = ClipScratch::default();
-        facet_scratch.patch_table = Some(table.clone());
+        let facet_scratch = ClipScratch {
+            patch_table: Some(table.clone()),
+            ..ClipScratch::default()
+        };
         Checker {
             anchors,
             cells: CellScratch::with_patches(Some(table.clone())),

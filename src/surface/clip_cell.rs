@@ -27,6 +27,10 @@
 //! triangles are taken whole without tests. For the others the corners' plane values are
 //! computed once, and only the planes that cut the triangle clip it.
 //!
+//! Per patch (feature protection, `ClipScratch::patch_table` set): each triangle meeting `V`
+//! is recorded with its corners in `V` and edges meeting it, and `patch_pieces` cuts the
+//! answer into the patches of G (`CellClip::patches`, `CellClip::polyline_pieces`).
+//!
 //! See also: `halfspace` (the clipping kit and tie rule), `clip_facet`.
 
 use super::bvh_queries::Region;

@@ -233,8 +233,7 @@ pub(crate) fn cell_pieces(
             p.euler += 1;
         }
         let tri = surface.triangles[t as usize];
-        for k in 0..3 {
-            let v = tri[k];
+        for (k, &v) in tri.iter().enumerate() {
             if bits & (1 << k) != 0 {
                 if vertex_triangle[v as usize] == t {
                     for &(sigma, w) in table.terms(v) {
