@@ -214,6 +214,13 @@ fn fcycle_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
     if cell.empty {
         return Outcome::Pass;
     }
+    // A weight-0 sample's W lies in its own patch when it is one disk: the paper's skip
+    // (Disk passed, so its umbrella is a non-empty disk, of its patch by per-patch VEdge).
+    if let [only] = cell.patches.as_slice() {
+        if only.is_disk() && r.dt.weight(q) == 0.0 {
+            return Outcome::Pass;
+        }
+    }
     if cell.patches.iter().all(|p| p.is_disk()) {
         let mut facets = Vec::new();
         if cell.patches.iter().any(|p| !p.reaches_cut) {
