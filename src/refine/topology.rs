@@ -53,6 +53,7 @@ use super::state::{Outcome, Refiner};
 use crate::delaunay::{VertexId, INFINITE};
 use crate::restricted::umbrella::{is_disk, is_half_disk};
 use crate::restricted::DualHit;
+use crate::surface::PatchTable;
 
 /// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]). With feature
 /// protection, per patch (DelPSC): a restricted facet belongs to the patch its dual meets,
@@ -133,26 +134,16 @@ pub fn outside_point(r: &Refiner, facets: &[DualHit]) -> Option<(crate::geom::DV
 
 /// FCycle at `q` (per patch with a patch table, module docs).
 pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
-    if r.patch_table().is_some() {
-        return fcycle_per_patch(r, q);
+    if let Some(table) = r.patch_table().cloned() {
+        return fcycle_per_patch(r, q, &table);
     }
     let cell = r.cell(q);
     // A connected W with Euler characteristic 1 is a disk (2 - 2g - b = 1 forces g = 0, b = 1).
     if cell.empty || (cell.components == 1 && cell.euler() == 1) {
         return Outcome::Pass;
     }
-    // One tetrahedron per Delaunay edge (q, p).
-    let mut edges: Vec<(u32, VertexId)> = Vec::new();
-    r.star(q);
-    for &t in &r.tets {
-        for p in r.dt.tet_vertices(t) {
-            if p != q && p != INFINITE && !edges.iter().any(|&(_, x)| x == p) {
-                edges.push((t, p));
-            }
-        }
-    }
     let site = r.position(q);
-    for (t, p) in edges {
+    for (t, p) in star_edges(r, q) {
         let clip = r.facet(t, q, p);
         if clip.cycles > 0 {
             return match clip.furthest_on_cycle.or(clip.furthest) {
@@ -170,8 +161,8 @@ pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
 
 /// VCell at `q` (per patch with a patch table, module docs).
 pub fn vcell(r: &mut Refiner, q: VertexId) -> Outcome {
-    if r.patch_table().is_some() {
-        return vcell_per_patch(r, q);
+    if let Some(table) = r.patch_table().cloned() {
+        return vcell_per_patch(r, q, &table);
     }
     let cell = r.cell(q);
     if cell.euler() == 1 {
@@ -192,7 +183,8 @@ fn furthest_of_cell(r: &mut Refiner, q: VertexId) -> Outcome {
     }
 }
 
-/// The Delaunay edges `(q, p)` of `q`, each with one tetrahedron holding it.
+/// The Delaunay edges `(q, p)` of `q`, each with one tetrahedron holding it (in the order of
+/// `q`'s star).
 fn star_edges(r: &mut Refiner, q: VertexId) -> Vec<(u32, VertexId)> {
     let mut edges: Vec<(u32, VertexId)> = Vec::new();
     r.star(q);
@@ -209,7 +201,7 @@ fn star_edges(r: &mut Refiner, q: VertexId) -> Vec<(u32, VertexId)> {
 /// FCycle per patch (module docs): the facets of `V_q` are clipped unless every `W_σ` is a
 /// 2-ball that reaches `σ`'s boundary or holds the dual point of a restricted facet of `σ`
 /// through `q`.
-fn fcycle_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
+fn fcycle_per_patch(r: &mut Refiner, q: VertexId, table: &PatchTable) -> Outcome {
     let cell = r.cell(q);
     if cell.empty {
         return Outcome::Pass;
@@ -226,7 +218,6 @@ fn fcycle_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
         if cell.patches.iter().any(|p| !p.reaches_cut) {
             r.umbrella(q, &mut facets);
         }
-        let table = r.patch_table().expect("per patch");
         let anchored = |patch: u32| {
             facets
                 .iter()
@@ -260,7 +251,7 @@ fn fcycle_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
 /// VCell per patch (module docs): a feature polyline cut into two or more pieces by `V_q` is
 /// left bad with no point; else the first patch `σ` whose `W_σ` is not a 2-ball gets the
 /// point of `W_σ` furthest from `q`.
-fn vcell_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
+fn vcell_per_patch(r: &mut Refiner, q: VertexId, table: &PatchTable) -> Outcome {
     let cell = r.cell(q);
     if cell.patches.is_empty() {
         return furthest_of_cell(r, q);
@@ -272,7 +263,6 @@ fn vcell_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
         return Outcome::Pass;
     };
     // W_σ alone: the cell clipped among the triangles of σ that met it.
-    let table = r.patch_table().expect("per patch").clone();
     let candidates: Vec<u32> = r.meeting[q as usize]
         .iter()
         .flatten()
@@ -300,12 +290,12 @@ fn vcell_per_patch(r: &mut Refiner, q: VertexId) -> Outcome {
 pub fn patch_table(
     surface: &crate::surface::Surface,
     p: &super::protection::RunProtection,
-) -> crate::surface::PatchTable {
+) -> PatchTable {
     let polylines: Vec<(&[u32], bool)> = p
         .features
         .polylines
         .iter()
         .map(|l| (l.vertices.as_slice(), l.closed))
         .collect();
-    crate::surface::PatchTable::new(surface, p.triangle_patch.clone(), &polylines)
+    PatchTable::new(surface, p.triangle_patch.clone(), &polylines)
 }
