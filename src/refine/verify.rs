@@ -15,12 +15,19 @@
 //! output's, and a converged output keeps G's features (`features::check_output`: every corner
 //! an output vertex, every polyline a chain of output edges on it, each output triangle on one
 //! patch, each patch's topology; [`verify_features`]); an unconverged one carries no such
-//! guarantee. A run without features skips this,
+//! guarantee. G's features include the user feature edges of the params
+//! (`Params::feature_edges`): the report's `features.userEdges` must be their count, so an
+//! output verified without the edges it was made with (or with others) is refused, saying so.
+//! A run without features skips this,
 //! so the default path checks what it did before.
 //!
 //! **A protected run** (`Params::features`, `refine::protection`) — its protecting balls are
-//! recomputed from G and the params alone (`protection::protect_surface` with G's sizing field
-//! at the reported `density.sizeScale`, deterministic): every ball centre must be an output
+//! recomputed from G, the params and the report's shrink levels alone
+//! (`protection::protect_surface_shrunk` with G's sizing field at the reported
+//! `density.sizeScale` and `features.shrinkLevels`, deterministic; the levels must name
+//! increasing polylines of the protected graph with levels in `1..=MAX_SHRINK_LEVEL`, and the
+//! report's `features.unprotectedEdges` must be the recomputed count of sharp edges left out
+//! below the floor, whose graph is then the one the output must keep): every ball centre must be an output
 //! vertex (positions compared exactly), which gets the ball's weight `r²`, the others 0, and
 //! the report's `features.protectingBalls` must be the protection's count. The rebuild from
 //! scratch is then the *regular* triangulation of these weighted vertices
@@ -50,7 +57,7 @@
 //! `refine::sizing::resolution_scale`).
 
 use super::deviation::deviation;
-use super::protection::protect_surface;
+use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
 use super::{Params, Phase, Remeshed};
@@ -162,15 +169,31 @@ fn protection_weights(
     oracle: &SurfaceOracle,
     params: &Params,
     out: &Remeshed,
-) -> Result<(Vec<f64>, super::protection::RunProtection), String> {
+) -> Result<(Vec<f64>, RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
     let run_params = Params {
         size_scale: out.report.density.size_scale,
         ..params.clone()
     };
-    let p = protect_surface(s, &run_params, &sizing)
+    let shrink = shrink_levels(out)?;
+    let p = protect_surface_shrunk(s, &run_params, &sizing, &shrink)
         .map_err(|e| format!("the protection of G fails: {}", e.message))?;
+    let feature_report = out.report.features.as_ref();
+    if shrink.len() > p.features.polylines.len() {
+        return Err(format!(
+            "the report shrinks polyline {}, G's protected feature graph has {}",
+            shrink.len() - 1,
+            p.features.polylines.len()
+        ));
+    }
+    let unprotected = feature_report.map(|f| f.unprotected_edges);
+    if unprotected != Some(p.unprotected_edges) {
+        return Err(format!(
+            "the report leaves {unprotected:?} sharp edges unprotected, G's protection {}",
+            p.unprotected_edges
+        ));
+    }
     let key = |x: DVec3| [x.x, x.y, x.z].map(f64::to_bits);
     let at: HashMap<[u64; 3], usize> = out
         .positions
@@ -207,6 +230,29 @@ fn protection_weights(
     Ok((weights, p))
 }
 
+/// The shrink levels of a protected run's report (`features.shrinkLevels`) as one level per
+/// polyline; `Err` unless the polylines are increasing and the levels in
+/// `1..=MAX_SHRINK_LEVEL`.
+fn shrink_levels(out: &Remeshed) -> Result<Vec<u8>, String> {
+    let pairs = out
+        .report
+        .features
+        .as_ref()
+        .map_or(&[][..], |f| &f.shrink_levels[..]);
+    let mut levels = Vec::new();
+    for &[p, level] in pairs {
+        if p < levels.len() || !(1..=MAX_SHRINK_LEVEL as usize).contains(&level) {
+            return Err(format!(
+                "the report's shrink levels {pairs:?} are not increasing polylines with levels \
+                 in 1..={MAX_SHRINK_LEVEL}"
+            ));
+        }
+        levels.resize(p + 1, 0);
+        levels[p] = level as u8;
+    }
+    Ok(levels)
+}
+
 /// A stop reason that names the bound that ended the run (or the rounding of its delivery).
 fn is_bound(stop_reason: &str) -> bool {
     matches!(
@@ -218,22 +264,46 @@ fn is_bound(stop_reason: &str) -> bool {
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
+    // G's features at the reported angle, with the user edges of `params`: a run given user
+    // edges is verified with the same edges, or told it is not.
+    let features = match &out.report.features {
+        Some(reported) => {
+            let s = oracle.surface();
+            let options = FeatureOptions {
+                angle: reported.figures.feature_angle,
+            };
+            let features = crate::features::detect(
+                &s.positions,
+                &s.triangles,
+                &params.feature_edges,
+                &options,
+            )
+            .map_err(|e| format!("features on G: {e}"))?;
+            let given = features.count(crate::features::kind::USER);
+            if given != reported.figures.user_edges {
+                return Err(format!(
+                    "the run protected {} user feature edges, these parameters give {given}: \
+                     verify with the feature edges the run was given",
+                    reported.figures.user_edges
+                ));
+            }
+            Some(features)
+        }
+        None => None,
+    };
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let (weights, protection) = match params.features {
+    let (weights, protected) = match params.features {
         true => {
             let (w, p) = protection_weights(oracle, params, out)?;
             (Some(w), Some(p))
         }
         false => (None, None),
     };
-    if let Some(features) = &out.report.features {
-        let s = oracle.surface();
-        let options = FeatureOptions {
-            angle: features.figures.feature_angle,
-        };
-        let features = crate::features::detect(&s.positions, &s.triangles, &[], &options)
-            .map_err(|e| format!("features on G: {e}"))?;
-        check_features(s, &features, out, out.report.converged)?;
+    if let Some(features) = features {
+        // A protected run keeps the graph its protection recomputed from G (without the sharp
+        // polylines below the floor, `refine::protection`); otherwise G's at the angle.
+        let features = protected.as_ref().map_or(&features, |p| &p.features);
+        check_features(oracle.surface(), features, out, out.report.converged)?;
     }
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
@@ -276,7 +346,7 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         ));
     }
     // With protecting balls, the per-patch topological ball property (`refine::topology`).
-    if let Some(p) = protection.filter(|p| !p.protection.balls.is_empty()) {
+    if let Some(p) = protected.filter(|p| !p.protection.balls.is_empty()) {
         if params.stop_after >= Phase::Topology {
             let table = std::sync::Arc::new(super::topology::patch_table(oracle.surface(), &p));
             super::patch_check::check_patch_topology(
