@@ -313,3 +313,46 @@ fn per_patch_pieces_against_the_whole_and_the_patch_alone_seed_5() {
         }
     }
 }
+
+/// A polyline from a corner back to the same corner (a scan's small loop of sharp edges
+/// through a corner) meets a cell around that corner in one piece: its two ends join there.
+/// The prism's top rim declared that way (from its vertex at `(1, 0, 1)`), and a small cell
+/// around that vertex: one piece; the rim as a closed loop: one piece too.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_polyline_back_to_its_corner_is_one_piece_at_that_corner() {
+    let (o, table) = prism();
+    let s = o.surface();
+    let corner = DVec3::new(1.0, 0.0, 1.0);
+    let start = s.positions.iter().position(|&p| p == corner).unwrap() as u32;
+    assert_eq!(start, SIDES);
+    let mut rim: Vec<u32> = (0..SIDES).map(|i| SIDES + i).collect();
+    let closed = rim.clone();
+    rim.push(start);
+    for (vertices, is_closed) in [(&rim, false), (&closed, true)] {
+        let looped = Arc::new(PatchTable::new(
+            s,
+            table.triangle_patch.clone(),
+            &[(vertices.as_slice(), is_closed)],
+        ));
+        let neighbors: Vec<DVec3> = [
+            DVec3::X,
+            -DVec3::X,
+            DVec3::Y,
+            -DVec3::Y,
+            DVec3::Z,
+            -DVec3::Z,
+        ]
+        .map(|d| corner + 0.2 * d)
+        .to_vec();
+        let mut cut = ClipScratch::default();
+        cut.patch_table = Some(looped);
+        let clip = o.clip_cell(corner, &neighbors, o.bounds(), &mut cut);
+        assert_eq!(clip.polyline_pieces, (1, 0), "closed: {is_closed}");
+        assert!(
+            clip.patches.iter().all(|p| p.is_disk()),
+            "{:?}",
+            clip.patches
+        );
+    }
+}

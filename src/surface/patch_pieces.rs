@@ -41,7 +41,8 @@
 //! `γ ∩ V` is a union of sub-paths of `γ` (V is convex): with `e` its edges meeting `V` and
 //! `v` its vertices in `V` other than its two ends, it has `e − v` pieces (two consecutive
 //! edges meeting `V` belong to one piece exactly when their common vertex is in `V`), one
-//! when a closed `γ` lies in `V` whole (`e = v`).
+//! when a closed `γ` lies in `V` whole (`e = v`). An open `γ` from a corner back to the same
+//! corner joins its end pieces there: one piece fewer when that corner is in `V`.
 //!
 //! # Cycles of `F ∩ σ`
 //! `clip_facet` joins the segments of `F ∩ G` at the crossings of G's edges (nodes); per
@@ -70,6 +71,9 @@ pub struct PatchTable {
     edge_polyline: Vec<u32>,
     /// Per vertex, the polyline it is an inner vertex of (`u32::MAX`: none, or an end).
     vertex_polyline: Vec<u32>,
+    /// `(corner, polyline)` for every open polyline whose two ends are that corner (sorted):
+    /// its two end pieces join there.
+    corner_loops: Vec<(u32, u32)>,
 }
 
 /// One patch's share of a cell clip: `W_σ = σ ∩ V` (module docs).
@@ -153,12 +157,16 @@ impl PatchTable {
         let mut edge_polyline = vec![u32::MAX; surface.edges.len()];
         let mut vertex_polyline = vec![u32::MAX; n];
         let mut on_polyline: std::collections::HashMap<[u32; 2], u32> = Default::default();
+        let mut corner_loops = Vec::new();
         for (k, &(vertices, closed)) in polylines.iter().enumerate() {
             let m = vertices.len();
             let edges = if closed { m } else { m.saturating_sub(1) };
             for j in 0..edges {
                 let (a, b) = (vertices[j], vertices[(j + 1) % m]);
                 on_polyline.insert([a.min(b), a.max(b)], k as u32);
+            }
+            if !closed && m > 1 && vertices[0] == vertices[m - 1] {
+                corner_loops.push((vertices[0], k as u32));
             }
             let inner = if closed { 0..m } else { 1..m.saturating_sub(1) };
             for j in inner {
@@ -170,6 +178,7 @@ impl PatchTable {
                 edge_polyline[e] = k;
             }
         }
+        corner_loops.sort_unstable();
         PatchTable {
             triangle_patch,
             edge_cut,
@@ -178,6 +187,7 @@ impl PatchTable {
             pinched,
             edge_polyline,
             vertex_polyline,
+            corner_loops,
         }
     }
 
@@ -241,6 +251,11 @@ pub(crate) fn cell_pieces(
                     }
                     let g = table.vertex_polyline[v as usize];
                     if g != u32::MAX {
+                        add(&mut polylines, g, -1);
+                    }
+                    // A polyline from this corner back to it: its end pieces join here.
+                    let from = table.corner_loops.partition_point(|x| x.0 < v);
+                    for &(_, g) in table.corner_loops[from..].iter().take_while(|x| x.0 == v) {
                         add(&mut polylines, g, -1);
                     }
                 }
