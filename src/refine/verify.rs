@@ -41,7 +41,11 @@
 //! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
 //! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
 //! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
-//! they are not bounds there).
+//! they are not bounds there). With balls, a converged run (TopoRecov on) must also have the
+//! per-patch topological ball property that `refine::topology` refines for, checked on the
+//! rebuilt regular triangulation (`refine::patch_check`: every power cell meets every patch
+//! in a 2-ball and every polyline in at most one piece, no power facet meets a patch in a
+//! cycle).
 //!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a consistently oriented 2-manifold, closed when G is (an open G, accepted
@@ -89,6 +93,9 @@ struct Scratch {
     restricted: Vec<([u32; 3], u8, bool)>,
     /// Per entry of `restricted`, the point where its dual meets G (the first crossing).
     dual_points: Vec<DVec3>,
+    /// The restricted facets by vertex id, with the triangle of G their dual meets (for
+    /// `patch_check`).
+    dual_triangles: Vec<([VertexId; 3], u32)>,
 }
 
 impl Scratch {
@@ -127,6 +134,7 @@ impl Scratch {
         let tets: Vec<_> = dt.tets().collect();
         let mut table = DualTable::new();
         table.add_created(&dt, oracle, &tets);
+        let dual_triangles = table.iter().map(|f| (f.vertices, f.triangle)).collect();
         let mut restricted: Vec<_> = table
             .iter()
             .map(|f| {
@@ -142,6 +150,7 @@ impl Scratch {
             ids: vertex,
             restricted,
             dual_points,
+            dual_triangles,
         })
     }
 
@@ -293,11 +302,8 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     if let Some(features) = features {
         // A protected run keeps the graph its protection recomputed from G (without the sharp
         // polylines below the floor, `refine::protection`); otherwise G's at the angle.
-        let features = match protected {
-            Some(p) => p.features,
-            None => features,
-        };
-        check_features(oracle.surface(), &features, out, out.report.converged)?;
+        let features = protected.as_ref().map_or(&features, |p| &p.features);
+        check_features(oracle.surface(), features, out, out.report.converged)?;
     }
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
@@ -338,6 +344,19 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
             "converged, but the output topology {:?} differs from the input's {:?}",
             topo.per_component, report.topology.input.per_component
         ));
+    }
+    // With protecting balls, the per-patch topological ball property (`refine::topology`).
+    if let Some(p) = protected.filter(|p| !p.protection.balls.is_empty()) {
+        if params.stop_after >= Phase::Topology {
+            let table = std::sync::Arc::new(super::topology::patch_table(oracle.surface(), &p));
+            super::patch_check::check_patch_topology(
+                oracle,
+                &scratch.dt,
+                &table,
+                &scratch.dual_triangles,
+            )
+            .map_err(|e| format!("converged, but the per-patch topology fails: {e}"))?;
+        }
     }
     if params.stop_after == Phase::Geometry {
         check_geometry(oracle, params, out, &scratch)?;

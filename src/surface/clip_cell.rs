@@ -27,6 +27,10 @@
 //! triangles are taken whole without tests. For the others the corners' plane values are
 //! computed once, and only the planes that cut the triangle clip it.
 //!
+//! Per patch (feature protection, `ClipScratch::patch_table` set): each triangle meeting `V`
+//! is recorded with its corners in `V` and edges meeting it, and `patch_pieces` cuts the
+//! answer into the patches of G (`CellClip::patches`, `CellClip::polyline_pieces`).
+//!
 //! See also: `halfspace` (the clipping kit and tie rule), `clip_facet`.
 
 use super::bvh_queries::Region;
@@ -43,6 +47,13 @@ struct TriangleClip {
 }
 
 impl TriangleClip {
+    /// Corners in the cell (bits 0–2) and edges meeting it (bits 3–5), for `patch_pieces`.
+    fn bits(&self) -> u8 {
+        (0..3).fold(0, |b, k| {
+            b | (self.corner_in[k] as u8) << k | (self.edge_meets[k] as u8) << (k + 3)
+        })
+    }
+
     const OUTSIDE: TriangleClip = TriangleClip {
         meets: false,
         edge_meets: [false; 3],
@@ -212,6 +223,8 @@ impl SurfaceOracle {
         if scratch.count_cycles {
             scratch.boundary.clear(s.edges.len());
         }
+        let record = scratch.patch_table.is_some();
+        scratch.records.clear();
         for (i, &code) in cands.iter().enumerate() {
             let t = code >> 1;
             let clip = if code & 1 == 1 {
@@ -226,6 +239,9 @@ impl SurfaceOracle {
                 continue;
             }
             out.triangles += 1;
+            if record {
+                scratch.records.push((t, clip.bits()));
+            }
             for k in 0..3 {
                 let v = s.triangles[t as usize][k];
                 // An open G's boundary vertices and edges are left out (`CellClip::vertices`).
@@ -249,6 +265,16 @@ impl SurfaceOracle {
             .filter(|&i| scratch.flags[i] == 1 && find(&mut scratch.parent, i as u32) == i as u32)
             .count();
         out.boundary_cycles = scratch.count_cycles.then(|| scratch.boundary.cycles());
+        if let Some(table) = &scratch.patch_table {
+            // Feature protection: W cut into patches (`patch_pieces`).
+            (out.patches, out.polyline_pieces) = super::patch_pieces::cell_pieces(
+                table,
+                s,
+                &self.vertex_triangle,
+                &scratch.records,
+                &mut scratch.parent,
+            );
+        }
         out.empty = out.triangles == 0;
         out.furthest_dist = best[0].max(0.0);
         out
