@@ -6,7 +6,11 @@
 //! (`Bvh::nearest`, branch and bound), seeded with the distance to the triangle that was
 //! nearest to the previous point (consecutive points are neighbours on their surface) and, for
 //! T → G, to the triangles of G that contain the output triangle's vertices: the seed is tight
-//! and a query visits `O(log n)` nodes. The whole estimate costs
+//! and a query visits `O(log n)` nodes. Only the maximum is wanted, so a point whose seed
+//! (an upper bound of its distance) is not above the maximum so far is not searched at all
+//! (the G → T pass starts from the T → G maximum): most points are decided by their three or
+//! four seed distances (see [`distance_to`] for why the maximum is bit for bit the same). The
+//! whole estimate costs
 //! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. The points go
 //! in chunks of 2,048, each chunk's seed chain starting afresh (natively with the `parallel`
 //! feature the chunks run on the thread pool; the maximum is the same either way). These are
@@ -26,12 +30,14 @@ const CHUNK: usize = 2048;
 /// (`u32::MAX` for none) whose distances tighten that bound before the search. The points
 /// are taken in chunks of [`CHUNK`], each seeded by its own previous point; natively with the
 /// `parallel` feature the chunks run on the thread pool, and their maxima are combined in
-/// chunk order (the maximum of the same numbers either way).
-fn max_distance(oracle: &SurfaceOracle, points: &[(DVec3, f64, [u32; 3])]) -> f64 {
+/// chunk order (the maximum of the same numbers either way). The maximum starts at `floor`
+/// (the result is `max(floor, the largest distance)`), so that the points that cannot raise
+/// it are not searched ([`distance_to`]).
+fn max_distance(oracle: &SurfaceOracle, points: &[(DVec3, f64, [u32; 3])], floor: f64) -> f64 {
     let chunk = |part: &[(DVec3, f64, [u32; 3])]| {
         let mut previous = None;
-        part.iter().fold(0.0f64, |worst, &(p, bound, near)| {
-            worst.max(distance_to(oracle, p, bound, near, &mut previous))
+        part.iter().fold(floor, |worst, &(p, bound, near)| {
+            worst.max(distance_to(oracle, p, bound, near, worst, &mut previous))
         })
     };
     #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
@@ -41,11 +47,16 @@ fn max_distance(oracle: &SurfaceOracle, points: &[(DVec3, f64, [u32; 3])]) -> f6
     };
     #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
     let maxima: Vec<f64> = points.chunks(CHUNK).map(chunk).collect();
-    maxima.into_iter().fold(0.0, f64::max)
+    maxima.into_iter().fold(floor, f64::max)
 }
 
-/// The distance from `p` to the surface of `oracle` (one point of [`max_distance`]); `previous`
-/// is the leaf of the last point's nearest triangle, a seed, updated to this point's. Never
+/// The distance from `p` to the surface of `oracle` (one point of [`max_distance`]), or an
+/// upper bound of it not above `worst` (the maximum so far, which it then cannot raise: only
+/// the maximum is wanted, so the search is skipped); `previous` is the leaf of the last
+/// searched point's nearest triangle, a seed, updated to this point's. The value returned by
+/// a search is `min(bound, exact distance)` whatever the seed (the branch and bound is exact
+/// below its seed, and every seed but `bound` is the distance to a triangle), so skipping
+/// points, which changes later seeds, leaves the maximum bit for bit the same. Never
 /// inlined: in wasm, V8 moves a function to optimised code only between calls, so the search
 /// inlined into the once-called estimate ran in the baseline compiler's code for a whole first
 /// run (0.4–0.6 of native for this step instead of 0.65–0.8).
@@ -55,6 +66,7 @@ fn distance_to(
     p: DVec3,
     bound: f64,
     near: [u32; 3],
+    worst: f64,
     previous: &mut Option<usize>,
 ) -> f64 {
     let bvh = oracle.bvh();
@@ -67,6 +79,9 @@ fn distance_to(
     for t in near.into_iter().filter(|&t| t != u32::MAX) {
         let [a, b, c] = s.corners(t as usize);
         seed = seed.min(point_triangle_distance(p, a, b, c));
+    }
+    if seed <= worst {
+        return seed;
     }
     match bvh.nearest(p, seed, distance) {
         Some((d, i)) => {
@@ -114,7 +129,7 @@ pub fn hausdorff_relative(
             std::iter::once(((a + b + c) / 3.0, r, near)).chain((0..3).filter_map(mid))
         })
         .collect();
-    let t_to_g = max_distance(oracle, &t_points);
+    let t_to_g = max_distance(oracle, &t_points, 0.0);
     // G → T: every vertex of G, bounded by the distance to the nearest output vertex found by
     // a box search in T's BVH.
     let t_surface = Surface::from_oriented_triangles(
@@ -130,7 +145,8 @@ pub fn hausdorff_relative(
         .iter()
         .map(|&p| (p, f64::INFINITY, [u32::MAX; 3]))
         .collect();
-    let g_to_t = max_distance(&t_oracle, &g_points);
+    // Started at the T → G maximum: only the larger of the two is reported.
+    let g_to_t = max_distance(&t_oracle, &g_points, t_to_g);
     let diag = g.bbox.diagonal();
     Some(t_to_g.max(g_to_t) / diag)
 }

@@ -507,6 +507,9 @@ pub struct CellScratch {
     verts: Vec<VertexId>,
     points: Vec<DVec3>,
     clip: ClipScratch,
+    /// Per vertex id, the `epoch` of the last clip that listed it as a neighbour.
+    seen: Vec<u32>,
+    epoch: u32,
 }
 
 impl CellScratch {
@@ -542,10 +545,28 @@ pub fn clip_cell_of(
     s.verts.clear();
     let mut cell_box = Aabb::EMPTY.include(site);
     let mut unbounded = false;
+    s.epoch = s.epoch.wrapping_add(1);
+    if s.epoch == 0 {
+        s.seen.fill(0);
+        s.epoch = 1;
+    }
     for &t in &s.tets {
         let vs = dt.tet_vertices(t);
-        s.verts
-            .extend(vs.iter().filter(|&&v| v != q && v != INFINITE));
+        // Each neighbour once (a stamp per vertex id): the star lists each about four
+        // times, and sorting them all was 1.7 % of a run.
+        for &v in &vs {
+            if v == q || v == INFINITE {
+                continue;
+            }
+            let i = v as usize;
+            if i >= s.seen.len() {
+                s.seen.resize((i + 1).max(2 * s.seen.len()), 0);
+            }
+            if s.seen[i] != s.epoch {
+                s.seen[i] = s.epoch;
+                s.verts.push(v);
+            }
+        }
         if vs.contains(&INFINITE) {
             unbounded = true;
         } else {
@@ -558,7 +579,6 @@ pub fn clip_cell_of(
         }
     }
     s.verts.sort_unstable();
-    s.verts.dedup();
     s.points.clear();
     s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
     // A power cell in a regular triangulation: the planes are power bisectors.
