@@ -146,6 +146,54 @@ impl Bvh {
         }
     }
 
+    /// [`Bvh::for_each_classified_in`] for a region cut out of `query` by up to 64 conditions
+    /// (a cell's bisector planes), each node inheriting its parent's *active* conditions:
+    /// `classify(box, active)` returns `None` when the box is outside (one active condition
+    /// excludes it, or it misses `query`), else the active conditions that do not hold on the
+    /// whole box — a condition holding on a node's box holds on every box below it (they lie
+    /// inside), so it is not tested again in that subtree. A node with no active condition
+    /// left is wholly inside: `visit(leaf_index, true)` for all its triangles without more
+    /// tests; `visit(leaf_index, false)` for the triangles of other leaves reached.
+    pub fn for_each_masked_in(
+        &self,
+        query: &Aabb,
+        active: u64,
+        classify: impl Fn(&Aabb, u64) -> Option<u64>,
+        mut visit: impl FnMut(usize, bool),
+    ) {
+        let Some(range) = self.grid.leaves(query) else {
+            return;
+        };
+        let mut stack = [(0u32, 0u64); MAX_DEPTH];
+        stack[0] = (self.entry_node(range), active);
+        let mut len = 1usize;
+        // Each node is classified when popped, with its parent's active conditions (one call
+        // site, so the caller's test is inlined here).
+        while len > 0 {
+            len -= 1;
+            let (id, parent) = stack[len];
+            let node = &self.nodes[id as usize];
+            let mask = match parent {
+                0 => 0,
+                _ => match classify(&node.bbox, parent) {
+                    Some(m) => m,
+                    None => continue,
+                },
+            };
+            if node.is_leaf() {
+                let start = node.first as usize;
+                for i in start..start + node.count as usize {
+                    visit(i, mask == 0);
+                }
+                continue;
+            }
+            for child in [node.first, node.first + 1] {
+                stack[len] = (child, mask);
+                len += 1;
+            }
+        }
+    }
+
     fn for_each_classified_from(
         &self,
         start: u32,

@@ -113,11 +113,19 @@ impl SurfaceOracle {
         let planes = std::mem::take(&mut scratch.planes);
         // Every triangle meeting V overlaps `query` (it contains V ∩ bounds()), so the
         // traversal may start at the query's entry node (`bvh_grid`).
-        self.bvh.for_each_classified_in(
-            &query,
-            |b| cell_region(&planes, &query, b),
-            |i, inside| candidates.push(self.bvh.order[i] << 1 | inside as u32),
-        );
+        let push = |i: usize, inside: bool| candidates.push(self.bvh.order[i] << 1 | inside as u32);
+        if !planes.is_empty() && planes.len() <= 64 {
+            // A node wholly inside a bisector's halfspace leaves it out of its subtree's tests.
+            let all = if planes.len() == 64 { u64::MAX } else { (1u64 << planes.len()) - 1 };
+            self.bvh.for_each_masked_in(
+                &query,
+                all,
+                |b, active| cell_region_masked(&planes, &query, b, active),
+                push,
+            );
+        } else {
+            self.bvh.for_each_classified_in(&query, |b| cell_region(&planes, &query, b), push);
+        }
         scratch.planes = planes;
         candidates.sort_unstable();
         let clip = self.clip_candidates(site, &candidates, scratch, true);
@@ -436,6 +444,31 @@ fn collect_meeting(scratch: &ClipScratch, meeting: &mut Vec<u32>) {
             .filter(|(_, &f)| f == 1)
             .map(|(&c, _)| c >> 1),
     );
+}
+
+/// [`cell_region`] over the `active` planes only (bit `i`: plane `i`), in ascending order:
+/// `None` when the box is outside, else the active planes that cut the box or lie beyond
+/// part of it (a plane with the whole box on its inner side is dropped from the mask; the
+/// boxes below lie inside it too).
+#[inline(always)]
+fn cell_region_masked(planes: &[HalfSpace], query: &Aabb, b: &Aabb, active: u64) -> Option<u64> {
+    if !b.overlaps(query) {
+        return None;
+    }
+    let mut left = active;
+    let mut todo = active;
+    while todo != 0 {
+        let i = todo.trailing_zeros() as usize;
+        todo &= todo - 1;
+        let (lo, hi) = planes[i].box_range(b);
+        if lo > 0.0 {
+            return None;
+        }
+        if hi <= 0.0 {
+            left &= !(1u64 << i);
+        }
+    }
+    Some(left)
 }
 
 /// Where a BVH box lies relative to the cell (cut to the query box).
