@@ -24,7 +24,12 @@
 //!
 //! Speed: candidates come from the BVH, skipping nodes outside one halfspace; below a node
 //! wholly inside all halfspaces (its box enlarged at build, so its triangles are well inside)
-//! triangles are taken whole without tests. For the others the corners' plane values are
+//! triangles are taken whole without tests. A bisector whose halfspace holds a node's whole
+//! box holds every box below it, so the traversal carries a mask of the planes still *active*
+//! per node and tests only those (`Bvh::for_each_masked_in`): a refinement cell has 15–20
+//! planes and the ~50 partial nodes of its search each tested all of them, though near the
+//! cell most planes lie beyond the box (bumpy torus at 30k vertices: the search's
+//! instructions −35 %, the same candidates up to rounding below the boxes' margin). For the others the corners' plane values are
 //! computed once, and only the planes that cut the triangle clip it.
 //!
 //! See also: `halfspace` (the clipping kit and tie rule), `clip_facet`.
@@ -116,7 +121,11 @@ impl SurfaceOracle {
         let push = |i: usize, inside: bool| candidates.push(self.bvh.order[i] << 1 | inside as u32);
         if !planes.is_empty() && planes.len() <= 64 {
             // A node wholly inside a bisector's halfspace leaves it out of its subtree's tests.
-            let all = if planes.len() == 64 { u64::MAX } else { (1u64 << planes.len()) - 1 };
+            let all = if planes.len() == 64 {
+                u64::MAX
+            } else {
+                (1u64 << planes.len()) - 1
+            };
             self.bvh.for_each_masked_in(
                 &query,
                 all,
@@ -124,7 +133,8 @@ impl SurfaceOracle {
                 push,
             );
         } else {
-            self.bvh.for_each_classified_in(&query, |b| cell_region(&planes, &query, b), push);
+            self.bvh
+                .for_each_classified_in(&query, |b| cell_region(&planes, &query, b), push);
         }
         scratch.planes = planes;
         candidates.sort_unstable();
