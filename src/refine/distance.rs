@@ -3,9 +3,8 @@
 //!
 //! We measure at each triangle's centroid and each edge's midpoint (T → G), and at every vertex of G
 //! towards T (G → T, with a BVH over T). Each distance is one nearest-triangle query of a BVH
-//! (`Bvh::nearest`, branch and bound), seeded with the distances to the triangle that was
-//! nearest to the previous point and to its edge neighbours (consecutive points are
-//! neighbours on their surface, so this point's nearest triangle is often among them) and, for
+//! (`Bvh::nearest`, branch and bound), seeded with the distance to the triangle that was
+//! nearest to the previous point (consecutive points are neighbours on their surface) and, for
 //! T → G, to the triangles of G that contain the output triangle's vertices: the seed is tight
 //! and a query visits `O(log n)` nodes. Only the maximum is wanted, so a point whose seed
 //! (an upper bound of its distance) is not above the maximum so far is not searched at all
@@ -53,9 +52,8 @@ fn max_distance(oracle: &SurfaceOracle, points: &[(DVec3, f64, [u32; 3])], floor
 
 /// The distance from `p` to the surface of `oracle` (one point of [`max_distance`]), or an
 /// upper bound of it not above `worst` (the maximum so far, which it then cannot raise: only
-/// the maximum is wanted, so the search is skipped); `previous` is the last point's nearest
-/// triangle (or the best of its seeds), whose distance and its edge neighbours' seed this
-/// point's search, updated to this point's. The value returned by
+/// the maximum is wanted, so the search is skipped); `previous` is the leaf of the last
+/// searched point's nearest triangle, a seed, updated to this point's. The value returned by
 /// a search is `min(bound, exact distance)` whatever the seed (the branch and bound is exact
 /// below its seed, and every seed but `bound` is the distance to a triangle), so skipping
 /// points, which changes later seeds, leaves the maximum bit for bit the same. Never
@@ -69,58 +67,28 @@ fn distance_to(
     bound: f64,
     near: [u32; 3],
     worst: f64,
-    previous: &mut Option<u32>,
+    previous: &mut Option<usize>,
 ) -> f64 {
     let bvh = oracle.bvh();
     let s = oracle.surface();
-    let to = |t: u32| {
-        let [a, b, c] = s.corners(t as usize);
-        point_triangle_distance(p, a, b, c)
-    };
-    // The seed and the triangle giving it: the previous point's nearest triangle and its
-    // edge neighbours (the nearest triangle of a neighbouring point is usually among them),
-    // then the near triangles.
-    let (mut seed, mut best) = (bound, None);
-    let mut offer = |t: u32| {
-        let d = to(t);
-        if d < seed {
-            (seed, best) = (d, Some(t));
-        }
-    };
-    if let Some(t) = *previous {
-        offer(t);
-        for e in s.triangle_edges[t as usize] {
-            let [t0, t1] = s.edge_triangles[e as usize];
-            let other = if t0 == t { t1 } else { t0 };
-            if other != u32::MAX {
-                offer(other);
-            }
-        }
-    }
-    for t in near.into_iter().filter(|&t| t != u32::MAX) {
-        offer(t);
-    }
-    if seed <= worst {
-        if best.is_some() {
-            *previous = best;
-        }
-        return seed;
-    }
     let distance = |i: usize| {
         let [a, b, c] = bvh.leaf_corners[i];
         point_triangle_distance(p, a, b, c)
     };
+    let mut seed = previous.map_or(bound, |i| distance(i).min(bound));
+    for t in near.into_iter().filter(|&t| t != u32::MAX) {
+        let [a, b, c] = s.corners(t as usize);
+        seed = seed.min(point_triangle_distance(p, a, b, c));
+    }
+    if seed <= worst {
+        return seed;
+    }
     match bvh.nearest(p, seed, distance) {
         Some((d, i)) => {
-            *previous = Some(bvh.order[i]);
+            *previous = Some(i);
             d
         }
-        None => {
-            if best.is_some() {
-                *previous = best;
-            }
-            seed
-        }
+        None => seed,
     }
 }
 
