@@ -28,8 +28,9 @@
 //! box holds every box below it, so the traversal carries a mask of the planes still *active*
 //! per node and tests only those (`Bvh::for_each_masked_in`): a refinement cell has 15–20
 //! planes and the ~50 partial nodes of its search each tested all of them, though near the
-//! cell most planes lie beyond the box (bumpy torus at 30k vertices: the search's
-//! instructions −35 %, the same candidates up to rounding below the boxes' margin). For the others the corners' plane values are
+//! cell most planes lie beyond the box (the refiner's cell clip without its callees, search
+//! included: −22 % of its instructions on a bumpy torus at 8.9k vertices, −9 % at 30k; the
+//! same candidates up to rounding below the boxes' margin). For the others the corners' plane values are
 //! computed once, and only the planes that cut the triangle clip it.
 //!
 //! See also: `halfspace` (the clipping kit and tie rule), `clip_facet`.
