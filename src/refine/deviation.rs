@@ -27,10 +27,11 @@
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
 
 use super::state::Refiner;
+use crate::features::Features;
 use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
 use crate::geom::DVec3;
 use crate::restricted::DualHit;
-use crate::surface::SurfaceOracle;
+use crate::surface::{Surface, SurfaceOracle};
 
 /// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
 /// triangle of G is nearer): a branch-and-bound nearest-triangle query of G's BVH.
@@ -75,6 +76,20 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
         .into_iter()
         .map(|p| distance_to_g(oracle, p, longest))
         .fold(centre_gap([a, b, c], dual_point), f64::max)
+}
+
+/// [`deviation`] of a restricted facet with a protecting ball among its corners: the centre
+/// in CGAL's figure is then the facet's *weighted* circumcentre, where its power-diagram edge
+/// (perpendicular to the facet) crosses its plane, so the figure is the distance from
+/// `dual_point` to that plane (the unweighted circumcentre of such a needle is far off it).
+pub fn deviation_power(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    let n = (b - a).cross(c - a);
+    let gap = ((dual_point - a).dot(n) / n.length()).abs();
+    probes([a, b, c])
+        .into_iter()
+        .map(|p| distance_to_g(oracle, p, longest))
+        .fold(if gap.is_finite() { gap } else { 0.0 }, f64::max)
 }
 
 /// Whether [`deviation`] exceeds `bound` — the criterion's question ([`deviation_within`]).
@@ -151,9 +166,105 @@ pub fn max_deviation(r: &Refiner) -> f64 {
             break;
         }
         let corners = f.vertices.map(|v| r.position(v));
-        worst = worst.max(deviation(r.oracle, corners, f.point));
+        let dev = match f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0) {
+            false => deviation(r.oracle, corners, f.point),
+            true => deviation_power(r.oracle, corners, f.point),
+        };
+        worst = worst.max(dev);
     }
     worst
+}
+
+/// Per vertex of G, how fast G bends at it along its features (module docs): the largest of
+/// the turning angle of a polyline through it over its mean segment length there, and, over
+/// the non-feature edges `e` at it, the dihedral angle `φ_e` over the mean height
+/// `(h₁ + h₂)/2` of its two triangles (a strip of width `w` bent by `φ` has curvature
+/// `φ / w`). 0 away from features and where G is flat along them.
+pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
+    let mut k = vec![0.0f64; s.positions.len()];
+    let pos = |v: u32| s.positions[v as usize];
+    let angle = |a: DVec3, b: DVec3| a.cross(b).length().atan2(a.dot(b));
+    for poly in &features.polylines {
+        let v = &poly.vertices;
+        let n = v.len();
+        let inner = match poly.closed {
+            true => 0..n,
+            false => 1..n.saturating_sub(1),
+        };
+        for i in inner {
+            let (a, b, c) = (pos(v[(i + n - 1) % n]), pos(v[i]), pos(v[(i + 1) % n]));
+            let turn = angle(b - a, c - b);
+            let len = 0.5 * ((b - a).length() + (c - b).length());
+            if turn.is_finite() && len > 0.0 {
+                k[v[i] as usize] = k[v[i] as usize].max(turn / len);
+            }
+        }
+    }
+    let on_feature: Vec<bool> = {
+        let mut f = vec![false; s.positions.len()];
+        for e in &features.edges {
+            for v in e.ends {
+                f[v as usize] = true;
+            }
+        }
+        f
+    };
+    for (&[a, b], &[t0, t1]) in s.edges.iter().zip(&s.edge_triangles) {
+        let at_feature = on_feature[a as usize] || on_feature[b as usize];
+        if !at_feature
+            || t1 == u32::MAX
+            || features
+                .edges
+                .binary_search_by_key(&[a.min(b), a.max(b)], |e| e.ends)
+                .is_ok()
+        {
+            continue;
+        }
+        let len = (pos(a) - pos(b)).length();
+        let (n0, n1) = (
+            s.triangle_normal(t0 as usize),
+            s.triangle_normal(t1 as usize),
+        );
+        let height = |t: u32| {
+            let [x, y, z] = s.corners(t as usize);
+            (y - x).cross(z - x).length() / len
+        };
+        let width = 0.5 * (height(t0) + height(t1));
+        let bend = angle(n0, n1) / width;
+        if bend.is_finite() {
+            for v in [a, b] {
+                k[v as usize] = k[v as usize].max(bend);
+            }
+        }
+    }
+    k
+}
+
+/// The distance bound the protecting balls of a run with `params` on G are sized for (module
+/// docs): `params.ball_distance` when a target search set it, else, with a target vertex
+/// count, the bound predicted for it ([`super::target::predicted_distance`], capped by the
+/// user's), else the run's own bound. A function of G and the user's parameters alone, so
+/// `refine::verify` recomputes the same balls.
+pub fn ball_distance(s: &Surface, params: &super::Params) -> Option<f64> {
+    let own = params.distance_bound(s.bbox.diagonal());
+    match (params.ball_distance, params.target_vertices) {
+        (Some(d), _) => Some(d),
+        (None, Some(n)) => {
+            let protected = params.features.then_some(params.feature_angle);
+            let predicted = super::target::predicted_distance(s, n, protected);
+            Some(own.map_or(predicted, |c| c.min(predicted)))
+        }
+        (None, None) => own,
+    }
+}
+
+/// The radius of a protecting ball whose triangles keep within `bound` of G where G bends by
+/// `curvature` (module docs): `√(2·bound / κ)`, unbounded where G is flat.
+pub fn ball_radius_within(bound: f64, curvature: f64) -> f64 {
+    match curvature > 0.0 {
+        true => (2.0 * bound / curvature).sqrt(),
+        false => f64::INFINITY,
+    }
 }
 
 /// Most probes per edge of G in [`far_input_vertex`].
@@ -175,7 +286,7 @@ const EDGE_PROBES: usize = 16;
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
-    facets: &[[DVec3; 3]],
+    (facets, weights): (&[[DVec3; 3]], &[[f64; 3]]),
     near: &[u32],
     bound: f64,
     upper: &mut f64,
@@ -205,10 +316,12 @@ pub fn far_input_vertex(
         }
         for &x in &probes {
             let dq = (x - q).length_squared();
+            // In power: `q` has weight 0, a ball centre among the corners its radius².
             let nearer_umbrella_vertex = facets
                 .iter()
                 .flatten()
-                .any(|&p| p != q && (x - p).length_squared() < dq);
+                .zip(weights.iter().flatten())
+                .any(|(&p, &w)| p != q && (x - p).length_squared() - w < dq);
             if nearer_umbrella_vertex {
                 continue;
             }

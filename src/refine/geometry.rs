@@ -23,7 +23,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviation, deviation_within, far_input_vertex};
+use super::deviation::{deviation_power, deviation_within, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -137,11 +137,12 @@ pub fn geometry(
             Some(Criterion::Sizing)
         } else if distance_bound.is_some_and(|d| {
             if weighted {
-                // Exempt next to the balls (a chord of a curved crease deviates by its sagitta
-                // whatever is inserted), but measured: the sample's cached bound
-                // (`Refiner::deviation_upper`) must cover every triangle of its umbrella.
-                upper = upper.max(deviation(r.oracle, [a, b, c], f.point));
-                return false;
+                // Held to the bound only while its surface power ball is larger than its
+                // balls (`refine::deviation`, "Protected features"); measured either way: the
+                // sample's cached bound (`Refiner::deviation_upper`) covers its umbrella.
+                let dev = deviation_power(r.oracle, [a, b, c], f.point);
+                upper = upper.max(dev);
+                return dev > d && radius > largest_ball(r, f);
             }
             match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
                 Some(u) => {
@@ -168,7 +169,10 @@ pub fn geometry(
             return (out, Some(c));
         }
     }
-    if let Some(bound) = distance_bound.filter(|_| !facets.is_empty()) {
+    // The far points of G are judged at the sample whose power cell holds them; a ball
+    // centre's cell is exempt, as its facets are (`refine::protection`).
+    let far_test = distance_bound.filter(|_| !facets.is_empty() && r.dt.weight(q) == 0.0);
+    if let Some(bound) = far_test {
         if r.meeting[q as usize].is_none() {
             r.cell(q);
         }
@@ -176,15 +180,28 @@ pub fn geometry(
             .iter()
             .map(|f| f.vertices.map(|v| r.position(v)))
             .collect();
+        let weights: Vec<[f64; 3]> = facets
+            .iter()
+            .map(|f| f.vertices.map(|v| r.dt.weight(v)))
+            .collect();
+        // With balls, `q`'s cell is its power cell: the points with less power to `q` than
+        // to each of its neighbours in the regular triangulation.
+        let neighbours = match r.dt.is_regular() {
+            true => power_neighbours(r, q),
+            false => Vec::new(),
+        };
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
         if let Some((point, triangle, size)) = far_input_vertex(
             r.oracle,
             r.position(q),
-            &corners,
+            (&corners, &weights),
             near,
             bound,
             &mut far_upper,
-            |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+            |x| match r.dt.is_regular() {
+                false => r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+                true => in_power_cell(r, q, &neighbours, x),
+            },
         ) {
             let out = Outcome::Insert {
                 point,
@@ -198,4 +215,38 @@ pub fn geometry(
         r.deviation_upper[q as usize] = [upper, far_upper];
     }
     (Outcome::Pass, None)
+}
+
+/// The finite neighbours of `q` in the regular triangulation: `q`'s power cell is the set of
+/// points with no more power to `q` than to any of them.
+fn power_neighbours(r: &mut Refiner, q: VertexId) -> Vec<VertexId> {
+    r.star(q);
+    let mut out: Vec<VertexId> = r
+        .tets
+        .iter()
+        .flat_map(|&t| r.dt.tet_vertices(t))
+        .filter(|&v| v != q && v != crate::delaunay::INFINITE)
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// Whether `x` lies in the closed power cell of `q` (neighbours `neighbours`), by exact power
+/// comparisons.
+fn in_power_cell(r: &Refiner, q: VertexId, neighbours: &[VertexId], x: crate::geom::DVec3) -> bool {
+    use crate::geom::predicates::Sign;
+    let wq = r.dt.weighted_point(q);
+    neighbours.iter().all(|&w| {
+        crate::geom::power::power_compare(wq, r.dt.weighted_point(w), x) != Sign::Positive
+    })
+}
+
+/// The radius of the largest protecting ball among the corners of `f`.
+fn largest_ball(r: &Refiner, f: &DualHit) -> f64 {
+    f.vertices
+        .iter()
+        .map(|&v| r.dt.weight(v))
+        .fold(0.0, f64::max)
+        .sqrt()
 }

@@ -91,6 +91,11 @@ pub struct Params {
     /// The dihedral angle, in degrees, at which an edge of G is sharp (with `features`).
     /// Range `[0, 180]`; default 60 (`features::DEFAULT_FEATURE_ANGLE`).
     pub feature_angle: f64,
+    /// Internal (not an option): the distance bound the protecting balls are sized for when it
+    /// is not the run's own, set by a target search so that all its steps share the balls of
+    /// its final aim (`refine::deviation::ball_distance`). Working units.
+    #[serde(skip)]
+    pub ball_distance: Option<f64>,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -133,6 +138,7 @@ impl Default for Params {
             target_vertices: None,
             features: false,
             feature_angle: crate::features::DEFAULT_FEATURE_ANGLE,
+            ball_distance: None,
         }
     }
 }

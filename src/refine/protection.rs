@@ -83,9 +83,21 @@ pub fn protect_surface(
     // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
     // distance bound sets the density) must not make the balls coarser than a default run's.
     let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
+    // Under a distance bound the balls' own triangles must keep to it too
+    // (`refine::deviation`, "Protected features").
+    let within = super::deviation::ball_distance(surface, params).map(|d| {
+        let k = super::deviation::feature_curvature(surface, &features);
+        k.iter()
+            .map(|&k| super::deviation::ball_radius_within(d, k))
+            .collect::<Vec<f64>>()
+    });
     let size = |p: Place| {
         let [a, b] = p.edge.map(|v| h[v as usize]);
-        scale * (a + (b - a) * p.t)
+        let sized = scale * (a + (b - a) * p.t);
+        match &within {
+            Some(w) => sized.min(w[p.edge[0] as usize].min(w[p.edge[1] as usize])),
+            None => sized,
+        }
     };
     let protect_params = ProtectParams {
         max_radius: params.max_radius.unwrap_or(f64::INFINITY),

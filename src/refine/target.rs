@@ -143,8 +143,11 @@ fn clamp_scale(s: f64) -> f64 {
 }
 
 /// The total bending `B = Σ_e |e| φ_e` of G: every edge's length times the angle between the
-/// normals of its two triangles (module docs).
-pub fn total_bending(s: &Surface) -> f64 {
+/// normals of its two triangles (module docs). With feature protection (`features`, the feature
+/// angle in degrees) the sharp edges, `φ_e ≥` that angle, are left out: their balls, not the
+/// distance bound, resolve them.
+pub fn total_bending(s: &Surface, features: Option<f64>) -> f64 {
+    let sharp = features.map_or(f64::INFINITY, f64::to_radians);
     s.edges
         .iter()
         .zip(&s.edge_triangles)
@@ -156,7 +159,7 @@ pub fn total_bending(s: &Surface) -> f64 {
                 s.triangle_normal(t1 as usize),
             );
             let angle = n0.cross(n1).length().atan2(n0.dot(n1));
-            if angle.is_finite() {
+            if angle.is_finite() && angle < sharp {
                 len * angle
             } else {
                 0.0
@@ -165,10 +168,12 @@ pub fn total_bending(s: &Surface) -> f64 {
         .sum()
 }
 
-/// The distance bound the prediction gives for `n` vertices (module docs).
-pub fn predicted_distance(s: &Surface, n: usize) -> f64 {
+/// The distance bound the prediction gives for `n` vertices (module docs; `features` as in
+/// [`total_bending`]).
+pub fn predicted_distance(s: &Surface, n: usize, features: Option<f64>) -> f64 {
     let diag = s.bbox.diagonal();
-    let d = total_bending(s) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
+    let d =
+        total_bending(s, features) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
     if d.is_finite() && d > 0.0 {
         d.min(diag)
     } else {
@@ -230,7 +235,8 @@ pub fn remesh_to_target(
     let h_scale = predicted_scale(oracle, params, sizing, n);
     let loose = clamp_scale(SIZE_SLACK * h_scale);
     let mut knob = Knob::Distance;
-    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM));
+    let protected = params.features.then_some(params.feature_angle);
+    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM), protected);
     // The distance bound kept in the runs of the size scale: twice the last one that floored.
     let mut relaxed = f64::INFINITY;
     // (knob, value, count, continued) of every step; the secant reads the current knob's.
@@ -241,6 +247,8 @@ pub fn remesh_to_target(
     let rank = |count: usize, converged: bool| (!converged, (count as f64 / goal).ln().abs());
     // The user's time limit bounds the whole search: each step gets what is left of it.
     let deadline = params.max_seconds.map(|t| clock::now() + t);
+    // Every step's balls are those of the search's aim, whatever its path (`refine::deviation`).
+    let balls = super::deviation::ball_distance(oracle.surface(), params);
     let mut timed_out;
     loop {
         let max_seconds = deadline.map(|d| (d - clock::now()).max(0.0));
@@ -250,6 +258,7 @@ pub fn remesh_to_target(
                 max_distance: Some(cap.map_or(x, |c| c.min(x))),
                 max_distance_relative: None,
                 max_seconds,
+                ball_distance: balls,
                 ..params.clone()
             },
             Knob::Scale => Params {
@@ -257,6 +266,7 @@ pub fn remesh_to_target(
                 max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
                 max_distance_relative: None,
                 max_seconds,
+                ball_distance: balls,
                 ..params.clone()
             },
         };
@@ -431,7 +441,7 @@ mod tests {
     fn bending_of_a_cube_and_the_prediction_scale_with_it() {
         // Twelve edges of length a bent by π/2; the face diagonals are flat.
         for a in [1.0, 10.0] {
-            let b = total_bending(&cube(a));
+            let b = total_bending(&cube(a), None);
             let expected = 12.0 * a * std::f64::consts::FRAC_PI_2;
             assert!(
                 (b - expected).abs() < 1e-9 * expected,
@@ -440,10 +450,10 @@ mod tests {
         }
         // δ follows the model's units, and more vertices mean a smaller δ.
         let (d1, d10) = (
-            predicted_distance(&cube(1.0), 1000),
-            predicted_distance(&cube(10.0), 1000),
+            predicted_distance(&cube(1.0), 1000, None),
+            predicted_distance(&cube(10.0), 1000, None),
         );
         assert!((d10 / d1 - 10.0).abs() < 1e-9, "{d1} {d10}");
-        assert!(predicted_distance(&cube(1.0), 4000) < d1);
+        assert!(predicted_distance(&cube(1.0), 4000, None) < d1);
     }
 }
