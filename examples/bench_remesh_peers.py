@@ -39,6 +39,8 @@ Feature-protecting peers (issue 14), calibrated the same way:
   mmgs_nr     mmgs as above with `-nr` (no ridge detection), for contrast.
   ours_features  ours as `ours` with `--features` added, run by --features-bin (a build of
          ours that has that flag), calibrated like ours.
+  ours_features_target  `remesh IN -o OUT --json --features --target-vertices N` by
+         --features-bin, run once like ours_target.
 --before-bin adds the tool "before": an older build of ours run once at the size calibrated for
 ours (for paired before/after figures in the same run).
 cpu s is the child's user + system time (ours and mmgs: the whole process, with I/O; cgal:
@@ -338,6 +340,17 @@ def main():
                             out = os.path.join(tmp, "ours_target.obj")
                             res = run_ours(args, model, 0, out,
                                            ["--target-vertices", str(target)])
+                            res.update(size=target, vertices=len(read_obj(out)[0]),
+                                       out=out, attempts=1)
+                        elif tool == "ours_features_target":
+                            if not args.features_bin:
+                                raise RuntimeError("ours_features_target needs --features-bin")
+                            out = os.path.join(tmp, "ours_features_target.obj")
+                            res = run_ours(
+                                argparse.Namespace(ours_bin=args.features_bin,
+                                                   timeout=args.timeout),
+                                model, 0, out,
+                                ["--features", "--target-vertices", str(target)])
                             res.update(size=target, vertices=len(read_obj(out)[0]),
                                        out=out, attempts=1)
                         else:

@@ -84,12 +84,21 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
 /// `dual_point` to that plane (the unweighted circumcentre of such a needle is far off it).
 pub fn deviation_power(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
     let longest = (b - a).length().max((c - b).length()).max((a - c).length());
-    let n = (b - a).cross(c - a);
-    let gap = ((dual_point - a).dot(n) / n.length()).abs();
     probes([a, b, c])
         .into_iter()
         .map(|p| distance_to_g(oracle, p, longest))
-        .fold(if gap.is_finite() { gap } else { 0.0 }, f64::max)
+        .fold(plane_gap([a, b, c], dual_point), f64::max)
+}
+
+/// The distance from `dual_point` to the plane of `abc` ([`deviation_power`]).
+fn plane_gap([a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let n = (b - a).cross(c - a);
+    let gap = ((dual_point - a).dot(n) / n.length()).abs();
+    if gap.is_finite() {
+        gap
+    } else {
+        0.0
+    }
 }
 
 /// Whether [`deviation`] exceeds `bound` — the criterion's question ([`deviation_within`]).
@@ -119,8 +128,24 @@ pub fn deviation_within(
     hint: u32,
     bound: f64,
 ) -> Option<f64> {
+    within(oracle, abc, centre_gap(abc, dual_point), hint, bound)
+}
+
+/// [`deviation_within`] for [`deviation_power`]: a facet with a protecting ball corner.
+pub fn deviation_power_within(
+    oracle: &SurfaceOracle,
+    abc: [DVec3; 3],
+    dual_point: DVec3,
+    hint: u32,
+    bound: f64,
+) -> Option<f64> {
+    within(oracle, abc, plane_gap(abc, dual_point), hint, bound)
+}
+
+/// [`deviation_within`] given the centre figure `gap`.
+fn within(oracle: &SurfaceOracle, abc: [DVec3; 3], gap: f64, hint: u32, bound: f64) -> Option<f64> {
     let [ha, hb, hc] = oracle.surface().corners(hint as usize);
-    let mut upper = centre_gap(abc, dual_point);
+    let mut upper = gap;
     if upper > bound {
         return None;
     }
@@ -175,11 +200,11 @@ pub fn max_deviation(r: &Refiner) -> f64 {
     worst
 }
 
-/// Per vertex of G, how fast G bends at it along its features (module docs): the largest of
-/// the turning angle of a polyline through it over its mean segment length there, and, over
-/// the non-feature edges `e` at it, the dihedral angle `φ_e` over the mean height
-/// `(h₁ + h₂)/2` of its two triangles (a strip of width `w` bent by `φ` has curvature
-/// `φ / w`). 0 away from features and where G is flat along them.
+/// Per vertex of G, how fast G bends at it (module docs): the largest of the turning angle of
+/// a feature polyline through it over its mean segment length there, and, over the
+/// non-feature edges `e` at it, the dihedral angle `φ_e` over the mean height `(h₁ + h₂)/2` of
+/// its two triangles (a strip of width `w` bent by `φ` has curvature `φ / w`). 0 where G is
+/// flat.
 pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
     let mut k = vec![0.0f64; s.positions.len()];
     let pos = |v: u32| s.positions[v as usize];
@@ -200,22 +225,12 @@ pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
             }
         }
     }
-    let on_feature: Vec<bool> = {
-        let mut f = vec![false; s.positions.len()];
-        for e in &features.edges {
-            for v in e.ends {
-                f[v as usize] = true;
-            }
-        }
-        f
-    };
     for (&[a, b], &[t0, t1]) in s.edges.iter().zip(&s.edge_triangles) {
-        let at_feature = on_feature[a as usize] || on_feature[b as usize];
-        if !at_feature
-            || t1 == u32::MAX
+        let key = [a.min(b), a.max(b)];
+        if t1 == u32::MAX
             || features
                 .edges
-                .binary_search_by_key(&[a.min(b), a.max(b)], |e| e.ends)
+                .binary_search_by_key(&key, |e| e.ends)
                 .is_ok()
         {
             continue;
@@ -229,8 +244,7 @@ pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
             let [x, y, z] = s.corners(t as usize);
             (y - x).cross(z - x).length() / len
         };
-        let width = 0.5 * (height(t0) + height(t1));
-        let bend = angle(n0, n1) / width;
+        let bend = angle(n0, n1) / (0.5 * (height(t0) + height(t1)));
         if bend.is_finite() {
             for v in [a, b] {
                 k[v as usize] = k[v as usize].max(bend);
@@ -238,6 +252,39 @@ pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
         }
     }
     k
+}
+
+/// How fast the balls' radius bound may grow along G (module docs): the protection's own
+/// growth rate (`ProtectParams::growth`), so that a ball is at most `1 / (1 − slope)` times the
+/// bound at any point of G inside it.
+pub const BALL_SLOPE: f64 = 0.25;
+
+/// Per vertex of G, the radius of a protecting ball whose triangles keep within `bound` of G
+/// (module docs): `√(2·bound / κ)` with `κ` of [`feature_curvature`], at least half of G's
+/// shortest edge at the vertex (below it G's own facets are the resolution), made
+/// [`BALL_SLOPE`]-Lipschitz along G's edges; infinite where G is flat throughout.
+pub fn ball_radius_bounds(s: &Surface, features: &Features, bound: f64) -> Vec<f64> {
+    let k = feature_curvature(s, features);
+    let mut shortest = vec![f64::INFINITY; s.positions.len()];
+    for &[a, b] in &s.edges {
+        let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+        for v in [a, b] {
+            shortest[v as usize] = shortest[v as usize].min(len);
+        }
+    }
+    let mut r: Vec<f64> = k
+        .iter()
+        .zip(&shortest)
+        .map(|(&k, &e)| match k > 0.0 {
+            true => (2.0 * bound / k).sqrt().max(0.5 * e) / BALL_SLOPE,
+            false => f64::INFINITY,
+        })
+        .collect();
+    super::sizing::lipschitz(s, &mut r);
+    for x in &mut r {
+        *x *= BALL_SLOPE;
+    }
+    r
 }
 
 /// The distance bound the protecting balls of a run with `params` on G are sized for (module
@@ -255,15 +302,6 @@ pub fn ball_distance(s: &Surface, params: &super::Params) -> Option<f64> {
             Some(own.map_or(predicted, |c| c.min(predicted)))
         }
         (None, None) => own,
-    }
-}
-
-/// The radius of a protecting ball whose triangles keep within `bound` of G where G bends by
-/// `curvature` (module docs): `√(2·bound / κ)`, unbounded where G is flat.
-pub fn ball_radius_within(bound: f64, curvature: f64) -> f64 {
-    match curvature > 0.0 {
-        true => (2.0 * bound / curvature).sqrt(),
-        false => f64::INFINITY,
     }
 }
 

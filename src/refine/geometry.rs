@@ -23,7 +23,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviation_power, deviation_within, far_input_vertex};
+use super::deviation::{deviation_power_within, deviation_within, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -140,9 +140,11 @@ pub fn geometry(
                 // Held to the bound only while its surface power ball is larger than its
                 // balls (`refine::deviation`, "Protected features"); measured either way: the
                 // sample's cached bound (`Refiner::deviation_upper`) covers its umbrella.
-                let dev = deviation_power(r.oracle, [a, b, c], f.point);
-                upper = upper.max(dev);
-                return dev > d && radius > largest_ball(r, f);
+                let dev = deviation_power_within(r.oracle, [a, b, c], f.point, f.triangle, d);
+                let held = radius > largest_ball(r, f);
+                // An exempt facet beyond the bound leaves no finite bound of its deviation.
+                upper = upper.max(dev.unwrap_or(f64::INFINITY));
+                return dev.is_none() && held;
             }
             match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
                 Some(u) => {

@@ -85,17 +85,19 @@ pub fn protect_surface(
     let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
     // Under a distance bound the balls' own triangles must keep to it too
     // (`refine::deviation`, "Protected features").
-    let within = super::deviation::ball_distance(surface, params).map(|d| {
-        let k = super::deviation::feature_curvature(surface, &features);
-        k.iter()
-            .map(|&k| super::deviation::ball_radius_within(d, k))
-            .collect::<Vec<f64>>()
-    });
+    let within = super::deviation::ball_distance(surface, params)
+        .map(|d| super::deviation::ball_radius_bounds(surface, &features, d));
     let size = |p: Place| {
         let [a, b] = p.edge.map(|v| h[v as usize]);
         let sized = scale * (a + (b - a) * p.t);
         match &within {
-            Some(w) => sized.min(w[p.edge[0] as usize].min(w[p.edge[1] as usize])),
+            Some(w) => {
+                let [a, b] = p.edge.map(|v| w[v as usize]);
+                match a.is_finite() && b.is_finite() {
+                    true => sized.min(a + (b - a) * p.t),
+                    false => sized.min(a).min(b),
+                }
+            }
             None => sized,
         }
     };

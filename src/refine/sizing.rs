@@ -478,7 +478,7 @@ fn adaptive_sample(
 }
 
 /// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).
-fn lipschitz(s: &Surface, h: &mut [f64]) {
+pub(super) fn lipschitz(s: &Surface, h: &mut [f64]) {
     let n = s.positions.len();
     let (start, adj) = adjacency(s);
     let mut heap: BinaryHeap<Entry> = (0..n)
