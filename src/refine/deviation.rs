@@ -200,13 +200,33 @@ pub fn max_deviation(r: &Refiner) -> f64 {
     worst
 }
 
-/// Per vertex of G, how fast G bends at it (module docs): the largest of the turning angle of
-/// a feature polyline through it over its mean segment length there, and, over the
-/// non-feature edges `e` at it, the dihedral angle `φ_e` over the mean height `(h₁ + h₂)/2` of
-/// its two triangles (a strip of width `w` bent by `φ` has curvature `φ / w`). 0 where G is
-/// flat.
-pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
-    let mut k = vec![0.0f64; s.positions.len()];
+/// How fast the balls' radius bound may grow along G (module docs): the protection's own
+/// growth rate (`ProtectParams::growth`), so that a ball is at most `1 / (1 − slope)` times the
+/// bound at any point of G inside it.
+pub const BALL_SLOPE: f64 = 0.25;
+
+/// The largest radius of a protecting ball whose triangles keep within `bound` of G where G
+/// turns by the angle `theta` over the length `len` (module docs): a chord of length `1.5 r`
+/// (between consecutive centres, or from a centre to a sample just outside its ball) strays
+/// `(1.5 r)² κ / 8` from a curve of curvature `κ = θ / len` when it spans many such turns, and
+/// `0.375 r θ` when it spans one (G coarser than the ball); the smaller radius of the two.
+pub fn ball_radius_for(bound: f64, theta: f64, len: f64) -> f64 {
+    if !(theta > 0.0 && len > 0.0) {
+        return f64::INFINITY;
+    }
+    let smooth = (8.0 * bound * len / theta).sqrt() / 1.5;
+    let single = bound / (0.375 * theta);
+    smooth.min(single)
+}
+
+/// Per vertex of G, the radius of a protecting ball whose triangles keep within `bound` of G
+/// (module docs): [`ball_radius_for`] the turning angle of a feature polyline through the
+/// vertex over its mean segment length there, and for each non-feature edge `e` at it its
+/// dihedral angle `φ_e` over the mean height `(h₁ + h₂)/2` of its two triangles (a strip of
+/// width `w` bent by `φ`), the smallest, at least `floor` (the run's size floor), made
+/// [`BALL_SLOPE`]-Lipschitz along G's edges; infinite where G is flat throughout.
+pub fn ball_radius_bounds(s: &Surface, features: &Features, bound: f64, floor: f64) -> Vec<f64> {
+    let mut r = vec![f64::INFINITY; s.positions.len()];
     let pos = |v: u32| s.positions[v as usize];
     let angle = |a: DVec3, b: DVec3| a.cross(b).length().atan2(a.dot(b));
     for poly in &features.polylines {
@@ -218,11 +238,9 @@ pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
         };
         for i in inner {
             let (a, b, c) = (pos(v[(i + n - 1) % n]), pos(v[i]), pos(v[(i + 1) % n]));
-            let turn = angle(b - a, c - b);
             let len = 0.5 * ((b - a).length() + (c - b).length());
-            if turn.is_finite() && len > 0.0 {
-                k[v[i] as usize] = k[v[i] as usize].max(turn / len);
-            }
+            let x = &mut r[v[i] as usize];
+            *x = x.min(ball_radius_for(bound, angle(b - a, c - b), len));
         }
     }
     for (&[a, b], &[t0, t1]) in s.edges.iter().zip(&s.edge_triangles) {
@@ -244,42 +262,14 @@ pub fn feature_curvature(s: &Surface, features: &Features) -> Vec<f64> {
             let [x, y, z] = s.corners(t as usize);
             (y - x).cross(z - x).length() / len
         };
-        let bend = angle(n0, n1) / (0.5 * (height(t0) + height(t1)));
-        if bend.is_finite() {
-            for v in [a, b] {
-                k[v as usize] = k[v as usize].max(bend);
-            }
-        }
-    }
-    k
-}
-
-/// How fast the balls' radius bound may grow along G (module docs): the protection's own
-/// growth rate (`ProtectParams::growth`), so that a ball is at most `1 / (1 − slope)` times the
-/// bound at any point of G inside it.
-pub const BALL_SLOPE: f64 = 0.25;
-
-/// Per vertex of G, the radius of a protecting ball whose triangles keep within `bound` of G
-/// (module docs): `√(2·bound / κ)` with `κ` of [`feature_curvature`], at least half of G's
-/// shortest edge at the vertex (below it G's own facets are the resolution), made
-/// [`BALL_SLOPE`]-Lipschitz along G's edges; infinite where G is flat throughout.
-pub fn ball_radius_bounds(s: &Surface, features: &Features, bound: f64) -> Vec<f64> {
-    let k = feature_curvature(s, features);
-    let mut shortest = vec![f64::INFINITY; s.positions.len()];
-    for &[a, b] in &s.edges {
-        let len = (s.positions[a as usize] - s.positions[b as usize]).length();
+        let radius = ball_radius_for(bound, angle(n0, n1), 0.5 * (height(t0) + height(t1)));
         for v in [a, b] {
-            shortest[v as usize] = shortest[v as usize].min(len);
+            r[v as usize] = r[v as usize].min(radius);
         }
     }
-    let mut r: Vec<f64> = k
-        .iter()
-        .zip(&shortest)
-        .map(|(&k, &e)| match k > 0.0 {
-            true => (2.0 * bound / k).sqrt().max(0.5 * e) / BALL_SLOPE,
-            false => f64::INFINITY,
-        })
-        .collect();
+    for x in &mut r {
+        *x = x.max(floor) / BALL_SLOPE;
+    }
     super::sizing::lipschitz(s, &mut r);
     for x in &mut r {
         *x *= BALL_SLOPE;
@@ -287,18 +277,23 @@ pub fn ball_radius_bounds(s: &Surface, features: &Features, bound: f64) -> Vec<f
     r
 }
 
+/// The share of a target search's predicted distance bound its balls are sized for (module
+/// docs): the prediction is off by up to about 1.6× either way on creased models, and smaller
+/// balls cost only the vertices along the features.
+pub const BALL_MARGIN: f64 = 0.5;
+
 /// The distance bound the protecting balls of a run with `params` on G are sized for (module
 /// docs): `params.ball_distance` when a target search set it, else, with a target vertex
-/// count, the bound predicted for it ([`super::target::predicted_distance`], capped by the
-/// user's), else the run's own bound. A function of G and the user's parameters alone, so
-/// `refine::verify` recomputes the same balls.
+/// count, [`BALL_MARGIN`] times the bound predicted for it
+/// ([`super::target::predicted_distance`]), capped by the user's, else the run's own bound. A
+/// function of G and the user's parameters alone, so `refine::verify` recomputes the same balls.
 pub fn ball_distance(s: &Surface, params: &super::Params) -> Option<f64> {
     let own = params.distance_bound(s.bbox.diagonal());
     match (params.ball_distance, params.target_vertices) {
         (Some(d), _) => Some(d),
         (None, Some(n)) => {
             let protected = params.features.then_some(params.feature_angle);
-            let predicted = super::target::predicted_distance(s, n, protected);
+            let predicted = BALL_MARGIN * super::target::predicted_distance(s, n, protected);
             Some(own.map_or(predicted, |c| c.min(predicted)))
         }
         (None, None) => own,

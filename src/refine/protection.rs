@@ -85,8 +85,10 @@ pub fn protect_surface(
     let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
     // Under a distance bound the balls' own triangles must keep to it too
     // (`refine::deviation`, "Protected features").
-    let within = super::deviation::ball_distance(surface, params)
-        .map(|d| super::deviation::ball_radius_bounds(surface, &features, d));
+    let within = super::deviation::ball_distance(surface, params).map(|d| {
+        let floor = params.size_floor * surface.bbox.diagonal();
+        super::deviation::ball_radius_bounds(surface, &features, d, floor)
+    });
     let size = |p: Place| {
         let [a, b] = p.edge.map(|v| h[v as usize]);
         let sized = scale * (a + (b - a) * p.t);
