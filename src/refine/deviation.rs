@@ -25,6 +25,36 @@
 //! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
+//!
+//! # Protected features
+//! With feature protection (`refine::protection`) the refinement runs in the power diagram,
+//! and every part of the distance test reads it, so that nothing asks for points the balls
+//! own (before, the far-point probes asked for G's points inside and just outside the balls,
+//! and those just outside piled samples onto the balls' spheres: a target search on a CSG
+//! bracket passed 37k samples unconverged where it aimed at 8k):
+//! * **Far points of G are judged in power cells.** A point of G belongs to the sample whose
+//!   power cell holds it: [`far_input_vertex`] keeps a point only when it has less power to `q`
+//!   than to `q`'s other umbrella corners (a ball centre's power is `|x − c|² − r²`) and
+//!   `q`'s neighbours in the regular triangulation (exact power comparisons), so no point in
+//!   or next to a ball is asked for. A ball centre's own cell is exempt, as its facets are.
+//! * **A facet with a ball corner is held to the bound while its surface power ball is larger
+//!   than its balls** (`refine::geometry`): a sample at its dual point then lies at least a
+//!   ball radius from every weight-0 sample, so this terminates as the size criteria do; the
+//!   smaller ones are the balls' own resolution, bounded by sizing the balls (next). CGAL's
+//!   figure for such a facet ([`deviation_power`]) measures from its *weighted* circumcentre,
+//!   where its power edge crosses its plane: the distance from the dual point to that plane.
+//! * **The balls are sized for the bound** ([`ball_radius_bounds`], read by
+//!   `protection::protect_surface` beside `12λ·H`): a ball's triangles span about `1.5 r`, a
+//!   chord that strays `(1.5 r)²κ/8` from a curve of curvature `κ` and `0.375 r θ` across a
+//!   single turn `θ` of a coarse G. G's turns are read at its vertices: a feature polyline's
+//!   turning angle over its segments, and each non-feature edge's dihedral angle over the
+//!   width of its two triangles; the bound is made `BALL_SLOPE`-Lipschitz along G's edges so
+//!   that a ball on a straight crease does not reach into a curved one next to it. Which bound
+//!   ([`ball_distance`]): the run's own; in a target search every step keeps the balls of its
+//!   first run, so they are sized for half the bound predicted for N (a function of G and N,
+//!   which `refine::verify` recomputes). Measured (release, `--features --target-vertices`,
+//!   two-sided Hausdorff over 200k samples, share of the diagonal): CSG bracket seed 41 at
+//!   20k 5.0e-5 (before: 5.2e-3, unconverged after 60 s), fandisk at 30k 9.1e-5 (5.0e-4).
 
 use super::state::Refiner;
 use crate::features::Features;
@@ -309,7 +339,8 @@ const EDGE_PROBES: usize = 16;
 /// is checked against, as for any refinement point (its distance from the umbrella, at most
 /// that, can be below the floor when the bound is: a bound under the size floor must not leave
 /// the run unconverged). A candidate counts only when
-/// `in_cell` confirms that `q` is its nearest sample (asked only of a candidate that would
+/// `in_cell` confirms that `q` is its nearest sample — in power, with protecting balls:
+/// `weights` are the corners' (module docs) — (asked only of a candidate that would
 /// become the furthest): a point nearer another sample — an existing sample itself, above
 /// all — is that sample's to judge, and inserting it would be refused as too close.
 ///
@@ -376,6 +407,37 @@ pub fn far_input_vertex(
 mod tests {
     use super::*;
     use crate::surface::Surface;
+
+    #[test]
+    fn ball_radii_keep_their_chords_within_the_bound() {
+        // A chord of 1.5 r across many turns of a curve of curvature θ/len strays
+        // (1.5 r)² κ / 8, across one turn θ about 0.375 r θ: each radius meets the bound on
+        // the regime that decides it, the smaller one.
+        let (bound, theta) = (1e-3, 0.1);
+        for len in [1e-3, 1.0] {
+            let r = ball_radius_for(bound, theta, len);
+            let smooth = (1.5 * r).powi(2) * (theta / len) / 8.0;
+            let single = 0.375 * r * theta;
+            assert!(smooth <= bound * (1.0 + 1e-12) && single <= bound * (1.0 + 1e-12));
+            assert!(
+                (smooth.max(single) / bound - 1.0).abs() < 1e-12,
+                "{smooth} {single}"
+            );
+        }
+        assert_eq!(ball_radius_for(bound, 0.0, 1.0), f64::INFINITY);
+        // A box is flat along its straight creases: no bound on its balls.
+        let s = Surface::box_between(DVec3::ZERO, DVec3::ONE);
+        let f = crate::features::detect(
+            &s.positions,
+            &s.triangles,
+            &[],
+            &crate::features::FeatureOptions { angle: 60.0 },
+        )
+        .expect("features");
+        assert_eq!(f.polylines.len(), 12);
+        let r = ball_radius_bounds(&s, &f, bound, 1e-6);
+        assert!(r.iter().all(|x| x.is_infinite()), "{r:?}");
+    }
 
     #[test]
     fn flat_and_bent() {

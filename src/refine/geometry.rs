@@ -79,10 +79,11 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
 /// terminate as without weights. The radius-edge ratio is not asked of such facets: next to a
 /// ball, a triangle with the ball's centre and two samples near its sphere is skinny
 /// whatever is inserted (the refinement then piles samples onto the sphere), and angles at
-/// creases and corners of G cannot be bounded anyway. Nor is the distance bound: a triangle
-/// with an edge between consecutive ball centres deviates from a curved crease by that
-/// chord's sagitta whatever is inserted next to it (the balls are not refined), so a
-/// target search's runs under a distance bound refined there without end. Nor is the pole
+/// creases and corners of G cannot be bounded anyway. The distance bound is asked only while
+/// the power ball is larger than the facet's balls: a chord between consecutive ball centres
+/// deviates from a curved crease by its sagitta whatever is inserted next to it (the balls are
+/// not refined), which the balls' sizing bounds instead (`refine::deviation`, "Protected
+/// features"). Nor is the pole
 /// ratio: G's medial axis reaches its creases, so the poles of a sample on one are as near
 /// as the sampling (the size there follows `H` and the balls).
 fn power_radius(r: &Refiner, f: &DualHit) -> f64 {

@@ -35,7 +35,9 @@
 //! `σ(c) = 12λ·min(s, 1)·H(c)` (the circumradius bound of GeomRecov at the centre, `H` of
 //! [`super::sizing`] read along the edge of G the centre lies on), capped by `Params::max_radius`:
 //! consecutive centres are `1.5 r` apart, so the output edges along a feature are about as
-//! long as the edges of the triangles next to it.
+//! long as the edges of the triangles next to it. Under a distance bound, or with a target
+//! vertex count, the radius is also at most what keeps the balls' own triangles within the
+//! bound where G bends (`refine::deviation`, "Protected features").
 
 use super::params::Params;
 use super::report::FeatureReport;

@@ -24,7 +24,10 @@
 //! on its edges) a triangle of size `r` across the crease strays about `rφ/4`, refinement stops
 //! at `r ∝ δ/φ` in a strip of width `∝ r` along the crease, and the count is again
 //! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (twice the
-//! integral of the absolute mean curvature, discretely). The radius-edge bound grades the mesh away from where δ refines, which
+//! integral of the absolute mean curvature, discretely). With feature protection the sharp
+//! edges (`φ_e` at least the feature angle) are left out of `B`: their balls, sized for the
+//! bound (`refine::deviation`, "Protected features"), resolve them, and counting them put the
+//! first δ 5–7× too high on CSG parts. The radius-edge bound grades the mesh away from where δ refines, which
 //! adds vertices faster than `1/δ`; measured, `N ≈ C_δ (B/δ)^k` with `k ≈ 1.3`
 //! ([`DISTANCE_CONSTANT`], [`DISTANCE_EXPONENT`]), and the first run uses the `δ` it gives.
 //!

@@ -30,7 +30,9 @@
 //! oriented manifold with G's topology, and GeomRecov's bounds hold as `refine::geometry`
 //! states them for the balls, no more (see `check_geometry`): a triangle with a ball centre for
 //! a corner is sized by its surface power ball (at most `maxRadius` and `12λ·s·H` at each
-//! corner) and exempt from the radius-edge ratio, the pole ratio and the distance bound; the
+//! corner) and exempt from the radius-edge ratio, the pole ratio and the distance bound (the
+//! refinement holds those whose power ball is larger than their balls to the distance bound
+//! too, `refine::deviation`; not checked here); the
 //! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
 //! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
 //! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
