@@ -149,19 +149,30 @@ pub fn protect_surface(
         .collect();
     let (triangle_patch, poly_patches) =
         features::protect::patches(&surface.positions, &surface.triangles, &features);
+    // The patches around each corner ball's vertex, from one pass over G's triangles (a scan
+    // per corner was quadratic: 4k corners on a 450k-triangle gyroid took seconds).
+    let mut around: std::collections::HashMap<u32, Vec<u32>> = protection
+        .balls
+        .iter()
+        .filter_map(|b| match b.home {
+            Home::Corner { vertex } => Some((vertex, Vec::new())),
+            _ => None,
+        })
+        .collect();
+    for (t, &patch) in surface.triangles.iter().zip(&triangle_patch) {
+        for v in t {
+            if let Some(list) = around.get_mut(v) {
+                list.push(patch);
+            }
+        }
+    }
     let ball_patches = protection
         .balls
         .iter()
         .map(|b| match b.home {
             Home::Polyline { polyline, .. } => poly_patches[polyline].clone(),
             Home::Corner { vertex } => {
-                let mut list: Vec<u32> = surface
-                    .triangles
-                    .iter()
-                    .zip(&triangle_patch)
-                    .filter(|(t, _)| t.contains(&vertex))
-                    .map(|(_, &p)| p)
-                    .collect();
+                let mut list = around.get(&vertex).cloned().unwrap_or_default();
                 list.sort_unstable();
                 list.dedup();
                 list
