@@ -28,12 +28,43 @@
 //! When the largest exceeds the bound, GeomRecov inserts `c`, as for its other criteria: `t` is
 //! split where G is, and the triangles around `c` are smaller, so the deviation falls as the
 //! square of their size on a smooth part of G. The size floor bounds the run on a crease.
+//!
+//! # Protected features
+//! With feature protection (`refine::protection`) the refinement runs in the power diagram,
+//! and every part of the distance test reads it, so that nothing asks for points the balls
+//! own (before, the far-point probes asked for G's points inside and just outside the balls,
+//! and those just outside piled samples onto the balls' spheres: a target search on a CSG
+//! bracket passed 37k samples unconverged where it aimed at 8k):
+//! * **Far points of G are judged in power cells.** A point of G belongs to the sample whose
+//!   power cell holds it: [`far_input_vertex`] keeps a point only when it has less power to `q`
+//!   than to `q`'s other umbrella corners (a ball centre's power is `|x − c|² − r²`) and
+//!   `q`'s neighbours in the regular triangulation (exact power comparisons), so no point in
+//!   or next to a ball is asked for. A ball centre's own cell is exempt, as its facets are.
+//! * **A facet with a ball corner is held to the bound while its surface power ball is larger
+//!   than its balls** (`refine::geometry`): a sample at its dual point then lies at least a
+//!   ball radius from every weight-0 sample, so this terminates as the size criteria do; the
+//!   smaller ones are the balls' own resolution, bounded by sizing the balls (next). CGAL's
+//!   figure for such a facet ([`deviation_power`]) measures from its *weighted* circumcentre,
+//!   where its power edge crosses its plane: the distance from the dual point to that plane.
+//! * **The balls are sized for the bound** ([`ball_radius_bounds`], read by
+//!   `protection::protect_surface` beside `12λ·H`): a ball's triangles span about `1.5 r`, a
+//!   chord that strays `(1.5 r)²κ/8` from a curve of curvature `κ` and `0.375 r θ` across a
+//!   single turn `θ` of a coarse G. G's turns are read at its vertices: a feature polyline's
+//!   turning angle over its segments, and each non-feature edge's dihedral angle over the
+//!   width of its two triangles; the bound is made `BALL_SLOPE`-Lipschitz along G's edges so
+//!   that a ball on a straight crease does not reach into a curved one next to it. Which bound
+//!   ([`ball_distance`]): the run's own; in a target search every step keeps the balls of its
+//!   first run, so they are sized for half the bound predicted for N (a function of G and N,
+//!   which `refine::verify` recomputes). Measured (release, `--features --target-vertices`,
+//!   two-sided Hausdorff over 200k samples, share of the diagonal): CSG bracket seed 41 at
+//!   20k 5.0e-5 (before: 5.2e-3, unconverged after 60 s), fandisk at 30k 9.1e-5 (5.0e-4).
 
 use super::state::Refiner;
+use crate::features::Features;
 use crate::geom::construct::{point_triangle_distance, tri_circumcenter, tri_circumradius};
 use crate::geom::DVec3;
 use crate::restricted::DualHit;
-use crate::surface::SurfaceOracle;
+use crate::surface::{Surface, SurfaceOracle};
 
 /// Distance from `p` to G, given an upper bound `bound` of it (`bound` itself when no
 /// triangle of G is nearer): a branch-and-bound nearest-triangle query of G's BVH.
@@ -80,6 +111,29 @@ pub fn deviation(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec
         .fold(centre_gap([a, b, c], dual_point), f64::max)
 }
 
+/// [`deviation`] of a restricted facet with a protecting ball among its corners: the centre
+/// in CGAL's figure is then the facet's *weighted* circumcentre, where its power-diagram edge
+/// (perpendicular to the facet) crosses its plane, so the figure is the distance from
+/// `dual_point` to that plane (the unweighted circumcentre of such a needle is far off it).
+pub fn deviation_power(oracle: &SurfaceOracle, [a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    probes([a, b, c])
+        .into_iter()
+        .map(|p| distance_to_g(oracle, p, longest))
+        .fold(plane_gap([a, b, c], dual_point), f64::max)
+}
+
+/// The distance from `dual_point` to the plane of `abc` ([`deviation_power`]).
+fn plane_gap([a, b, c]: [DVec3; 3], dual_point: DVec3) -> f64 {
+    let n = (b - a).cross(c - a);
+    let gap = ((dual_point - a).dot(n) / n.length()).abs();
+    if gap.is_finite() {
+        gap
+    } else {
+        0.0
+    }
+}
+
 /// Whether [`deviation`] exceeds `bound` — the criterion's question ([`deviation_within`]).
 pub fn deviates(
     oracle: &SurfaceOracle,
@@ -107,8 +161,24 @@ pub fn deviation_within(
     hint: u32,
     bound: f64,
 ) -> Option<f64> {
+    within(oracle, abc, centre_gap(abc, dual_point), hint, bound)
+}
+
+/// [`deviation_within`] for [`deviation_power`]: a facet with a protecting ball corner.
+pub fn deviation_power_within(
+    oracle: &SurfaceOracle,
+    abc: [DVec3; 3],
+    dual_point: DVec3,
+    hint: u32,
+    bound: f64,
+) -> Option<f64> {
+    within(oracle, abc, plane_gap(abc, dual_point), hint, bound)
+}
+
+/// [`deviation_within`] given the centre figure `gap`.
+fn within(oracle: &SurfaceOracle, abc: [DVec3; 3], gap: f64, hint: u32, bound: f64) -> Option<f64> {
     let [ha, hb, hc] = oracle.surface().corners(hint as usize);
-    let mut upper = centre_gap(abc, dual_point);
+    let mut upper = gap;
     if upper > bound {
         return None;
     }
@@ -154,9 +224,113 @@ pub fn max_deviation(r: &Refiner) -> f64 {
             break;
         }
         let corners = f.vertices.map(|v| r.position(v));
-        worst = worst.max(deviation(r.oracle, corners, f.point));
+        let dev = match f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0) {
+            false => deviation(r.oracle, corners, f.point),
+            true => deviation_power(r.oracle, corners, f.point),
+        };
+        worst = worst.max(dev);
     }
     worst
+}
+
+/// How fast the balls' radius bound may grow along G (module docs): the protection's own
+/// growth rate (`ProtectParams::growth`), so that a ball is at most `1 / (1 − slope)` times the
+/// bound at any point of G inside it.
+pub const BALL_SLOPE: f64 = 0.25;
+
+/// The largest radius of a protecting ball whose triangles keep within `bound` of G where G
+/// turns by the angle `theta` over the length `len` (module docs): a chord of length `1.5 r`
+/// (between consecutive centres, or from a centre to a sample just outside its ball) strays
+/// `(1.5 r)² κ / 8` from a curve of curvature `κ = θ / len` when it spans many such turns, and
+/// `0.375 r θ` when it spans one (G coarser than the ball); the smaller radius of the two.
+pub fn ball_radius_for(bound: f64, theta: f64, len: f64) -> f64 {
+    if !(theta > 0.0 && len > 0.0) {
+        return f64::INFINITY;
+    }
+    let smooth = (8.0 * bound * len / theta).sqrt() / 1.5;
+    let single = bound / (0.375 * theta);
+    smooth.min(single)
+}
+
+/// Per vertex of G, the radius of a protecting ball whose triangles keep within `bound` of G
+/// (module docs): [`ball_radius_for`] the turning angle of a feature polyline through the
+/// vertex over its mean segment length there, and for each non-feature edge `e` at it its
+/// dihedral angle `φ_e` over the mean height `(h₁ + h₂)/2` of its two triangles (a strip of
+/// width `w` bent by `φ`), the smallest, at least `floor` (the run's size floor), made
+/// [`BALL_SLOPE`]-Lipschitz along G's edges; infinite where G is flat throughout.
+pub fn ball_radius_bounds(s: &Surface, features: &Features, bound: f64, floor: f64) -> Vec<f64> {
+    let mut r = vec![f64::INFINITY; s.positions.len()];
+    let pos = |v: u32| s.positions[v as usize];
+    let angle = |a: DVec3, b: DVec3| a.cross(b).length().atan2(a.dot(b));
+    for poly in &features.polylines {
+        let v = &poly.vertices;
+        let n = v.len();
+        let inner = match poly.closed {
+            true => 0..n,
+            false => 1..n.saturating_sub(1),
+        };
+        for i in inner {
+            let (a, b, c) = (pos(v[(i + n - 1) % n]), pos(v[i]), pos(v[(i + 1) % n]));
+            let len = 0.5 * ((b - a).length() + (c - b).length());
+            let x = &mut r[v[i] as usize];
+            *x = x.min(ball_radius_for(bound, angle(b - a, c - b), len));
+        }
+    }
+    for (&[a, b], &[t0, t1]) in s.edges.iter().zip(&s.edge_triangles) {
+        let key = [a.min(b), a.max(b)];
+        if t1 == u32::MAX
+            || features
+                .edges
+                .binary_search_by_key(&key, |e| e.ends)
+                .is_ok()
+        {
+            continue;
+        }
+        let len = (pos(a) - pos(b)).length();
+        let (n0, n1) = (
+            s.triangle_normal(t0 as usize),
+            s.triangle_normal(t1 as usize),
+        );
+        let height = |t: u32| {
+            let [x, y, z] = s.corners(t as usize);
+            (y - x).cross(z - x).length() / len
+        };
+        let radius = ball_radius_for(bound, angle(n0, n1), 0.5 * (height(t0) + height(t1)));
+        for v in [a, b] {
+            r[v as usize] = r[v as usize].min(radius);
+        }
+    }
+    for x in &mut r {
+        *x = x.max(floor) / BALL_SLOPE;
+    }
+    super::sizing::lipschitz(s, &mut r);
+    for x in &mut r {
+        *x *= BALL_SLOPE;
+    }
+    r
+}
+
+/// The share of a target search's predicted distance bound its balls are sized for (module
+/// docs): the prediction is off by up to about 1.6× either way on creased models, and smaller
+/// balls cost only the vertices along the features.
+pub const BALL_MARGIN: f64 = 0.5;
+
+/// The distance bound the protecting balls of a run with `params` on G are sized for (module
+/// docs): `params.ball_distance` when a target search set it, else, with a target vertex
+/// count, [`BALL_MARGIN`] times the bound predicted for it
+/// ([`super::target::predicted_distance`]), capped by the user's, else the run's own bound. A
+/// function of G and the user's parameters alone, so `refine::verify` recomputes the same balls.
+pub fn ball_distance(s: &Surface, params: &super::Params) -> Option<f64> {
+    let own = params.distance_bound(s.bbox.diagonal());
+    match (params.ball_distance, params.target_vertices) {
+        (Some(d), _) => Some(d),
+        (None, Some(n)) => {
+            let protected = params.features.then_some(params.feature_angle);
+            let predicted = BALL_MARGIN * super::target::predicted_distance(s, n, protected);
+            Some(own.map_or(predicted, |c| c.min(predicted)))
+        }
+        (None, None) => own,
+    }
 }
 
 /// Most probes per edge of G in [`far_input_vertex`].
@@ -168,10 +342,10 @@ const EDGE_PROBES: usize = 16;
 /// is checked against, as for any refinement point (its distance from the umbrella, at most
 /// that, can be below the floor when the bound is: a bound under the size floor must not leave
 /// the run unconverged). A candidate counts only when
-/// `in_cell`, the first of the pair, confirms that `q` is its nearest sample (asked only of a
-/// candidate that would become the furthest): a point nearer another sample — an existing
-/// sample itself, above all — is that sample's to judge, and inserting it would be refused as
-/// too close.
+/// `in_cell`, the first of the pair, confirms that `q` is its nearest sample — in power, with
+/// protecting balls: `weights` are the corners' (module docs) — (asked only of a candidate that
+/// would become the furthest): a point nearer another sample — an existing sample itself, above
+/// all — is that sample's to judge, and inserting it would be refused as too close.
 ///
 /// A candidate beyond `bound` from the umbrella for which `covered`, the second, says T is
 /// within reach of it otherwise does not count either. The caller's cover: a triangle of a
@@ -189,7 +363,7 @@ const EDGE_PROBES: usize = 16;
 pub fn far_input_vertex(
     oracle: &SurfaceOracle,
     q: DVec3,
-    facets: &[[DVec3; 3]],
+    (facets, weights): (&[[DVec3; 3]], &[[f64; 3]]),
     near: &[u32],
     bound: f64,
     upper: &mut f64,
@@ -219,10 +393,12 @@ pub fn far_input_vertex(
         }
         for &x in &probes {
             let dq = (x - q).length_squared();
+            // In power: `q` has weight 0, a ball centre among the corners its radius².
             let nearer_umbrella_vertex = facets
                 .iter()
                 .flatten()
-                .any(|&p| p != q && (x - p).length_squared() < dq);
+                .zip(weights.iter().flatten())
+                .any(|(&p, &w)| p != q && (x - p).length_squared() - w < dq);
             if nearer_umbrella_vertex {
                 continue;
             }
@@ -248,6 +424,37 @@ pub fn far_input_vertex(
 mod tests {
     use super::*;
     use crate::surface::Surface;
+
+    #[test]
+    fn ball_radii_keep_their_chords_within_the_bound() {
+        // A chord of 1.5 r across many turns of a curve of curvature θ/len strays
+        // (1.5 r)² κ / 8, across one turn θ about 0.375 r θ: each radius meets the bound on
+        // the regime that decides it, the smaller one.
+        let (bound, theta) = (1e-3, 0.1);
+        for len in [1e-3, 1.0] {
+            let r = ball_radius_for(bound, theta, len);
+            let smooth = (1.5 * r).powi(2) * (theta / len) / 8.0;
+            let single = 0.375 * r * theta;
+            assert!(smooth <= bound * (1.0 + 1e-12) && single <= bound * (1.0 + 1e-12));
+            assert!(
+                (smooth.max(single) / bound - 1.0).abs() < 1e-12,
+                "{smooth} {single}"
+            );
+        }
+        assert_eq!(ball_radius_for(bound, 0.0, 1.0), f64::INFINITY);
+        // A box is flat along its straight creases: no bound on its balls.
+        let s = Surface::box_between(DVec3::ZERO, DVec3::ONE);
+        let f = crate::features::detect(
+            &s.positions,
+            &s.triangles,
+            &[],
+            &crate::features::FeatureOptions { angle: 60.0 },
+        )
+        .expect("features");
+        assert_eq!(f.polylines.len(), 12);
+        let r = ball_radius_bounds(&s, &f, bound, 1e-6);
+        assert!(r.iter().all(|x| x.is_infinite()), "{r:?}");
+    }
 
     #[test]
     fn flat_and_bent() {
@@ -286,6 +493,7 @@ mod tests {
         let p = |x, y| DVec3::new(x, y, 0.0);
         let q = p(4.5, 4.5);
         let umbrella = [[q, p(4.0, 4.4), p(4.4, 4.0)]];
+        let weights = [[0.0; 3]];
         let in_cell = |x: DVec3| (x - q).length() < 1.0;
         let bound = 0.5;
         // Nothing of T covers the corner: it is inserted, and the bound cached stays below.
@@ -293,7 +501,7 @@ mod tests {
         let far = far_input_vertex(
             &oracle,
             q,
-            &umbrella,
+            (&umbrella, &weights),
             &near,
             bound,
             &mut upper,
@@ -312,7 +520,7 @@ mod tests {
         let far = far_input_vertex(
             &oracle,
             q,
-            &umbrella,
+            (&umbrella, &weights),
             &near,
             bound,
             &mut upper,

@@ -23,7 +23,7 @@
 //! Topology is restored before the next geometry test runs: the queues of the topology tests
 //! have priority (see `refine::queues`).
 
-use super::deviation::{deviation, deviation_within, far_input_vertex};
+use super::deviation::{deviation_power_within, deviation_within, far_input_vertex};
 use super::params::Params;
 use super::report::Insertions;
 use super::state::{Outcome, Refiner};
@@ -79,10 +79,11 @@ pub fn pole_distance(r: &mut Refiner, q: VertexId, scratch: &mut PoleScratch) ->
 /// terminate as without weights. The radius-edge ratio is not asked of such facets: next to a
 /// ball, a triangle with the ball's centre and two samples near its sphere is skinny
 /// whatever is inserted (the refinement then piles samples onto the sphere), and angles at
-/// creases and corners of G cannot be bounded anyway. Nor is the distance bound: a triangle
-/// with an edge between consecutive ball centres deviates from a curved crease by that
-/// chord's sagitta whatever is inserted next to it (the balls are not refined), so a
-/// target search's runs under a distance bound refined there without end. Nor is the pole
+/// creases and corners of G cannot be bounded anyway. The distance bound is asked only while
+/// the power ball is larger than the facet's balls: a chord between consecutive ball centres
+/// deviates from a curved crease by its sagitta whatever is inserted next to it (the balls are
+/// not refined), which the balls' sizing bounds instead (`refine::deviation`, "Protected
+/// features"). Nor is the pole
 /// ratio: G's medial axis reaches its creases, so the poles of a sample on one are as near
 /// as the sampling (the size there follows `H` and the balls).
 fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
@@ -137,11 +138,14 @@ pub fn geometry(
             Some(Criterion::Sizing)
         } else if distance_bound.is_some_and(|d| {
             if weighted {
-                // Exempt next to the balls (a chord of a curved crease deviates by its sagitta
-                // whatever is inserted), but measured: the sample's cached bound
-                // (`Refiner::deviation_upper`) must cover every triangle of its umbrella.
-                upper = upper.max(deviation(r.oracle, [a, b, c], f.point));
-                return false;
+                // Held to the bound only while its surface power ball is larger than its
+                // balls (`refine::deviation`, "Protected features"); measured either way: the
+                // sample's cached bound (`Refiner::deviation_upper`) covers its umbrella.
+                let dev = deviation_power_within(r.oracle, [a, b, c], f.point, f.triangle, d);
+                let held = radius > largest_ball(r, f);
+                // An exempt facet beyond the bound leaves no finite bound of its deviation.
+                upper = upper.max(dev.unwrap_or(f64::INFINITY));
+                return dev.is_none() && held;
             }
             match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
                 Some(u) => {
@@ -168,7 +172,10 @@ pub fn geometry(
             return (out, Some(c));
         }
     }
-    if let Some(bound) = distance_bound.filter(|_| !facets.is_empty()) {
+    // The far points of G are judged at the sample whose power cell holds them; a ball
+    // centre's cell is exempt, as its facets are (`refine::protection`).
+    let far_test = distance_bound.filter(|_| !facets.is_empty() && r.dt.weight(q) == 0.0);
+    if let Some(bound) = far_test {
         if r.meeting[q as usize].is_none() {
             r.cell(q);
         }
@@ -176,32 +183,45 @@ pub fn geometry(
             .iter()
             .map(|f| f.vertices.map(|v| r.position(v)))
             .collect();
+        let weights: Vec<[f64; 3]> = facets
+            .iter()
+            .map(|f| f.vertices.map(|v| r.dt.weight(v)))
+            .collect();
+        // With balls, `q`'s cell is its power cell: the points with less power to `q` than
+        // to each of its neighbours in the regular triangulation.
+        let neighbours = match r.dt.is_regular() {
+            true => power_neighbours(r, q),
+            false => Vec::new(),
+        };
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
         // The umbrella's other vertices, whose umbrellas cover what lies past its link.
-        let mut neighbours: Vec<VertexId> = facets
+        let mut umbrella_vertices: Vec<VertexId> = facets
             .iter()
             .flat_map(|f| f.vertices)
             .filter(|&v| v != q)
             .collect();
-        neighbours.sort_unstable();
-        neighbours.dedup();
+        umbrella_vertices.sort_unstable();
+        umbrella_vertices.dedup();
         let mut theirs = Vec::new();
         let (dt, duals, floor, at) = (&r.dt, &r.duals, r.floor, r.position(q));
         if let Some((point, triangle, size)) = far_input_vertex(
             r.oracle,
             r.position(q),
-            &corners,
+            (&corners, &weights),
             near,
             bound,
             &mut far_upper,
             (
-                |x| r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+                |x| match r.dt.is_regular() {
+                    false => r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
+                    true => in_power_cell(r, q, &neighbours, x),
+                },
                 |x| {
                     // Within the size floor of q, G's detail is below what the run resolves (a
                     // UV sphere's pole: fans of G's slivers fold at their width): x is within the
                     // floor of T (of q itself), and inserting it would be refused as too small.
                     (x - at).length() < floor
-                        || neighbours.iter().any(|&v| {
+                        || umbrella_vertices.iter().any(|&v| {
                             theirs.clear();
                             duals.umbrella(v, &mut theirs)
                                 && theirs.iter().any(|f| {
@@ -225,4 +245,38 @@ pub fn geometry(
         r.deviation_upper[q as usize] = [upper, far_upper];
     }
     (Outcome::Pass, None)
+}
+
+/// The finite neighbours of `q` in the regular triangulation: `q`'s power cell is the set of
+/// points with no more power to `q` than to any of them.
+fn power_neighbours(r: &mut Refiner, q: VertexId) -> Vec<VertexId> {
+    r.star(q);
+    let mut out: Vec<VertexId> = r
+        .tets
+        .iter()
+        .flat_map(|&t| r.dt.tet_vertices(t))
+        .filter(|&v| v != q && v != crate::delaunay::INFINITE)
+        .collect();
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// Whether `x` lies in the closed power cell of `q` (neighbours `neighbours`), by exact power
+/// comparisons.
+fn in_power_cell(r: &Refiner, q: VertexId, neighbours: &[VertexId], x: crate::geom::DVec3) -> bool {
+    use crate::geom::predicates::Sign;
+    let wq = r.dt.weighted_point(q);
+    neighbours.iter().all(|&w| {
+        crate::geom::power::power_compare(wq, r.dt.weighted_point(w), x) != Sign::Positive
+    })
+}
+
+/// The radius of the largest protecting ball among the corners of `f`.
+fn largest_ball(r: &Refiner, f: &DualHit) -> f64 {
+    f.vertices
+        .iter()
+        .map(|&v| r.dt.weight(v))
+        .fold(0.0, f64::max)
+        .sqrt()
 }

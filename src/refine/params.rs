@@ -102,6 +102,11 @@ pub struct Params {
     /// serde form: the wasm layer reads `featureEdges` as flat pairs. Default none.
     #[serde(skip)]
     pub feature_edges: Vec<crate::features::UserEdge>,
+    /// Internal (not an option): the distance bound the protecting balls are sized for when it
+    /// is not the run's own, set by a target search so that all its steps share the balls of
+    /// its final aim (`refine::deviation::ball_distance`). Working units.
+    #[serde(skip)]
+    pub ball_distance: Option<f64>,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -145,6 +150,7 @@ impl Default for Params {
             features: false,
             feature_angle: crate::features::DEFAULT_FEATURE_ANGLE,
             feature_edges: Vec::new(),
+            ball_distance: None,
         }
     }
 }

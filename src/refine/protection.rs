@@ -35,7 +35,9 @@
 //! `σ(c) = 12λ·min(s, 1)·H(c)` (the circumradius bound of GeomRecov at the centre, `H` of
 //! [`super::sizing`] read along the edge of G the centre lies on), capped by `Params::max_radius`:
 //! consecutive centres are `1.5 r` apart, so the output edges along a feature are about as
-//! long as the edges of the triangles next to it.
+//! long as the edges of the triangles next to it. Under a distance bound, or with a target
+//! vertex count, the radius is also at most what keeps the balls' own triangles within the
+//! bound where G bends (`refine::deviation`, "Protected features").
 //!
 //! # The floor
 //! The refinement inserts nothing closer than its size floor `f = Params::size_floor · diag(G)`
@@ -187,9 +189,25 @@ pub fn protect_surface_shrunk(
     // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
     // distance bound sets the density) must not make the balls coarser than a default run's.
     let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
+    // Under a distance bound the balls' own triangles must keep to it too
+    // (`refine::deviation`, "Protected features").
+    let within = super::deviation::ball_distance(surface, params).map(|d| {
+        let floor = params.size_floor * surface.bbox.diagonal();
+        super::deviation::ball_radius_bounds(surface, &features, d, floor)
+    });
     let size = |p: Place| {
         let [a, b] = p.edge.map(|v| h[v as usize]);
-        scale * (a + (b - a) * p.t)
+        let sized = scale * (a + (b - a) * p.t);
+        match &within {
+            Some(w) => {
+                let [a, b] = p.edge.map(|v| w[v as usize]);
+                match a.is_finite() && b.is_finite() {
+                    true => sized.min(a + (b - a) * p.t),
+                    false => sized.min(a).min(b),
+                }
+            }
+            None => sized,
+        }
     };
     let protect_params = |features: &Features| ProtectParams {
         max_radius: params.max_radius.unwrap_or(f64::INFINITY),
@@ -274,19 +292,30 @@ pub fn protect_surface_shrunk(
         .collect();
     let (triangle_patch, poly_patches) =
         features::protect::patches(&surface.positions, &surface.triangles, &features);
+    // The patches around each corner ball's vertex, from one pass over G's triangles (a scan
+    // per corner was quadratic: 4k corners on a 450k-triangle gyroid took seconds).
+    let mut around: std::collections::HashMap<u32, Vec<u32>> = protection
+        .balls
+        .iter()
+        .filter_map(|b| match b.home {
+            Home::Corner { vertex } => Some((vertex, Vec::new())),
+            _ => None,
+        })
+        .collect();
+    for (t, &patch) in surface.triangles.iter().zip(&triangle_patch) {
+        for v in t {
+            if let Some(list) = around.get_mut(v) {
+                list.push(patch);
+            }
+        }
+    }
     let ball_patches: Vec<Vec<u32>> = protection
         .balls
         .iter()
         .map(|b| match b.home {
             Home::Polyline { polyline, .. } => poly_patches[polyline].clone(),
             Home::Corner { vertex } => {
-                let mut list: Vec<u32> = surface
-                    .triangles
-                    .iter()
-                    .zip(&triangle_patch)
-                    .filter(|(t, _)| t.contains(&vertex))
-                    .map(|(_, &p)| p)
-                    .collect();
+                let mut list = around.get(&vertex).cloned().unwrap_or_default();
                 list.sort_unstable();
                 list.dedup();
                 list

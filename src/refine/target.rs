@@ -24,7 +24,10 @@
 //! on its edges) a triangle of size `r` across the crease strays about `rφ/4`, refinement stops
 //! at `r ∝ δ/φ` in a strip of width `∝ r` along the crease, and the count is again
 //! `∝ |e| φ / δ` per edge. Both read the total bending `B = Σ_e |e| φ_e` over G's edges (twice the
-//! integral of the absolute mean curvature, discretely). The radius-edge bound grades the mesh away from where δ refines, which
+//! integral of the absolute mean curvature, discretely). With feature protection the sharp
+//! edges (`φ_e` at least the feature angle) are left out of `B`: their balls, sized for the
+//! bound (`refine::deviation`, "Protected features"), resolve them, and counting them put the
+//! first δ 5–7× too high on CSG parts. The radius-edge bound grades the mesh away from where δ refines, which
 //! adds vertices faster than `1/δ`; measured, `N ≈ C_δ (B/δ)^k` with `k ≈ 1.3`
 //! ([`DISTANCE_CONSTANT`], [`DISTANCE_EXPONENT`]), and the first run uses the `δ` it gives.
 //!
@@ -143,8 +146,11 @@ fn clamp_scale(s: f64) -> f64 {
 }
 
 /// The total bending `B = Σ_e |e| φ_e` of G: every edge's length times the angle between the
-/// normals of its two triangles (module docs).
-pub fn total_bending(s: &Surface) -> f64 {
+/// normals of its two triangles (module docs). With feature protection (`features`, the feature
+/// angle in degrees) the sharp edges, `φ_e ≥` that angle, are left out: their balls, not the
+/// distance bound, resolve them.
+pub fn total_bending(s: &Surface, features: Option<f64>) -> f64 {
+    let sharp = features.map_or(f64::INFINITY, f64::to_radians);
     s.edges
         .iter()
         .zip(&s.edge_triangles)
@@ -156,7 +162,7 @@ pub fn total_bending(s: &Surface) -> f64 {
                 s.triangle_normal(t1 as usize),
             );
             let angle = n0.cross(n1).length().atan2(n0.dot(n1));
-            if angle.is_finite() {
+            if angle.is_finite() && angle < sharp {
                 len * angle
             } else {
                 0.0
@@ -165,10 +171,12 @@ pub fn total_bending(s: &Surface) -> f64 {
         .sum()
 }
 
-/// The distance bound the prediction gives for `n` vertices (module docs).
-pub fn predicted_distance(s: &Surface, n: usize) -> f64 {
+/// The distance bound the prediction gives for `n` vertices (module docs; `features` as in
+/// [`total_bending`]).
+pub fn predicted_distance(s: &Surface, n: usize, features: Option<f64>) -> f64 {
     let diag = s.bbox.diagonal();
-    let d = total_bending(s) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
+    let d =
+        total_bending(s, features) * (DISTANCE_CONSTANT / n as f64).powf(1.0 / DISTANCE_EXPONENT);
     if d.is_finite() && d > 0.0 {
         d.min(diag)
     } else {
@@ -230,7 +238,8 @@ pub fn remesh_to_target(
     let h_scale = predicted_scale(oracle, params, sizing, n);
     let loose = clamp_scale(SIZE_SLACK * h_scale);
     let mut knob = Knob::Distance;
-    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM));
+    let protected = params.features.then_some(params.feature_angle);
+    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM), protected);
     // The distance bound kept in the runs of the size scale: twice the last one that floored.
     let mut relaxed = f64::INFINITY;
     // (knob, value, count, continued) of every step; the secant reads the current knob's.
@@ -241,6 +250,8 @@ pub fn remesh_to_target(
     let rank = |count: usize, converged: bool| (!converged, (count as f64 / goal).ln().abs());
     // The user's time limit bounds the whole search: each step gets what is left of it.
     let deadline = params.max_seconds.map(|t| clock::now() + t);
+    // Every step's balls are those of the search's aim, whatever its path (`refine::deviation`).
+    let balls = super::deviation::ball_distance(oracle.surface(), params);
     let mut timed_out;
     loop {
         let max_seconds = deadline.map(|d| (d - clock::now()).max(0.0));
@@ -250,6 +261,7 @@ pub fn remesh_to_target(
                 max_distance: Some(cap.map_or(x, |c| c.min(x))),
                 max_distance_relative: None,
                 max_seconds,
+                ball_distance: balls,
                 ..params.clone()
             },
             Knob::Scale => Params {
@@ -257,6 +269,7 @@ pub fn remesh_to_target(
                 max_distance: Some(cap.map_or(relaxed, |c| c.min(relaxed))),
                 max_distance_relative: None,
                 max_seconds,
+                ball_distance: balls,
                 ..params.clone()
             },
         };
@@ -431,7 +444,7 @@ mod tests {
     fn bending_of_a_cube_and_the_prediction_scale_with_it() {
         // Twelve edges of length a bent by π/2; the face diagonals are flat.
         for a in [1.0, 10.0] {
-            let b = total_bending(&cube(a));
+            let b = total_bending(&cube(a), None);
             let expected = 12.0 * a * std::f64::consts::FRAC_PI_2;
             assert!(
                 (b - expected).abs() < 1e-9 * expected,
@@ -440,10 +453,10 @@ mod tests {
         }
         // δ follows the model's units, and more vertices mean a smaller δ.
         let (d1, d10) = (
-            predicted_distance(&cube(1.0), 1000),
-            predicted_distance(&cube(10.0), 1000),
+            predicted_distance(&cube(1.0), 1000, None),
+            predicted_distance(&cube(10.0), 1000, None),
         );
         assert!((d10 / d1 - 10.0).abs() < 1e-9, "{d1} {d10}");
-        assert!(predicted_distance(&cube(1.0), 4000) < d1);
+        assert!(predicted_distance(&cube(1.0), 4000, None) < d1);
     }
 }
