@@ -691,7 +691,9 @@ export interface RemeshResult<V extends Float32Array | Float64Array = Float32Arr
  *   per sample: at most 2,684,354 in wasm32's 4 GiB), or input of the wrong
  *   shape (`"InvalidVertices"`, `"InvalidFaces"`, `"VertexLayout"`); a `featureEdges` pair
  *   that is no edge of the surface (`"FeatureEdgeIndex"`, `"FeatureEdgeCollapsed"`,
- *   `"FeatureEdgeNotOnSurface"`) or given without `features: 'auto'` (`"InvalidFeatureEdges"`).
+ *   `"FeatureEdgeNotOnSurface"`) or given without `features: 'auto'` (`"InvalidFeatureEdges"`); with features, a protection
+ *   that cannot be made (`"ProtectionFailed"`, `"ProtectionTooDense"`; `"HiddenVertex"` is an
+ *   internal error).
  */
 export function remesh(
     vertices: Vertices,
@@ -759,6 +761,12 @@ export type ErrorCode =
     | 'FeatureEdgeIndex'
     | 'FeatureEdgeCollapsed'
     | 'FeatureEdgeNotOnSurface'
+    /** With `features: 'auto'`: a feature that must be kept (a boundary, non-manifold or given edge) where no protecting ball fits, or features touching without sharing a vertex. */
+    | 'ProtectionFailed'
+    /** With `features: 'auto'`: more than 10 000 protecting balls plus 4 per feature edge. */
+    | 'ProtectionTooDense'
+    /** With `features: 'auto'`: an internal error of the protected refinement (a vertex hidden by a weighted point); never expected, reported rather than panicking. */
+    | 'HiddenVertex'
     | 'Panic'
     | 'Internal';
 
