@@ -53,7 +53,7 @@ use super::state::{Outcome, Refiner};
 use crate::delaunay::{VertexId, INFINITE};
 use crate::restricted::umbrella::{is_disk, is_half_disk};
 use crate::restricted::DualHit;
-use crate::surface::PatchTable;
+use crate::surface::{FacetClip, PatchTable};
 
 /// VEdge at `q`, given its umbrella `facets` ([`Refiner::umbrella`]). With feature
 /// protection, per patch (DelPSC): a restricted facet belongs to the patch its dual meets,
@@ -142,11 +142,24 @@ pub fn fcycle(r: &mut Refiner, q: VertexId) -> Outcome {
     if cell.empty || (cell.components == 1 && cell.euler() == 1) {
         return Outcome::Pass;
     }
+    first_facet_cycle(r, q, |clip| {
+        (clip.cycles > 0).then_some(clip.furthest_on_cycle)
+    })
+}
+
+/// FCycle's search over the facets of `V_q`: the first facet (in the order of `q`'s star)
+/// where `cycle` finds a cycle — it returns the cycle's furthest point of G, if any — is
+/// answered by that point or else the facet's furthest point of G; `Pass` if none has one.
+fn first_facet_cycle(
+    r: &mut Refiner,
+    q: VertexId,
+    cycle: impl Fn(&FacetClip) -> Option<Option<(crate::geom::DVec3, u32)>>,
+) -> Outcome {
     let site = r.position(q);
     for (t, p) in star_edges(r, q) {
         let clip = r.facet(t, q, p);
-        if clip.cycles > 0 {
-            return match clip.furthest_on_cycle.or(clip.furthest) {
+        if let Some(on_cycle) = cycle(&clip) {
+            return match on_cycle.or(clip.furthest) {
                 Some((point, triangle)) => Outcome::Insert {
                     point,
                     triangle,
@@ -231,21 +244,9 @@ fn fcycle_per_patch(r: &mut Refiner, q: VertexId, table: &PatchTable) -> Outcome
             return Outcome::Pass;
         }
     }
-    let site = r.position(q);
-    for (t, p) in star_edges(r, q) {
-        let clip = r.facet(t, q, p);
-        if clip.patch_cycles > 0 {
-            return match clip.furthest_on_patch_cycle.or(clip.furthest) {
-                Some((point, triangle)) => Outcome::Insert {
-                    point,
-                    triangle,
-                    size: (point - site).length(),
-                },
-                None => Outcome::NoPoint,
-            };
-        }
-    }
-    Outcome::Pass
+    first_facet_cycle(r, q, |clip| {
+        (clip.patch_cycles > 0).then_some(clip.furthest_on_patch_cycle)
+    })
 }
 
 /// VCell per patch (module docs): a feature polyline cut into two or more pieces by `V_q` is
