@@ -182,3 +182,56 @@ fn a_marching_tetrahedra_blob_converges_at_the_default_lambda() {
     assert!(r.topology.preserved);
     assert_eq!(r.skipped.left_bad, 0);
 }
+
+/// `obj` with every vertex moved onto `f = 0` by Newton steps along the gradient (central
+/// differences): the same connectivity, clusters included, without the grid's interpolation
+/// error.
+fn projected(obj: &str, f: impl Fn([f64; 3]) -> f64) -> String {
+    let mut out = String::new();
+    for line in obj.lines() {
+        let Some(rest) = line.strip_prefix("v ") else {
+            writeln!(out, "{line}").unwrap();
+            continue;
+        };
+        let c: Vec<f64> = rest.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        let mut p = [c[0], c[1], c[2]];
+        for _ in 0..30 {
+            let h = 1e-6;
+            let g = [0, 1, 2].map(|i| {
+                let (mut a, mut b) = (p, p);
+                a[i] += h;
+                b[i] -= h;
+                (f(a) - f(b)) / (2.0 * h)
+            });
+            let g2: f64 = g.iter().map(|x| x * x).sum();
+            let step = f(p) / g2;
+            p = [0, 1, 2].map(|i| p[i] - step * g[i]);
+        }
+        writeln!(out, "v {:?} {:?} {:?}", p[0], p[1], p[2]).unwrap();
+    }
+    out
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn the_sizing_field_does_not_follow_the_grid_noise() {
+    use delaunay_remesh::refine::sizing::SizingField;
+    for n in [24, 40] {
+        let obj = marching_tetrahedra(two_blobs, -1.3, 1.3, n);
+        let (noisy, clean) = (oracle(&obj), oracle(&projected(&obj, two_blobs)));
+        let field = |g: &delaunay_remesh::surface::SurfaceOracle| {
+            let f = SizingField::from_surface(g.surface());
+            let mut sorted = f.vertex.clone();
+            sorted.sort_by(f64::total_cmp);
+            (f.inverse_square_integral(g.surface()), sorted[sorted.len() / 2])
+        };
+        let ((i_noisy, m_noisy), (i_clean, m_clean)) = (field(&noisy), field(&clean));
+        eprintln!("n {n}: integral {i_noisy} vs {i_clean}, median {m_noisy} vs {m_clean}");
+        // The count at a given λ is proportional to the integral. Without the separation of
+        // the field's sample (`refine::sizing`, step 1) the noisy field asked for 14× (n 24)
+        // and 25× (n 40) the clean one's vertices, its median 0.26× and 0.20× the clean one's;
+        // with it 6× and 7×, median 0.47× and 0.42×.
+        assert!(i_noisy < 10.0 * i_clean, "n {n}: {i_noisy} vs {i_clean}");
+        assert!(m_noisy > 0.35 * m_clean, "n {n}: median {m_noisy} vs {m_clean}");
+    }
+}

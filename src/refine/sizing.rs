@@ -13,7 +13,7 @@
 //!
 //! # How (Amenta–Bern, *Surface reconstruction by Voronoi filtering*, 1999; Dey's cocone work)
 //! 1. `Del P`, the Delaunay tetrahedralization ([`crate::delaunay`]) of an *adaptive sample*
-//!    `P ⊆ V(G)`, each point moved by less than `10⁻⁶ e(v)` per coordinate (`e(v)` of step 3)
+//!    `P` of G's *separated* vertices (below), each point moved by less than `10⁻⁶ e(v)` per coordinate (`e(v)` of step 3)
 //!    in a direction drawn from a hash of its index. Marching-cubes and grid-like samplings
 //!    are full of exactly cospherical points, on which the in-sphere test falls to its exact
 //!    stage and the symbolic perturbation; the jitter keeps almost all tests in the
@@ -33,14 +33,56 @@
 //!    else its vertices stay active for the next level. A cell with one vertex, or of side at
 //!    most `2e(u)`, is taken whole. The vertices of settled cells are not in `P`; they get `H`
 //!    from step 4. When more than a quarter of V(G) would be sampled, the levels stop and `P`
-//!    becomes what is sampled plus every active vertex, built in one bulk build: all of V(G)
-//!    when nothing was settled, the field of the full tetrahedralization bit for bit (bunny,
-//!    spot, fandisk, mc_genus2 and two_spheres: their features are within a few of G's edges,
-//!    the outputs are unchanged). On a dense smooth input it samples 4–20 % of V(G) (bumpy
+//!    becomes what is sampled plus every active vertex, built in one bulk build: all separated
+//!    vertices when nothing was settled, the field of their full tetrahedralization bit for
+//!    bit (bunny, spot, fandisk, mc_genus2 and two_spheres: their features are within a few of
+//!    G's edges, the outputs were unchanged by the adaptive sample). On a dense smooth input it samples 4–20 % of V(G) (bumpy
 //!    torus, 250k triangles: 0.86 → 0.29 CPU s, median `H` +5 %, `∫1/H²` −8 %; bumpy sphere,
 //!    638k triangles: 2.14 → 0.39 s, `∫1/H²` −1 %). The settling test is the one place where
 //!    the field is coarser than the full one: a sparser sample's poles lie slightly further
 //!    out, so `H` there is a few per cent larger.
+//!
+//!    **Separation** (issue 12: noisy inputs). Only *separated* vertices enter `P`: in index
+//!    order, a vertex is left out when an earlier kept one is within `½ρ(v)` of it along G's
+//!    edges (`ρ` G's resolution, step 3). The reason is the bisector of two close samples. Let
+//!    `u` be a neighbour of `v` at distance `d`, off `v`'s tangent plane by `η = |n·(u − v)|`:
+//!    the point `v + t n` is as far from `u` as from `v` at `t = d²/2η`, so `v`'s Voronoi cell,
+//!    and with it the pole on that side, ends within `d²/2η` of `v`. On a smooth surface of
+//!    curvature radius `R`, `η ≈ d²/2R` and the bound is `R` itself, whatever `d` (this is why
+//!    the poles of a dense sample approach the medial axis). But where G's vertices carry an
+//!    error `η` of their own, the bound is `d²/2η` however flat the surface: the poles report a
+//!    feature of that size. Marching cubes and marching tetrahedra interpolate each vertex on
+//!    a grid edge, with an error of a few per cent of the grid up to a third of it (the noisy
+//!    blob below, against its vertices projected onto the implicit surface: 0.02ρ median, 0.19ρ at the 99th percentile, 0.37ρ at most), and they put
+//!    vertices at distances far below the grid wherever the surface passes near a grid point
+//!    (`d` down to 10⁻⁴ of the diagonal), so the field made every cluster a feature of about
+//!    `ρ`, and the 1-Lipschitz pass of step 4 spread it over a feature size around: on a
+//!    marching-tetrahedra mesh of three metaballs and a ring (100k triangles), `H` was 0.26×
+//!    (median) the field of the same mesh with its vertices projected onto the implicit
+//!    surface, and the default run made 64,623 vertices where the projected mesh made 4,168.
+//!    This is the sampling condition of the theory on noisy samples: Dey and Goswami
+//!    (*Provable surface reconstruction from noisy samples*, 2006) ask the noise to be
+//!    `O(ε²)` of the local feature size for a sample whose points are *at least* a fraction
+//!    of `ε·lfs` apart, and filter the small Delaunay balls that noise makes between closer
+//!    points; for Amenta–Bern's poles the same bound `d²/2η` says a pair closer than G's
+//!    resolution carries no feature size, only its error. So `P` keeps its points at least
+//!    `½ρ` apart (`SEPARATION`, in G's edge graph, which is never shorter than the straight
+//!    distance). A vertex left out takes the pole distance of the kept vertex that was that
+//!    close (its *representative*: their cells are one cell of `Vor P`), floored at its own
+//!    `ρ`; the pinch bound of any pair of `P` is at least `ρ²/8η`. Measured
+//!    (`∫dA/H²`, the count at a given λ; default outputs): the blob above 4,926 → 985, median
+//!    `H` 0.26× → 0.53× the projected mesh's field before, 64,623 → 14,657 vertices (the
+//!    projected mesh 4,168 → 2,672, its clusters are gone from its field too; what is left is the error of vertices further apart than `½ρ`, below). On
+//!    two_spheres (marching cubes, radii 0.9 and 0.5) the median of `H` over the true local
+//!    feature size goes 0.74 → 0.95, so its default output has 690 → 423 vertices; mc_genus2
+//!    7,381 → 5,871. Models without vertices closer than half their resolution are unchanged
+//!    (the bunny bit for bit; fandisk 19,084 → 19,050 vertices, spot 6,863 → 6,392, from their
+//!    few short edges). A separation of `ρ` would take the blob to 394 (6,178 vertices), but
+//!    the bunny, whose features are within a few of its edges, to 410 → 185: a coarse clean
+//!    mesh and a noisy dense one look alike one edge at a time (a quadric fitted to a vertex's
+//!    two rings leaves residuals of 0.07ρ median on the bunny, 0.016ρ on the noisy blob); the
+//!    error between separated vertices would need an estimate of the noise at a scale above
+//!    G's, which this field does not make.
 //!
 //!    Everything here depends only on the working coordinates (cells relative to G's box) and
 //!    the vertex indices, so it scales with the frame (power-of-two scaling is exact) and the
@@ -59,13 +101,14 @@
 //!    its size from its neighbours.
 //! 5. At a point of G, `H` is read barycentrically on the triangle of G that contains it.
 //!
-//! Cost: one Delaunay build of the adaptive sample (at most about a quarter of G's vertices,
-//! else all of them), per level a star walk per tested representative or, when they are more
+//! Cost: the separation (a Dijkstra within `⅔ρ(v)` of each kept vertex: a few vertices), one
+//! Delaunay build of the adaptive sample (at most about a quarter of G's vertices, else all
+//! separated ones), per level a star walk per tested representative or, when they are more
 //! than a quarter of the level's sample, one pass over its tetrahedra (each circumcentre once
 //! instead of once per star it is in; the same offers, so the same decisions), one pass over
 //! the final tetrahedra (natively with the `parallel` feature their circumcentres are computed
 //! on the thread pool, in chunks, and offered in order) and a Dijkstra over G's edges, once per
-//! run. Where nothing settles (mc_genus2: levels 3–6 insert 6,282 representatives and test
+//! run. Where nothing settles (mc_genus2 before the separation: levels 3–6 insert 6,282 representatives and test
 //! 7,309 flat cells, settling 324 vertices, before level 7 would pass a quarter of V(G)), the
 //! levels' tetrahedralization is discarded for the bulk build: that is the 0.31 → 0.40 s of
 //! the adaptive sample on that model, now less by the one pass at level 6 (5,853 tests).
@@ -91,7 +134,9 @@ impl SizingField {
         let rho = resolution(s);
         let unit = unit_normals(s);
         let points = jittered(s, &edge);
-        let (dt, ids) = adaptive_sample(s, &points, &unit, &edge);
+        let rep = separated(s, &rho);
+        let keep: Vec<bool> = (0..n).map(|v| rep[v] as usize == v).collect();
+        let (dt, ids) = adaptive_sample(s, &points, &unit, &edge, &keep);
         let mut id_normal = vec![DVec3::ZERO; dt.num_vertices() + 1];
         for (v, id) in ids.iter().enumerate() {
             if let Some(id) = *id {
@@ -105,7 +150,8 @@ impl SizingField {
         };
         let mut h = vec![f64::INFINITY; n];
         for v in 0..n {
-            if let Some(id) = ids[v] {
+            // A vertex left out by the separation reads its representative's poles.
+            if let Some(id) = ids[rep[v] as usize] {
                 let lfs = if dt.is_3d() {
                     lfs[id as usize]
                 } else {
@@ -345,6 +391,10 @@ fn pole_distance(
     far.distance()
 }
 
+/// Vertices of G closer than `SEPARATION·ρ` along its edges to a vertex of `P` are left out of
+/// `P` (module docs, step 1, "Separation").
+const SEPARATION: f64 = 0.5;
+
 /// The coarsest grid of the adaptive sample: cells of `1/2^COARSEST` of G's largest extent.
 const COARSEST: u32 = 3;
 
@@ -367,6 +417,7 @@ fn adaptive_sample(
     points: &[DVec3],
     normal: &[DVec3],
     edge: &[f64],
+    keep: &[bool],
 ) -> (Delaunay, Vec<Option<u32>>) {
     let n = points.len();
     let mut dt = Delaunay::with_capacity(n);
@@ -383,7 +434,7 @@ fn adaptive_sample(
     };
     let origin = s.bbox.min;
     let extent = (s.bbox.max - s.bbox.min).max_element();
-    let mut active: Vec<u32> = (0..n as u32).collect();
+    let mut active: Vec<u32> = (0..n as u32).filter(|&v| keep[v as usize]).collect();
     let mut scratch = StarScratch::default();
     let mut star = Vec::new();
     let mut sampled = 0;
@@ -475,6 +526,52 @@ fn adaptive_sample(
         active = next;
     }
     (dt, ids)
+}
+
+/// The vertices of G that may enter `P` (module docs, step 1, "Separation"): greedily in index
+/// order, `v` is kept unless an earlier kept vertex is within `SEPARATION·ρ(v)` of it along
+/// G's edges. Per vertex, its representative: itself when kept, else the first kept vertex
+/// that was that close.
+fn separated(s: &Surface, rho: &[f64]) -> Vec<u32> {
+    let n = s.positions.len();
+    let (start, adj) = adjacency(s);
+    let mut rep = vec![u32::MAX; n];
+    let mut dist = vec![f64::INFINITY; n];
+    let mut touched = Vec::new();
+    let mut heap = BinaryHeap::new();
+    for v in 0..n {
+        if rep[v] != u32::MAX {
+            continue;
+        }
+        rep[v] = v as u32;
+        // ρ is ½-Lipschitz, so `d < SEPARATION·ρ(x)` needs `d < SEPARATION·ρ(v) / (1 − SEPARATION/2)`.
+        let reach = SEPARATION * rho[v] / (1.0 - 0.5 * SEPARATION);
+        dist[v] = 0.0;
+        touched.push(v);
+        heap.push(Entry(0.0, v as u32));
+        while let Some(Entry(d, x)) = heap.pop() {
+            if d > dist[x as usize] {
+                continue;
+            }
+            if d < SEPARATION * rho[x as usize] && rep[x as usize] == u32::MAX {
+                rep[x as usize] = v as u32;
+            }
+            let px = s.positions[x as usize];
+            for &u in &adj[start[x as usize] as usize..start[x as usize + 1] as usize] {
+                let nd = d + (s.positions[u as usize] - px).length();
+                if nd < reach && nd < dist[u as usize] {
+                    dist[u as usize] = nd;
+                    touched.push(u as usize);
+                    heap.push(Entry(nd, u));
+                }
+            }
+        }
+        for &t in &touched {
+            dist[t] = f64::INFINITY;
+        }
+        touched.clear();
+    }
+    rep
 }
 
 /// `h(v) ← min_u h(u) + d_G(u, v)` over G's edge graph (multi-source Dijkstra).
@@ -684,7 +781,8 @@ mod tests {
         let n = s.positions.len();
         let edge = vertex_edge_length(&s);
         let unit = unit_normals(&s);
-        let (_, ids) = adaptive_sample(&s, &jittered(&s, &edge), &unit, &edge);
+        let keep = vec![true; n];
+        let (_, ids) = adaptive_sample(&s, &jittered(&s, &edge), &unit, &edge, &keep);
         let sampled = ids.iter().filter(|id| id.is_some()).count();
         assert!(sampled < n / 4, "{sampled} of {n} vertices sampled");
         let f = SizingField::from_surface(&s);
