@@ -193,7 +193,10 @@ fn projected(obj: &str, f: impl Fn([f64; 3]) -> f64) -> String {
             writeln!(out, "{line}").unwrap();
             continue;
         };
-        let c: Vec<f64> = rest.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        let c: Vec<f64> = rest
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
         let mut p = [c[0], c[1], c[2]];
         for _ in 0..30 {
             let h = 1e-6;
@@ -223,15 +226,21 @@ fn the_sizing_field_does_not_follow_the_grid_noise() {
             let f = SizingField::from_surface(g.surface());
             let mut sorted = f.vertex.clone();
             sorted.sort_by(f64::total_cmp);
-            (f.inverse_square_integral(g.surface()), sorted[sorted.len() / 2])
+            (
+                f.inverse_square_integral(g.surface()),
+                sorted[sorted.len() / 2],
+            )
         };
         let ((i_noisy, m_noisy), (i_clean, m_clean)) = (field(&noisy), field(&clean));
         eprintln!("n {n}: integral {i_noisy} vs {i_clean}, median {m_noisy} vs {m_clean}");
         // The count at a given λ is proportional to the integral. Without the separation of
         // the field's sample (`refine::sizing`, step 1) the noisy field asked for 14× (n 24)
         // and 25× (n 40) the clean one's vertices, its median 0.26× and 0.20× the clean one's;
-        // with it 6× and 7×, median 0.47× and 0.42×.
+        // with it 6× and 7×, median 0.46× and 0.43×.
         assert!(i_noisy < 10.0 * i_clean, "n {n}: {i_noisy} vs {i_clean}");
-        assert!(m_noisy > 0.35 * m_clean, "n {n}: median {m_noisy} vs {m_clean}");
+        assert!(
+            m_noisy > 0.35 * m_clean,
+            "n {n}: median {m_noisy} vs {m_clean}"
+        );
     }
 }

@@ -12,77 +12,77 @@
 //! ([`super::Params::size_scale`], 1 unless a target vertex count chose another).
 //!
 //! # How (Amenta–Bern, *Surface reconstruction by Voronoi filtering*, 1999; Dey's cocone work)
-//! 1. `Del P`, the Delaunay tetrahedralization ([`crate::delaunay`]) of an *adaptive sample*
-//!    `P` of G's *separated* vertices (below), each point moved by less than `10⁻⁶ e(v)` per coordinate (`e(v)` of step 3)
-//!    in a direction drawn from a hash of its index. Marching-cubes and grid-like samplings
-//!    are full of exactly cospherical points, on which the in-sphere test falls to its exact
-//!    stage and the symbolic perturbation; the jitter keeps almost all tests in the
+//! 1. `Del P`, the Delaunay tetrahedralization ([`crate::delaunay`]) of an *adaptive sample* `P` of
+//!    G's *separated* vertices (below), each point moved by less than `10⁻⁶ e(v)` per coordinate
+//!    (`e(v)` of step 3) in a direction drawn from a hash of its index. Marching-cubes and
+//!    grid-like samplings are full of exactly cospherical points, on which the in-sphere test falls
+//!    to its exact stage and the symbolic perturbation; the jitter keeps almost all tests in the
 //!    floating-point filter (mc_genus2: the build 10–30 % faster). A pole moves by about the
 //!    jitter, far below the field's own tolerance.
 //!
 //!    **The adaptive sample.** The poles of an ε-sample approximate the medial axis once ε is a
-//!    small fraction of the local feature size (Amenta–Bern), so where G is much denser than
-//!    its features, most of its vertices add nothing to the field but the cost of a
-//!    tetrahedralization of all of them (14–50 % of a default run on such inputs). `P` is
-//!    chosen on nested grids over G's box, from cells of 1/8 of its largest extent down by
-//!    halves: each cell holding vertices still *active* is represented by its
-//!    smallest-indexed vertex `u` (so the samples of a coarser level stay in the finer ones),
-//!    the representatives are inserted, and a cell of side `a` is settled when `lfs(u)` read
-//!    from the poles of the current `Del P` is at least `8a` and every normal of G in the cell
-//!    is within 25.8° of `u`'s (a smooth patch, sampled at an eighth of its feature size);
-//!    else its vertices stay active for the next level. A cell with one vertex, or of side at
-//!    most `2e(u)`, is taken whole. The vertices of settled cells are not in `P`; they get `H`
-//!    from step 4. When more than a quarter of V(G) would be sampled, the levels stop and `P`
-//!    becomes what is sampled plus every active vertex, built in one bulk build: all separated
-//!    vertices when nothing was settled, the field of their full tetrahedralization bit for
-//!    bit (bunny, spot, fandisk, mc_genus2 and two_spheres: their features are within a few of
-//!    G's edges, the outputs were unchanged by the adaptive sample). On a dense smooth input it samples 4–20 % of V(G) (bumpy
-//!    torus, 250k triangles: 0.86 → 0.29 CPU s, median `H` +5 %, `∫1/H²` −8 %; bumpy sphere,
-//!    638k triangles: 2.14 → 0.39 s, `∫1/H²` −1 %). The settling test is the one place where
-//!    the field is coarser than the full one: a sparser sample's poles lie slightly further
-//!    out, so `H` there is a few per cent larger.
+//!    small fraction of the local feature size (Amenta–Bern), so where G is much denser than its
+//!    features, most of its vertices add nothing to the field but the cost of a tetrahedralization
+//!    of all of them (14–50 % of a default run on such inputs). `P` is chosen on nested grids over
+//!    G's box, from cells of 1/8 of its largest extent down by halves: each cell holding vertices
+//!    still *active* is represented by its smallest-indexed vertex `u` (so the samples of a coarser
+//!    level stay in the finer ones), the representatives are inserted, and a cell of side `a` is
+//!    settled when `lfs(u)` read from the poles of the current `Del P` is at least `8a` and every
+//!    normal of G in the cell is within 25.8° of `u`'s (a smooth patch, sampled at an eighth of its
+//!    feature size); else its vertices stay active for the next level. A cell with one vertex, or
+//!    of side at most `2e(u)`, is taken whole. The vertices of settled cells are not in `P`; they
+//!    get `H` from step 4. When more than a quarter of V(G) would be sampled, the levels stop and
+//!    `P` becomes what is sampled plus every active vertex, built in one bulk build: all separated
+//!    vertices when nothing was settled, the field of their full tetrahedralization bit for bit
+//!    (bunny, spot, fandisk, mc_genus2 and two_spheres: their features are within a few of G's
+//!    edges, the outputs were unchanged by the adaptive sample). On a dense smooth input it samples
+//!    4–20 % of V(G) (bumpy torus, 250k triangles: 0.86 → 0.29 CPU s, median `H` +5 %, `∫1/H²`
+//!    −8 %; bumpy sphere, 638k triangles: 2.14 → 0.39 s, `∫1/H²` −1 %). The settling test is the
+//!    one place where the field is coarser than the full one: a sparser sample's poles lie slightly
+//!    further out, so `H` there is a few per cent larger.
 //!
-//!    **Separation** (issue 12: noisy inputs). Only *separated* vertices enter `P`: in index
-//!    order, a vertex is left out when an earlier kept one is within `½ρ(v)` of it along G's
-//!    edges (`ρ` G's resolution, step 3). The reason is the bisector of two close samples. Let
-//!    `u` be a neighbour of `v` at distance `d`, off `v`'s tangent plane by `η = |n·(u − v)|`:
-//!    the point `v + t n` is as far from `u` as from `v` at `t = d²/2η`, so `v`'s Voronoi cell,
-//!    and with it the pole on that side, ends within `d²/2η` of `v`. On a smooth surface of
-//!    curvature radius `R`, `η ≈ d²/2R` and the bound is `R` itself, whatever `d` (this is why
-//!    the poles of a dense sample approach the medial axis). But where G's vertices carry an
-//!    error `η` of their own, the bound is `d²/2η` however flat the surface: the poles report a
-//!    feature of that size. Marching cubes and marching tetrahedra interpolate each vertex on
-//!    a grid edge, with an error of a few per cent of the grid up to a third of it (the noisy
-//!    blob below, against its vertices projected onto the implicit surface: 0.02ρ median, 0.19ρ at the 99th percentile, 0.37ρ at most), and they put
-//!    vertices at distances far below the grid wherever the surface passes near a grid point
-//!    (`d` down to 10⁻⁴ of the diagonal), so the field made every cluster a feature of about
-//!    `ρ`, and the 1-Lipschitz pass of step 4 spread it over a feature size around: on a
+//!    **Separation** (issue 12: noisy inputs). Only *separated* vertices enter `P`: in index order,
+//!    a vertex is left out when an earlier kept one is within `½ρ(v)` of it along G's edges (`ρ`
+//!    G's resolution, step 3). The reason is the bisector of two close samples. Let `u` be a
+//!    neighbour of `v` at distance `d`, off `v`'s tangent plane by `η = |n·(u − v)|`: the point
+//!    `v + t·n` is as far from `u` as from `v` at `t = d²/2η`, so `v`'s Voronoi cell, and with it
+//!    the pole on that side, ends within `d²/2η` of `v`. On a smooth surface of curvature radius
+//!    `R`, `η ≈ d²/2R` and the bound is `R` itself, whatever `d` (this is why the poles of a dense
+//!    sample approach the medial axis). But where G's vertices carry an error `η` of their own, the
+//!    bound is `d²/2η` however flat the surface: the poles report a feature of that size. Marching
+//!    cubes and marching tetrahedra interpolate each vertex on a grid edge, with an error of a few
+//!    per cent of the grid up to a third of it (the noisy blob below, against its vertices
+//!    projected onto the implicit surface: 0.02ρ median, 0.19ρ at the 99th percentile, 0.37ρ at
+//!    most), and they put vertices at distances far below the grid wherever the surface passes near
+//!    a grid point (`d` down to 10⁻⁴ of the diagonal), so the field made every cluster a feature of
+//!    about `ρ`, and the 1-Lipschitz pass of step 4 spread it over a feature size around: on a
 //!    marching-tetrahedra mesh of three metaballs and a ring (100k triangles), `H` was 0.26×
-//!    (median) the field of the same mesh with its vertices projected onto the implicit
-//!    surface, and the default run made 64,623 vertices where the projected mesh made 4,168.
-//!    This is the sampling condition of the theory on noisy samples: Dey and Goswami
-//!    (*Provable surface reconstruction from noisy samples*, 2006) ask the noise to be
-//!    `O(ε²)` of the local feature size for a sample whose points are *at least* a fraction
-//!    of `ε·lfs` apart, and filter the small Delaunay balls that noise makes between closer
-//!    points; for Amenta–Bern's poles the same bound `d²/2η` says a pair closer than G's
-//!    resolution carries no feature size, only its error. So `P` keeps its points at least
-//!    `½ρ` apart (`SEPARATION`, in G's edge graph, which is never shorter than the straight
-//!    distance). A vertex left out takes the pole distance of the kept vertex that was that
-//!    close (its *representative*: their cells are one cell of `Vor P`), floored at its own
-//!    `ρ`; the pinch bound of any pair of `P` is at least `ρ²/8η`. Measured
-//!    (`∫dA/H²`, the count at a given λ; default outputs): the blob above 4,926 → 985, median
-//!    `H` 0.26× → 0.53× the projected mesh's field before, 64,623 → 14,657 vertices (the
-//!    projected mesh 4,168 → 2,672, its clusters are gone from its field too; what is left is the error of vertices further apart than `½ρ`, below). On
-//!    two_spheres (marching cubes, radii 0.9 and 0.5) the median of `H` over the true local
-//!    feature size goes 0.74 → 0.95, so its default output has 690 → 423 vertices; mc_genus2
-//!    7,381 → 5,871. Models without vertices closer than half their resolution are unchanged
-//!    (the bunny bit for bit; fandisk 19,084 → 19,050 vertices, spot 6,863 → 6,392, from their
-//!    few short edges). A separation of `ρ` would take the blob to 394 (6,178 vertices), but
-//!    the bunny, whose features are within a few of its edges, to 410 → 185: a coarse clean
-//!    mesh and a noisy dense one look alike one edge at a time (a quadric fitted to a vertex's
-//!    two rings leaves residuals of 0.07ρ median on the bunny, 0.016ρ on the noisy blob); the
-//!    error between separated vertices would need an estimate of the noise at a scale above
-//!    G's, which this field does not make.
+//!    (median) the field of the same mesh with its vertices projected onto the implicit surface,
+//!    and the default run made 64,623 vertices where the projected mesh made 4,168. This is the
+//!    sampling condition of the theory on noisy samples: Dey and Goswami (*Provable surface
+//!    reconstruction from noisy samples*, 2006) ask the noise to be `O(ε²)` of the local feature
+//!    size for a sample whose points are *at least* a fraction of `ε·lfs` apart, and filter the
+//!    small Delaunay balls that noise makes between closer points; for Amenta–Bern's poles the same
+//!    bound `d²/2η` says a pair closer than G's resolution carries no feature size, only its error.
+//!    So `P` keeps its points at least `½ρ` apart (`SEPARATION`, in G's edge graph, which is never
+//!    shorter than the straight distance). A vertex left out takes the pole distance of the kept
+//!    vertex that was that close (its *representative*: their cells are one cell of `Vor P`),
+//!    floored at its own `ρ`; the pinch bound of any pair of `P` is at least `ρ²/8η`. Measured
+//!    (`∫dA/H²`, the count at a given λ; default outputs): the blob above 4,926 → 1,017, median `H`
+//!    0.26× → 0.52× the projected mesh's field before, 64,623 → 15,056 vertices (the projected mesh
+//!    4,168 → 2,721, its clusters are gone from its field too; what is left is the error of
+//!    vertices further apart than `½ρ`, below). On two_spheres (marching cubes, radii 0.9 and 0.5)
+//!    the median of `H` over the true local feature size goes 0.74 → 0.94, so its default output
+//!    has 690 → 427 vertices; mc_genus2 7,381 → 5,925. Models without vertices closer than half
+//!    their resolution are unchanged (the bunny bit for bit, bumpy tori of `gen_surface.py`;
+//!    fandisk 19,084 → 19,054 vertices, spot 6,863 → 6,612, a bumpy UV sphere 1,195 → 1,166, from
+//!    their few short edges: the UV sphere's at its poles). A separation of `ρ` would take the blob
+//!    to 394 (6,178 vertices; measured with the left-out vertices' `H` from step 4 alone), but the
+//!    bunny, whose features are within a few of its edges, to 410 → 185: a coarse clean mesh and a
+//!    noisy dense one look alike one edge at a time (a quadric fitted to a vertex's two rings
+//!    leaves residuals of 0.07ρ median on the bunny, 0.016ρ on the noisy blob); the error between
+//!    separated vertices would need an estimate of the noise at a scale above G's, which this field
+//!    does not make.
 //!
 //!    Everything here depends only on the working coordinates (cells relative to G's box) and
 //!    the vertex indices, so it scales with the frame (power-of-two scaling is exact) and the
@@ -103,15 +103,15 @@
 //!
 //! Cost: the separation (a Dijkstra within `⅔ρ(v)` of each kept vertex: a few vertices), one
 //! Delaunay build of the adaptive sample (at most about a quarter of G's vertices, else all
-//! separated ones), per level a star walk per tested representative or, when they are more
-//! than a quarter of the level's sample, one pass over its tetrahedra (each circumcentre once
-//! instead of once per star it is in; the same offers, so the same decisions), one pass over
-//! the final tetrahedra (natively with the `parallel` feature their circumcentres are computed
-//! on the thread pool, in chunks, and offered in order) and a Dijkstra over G's edges, once per
-//! run. Where nothing settles (mc_genus2 before the separation: levels 3–6 insert 6,282 representatives and test
-//! 7,309 flat cells, settling 324 vertices, before level 7 would pass a quarter of V(G)), the
-//! levels' tetrahedralization is discarded for the bulk build: that is the 0.31 → 0.40 s of
-//! the adaptive sample on that model, now less by the one pass at level 6 (5,853 tests).
+//! separated ones), per level a star walk per tested representative or, when they are more than a
+//! quarter of the level's sample, one pass over its tetrahedra (each circumcentre once instead of
+//! once per star it is in; the same offers, so the same decisions), one pass over the final
+//! tetrahedra (natively with the `parallel` feature their circumcentres are computed on the thread
+//! pool, in chunks, and offered in order) and a Dijkstra over G's edges, once per run. Where
+//! nothing settles (mc_genus2 before the separation: levels 3–6 insert 6,282 representatives and
+//! test 7,309 flat cells, settling 324 vertices, before level 7 would pass a quarter of V(G)), the
+//! levels' tetrahedralization is discarded for the bulk build: that is the 0.31 → 0.40 s of the
+//! adaptive sample on that model, now less by the one pass at level 6 (5,853 tests).
 
 use crate::delaunay::{spatial_order, Delaunay, Insertion, StarScratch, INFINITE};
 use crate::geom::DVec3;
@@ -544,7 +544,8 @@ fn separated(s: &Surface, rho: &[f64]) -> Vec<u32> {
             continue;
         }
         rep[v] = v as u32;
-        // ρ is ½-Lipschitz, so `d < SEPARATION·ρ(x)` needs `d < SEPARATION·ρ(v) / (1 − SEPARATION/2)`.
+        // ρ is ½-Lipschitz, so `d < SEPARATION·ρ(x)` needs
+        // `d < SEPARATION·ρ(v) / (1 − SEPARATION/2)`.
         let reach = SEPARATION * rho[v] / (1.0 - 0.5 * SEPARATION);
         dist[v] = 0.0;
         touched.push(v);
