@@ -314,7 +314,8 @@ fn remeasure_shape(out: &mut Remeshed) {
 /// The report's shape figures are checked on the output as delivered. The other checks run in
 /// the working frame, on [`Remeshed::working_positions`] (the delivered positions must be
 /// exactly their image by the way back, see [`remesh`] for what that guarantees), or, for the
-/// identity frame, on the delivered positions themselves.
+/// identity frame, on the delivered positions themselves, with the report's lengths
+/// (`density.maxDistance`, `density.maxDeviation`, in the user's units) mapped into it.
 pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> Result<(), String> {
     let (_, frame, validated, feature_edges) = working_copy(mesh, params, &mut Timings::default())
         .map_err(|e| format!("the input does not validate: {e}"))?;
@@ -360,6 +361,12 @@ pub fn verify_remeshed(mesh: &PolygonMesh, params: &Params, out: &Remeshed) -> R
         }
     }
     remeasure_shape(&mut work);
+    // The report's lengths are the user's (`deliver`); the checks compare them with lengths
+    // measured in the working frame, where the run's bound was (a model whose diagonal is not
+    // 1 was held to a bound `diagonal` times too loose or too tight before).
+    let density = &mut work.report.density;
+    density.max_distance = density.max_distance.map(|d| frame.length_to_work(d));
+    density.max_deviation = density.max_deviation.map(|d| frame.length_to_work(d));
     let work_params = Params {
         feature_edges,
         ..params_in_frame(params, &frame)

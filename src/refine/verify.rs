@@ -58,7 +58,7 @@
 //! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
 //! `refine::sizing::resolution_scale`).
 
-use super::deviation::deviation;
+use super::deviation::{deviation, deviation_power};
 use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
@@ -95,6 +95,8 @@ struct Scratch {
     restricted: Vec<([u32; 3], u8, bool)>,
     /// Per entry of `restricted`, the point where its dual meets G (the first crossing).
     dual_points: Vec<DVec3>,
+    /// Per entry of `restricted`, the triangle of G holding that point.
+    dual_hosts: Vec<u32>,
     /// The restricted facets by vertex id, with the triangle of G their dual meets (for
     /// `patch_check`).
     dual_triangles: Vec<([VertexId; 3], u32)>,
@@ -142,16 +144,18 @@ impl Scratch {
             .map(|f| {
                 let mut t = f.vertices.map(|v| index[v as usize]);
                 t.sort_unstable();
-                ((t, f.crossings, f.touch), f.point)
+                ((t, f.crossings, f.touch), (f.point, f.triangle))
             })
             .collect();
         restricted.sort_unstable_by_key(|a| a.0);
-        let (restricted, dual_points) = restricted.into_iter().unzip();
+        let (restricted, duals): (_, Vec<_>) = restricted.into_iter().unzip();
+        let (dual_points, dual_hosts) = duals.into_iter().unzip();
         Ok(Scratch {
             dt,
             ids: vertex,
             restricted,
             dual_points,
+            dual_hosts,
             dual_triangles,
         })
     }
@@ -160,18 +164,29 @@ impl Scratch {
     fn weight(&self, v: usize) -> f64 {
         self.dt.weight(self.ids[v])
     }
+
+    /// The entry of `restricted` of output triangle `t`.
+    fn entry(&self, t: &[u32; 3]) -> Result<usize, String> {
+        let mut key = *t;
+        key.sort_unstable();
+        self.restricted
+            .binary_search_by(|x| x.0.cmp(&key))
+            .map_err(|_| format!("output triangle {t:?} is not restricted"))
+    }
 }
 
 /// The weights of a protected run's output vertices (`refine::protection`): the protection
 /// recomputed from G and `params` at the reported size scale exactly as the run computed it
 /// (`protect_surface` with the sizing field of G, deterministic), each ball's weight `r²` on
-/// the output vertex at its centre (positions compared exactly), 0 on the others. `Err` when
-/// a ball centre is no output vertex or the report's ball count is not the protection's.
+/// the output vertex at its centre (positions compared exactly), 0 on the others, with the
+/// ball of each output vertex (`u32::MAX` for none). `Err` when a ball centre is no output
+/// vertex or the report's ball count is not the protection's.
+#[allow(clippy::type_complexity)]
 fn protection_weights(
     oracle: &SurfaceOracle,
     params: &Params,
     out: &Remeshed,
-) -> Result<(Vec<f64>, RunProtection), String> {
+) -> Result<(Vec<f64>, Vec<u32>, RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
     let run_params = Params {
@@ -204,6 +219,7 @@ fn protection_weights(
         .map(|(i, &x)| (key(x), i))
         .collect();
     let mut weights = vec![0.0; out.positions.len()];
+    let mut ball_at = vec![u32::MAX; out.positions.len()];
     for (k, b) in p.protection.balls.iter().enumerate() {
         let Some(&v) = at.get(&key(b.centre)) else {
             // A target search may continue a run from a larger size scale: below 1 its balls
@@ -221,6 +237,7 @@ fn protection_weights(
             ));
         };
         weights[v] = b.radius * b.radius;
+        ball_at[v] = k as u32;
     }
     let reported = out.report.features.as_ref().map(|f| f.protecting_balls);
     if reported != Some(p.protection.balls.len()) {
@@ -229,7 +246,7 @@ fn protection_weights(
             p.protection.balls.len()
         ));
     }
-    Ok((weights, p))
+    Ok((weights, ball_at, p))
 }
 
 /// The shrink levels of a protected run's report (`features.shrinkLevels`) as one level per
@@ -294,12 +311,12 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         None => None,
     };
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let (weights, protected) = match params.features {
+    let (weights, ball_at, protected) = match params.features {
         true => {
-            let (w, p) = protection_weights(oracle, params, out)?;
-            (Some(w), Some(p))
+            let (w, b, p) = protection_weights(oracle, params, out)?;
+            (Some(w), b, Some(p))
         }
-        false => (None, None),
+        false => (None, Vec::new(), None),
     };
     if let Some(features) = features {
         // A protected run keeps the graph its protection recomputed from G (without the sharp
@@ -315,6 +332,40 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     } else {
         None
     };
+    // The report's figures that need the restricted triangulation: the largest deviation
+    // (a distance bound) and the broken fans (balls), converged or not.
+    let deviations = match (&scratch, report.density.max_deviation) {
+        (Some(s), Some(claimed)) => {
+            let devs = deviations(oracle, out, s);
+            let measured = devs
+                .iter()
+                .copied()
+                .filter(|d| !d.is_nan())
+                .fold(0.0, f64::max);
+            if !(claimed == measured || (claimed - measured).abs() <= 1e-12 * measured) {
+                return Err(format!(
+                    "the report's largest deviation {claimed} is not the output's {measured}"
+                ));
+            }
+            Some(devs)
+        }
+        _ => None,
+    };
+    if let (Some(s), Some(p)) = (&scratch, &protected) {
+        let broken = broken_fans(p, s, &ball_at);
+        let reported = report.features.as_ref().map(|f| f.broken_fans);
+        if reported != Some(broken) {
+            return Err(format!(
+                "the report counts {reported:?} broken fans at the ball centres, the output \
+                 has {broken}"
+            ));
+        }
+        if report.converged && broken > 0 {
+            return Err(format!(
+                "converged, but the facets at {broken} ball centres are not fans per patch"
+            ));
+        }
+    }
     if !report.converged {
         return Ok(());
     }
@@ -361,7 +412,7 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         }
     }
     if params.stop_after == Phase::Geometry {
-        check_geometry(oracle, params, out, &scratch)?;
+        check_geometry(oracle, params, out, &scratch, deviations.as_deref())?;
     }
     Ok(())
 }
@@ -542,6 +593,46 @@ fn check_report(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Resu
             failing.len()
         ));
     }
+    check_distance_bound(params, s.bbox.diagonal(), &r.density)
+}
+
+/// The report's distance bound is the run's, in the units of G as verified (the working
+/// frame: `verify_remeshed` maps the report's lengths into it): the parameters' bound
+/// (`Params::distance_bound` of G's diagonal, `maxDistanceRelative` included), or with a
+/// target vertex count one the search chose, within the parameters' bound; and the largest
+/// deviation is reported exactly when a bound is.
+fn check_distance_bound(
+    params: &Params,
+    diagonal: f64,
+    d: &super::report::DensityReport,
+) -> Result<(), String> {
+    let own = params.distance_bound(diagonal);
+    // The report's lengths went to the user's units and back: a rounding or two.
+    let close = |a: f64, b: f64| a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+    let claimed = d.max_distance;
+    let ok = match (params.target_vertices, claimed, own) {
+        (None, Some(c), Some(o)) => close(c, o),
+        (None, c, o) => c == o,
+        (Some(_), Some(c), Some(o)) => c <= o || close(c, o),
+        (Some(_), c, None) => c.is_some(),
+        (Some(_), None, Some(_)) => false,
+    };
+    if !ok {
+        return Err(format!(
+            "the report's distance bound {claimed:?} is not the run's (the parameters give \
+             {own:?}{})",
+            match params.target_vertices {
+                Some(_) => ", a target search at most that",
+                None => "",
+            }
+        ));
+    }
+    if d.max_deviation.is_some() != claimed.is_some() {
+        return Err(format!(
+            "the report's largest deviation {:?} goes with no distance bound {claimed:?}",
+            d.max_deviation
+        ));
+    }
     Ok(())
 }
 
@@ -588,6 +679,7 @@ fn check_geometry(
     params: &Params,
     out: &Remeshed,
     scratch: &Scratch,
+    deviations: Option<&[f64]>,
 ) -> Result<(), String> {
     let q = &out.report.quality;
     let protected = scratch.dt.is_regular();
@@ -703,13 +795,21 @@ fn check_geometry(
                     ));
                 }
             }
-            if let (Some(bound), false) = (d.max_distance, at_ball) {
-                let dev = deviation(oracle, [a, b, c], dual_point(scratch, t)?);
-                if dev > bound * (1.0 + 1e-9) {
-                    return Err(format!(
-                        "triangle {k} deviates {dev} from G, above the bound {bound}"
-                    ));
-                }
+        }
+        // The distance bound, on a triangle with a ball corner only while its surface power
+        // ball is larger than its balls (`refine::geometry`; the same comparison on the same
+        // bits: the duals and weights are canonical).
+        if let (Some(bound), Some(devs)) = (d.max_distance, deviations) {
+            let held = !at_ball || radius > largest_ball(scratch, t);
+            let dev = devs[scratch.entry(t)?];
+            if held && dev > bound * (1.0 + 1e-9) {
+                let which = match at_ball {
+                    true => " (a ball corner, its surface power ball larger than its balls)",
+                    false => "",
+                };
+                return Err(format!(
+                    "triangle {k}{which} deviates {dev} from G, above the bound {bound}"
+                ));
             }
         }
         if at_ball {
@@ -791,13 +891,111 @@ fn check_geometry(
 
 /// The point where the dual of output triangle `t` meets G, from the rebuilt table.
 fn dual_point(scratch: &Scratch, t: &[u32; 3]) -> Result<DVec3, String> {
-    let mut key = *t;
-    key.sort_unstable();
-    let i = scratch
+    Ok(scratch.dual_points[scratch.entry(t)?])
+}
+
+/// The radius of the largest protecting ball among the corners of output triangle `t`.
+fn largest_ball(scratch: &Scratch, t: &[u32; 3]) -> f64 {
+    t.iter()
+        .map(|&v| scratch.weight(v as usize))
+        .fold(0.0, f64::max)
+        .sqrt()
+}
+
+/// Per entry of `scratch.restricted`, its deviation from G (`refine::deviation`) as the run
+/// measures `density.maxDeviation`: from its circumcentre ([`deviation`]), or from its
+/// weighted circumcentre with a ball corner ([`deviation_power`]); NaN where its dual does not
+/// meet G exactly once and transversally (not measured by the run either).
+fn deviations(oracle: &SurfaceOracle, out: &Remeshed, scratch: &Scratch) -> Vec<f64> {
+    scratch
         .restricted
-        .binary_search_by(|x| x.0.cmp(&key))
-        .map_err(|_| format!("output triangle {t:?} is not restricted"))?;
-    Ok(scratch.dual_points[i])
+        .iter()
+        .zip(&scratch.dual_points)
+        .map(|(&(t, crossings, touch), &c)| {
+            if crossings != 1 || touch {
+                return f64::NAN;
+            }
+            let corners = t.map(|v| out.positions[v as usize]);
+            match t.iter().any(|&v| scratch.weight(v as usize) != 0.0) {
+                false => deviation(oracle, corners, c),
+                true => deviation_power(oracle, corners, c),
+            }
+        })
+        .collect()
+}
+
+/// The ball centres among the output vertices (`ball_at`, from [`protection_weights`]) whose
+/// restricted facets are not fans per patch, recomputed from the rebuilt table: the report's
+/// `features.brokenFans`, the per-patch half of Disk at a ball centre (`protection::fans_ok`,
+/// its definition again here, not its code): on every patch the ball borders (a facet's patch
+/// is that of the triangle of G its dual meets) the edges opposite the centre form disjoint
+/// simple paths and cycles, every path ending at two ball centres, no more of them than the
+/// patch has sectors at the centre in G, and none when it has none.
+fn broken_fans(p: &RunProtection, scratch: &Scratch, ball_at: &[u32]) -> usize {
+    let is_ball = |v: u32| scratch.weight(v as usize) != 0.0;
+    // (centre, patch, link edge) of every restricted facet at a ball centre.
+    let mut links: Vec<(u32, u32, [u32; 2])> = Vec::new();
+    for (&(t, _, _), &host) in scratch.restricted.iter().zip(&scratch.dual_hosts) {
+        let patch = p.triangle_patch[host as usize];
+        for k in 0..3 {
+            if ball_at[t[k] as usize] != u32::MAX {
+                links.push((t[k], patch, [t[(k + 1) % 3], t[(k + 2) % 3]]));
+            }
+        }
+    }
+    links.sort_unstable();
+    let mut broken = 0;
+    let mut corners: Vec<u32> = Vec::new();
+    for (v, &ball) in ball_at.iter().enumerate() {
+        if ball == u32::MAX {
+            continue;
+        }
+        let v = v as u32;
+        let ball = ball as usize;
+        let ok =
+            p.ball_patches[ball]
+                .iter()
+                .zip(&p.ball_sectors[ball])
+                .all(|(&patch, &sectors)| {
+                    let start = links.partition_point(|l| (l.0, l.1) < (v, patch));
+                    let end = links.partition_point(|l| (l.0, l.1) <= (v, patch));
+                    let edges = &links[start..end];
+                    if edges.is_empty() {
+                        return sectors == 0;
+                    }
+                    corners.clear();
+                    corners.extend(edges.iter().flat_map(|l| l.2));
+                    corners.sort_unstable();
+                    corners.dedup();
+                    let slot = |u: u32| corners.binary_search(&u).expect("a corner");
+                    let mut degree = vec![0u32; corners.len()];
+                    let mut class: Vec<usize> = (0..corners.len()).collect();
+                    fn root(class: &mut [usize], mut i: usize) -> usize {
+                        while class[i] != i {
+                            class[i] = class[class[i]];
+                            i = class[i];
+                        }
+                        i
+                    }
+                    for l in edges {
+                        let (a, b) = (slot(l.2[0]), slot(l.2[1]));
+                        degree[a] += 1;
+                        degree[b] += 1;
+                        let (ra, rb) = (root(&mut class, a), root(&mut class, b));
+                        class[ra] = rb;
+                    }
+                    let simple = corners
+                        .iter()
+                        .zip(&degree)
+                        .all(|(&u, &d)| d == 2 || (d == 1 && is_ball(u)));
+                    let components = (0..corners.len())
+                        .filter(|&i| root(&mut class, i) == i)
+                        .count();
+                    simple && components <= sectors as usize
+                });
+        broken += usize::from(!ok);
+    }
+    broken
 }
 
 /// The radius of the surface power ball of output triangle `t` (`refine::geometry`): the
