@@ -406,7 +406,7 @@ export interface DensityReport {
     maxSizeRatio: number;
     /** The absolute distance bound used (given, or chosen by `targetVertices`), or null. */
     maxDistance: number | null;
-    /** Largest deviation of an output triangle from the input, measured when a bound was given; or null. */
+    /** Largest deviation of an output triangle from the input, measured when a bound was given; or null. With `features: 'auto'` it includes the triangles at protecting balls, which the bound holds only while they are larger than their balls (a chord along a curved crease deviates by its sagitta; the balls are sized for the bound instead): it can then exceed `maxDistance` (fandisk at 30k: 2.8×). */
     maxDeviation: number | null;
     /** The target vertex count, or null. */
     targetVertices: number | null;
@@ -792,7 +792,7 @@ export interface FeatureReport extends FeatureFigures {
     protectingBalls: number;
     /** Largest radius-edge ratio of a triangle with no ball centre for a vertex (at most 1 + 8λ when converged). */
     maxRadiusEdgeAway: number;
-    /** Ball centres whose triangles are not one fan per bordering patch ending at two other ball centres (not refined for yet: counts where it fails). */
+    /** Ball centres whose triangles are not, on each bordering patch, fans ending at two other ball centres (one per sector of the patch at the centre) or a whole disk: the refinement's Disk test at ball centres, so 0 when converged; `verify` recomputes it. */
     brokenFans: number;
     /** Sharp feature edges left unprotected: their polylines would need balls below the size floor (a scan's folds); the counts above are of the graph without them. */
     unprotectedEdges: number;

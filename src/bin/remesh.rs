@@ -563,8 +563,9 @@ fn run_remesh(args: &[String]) -> ExitCode {
                     (true, true) =>
                         "recomputed from scratch (the protecting balls from G), the output \
                              is the restricted regular triangulation of its weighted vertices, \
-                             keeps G's features, meets the bounds away from the balls, and the \
-                             report's figures are its own",
+                             keeps G's features per patch, meets the bounds (at the balls \
+                             those the refinement holds them to), and the report's figures \
+                             are its own",
                     (false, _) =>
                         "the report's figures are the output's own and it names what \
                               is left unfinished (the output carries no guarantee)",

@@ -263,9 +263,11 @@ pub struct FeatureReport {
     /// `1 + 8λ` holds for these when converged).
     pub max_radius_edge_away: f64,
     /// Output vertices at ball centres whose triangles do not form, on every patch the ball
-    /// borders, one fan ending at two other ball centres or a whole disk (a patch on both
-    /// sides of the feature) (DelPSC's per-patch disk; the
-    /// refinement does not test it yet, so this counts where it fails).
+    /// borders, as many fans as the patch has sectors at the centre, each ending at two other
+    /// ball centres, or whole disks (a patch on both sides of the feature) (DelPSC's
+    /// per-patch disk, `protection::fans_ok`, which Disk refines for at ball centres: 0 when
+    /// converged). `refine::verify` recomputes it from the rebuilt table
+    /// (`tests/verify_bounds.rs`: 9 on a run stopped before any sample but the balls).
     pub broken_fans: usize,
     /// Sharp feature edges left unprotected because their polylines need balls below the
     /// size floor (`refine::protection`, "The floor"): a scan's folds and slivers; the
@@ -295,7 +297,11 @@ pub struct DensityReport {
     /// The absolute distance bound, when one was given or a target vertex count chose one.
     pub max_distance: Option<f64>,
     /// The largest deviation of an output triangle from G (`refine::deviation`), measured when
-    /// a distance bound was given.
+    /// a distance bound was given, over the triangles whose dual meets G once and
+    /// transversally (every triangle of a converged output). With feature protection it
+    /// includes the triangles with a ball corner (measured from their weighted circumcentre),
+    /// which the bound holds only while their surface power ball is larger than their balls
+    /// (`refine::geometry`): it can exceed `max_distance` there (fandisk at 30k: 2.8×).
     pub max_deviation: Option<f64>,
     /// The target vertex count, when one was given.
     pub target_vertices: Option<usize>,

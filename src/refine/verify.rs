@@ -37,9 +37,10 @@
 //! oriented manifold with G's topology, and GeomRecov's bounds hold as `refine::geometry`
 //! states them for the balls, no more (see `check_geometry`): a triangle with a ball centre for
 //! a corner is sized by its surface power ball (at most `maxRadius` and `12λ·s·H` at each
-//! corner) and exempt from the radius-edge ratio, the pole ratio and the distance bound (the
-//! refinement holds those whose power ball is larger than their balls to the distance bound
-//! too, `refine::deviation`; not checked here); the
+//! corner), exempt from the radius-edge ratio and the pole ratio, and held to the distance
+//! bound only while its power ball is larger than its balls (`refine::deviation`, "Protected
+//! features": the smaller ones are the balls' resolution, bounded by sizing the balls, which
+//! is not a guarantee of the refinement and not checked here); the
 //! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
 //! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
 //! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
@@ -48,6 +49,18 @@
 //! rebuilt regular triangulation (`refine::patch_check`: every power cell meets every patch
 //! in a 2-ball and every polyline in at most one piece, no power facet meets a patch in a
 //! cycle).
+//!
+//! **The distance bound** (`Params::max_distance`, `max_distance_relative`, or a target
+//! search's) — in the units of G as verified: the working frame, into which
+//! `api::verify_remeshed` maps the report's user lengths. The report's `density.maxDistance`
+//! must be the parameters' bound of G's diagonal (a target search's: at most that), and, when
+//! every sample is an output vertex, `density.maxDeviation` the largest deviation of an
+//! output triangle whose dual meets G once, recomputed from the rebuilt duals as the run
+//! measures it (`refine::deviation`: from the weighted circumcentre at a facet with a ball
+//! corner; such facets count, so with balls it may exceed the bound, see above), converged
+//! or not. With balls, likewise `features.brokenFans` (the ball centres whose facets are not
+//! fans per patch, `protection::fans_ok`'s condition recomputed on the rebuilt table), which
+//! must be 0 when converged (Disk refines for it at ball centres).
 //!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a consistently oriented 2-manifold, closed when G is (an open G, accepted
@@ -670,7 +683,8 @@ fn compare_with_scratch(out: &Remeshed, scratch: &Scratch) -> Result<(), String>
 /// centre for a corner is held to what `refine::geometry` asks of it, no more: its size, the
 /// radius of its surface power ball (the square root of the dual point's power to its
 /// corners), is at most `maxRadius` and `12λ·s·H` at each corner; it is exempt from the
-/// radius-edge ratio, the pole ratio and the distance bound. Every other triangle keeps all
+/// radius-edge ratio and the pole ratio, and held to the distance bound only while its power
+/// ball is larger than its balls (`refine::geometry`). Every other triangle keeps all
 /// bounds, its radius-edge ratio read from `report.features.maxRadiusEdgeAway` (recomputed
 /// here), and the size and distance bounds are checked per triangle from scratch instead of
 /// by the report's figures (which measure every triangle, the exempt ones too).
