@@ -71,7 +71,7 @@
 //! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
 //! `refine::sizing::resolution_scale`).
 
-use super::deviation::{deviation, deviation_power};
+use super::deviation::{deviation, deviation_power, deviation_power_within, deviation_within};
 use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
@@ -347,14 +347,10 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     };
     // The report's figures that need the restricted triangulation: the largest deviation
     // (a distance bound) and the broken fans (balls), converged or not.
-    let deviations = match (&scratch, report.density.max_deviation) {
-        (Some(s), Some(claimed)) => {
-            let devs = deviations(oracle, out, s);
-            let measured = devs
-                .iter()
-                .copied()
-                .filter(|d| !d.is_nan())
-                .fold(0.0, f64::max);
+    let density = &report.density;
+    let deviations = match (&scratch, density.max_deviation, density.max_distance) {
+        (Some(s), Some(claimed), Some(bound)) => {
+            let (devs, measured) = deviations(oracle, out, s, bound);
             if !(claimed == measured || (claimed - measured).abs() <= 1e-12 * measured) {
                 return Err(format!(
                     "the report's largest deviation {claimed} is not the output's {measured}"
@@ -813,6 +809,8 @@ fn check_geometry(
         // The distance bound, on a triangle with a ball corner only while its surface power
         // ball is larger than its balls (`refine::geometry`; the same comparison on the same
         // bits: the duals and weights are canonical).
+        // `devs` holds the deviation where it may exceed the bound, else an upper bound of it
+        // within the bound.
         if let (Some(bound), Some(devs)) = (d.max_distance, deviations) {
             let held = !at_ball || radius > largest_ball(scratch, t);
             let dev = devs[scratch.entry(t)?];
@@ -917,25 +915,60 @@ fn largest_ball(scratch: &Scratch, t: &[u32; 3]) -> f64 {
 }
 
 /// Per entry of `scratch.restricted`, its deviation from G (`refine::deviation`) as the run
-/// measures `density.maxDeviation`: from its circumcentre ([`deviation`]), or from its
-/// weighted circumcentre with a ball corner ([`deviation_power`]); NaN where its dual does not
-/// meet G exactly once and transversally (not measured by the run either).
-fn deviations(oracle: &SurfaceOracle, out: &Remeshed, scratch: &Scratch) -> Vec<f64> {
-    scratch
-        .restricted
-        .iter()
-        .zip(&scratch.dual_points)
-        .map(|(&(t, crossings, touch), &c)| {
+/// measures `density.maxDeviation` — from its circumcentre ([`deviation`]), or from its
+/// weighted circumcentre with a ball corner ([`deviation_power`]) — or an upper bound of it
+/// within `bound` (the faster question the refinement asks, [`deviation_within`]); NaN where
+/// its dual does not meet G exactly once and transversally (not measured by the run either).
+/// With the largest deviation, exactly: the entries are measured in decreasing order of their
+/// upper bounds until the next bound is not above the largest found (as
+/// `deviation::max_deviation` does; measuring every triangle cost fandisk at 30k 0.6 s, a
+/// fifth of its verify).
+fn deviations(
+    oracle: &SurfaceOracle,
+    out: &Remeshed,
+    scratch: &Scratch,
+    bound: f64,
+) -> (Vec<f64>, f64) {
+    let corners = |t: [u32; 3]| t.map(|v| out.positions[v as usize]);
+    let at_ball = |t: [u32; 3]| t.iter().any(|&v| scratch.weight(v as usize) != 0.0);
+    let exact = |i: usize| {
+        let (t, c) = (scratch.restricted[i].0, scratch.dual_points[i]);
+        match at_ball(t) {
+            false => deviation(oracle, corners(t), c),
+            true => deviation_power(oracle, corners(t), c),
+        }
+    };
+    // (value, exact) per entry.
+    let values: Vec<(f64, bool)> = (0..scratch.restricted.len())
+        .map(|i| {
+            let (t, crossings, touch) = scratch.restricted[i];
             if crossings != 1 || touch {
-                return f64::NAN;
+                return (f64::NAN, true);
             }
-            let corners = t.map(|v| out.positions[v as usize]);
-            match t.iter().any(|&v| scratch.weight(v as usize) != 0.0) {
-                false => deviation(oracle, corners, c),
-                true => deviation_power(oracle, corners, c),
+            let (c, host) = (scratch.dual_points[i], scratch.dual_hosts[i]);
+            let upper = match at_ball(t) {
+                false => deviation_within(oracle, corners(t), c, host, bound),
+                true => deviation_power_within(oracle, corners(t), c, host, bound),
+            };
+            match upper {
+                Some(u) => (u, false),
+                None => (exact(i), true),
             }
         })
-        .collect()
+        .collect();
+    let mut order: Vec<usize> = (0..values.len())
+        .filter(|&i| !values[i].0.is_nan())
+        .collect();
+    order.sort_unstable_by(|&a, &b| values[b].0.total_cmp(&values[a].0));
+    let mut worst = 0.0f64;
+    for i in order {
+        let (v, is_exact) = values[i];
+        if v <= worst {
+            break;
+        }
+        worst = worst.max(if is_exact { v } else { exact(i) });
+    }
+    (values.into_iter().map(|v| v.0).collect(), worst)
 }
 
 /// The ball centres among the output vertices (`ball_at`, from [`protection_weights`]) whose
