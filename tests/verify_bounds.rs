@@ -12,7 +12,8 @@
 //!   count recomputed from the rebuilt table, 0 when converged.
 //! - **Ball facets.** A facet with a ball corner is held to the bound while its surface power
 //!   ball is larger than its balls, as the refinement holds it: a claimed bound just below
-//!   their largest deviation is refused by such a facet.
+//!   their largest deviation is refused by such a facet; and no more: a gear whose facets
+//!   within their balls reach 1.9× the bound verifies.
 
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::input::PolygonMesh;
@@ -208,4 +209,26 @@ fn broken_fans_are_the_outputs_own() {
         let e = verify_remeshed(&block, &early, &lie).unwrap_err();
         assert!(e.contains("broken fans"), "{e}");
     }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn ball_facets_within_their_balls_are_not_held_to_the_bound() {
+    // A gear (`examples/gen_creased.py gear --seed 7`): facets at its balls whose surface
+    // power ball is within their balls deviate up to 1.9× the bound (18 Dec 2026), which the
+    // refinement does not ask of them; the run verifies, and the report's largest deviation,
+    // which measures them, is above the bound.
+    let gear = parse_obj(include_str!("data/gear_s7.obj"))
+        .expect("parses")
+        .mesh;
+    let params = Params {
+        features: true,
+        max_distance_relative: Some(1e-4),
+        ..Params::default()
+    };
+    let out = run(&gear, &params);
+    let d = &out.report.density;
+    assert!(out.report.converged, "{}", out.report.stop_reason);
+    let (bound, deviation) = (d.max_distance.unwrap(), d.max_deviation.unwrap());
+    assert!(deviation > 1.2 * bound, "{deviation} for {bound}");
 }
