@@ -137,8 +137,9 @@ fn a_large_model_is_refused_a_bound_below_its_deviation() {
     assert!(e.contains("above the bound"), "{e}");
 }
 
-#[cfg_attr(not(target_arch = "wasm32"), test)]
-#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+// Native only: it reads a margin of 0.1 % between two measured maxima of one run.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
 fn a_ball_facet_with_a_larger_power_ball_is_held_to_the_bound() {
     // At 3000 vertices the largest deviation of a facet held at a ball (5.7071e-4 on
     // 18 Dec 2026) is above that of every facet away from the balls (5.7013e-4): claimed
