@@ -78,8 +78,9 @@ use super::sizing::SizingField;
 use super::{Params, Phase, Remeshed};
 use crate::delaunay::{Delaunay, VertexId};
 use crate::features::output::check_and_measure;
+use crate::features::output::triangle_distance;
 use crate::features::{FeatureOptions, Features, Ground};
-use crate::geom::construct::{point_triangle_distance, tri_circumradius};
+use crate::geom::construct::tri_circumradius;
 use crate::geom::power::WeightedPoint;
 use crate::geom::{Aabb, DVec3};
 use crate::quality::{quality, topology};
@@ -750,7 +751,7 @@ fn check_geometry(
             |i| {
                 let t = bvh.order[i] as usize;
                 let [a, b, c] = s.corners(t);
-                if point_triangle_distance(p, a, b, c) <= tol {
+                if triangle_distance(p, a, b, c) <= tol {
                     found.push(t);
                 }
             },

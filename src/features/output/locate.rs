@@ -27,6 +27,21 @@ pub fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> (f64, f64) {
     ((p - (a + t * d)).length(), t)
 }
 
+/// Distance from `p` to the triangle `abc`, also where `p` lies on an edge of a sliver:
+/// `point_triangle_distance` rounds there by more than the tolerance (a ball centre exactly on
+/// a rim edge of `gen_creased.py block --seed 7`, read 1.03e-9 of the diagonal off the
+/// bottom triangle of aspect 5 000 it is on, made a converged output "straddle" the rim), so
+/// the least of it and the distances to the three edges, which lie in the triangle.
+pub fn triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
+    let d = point_triangle_distance(p, a, b, c);
+    if d == 0.0 {
+        return d;
+    }
+    d.min(segment_distance(p, a, b).0)
+        .min(segment_distance(p, b, c).0)
+        .min(segment_distance(p, c, a).0)
+}
+
 /// The places of every output vertex (see the module docs).
 pub struct Located {
     /// `ε`: `OUTPUT_TOLERANCE` times G's diagonal.
@@ -150,7 +165,7 @@ impl Located {
             let first = patch_sets.len();
             triangle_index.nearest(q, reach, &mut |t| {
                 let [a, b, c] = ground.triangles[t].map(|v| gp[v as usize]);
-                if point_triangle_distance(q, a, b, c) <= tol {
+                if triangle_distance(q, a, b, c) <= tol {
                     patch_sets.push(patch[t]);
                 }
                 None
@@ -280,12 +295,37 @@ impl Located {
                 return None;
             }
             let [a, b, c] = ground.triangles[t].map(|v| gp[v as usize]);
-            let d = point_triangle_distance(p, a, b, c);
+            let d = triangle_distance(p, a, b, c);
             if (d, label) < best {
                 best = (d, label);
             }
             Some(d)
         });
         best.1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_point_on_a_sliver_edge_is_on_the_triangle() {
+        // The bottom triangle at a rim of `gen_creased.py block --seed 7` in the working
+        // frame (aspect 5 000) and a ball centre on its rim edge (`y`, `z` those of the
+        // edge): `point_triangle_distance` reads it 1.03e-9 off, above the tolerance.
+        let y = 0.24130442598834634;
+        let z = -0.15822686697356403;
+        let (a, b) = (
+            DVec3::new(-0.34762399340979755, y, z),
+            DVec3::new(0.34762399340979755, y, z),
+        );
+        let c = DVec3::new(0.35159459989517927, 0.24117444176226854, z);
+        let p = DVec3::new(-0.1915030510510609, y, z);
+        assert!(point_triangle_distance(p, a, b, c) > super::super::OUTPUT_TOLERANCE);
+        assert_eq!(triangle_distance(p, a, b, c), 0.0);
+        // Off the triangle it is the distance still.
+        let q = DVec3::new(-0.1915030510510609, y, z + 0.25);
+        assert!((triangle_distance(q, a, b, c) - 0.25).abs() < 1e-15);
     }
 }

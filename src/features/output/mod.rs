@@ -63,6 +63,7 @@ mod figures;
 mod locate;
 
 pub use figures::FeatureFigures;
+pub use locate::triangle_distance;
 
 use super::Features;
 use crate::geom::DVec3;
