@@ -37,9 +37,10 @@
 //! oriented manifold with G's topology, and GeomRecov's bounds hold as `refine::geometry`
 //! states them for the balls, no more (see `check_geometry`): a triangle with a ball centre for
 //! a corner is sized by its surface power ball (at most `maxRadius` and `12λ·s·H` at each
-//! corner) and exempt from the radius-edge ratio, the pole ratio and the distance bound (the
-//! refinement holds those whose power ball is larger than their balls to the distance bound
-//! too, `refine::deviation`; not checked here); the
+//! corner), exempt from the radius-edge ratio and the pole ratio, and held to the distance
+//! bound only while its power ball is larger than its balls (`refine::deviation`, "Protected
+//! features": the smaller ones are the balls' resolution, bounded by sizing the balls, which
+//! is not a guarantee of the refinement and not checked here); the
 //! others keep every bound, the radius-edge ratio as `features.maxRadiusEdgeAway` (recomputed),
 //! the size `12λ·s·H` and the distance bound checked per triangle from scratch (the report's
 //! `maxSizeRatio`, `maxPoleRatio` and `maxDeviation` measure the exempt triangles too, so
@@ -48,6 +49,18 @@
 //! rebuilt regular triangulation (`refine::patch_check`: every power cell meets every patch
 //! in a 2-ball and every polyline in at most one piece, no power facet meets a patch in a
 //! cycle).
+//!
+//! **The distance bound** (`Params::max_distance`, `max_distance_relative`, or a target
+//! search's) — in the units of G as verified: the working frame, into which
+//! `api::verify_remeshed` maps the report's user lengths. The report's `density.maxDistance`
+//! must be the parameters' bound of G's diagonal (a target search's: at most that), and, when
+//! every sample is an output vertex, `density.maxDeviation` the largest deviation of an
+//! output triangle whose dual meets G once, recomputed from the rebuilt duals as the run
+//! measures it (`refine::deviation`: from the weighted circumcentre at a facet with a ball
+//! corner; such facets count, so with balls it may exceed the bound, see above), converged
+//! or not. With balls, likewise `features.brokenFans` (the ball centres whose facets are not
+//! fans per patch, `protection::fans_ok`'s condition recomputed on the rebuilt table), which
+//! must be 0 when converged (Disk refines for it at ball centres).
 //!
 //! **A converged run** — the guarantees of the paper: every dual meets G exactly once and
 //! transversally; T is a consistently oriented 2-manifold, closed when G is (an open G, accepted
@@ -58,15 +71,16 @@
 //! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
 //! `refine::sizing::resolution_scale`).
 
-use super::deviation::deviation;
+use super::deviation::{deviation, deviation_power, deviation_power_within, deviation_within};
 use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
 use super::{Params, Phase, Remeshed};
 use crate::delaunay::{Delaunay, VertexId};
 use crate::features::output::check_and_measure;
+use crate::features::output::triangle_distance;
 use crate::features::{FeatureOptions, Features, Ground};
-use crate::geom::construct::{point_triangle_distance, tri_circumradius};
+use crate::geom::construct::tri_circumradius;
 use crate::geom::power::WeightedPoint;
 use crate::geom::{Aabb, DVec3};
 use crate::quality::{quality, topology};
@@ -95,6 +109,8 @@ struct Scratch {
     restricted: Vec<([u32; 3], u8, bool)>,
     /// Per entry of `restricted`, the point where its dual meets G (the first crossing).
     dual_points: Vec<DVec3>,
+    /// Per entry of `restricted`, the triangle of G holding that point.
+    dual_hosts: Vec<u32>,
     /// The restricted facets by vertex id, with the triangle of G their dual meets (for
     /// `patch_check`).
     dual_triangles: Vec<([VertexId; 3], u32)>,
@@ -142,16 +158,18 @@ impl Scratch {
             .map(|f| {
                 let mut t = f.vertices.map(|v| index[v as usize]);
                 t.sort_unstable();
-                ((t, f.crossings, f.touch), f.point)
+                ((t, f.crossings, f.touch), (f.point, f.triangle))
             })
             .collect();
         restricted.sort_unstable_by_key(|a| a.0);
-        let (restricted, dual_points) = restricted.into_iter().unzip();
+        let (restricted, duals): (_, Vec<_>) = restricted.into_iter().unzip();
+        let (dual_points, dual_hosts) = duals.into_iter().unzip();
         Ok(Scratch {
             dt,
             ids: vertex,
             restricted,
             dual_points,
+            dual_hosts,
             dual_triangles,
         })
     }
@@ -160,18 +178,29 @@ impl Scratch {
     fn weight(&self, v: usize) -> f64 {
         self.dt.weight(self.ids[v])
     }
+
+    /// The entry of `restricted` of output triangle `t`.
+    fn entry(&self, t: &[u32; 3]) -> Result<usize, String> {
+        let mut key = *t;
+        key.sort_unstable();
+        self.restricted
+            .binary_search_by(|x| x.0.cmp(&key))
+            .map_err(|_| format!("output triangle {t:?} is not restricted"))
+    }
 }
 
 /// The weights of a protected run's output vertices (`refine::protection`): the protection
 /// recomputed from G and `params` at the reported size scale exactly as the run computed it
 /// (`protect_surface` with the sizing field of G, deterministic), each ball's weight `r²` on
-/// the output vertex at its centre (positions compared exactly), 0 on the others. `Err` when
-/// a ball centre is no output vertex or the report's ball count is not the protection's.
+/// the output vertex at its centre (positions compared exactly), 0 on the others, with the
+/// ball of each output vertex (`u32::MAX` for none). `Err` when a ball centre is no output
+/// vertex or the report's ball count is not the protection's.
+#[allow(clippy::type_complexity)]
 fn protection_weights(
     oracle: &SurfaceOracle,
     params: &Params,
     out: &Remeshed,
-) -> Result<(Vec<f64>, RunProtection), String> {
+) -> Result<(Vec<f64>, Vec<u32>, RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
     let run_params = Params {
@@ -204,6 +233,7 @@ fn protection_weights(
         .map(|(i, &x)| (key(x), i))
         .collect();
     let mut weights = vec![0.0; out.positions.len()];
+    let mut ball_at = vec![u32::MAX; out.positions.len()];
     for (k, b) in p.protection.balls.iter().enumerate() {
         let Some(&v) = at.get(&key(b.centre)) else {
             // A target search may continue a run from a larger size scale: below 1 its balls
@@ -221,6 +251,7 @@ fn protection_weights(
             ));
         };
         weights[v] = b.radius * b.radius;
+        ball_at[v] = k as u32;
     }
     let reported = out.report.features.as_ref().map(|f| f.protecting_balls);
     if reported != Some(p.protection.balls.len()) {
@@ -229,7 +260,7 @@ fn protection_weights(
             p.protection.balls.len()
         ));
     }
-    Ok((weights, p))
+    Ok((weights, ball_at, p))
 }
 
 /// The shrink levels of a protected run's report (`features.shrinkLevels`) as one level per
@@ -294,12 +325,12 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         None => None,
     };
     // With features, the output's weighted vertices: the protecting balls recomputed from G.
-    let (weights, protected) = match params.features {
+    let (weights, ball_at, protected) = match params.features {
         true => {
-            let (w, p) = protection_weights(oracle, params, out)?;
-            (Some(w), Some(p))
+            let (w, b, p) = protection_weights(oracle, params, out)?;
+            (Some(w), b, Some(p))
         }
-        false => (None, None),
+        false => (None, Vec::new(), None),
     };
     if let Some(features) = features {
         // A protected run keeps the graph its protection recomputed from G (without the sharp
@@ -315,6 +346,36 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     } else {
         None
     };
+    // The report's figures that need the restricted triangulation: the largest deviation
+    // (a distance bound) and the broken fans (balls), converged or not.
+    let density = &report.density;
+    let deviations = match (&scratch, density.max_deviation, density.max_distance) {
+        (Some(s), Some(claimed), Some(bound)) => {
+            let (devs, measured) = deviations(oracle, out, s, bound);
+            if !(claimed == measured || (claimed - measured).abs() <= 1e-12 * measured) {
+                return Err(format!(
+                    "the report's largest deviation {claimed} is not the output's {measured}"
+                ));
+            }
+            Some(devs)
+        }
+        _ => None,
+    };
+    if let (Some(s), Some(p)) = (&scratch, &protected) {
+        let broken = broken_fans(p, s, &ball_at);
+        let reported = report.features.as_ref().map(|f| f.broken_fans);
+        if reported != Some(broken) {
+            return Err(format!(
+                "the report counts {reported:?} broken fans at the ball centres, the output \
+                 has {broken}"
+            ));
+        }
+        if report.converged && broken > 0 {
+            return Err(format!(
+                "converged, but the facets at {broken} ball centres are not fans per patch"
+            ));
+        }
+    }
     if !report.converged {
         return Ok(());
     }
@@ -361,7 +422,7 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         }
     }
     if params.stop_after == Phase::Geometry {
-        check_geometry(oracle, params, out, &scratch)?;
+        check_geometry(oracle, params, out, &scratch, deviations.as_deref())?;
     }
     Ok(())
 }
@@ -542,6 +603,46 @@ fn check_report(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Resu
             failing.len()
         ));
     }
+    check_distance_bound(params, s.bbox.diagonal(), &r.density)
+}
+
+/// The report's distance bound is the run's, in the units of G as verified (the working
+/// frame: `verify_remeshed` maps the report's lengths into it): the parameters' bound
+/// (`Params::distance_bound` of G's diagonal, `maxDistanceRelative` included), or with a
+/// target vertex count one the search chose, within the parameters' bound; and the largest
+/// deviation is reported exactly when a bound is.
+fn check_distance_bound(
+    params: &Params,
+    diagonal: f64,
+    d: &super::report::DensityReport,
+) -> Result<(), String> {
+    let own = params.distance_bound(diagonal);
+    // The report's lengths went to the user's units and back: a rounding or two.
+    let close = |a: f64, b: f64| a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+    let claimed = d.max_distance;
+    let ok = match (params.target_vertices, claimed, own) {
+        (None, Some(c), Some(o)) => close(c, o),
+        (None, c, o) => c == o,
+        (Some(_), Some(c), Some(o)) => c <= o || close(c, o),
+        (Some(_), c, None) => c.is_some(),
+        (Some(_), None, Some(_)) => false,
+    };
+    if !ok {
+        return Err(format!(
+            "the report's distance bound {claimed:?} is not the run's (the parameters give \
+             {own:?}{})",
+            match params.target_vertices {
+                Some(_) => ", a target search at most that",
+                None => "",
+            }
+        ));
+    }
+    if d.max_deviation.is_some() != claimed.is_some() {
+        return Err(format!(
+            "the report's largest deviation {:?} goes with no distance bound {claimed:?}",
+            d.max_deviation
+        ));
+    }
     Ok(())
 }
 
@@ -579,7 +680,8 @@ fn compare_with_scratch(out: &Remeshed, scratch: &Scratch) -> Result<(), String>
 /// centre for a corner is held to what `refine::geometry` asks of it, no more: its size, the
 /// radius of its surface power ball (the square root of the dual point's power to its
 /// corners), is at most `maxRadius` and `12λ·s·H` at each corner; it is exempt from the
-/// radius-edge ratio, the pole ratio and the distance bound. Every other triangle keeps all
+/// radius-edge ratio and the pole ratio, and held to the distance bound only while its power
+/// ball is larger than its balls (`refine::geometry`). Every other triangle keeps all
 /// bounds, its radius-edge ratio read from `report.features.maxRadiusEdgeAway` (recomputed
 /// here), and the size and distance bounds are checked per triangle from scratch instead of
 /// by the report's figures (which measure every triangle, the exempt ones too).
@@ -588,6 +690,7 @@ fn check_geometry(
     params: &Params,
     out: &Remeshed,
     scratch: &Scratch,
+    deviations: Option<&[f64]>,
 ) -> Result<(), String> {
     let q = &out.report.quality;
     let protected = scratch.dt.is_regular();
@@ -648,7 +751,7 @@ fn check_geometry(
             |i| {
                 let t = bvh.order[i] as usize;
                 let [a, b, c] = s.corners(t);
-                if point_triangle_distance(p, a, b, c) <= tol {
+                if triangle_distance(p, a, b, c) <= tol {
                     found.push(t);
                 }
             },
@@ -703,13 +806,23 @@ fn check_geometry(
                     ));
                 }
             }
-            if let (Some(bound), false) = (d.max_distance, at_ball) {
-                let dev = deviation(oracle, [a, b, c], dual_point(scratch, t)?);
-                if dev > bound * (1.0 + 1e-9) {
-                    return Err(format!(
-                        "triangle {k} deviates {dev} from G, above the bound {bound}"
-                    ));
-                }
+        }
+        // The distance bound, on a triangle with a ball corner only while its surface power
+        // ball is larger than its balls (`refine::geometry`; the same comparison on the same
+        // bits: the duals and weights are canonical).
+        // `devs` holds the deviation where it may exceed the bound, else an upper bound of it
+        // within the bound.
+        if let (Some(bound), Some(devs)) = (d.max_distance, deviations) {
+            let held = !at_ball || radius > largest_ball(scratch, t);
+            let dev = devs[scratch.entry(t)?];
+            if held && dev > bound * (1.0 + 1e-9) {
+                let which = match at_ball {
+                    true => " (a ball corner, its surface power ball larger than its balls)",
+                    false => "",
+                };
+                return Err(format!(
+                    "triangle {k}{which} deviates {dev} from G, above the bound {bound}"
+                ));
             }
         }
         if at_ball {
@@ -791,13 +904,146 @@ fn check_geometry(
 
 /// The point where the dual of output triangle `t` meets G, from the rebuilt table.
 fn dual_point(scratch: &Scratch, t: &[u32; 3]) -> Result<DVec3, String> {
-    let mut key = *t;
-    key.sort_unstable();
-    let i = scratch
-        .restricted
-        .binary_search_by(|x| x.0.cmp(&key))
-        .map_err(|_| format!("output triangle {t:?} is not restricted"))?;
-    Ok(scratch.dual_points[i])
+    Ok(scratch.dual_points[scratch.entry(t)?])
+}
+
+/// The radius of the largest protecting ball among the corners of output triangle `t`.
+fn largest_ball(scratch: &Scratch, t: &[u32; 3]) -> f64 {
+    t.iter()
+        .map(|&v| scratch.weight(v as usize))
+        .fold(0.0, f64::max)
+        .sqrt()
+}
+
+/// Per entry of `scratch.restricted`, its deviation from G (`refine::deviation`) as the run
+/// measures `density.maxDeviation` — from its circumcentre ([`deviation`]), or from its
+/// weighted circumcentre with a ball corner ([`deviation_power`]) — or an upper bound of it
+/// within `bound` (the faster question the refinement asks, [`deviation_within`]); NaN where
+/// its dual does not meet G exactly once and transversally (not measured by the run either).
+/// With the largest deviation, exactly: the entries are measured in decreasing order of their
+/// upper bounds until the next bound is not above the largest found (as
+/// `deviation::max_deviation` does; measuring every triangle cost fandisk at 30k 0.6 s, a
+/// fifth of its verify).
+fn deviations(
+    oracle: &SurfaceOracle,
+    out: &Remeshed,
+    scratch: &Scratch,
+    bound: f64,
+) -> (Vec<f64>, f64) {
+    let corners = |t: [u32; 3]| t.map(|v| out.positions[v as usize]);
+    let at_ball = |t: [u32; 3]| t.iter().any(|&v| scratch.weight(v as usize) != 0.0);
+    let exact = |i: usize| {
+        let (t, c) = (scratch.restricted[i].0, scratch.dual_points[i]);
+        match at_ball(t) {
+            false => deviation(oracle, corners(t), c),
+            true => deviation_power(oracle, corners(t), c),
+        }
+    };
+    // (value, exact) per entry.
+    let values: Vec<(f64, bool)> = (0..scratch.restricted.len())
+        .map(|i| {
+            let (t, crossings, touch) = scratch.restricted[i];
+            if crossings != 1 || touch {
+                return (f64::NAN, true);
+            }
+            let (c, host) = (scratch.dual_points[i], scratch.dual_hosts[i]);
+            let upper = match at_ball(t) {
+                false => deviation_within(oracle, corners(t), c, host, bound),
+                true => deviation_power_within(oracle, corners(t), c, host, bound),
+            };
+            match upper {
+                Some(u) => (u, false),
+                None => (exact(i), true),
+            }
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..values.len())
+        .filter(|&i| !values[i].0.is_nan())
+        .collect();
+    order.sort_unstable_by(|&a, &b| values[b].0.total_cmp(&values[a].0));
+    let mut worst = 0.0f64;
+    for i in order {
+        let (v, is_exact) = values[i];
+        if v <= worst {
+            break;
+        }
+        worst = worst.max(if is_exact { v } else { exact(i) });
+    }
+    (values.into_iter().map(|v| v.0).collect(), worst)
+}
+
+/// The ball centres among the output vertices (`ball_at`, from [`protection_weights`]) whose
+/// restricted facets are not fans per patch, recomputed from the rebuilt table: the report's
+/// `features.brokenFans`, the per-patch half of Disk at a ball centre (`protection::fans_ok`,
+/// its definition again here, not its code): on every patch the ball borders (a facet's patch
+/// is that of the triangle of G its dual meets) the edges opposite the centre form disjoint
+/// simple paths and cycles, every path ending at two ball centres, no more of them than the
+/// patch has sectors at the centre in G, and none when it has none.
+fn broken_fans(p: &RunProtection, scratch: &Scratch, ball_at: &[u32]) -> usize {
+    let is_ball = |v: u32| scratch.weight(v as usize) != 0.0;
+    // (centre, patch, link edge) of every restricted facet at a ball centre.
+    let mut links: Vec<(u32, u32, [u32; 2])> = Vec::new();
+    for (&(t, _, _), &host) in scratch.restricted.iter().zip(&scratch.dual_hosts) {
+        let patch = p.triangle_patch[host as usize];
+        for k in 0..3 {
+            if ball_at[t[k] as usize] != u32::MAX {
+                links.push((t[k], patch, [t[(k + 1) % 3], t[(k + 2) % 3]]));
+            }
+        }
+    }
+    links.sort_unstable();
+    let mut broken = 0;
+    let mut corners: Vec<u32> = Vec::new();
+    for (v, &ball) in ball_at.iter().enumerate() {
+        if ball == u32::MAX {
+            continue;
+        }
+        let v = v as u32;
+        let ball = ball as usize;
+        let ok =
+            p.ball_patches[ball]
+                .iter()
+                .zip(&p.ball_sectors[ball])
+                .all(|(&patch, &sectors)| {
+                    let start = links.partition_point(|l| (l.0, l.1) < (v, patch));
+                    let end = links.partition_point(|l| (l.0, l.1) <= (v, patch));
+                    let edges = &links[start..end];
+                    if edges.is_empty() {
+                        return sectors == 0;
+                    }
+                    corners.clear();
+                    corners.extend(edges.iter().flat_map(|l| l.2));
+                    corners.sort_unstable();
+                    corners.dedup();
+                    let slot = |u: u32| corners.binary_search(&u).expect("a corner");
+                    let mut degree = vec![0u32; corners.len()];
+                    let mut class: Vec<usize> = (0..corners.len()).collect();
+                    fn root(class: &mut [usize], mut i: usize) -> usize {
+                        while class[i] != i {
+                            class[i] = class[class[i]];
+                            i = class[i];
+                        }
+                        i
+                    }
+                    for l in edges {
+                        let (a, b) = (slot(l.2[0]), slot(l.2[1]));
+                        degree[a] += 1;
+                        degree[b] += 1;
+                        let (ra, rb) = (root(&mut class, a), root(&mut class, b));
+                        class[ra] = rb;
+                    }
+                    let simple = corners
+                        .iter()
+                        .zip(&degree)
+                        .all(|(&u, &d)| d == 2 || (d == 1 && is_ball(u)));
+                    let components = (0..corners.len())
+                        .filter(|&i| root(&mut class, i) == i)
+                        .count();
+                    simple && components <= sectors as usize
+                });
+        broken += usize::from(!ok);
+    }
+    broken
 }
 
 /// The radius of the surface power ball of output triangle `t` (`refine::geometry`): the
