@@ -40,20 +40,24 @@ pub fn run<'a>(
     report: &mut Report,
 ) -> Refiner<'a> {
     let sizing = std::sync::Arc::new(super::sizing::SizingField::from_surface(oracle.surface()));
-    run_with_sizing(oracle, params, &sizing, on_progress, report)
+    run_with_sizing(oracle, params, &sizing, None, on_progress, report)
 }
 
 /// [`run`] with the sizing field `sizing` of G. With feature protection, a run that leaves
 /// ball centres bad is made again with their polylines' balls shrunk, for at most
-/// [`super::protection::MAX_SHRINK_ROUNDS`] runs (`refine::protection`, "Shrinking").
+/// [`super::protection::MAX_SHRINK_ROUNDS`] runs (`refine::protection`, "Shrinking"). The
+/// first round takes the protection `prepared` when it is the run's
+/// ([`super::protection::Prepared::get`]), else computes it.
 pub fn run_with_sizing<'a>(
     oracle: &'a SurfaceOracle,
     params: &Params,
     sizing: &std::sync::Arc<super::sizing::SizingField>,
+    prepared: Option<&super::protection::Prepared>,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) -> Refiner<'a> {
-    let mut r = run_round(oracle, params, sizing, &[], on_progress, report);
+    let first = prepared.and_then(|p| p.get(oracle.surface(), params));
+    let mut r = round(oracle, params, sizing, (&[], first), on_progress, report);
     let mut rounds = 1;
     // The last round stands unless the one before left fewer samples bad.
     while rounds < super::protection::MAX_SHRINK_ROUNDS {
@@ -62,7 +66,7 @@ pub fn run_with_sizing<'a>(
         };
         let before = report.clone();
         rounds += 1;
-        let next = run_round(oracle, params, sizing, &levels, on_progress, report);
+        let next = round(oracle, params, sizing, (&levels, None), on_progress, report);
         // A round stopped otherwise (cancelled, a bound) does not replace a whole run.
         let whole = report.converged || report.stop_reason == super::protection::LEFT_BAD;
         if !whole || next.skipped.left_bad >= r.skipped.left_bad {
@@ -88,13 +92,29 @@ pub fn run_round<'a>(
     on_progress: &mut dyn FnMut(&Progress) -> bool,
     report: &mut Report,
 ) -> Refiner<'a> {
+    round(oracle, params, sizing, (shrink, None), on_progress, report)
+}
+
+/// [`run_round`] with, beside the shrink levels, the protection when it is already computed
+/// for them.
+fn round<'a>(
+    oracle: &'a SurfaceOracle,
+    params: &Params,
+    sizing: &std::sync::Arc<super::sizing::SizingField>,
+    (shrink, ready): (&[u8], Option<&super::protection::RunProtection>),
+    on_progress: &mut dyn FnMut(&Progress) -> bool,
+    report: &mut Report,
+) -> Refiner<'a> {
     let diag = oracle.surface().bbox.diagonal();
     let mut r = Refiner::new(oracle, params.size_floor * diag);
     r.sizing = Some(sizing.clone());
     r.distance_bound = params.distance_bound(diag);
     let surface = oracle.surface();
     if params.features {
-        protect(&mut r, params, sizing, shrink);
+        // The balls and the initial sample go in first, the dual table after them, once
+        // (`Refiner::defer_duals`).
+        r.defer_duals();
+        protect(&mut r, params, sizing, shrink, ready);
     }
     let (centres, weights): (Vec<_>, Vec<_>) = r
         .ball_vertices
@@ -116,6 +136,7 @@ pub fn run_round<'a>(
             r.insertions.initial += 1;
         }
     }
+    r.compute_duals();
     let deadline = params.max_seconds.map(|t| clock::now() + t);
     let mut end = End::Done;
     let mut last = Phase::Manifold;
@@ -362,10 +383,20 @@ fn phase_loop(
 /// points, before anything else. A protection that fails here was refused by
 /// [`super::remesh_surface`] already (it computes the same one first); a run started
 /// otherwise goes on unprotected.
-fn protect(r: &mut Refiner, params: &Params, sizing: &super::sizing::SizingField, shrink: &[u8]) {
+fn protect(
+    r: &mut Refiner,
+    params: &Params,
+    sizing: &super::sizing::SizingField,
+    shrink: &[u8],
+    ready: Option<&super::protection::RunProtection>,
+) {
     let surface = r.oracle.surface();
-    let Ok(p) = super::protection::protect_surface_shrunk(surface, params, sizing, shrink) else {
-        return;
+    let p = match ready {
+        Some(p) => p.clone(),
+        None => match super::protection::protect_surface_shrunk(surface, params, sizing, shrink) {
+            Ok(p) => p,
+            Err(_) => return,
+        },
     };
     for (k, b) in p.protection.balls.iter().enumerate() {
         match r.insert_ball(b.centre, b.radius * b.radius, p.ball_triangle[k]) {

@@ -106,18 +106,24 @@ pub fn remesh_surface(
     let start = clock::now();
     let sizing = std::sync::Arc::new(sizing::SizingField::from_surface(oracle.surface()));
     let sizing_seconds = clock::now() - start;
-    if params.features {
-        // The run computes the same protection again (`driver`); its failure is refused here.
-        if let Err(e) = protection::protect_surface(oracle.surface(), params, &sizing) {
-            return Err(ParamError {
-                code: e.code(),
-                message: e.message,
-            });
-        }
-    }
+    // The protection is computed once, here, so that its failure is a typed error; every run
+    // with the same settings takes it (`protection::Prepared`).
+    let prepared = match params.features {
+        true => match protection::Prepared::new(oracle.surface(), params, &sizing) {
+            Ok(p) => Some(p),
+            Err(e) => {
+                return Err(ParamError {
+                    code: e.code(),
+                    message: e.message,
+                })
+            }
+        },
+        false => None,
+    };
+    let prepared = prepared.as_ref();
     let mut out = match params.target_vertices {
-        Some(n) => target::remesh_to_target(oracle, params, &sizing, n, on_progress),
-        None => run_once(oracle, params, &sizing, on_progress),
+        Some(n) => target::remesh_to_target(oracle, params, &sizing, prepared, n, on_progress),
+        None => run_once(oracle, params, &sizing, prepared, on_progress),
     };
     if out.report.stop_reason.starts_with("internal error") {
         // A hidden vertex (`refine::protection`): typed, never a panic.
@@ -136,15 +142,17 @@ pub fn remesh_surface(
     Ok(out)
 }
 
-/// One whole run at `params.size_scale` with the sizing field `sizing`.
+/// One whole run at `params.size_scale` with the sizing field `sizing` (and the protection
+/// `prepared`, taken when it is the run's: [`protection::Prepared`]).
 pub fn run_once(
     oracle: &SurfaceOracle,
     params: &Params,
     sizing: &std::sync::Arc<sizing::SizingField>,
+    prepared: Option<&protection::Prepared>,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Remeshed {
     finish_run(
-        start_run(oracle, params, sizing, on_progress),
+        start_run(oracle, params, sizing, prepared, on_progress),
         params,
         sizing,
     )
@@ -166,6 +174,7 @@ pub fn start_run<'a>(
     oracle: &'a SurfaceOracle,
     params: &Params,
     sizing: &std::sync::Arc<sizing::SizingField>,
+    prepared: Option<&protection::Prepared>,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Unfinished<'a> {
     let start = clock::now();
@@ -176,7 +185,8 @@ pub fn start_run<'a>(
         input_triangles: surface.triangles.len(),
         ..Report::default()
     };
-    let refiner = driver::run_with_sizing(oracle, params, sizing, on_progress, &mut report);
+    let refiner =
+        driver::run_with_sizing(oracle, params, sizing, prepared, on_progress, &mut report);
     Unfinished {
         refiner,
         report,

@@ -164,6 +164,56 @@ pub fn protect_surface(
     protect_surface_shrunk(surface, params, sizing, &[])
 }
 
+/// A protection computed once per call of `remesh_surface` and handed to every run that
+/// needs the same one (a target search's steps that start from scratch): the balls are a
+/// function of G, the sizing field and the settings kept in [`Prepared::key`], and computing
+/// them again cost as much as a fifth of a run (a gear with 4 k balls: 2 G instructions).
+pub struct Prepared {
+    key: [f64; 6],
+    edges: Vec<crate::features::UserEdge>,
+    /// The protection, unshrunk.
+    pub run: RunProtection,
+}
+
+impl Prepared {
+    /// [`protect_surface`] for `params`, kept with its settings.
+    pub fn new(
+        surface: &Surface,
+        params: &Params,
+        sizing: &SizingField,
+    ) -> Result<Prepared, FeatureError> {
+        Ok(Prepared {
+            key: Self::key(surface, params),
+            edges: params.feature_edges.clone(),
+            run: protect_surface(surface, params, sizing)?,
+        })
+    }
+
+    /// What [`protect_surface_shrunk`] reads of `params` besides the feature edges: the
+    /// feature angle, `12λ·min(s, 1)`, the size floor, the radius cap and the balls' distance
+    /// bound.
+    fn key(surface: &Surface, params: &Params) -> [f64; 6] {
+        [
+            params.feature_angle,
+            params.lambda,
+            params.size_scale.min(1.0),
+            params.size_floor,
+            params.max_radius.unwrap_or(f64::INFINITY),
+            super::deviation::ball_distance(surface, params).unwrap_or(f64::INFINITY),
+        ]
+    }
+
+    /// The protection for a run with `params` and no shrinking, when it is this one.
+    pub fn get(&self, surface: &Surface, params: &Params) -> Option<&RunProtection> {
+        let key = Self::key(surface, params);
+        let same = key
+            .iter()
+            .zip(&self.key)
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        (same && params.feature_edges == self.edges).then_some(&self.run)
+    }
+}
+
 /// The smallest protecting ball of a run: its size floor (`Params::size_floor` times G's
 /// diagonal), below which the refinement inserts nothing (module docs, "The floor").
 pub fn ball_floor(surface: &Surface, params: &Params) -> f64 {

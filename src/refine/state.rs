@@ -102,6 +102,9 @@ pub struct Refiner<'a> {
     /// An internal error that stopped the run (`HiddenVertex`: a vertex was hidden, which the
     /// protection conditions exclude), with its message.
     pub internal_error: Option<String>,
+    /// While true, insertions leave the dual table alone ([`Refiner::defer_duals`]); it is
+    /// computed once for the whole triangulation by [`Refiner::compute_duals`].
+    deferred_duals: bool,
     insertion: Insertion,
     /// Circumcentres by tetrahedron slot, computed on first use (a finite tetrahedron is in the
     /// stars of four samples, each clipped about once); `x` is NaN until then. An insertion
@@ -144,6 +147,7 @@ impl<'a> Refiner<'a> {
             ball_vertices: Vec::new(),
             ball_of: Vec::new(),
             internal_error: None,
+            deferred_duals: false,
             insertion: Insertion::default(),
             centers: Vec::new(),
             clip_scratch: ClipScratch::default(),
@@ -366,9 +370,11 @@ impl<'a> Refiner<'a> {
                 *c = UNKNOWN_CENTER;
             }
         }
-        self.duals.forget_removed(&self.insertion.removed);
-        self.duals
-            .add_created(&self.dt, self.oracle, &self.insertion.created);
+        if !self.deferred_duals {
+            self.duals.forget_removed(&self.insertion.removed);
+            self.duals
+                .add_created(&self.dt, self.oracle, &self.insertion.created);
+        }
         self.grow_per_sample(v);
         self.sample_triangle[v as usize] = triangle;
         self.meeting[v as usize] = None;
@@ -379,6 +385,31 @@ impl<'a> Refiner<'a> {
                 self.changed(b);
             }
         }
+    }
+
+    /// Stops keeping the dual table up to date: the insertions that follow (the protecting
+    /// balls and the initial sample of a protected run, `driver::run_round`) change only `Del
+    /// Q`, the per-sample arrays and the queues, until [`Refiner::compute_duals`]. The balls lie
+    /// on G's feature curves, so while they are most of the sample their power cells are long
+    /// and every facet's dual is a long segment crossing G many times; an insertion recomputes
+    /// about thirty of them, so keeping the table up through the balls cost each of them ~1.5 M
+    /// instructions (a gear with 4 k balls: a quarter of its target search).
+    pub fn defer_duals(&mut self) {
+        self.deferred_duals = true;
+    }
+
+    /// Computes the dual of every facet of the triangulation once (the table an incremental
+    /// run would hold, up to the rounding the cavity-boundary shortcut of `restricted::duals`
+    /// can change: G would have to pass within an ulp of a dual) and keeps it up to date from
+    /// then on. No test has read the table since [`Refiner::defer_duals`]: the queues hold every
+    /// sample inserted meanwhile, in insertion order, as they would have.
+    pub fn compute_duals(&mut self) {
+        if !std::mem::replace(&mut self.deferred_duals, false) {
+            return;
+        }
+        let tets: Vec<TetId> = self.dt.tets().collect();
+        self.duals = DualTable::new();
+        self.duals.add_created(&self.dt, self.oracle, &tets);
     }
 
     fn changed(&mut self, v: VertexId) {

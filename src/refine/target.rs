@@ -229,6 +229,7 @@ pub fn remesh_to_target(
     oracle: &SurfaceOracle,
     params: &Params,
     sizing: &Arc<SizingField>,
+    prepared: Option<&super::protection::Prepared>,
     n: usize,
     on_progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Remeshed {
@@ -306,7 +307,7 @@ pub fn remesh_to_target(
                 }
             }
             chain = Some(Chain {
-                run: start_run(oracle, &p, sizing, on_progress),
+                run: start_run(oracle, &p, sizing, prepared, on_progress),
                 params: p,
             });
         }
