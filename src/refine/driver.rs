@@ -398,7 +398,13 @@ fn protect(
             Err(_) => return,
         },
     };
-    for (k, b) in p.protection.balls.iter().enumerate() {
+    // In BRIO order: the centres lie on curves, and inserted along them each one met the
+    // long, flat tetrahedra of the ones before (a gear's 4 k balls: 430 k instructions each).
+    // The regular triangulation does not depend on the order; the ids do, and nothing reads
+    // them but through `ball_of`.
+    let centres: Vec<_> = p.protection.balls.iter().map(|b| b.centre).collect();
+    for k in crate::delaunay::spatial_order(&centres) {
+        let b = &p.protection.balls[k];
         match r.insert_ball(b.centre, b.radius * b.radius, p.ball_triangle[k]) {
             Ok(v) => {
                 r.ball_vertices.push(v);

@@ -137,17 +137,17 @@ pub fn geometry(
         } else if radius > size_bound {
             Some(Criterion::Sizing)
         } else if distance_bound.is_some_and(|d| {
+            let dev = facet_deviation(r, q, f, [a, b, c], weighted, d);
             if weighted {
                 // Held to the bound only while its surface power ball is larger than its
                 // balls (`refine::deviation`, "Protected features"); measured either way: the
                 // sample's cached bound (`Refiner::deviation_upper`) covers its umbrella.
-                let dev = deviation_power_within(r.oracle, [a, b, c], f.point, f.triangle, d);
                 let held = radius > largest_ball(r, f);
                 // An exempt facet beyond the bound leaves no finite bound of its deviation.
                 upper = upper.max(dev.unwrap_or(f64::INFINITY));
                 return dev.is_none() && held;
             }
-            match deviation_within(r.oracle, [a, b, c], f.point, f.triangle, d) {
+            match dev {
                 Some(u) => {
                     upper = upper.max(u);
                     false
@@ -245,6 +245,33 @@ pub fn geometry(
         r.deviation_upper[q as usize] = [upper, far_upper];
     }
     (Outcome::Pass, None)
+}
+
+/// The distance test on the restricted facet `f` (corners `abc`) of `q`'s umbrella under
+/// `bound`: [`deviation_power_within`] with a ball corner (`weighted`), else
+/// [`deviation_within`]. Asked once per facet and bound: the answer is kept with the facet's
+/// record (`DualTable::deviation`) for its other two corners' tests, the same bits as asking
+/// again.
+fn facet_deviation(
+    r: &mut Refiner,
+    q: VertexId,
+    f: &DualHit,
+    abc: [crate::geom::DVec3; 3],
+    weighted: bool,
+    bound: f64,
+) -> Option<f64> {
+    let id = r.duals.record_id(q, f.vertices);
+    if let Some(answer) = id.and_then(|id| r.duals.deviation(id, bound)) {
+        return answer;
+    }
+    let answer = match weighted {
+        true => deviation_power_within(r.oracle, abc, f.point, f.triangle, bound),
+        false => deviation_within(r.oracle, abc, f.point, f.triangle, bound),
+    };
+    if let Some(id) = id {
+        r.duals.keep_deviation(id, bound, answer);
+    }
+    answer
 }
 
 /// The finite neighbours of `q` in the regular triangulation: `q`'s power cell is the set of

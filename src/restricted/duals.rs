@@ -97,6 +97,11 @@ pub struct DualTable {
     hits: Vec<Hit>,
     /// Per vertex, the live records through it: the umbrella without a star walk.
     incident: Vec<Incident>,
+    /// Per record, the answer of the refinement's distance test on its facet
+    /// (`refine::deviation::deviation_within`) with the bound it was asked under: `[bound,
+    /// answer]`, answer NaN for "beyond the bound", bound NaN while not asked since the record
+    /// was made ([`DualTable::deviation`]).
+    deviations: Vec<[f64; 2]>,
 }
 
 /// The live records through one vertex (its umbrella), in no particular order. A vertex that
@@ -180,6 +185,37 @@ impl DualTable {
         // In the order of the facets' vertex ids, whatever the history of the lists.
         out.sort_unstable_by_key(|f| f.vertices);
         true
+    }
+
+    /// The id of the live record of the facet `vertices` (increasing ids) through `q`, read
+    /// from the per-vertex lists; `None` when they cannot tell (every one of its vertices once
+    /// had too many records) or the facet has no record.
+    pub fn record_id(&self, q: VertexId, vertices: [VertexId; 3]) -> Option<u32> {
+        let through = |v: VertexId| {
+            let inc = self.incident.get(v as usize)?;
+            (inc.len != Incident::OVERFLOWED).then_some(inc)
+        };
+        let inc = through(q).or_else(|| vertices.into_iter().find_map(through))?;
+        inc.ids[..inc.len as usize]
+            .iter()
+            .copied()
+            .find(|&id| self.records[id as usize].vertices == vertices)
+    }
+
+    /// The distance test's answer on record `id` under `bound`, when it was asked under that
+    /// very bound since the record was made: the test is a function of the facet, its dual
+    /// point and triangle, and the bound, so each facet is measured once per bound instead of
+    /// once per corner (a facet is in three umbrellas).
+    pub fn deviation(&self, id: u32, bound: f64) -> Option<Option<f64>> {
+        let [b, answer] = *self.deviations.get(id as usize)?;
+        (b.to_bits() == bound.to_bits()).then(|| (!answer.is_nan()).then_some(answer))
+    }
+
+    /// Keeps the distance test's `answer` on record `id` under `bound` ([`DualTable::deviation`]).
+    pub fn keep_deviation(&mut self, id: u32, bound: f64, answer: Option<f64>) {
+        if let Some(d) = self.deviations.get_mut(id as usize) {
+            *d = [bound, answer.unwrap_or(f64::NAN)];
+        }
     }
 
     fn link(&mut self, id: u32) {
@@ -349,11 +385,13 @@ impl DualTable {
             Some(id) => {
                 self.records[id as usize] = rec;
                 self.live[id as usize] = true;
+                self.deviations[id as usize] = [f64::NAN; 2];
                 id
             }
             None => {
                 self.records.push(rec);
                 self.live.push(true);
+                self.deviations.push([f64::NAN; 2]);
                 (self.records.len() - 1) as u32
             }
         };
