@@ -42,7 +42,8 @@ Feature-protecting peers (issue 14), calibrated the same way:
   ours_features_target  `remesh IN -o OUT --json --features --target-vertices N` by
          --features-bin, run once like ours_target.
 --before-bin adds the tool "before": an older build of ours run once at the size calibrated for
-ours (for paired before/after figures in the same run).
+ours (for paired before/after figures in the same run), and "before_features_target": that
+build run like ours_features_target.
 cpu s is the child's user + system time (ours and mmgs: the whole process, with I/O; cgal:
 the make_mesh_3 call); µs/vertex (cpu) divides it by the output vertices, the figure to compare
 on a loaded machine, where wall-clock core seconds include waiting for a core. The machine may be shared: compare tools within one run only.
@@ -342,13 +343,16 @@ def main():
                                            ["--target-vertices", str(target)])
                             res.update(size=target, vertices=len(read_obj(out)[0]),
                                        out=out, attempts=1)
-                        elif tool == "ours_features_target":
-                            if not args.features_bin:
-                                raise RuntimeError("ours_features_target needs --features-bin")
-                            out = os.path.join(tmp, "ours_features_target.obj")
+                        elif tool in ("ours_features_target", "before_features_target"):
+                            exe = (args.features_bin if tool == "ours_features_target"
+                                   else args.before_bin)
+                            if not exe:
+                                raise RuntimeError("%s needs %s" % (tool, "--features-bin"
+                                                   if tool == "ours_features_target"
+                                                   else "--before-bin"))
+                            out = os.path.join(tmp, tool + ".obj")
                             res = run_ours(
-                                argparse.Namespace(ours_bin=args.features_bin,
-                                                   timeout=args.timeout),
+                                argparse.Namespace(ours_bin=exe, timeout=args.timeout),
                                 model, 0, out,
                                 ["--features", "--target-vertices", str(target)])
                             res.update(size=target, vertices=len(read_obj(out)[0]),

@@ -108,8 +108,12 @@ pub fn remesh_surface(
     let sizing_seconds = clock::now() - start;
     // The protection is computed once, here, so that its failure is a typed error; every run
     // with the same settings takes it (`protection::Prepared`).
+    let protected = match params.target_vertices {
+        Some(n) => &target::protection_params(oracle, params, &sizing, n),
+        None => params,
+    };
     let prepared = match params.features {
-        true => match protection::Prepared::new(oracle.surface(), params, &sizing) {
+        true => match protection::Prepared::new(oracle.surface(), protected, &sizing) {
             Ok(p) => Some(p),
             Err(e) => {
                 return Err(ParamError {

@@ -69,6 +69,20 @@
 //! falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the
 //! secant's δ between the last states below and above.
 //!
+//! # With feature protection
+//! The balls do not change along the search: they are sized for [`super::deviation::BALL_MARGIN`]
+//! times the bound predicted for N and for `12λ·min(s, 1)·H` at the distance steps' size scale
+//! ([`protection_params`]), so `remesh_surface` computes them once, with those settings
+//! (`refine::protection::Prepared`; its failure is the typed error), and every step that starts
+//! from scratch takes them. Each such start inserts the balls in BRIO order and computes the
+//! dual table once after them and the initial sample (`Refiner::defer_duals`). Measured on a
+//! CSG gear at 20k vertices (callgrind, whole process, same steps and counts): 25.4 G
+//! instructions before (protection twice 4.1 G, ball insertions with the table kept up 8.0 G,
+//! refinement 12.2 G), 13.2 G after (protection 2.0 G, balls and initial sample 0.9 G,
+//! refinement 9.5 G, of which the continuations 4.5 G). The search itself (three steps,
+//! continued) is no longer the large part: a single run to the same count would save about
+//! 1.6 G of the refinement's 9.5 G.
+//!
 //! # A time limit
 //! `Params::max_seconds` bounds the whole search, not each step: every step gets what is left
 //! of it. A step cut by the limit ends the search with that state (not converged, stop reason
@@ -224,6 +238,28 @@ fn continues(chain: &Chain, p: &Params) -> bool {
         && bound(p) <= bound(q)
 }
 
+/// The size scale of the distance knob's steps: [`SIZE_SLACK`] times the one at which `H`
+/// alone gives `n` vertices.
+fn loose_scale(oracle: &SurfaceOracle, params: &Params, sizing: &SizingField, n: usize) -> f64 {
+    clamp_scale(SIZE_SLACK * predicted_scale(oracle, params, sizing, n))
+}
+
+/// The settings the protection of a search for `n` vertices is computed with (those of its
+/// distance steps, which read `12λ·min(s, 1)` and the balls' bound): what `remesh_surface`
+/// protects G with once, for every step ([`super::protection::Prepared`]).
+pub fn protection_params(
+    oracle: &SurfaceOracle,
+    params: &Params,
+    sizing: &SizingField,
+    n: usize,
+) -> Params {
+    Params {
+        size_scale: loose_scale(oracle, params, sizing, n),
+        ball_distance: super::deviation::ball_distance(oracle.surface(), params),
+        ..params.clone()
+    }
+}
+
 /// Remeshes with the distance bound chosen for `n` output vertices (module docs).
 pub fn remesh_to_target(
     oracle: &SurfaceOracle,
@@ -236,8 +272,7 @@ pub fn remesh_to_target(
     let goal = n as f64;
     let diag = oracle.surface().bbox.diagonal();
     let cap = params.distance_bound(diag);
-    let h_scale = predicted_scale(oracle, params, sizing, n);
-    let loose = clamp_scale(SIZE_SLACK * h_scale);
+    let loose = loose_scale(oracle, params, sizing, n);
     let mut knob = Knob::Distance;
     let protected = params.features.then_some(params.feature_angle);
     let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM), protected);

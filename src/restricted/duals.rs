@@ -41,6 +41,20 @@
 //! the facet. Facets whose dual misses G store nothing. Each vertex keeps the ids of the live
 //! records through it ([`DualTable::umbrella`]): the umbrella `Δt_q` of the refinement's tests
 //! without a walk around `q`.
+//!
+//! **The distance test's answers** (`refine::deviation::deviation_within`) are kept per
+//! record with the bound they were asked under ([`DualTable::deviation`]): the test is a
+//! function of the facet's corners, its dual point and triangle and the bound, and a facet is
+//! in the umbrellas of its three corners, each tested by GeomRecov. A record made anew (its
+//! dual changed) forgets its answer. Same bits as asking again; a protected gear at 20k
+//! vertices spent 3.1 G instructions in the test before, 0.68 G after.
+//!
+//! **Built once** (`refine::state::Refiner::compute_duals`): a protected run inserts its balls
+//! and its initial sample with the table switched off, then computes every facet once. While
+//! the sample is mostly ball centres on G's feature curves, the power cells are long and so
+//! are the duals, which cross G many times; updated per insertion, each ball recomputed about
+//! thirty of them (a gear with 4 k balls: 6.3 G instructions, against 0.18 G for the table
+//! computed once after them).
 
 use crate::delaunay::{Delaunay, TetId, VertexId, INFINITE};
 use crate::geom::construct::tri_orthocenter;
