@@ -188,20 +188,12 @@ pub fn geometry(
             .map(|f| f.vertices.map(|v| r.dt.weight(v)))
             .collect();
         // With balls, `q`'s cell is its power cell: the points with less power to `q` than
-        // to each of its neighbours in the regular triangulation.
-        let neighbours = match r.dt.is_regular() {
-            true => power_neighbours(r, q),
-            false => Vec::new(),
-        };
+        // to each of its neighbours in the regular triangulation. Found when a candidate first
+        // asks (most tests have none beyond the bound), as are the umbrella's other vertices.
+        let mut neighbours: Option<Vec<VertexId>> = None;
         let near = r.meeting[q as usize].as_deref().unwrap_or(&[]);
         // The umbrella's other vertices, whose umbrellas cover what lies past its link.
-        let mut umbrella_vertices: Vec<VertexId> = facets
-            .iter()
-            .flat_map(|f| f.vertices)
-            .filter(|&v| v != q)
-            .collect();
-        umbrella_vertices.sort_unstable();
-        umbrella_vertices.dedup();
+        let mut umbrella_vertices: Option<Vec<VertexId>> = None;
         let mut theirs = Vec::new();
         let (dt, duals, floor, at) = (&r.dt, &r.duals, r.floor, r.position(q));
         if let Some((point, triangle, size)) = far_input_vertex(
@@ -214,22 +206,37 @@ pub fn geometry(
             (
                 |x| match r.dt.is_regular() {
                     false => r.dt.nearest_vertex(x, Some(r.dt.vertex_tet(q))) == q,
-                    true => in_power_cell(r, q, &neighbours, x),
+                    true => {
+                        let n = neighbours.get_or_insert_with(|| power_neighbours(&r.dt, q));
+                        in_power_cell(r, q, n, x)
+                    }
                 },
                 |x| {
                     // Within the size floor of q, G's detail is below what the run resolves (a
                     // UV sphere's pole: fans of G's slivers fold at their width): x is within the
                     // floor of T (of q itself), and inserting it would be refused as too small.
                     (x - at).length() < floor
-                        || umbrella_vertices.iter().any(|&v| {
-                            theirs.clear();
-                            duals.umbrella(v, &mut theirs)
-                                && theirs.iter().any(|f| {
-                                    let [a, b, c] = f.vertices.map(|u| dt.position(u));
-                                    !f.vertices.contains(&q)
-                                        && point_triangle_distance(x, a, b, c) <= bound
-                                })
-                        })
+                        || umbrella_vertices
+                            .get_or_insert_with(|| {
+                                let mut u: Vec<VertexId> = facets
+                                    .iter()
+                                    .flat_map(|f| f.vertices)
+                                    .filter(|&v| v != q)
+                                    .collect();
+                                u.sort_unstable();
+                                u.dedup();
+                                u
+                            })
+                            .iter()
+                            .any(|&v| {
+                                theirs.clear();
+                                duals.umbrella(v, &mut theirs)
+                                    && theirs.iter().any(|f| {
+                                        let [a, b, c] = f.vertices.map(|u| dt.position(u));
+                                        !f.vertices.contains(&q)
+                                            && point_triangle_distance(x, a, b, c) <= bound
+                                    })
+                            })
                 },
             ),
         ) {
@@ -276,12 +283,12 @@ fn facet_deviation(
 
 /// The finite neighbours of `q` in the regular triangulation: `q`'s power cell is the set of
 /// points with no more power to `q` than to any of them.
-fn power_neighbours(r: &mut Refiner, q: VertexId) -> Vec<VertexId> {
-    r.star(q);
-    let mut out: Vec<VertexId> = r
-        .tets
+fn power_neighbours(dt: &crate::delaunay::Delaunay, q: VertexId) -> Vec<VertexId> {
+    let mut tets = Vec::new();
+    dt.incident_tets(q, &mut tets);
+    let mut out: Vec<VertexId> = tets
         .iter()
-        .flat_map(|&t| r.dt.tet_vertices(t))
+        .flat_map(|&t| dt.tet_vertices(t))
         .filter(|&v| v != q && v != crate::delaunay::INFINITE)
         .collect();
     out.sort_unstable();
