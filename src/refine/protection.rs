@@ -39,6 +39,13 @@
 //! vertex count, the radius is also at most what keeps the balls' own triangles within the
 //! bound where G bends (`refine::deviation`, "Protected features").
 //!
+//! The balls are a function of G, `H` and those settings, so `remesh_surface` computes them
+//! once ([`Prepared`], with a target search's own settings) and every run with the same
+//! settings takes them; a run inserts them in BRIO order with its dual table off and computes
+//! the table once after them and the initial sample (`Refiner::defer_duals`): while the sample
+//! is mostly ball centres on G's feature curves, the power cells are long and every dual
+//! crosses G many times (ARCHITECTURE.md, "Where a protected target search's time went").
+//!
 //! # The floor
 //! The refinement inserts nothing closer than its size floor `f = Params::size_floor · diag(G)`
 //! to the sample it tests (`skipped.belowSizeFloor`), so it cannot resolve the power cells
@@ -166,7 +173,7 @@ pub fn protect_surface(
 
 /// A protection computed once per call of `remesh_surface` and handed to every run that
 /// needs the same one (a target search's steps that start from scratch): the balls are a
-/// function of G, the sizing field and the settings kept in [`Prepared::key`], and computing
+/// function of G, the sizing field and the settings its key holds (`Prepared::key`), and computing
 /// them again cost as much as a fifth of a run (a gear with 4 k balls: 2 G instructions).
 pub struct Prepared {
     key: [f64; 6],
