@@ -108,10 +108,16 @@ pub fn geometry(
 ) -> (Outcome, Option<Criterion>) {
     let mut h = None;
     // Lower bound of h_q from the ends of the umbrella's duals (Voronoi vertices of V_q on
-    // either side of G): a triangle below 12λ of it passes without the exact poles.
-    let (outer, inner) = facets.iter().fold((0.0f64, 0.0f64), |(o, i), f| {
-        (o.max(f.outer_end), i.max(f.inner_end))
-    });
+    // either side of G): a triangle below 12λ of it passes without the exact poles. Only
+    // facets without a ball: a record's end distances are measured from its first corner, and
+    // from a ball's centre the power vertex is further than from `q` (|q − c|² = |a − c|² − w_a),
+    // so a ball facet's ends overstate q's poles (a converged protected bunny failed verify).
+    let (outer, inner) = facets
+        .iter()
+        .filter(|f| f.vertices.iter().all(|&v| r.dt.weight(v) == 0.0))
+        .fold((0.0f64, 0.0f64), |(o, i), f| {
+            (o.max(f.outer_end), i.max(f.inner_end))
+        });
     let h_lower = outer.min(inner);
     let resolution = params.resolution_floor * r.input_edge(q);
     let size_bound = r.sizing.as_ref().map_or(f64::INFINITY, |s| {

@@ -332,7 +332,12 @@ fn max_pole_ratio(
     // Per output vertex: the largest ends of the duals of its umbrella on either side, gathered
     // in one pass over the dual table (the umbrella of q is the table's facets through q).
     let mut ends = vec![(0.0f64, 0.0f64); r.dt.num_vertices() + 1];
+    // Only facets without a ball: a ball facet's ends are measured from a ball's centre and
+    // overstate a weight-0 vertex's poles (see `geometry`).
     for f in r.duals.iter() {
+        if f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0) {
+            continue;
+        }
         for v in f.vertices {
             let e = &mut ends[v as usize];
             *e = (e.0.max(f.outer_end), e.1.max(f.inner_end));

@@ -78,10 +78,11 @@ pub struct DualHit {
     pub point: DVec3,
     /// A triangle of G containing `point` (for its normal).
     pub triangle: u32,
-    /// Distance from the facet's vertices to the end of the dual on the outer side of G at
+    /// Distance from the facet's first corner to the end of the dual on the outer side of G at
     /// `point` (the side G's normal points to); infinite for a ray. The ends are Voronoi
-    /// vertices of the cells of all three vertices, so these bound their pole distances from
-    /// below (see `restricted::poles`).
+    /// vertices of the cells of all three vertices, so on a facet without a ball (all three
+    /// equidistant from its dual) these bound their pole distances from below (see
+    /// `restricted::poles`); with a ball corner they are not a bound for the other corners.
     pub outer_end: f64,
     /// The same for the end on the inner side.
     pub inner_end: f64,
