@@ -542,3 +542,56 @@ fn an_unconverged_protected_run_is_verified_for_its_report() {
     let e = verify_remeshed(&mesh, &params, &lying).unwrap_err();
     assert!(e.contains("feature figures"), "{e}");
 }
+
+/// The geometry test skips the exact poles of a sample `q` when a triangle is below 12λ of
+/// `refine::geometry::pole_lower_bound`, so that bound must never exceed `h_q`. On a protected
+/// run the umbrellas hold ball facets, whose dual records measure their ends from a ball's
+/// centre; counting them overstated `h_q` (a converged protected Stanford bunny then failed
+/// verify). Checked here against the exact poles at every weight-0 sample of a protected
+/// fandisk, stopped early so that the balls are a large share of the sample.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn the_pole_lower_bound_stays_below_the_poles_next_to_protecting_balls() {
+    use delaunay_remesh::input::{validate, ValidateOptions};
+    use delaunay_remesh::refine::geometry::pole_lower_bound;
+    use delaunay_remesh::refine::sizing::SizingField;
+    use delaunay_remesh::refine::start_run;
+    use delaunay_remesh::restricted::poles::{poles, PoleScratch};
+    use delaunay_remesh::surface::SurfaceOracle;
+    let mesh = parse_obj(include_str!("data/fandisk.obj"))
+        .expect("parses")
+        .mesh;
+    let valid = validate(&mesh, None, &ValidateOptions { weld: true }).expect("valid");
+    let oracle = SurfaceOracle::new(valid.surface);
+    let mut params = with_features();
+    params.max_vertices = 3_000;
+    let sizing = std::sync::Arc::new(SizingField::from_surface(oracle.surface()));
+    let mut r = start_run(&oracle, &params, &sizing, None, &mut |_| true).refiner;
+    let (mut scratch, mut facets) = (PoleScratch::default(), Vec::new());
+    let (mut checked, mut next_to_balls) = (0, 0);
+    for q in 1..=r.dt.num_vertices() as u32 {
+        if r.dt.is_hidden(q) || r.dt.weight(q) != 0.0 {
+            continue;
+        }
+        r.umbrella(q, &mut facets);
+        if facets.is_empty() {
+            continue;
+        }
+        let lower = pole_lower_bound(&r, &facets);
+        let h = poles(&r.dt, r.oracle, q, r.normal(q), &mut scratch).h();
+        assert!(
+            lower <= h * (1.0 + 1e-12),
+            "sample {q}: lower bound {lower} above h_q = {h}"
+        );
+        checked += 1;
+        next_to_balls += usize::from(
+            facets
+                .iter()
+                .any(|f| f.vertices.iter().any(|&v| r.dt.weight(v) != 0.0)),
+        );
+    }
+    assert!(
+        checked > 1_000 && next_to_balls > 100,
+        "{checked} samples, {next_to_balls} next to balls"
+    );
+}

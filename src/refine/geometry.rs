@@ -98,6 +98,22 @@ fn power_radius(r: &Refiner, f: &DualHit) -> f64 {
     }
 }
 
+/// A lower bound of `h_q` from the umbrella `facets` of a weight-0 sample `q`: the nearer of
+/// the largest ends of their duals on either side of G, which are Voronoi (power) vertices of
+/// `V_q` on that side (`restricted::poles`). Only facets without a ball count: a record's end
+/// distances are measured from its first corner, and from a ball's centre a power vertex `c`
+/// is further than from `q` (`|q − c|² = |a − c|² − w_a`), so a ball facet's ends overstate
+/// `q`'s poles (a converged protected Stanford bunny failed verify by it).
+pub fn pole_lower_bound(r: &Refiner, facets: &[DualHit]) -> f64 {
+    let (outer, inner) = facets
+        .iter()
+        .filter(|f| f.vertices.iter().all(|&v| r.dt.weight(v) == 0.0))
+        .fold((0.0f64, 0.0f64), |(o, i), f| {
+            (o.max(f.outer_end), i.max(f.inner_end))
+        });
+    outer.min(inner)
+}
+
 /// The GeomRecov test at `q`, given its umbrella `facets` ([`Refiner::umbrella`]).
 pub fn geometry(
     r: &mut Refiner,
@@ -107,18 +123,8 @@ pub fn geometry(
     scratch: &mut PoleScratch,
 ) -> (Outcome, Option<Criterion>) {
     let mut h = None;
-    // Lower bound of h_q from the ends of the umbrella's duals (Voronoi vertices of V_q on
-    // either side of G): a triangle below 12λ of it passes without the exact poles. Only
-    // facets without a ball: a record's end distances are measured from its first corner, and
-    // from a ball's centre the power vertex is further than from `q` (|q − c|² = |a − c|² − w_a),
-    // so a ball facet's ends overstate q's poles (a converged protected bunny failed verify).
-    let (outer, inner) = facets
-        .iter()
-        .filter(|f| f.vertices.iter().all(|&v| r.dt.weight(v) == 0.0))
-        .fold((0.0f64, 0.0f64), |(o, i), f| {
-            (o.max(f.outer_end), i.max(f.inner_end))
-        });
-    let h_lower = outer.min(inner);
+    // A triangle below 12λ of this lower bound of h_q passes without the exact poles.
+    let h_lower = pole_lower_bound(r, facets);
     let resolution = params.resolution_floor * r.input_edge(q);
     let size_bound = r.sizing.as_ref().map_or(f64::INFINITY, |s| {
         let t = r.sample_triangle[q as usize];
