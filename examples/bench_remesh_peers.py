@@ -256,6 +256,10 @@ def run_cgal_features(args, off, size, out_obj):
 
 
 def measure(model, out_obj):
+    if not os.path.exists(MEASURE):
+        # The one sampler every tool is measured with; a fresh checkout has not built it yet.
+        subprocess.run(["cargo", "build", "--release", "--example", "bench_measure"], cwd=ROOT,
+                       check=True)
     p = subprocess.run([MEASURE, model, out_obj], capture_output=True, text=True, check=True)
     return json.loads(p.stdout)
 
