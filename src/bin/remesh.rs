@@ -638,13 +638,19 @@ fn print_report(input: &str, output: &str, read: &PolygonMesh, r: &Report) {
         t.preserved
     );
     println!(
-        "  quality min angle {:.2}°, max angle {:.2}°, max radius-edge {:.4} (bound {:.4}), max r/h {:.4} (bound {:.4}), {:.2}% below 30°, Hausdorff {}",
+        "  quality min angle {:.2}°, max angle {:.2}°, max radius-edge {:.4} (bound {:.4}), max r/h {:.4} (bound {:.4}{}), {:.2}% below 30°, Hausdorff {}",
         q.min_angle_deg,
         q.max_angle_deg,
         q.max_radius_edge,
         1.0 + 8.0 * r.lambda,
         q.max_pole_ratio,
         r.density.size_bound,
+        // The pole criterion's exemptions (`quality.exemptedByResolutionFloor`): without
+        // them a 0 above would read as if every triangle had been measured.
+        match q.exempted_by_resolution_floor {
+            0 => String::new(),
+            n => format!("; {n} triangles exempt by the resolution floor"),
+        },
         100.0 * q.below30_fraction,
         q.hausdorff_relative
             .map_or("not measured".into(), |h| format!("{:.3}% of the diagonal", 100.0 * h))
