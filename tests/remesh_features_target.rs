@@ -22,33 +22,6 @@ use delaunay_remesh::surface::SurfaceOracle;
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
-/// A closed cylinder of radius 1 and height 1.2 as OBJ text: `n` segments around, `rings`
-/// rows of quads (two triangles each) on the side, a fan on each cap.
-fn cylinder_obj(n: usize, rings: usize) -> String {
-    let mut s = String::new();
-    for k in 0..=rings {
-        let z = 1.2 * k as f64 / rings as f64;
-        for i in 0..n {
-            let a = std::f64::consts::TAU * i as f64 / n as f64;
-            s += &format!("v {} {} {}\n", a.cos(), a.sin(), z);
-        }
-    }
-    s += "v 0 0 0\nv 0 0 1.2\n";
-    let id = |k: usize, i: usize| k * n + i % n + 1;
-    for k in 0..rings {
-        for i in 0..n {
-            let (a, b, c, d) = (id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k + 1, i));
-            s += &format!("f {a} {b} {c}\nf {a} {c} {d}\n");
-        }
-    }
-    let (bottom, top) = ((rings + 1) * n + 1, (rings + 1) * n + 2);
-    for i in 0..n {
-        s += &format!("f {bottom} {} {}\n", id(0, i + 1), id(0, i));
-        s += &format!("f {top} {} {}\n", id(rings, i), id(rings, i + 1));
-    }
-    s
-}
-
 /// The two-sided distance between the output and G, by brute force: the output's centroids
 /// and edge midpoints to G, G's vertices and edge midpoints to the output.
 fn two_sided_distance(g: &SurfaceOracle, out: &Remeshed) -> f64 {
@@ -106,7 +79,7 @@ fn check(g: &SurfaceOracle, params: &Params, out: &Remeshed) {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn a_target_count_with_features_converges_near_it_and_keeps_the_bound() {
-    let g = oracle(&cylinder_obj(48, 4));
+    let g = oracle(&common::cylinder_obj(48, 4, 1.0, [0.0; 3]));
     let n = 2000;
     let params = Params {
         features: true,
@@ -126,7 +99,7 @@ fn a_target_count_with_features_converges_near_it_and_keeps_the_bound() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn a_distance_bound_with_features_converges_and_keeps_it() {
-    let g = oracle(&cylinder_obj(48, 4));
+    let g = oracle(&common::cylinder_obj(48, 4, 1.0, [0.0; 3]));
     let params = Params {
         features: true,
         max_distance: Some(0.002),

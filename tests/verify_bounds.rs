@@ -15,6 +15,8 @@
 //!   their largest deviation is refused by such a facet; and no more: a gear whose facets
 //!   within their balls reach 1.9× the bound verifies.
 
+mod common;
+
 use delaunay_remesh::input::obj::parse_obj;
 use delaunay_remesh::input::PolygonMesh;
 use delaunay_remesh::refine::{Params, Remeshed};
@@ -23,40 +25,11 @@ use delaunay_remesh::{remesh, verify_remeshed};
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
-/// A closed cylinder of radius `scale` and height `1.2 scale` around `offset`: `n` segments
-/// around, `rings` rows of quads on the side, a fan on each cap.
+/// The shared capped cylinder (`common::cylinder_obj`) as a mesh.
 fn cylinder(n: usize, rings: usize, scale: f64, offset: [f64; 3]) -> PolygonMesh {
-    let mut s = String::new();
-    let v = |s: &mut String, x: f64, y: f64, z: f64| {
-        *s += &format!(
-            "v {} {} {}\n",
-            x * scale + offset[0],
-            y * scale + offset[1],
-            z * scale + offset[2]
-        );
-    };
-    for k in 0..=rings {
-        let z = 1.2 * k as f64 / rings as f64;
-        for i in 0..n {
-            let a = std::f64::consts::TAU * i as f64 / n as f64;
-            v(&mut s, a.cos(), a.sin(), z);
-        }
-    }
-    v(&mut s, 0.0, 0.0, 0.0);
-    v(&mut s, 0.0, 0.0, 1.2);
-    let id = |k: usize, i: usize| k * n + i % n + 1;
-    for k in 0..rings {
-        for i in 0..n {
-            let (a, b, c, d) = (id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k + 1, i));
-            s += &format!("f {a} {b} {c}\nf {a} {c} {d}\n");
-        }
-    }
-    let (bottom, top) = ((rings + 1) * n + 1, (rings + 1) * n + 2);
-    for i in 0..n {
-        s += &format!("f {bottom} {} {}\n", id(0, i + 1), id(0, i));
-        s += &format!("f {top} {} {}\n", id(rings, i), id(rings, i + 1));
-    }
-    parse_obj(&s).expect("parses").mesh
+    parse_obj(&common::cylinder_obj(n, rings, scale, offset))
+        .expect("parses")
+        .mesh
 }
 
 fn run(mesh: &PolygonMesh, params: &Params) -> Remeshed {
