@@ -3,7 +3,8 @@
 #
 #   setup      scripts/setup.sh (installs what is missing; about a second when nothing is)
 #   fmt        cargo fmt --check
-#   clippy     native --all-targets, and wasm32 --lib plus the wasm-only test files, -D warnings
+#   clippy     native --all-targets, and wasm32 --lib plus the wasm-only test files, -D warnings;
+#              and cargo doc --no-deps --lib with -D warnings (broken or private intra-doc links)
 #   native     cargo test (lib, integration tests, CLI tests, doc tests)
 #   wasm       the same integration tests compiled to wasm32, run by wasm-bindgen-test in headless
 #              Chromium (WASM_BINDGEN_USE_BROWSER=1); fails if no test ran or the browser was not used
@@ -78,7 +79,8 @@ if wanted clippy; then
         fi
     done
     cargo clippy --lib "${wasm_only[@]}" --target wasm32-unknown-unknown -- -D warnings
-    end "wasm32: lib + $((${#wasm_only[@]} / 2)) wasm-only test files"
+    RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --quiet
+    end "wasm32: lib + $((${#wasm_only[@]} / 2)) wasm-only test files; cargo doc"
 fi
 
 # Sums the passed/failed counts of every `test result:` line in a log.

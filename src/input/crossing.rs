@@ -80,7 +80,7 @@ pub struct Crossings {
 /// shared vertices and edges, within `budget` (see the module docs).
 ///
 /// The self-join is a depth-first search over pairs of nodes. Natively with the `parallel`
-/// feature, its first levels, down to the pairs that hold at most [`TASK`] triangles between
+/// feature, its first levels, down to the pairs that hold at most `TASK` triangles between
 /// them (and every leaf pair met on the way), are expanded first, in the search's own order,
 /// into a list of tasks, searched on the thread pool, each with its own findings,
 /// concatenated in task order. That is the same search, event for event (a depth-first

@@ -9,7 +9,7 @@
 //! and a query visits `O(log n)` nodes. Only the maximum is wanted, so a point whose seed
 //! (an upper bound of its distance) is not above the maximum so far is not searched at all
 //! (the G → T pass starts from the T → G maximum): most points are decided by their three or
-//! four seed distances (see [`distance_to`] for why the maximum is bit for bit the same). The
+//! four seed distances (see `distance_to` for why the maximum is bit for bit the same). The
 //! whole estimate costs
 //! `O((|G| + |T|) log)`, with no search box sized by the longest edge anywhere. The points go
 //! in chunks of 2,048, each chunk's seed chain starting afresh (natively with the `parallel`

@@ -6,7 +6,7 @@
 //! insertion only the changed places are re-examined ([`queues`]): the facets of the new
 //! tetrahedra get their duals intersected with G ([`crate::restricted::duals`]), and the new
 //! sample and the samples on the cavity boundary are queued for the tests, which run highest
-//! class first — VEdge, Disk ([`topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
+//! class first — VEdge, Disk ([`mod@topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
 //! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). In GeomRecov the
 //! cell-clipping tests FCycle and VCell are served after the geometry criteria, so a cell is
 //! clipped about once, in its final state; a phase still ends only when all its queues are

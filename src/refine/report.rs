@@ -226,7 +226,7 @@ pub struct Report {
     pub last_phase: String,
     /// True when every test of every phase that ran passes on the output.
     pub converged: bool,
-    /// Why the run ended: "converged", "stopped after <phase>", "max vertices reached",
+    /// Why the run ended: "converged", "stopped after `<phase>`", "max vertices reached",
     /// "time limit", "cancelled", "bad elements left (see skipped)", or [`ROUNDED_OUTPUT`].
     pub stop_reason: String,
     /// Quality of the output triangles.

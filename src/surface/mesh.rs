@@ -51,7 +51,7 @@ pub struct Surface {
 /// of triangle `t` to corner `k + 1`) grouped by their lower vertex by a counting sort, in use
 /// order within a group: the half-edges at lower vertex `v` are `by_lo[start[v]..start[v + 1]]`,
 /// each as `(upper vertex, half-edge)`. No hashing; a vertex has a handful of entries. Shared
-/// by [`number_edges`] and `input::topology`'s edge uses.
+/// by `number_edges` and `input::topology`'s edge uses.
 pub fn half_edges_by_lower_vertex(triangles: &[[u32; 3]], n: usize) -> (Vec<u32>, Vec<(u32, u32)>) {
     let key = |t: usize, k: usize| {
         let (a, b) = (triangles[t][k], triangles[t][(k + 1) % 3]);
