@@ -32,13 +32,15 @@ fn read(path: &str) -> PolygonMesh {
     parse_obj_bytes(&bytes).expect("valid OBJ").mesh
 }
 
-/// The triangles of `mesh` (fans of its polygons) over the vertices they use.
+/// The triangles of `mesh` over the vertices they use, its polygons split as the remesher splits
+/// them (`input::triangulate::triangulate_polygon`: a quad along its shorter diagonal, larger
+/// polygons ear-clipped). A fan would measure a non-planar quad's other half: on
+/// `spot_quadrangulated.obj` the Hausdorff distance then stalls at 0.35 % of the diagonal, the
+/// quads' own non-planarity, whatever the density.
 fn triangles(mesh: &PolygonMesh) -> (Vec<DVec3>, Vec<[u32; 3]>) {
     let mut tris = Vec::new();
     for f in mesh.faces() {
-        for k in 1..f.len().saturating_sub(1) {
-            tris.push([f[0], f[k], f[k + 1]]);
-        }
+        delaunay_remesh::input::triangulate::triangulate_polygon(&mesh.positions, f, &mut tris);
     }
     // Keep only the vertices the triangles use.
     let mut map = vec![u32::MAX; mesh.positions.len()];

@@ -7,7 +7,10 @@
 //! Prints one JSON line: `hausdorff` and `rms` (two-sided, absolute), both relative to INPUT's
 //! bounding-box diagonal as well, and the two one-sided maxima.
 //!
-//! Nothing of the crate is used: its own OBJ reader (fan-triangulated faces), its own
+//! Nothing of the crate is used: its own OBJ reader (a quad split along its shorter diagonal,
+//! the remesher's documented rule for G, other polygons fanned; a non-planar quad's two splits
+//! are different surfaces, and measuring the other one stalls the distance at the quads' own
+//! non-planarity: 0.35 % of the diagonal on `spot_quadrangulated.obj` at every density), its own
 //! point–triangle distance (Ericson, *Real-Time Collision Detection* §5.1.5) and a uniform
 //! grid searched in growing shells, so the distance of every probe to the other mesh is exact
 //! up to rounding. Probes: every vertex, every edge midpoint and triangle centroid, and N
@@ -98,6 +101,14 @@ fn read_obj(path: &str) -> Mesh {
                         }
                     })
                     .collect();
+                if let [a, b, c, d] = ids[..] {
+                    if dist(pos[a], pos[c]) <= dist(pos[b], pos[d]) {
+                        tris.extend([[a, b, c], [a, c, d]]);
+                    } else {
+                        tris.extend([[b, c, d], [b, d, a]]);
+                    }
+                    continue;
+                }
                 for k in 1..ids.len().saturating_sub(1) {
                     tris.push([ids[0], ids[k], ids[k + 1]]);
                 }
