@@ -380,7 +380,7 @@ fn verify_checks_converged_and_unconverged_outputs() {
     assert_exit(&cut, 4);
     let said = String::from_utf8_lossy(&cut.stderr);
     assert!(
-        said.contains("verify: ok") && said.contains("no guarantee"),
+        said.contains("verify: ok") && said.contains("no other guarantee") && said.contains("on G"),
         "{said}"
     );
 }

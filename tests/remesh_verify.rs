@@ -72,3 +72,37 @@ fn verify_refuses_reports_that_lie() {
     let e = refused(&g, &p, &out, "a triangle missing from T");
     assert!(e.contains("from scratch"), "{e}");
 }
+
+/// Output vertices lie on G in every output, whatever phase the run stopped after and whether
+/// it converged: verify checked it only in GeomRecov's bounds, so a vertex moved off G in an
+/// output of `--phase topology` (or of a run stopped by a bound) passed.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn verify_finds_an_output_vertex_off_g_in_every_phase() {
+    use delaunay_remesh::refine::Phase;
+    let g = oracle(include_str!("data/bunny.obj"));
+    let diagonal = g.surface().bbox.diagonal();
+    for (stop_after, max_vertices) in [(Phase::Topology, None), (Phase::Geometry, Some(150))] {
+        let p = Params {
+            lambda: 0.1,
+            stop_after,
+            max_vertices: max_vertices.unwrap_or(Params::default().max_vertices),
+            ..Params::default()
+        };
+        let good = remesh_checked(&g, &p);
+        assert_eq!(
+            good.report.converged,
+            max_vertices.is_none(),
+            "{stop_after:?}"
+        );
+        let mut out = good.clone();
+        // Off G by 1e-6 of the diagonal along x: too little to change T or the topology.
+        out.positions[7].x += 1e-6 * diagonal;
+        out.report.quality = delaunay_remesh::quality::quality(&out.positions, &out.triangles);
+        let e = refused(&g, &p, &out, "a vertex off G");
+        assert!(
+            e.contains("output vertex 7") && e.contains("not on G"),
+            "{stop_after:?}: {e}"
+        );
+    }
+}

@@ -556,10 +556,23 @@ fn run_remesh(args: &[String]) -> ExitCode {
                 "remesh: verify: ok ({:.2} s): {}",
                 started.elapsed().as_secs_f64(),
                 match (out.report.converged, out.report.features.is_some()) {
-                    (true, false) =>
-                        "recomputed from scratch, the output is the restricted Delaunay \
+                    (true, false) => match params.stop_after {
+                        Phase::Geometry =>
+                            "recomputed from scratch, the output is the restricted Delaunay \
                              triangulation of its vertices with the paper's guarantees, and \
                              the report's figures are its own",
+                        Phase::Topology =>
+                            "recomputed from scratch, the output is the restricted Delaunay \
+                             triangulation of its vertices, on G, with G's topology (no \
+                             angle or size bounds: it stopped after --phase topology), and \
+                             the report's figures are its own",
+                        Phase::Manifold =>
+                            "recomputed from scratch, the output is the restricted Delaunay \
+                             triangulation of its vertices, on G, a 2-manifold (not \
+                             necessarily of G's topology, and no angle or size bounds: it \
+                             stopped after --phase manifold), and the report's figures are \
+                             its own",
+                    },
                     (true, true) =>
                         "recomputed from scratch (the protecting balls from G), the output \
                              is the restricted regular triangulation of its weighted vertices, \
@@ -567,8 +580,8 @@ fn run_remesh(args: &[String]) -> ExitCode {
                              those the refinement holds them to), and the report's figures \
                              are its own",
                     (false, _) =>
-                        "the report's figures are the output's own and it names what \
-                              is left unfinished (the output carries no guarantee)",
+                        "the report's figures are the output's own, its vertices lie on \
+                              G, and it names what is left unfinished (no other guarantee)",
                 }
             ),
             Err(message) => {

@@ -7,6 +7,7 @@
 //! - a run that did not converge names samples where a test fails or the bound that stopped it;
 //!   a converged one names none;
 //! - a topology that is not preserved comes with a failing or unrun topology test;
+//! - every output vertex lies on G (within `1e-9` of the diagonal), in every phase;
 //! - when every sample is a vertex of T, T is the restricted Delaunay triangulation of its
 //!   vertices recomputed from scratch (a fresh tetrahedralization, every facet's dual
 //!   intersected with G; the duals are canonical, so the two agree exactly).
@@ -297,6 +298,7 @@ fn is_bound(stop_reason: &str) -> bool {
 /// Checks a run (see the module docs); `Err` says the first check that fails.
 pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result<(), String> {
     check_report(oracle, params, out)?;
+    check_on_g(oracle, out)?;
     // G's features at the reported angle, with the user edges of `params`: a run given user
     // edges is verified with the same edges, or told it is not.
     let features = match &out.report.features {
@@ -425,6 +427,44 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
         check_geometry(oracle, params, out, &scratch, deviations.as_deref())?;
     }
     Ok(())
+}
+
+/// The triangles of G that hold `p`, up to rounding: within `1e-9` of the diagonal
+/// (`features::output::triangle_distance`, which stays exact at G's thin triangles).
+fn holders(oracle: &SurfaceOracle, p: DVec3) -> Vec<usize> {
+    let s = oracle.surface();
+    let tol = 1e-9 * s.bbox.diagonal();
+    let mut found = Vec::new();
+    let bvh = oracle.bvh();
+    let query = Aabb::EMPTY.include(p).expand(tol);
+    bvh.for_each_in_box(
+        &query,
+        |_| true,
+        |i| {
+            let t = bvh.order[i] as usize;
+            let [a, b, c] = s.corners(t);
+            if triangle_distance(p, a, b, c) <= tol {
+                found.push(t);
+            }
+        },
+    );
+    found
+}
+
+/// Every output vertex lies on G (the paper's output is a sample of G), whatever the phase the
+/// run stopped after and whether it converged: a run cut short by a bound still outputs samples.
+fn check_on_g(oracle: &SurfaceOracle, out: &Remeshed) -> Result<(), String> {
+    match out
+        .positions
+        .iter()
+        .position(|&p| holders(oracle, p).is_empty())
+    {
+        Some(v) => Err(format!(
+            "output vertex {v} at {} is not on G",
+            out.positions[v]
+        )),
+        None => Ok(()),
+    }
 }
 
 /// The feature check of a run with features on (`report.features` set; [`verify`] calls it
@@ -739,25 +779,7 @@ fn check_geometry(
         ));
     }
     let s = oracle.surface();
-    let tol = 1e-9 * s.bbox.diagonal();
-    // Per output vertex: the triangles of G containing it (up to rounding).
-    let holders = |p: DVec3| {
-        let mut found = Vec::new();
-        let bvh = oracle.bvh();
-        let query = Aabb::EMPTY.include(p).expand(tol);
-        bvh.for_each_in_box(
-            &query,
-            |_| true,
-            |i| {
-                let t = bvh.order[i] as usize;
-                let [a, b, c] = s.corners(t);
-                if triangle_distance(p, a, b, c) <= tol {
-                    found.push(t);
-                }
-            },
-        );
-        found
-    };
+    let holders = |p: DVec3| holders(oracle, p);
     let scale = super::sizing::resolution_scale(s);
     let mean_edge = |t: usize| scale[t];
     // Protected runs: the sizing field, and `H` at each output vertex (the largest over the
