@@ -301,6 +301,10 @@ fn phase_loop(
                 }
             }
         } else {
+            if r.cells[q as usize].is_none() && r.wants_cell_lists() {
+                // The final batch of clips: the candidates of every cell from one pass over G.
+                r.fill_cell_lists();
+            }
             if super::state::PARALLEL && r.cells[q as usize].is_none() {
                 prefetch_batch(r, q, test, &mut batch);
             }

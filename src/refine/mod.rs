@@ -48,6 +48,7 @@ pub mod patch_check;
 pub mod protection;
 pub mod queues;
 pub mod report;
+pub mod rvd;
 pub mod sizing;
 pub mod state;
 pub mod target;
@@ -215,7 +216,8 @@ pub fn finish_run(
     let out_start = clock::now();
     // The cell caches serve the refinement only: free them before the output phase builds
     // its own arrays, so that the run's peak memory is the refinement's.
-    (r.cells, r.meeting, r.queues) = (Vec::new(), Vec::new(), Default::default());
+    (r.cells, r.meeting, r.candidates, r.queues) =
+        (Vec::new(), Vec::new(), Vec::new(), Default::default());
     let ps = &report.phase_seconds;
     report.timings.refinement = ps.manifold + ps.topology + ps.geometry;
     report.timings.initial_sample = (out_start - start - report.timings.refinement).max(0.0);

@@ -68,6 +68,14 @@ pub struct Refiner<'a> {
     /// GeomRecov they are themselves stale (cells are clipped last, see `queues`), and their
     /// union grows with every generation.
     pub meeting: Vec<Option<Vec<u32>>>,
+    /// Per sample never clipped, a superset of the triangles of G meeting its cell from the
+    /// last pass of [`super::rvd::cell_candidates`] over all cells ([`Refiner::fill_cell_lists`]),
+    /// taken by its first clip instead of the BVH search; `None` otherwise. Kept apart from
+    /// `meeting`, which the distance test reads as the triangles that did meet the cell.
+    pub candidates: Vec<Option<Vec<u32>>>,
+    /// Samples with neither a `meeting` nor a `candidates` list: their next clip would ask the
+    /// BVH ([`Refiner::wants_cell_lists`]).
+    unlisted: usize,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
     /// Per sample, upper bounds of the deviations of its umbrella's triangles and of its far
@@ -133,6 +141,8 @@ impl<'a> Refiner<'a> {
             sample_triangle: vec![u32::MAX],
             cells: vec![None],
             meeting: vec![None],
+            candidates: vec![None],
+            unlisted: 0,
             pole_h: vec![f64::NAN],
             deviation_upper: vec![[f64::NAN; 2]],
             insertions: Insertions::default(),
@@ -358,6 +368,7 @@ impl<'a> Refiner<'a> {
             self.sample_triangle.resize(need, u32::MAX);
             self.cells.resize(need, None);
             self.meeting.resize(need, None);
+            self.candidates.resize(need, None);
             self.pole_h.resize(need, f64::NAN);
             self.deviation_upper.resize(need, [f64::NAN; 2]);
             self.left_bad.resize(need, 0);
@@ -378,6 +389,8 @@ impl<'a> Refiner<'a> {
         self.grow_per_sample(v);
         self.sample_triangle[v as usize] = triangle;
         self.meeting[v as usize] = None;
+        self.candidates[v as usize] = None;
+        self.unlisted += 1;
         self.changed(v);
         for k in 0..self.insertion.boundary.len() {
             let b = self.insertion.boundary[k];
@@ -425,7 +438,7 @@ impl<'a> Refiner<'a> {
         if let Some(c) = &self.cells[q as usize] {
             return c.clone();
         }
-        let meeting = self.meeting[q as usize].take();
+        let meeting = self.take_list(q);
         let (dt, centers) = (&self.dt, &mut self.centers);
         let mut center = |t| cached_center(dt, centers, t);
         let (clip, list) = clip_cell_of(
@@ -441,6 +454,43 @@ impl<'a> Refiner<'a> {
         clip
     }
 
+    /// The candidate list of `q`'s next clip: the triangles that met its cell at its last clip,
+    /// else its list from the last [`Refiner::fill_cell_lists`], else `None` (the BVH search).
+    fn take_list(&mut self, q: VertexId) -> Option<Vec<u32>> {
+        let i = q as usize;
+        let list = self.meeting[i].take().or_else(|| self.candidates[i].take());
+        if list.is_none() {
+            self.unlisted = self.unlisted.saturating_sub(1);
+        }
+        list
+    }
+
+    /// True when enough samples would ask the BVH at their next clip (at least a quarter of
+    /// them, and 512) that one pass of [`Refiner::fill_cell_lists`] costs less: in GeomRecov
+    /// the cell tests run last, so this is the final batch of clips of about every sample.
+    pub fn wants_cell_lists(&self) -> bool {
+        self.unlisted >= 512
+            && 4 * self.unlisted >= self.dt.num_vertices()
+            && !self.dt.is_regular()
+            && self.clip_scratch.patch_table.is_none()
+    }
+
+    /// Gives every sample without a `meeting` list the candidates of its cell from one pass
+    /// over G's triangles ([`super::rvd::cell_candidates`]): supersets of the triangles meeting
+    /// the cells, so the clips give the BVH search's answers.
+    pub fn fill_cell_lists(&mut self) {
+        let ids = self.meeting.len();
+        let Some(lists) = super::rvd::cell_candidates(&self.dt, self.oracle, ids) else {
+            return;
+        };
+        for (q, list) in lists.into_iter().enumerate() {
+            if q > 0 && self.meeting[q].is_none() {
+                self.candidates[q] = Some(list);
+            }
+        }
+        self.unlisted = 0;
+    }
+
     /// Clips the cells of the samples `qs` whose cached clip is stale, on the thread pool
     /// (feature `parallel`, native only; without it nothing is done and each cell is clipped
     /// when a test asks). The clips are read-only on `Del Q` and G and each is what
@@ -450,11 +500,13 @@ impl<'a> Refiner<'a> {
         #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
         {
             use rayon::prelude::*;
-            let jobs: Vec<(VertexId, Option<Vec<u32>>)> = qs
+            let stale: Vec<VertexId> = qs
                 .iter()
-                .filter(|&&q| self.cells[q as usize].is_none())
-                .map(|&q| (q, self.meeting[q as usize].take()))
+                .copied()
+                .filter(|&q| self.cells[q as usize].is_none())
                 .collect();
+            let jobs: Vec<(VertexId, Option<Vec<u32>>)> =
+                stale.into_iter().map(|q| (q, self.take_list(q))).collect();
             let (dt, oracle) = (&self.dt, self.oracle);
             let table = self.clip_scratch.patch_table.clone();
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs

@@ -1,0 +1,222 @@
+//! The candidate triangles of every cell at once, triangle by triangle of G: the combinatorial
+//! part of the restricted Voronoi diagram `G ∩ Vor Q` (the flood of Lévy and Bonneel,
+//! *Variational anisotropic surface meshing with Voronoi parallel linear enumeration*, IMR
+//! 2012, section 3: each triangle of G is propagated through the Voronoi cells it meets,
+//! across the bisectors it crosses).
+//!
+//! **Why.** In GeomRecov the cell tests (FCycle, VCell) run last, so each sample's cell is
+//! clipped about once, in its final state, and a first clip asked the BVH for the triangles of
+//! G meeting the box of the cell's Voronoi vertices, pruning nodes by the bisector planes: about
+//! half of a clip's instructions (bumpy torus at 30k vertices: 35k of 69k per cell), and the
+//! ~25 candidates it returned were about twice the ~13 triangles that meet the cell. The same
+//! answer, for all cells together, falls out of a walk over G: a triangle `t` meets a
+//! connected set of cells (a path in `t` between two of them crosses the shared facets of the
+//! cells in between), so from one cell meeting it, neighbours across bisectors that `t`
+//! reaches find them all.
+//!
+//! **The pass** ([`cell_candidates`]). For each triangle `t` of G, in index order:
+//!
+//! 1. the cell of its first corner `c₀`: a greedy walk in the Delaunay graph from the previous
+//!    triangle's start, to a neighbour strictly nearer `c₀` while there is one (a vertex of a
+//!    Delaunay triangulation with no Delaunay neighbour nearer `x` is a nearest site of `x`);
+//! 2. a flood over cells from there. At cell `q`, with `hᵢ(x) = (nᵢ − q)·(x − (q + nᵢ)/2)` for
+//!    its Delaunay neighbours `nᵢ`: if some plane has all three corners of `t` beyond `+τᵢ`,
+//!    `t` misses `V_q` (and the clip's own first test, with the same comparison at 0, says so
+//!    too): `q` is not a candidate and the flood stops there. Otherwise `t` is a candidate of
+//!    `q`, and the flood goes on to every `nᵢ` with a corner beyond `−τᵢ`.
+//!
+//! `τᵢ = 10⁻⁹ |nᵢ − q| (L + diag)`, with `L` the largest coordinate and `diag` the diagonal of
+//! G's box, is far above the rounding of either evaluation of `hᵢ` (a few ulps of
+//! `|nᵢ − q| L`): a triangle rejected here is rejected by the clip, and a path in `t` from a
+//! cell to a neighbouring one passes a point where `hᵢ = 0`, within `τᵢ` of which the flood
+//! crosses. So each list is a superset of the triangles the clip finds meeting the cell, and
+//! `SurfaceOracle::clip_cell_among` over it gives the answer of the BVH search bit for bit
+//! (the clip of one triangle depends only on the triangle and the cell's planes; the
+//! candidates are taken in increasing id order either way). Cells only shrink, so a list stays
+//! a superset while its sample lives; a cell clipped again uses the triangles that met it.
+//!
+//! **Cost.** One pass over the tetrahedra for the Delaunay neighbours (in compressed rows), and
+//! per triangle a walk of a step or two plus one plane sweep per cell visited (those it meets
+//! and a ring of rejected ones around them); each list comes out sorted, by a counting sort of
+//! the (cell, triangle) pairs. Only for plain Delaunay triangulations (no weights) and cells
+//! not cut into patches; the protected runs keep the BVH search.
+
+use crate::delaunay::{Delaunay, VertexId, INFINITE};
+use crate::geom::DVec3;
+use crate::surface::SurfaceOracle;
+
+/// Per vertex id (`0..ids`, the infinite vertex 0 included with an empty list), the sorted
+/// triangles of G that may meet its Voronoi cell in `dt`: a superset of those meeting it (see
+/// the module docs). `None` when `dt` is not 3-dimensional or is weighted.
+pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Option<Vec<Vec<u32>>> {
+    if !dt.is_3d() || dt.is_regular() || ids < 2 {
+        return None;
+    }
+    let surface = oracle.surface();
+    let bounds = oracle.bounds();
+    let extent = [bounds.min, bounds.max]
+        .iter()
+        .map(|p| p.x.abs().max(p.y.abs()).max(p.z.abs()))
+        .fold(0.0f64, f64::max);
+    let scale = 1e-9 * (extent + bounds.diagonal());
+    let adj = Neighbors::of(dt, ids, scale);
+    let pos = |v: VertexId| dt.position(v);
+    let mut seen = vec![0u32; ids];
+    let mut epoch = 0u32;
+    let mut stack: Vec<VertexId> = Vec::new();
+    let mut pairs: Vec<(VertexId, u32)> = Vec::new();
+    // A live finite vertex to start the first walk from.
+    let Some(mut start) = (1..ids as VertexId).find(|&v| !adj.row(v).is_empty()) else {
+        return None;
+    };
+    for (t, _) in surface.triangles.iter().enumerate() {
+        let c = surface.corners(t);
+        start = nearest_by_walk(&adj, &pos, start, c[0]);
+        epoch += 1;
+        seen[start as usize] = epoch;
+        stack.clear();
+        stack.push(start);
+        while let Some(q) = stack.pop() {
+            let range = adj.range(q);
+            let planes = &adj.planes[range.clone()];
+            let mut outside = false;
+            // Bit k: plane k has a corner beyond -τ (the flood crosses it). Cells with more
+            // than 64 neighbours are crossed to every neighbour.
+            let mut cross = 0u64;
+            for (k, h) in planes.iter().enumerate() {
+                let d = DVec3::new(h[0], h[1], h[2]);
+                let (o, tau) = (h[3], h[4]);
+                let v = c.map(|x| d.dot(x) - o);
+                if v[0] > tau && v[1] > tau && v[2] > tau {
+                    outside = true;
+                    break;
+                }
+                if k < 64 && (v[0] > -tau || v[1] > -tau || v[2] > -tau) {
+                    cross |= 1u64 << k;
+                }
+            }
+            if outside {
+                continue;
+            }
+            pairs.push((q, t as u32));
+            for (k, &n) in adj.list[range].iter().enumerate() {
+                if (k >= 64 || cross >> k & 1 == 1) && seen[n as usize] != epoch {
+                    seen[n as usize] = epoch;
+                    stack.push(n);
+                }
+            }
+        }
+    }
+    // Counting sort by cell; stable, so each list keeps the triangles' increasing order.
+    let mut count = vec![0usize; ids + 1];
+    for &(q, _) in &pairs {
+        count[q as usize + 1] += 1;
+    }
+    let mut lists: Vec<Vec<u32>> = (0..ids).map(|q| Vec::with_capacity(count[q + 1])).collect();
+    for &(q, t) in &pairs {
+        lists[q as usize].push(t);
+    }
+    Some(lists)
+}
+
+/// The Delaunay neighbours of every vertex (finite ones only), in compressed rows, each with
+/// its bisector plane `h(x) = d·x − o` (`d = n − q`, `o = d·(q + n)/2`) and tolerance `τ`.
+struct Neighbors {
+    start: Vec<u32>,
+    list: Vec<VertexId>,
+    planes: Vec<[f64; 5]>,
+}
+
+impl Neighbors {
+    fn of(dt: &Delaunay, ids: usize, scale: f64) -> Neighbors {
+        let mut count = vec![0u32; ids + 1];
+        let edges = |f: &mut dyn FnMut(VertexId, VertexId)| {
+            for t in dt.tets() {
+                let v = dt.tet_vertices(t);
+                for i in 0..4 {
+                    for j in 0..4 {
+                        if i != j && v[i] != INFINITE && v[j] != INFINITE {
+                            f(v[i], v[j]);
+                        }
+                    }
+                }
+            }
+        };
+        edges(&mut |a, _| count[a as usize + 1] += 1);
+        for i in 0..ids {
+            count[i + 1] += count[i];
+        }
+        let mut fill = count.clone();
+        let mut list = vec![0 as VertexId; count[ids] as usize];
+        edges(&mut |a, b| {
+            list[fill[a as usize] as usize] = b;
+            fill[a as usize] += 1;
+        });
+        // Each edge is listed once per tetrahedron around it: keep the first of each row
+        // (a stamp per vertex id, the row's own id), compacting in place.
+        let mut mark = vec![INFINITE; ids];
+        let mut start = vec![0u32; ids + 1];
+        let mut planes = Vec::with_capacity(list.len() / 4);
+        let mut out = 0usize;
+        for v in 0..ids {
+            let (lo, hi) = (count[v] as usize, count[v + 1] as usize);
+            let pv = dt.position(v as VertexId);
+            for k in lo..hi {
+                let x = list[k];
+                if mark[x as usize] != v as VertexId {
+                    mark[x as usize] = v as VertexId;
+                    list[out] = x;
+                    out += 1;
+                    let pn = dt.position(x);
+                    let d = pn - pv;
+                    let o = d.dot(0.5 * (pv + pn));
+                    planes.push([d.x, d.y, d.z, o, scale * d.length()]);
+                }
+            }
+            start[v + 1] = out as u32;
+        }
+        list.truncate(out);
+        Neighbors {
+            start,
+            list,
+            planes,
+        }
+    }
+
+    #[inline]
+    fn range(&self, v: VertexId) -> std::ops::Range<usize> {
+        self.start[v as usize] as usize..self.start[v as usize + 1] as usize
+    }
+
+    #[inline]
+    fn row(&self, v: VertexId) -> &[VertexId] {
+        &self.list[self.range(v)]
+    }
+}
+
+/// A nearest vertex of `x` by a greedy walk from `v` in the Delaunay graph: to the nearest
+/// neighbour strictly nearer `x` while there is one (the distances decrease strictly, so the
+/// walk ends; where it ends no neighbour is nearer, which in a Delaunay triangulation makes it
+/// a nearest vertex, up to the rounding of the distances: the flood's tolerance covers that).
+fn nearest_by_walk(
+    adj: &Neighbors,
+    pos: &impl Fn(VertexId) -> DVec3,
+    mut v: VertexId,
+    x: DVec3,
+) -> VertexId {
+    let mut d = (pos(v) - x).length_squared();
+    loop {
+        let mut best = None;
+        for &n in adj.row(v) {
+            let dn = (pos(n) - x).length_squared();
+            if dn < d {
+                d = dn;
+                best = Some(n);
+            }
+        }
+        match best {
+            Some(n) => v = n,
+            None => return v,
+        }
+    }
+}
