@@ -66,10 +66,8 @@ pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Opt
     let mut stack: Vec<VertexId> = Vec::new();
     let mut pairs: Vec<(VertexId, u32)> = Vec::new();
     // A live finite vertex to start the first walk from.
-    let Some(mut start) = (1..ids as VertexId).find(|&v| !adj.row(v).is_empty()) else {
-        return None;
-    };
-    for (t, _) in surface.triangles.iter().enumerate() {
+    let mut start = (1..ids as VertexId).find(|&v| !adj.row(v).is_empty())?;
+    for t in 0..surface.triangles.len() {
         let c = surface.corners(t);
         start = nearest_by_walk(&adj, &pos, start, c[0]);
         epoch += 1;

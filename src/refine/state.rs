@@ -1,7 +1,10 @@
 //! The refinement state: the tetrahedralization of the sample Q, the dual table, the queues, and
 //! the one operation that changes them — inserting a point of G. It keeps the circumcentres of
 //! the tetrahedra per slot (computed on first use, reset for the slots an insertion creates),
-//! read by the cell and facet clips.
+//! read by the cell and facet clips, and per sample the candidate triangles of its next cell
+//! clip: those that met the cell at its last clip, or for a cell never clipped, its list from
+//! one pass over G's triangles for all cells at once ([`super::rvd`], run before the final batch
+//! of clips), so that a clip asks the BVH only when neither exists.
 
 use super::queues::Queues;
 use super::report::{Insertions, Skipped};
