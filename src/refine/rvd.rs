@@ -16,9 +16,10 @@
 //!
 //! **The pass** ([`cell_candidates`]). For each triangle `t` of G, in index order:
 //!
-//! 1. the cell of its first corner `c₀`: a greedy walk in the Delaunay graph from the previous
-//!    triangle's start, to a neighbour strictly nearer `c₀` while there is one (a vertex of a
-//!    Delaunay triangulation with no Delaunay neighbour nearer `x` is a nearest site of `x`);
+//! 1. the cell of its first corner `c₀` (kept per vertex of G once found): a greedy walk in the
+//!    Delaunay graph from the previous triangle's start, to a neighbour strictly nearer `c₀`
+//!    while there is one (a vertex of a Delaunay triangulation with no Delaunay neighbour
+//!    nearer `x` is a nearest site of `x`);
 //! 2. a flood over cells from there. At cell `q`, with `hᵢ(x) = (nᵢ − q)·(x − (q + nᵢ)/2)` for
 //!    its Delaunay neighbours `nᵢ`: if some plane has all three corners of `t` beyond `+τᵢ`,
 //!    `t` misses `V_q` (and the clip's own first test, with the same comparison at 0, says so
@@ -35,10 +36,15 @@
 //! candidates are taken in increasing id order either way). Cells only shrink, so a list stays
 //! a superset while its sample lives; a cell clipped again uses the triangles that met it.
 //!
-//! **Cost.** One pass over the tetrahedra for the Delaunay neighbours (in compressed rows), and
-//! per triangle a walk of a step or two plus one plane sweep per cell visited (those it meets
-//! and a ring of rejected ones around them); each list comes out sorted, by a counting sort of
-//! the (cell, triangle) pairs. Only for plain Delaunay triangulations (no weights) and cells
+//! **Cost.** One pass over the tetrahedra for the Delaunay neighbours (in compressed rows, each
+//! with its bisector plane), and per triangle one plane sweep per cell visited: those it meets
+//! and a ring of rejected ones around them (counted: mc_genus2 at 30k samples, 102,600
+//! triangles, 5.6 visits and 3.2 candidates per triangle; the bumpy torus s9191, 36,864
+//! larger triangles, 10.4 and 5.1); each list comes out sorted, by a counting sort of the
+//! (cell, triangle) pairs. The whole pass is 0.4–0.6 G instructions there, against about 1 G
+//! for the BVH searches it replaces. Tried: the corners' plane masks cached per (vertex of G,
+//! cell) (a vertex is in six triangles): −0.8 % of mc_genus2's run, +0.3 % of the torus's
+//! (every plane evaluated, no early exit at the rejecting one); not kept. Only for plain Delaunay triangulations (no weights) and cells
 //! not cut into patches; the protected runs keep the BVH search.
 
 use crate::delaunay::{Delaunay, VertexId, INFINITE};
@@ -67,9 +73,16 @@ pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Opt
     let mut pairs: Vec<(VertexId, u32)> = Vec::new();
     // A live finite vertex to start the first walk from.
     let mut start = (1..ids as VertexId).find(|&v| !adj.row(v).is_empty())?;
+    // Per vertex of G, the sample whose cell holds it, once walked to.
+    let mut cell_of = vec![INFINITE; surface.positions.len()];
     for t in 0..surface.triangles.len() {
         let c = surface.corners(t);
-        start = nearest_by_walk(&adj, &pos, start, c[0]);
+        let tri = surface.triangles[t];
+        let first = tri[0] as usize;
+        if cell_of[first] == INFINITE {
+            cell_of[first] = nearest_by_walk(&adj, &pos, start, c[0]);
+        }
+        start = cell_of[first];
         epoch += 1;
         seen[start as usize] = epoch;
         stack.clear();
