@@ -9,7 +9,8 @@
 //! class first — VEdge, Disk ([`topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
 //! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). In GeomRecov the
 //! cell-clipping tests FCycle and VCell are served after the geometry criteria, so a cell is
-//! clipped about once, in its final state; a phase still ends only when all its queues are
+//! clipped about once, in its final state, among candidate triangles found for all cells at
+//! once by one pass over G's triangles ([`rvd`]); a phase still ends only when all its queues are
 //! empty, so the final state passes every test ([`queues`], ARCHITECTURE.md "Refinement
 //! performance"). The output T is the set of restricted triangles ([`output`]).
 //!
