@@ -9,7 +9,8 @@
 //! class first — VEdge, Disk ([`mod@topology`], MfldRecov), then FCycle and VCell (TopoRecov), then
 //! the radius-edge and pole-ratio criteria ([`geometry`], GeomRecov). In GeomRecov the
 //! cell-clipping tests FCycle and VCell are served after the geometry criteria, so a cell is
-//! clipped about once, in its final state; a phase still ends only when all its queues are
+//! clipped about once, in its final state, among candidate triangles found for all cells at
+//! once by one pass over G's triangles ([`rvd`]); a phase still ends only when all its queues are
 //! empty, so the final state passes every test ([`queues`], ARCHITECTURE.md "Refinement
 //! performance"). The output T is the set of restricted triangles ([`output`]).
 //!
@@ -48,6 +49,7 @@ pub mod patch_check;
 pub mod protection;
 pub mod queues;
 pub mod report;
+pub mod rvd;
 pub mod sizing;
 pub mod state;
 pub mod target;
@@ -215,7 +217,8 @@ pub fn finish_run(
     let out_start = clock::now();
     // The cell caches serve the refinement only: free them before the output phase builds
     // its own arrays, so that the run's peak memory is the refinement's.
-    (r.cells, r.meeting, r.queues) = (Vec::new(), Vec::new(), Default::default());
+    (r.cells, r.meeting, r.candidates, r.queues) =
+        (Vec::new(), Vec::new(), Vec::new(), Default::default());
     let ps = &report.phase_seconds;
     report.timings.refinement = ps.manifold + ps.topology + ps.geometry;
     report.timings.initial_sample = (out_start - start - report.timings.refinement).max(0.0);
