@@ -378,14 +378,29 @@ pub fn far_input_vertex(
         .map(|&[a, b, c]| tri_circumradius(a, b, c))
         .fold(f64::INFINITY, f64::min)
         * 0.25;
+    // The umbrella's other corners, each once (a corner is in two or three facets: the same
+    // `any` below, over a third of the terms).
+    let mut others: Vec<(DVec3, f64)> = Vec::with_capacity(3 * facets.len());
+    for (&p, &w) in facets.iter().flatten().zip(weights.iter().flatten()) {
+        if p != q && !others.contains(&(p, w)) {
+            others.push((p, w));
+        }
+    }
     let mut probes: Vec<DVec3> = Vec::new();
+    // A vertex of G is probed at the first of its triangles only: the same point again gives
+    // the same answers, which change neither `upper` nor `best` (replaced only by a larger
+    // distance), so the result is the same bits.
+    let mut probed: Vec<u32> = Vec::new();
     for &t in near {
         let tri = s.triangles[t as usize];
         probes.clear();
         for k in 0..3 {
             let u = s.positions[tri[k] as usize];
             let w = s.positions[tri[(k + 1) % 3] as usize];
-            probes.push(u);
+            if !probed.contains(&tri[k]) {
+                probed.push(tri[k]);
+                probes.push(u);
+            }
             let steps = ((u - w).length() / spacing)
                 .ceil()
                 .clamp(1.0, EDGE_PROBES as f64) as usize;
@@ -394,11 +409,9 @@ pub fn far_input_vertex(
         for &x in &probes {
             let dq = (x - q).length_squared();
             // In power: `q` has weight 0, a ball centre among the corners its radius².
-            let nearer_umbrella_vertex = facets
+            let nearer_umbrella_vertex = others
                 .iter()
-                .flatten()
-                .zip(weights.iter().flatten())
-                .any(|(&p, &w)| p != q && (x - p).length_squared() - w < dq);
+                .any(|&(p, w)| (x - p).length_squared() - w < dq);
             if nearer_umbrella_vertex {
                 continue;
             }

@@ -188,7 +188,9 @@ pub fn geometry(
     // centre's cell is exempt, as its facets are (`refine::protection`).
     let far_test = distance_bound.filter(|_| !facets.is_empty() && r.dt.weight(q) == 0.0);
     if let Some(bound) = far_test {
-        if r.meeting[q as usize].is_none() {
+        // The triangles meeting the cell: a first clip among those its insertion inherited
+        // (`Refiner::inherited_meeting`), or the BVH's.
+        if r.meeting[q as usize].is_none() || r.meeting_inherited[q as usize] {
             r.cell(q);
         }
         let corners: Vec<[_; 3]> = facets

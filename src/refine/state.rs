@@ -8,6 +8,7 @@ use super::report::{Insertions, Skipped};
 use crate::delaunay::{Delaunay, InsertError, Insertion, StarScratch, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
 use crate::restricted::DualTable;
+use crate::surface::halfspace::HalfSpace;
 use crate::surface::{CellClip, ClipScratch, SurfaceOracle};
 
 /// True when cell clips can run on the thread pool (feature `parallel`, native builds).
@@ -68,6 +69,10 @@ pub struct Refiner<'a> {
     /// GeomRecov they are themselves stale (cells are clipped last, see `queues`), and their
     /// union grows with every generation.
     pub meeting: Vec<Option<Vec<u32>>>,
+    /// Per sample, whether its `meeting` list is the one its insertion inherited (feature
+    /// protection, [`Refiner::inherited_meeting`]) rather than a clip's: such a cell has not
+    /// been clipped yet.
+    pub meeting_inherited: Vec<bool>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
     /// Per sample, upper bounds of the deviations of its umbrella's triangles and of its far
@@ -133,6 +138,7 @@ impl<'a> Refiner<'a> {
             sample_triangle: vec![u32::MAX],
             cells: vec![None],
             meeting: vec![None],
+            meeting_inherited: vec![false],
             pole_h: vec![f64::NAN],
             deviation_upper: vec![[f64::NAN; 2]],
             insertions: Insertions::default(),
@@ -358,6 +364,7 @@ impl<'a> Refiner<'a> {
             self.sample_triangle.resize(need, u32::MAX);
             self.cells.resize(need, None);
             self.meeting.resize(need, None);
+            self.meeting_inherited.resize(need, false);
             self.pole_h.resize(need, f64::NAN);
             self.deviation_upper.resize(need, [f64::NAN; 2]);
             self.left_bad.resize(need, 0);
@@ -377,7 +384,8 @@ impl<'a> Refiner<'a> {
         }
         self.grow_per_sample(v);
         self.sample_triangle[v as usize] = triangle;
-        self.meeting[v as usize] = None;
+        self.meeting[v as usize] = self.inherited_meeting(v);
+        self.meeting_inherited[v as usize] = self.meeting[v as usize].is_some();
         self.changed(v);
         for k in 0..self.insertion.boundary.len() {
             let b = self.insertion.boundary[k];
@@ -385,6 +393,49 @@ impl<'a> Refiner<'a> {
                 self.changed(b);
             }
         }
+    }
+
+    /// Feature protection: the candidate triangles of the new sample `v`'s power cell without
+    /// clipping it, or `None` (then its first clip asks the BVH). The cell of `v` is covered by
+    /// the cells its insertion cut, those of the cavity boundary `B` (a point of `V_v` had
+    /// least power to some old vertex; `V_v` is the closure of its interior, whose points
+    /// changed from a cell that shrank, so one of `B`), and cells only shrink: the union of
+    /// the lists of `B` (each a superset of the triangles meeting its vertex's cell, the
+    /// contract of [`Refiner::meeting`]) is one for `V_v` now and later. Trimmed of the
+    /// triangles with all three corners outside one power bisector of `v` and a vertex of `B`
+    /// (the same planes and `f64` values as the cell clip, which drops them as outside), the
+    /// union stays about the size of one cell's list. The far-point test reads it instead of
+    /// clipping the new cell (`refine::deviation`, "Protected features"; FCycle clips the cell
+    /// once it has settled, among these triangles). Without balls the list starts as `None`,
+    /// as before this was added: outputs with features off are unchanged.
+    fn inherited_meeting(&self, v: VertexId) -> Option<Vec<u32>> {
+        // The first vertex cut no cell: space was no one's.
+        if !self.dt.is_regular() || self.insertion.boundary.is_empty() {
+            return None;
+        }
+        let mut list = Vec::new();
+        for &b in &self.insertion.boundary {
+            list.extend_from_slice(self.meeting[b as usize].as_deref()?);
+        }
+        list.sort_unstable();
+        list.dedup();
+        let (site, weight) = (self.dt.position(v), self.dt.weight(v));
+        let planes: Vec<HalfSpace> = self
+            .insertion
+            .boundary
+            .iter()
+            .map(|&b| (self.dt.position(b), self.dt.weight(b)))
+            .filter(|&(p, _)| p != site && p.is_finite())
+            .map(|(p, w)| HalfSpace::power_bisector(site, weight, p, w))
+            .collect();
+        let s = self.oracle.surface();
+        list.retain(|&t| {
+            let c = s.corners(t as usize);
+            !planes
+                .iter()
+                .any(|h| c.iter().all(|&x| h.value(x) > 0.0))
+        });
+        Some(list)
     }
 
     /// Stops keeping the dual table up to date: the insertions that follow (the protecting
@@ -437,6 +488,7 @@ impl<'a> Refiner<'a> {
             &mut center,
         );
         self.meeting[q as usize] = Some(list);
+        self.meeting_inherited[q as usize] = false;
         self.cells[q as usize] = Some(clip.clone());
         clip
     }
@@ -472,6 +524,7 @@ impl<'a> Refiner<'a> {
             for (q, clip, list) in done {
                 self.cells[q as usize] = Some(clip);
                 self.meeting[q as usize] = Some(list);
+                self.meeting_inherited[q as usize] = false;
             }
         }
         #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
