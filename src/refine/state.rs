@@ -64,15 +64,20 @@ pub struct Refiner<'a> {
     /// Cached `G ∩ V_q` per sample; `None` once the cell changed.
     pub cells: Vec<Option<CellClip>>,
     /// Per sample, a superset of the triangles of G meeting its cell: those that met it when it
-    /// was last clipped (cells only shrink). `None` until the first clip, which asks the BVH
-    /// with the box of the cell's Voronoi vertices: the neighbours' lists are no help, since in
-    /// GeomRecov they are themselves stale (cells are clipped last, see `queues`), and their
-    /// union grows with every generation.
+    /// was last clipped (cells only shrink). Without balls `None` until the first clip, which
+    /// asks the BVH with the box of the cell's Voronoi vertices: the neighbours' lists are no
+    /// help there, since in GeomRecov they are themselves stale (cells are clipped last, see
+    /// `queues`), and their union grows with every generation. With balls a new sample inherits
+    /// the union trimmed by its bisectors ([`Refiner::inherited_meeting`]), which its first
+    /// clip is run among: under a distance bound the far-point test clips every new cell at
+    /// its first geometry test, so the unions stay short.
     pub meeting: Vec<Option<Vec<u32>>>,
     /// Per sample, whether its `meeting` list is the one its insertion inherited (feature
     /// protection, [`Refiner::inherited_meeting`]) rather than a clip's: such a cell has not
     /// been clipped yet.
     pub meeting_inherited: Vec<bool>,
+    /// Marks per triangle of G for [`Refiner::inherited_meeting`] (all false between calls).
+    inherit_seen: std::cell::Cell<Vec<bool>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
     pub pole_h: Vec<f64>,
     /// Per sample, upper bounds of the deviations of its umbrella's triangles and of its far
@@ -139,6 +144,7 @@ impl<'a> Refiner<'a> {
             cells: vec![None],
             meeting: vec![None],
             meeting_inherited: vec![false],
+            inherit_seen: Default::default(),
             pole_h: vec![f64::NAN],
             deviation_upper: vec![[f64::NAN; 2]],
             insertions: Insertions::default(),
@@ -414,11 +420,22 @@ impl<'a> Refiner<'a> {
             return None;
         }
         let mut list = Vec::new();
+        let mut seen = self.inherit_seen.take();
+        seen.resize(self.oracle.surface().triangles.len(), false);
         for &b in &self.insertion.boundary {
-            list.extend_from_slice(self.meeting[b as usize].as_deref()?);
+            let Some(theirs) = self.meeting[b as usize].as_deref() else {
+                list.iter().for_each(|&t: &u32| seen[t as usize] = false);
+                self.inherit_seen.set(seen);
+                return None;
+            };
+            for &t in theirs {
+                if !std::mem::replace(&mut seen[t as usize], true) {
+                    list.push(t);
+                }
+            }
         }
-        list.sort_unstable();
-        list.dedup();
+        list.iter().for_each(|&t| seen[t as usize] = false);
+        self.inherit_seen.set(seen);
         let (site, weight) = (self.dt.position(v), self.dt.weight(v));
         let planes: Vec<HalfSpace> = self
             .insertion
@@ -435,6 +452,7 @@ impl<'a> Refiner<'a> {
                 .iter()
                 .any(|h| c.iter().all(|&x| h.value(x) > 0.0))
         });
+        list.sort_unstable();
         Some(list)
     }
 
