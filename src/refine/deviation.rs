@@ -139,10 +139,20 @@ pub fn deviates(
     oracle: &SurfaceOracle,
     abc: [DVec3; 3],
     dual_point: DVec3,
-    hint: u32,
+    hints: Hints,
     bound: f64,
 ) -> bool {
-    deviation_within(oracle, abc, dual_point, hint, bound).is_none()
+    deviation_within(oracle, abc, dual_point, hints, bound).is_none()
+}
+
+/// Triangles of G for [`deviation_within`]: the one holding the dual point first, then up to
+/// three more (`u32::MAX` for none; with feature protection the refinement passes the
+/// triangles holding the facet's corners).
+pub type Hints = [u32; 4];
+
+/// [`Hints`] with the dual point's triangle alone.
+pub fn hint(t: u32) -> Hints {
+    [t, u32::MAX, u32::MAX, u32::MAX]
 }
 
 /// [`deviation`] against `bound`, answered faster than computing it: `None` when it exceeds
@@ -153,15 +163,19 @@ pub fn deviates(
 /// distance as its upper bound, any other asks G's BVH only within `bound` (a query pruned at
 /// `bound` visits a few nodes, one pruned at the triangle's longest edge many), and the answer
 /// comes at the first probe beyond it. A probe exactly at `bound` counts as beyond (a tie of
-/// measure zero).
+/// measure zero). The other `hints` (seeds) serve as the first does, for a probe that is not
+/// within `bound` of it: a facet across a crease of G has its dual point's triangle on one
+/// side, and its probes near the corners on the other side are within the bound of their
+/// corners' triangles (with feature protection the refinement passes those; the answer is
+/// `None` exactly when without them, the upper bound can be larger).
 pub fn deviation_within(
     oracle: &SurfaceOracle,
     abc: [DVec3; 3],
     dual_point: DVec3,
-    hint: u32,
+    hints: Hints,
     bound: f64,
 ) -> Option<f64> {
-    within(oracle, abc, centre_gap(abc, dual_point), hint, bound)
+    within(oracle, abc, centre_gap(abc, dual_point), hints, bound)
 }
 
 /// [`deviation_within`] for [`deviation_power`]: a facet with a protecting ball corner.
@@ -169,21 +183,38 @@ pub fn deviation_power_within(
     oracle: &SurfaceOracle,
     abc: [DVec3; 3],
     dual_point: DVec3,
-    hint: u32,
+    hints: Hints,
     bound: f64,
 ) -> Option<f64> {
-    within(oracle, abc, plane_gap(abc, dual_point), hint, bound)
+    within(oracle, abc, plane_gap(abc, dual_point), hints, bound)
 }
 
 /// [`deviation_within`] given the centre figure `gap`.
-fn within(oracle: &SurfaceOracle, abc: [DVec3; 3], gap: f64, hint: u32, bound: f64) -> Option<f64> {
-    let [ha, hb, hc] = oracle.surface().corners(hint as usize);
+fn within(
+    oracle: &SurfaceOracle,
+    abc: [DVec3; 3],
+    gap: f64,
+    hints: Hints,
+    bound: f64,
+) -> Option<f64> {
+    let s = oracle.surface();
+    let [ha, hb, hc] = s.corners(hints[0] as usize);
     let mut upper = gap;
     if upper > bound {
         return None;
     }
     for p in probes(abc) {
         let mut d = point_triangle_distance(p, ha, hb, hc);
+        if d > bound {
+            d = hints[1..]
+                .iter()
+                .filter(|&&t| t != u32::MAX && t != hints[0])
+                .map(|&t| {
+                    let [a, b, c] = s.corners(t as usize);
+                    point_triangle_distance(p, a, b, c)
+                })
+                .fold(f64::INFINITY, f64::min);
+        }
         if d > bound {
             d = distance_to_g(oracle, p, bound);
             if d >= bound {
@@ -486,10 +517,10 @@ mod tests {
         assert!((d - 0.18).abs() < 1e-9, "{d}");
         // The criterion's faster question agrees, whatever triangle of G it is hinted with
         // (2 holds the dual point, 0 is the bottom face).
-        for hint in [2, 0] {
-            assert!(deviates(&oracle, lifted, cc, hint, 0.17));
-            assert!(!deviates(&oracle, lifted, cc, hint, 0.19));
-            assert!(!deviates(&oracle, t, cc, hint, 1e-9));
+        for hints in [hint(2), hint(0), [0, 2, 1, u32::MAX], [2, 0, 0, 3]] {
+            assert!(deviates(&oracle, lifted, cc, hints, 0.17));
+            assert!(!deviates(&oracle, lifted, cc, hints, 0.19));
+            assert!(!deviates(&oracle, t, cc, hints, 1e-9));
         }
         // CGAL's figure alone: the circumcentre's distance from the dual point.
         let far = cc + DVec3::new(0.0, 0.0, 0.4);

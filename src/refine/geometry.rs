@@ -285,9 +285,19 @@ fn facet_deviation(
     if let Some(answer) = id.and_then(|id| r.duals.deviation(id, bound)) {
         return answer;
     }
+    // With balls, the triangles holding the corners are hints too (the same answer, with an
+    // upper bound that can be larger: only the distance tests' cached bounds move, so outputs
+    // with features off stay as they were without them).
+    let hints = match r.dt.is_regular() {
+        true => {
+            let [a, b, c] = f.vertices.map(|v| r.sample_triangle[v as usize]);
+            [f.triangle, a, b, c]
+        }
+        false => super::deviation::hint(f.triangle),
+    };
     let answer = match weighted {
-        true => deviation_power_within(r.oracle, abc, f.point, f.triangle, bound),
-        false => deviation_within(r.oracle, abc, f.point, f.triangle, bound),
+        true => deviation_power_within(r.oracle, abc, f.point, hints, bound),
+        false => deviation_within(r.oracle, abc, f.point, hints, bound),
     };
     if let Some(id) = id {
         r.duals.keep_deviation(id, bound, answer);

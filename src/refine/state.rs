@@ -412,11 +412,16 @@ impl<'a> Refiner<'a> {
     /// (the same planes and `f64` values as the cell clip, which drops them as outside), the
     /// union stays about the size of one cell's list. The far-point test reads it instead of
     /// clipping the new cell (`refine::deviation`, "Protected features"; FCycle clips the cell
-    /// once it has settled, among these triangles). Without balls the list starts as `None`,
-    /// as before this was added: outputs with features off are unchanged.
+    /// once it has settled, among these triangles). Without balls, or without a distance
+    /// bound (no far-point test: the unions would chain through GeomRecov until FCycle, +2.4 %
+    /// instructions on fandisk at the default λ), the list starts as `None`, as before this
+    /// was added: outputs with features off are unchanged.
     fn inherited_meeting(&self, v: VertexId) -> Option<Vec<u32>> {
         // The first vertex cut no cell: space was no one's.
-        if !self.dt.is_regular() || self.insertion.boundary.is_empty() {
+        if !self.dt.is_regular()
+            || self.distance_bound.is_none()
+            || self.insertion.boundary.is_empty()
+        {
             return None;
         }
         let mut list = Vec::new();
@@ -448,9 +453,7 @@ impl<'a> Refiner<'a> {
         let s = self.oracle.surface();
         list.retain(|&t| {
             let c = s.corners(t as usize);
-            !planes
-                .iter()
-                .any(|h| c.iter().all(|&x| h.value(x) > 0.0))
+            !planes.iter().any(|h| c.iter().all(|&x| h.value(x) > 0.0))
         });
         list.sort_unstable();
         Some(list)

@@ -71,7 +71,9 @@
 //! the triangle (`r(t) ≤ resolution_floor ·` G's local edge length at a triangle of G at `q`,
 //! `refine::sizing::resolution_scale`).
 
-use super::deviation::{deviation, deviation_power, deviation_power_within, deviation_within};
+use super::deviation::{
+    deviation, deviation_power, deviation_power_within, deviation_within, hint,
+};
 use super::protection::{protect_surface_shrunk, RunProtection, MAX_SHRINK_LEVEL};
 use super::queues::Test;
 use super::sizing::SizingField;
@@ -948,8 +950,8 @@ fn deviations(
             }
             let (c, host) = (scratch.dual_points[i], scratch.dual_hosts[i]);
             let upper = match at_ball(t) {
-                false => deviation_within(oracle, corners(t), c, host, bound),
-                true => deviation_power_within(oracle, corners(t), c, host, bound),
+                false => deviation_within(oracle, corners(t), c, hint(host), bound),
+                true => deviation_power_within(oracle, corners(t), c, hint(host), bound),
             };
             match upper {
                 Some(u) => (u, false),
