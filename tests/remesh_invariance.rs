@@ -147,6 +147,32 @@ fn other_scales_give_the_same_run() {
     }
 }
 
+/// The frame is exactly translation invariant: a copy moved by `t` holds `fl(x + t)`, and the
+/// run on it is the run, in place, on that rounding moved back (`fl(x + t) - t`, exact), bit for
+/// bit: the same triangles and working positions. What differs from the model as given is
+/// only the rounding of the input itself. (Centred on the box's midpoint, which rounds at the
+/// ulp of 1e6 but not in place, the move by (1234567.89, −0.3, 42) gave another run: 64
+/// working coordinates off the model's grid points against 31 for its rounding in place.)
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_moved_copy_gives_the_run_of_its_rounding_in_place() {
+    let (mesh, params) = small_sphere();
+    for t in [
+        DVec3::new(1e6, 1e6, 0.0),
+        DVec3::new(1234567.89, -0.3, 42.0),
+    ] {
+        let far = moved(&mesh, |p| p + t);
+        let back = moved(&far, |p| p - t);
+        let (a, b) = (run(&far, &params), run(&back, &params));
+        assert_eq!(a.triangles, b.triangles, "moved by {t}");
+        assert_eq!(a.working_positions, b.working_positions, "moved by {t}");
+        assert_eq!(
+            a.report.quality.hausdorff_relative,
+            b.report.quality.hausdorff_relative
+        );
+    }
+}
+
 /// Remeshes `mesh` scaled and moved (scaling `maxRadius` with it) and checks each run against
 /// the original within `count` and `hausdorff` (relative).
 fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) {

@@ -12,18 +12,34 @@
 //! w = snap((x - c) / D),    snap(v) = round(v · 2^GRID_BITS) / 2^GRID_BITS
 //! ```
 //!
-//! with `c` the box's midpoint and `D` its diagonal. A scaled or moved copy of the model gives
-//! `(x' - c') / D'` equal to `(x - c) / D` up to a few ulps (of 1) plus the rounding of its
-//! input, and the snap maps both to the same grid point unless the value lies within that
-//! distance of a half-step: then the working model, and the run, are the same bit for bit.
+//! with `c` the box's midpoint and `D` its diagonal, computed as `((x - lo) - h) / D` from the
+//! box's low corner `lo` and half-extent `h = (hi - lo) / 2` (see below why not `x - c`). A
+//! scaled or moved copy of the model gives `(x' - c') / D'` equal to `(x - c) / D` up to a few
+//! ulps (of 1) plus the rounding of its input, and the snap maps both to the same grid point
+//! unless the value lies within that distance of a half-step: then the working model, and the
+//! run, are the same bit for bit.
 //!
-//! - A power-of-two scale is exact all the way (`c`, `D` and the division scale exactly), so
-//!   the output is the original's, scaled, bit for bit.
+//! - A power-of-two scale is exact all the way (`lo`, `h`, `D` and every operation scale
+//!   exactly), so the output is the original's, scaled, bit for bit.
 //! - Any other scale (1e-3, 0.3) perturbs `w` by a few ulps: the snap absorbs it except for
 //!   coordinates within that of a half-step, about `2^(GRID_BITS - 50)` of them (2e-6 each).
-//! - A translation rounds the input at the new position (at 1e6 from the origin, to 1.2e-10):
-//!   for a model whose size is not much larger than that, the snap cannot absorb it for every
-//!   coordinate, and the run differs in its last bits; the vertex count still agrees to ±1 %.
+//! - A translation by `t` rounds the input at the new position: the moved copy holds
+//!   `x' = fl(x + t)`, not `x + t` (at 1e6 from the origin, to the ulp there, 1.2e-10). That is
+//!   a different model, the rounded one `x'' = x' - t` moved exactly (`x' - t` is exact
+//!   when the move is larger than the model's coordinates, Sterbenz), and the frame is
+//!   exactly invariant under an exact move: `x' - lo'` is the same real number as
+//!   `x'' - lo''`, and a correctly rounded operation depends only on its exact result, so
+//!   `x - lo`, `hi - lo`, the halving, the difference and the division give the same bits in
+//!   both, and the run on the moved copy is the run on `x''` in place, bit for bit
+//!   (tested). The box's midpoint `lo/2 + hi/2` would
+//!   not do: at 1e6 it rounds to the ulp there, in place it does not (half the time per axis),
+//!   and the half-ulp shift of every coordinate moved about 3 % of them to another grid point
+//!   (fandisk by (1e6, 0, 0): 153 coordinates instead of its rounding's 99). What is left is
+//!   the rounding of the input itself, which no frame can undo: it moves a coordinate to the
+//!   next grid point when it falls within the rounding of a half-step (1 % of fandisk's at 1e6),
+//!   and refinement finer than G's facets is chaotic in such bits; the vertex count agrees to
+//!   ±1 %, an extremal figure such as the Hausdorff distance under a pure size cap does not
+//!   (ARCHITECTURE, Working frame).
 //!
 //! The cost: G in the working frame is the user's G moved by at most half a grid step,
 //! `2^-(GRID_BITS + 1)` of the diagonal (1.2e-10) per coordinate, and the output is mapped back
@@ -45,6 +61,10 @@ pub struct Frame {
     pub center: DVec3,
     /// The centred coordinates are divided by it: the box's diagonal.
     pub unit: f64,
+    /// The box's low corner and half its extent: the way in centres by `(p - low) - half`
+    /// (see [`Frame::to_work`]).
+    low: DVec3,
+    half: DVec3,
 }
 
 impl Default for Frame {
@@ -70,6 +90,8 @@ impl Frame {
     pub const IDENTITY: Frame = Frame {
         center: DVec3::ZERO,
         unit: 1.0,
+        low: DVec3::ZERO,
+        half: DVec3::ZERO,
     };
 
     /// The frame of the finite points among `points` (the identity when there are none, or
@@ -85,7 +107,12 @@ impl Frame {
             return Frame::IDENTITY;
         }
         let center = bbox.min * 0.5 + bbox.max * 0.5;
-        Frame { center, unit: diag }
+        Frame {
+            center,
+            unit: diag,
+            low: bbox.min,
+            half: (bbox.max - bbox.min) * 0.5,
+        }
     }
 
     /// The user's point `p` in the working frame.
@@ -94,7 +121,7 @@ impl Frame {
         if self.is_identity() {
             return p;
         }
-        let w = (p - self.center) / self.unit;
+        let w = ((p - self.low) - self.half) / self.unit;
         DVec3::new(snap(w.x), snap(w.y), snap(w.z))
     }
 
@@ -186,6 +213,39 @@ mod tests {
                 w.to_array().iter().all(|x| x.to_bits() == 0),
                 "{p} -> {w:?}"
             );
+        }
+    }
+
+    /// A translation is exact on the coordinates it rounds to (`(x + t) - t` is what the
+    /// moved copy holds, moved back): the moved copy and that rounded copy in place give the
+    /// same working coordinates, every one, bit for bit. Centring on the box's midpoint
+    /// `min / 2 + max / 2` did not: at 1e6 the midpoint rounds to the ulp there (half the
+    /// time per axis), in place it does not, and every coordinate moved by that half-ulp.
+    #[test]
+    fn a_moved_copy_lands_on_the_grid_points_of_its_rounding_in_place() {
+        let base: Vec<DVec3> = far()
+            .iter()
+            .map(|&p| (p - DVec3::new(1e6, 1e6, 0.0)) * 3.1)
+            .collect();
+        let shifts = [
+            DVec3::new(1e6, 0.0, 0.0),
+            DVec3::new(0.0, 1e6, 0.0),
+            DVec3::new(0.0, 0.0, 1e6),
+            DVec3::new(1e6, 1e6, 0.0),
+            DVec3::new(1234567.89, -0.3, 42.0),
+            DVec3::new(-3e7, 5e5, 1e9),
+        ];
+        for t in shifts {
+            // Both ends of every axis's span moved: the midpoint's rounding differs.
+            for stretch in [1.0, 1.0 + 2f64.powi(-40), 1.0 + 3.0 * 2f64.powi(-41)] {
+                let pts: Vec<DVec3> = base.iter().map(|&p| p * stretch).collect();
+                let moved: Vec<DVec3> = pts.iter().map(|&p| p + t).collect();
+                let rounded: Vec<DVec3> = moved.iter().map(|&p| p - t).collect();
+                let (f, g) = (Frame::of(&moved), Frame::of(&rounded));
+                for (m, r) in moved.iter().zip(&rounded) {
+                    assert_eq!(f.to_work(*m), g.to_work(*r), "moved by {t}");
+                }
+            }
         }
     }
 
