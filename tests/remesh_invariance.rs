@@ -173,6 +173,24 @@ fn a_moved_copy_gives_the_run_of_its_rounding_in_place() {
     }
 }
 
+/// A creased model (a capped cylinder: two 90° rims) under a distance bound: the bound is what
+/// sets the Hausdorff distance (each run's is within it, and within ±5 % of the original's),
+/// and the count stays within ±1 %. Without a distance bound, on a creased model the maximum
+/// sits at one of G's sharp corners, which the refinement does not control, and inputs
+/// sharing one moved copy spread by up to −8 %…+20 % (issue 11's note; `examples/
+/// remesh_invariance --cells`): no run on the moved file can be within ±5 % of all of them.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_creased_model_under_a_distance_bound_keeps_count_and_fidelity() {
+    let obj = common::cylinder_obj(48, 4, 1.0, [0.37, -0.21, 0.55]);
+    let mesh = parse_obj(&obj).unwrap().mesh;
+    let params = Params {
+        max_distance_relative: Some(2e-3),
+        ..Params::default()
+    };
+    check_moves(&mesh, &params, 0.01, 0.05);
+}
+
 /// Remeshes `mesh` scaled and moved (scaling `maxRadius` with it) and checks each run against
 /// the original within `count` and `hausdorff` (relative).
 fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) {
@@ -202,6 +220,9 @@ fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) 
         let r = &out.report;
         let n = r.output_vertices as f64;
         let h = r.quality.hausdorff_relative.unwrap();
+        if let Some(d) = params.max_distance_relative {
+            assert!(h <= d, "{what}: Hausdorff {h} beyond the bound {d}");
+        }
         assert!(
             r.converged && r.topology.preserved,
             "{what}: {}",
