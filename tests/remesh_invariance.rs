@@ -176,9 +176,10 @@ fn a_moved_copy_gives_the_run_of_its_rounding_in_place() {
 /// A creased model (a capped cylinder: two 90° rims) under a distance bound: the bound is what
 /// sets the Hausdorff distance (each run's is within it, and within ±5 % of the original's),
 /// and the count stays within ±1 %. Without a distance bound, on a creased model the maximum
-/// sits at one of G's sharp corners, which the refinement does not control, and inputs
-/// sharing one moved copy spread by up to −8 %…+20 % (issue 11's note; `examples/
-/// remesh_invariance --cells`): no run on the moved file can be within ±5 % of all of them.
+/// sits at one of G's sharp corners, which the refinement does not control, and inputs that
+/// all give one file when moved by (1e6, 1e6, 0) spread by up to 36 % (a generated bracket
+/// under a size cap; fandisk at λ 0.02: 25 %; `examples/remesh_invariance --cells`), so no run
+/// on that file can be within ±5 % of each (README, "Where the model sits does not matter").
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn a_creased_model_under_a_distance_bound_keeps_count_and_fidelity() {

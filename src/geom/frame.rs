@@ -33,8 +33,9 @@
 //!   both, and the run on the moved copy is the run on `x''` in place, bit for bit
 //!   (tested). The box's midpoint `lo/2 + hi/2` would
 //!   not do: at 1e6 it rounds to the ulp there, in place it does not (half the time per axis),
-//!   and the half-ulp shift of every coordinate moved about 3 % of them to another grid point
-//!   (fandisk by (1e6, 0, 0): 153 coordinates instead of its rounding's 99). What is left is
+//!   and the half-ulp shift of every coordinate moved about 1 % of them to another grid point
+//!   (fandisk by (1e6, 0, 0): 153 coordinates off the model's grid points instead of its
+//!   rounding's 99). What is left is
 //!   the rounding of the input itself, which no frame can undo: it moves a coordinate to the
 //!   next grid point when it falls within the rounding of a half-step (1 % of fandisk's at 1e6),
 //!   and refinement finer than G's facets is chaotic in such bits; the vertex count agrees to
