@@ -147,6 +147,51 @@ fn other_scales_give_the_same_run() {
     }
 }
 
+/// The frame is exactly translation invariant: a copy moved by `t` holds `fl(x + t)`, and the
+/// run on it is the run, in place, on that rounding moved back (`fl(x + t) - t`, exact), bit for
+/// bit: the same triangles and working positions. What differs from the model as given is
+/// only the rounding of the input itself. (Centred on the box's midpoint, which rounds at the
+/// ulp of 1e6 but not in place, the move by (1234567.89, −0.3, 42) gave another run: 64
+/// working coordinates off the model's grid points against 31 for its rounding in place.)
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_moved_copy_gives_the_run_of_its_rounding_in_place() {
+    let (mesh, params) = small_sphere();
+    for t in [
+        DVec3::new(1e6, 1e6, 0.0),
+        DVec3::new(1234567.89, -0.3, 42.0),
+    ] {
+        let far = moved(&mesh, |p| p + t);
+        let back = moved(&far, |p| p - t);
+        let (a, b) = (run(&far, &params), run(&back, &params));
+        assert_eq!(a.triangles, b.triangles, "moved by {t}");
+        assert_eq!(a.working_positions, b.working_positions, "moved by {t}");
+        assert_eq!(
+            a.report.quality.hausdorff_relative,
+            b.report.quality.hausdorff_relative
+        );
+    }
+}
+
+/// A creased model (a capped cylinder: two 90° rims) under a distance bound: the bound is what
+/// sets the Hausdorff distance (each run's is within it, and within ±5 % of the original's),
+/// and the count stays within ±1 %. Without a distance bound, on a creased model the maximum
+/// sits at one of G's sharp corners, which the refinement does not control, and inputs that
+/// all give one file when moved by (1e6, 1e6, 0) spread by up to 36 % (a generated bracket
+/// under a size cap; fandisk at λ 0.02: 25 %; `examples/remesh_invariance --cells`), so no run
+/// on that file can be within ±5 % of each (README, "Where the model sits does not matter").
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_creased_model_under_a_distance_bound_keeps_count_and_fidelity() {
+    let obj = common::cylinder_obj(48, 4, 1.0, [0.37, -0.21, 0.55]);
+    let mesh = parse_obj(&obj).unwrap().mesh;
+    let params = Params {
+        max_distance_relative: Some(2e-3),
+        ..Params::default()
+    };
+    check_moves(&mesh, &params, 0.01, 0.05);
+}
+
 /// Remeshes `mesh` scaled and moved (scaling `maxRadius` with it) and checks each run against
 /// the original within `count` and `hausdorff` (relative).
 fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) {
@@ -176,6 +221,9 @@ fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) 
         let r = &out.report;
         let n = r.output_vertices as f64;
         let h = r.quality.hausdorff_relative.unwrap();
+        if let Some(d) = params.max_distance_relative {
+            assert!(h <= d, "{what}: Hausdorff {h} beyond the bound {d}");
+        }
         assert!(
             r.converged && r.topology.preserved,
             "{what}: {}",
