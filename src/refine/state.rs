@@ -71,7 +71,7 @@ pub struct Refiner<'a> {
     /// asks the BVH with the box of the cell's Voronoi vertices: the neighbours' lists are no
     /// help there, since in GeomRecov they are themselves stale (cells are clipped last, see
     /// `queues`), and their union grows with every generation. With balls a new sample inherits
-    /// the union trimmed by its bisectors ([`Refiner::inherited_meeting`]), which its first
+    /// the union trimmed by its bisectors (`Refiner::inherited_meeting`), which its first
     /// clip is run among: under a distance bound the far-point test clips every new cell at
     /// its first geometry test, so the unions stay short.
     pub meeting: Vec<Option<Vec<u32>>>,
@@ -84,7 +84,7 @@ pub struct Refiner<'a> {
     /// BVH ([`Refiner::wants_cell_lists`]).
     unlisted: usize,
     /// Per sample, whether its `meeting` list is the one its insertion inherited (feature
-    /// protection, [`Refiner::inherited_meeting`]) rather than a clip's: such a cell has not
+    /// protection, `Refiner::inherited_meeting`) rather than a clip's: such a cell has not
     /// been clipped yet.
     pub meeting_inherited: Vec<bool>,
     /// Marks per triangle of G for [`Refiner::inherited_meeting`] (all false between calls).
