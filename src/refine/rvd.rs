@@ -171,6 +171,11 @@ impl Neighbors {
         let mut out = 0usize;
         for v in 0..ids {
             let (lo, hi) = (count[v] as usize, count[v + 1] as usize);
+            if lo == hi {
+                // The infinite vertex (id 0) and ids without a live vertex have no row.
+                start[v + 1] = out as u32;
+                continue;
+            }
             let pv = dt.position(v as VertexId);
             for k in lo..hi {
                 let x = list[k];

@@ -27,19 +27,37 @@ pub fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> (f64, f64) {
     ((p - (a + t * d)).length(), t)
 }
 
-/// Distance from `p` to the triangle `abc`, also where `p` lies on an edge of a sliver:
-/// `point_triangle_distance` rounds there by more than the tolerance (a ball centre exactly on
-/// a rim edge of `gen_creased.py block --seed 7`, read 1.03e-9 of the diagonal off the
-/// bottom triangle of aspect 5 000 it is on, made a converged output "straddle" the rim), so
-/// the least of it and the distances to the three edges, which lie in the triangle.
+/// Distance from `p` to the triangle `abc`, also at G's slivers, where
+/// `point_triangle_distance` (Ericson's closest point) rounds by more than the tolerance:
+///
+/// - on an edge: a ball centre exactly on a rim edge of `gen_creased.py block --seed 7` read
+///   1.03e-9 of the diagonal off the bottom triangle of aspect 5 000 it is on, and a converged
+///   output "straddled" the rim;
+/// - inside: a sample inside the 2e-5 thick side face of `tests/data/bad/cube_and_thin_plate.obj`
+///   (aspect 5e4 in the working frame) read 1.0025e-9 off when the corner the closest point is
+///   built from is the far one, and `refine::verify` called it off G.
+///
+/// So the least of that, the distances to the three edges (which lie in the triangle) and,
+/// when `p` projects inside the triangle (the three edge tests on the side of the normal), the
+/// distance to the triangle's plane: `|(p − a)·n| / |n|` rounds by about `ε |p − a|`, whatever
+/// the triangle's shape, where the closest point `a + v ab + w ac` rounds by `ε |ab|` in the
+/// direction the sliver is thin in.
 pub fn triangle_distance(p: DVec3, a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let d = point_triangle_distance(p, a, b, c);
     if d == 0.0 {
         return d;
     }
-    d.min(segment_distance(p, a, b).0)
+    let mut d = d
+        .min(segment_distance(p, a, b).0)
         .min(segment_distance(p, b, c).0)
-        .min(segment_distance(p, c, a).0)
+        .min(segment_distance(p, c, a).0);
+    let n = (b - a).cross(c - a);
+    let len = n.length();
+    let inside = |u: DVec3, v: DVec3| n.dot((v - u).cross(p - u)) >= 0.0;
+    if len > 0.0 && inside(a, b) && inside(b, c) && inside(c, a) {
+        d = d.min((p - a).dot(n).abs() / len);
+    }
+    d
 }
 
 /// The places of every output vertex (see the module docs).
@@ -327,5 +345,27 @@ mod tests {
         // Off the triangle it is the distance still.
         let q = DVec3::new(-0.1915030510510609, y, z + 0.25);
         assert!((triangle_distance(q, a, b, c) - 0.25).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_point_inside_a_sliver_is_on_the_triangle() {
+        // Half of the 2e-5 thick side face of `tests/data/bad/cube_and_thin_plate.obj` in the
+        // working frame (aspect 5e4) and an output vertex inside it, on its plane exactly:
+        // built from its far corner, the closest point rounds 1.0025e-9 away.
+        let (x0, x1, y) = (0.15075567224994302, 0.4522670169826597, 0.15075567224994302);
+        let (z0, z1) = (-0.15075567224994302, -0.15074964216910303);
+        let (a, b, c) = (
+            DVec3::new(x0, y, z0),
+            DVec3::new(x1, y, z1),
+            DVec3::new(x1, y, z0),
+        );
+        let p = DVec3::new(0.4145780989664444, y, -0.15075265720950085);
+        assert!(point_triangle_distance(p, a, b, c) > super::super::OUTPUT_TOLERANCE);
+        assert_eq!(triangle_distance(p, a, b, c), 0.0);
+        // Off the plane, inside: the plane distance; outside: the edge's.
+        let q = DVec3::new(0.4145780989664444, y + 0.125, -0.15075265720950085);
+        assert!((triangle_distance(q, a, b, c) - 0.125).abs() < 1e-15);
+        let r = DVec3::new(x1 + 0.5, y, z0);
+        assert!((triangle_distance(r, a, b, c) - 0.5).abs() < 1e-15);
     }
 }
