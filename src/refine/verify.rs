@@ -462,7 +462,8 @@ fn check_on_g(oracle: &SurfaceOracle, out: &Remeshed) -> Result<(), String> {
         .position(|&p| holders(oracle, p).is_empty())
     {
         Some(v) => Err(format!(
-            "output vertex {v} at {} is not on G",
+            "output vertex {v} at {} (working frame: centred on G's box, in units of its \
+             diagonal) is not on G within 1e-9 of the diagonal",
             out.positions[v]
         )),
         None => Ok(()),
