@@ -1,8 +1,11 @@
 //! A property loop over parse → validate → remesh: mutates the inputs of the bad-input corpus
 //! (`tests/data/bad/`; half the cases move vertices of its accepted inputs, the rest edit any
 //! file's lines, tokens and bytes), and reports every case that panics, is accepted
-//! but cannot be remeshed, converges with a broken output, or runs too long. Not part of CI:
-//! run it for a few minutes and freeze its finds into the corpus.
+//! but cannot be remeshed, converges with a broken output, gives an output that
+//! `verify_remeshed` rejects (converged or not: the report must tell the truth about any
+//! output), or runs too long. A third of the cases run with feature protection. Not part of
+//! CI: run it for a few minutes (a dev build keeps the debug assertions: `cargo run --example
+//! fuzz_inputs`) and freeze its finds into the corpus.
 //!
 //! ```text
 //! cargo run --release --example fuzz_inputs -- SEED N DIR
@@ -19,7 +22,7 @@
 use delaunay_remesh::input::crossing::{find_crossings, Budget};
 use delaunay_remesh::input::obj::parse_obj_bytes;
 use delaunay_remesh::input::{validate, ValidateOptions};
-use delaunay_remesh::{remesh, Params};
+use delaunay_remesh::{remesh, verify_remeshed, Params};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -172,7 +175,7 @@ enum Verdict {
     Find(&'static str, String),
 }
 
-fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
+fn run_case(bytes: &[u8], lambda: f64, features: bool) -> Verdict {
     let Ok(obj) = parse_obj_bytes(bytes) else {
         return Verdict::Fine;
     };
@@ -184,6 +187,7 @@ fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
         lambda,
         max_vertices: 300,
         max_seconds: Some(10.0),
+        features,
         ..Params::default()
     };
     match remesh(&obj.mesh, &params, &mut |_| true) {
@@ -198,7 +202,10 @@ fn run_case(bytes: &[u8], lambda: f64) -> Verdict {
             if r.converged && !r.topology.preserved {
                 return Verdict::Find("converged_broken", format!("{:?}", r.topology));
             }
-            Verdict::Fine
+            match verify_remeshed(&obj.mesh, &params, &out) {
+                Ok(()) => Verdict::Fine,
+                Err(e) => Verdict::Find("verify_failed", e),
+            }
         }
     }
 }
@@ -277,16 +284,18 @@ fn main() {
             bytes = mutate(&bytes, &mut rng, geometric);
         }
         let lambda = [0.02, 0.05, 0.1, 0.3][rng.below(4)];
+        let features = rng.below(3) == 0;
         std::fs::write(dir.join("current.obj"), &bytes).expect("write current.obj");
         let t = Instant::now();
-        let verdict = std::panic::catch_unwind(|| run_case(&bytes, lambda)).unwrap_or_else(|p| {
-            let msg = p
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_default();
-            Verdict::Find("panic", msg)
-        });
+        let verdict = std::panic::catch_unwind(|| run_case(&bytes, lambda, features))
+            .unwrap_or_else(|p| {
+                let msg = p
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default();
+                Verdict::Find("panic", msg)
+            });
         let secs = t.elapsed().as_secs_f64();
         let verdict = match verdict {
             Verdict::Fine if secs > 20.0 => Verdict::Find("slow", format!("{secs:.1} s")),
@@ -306,7 +315,11 @@ fn main() {
             finds += 1;
             let file = dir.join(format!("find_{seed}_{case}_{kind}.obj"));
             std::fs::write(&file, &bytes).expect("write the find");
-            println!("{}: {kind} (from {name}): {message}", file.display());
+            let with = if features { ", features" } else { "" };
+            println!(
+                "{}: {kind} (from {name}, λ {lambda}{with}): {message}",
+                file.display()
+            );
         }
     }
     let _ = std::fs::remove_file(dir.join("current.obj"));
