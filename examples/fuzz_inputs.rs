@@ -191,6 +191,9 @@ fn run_case(bytes: &[u8], lambda: f64, features: bool) -> Verdict {
         ..Params::default()
     };
     match remesh(&obj.mesh, &params, &mut |_| true) {
+        // The one refusal that depends on the run's parameters (its size floor), made by
+        // `remesh`, not `validate` (as `tests/bad_inputs.rs` takes it).
+        Err(e) if e.code() == "ThinComponent" => Verdict::Fine,
         Err(e) => Verdict::Find("accepted_not_remeshed", e.to_string()),
         Ok(out) => {
             let r = &out.report;

@@ -106,3 +106,24 @@ fn verify_finds_an_output_vertex_off_g_in_every_phase() {
         );
     }
 }
+
+/// A protected run on two nested cubes (axis-aligned, its samples on symmetric positions, so
+/// cells pass exactly through G's edges) converges and passes `verify`. The cell clip used
+/// to take its bisector planes in the order of the neighbours' ids: `verify`'s rebuilt
+/// triangulation numbers the same weighted points otherwise, its floating-point clip of the
+/// cell of a sample on the inner cube's face found a second, empty-edged piece of that face
+/// which the refiner's order did not, and a converged output failed the per-patch check.
+/// Now the planes come in the order of their positions, the same in any triangulation.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_protected_run_on_nested_cubes_passes_verify() {
+    let obj =
+        delaunay_remesh::input::obj::parse_obj(include_str!("data/bad/nested_cubes.obj")).unwrap();
+    let p = Params {
+        features: true,
+        ..Params::default()
+    };
+    let out = delaunay_remesh::remesh(&obj.mesh, &p, &mut |_| true).unwrap();
+    assert!(out.report.converged && out.report.topology.preserved);
+    delaunay_remesh::verify_remeshed(&obj.mesh, &p, &out).unwrap();
+}

@@ -794,7 +794,15 @@ pub fn clip_cell_of(
             }
         }
     }
-    s.verts.sort_unstable();
+    // In the order of their positions, not their ids: the clip is computed plane by plane
+    // in floating point, so the same cell in another triangulation of the same weighted
+    // points (`refine::verify`'s rebuild numbers them otherwise) gets the same bits.
+    s.verts.sort_unstable_by(|&a, &b| {
+        let (p, q) = (dt.position(a), dt.position(b));
+        p.x.total_cmp(&q.x)
+            .then(p.y.total_cmp(&q.y))
+            .then(p.z.total_cmp(&q.z))
+    });
     s.points.clear();
     s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
     // A power cell in a regular triangulation: the planes are power bisectors.
