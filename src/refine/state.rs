@@ -684,6 +684,28 @@ pub fn clip_facet_of(
     } else {
         fbox.intersection(bounds)
     };
+    // The bounding planes in the order of the neighbours' positions, not of the ring (which
+    // starts where the triangulation puts it): the same facet gets the same bits in any
+    // triangulation of the same weighted points, as the cell clips do (`clip_cell_of`).
+    let key = |a: &DVec3, b: &DVec3| {
+        a.x.total_cmp(&b.x)
+            .then(a.y.total_cmp(&b.y))
+            .then(a.z.total_cmp(&b.z))
+    };
+    if regular {
+        let w = &weights[2..];
+        let mut pairs: Vec<(DVec3, f64)> =
+            b.points.iter().copied().zip(w.iter().copied()).collect();
+        pairs.sort_unstable_by(|x, y| key(&x.0, &y.0));
+        weights.truncate(2);
+        b.points.clear();
+        for (pos, w) in pairs {
+            b.points.push(pos);
+            weights.push(w);
+        }
+    } else {
+        b.points.sort_unstable_by(key);
+    }
     let (qp, pp) = (dt.position(q), dt.position(p));
     oracle.clip_facet(qp, pp, b.points, fbox, b.scratch)
 }
