@@ -634,6 +634,29 @@ pub struct FacetBuffers<'b> {
     pub scratch: &'b mut ClipScratch,
 }
 
+/// Sorts `items` by the lexicographic order of their positions (`f64::total_cmp` per
+/// coordinate), so that a clip takes its planes in an order of the geometry alone. An
+/// insertion sort: the lists are one cell's or facet's neighbours, a few dozen, and a
+/// generic sort instantiated for them cost 3 KB of the package.
+fn sort_by_position<T: Copy>(items: &mut [T], pos: impl Fn(&T) -> DVec3) {
+    let before = |a: DVec3, b: DVec3| {
+        a.x.total_cmp(&b.x)
+            .then(a.y.total_cmp(&b.y))
+            .then(a.z.total_cmp(&b.z))
+            .is_lt()
+    };
+    for i in 1..items.len() {
+        let x = items[i];
+        let px = pos(&x);
+        let mut j = i;
+        while j > 0 && before(px, pos(&items[j - 1])) {
+            items[j] = items[j - 1];
+            j -= 1;
+        }
+        items[j] = x;
+    }
+}
+
 /// `F ∩ G` in `dt` for the (power) facet dual to the Delaunay edge `(q, p)`, whose ring of
 /// tetrahedra starts at `t` (`[t, q, p]`); `center(t)` is the dual centre of a finite
 /// tetrahedron (the refiner's cache, or `Delaunay::dual_center`).
@@ -687,16 +710,14 @@ pub fn clip_facet_of(
     // The bounding planes in the order of the neighbours' positions, not of the ring (which
     // starts where the triangulation puts it): the same facet gets the same bits in any
     // triangulation of the same weighted points, as the cell clips do (`clip_cell_of`).
-    let key = |a: &DVec3, b: &DVec3| {
-        a.x.total_cmp(&b.x)
-            .then(a.y.total_cmp(&b.y))
-            .then(a.z.total_cmp(&b.z))
-    };
     if regular {
-        let w = &weights[2..];
-        let mut pairs: Vec<(DVec3, f64)> =
-            b.points.iter().copied().zip(w.iter().copied()).collect();
-        pairs.sort_unstable_by(|x, y| key(&x.0, &y.0));
+        let mut pairs: Vec<(DVec3, f64)> = b
+            .points
+            .iter()
+            .copied()
+            .zip(weights[2..].iter().copied())
+            .collect();
+        sort_by_position(&mut pairs, |x| x.0);
         weights.truncate(2);
         b.points.clear();
         for (pos, w) in pairs {
@@ -704,7 +725,7 @@ pub fn clip_facet_of(
             weights.push(w);
         }
     } else {
-        b.points.sort_unstable_by(key);
+        sort_by_position(b.points, |&x| x);
     }
     let (qp, pp) = (dt.position(q), dt.position(p));
     oracle.clip_facet(qp, pp, b.points, fbox, b.scratch)
@@ -819,12 +840,7 @@ pub fn clip_cell_of(
     // In the order of their positions, not their ids: the clip is computed plane by plane
     // in floating point, so the same cell in another triangulation of the same weighted
     // points (`refine::verify`'s rebuild numbers them otherwise) gets the same bits.
-    s.verts.sort_unstable_by(|&a, &b| {
-        let (p, q) = (dt.position(a), dt.position(b));
-        p.x.total_cmp(&q.x)
-            .then(p.y.total_cmp(&q.y))
-            .then(p.z.total_cmp(&q.z))
-    });
+    sort_by_position(&mut s.verts, |&v| dt.position(v));
     s.points.clear();
     s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
     // A power cell in a regular triangulation: the planes are power bisectors.
