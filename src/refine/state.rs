@@ -634,26 +634,27 @@ pub struct FacetBuffers<'b> {
     pub scratch: &'b mut ClipScratch,
 }
 
-/// Sorts `items` by the lexicographic order of their positions (`f64::total_cmp` per
-/// coordinate), so that a clip takes its planes in an order of the geometry alone. An
-/// insertion sort: the lists are one cell's or facet's neighbours, a few dozen, and a
-/// generic sort instantiated for them cost 3 KB of the package.
-fn sort_by_position<T: Copy>(items: &mut [T], pos: impl Fn(&T) -> DVec3) {
+/// Sorts a clip's neighbour `points` by the lexicographic order of their positions
+/// (`f64::total_cmp` per coordinate), and their power `weights` with them (empty when the
+/// triangulation is not regular), so that the clip takes its planes in an order of the
+/// geometry alone. An insertion sort: the lists are one cell's or facet's neighbours, a few
+/// dozen, and a generic sort instantiated for them cost 3 KB of the package.
+fn sort_planes(points: &mut [DVec3], weights: &mut [f64]) {
     let before = |a: DVec3, b: DVec3| {
         a.x.total_cmp(&b.x)
             .then(a.y.total_cmp(&b.y))
             .then(a.z.total_cmp(&b.z))
             .is_lt()
     };
-    for i in 1..items.len() {
-        let x = items[i];
-        let px = pos(&x);
+    for i in 1..points.len() {
         let mut j = i;
-        while j > 0 && before(px, pos(&items[j - 1])) {
-            items[j] = items[j - 1];
+        while j > 0 && before(points[j], points[j - 1]) {
+            points.swap(j, j - 1);
+            if !weights.is_empty() {
+                weights.swap(j, j - 1);
+            }
             j -= 1;
         }
-        items[j] = x;
     }
 }
 
@@ -710,23 +711,8 @@ pub fn clip_facet_of(
     // The bounding planes in the order of the neighbours' positions, not of the ring (which
     // starts where the triangulation puts it): the same facet gets the same bits in any
     // triangulation of the same weighted points, as the cell clips do (`clip_cell_of`).
-    if regular {
-        let mut pairs: Vec<(DVec3, f64)> = b
-            .points
-            .iter()
-            .copied()
-            .zip(weights[2..].iter().copied())
-            .collect();
-        sort_by_position(&mut pairs, |x| x.0);
-        weights.truncate(2);
-        b.points.clear();
-        for (pos, w) in pairs {
-            b.points.push(pos);
-            weights.push(w);
-        }
-    } else {
-        sort_by_position(b.points, |&x| x);
-    }
+    let others = if regular { &mut weights[2..] } else { &mut [] };
+    sort_planes(b.points, others);
     let (qp, pp) = (dt.position(q), dt.position(p));
     oracle.clip_facet(qp, pp, b.points, fbox, b.scratch)
 }
@@ -837,10 +823,6 @@ pub fn clip_cell_of(
             }
         }
     }
-    // In the order of their positions, not their ids: the clip is computed plane by plane
-    // in floating point, so the same cell in another triangulation of the same weighted
-    // points (`refine::verify`'s rebuild numbers them otherwise) gets the same bits.
-    sort_by_position(&mut s.verts, |&v| dt.position(v));
     s.points.clear();
     s.points.extend(s.verts.iter().map(|&v| dt.position(v)));
     // A power cell in a regular triangulation: the planes are power bisectors.
@@ -849,6 +831,14 @@ pub fn clip_cell_of(
         s.clip.weights.push(dt.weight(q));
         s.clip.weights.extend(s.verts.iter().map(|&v| dt.weight(v)));
     }
+    // In the order of their positions, not their ids: the clip is computed plane by plane
+    // in floating point, so the same cell in another triangulation of the same weighted
+    // points (`refine::verify`'s rebuild numbers them otherwise) gets the same bits.
+    let others = match s.clip.weights.is_empty() {
+        true => &mut [][..],
+        false => &mut s.clip.weights[1..],
+    };
+    sort_planes(&mut s.points, others);
     let cell_box = if unbounded {
         bounds
     } else {
