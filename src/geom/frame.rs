@@ -58,7 +58,8 @@ pub const GRID_BITS: i32 = 32;
 /// The map between the user's coordinates and the working frame (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
-    /// Subtracted from the user's coordinates: the midpoint of the box.
+    /// The midpoint of the box, added back on the way out ([`Frame::to_user`]); the way in
+    /// centres by `low` and `half` instead, which a move does not round (module docs).
     pub center: DVec3,
     /// The centred coordinates are divided by it: the box's diagonal.
     pub unit: f64,
