@@ -164,6 +164,8 @@ fn a_moved_copy_gives_the_run_of_its_rounding_in_place() {
         let far = moved(&mesh, |p| p + t);
         let back = moved(&far, |p| p - t);
         let (a, b) = (run(&far, &params), run(&back, &params));
+        verify_remeshed(&far, &params, &a).unwrap();
+        verify_remeshed(&back, &params, &b).unwrap();
         assert_eq!(a.triangles, b.triangles, "moved by {t}");
         assert_eq!(a.working_positions, b.working_positions, "moved by {t}");
         assert_eq!(
@@ -196,6 +198,7 @@ fn a_creased_model_under_a_distance_bound_keeps_count_and_fidelity() {
 /// the original within `count` and `hausdorff` (relative).
 fn check_moves(mesh: &PolygonMesh, params: &Params, count: f64, hausdorff: f64) {
     let base = run(mesh, params);
+    verify_remeshed(mesh, params, &base).unwrap();
     let (n0, h0) = (
         base.report.output_vertices as f64,
         base.report.quality.hausdorff_relative.unwrap(),
