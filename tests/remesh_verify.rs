@@ -127,3 +127,23 @@ fn a_protected_run_on_nested_cubes_passes_verify() {
     assert!(out.report.converged && out.report.topology.preserved);
     delaunay_remesh::verify_remeshed(&obj.mesh, &p, &out).unwrap();
 }
+
+/// A Voronoi vertex exactly on G: this tetrahedron at x = 1e15 (a fuzz find) is sampled
+/// symmetrically, and the restricted triangulation rebuilt from scratch has one facet more than
+/// the run's, whose dual meets G only at its end, a Voronoi vertex on a face of G (the run
+/// kept the facet's old dual, which passed through the same point and missed by a rounding).
+/// `verify` tolerates exactly that difference (still refusing a missing triangle, above), so
+/// the output of this unconverged run verifies.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_dual_meeting_g_at_a_voronoi_vertex_is_a_rounding_not_a_wrong_output() {
+    let obj = delaunay_remesh::input::obj::parse_obj(include_str!("data/tet_at_1e15.obj")).unwrap();
+    let p = Params {
+        lambda: 0.1,
+        max_vertices: 300,
+        ..Params::default()
+    };
+    let out = delaunay_remesh::remesh(&obj.mesh, &p, &mut |_| true).unwrap();
+    assert!(!out.report.converged);
+    delaunay_remesh::verify_remeshed(&obj.mesh, &p, &out).unwrap();
+}

@@ -10,7 +10,9 @@
 //! - every output vertex lies on G (within `1e-9` of the diagonal), in every phase;
 //! - when every sample is a vertex of T, T is the restricted Delaunay triangulation of its
 //!   vertices recomputed from scratch (a fresh tetrahedralization, every facet's dual
-//!   intersected with G; the duals are canonical, so the two agree exactly).
+//!   intersected with G; the duals are canonical, so the two agree exactly, except at a
+//!   facet whose dual meets G only within rounding of a Voronoi vertex, which the run may
+//!   round out: see `compare_with_scratch`).
 //!
 //! **A run with features on** (`report.features` set) — the report's feature figures are the
 //! output's, and a converged output keeps G's features (`features::check_output`: every corner
@@ -182,6 +184,23 @@ impl Scratch {
         self.dt.weight(self.ids[v])
     }
 
+    /// Whether the dual of entry `k` of `restricted` meets G once, at a point within `tol` of
+    /// one of the dual's ends: a point whose power distance to some fourth of `points` is within
+    /// `tol` of its distance to the facet's corners (brute force; for the few facets
+    /// `compare_with_scratch` must explain).
+    fn meets_only_at_an_end(&self, points: &[DVec3], k: usize, tol: f64) -> bool {
+        let (corners, crossings, touch) = self.restricted[k];
+        if crossings + touch as u8 != 1 {
+            return false;
+        }
+        let x = self.dual_points[k];
+        let power = |v: usize| ((x - points[v]).length_squared() - self.weight(v)).max(0.0);
+        let radius = power(corners[0] as usize).sqrt();
+        (0..points.len())
+            .filter(|v| !corners.contains(&(*v as u32)))
+            .any(|v| (power(v).sqrt() - radius).abs() <= tol)
+    }
+
     /// The entry of `restricted` of output triangle `t`.
     fn entry(&self, t: &[u32; 3]) -> Result<usize, String> {
         let mut key = *t;
@@ -345,7 +364,7 @@ pub fn verify(oracle: &SurfaceOracle, params: &Params, out: &Remeshed) -> Result
     let report = &out.report;
     let scratch = if report.samples == out.positions.len() && !out.positions.is_empty() {
         let s = Scratch::build(oracle, &out.positions, weights.as_deref())?;
-        compare_with_scratch(out, &s)?;
+        compare_with_scratch(out, &s, oracle.surface().bbox.diagonal())?;
         Some(s)
     } else {
         None
@@ -690,7 +709,15 @@ fn check_distance_bound(
 }
 
 /// T against the restricted triangulation of its vertices recomputed from scratch.
-fn compare_with_scratch(out: &Remeshed, scratch: &Scratch) -> Result<(), String> {
+///
+/// One difference is rounding, not a wrong T: a facet the rebuild finds restricted and T lacks,
+/// whose dual meets G once, within `1e-9` of the diagonal of one of its ends (a Voronoi vertex:
+/// the point is that close to equidistant from a fourth vertex). A Voronoi vertex on G is a
+/// degenerate contact (symmetric samples on a plane of G make it exact), and the run may have
+/// kept the facet's old dual, which passed through the same point and missed G by a rounding
+/// (`restricted::duals`, "Cavity-boundary facets that missed G are not asked again"). Such
+/// facets are tolerated; every other difference is an error.
+fn compare_with_scratch(out: &Remeshed, scratch: &Scratch, diagonal: f64) -> Result<(), String> {
     let mut ours: Vec<[u32; 3]> = out
         .triangles
         .iter()
@@ -701,7 +728,17 @@ fn compare_with_scratch(out: &Remeshed, scratch: &Scratch) -> Result<(), String>
         })
         .collect();
     ours.sort_unstable();
-    let theirs: Vec<[u32; 3]> = scratch.restricted.iter().map(|x| x.0).collect();
+    // The rebuild's restricted facets, less those T may lack by a rounding (see above).
+    let theirs: Vec<[u32; 3]> = scratch
+        .restricted
+        .iter()
+        .enumerate()
+        .filter(|(k, x)| {
+            ours.binary_search(&x.0).is_ok()
+                || !scratch.meets_only_at_an_end(&out.positions, *k, 1e-9 * diagonal)
+        })
+        .map(|(_, x)| x.0)
+        .collect();
     if ours != theirs {
         let only_ours = ours.iter().filter(|t| theirs.binary_search(t).is_err());
         let only_theirs = theirs.iter().filter(|t| ours.binary_search(t).is_err());

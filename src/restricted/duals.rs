@@ -30,7 +30,10 @@
 //! a run's instructions; outputs bit-identical on bunny, spot, fandisk and mc_genus2, and
 //! `refine::verify`'s from-scratch table agrees). Only the computed segments are rounded:
 //! the new one lies within rounding of a part of the old one, which G would have to pass
-//! within an ulp of to tell them apart. Likewise, when the old dual crossed G exactly once,
+//! within an ulp of to tell them apart. It does, exactly, when a Voronoi vertex lies on G
+//! (symmetric samples on a plane of G; fuzz finds such as `tests/data/tet_at_1e15.obj`): the
+//! new dual ends there and meets G at its end, the old one passed through it and missed by a
+//! rounding; `refine::verify` tolerates that one difference. Likewise, when the old dual crossed G exactly once,
 //! transversally, the new one can only meet G at that crossing: only the triangle of G holding
 //! it is asked (`SurfaceOracle::segment_hits_among`), not the BVH. The records released by an
 //! insertion are reused only after its new facets are computed, so the old records are still
