@@ -21,7 +21,7 @@
 
 use delaunay_remesh::input::crossing::{find_crossings, Budget};
 use delaunay_remesh::input::obj::parse_obj_bytes;
-use delaunay_remesh::input::{validate, ValidateOptions};
+use delaunay_remesh::input::{inspect, validate, ValidateOptions};
 use delaunay_remesh::{remesh, verify_remeshed, Params};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -182,6 +182,23 @@ fn run_case(bytes: &[u8], lambda: f64, features: bool) -> Verdict {
     let opts = ValidateOptions::default();
     if validate(&obj.mesh, Some(&obj.face_lines), &opts).is_err() {
         return Verdict::Fine;
+    }
+    // Valid as given but not on the working grid: `remesh info` says so, and `remesh` must
+    // refuse with its code (`tests/bad_inputs.rs`).
+    let info = inspect(&obj.mesh, Some(&obj.face_lines), &opts);
+    if !info.remeshable {
+        let code = info.problems.first().map(|p| p.code.as_str());
+        return match remesh(&obj.mesh, &Params::default(), &mut |_| true) {
+            Err(e) if Some(e.code()) == code => Verdict::Fine,
+            other => Verdict::Find(
+                "info_and_remesh_disagree",
+                format!(
+                    "info: {:?}, remesh: {:?}",
+                    code,
+                    other.err().map(|e| e.to_string())
+                ),
+            ),
+        };
     }
     let params = Params {
         lambda,

@@ -174,8 +174,8 @@ fn working_copy(
             return Err(problem.into());
         }
     }
-    let frame = Frame::of(&closed.positions);
-    let work_mesh = in_frame(closed, &frame);
+    let frame = crate::input::working_frame(closed);
+    let work_mesh = crate::input::in_frame(closed, &frame);
     let opts = ValidateOptions { weld: params.weld };
     // With feature protection an open G is remeshed as it is: its boundary loops are
     // feature polylines (`input::validate::validate_open`).
@@ -188,7 +188,12 @@ fn working_copy(
         // The snap of the frame can merge points closer than a step (2^-32 of the diagonal):
         // an input that is bad as given gets the error the validator gives it (as `remesh
         // info` does).
-        Err(snapped) => return Err(validate(closed, &opts).err().unwrap_or(snapped).into()),
+        Err(snapped) => {
+            let given = validate(closed, &opts).err();
+            return Err(given
+                .unwrap_or_else(|| InputError::Snapped(Box::new(snapped)))
+                .into());
+        }
     };
     timings.self_crossing = validated.self_crossing_seconds;
     timings.validate = clock::now() - start - timings.fill_holes - timings.self_crossing;
@@ -229,18 +234,6 @@ fn surface_feature_edges(
         &params.feature_edges,
     )
     .map_err(Error::Feature)
-}
-
-/// `mesh` in the working frame (a copy of its positions; the faces are shared by value).
-fn in_frame<'a>(mesh: &'a PolygonMesh, frame: &Frame) -> std::borrow::Cow<'a, PolygonMesh> {
-    if frame.is_identity() {
-        return std::borrow::Cow::Borrowed(mesh);
-    }
-    std::borrow::Cow::Owned(PolygonMesh {
-        positions: mesh.positions.iter().map(|&p| frame.to_work(p)).collect(),
-        face_indices: mesh.face_indices.clone(),
-        face_sizes: mesh.face_sizes.clone(),
-    })
 }
 
 /// `params` with its absolute lengths mapped into the working frame.

@@ -42,6 +42,8 @@ const FILES: &[(&str, &[u8])] = corpus![
     "fuzz_1_477_needle_1e11.obj",
     "fuzz_1_98_pillow_collapsed_by_welding.obj",
     "fuzz_2_24424_coordinate_1e-300.obj",
+    "fuzz_31337_1331_isolated_vertex_1e11.obj",
+    "fuzz_31337_1603_fold_at_the_working_grid.obj",
     "huge_index.obj",
     "index_out_of_range.obj",
     "inf_coordinate.obj",
@@ -135,6 +137,23 @@ fn outcome(name: &str, bytes: &[u8]) -> String {
     let opts = ValidateOptions::default();
     let validated = validate(&obj.mesh, Some(&obj.face_lines), &opts);
     let info = inspect(&obj.mesh, Some(&obj.face_lines), &opts);
+    if validated.is_ok() && !info.remeshable {
+        // Valid as given, not once snapped to the working grid: `inspect` says so, naming
+        // the grid, and `remesh` refuses with the same code.
+        let problem = &info.problems[0];
+        assert!(
+            problem.message.contains("working grid"),
+            "{name}: {}",
+            problem.message
+        );
+        let remeshed = remesh(&obj.mesh, &small_params(), &mut |_| true);
+        assert_eq!(
+            remeshed.err().map(|e| e.code()),
+            Some(problem.code.as_str()),
+            "{name}"
+        );
+        return problem.code.clone();
+    }
     assert_eq!(info.remeshable, validated.is_ok(), "{name}");
     match validated {
         Err(e) => {

@@ -142,6 +142,25 @@ pub(crate) fn inspect_with<T>(
     let extra = then(&checked.triangles, &checked.topology);
     let mut info = describe(mesh, &checked);
     if checked.problems.is_empty() {
+        // What a run validates: the mesh in its working frame (`api::remesh` refuses with
+        // this when the mesh passes as given).
+        let frame = super::working_frame(mesh);
+        let snapped = check(
+            &super::in_frame(mesh, &frame),
+            face_lines,
+            opts,
+            Mode::FirstProblem,
+            false,
+        );
+        if let Some(e) = snapped.problems.into_iter().next() {
+            let e = InputError::Snapped(Box::new(e));
+            info.remeshable = false;
+            info.problems.push(Problem {
+                code: e.code().to_string(),
+                message: e.to_string(),
+            });
+            return (info, extra);
+        }
         let thin = thin_component_checked(mesh, face_lines, &checked, DEFAULT_SIZE_FLOOR);
         info.warnings.extend(thin.map(|p| Problem {
             code: p.code().to_string(),

@@ -192,6 +192,10 @@ pub enum InputError {
     },
     /// A hole that `fill_holes` cannot close (see `input::holes`).
     Hole(crate::input::holes::HoleError),
+    /// The input passes as given but not in the working frame, whose coordinates are snapped
+    /// to `2^-32` of the diagonal (`geom::frame`): detail finer than that merges (a vertex
+    /// `1e-12` off an edge folds its polygon). The code is the inner error's.
+    Snapped(Box<InputError>),
 }
 
 /// Which limit of [`InputError::CoordinateRange`] an input breaks.
@@ -235,6 +239,7 @@ impl InputError {
             InputError::AllFacesCollapsed { .. } => "AllFacesCollapsed",
             InputError::TooManyOverlaps { .. } => "TooManyOverlaps",
             InputError::Hole(e) => e.code(),
+            InputError::Snapped(e) => e.code(),
         }
     }
 }
@@ -432,6 +437,11 @@ impl fmt::Display for InputError {
                  across each other); split the long faces"
             ),
             InputError::Hole(e) => e.fmt(f),
+            InputError::Snapped(e) => write!(
+                f,
+                "{e}, once the coordinates are snapped to the working grid (2^-32 of the \
+                 diagonal; the mesh has detail finer than that)"
+            ),
         }
     }
 }

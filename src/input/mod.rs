@@ -40,3 +40,38 @@ pub use polygons::PolygonMesh;
 pub use read_error::{Place, ReadError, ReadErrorKind};
 pub use validate::{validate, ValidateOptions, Validated};
 pub use write::write_mesh;
+
+/// The working frame of a run on `mesh` (`geom::frame`): that of the vertices its faces use.
+/// Validation drops the others, and an unused vertex far away would coarsen the grid for the
+/// rest (a fuzz find: a tetrahedron with an isolated vertex at 1e11 snapped to one point).
+pub fn working_frame(mesh: &PolygonMesh) -> crate::geom::frame::Frame {
+    let mut used = vec![false; mesh.positions.len()];
+    for &v in &mesh.face_indices {
+        if let Some(u) = used.get_mut(v as usize) {
+            *u = true;
+        }
+    }
+    let points: Vec<_> = mesh
+        .positions
+        .iter()
+        .zip(&used)
+        .filter_map(|(&p, &u)| u.then_some(p))
+        .collect();
+    crate::geom::frame::Frame::of(&points)
+}
+
+/// `mesh` in the working frame `frame` (a copy of its positions; the faces are shared by
+/// value).
+pub fn in_frame<'a>(
+    mesh: &'a PolygonMesh,
+    frame: &crate::geom::frame::Frame,
+) -> std::borrow::Cow<'a, PolygonMesh> {
+    if frame.is_identity() {
+        return std::borrow::Cow::Borrowed(mesh);
+    }
+    std::borrow::Cow::Owned(PolygonMesh {
+        positions: mesh.positions.iter().map(|&p| frame.to_work(p)).collect(),
+        face_indices: mesh.face_indices.clone(),
+        face_sizes: mesh.face_sizes.clone(),
+    })
+}
