@@ -114,13 +114,15 @@ fn a_large_model_is_refused_a_bound_below_its_deviation() {
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn a_ball_facet_with_a_larger_power_ball_is_held_to_the_bound() {
-    // At 3000 vertices the largest deviation of a facet held at a ball (5.7071e-4 on
-    // 18 Dec 2026) is above that of every facet away from the balls (5.7013e-4): claimed
-    // bounds stepping down from the run's are refused first by a ball facet.
+    // In this run (2,900 vertices asked; 2,822 after three whole runs, 18 Dec 2026) the
+    // largest deviation of a facet held at a ball is above that of every facet away from the
+    // balls: claimed bounds stepping down from the run's are refused first by a ball facet.
+    // Which facet is largest depends on the run: at 3,000 vertices asked it was a ball facet
+    // until the target search reached the count in two runs instead of three.
     let mesh = cylinder(48, 4, 1.0, [0.0; 3]);
     let params = Params {
         features: true,
-        target_vertices: Some(3000),
+        target_vertices: Some(2900),
         ..Params::default()
     };
     let out = run(&mesh, &params);

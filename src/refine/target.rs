@@ -67,7 +67,12 @@
 //! output is finer than G the local slope reaches about `-1.4`), the later ones on the secant,
 //! going at most `log((1 + TOLERANCE)·N / count) / SAFETY` ([`SAFETY`]: the slope steepens as δ
 //! falls, by up to 1.3× between steps). Only a step that overshoots starts from scratch, at the
-//! secant's δ between the last states below and above.
+//! secant's δ between the last states below and above. From above the band the risk of a
+//! wrong slope is the other way round — a slope shallower than the estimate lands above again,
+//! another whole run — so such a step goes far enough to reach the band with a slope of
+//! 1/[`RESTART_SAFETY`] of the estimate, landing in the band or below it, where the next step
+//! continues (fandisk with features at 20k vertices: three whole runs, 24,729 → 21,351 →
+//! 19,610, became two, 24,729 → 20,400; 5.40 → 4.35 CPU s).
 //!
 //! # With feature protection
 //! The balls do not change along the search: they are sized for [`super::deviation::BALL_MARGIN`]
@@ -132,6 +137,10 @@ pub const PROMISE: f64 = 0.05;
 pub const FIRST_AIM: f64 = 0.4;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
+/// How much shallower than estimated the slope may be on a step from above the band (which
+/// starts from scratch, so landing above again costs a whole run): fandisk with features at
+/// 20k vertices, from 24,729, measured 0.65 of the planned step and needed a third whole run.
+pub const RESTART_SAFETY: f64 = 1.6;
 /// How far a secant step's slope may be off: a step in `log N` is at most
 /// `log((1 + TOLERANCE)·N / count) / SAFETY`, so that it stays below the band.
 pub const SAFETY: f64 = 1.5;
@@ -414,9 +423,18 @@ pub fn remesh_to_target(
         } else {
             SAFETY
         };
-        let reach = (AIM * goal / count as f64)
-            .ln()
-            .min(((1.0 + TOLERANCE) * goal / count as f64).ln() / safety);
+        // From above the band the next step starts from scratch, and the risk is the other
+        // way round: a slope shallower than the estimate would land it above again (one more
+        // whole run), so the step goes far enough to reach the band with a slope of
+        // 1/RESTART_SAFETY of the estimate; it lands in the band or below it, where the step
+        // after continues it.
+        let band = ((1.0 + TOLERANCE) * goal / count as f64).ln();
+        let limit = if band < 0.0 {
+            band * RESTART_SAFETY
+        } else {
+            band / safety
+        };
+        let reach = (AIM * goal / count as f64).ln().min(limit);
         let step = (reach / slope).exp();
         let next = match knob {
             Knob::Distance => (value * step).min(diag),
