@@ -114,34 +114,43 @@ fn a_large_model_is_refused_a_bound_below_its_deviation() {
 #[cfg(not(target_arch = "wasm32"))]
 #[test]
 fn a_ball_facet_with_a_larger_power_ball_is_held_to_the_bound() {
-    // In this run (2,900 vertices asked; 2,822 after three whole runs, 18 Dec 2026) the
-    // largest deviation of a facet held at a ball is above that of every facet away from the
-    // balls: claimed bounds stepping down from the run's are refused first by a ball facet.
-    // Which facet is largest depends on the run: at 3,000 vertices asked it was a ball facet
-    // until the target search reached the count in two runs instead of three.
+    // Claimed bounds stepping down from a run's are refused first by its largest deviation.
+    // In some runs that is a facet held at a ball (its power ball larger than its balls), in
+    // others a facet away from the balls, and which depends on the target search's path
+    // (2,900 and 3,000 vertices asked have each been either as the search changed). So the
+    // test takes the first of a few runs whose first refusal is not away from the balls, and
+    // asks that it is a ball facet's: if verify did not hold ball facets to the bound, no run
+    // would give one.
     let mesh = cylinder(48, 4, 1.0, [0.0; 3]);
-    let params = Params {
-        features: true,
-        target_vertices: Some(2900),
-        ..Params::default()
-    };
-    let out = run(&mesh, &params);
-    assert!(out.report.converged, "{}", out.report.stop_reason);
-    let bound = out.report.density.max_distance.expect("a bound");
-    let mut first = None;
-    for i in 1..=40 {
-        let mut lie = out.clone();
-        lie.report.density.max_distance = Some(bound * (1.0 - 5e-4 * i as f64));
-        if let Err(e) = verify_remeshed(&mesh, &params, &lie) {
-            first = Some(e);
-            break;
+    let mut seen = Vec::new();
+    for n in [2900, 3000, 3100, 3300, 2700] {
+        let params = Params {
+            features: true,
+            target_vertices: Some(n),
+            ..Params::default()
+        };
+        let out = run(&mesh, &params);
+        assert!(out.report.converged, "{}", out.report.stop_reason);
+        let bound = out.report.density.max_distance.expect("a bound");
+        // From just below the largest deviation measured (exempt facets count in it).
+        let top = bound.min(out.report.density.max_deviation.expect("measured"));
+        let mut first = None;
+        for i in 0..40 {
+            let mut lie = out.clone();
+            lie.report.density.max_distance = Some(top * (1.0 - 1e-9 - 5e-4 * i as f64));
+            if let Err(e) = verify_remeshed(&mesh, &params, &lie) {
+                first = Some(e);
+                break;
+            }
         }
+        let e = first.expect("a bound 2 % below the run's is refused");
+        assert!(e.contains("above the bound"), "{e}");
+        if e.contains("a ball corner") {
+            return;
+        }
+        seen.push(e);
     }
-    let e = first.expect("a bound 2 % below the run's is refused");
-    assert!(
-        e.contains("above the bound") && e.contains("a ball corner"),
-        "{e}"
-    );
+    panic!("no run's first refusal is at a ball facet: {seen:?}");
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

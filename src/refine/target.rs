@@ -59,7 +59,7 @@
 //! that can raise the maximum ([`super::deviation::max_deviation`]; same value).
 //!
 //! Refinement only adds samples, so the search approaches N from below: the first run aims at
-//! [`FIRST_AIM`]·N (the prediction is off by up to 3× either way: high on a CAD model such as
+//! [`FIRST_AIM`]·N ([`FIRST_AIM_PROTECTED`]·N with features) (the prediction is off by up to 3× either way: high on a CAD model such as
 //! fandisk, low on smooth dense models whose local slope is nearer `-1`), and each later step
 //! aims at [`AIM`]·N: the second on a guessed slope (`-1` where N is at most G's vertex count,
 //! [`SMOOTH_EXPONENT`]: G's facets then look smooth to T; `-k` where T will be finer), going at most
@@ -135,6 +135,14 @@ pub const TOLERANCE: f64 = 0.04;
 pub const PROMISE: f64 = 0.05;
 /// The share of the target the first run aims at: low, so that later steps continue it.
 pub const FIRST_AIM: f64 = 0.4;
+/// [`FIRST_AIM`] with feature protection. A whole run costs more there (its balls and the
+/// dual table after them), and the prediction is as far off: fandisk's first run at 0.4·N
+/// landed at 1.24 N (20k asked: 24,729), a second whole run followed. At 0.25·N it lands
+/// below and is continued (fandisk at 5k and 20k: 1.61 → 0.96 and 4.07 → 2.18 CPU s; seven
+/// other creased models within ±6 % at 5k and 20k; at 50k, where δ floors and the search
+/// falls back to the size scale, a tee took 10.2 → 16.0 s on that chaotic path and a gear
+/// 4.5 → 4.2).
+pub const FIRST_AIM_PROTECTED: f64 = 0.25;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
 /// How much shallower than estimated the slope may be on a step from above the band (which
@@ -284,7 +292,11 @@ pub fn remesh_to_target(
     let loose = loose_scale(oracle, params, sizing, n);
     let mut knob = Knob::Distance;
     let protected = params.features.then_some(params.feature_angle);
-    let mut x = predicted_distance(oracle.surface(), aimed(n, FIRST_AIM), protected);
+    let first_aim = match protected {
+        Some(_) => FIRST_AIM_PROTECTED,
+        None => FIRST_AIM,
+    };
+    let mut x = predicted_distance(oracle.surface(), aimed(n, first_aim), protected);
     // The distance bound kept in the runs of the size scale: twice the last one that floored.
     let mut relaxed = f64::INFINITY;
     // (knob, value, count, continued) of every step; the secant reads the current knob's.
