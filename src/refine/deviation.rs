@@ -417,6 +417,15 @@ pub fn far_input_vertex(
             others.push((p, w));
         }
     }
+    // Each facet's bounding sphere: its centroid and the distance to its furthest corner.
+    let spheres: Vec<(DVec3, f64)> = facets
+        .iter()
+        .map(|&[a, b, c]| {
+            let g = (a + b + c) / 3.0;
+            let r = (a - g).length().max((b - g).length()).max((c - g).length());
+            (g, r)
+        })
+        .collect();
     let mut probes: Vec<DVec3> = Vec::new();
     // A vertex of G is probed at the first of its triangles only: the same point again gives
     // the same answers, which change neither `upper` nor `best` (replaced only by a larger
@@ -446,10 +455,22 @@ pub fn far_input_vertex(
             if nearer_umbrella_vertex {
                 continue;
             }
-            let d = facets
-                .iter()
-                .map(|&[a, b, c]| point_triangle_distance(x, a, b, c))
-                .fold(f64::INFINITY, f64::min);
+            // The distance to the umbrella, as far as it matters: a facet whose bounding
+            // sphere lies further than the nearest distance so far cannot lower it (skipped
+            // with a margin far above the rounding, so the minimum is the same bits), and once
+            // a facet is within both the bound and `upper`, the rest changes nothing below.
+            let settled = bound.min(*upper);
+            let mut d = f64::INFINITY;
+            for (&[a, b, c], &(g, r)) in facets.iter().zip(&spheres) {
+                let reach = (x - g).length();
+                if reach - r > d + 1e-12 * (reach + r) {
+                    continue;
+                }
+                d = d.min(point_triangle_distance(x, a, b, c));
+                if d <= settled {
+                    break;
+                }
+            }
             if d <= bound {
                 *upper = upper.max(d);
             } else if d > bound && best.map_or(true, |(_, _, e)| d > e) && in_cell(x) {
