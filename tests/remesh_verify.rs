@@ -147,3 +147,28 @@ fn a_dual_meeting_g_at_a_voronoi_vertex_is_a_rounding_not_a_wrong_output() {
     assert!(!out.report.converged);
     delaunay_remesh::verify_remeshed(&obj.mesh, &p, &out).unwrap();
 }
+
+/// Nested cubes with a corner moved (two fuzz finds): a cell clipped among the triangles that
+/// met it at its last clip lost a degenerate piece of a patch (the cells pass through G's
+/// edges), so it passed VCell per patch with two pieces, and the converged output failed
+/// verify's per-patch check. The delivered state's listed cells are now clipped against the
+/// BVH's candidates too (`refine::driver::settle_cells`), and both verify.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_cell_clipped_among_its_old_list_is_settled_against_the_bvh() {
+    for text in [
+        include_str!("data/nested_cubes_moved_corner.obj"),
+        include_str!("data/nested_cubes_moved_corners.obj"),
+    ] {
+        let obj = delaunay_remesh::input::obj::parse_obj(text).unwrap();
+        let p = Params {
+            lambda: 0.02,
+            max_vertices: 300,
+            features: true,
+            ..Params::default()
+        };
+        let out = delaunay_remesh::remesh(&obj.mesh, &p, &mut |_| true).unwrap();
+        assert!(out.report.converged, "{}", out.report.stop_reason);
+        delaunay_remesh::verify_remeshed(&obj.mesh, &p, &out).unwrap();
+    }
+}

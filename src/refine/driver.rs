@@ -240,6 +240,42 @@ fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
     };
 }
 
+/// Feature protection, on a converged state about to be delivered: the cells last clipped
+/// among a candidate list are clipped among the BVH's candidates, and where that finds other
+/// triangles FCycle and VCell run again there (`Refiner::recheck_listed_cells`), with the
+/// refinement they ask for, until no cell differs. So the per-patch tests the state passed are
+/// those of the clips `refine::verify` rebuilds. Once per delivered state, and only the BVH's
+/// candidates beyond each list are clipped first (each step of a target search paying a
+/// whole BVH clip per sample cost +19–34 % on creased models at 20k; this costs +6–11 %).
+pub fn settle_cells(r: &mut Refiner, params: &Params, report: &mut Report) {
+    let (last, order) = match report.last_phase.as_str() {
+        x if x == Phase::Topology.name() => (Phase::Topology, TOPOLOGY),
+        x if x == Phase::Geometry.name() => (Phase::Geometry, GEOMETRY),
+        _ => return,
+    };
+    if !r.dt.is_regular() || !report.converged {
+        return;
+    }
+    let start = clock::now();
+    while r.recheck_listed_cells() > 0 {
+        let mut quiet = |_: &Progress| true;
+        let bounds = Bounds {
+            on_progress: &mut quiet,
+            deadline: None,
+        };
+        let mut inserted = 0usize;
+        let end = phase_loop(r, params, last, order, bounds, &mut inserted);
+        if end != End::Done {
+            evaluate_queued(r, params, order);
+        }
+        conclude(r, end, last, report);
+        if end != End::Done {
+            break;
+        }
+    }
+    report.phase_seconds.geometry += clock::now() - start;
+}
+
 /// What can end a phase loop early besides the vertex budget.
 struct Bounds<'a> {
     on_progress: &'a mut dyn FnMut(&Progress) -> bool,

@@ -212,6 +212,7 @@ pub fn finish_run(
         mut report,
         start,
     } = run;
+    driver::settle_cells(&mut r, params, &mut report);
     let oracle = r.oracle;
     let surface = oracle.surface();
     let out_start = clock::now();

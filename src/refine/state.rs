@@ -6,7 +6,7 @@
 //! one pass over G's triangles for all cells at once ([`super::rvd`], run before the final batch
 //! of clips), so that a clip asks the BVH only when neither exists.
 
-use super::queues::Queues;
+use super::queues::{Queues, Test};
 use super::report::{Insertions, Skipped};
 use crate::delaunay::{Delaunay, InsertError, Insertion, StarScratch, TetId, VertexId, INFINITE};
 use crate::geom::{Aabb, DVec3};
@@ -87,6 +87,9 @@ pub struct Refiner<'a> {
     /// protection, `Refiner::inherited_meeting`) rather than a clip's: such a cell has not
     /// been clipped yet.
     pub meeting_inherited: Vec<bool>,
+    /// Per sample, whether its cached cell was clipped among a candidate list rather than the
+    /// BVH's candidates ([`Refiner::recheck_listed_cells`]).
+    pub clipped_among_list: Vec<bool>,
     /// Marks per triangle of G for [`Refiner::inherited_meeting`] (all false between calls).
     inherit_seen: std::cell::Cell<Vec<bool>>,
     /// Cached pole distance `h_q` per sample; NaN once the cell changed.
@@ -157,6 +160,7 @@ impl<'a> Refiner<'a> {
             candidates: vec![None],
             unlisted: 0,
             meeting_inherited: vec![false],
+            clipped_among_list: vec![false],
             inherit_seen: Default::default(),
             pole_h: vec![f64::NAN],
             deviation_upper: vec![[f64::NAN; 2]],
@@ -385,6 +389,7 @@ impl<'a> Refiner<'a> {
             self.meeting.resize(need, None);
             self.candidates.resize(need, None);
             self.meeting_inherited.resize(need, false);
+            self.clipped_among_list.resize(need, false);
             self.pole_h.resize(need, f64::NAN);
             self.deviation_upper.resize(need, [f64::NAN; 2]);
             self.left_bad.resize(need, 0);
@@ -516,6 +521,7 @@ impl<'a> Refiner<'a> {
             return c.clone();
         }
         let meeting = self.take_list(q);
+        self.clipped_among_list[q as usize] = meeting.is_some();
         let (dt, centers) = (&self.dt, &mut self.centers);
         let mut center = |t| cached_center(dt, centers, t);
         let (clip, list) = clip_cell_of(
@@ -530,6 +536,64 @@ impl<'a> Refiner<'a> {
         self.meeting_inherited[q as usize] = false;
         self.cells[q as usize] = Some(clip.clone());
         clip
+    }
+
+    /// Feature protection: clips again, among the BVH's candidates, every cached cell that was
+    /// clipped among a candidate list; where the triangles meeting it differ, the new clip
+    /// replaces the cached one and FCycle and VCell are queued again at the sample. Returns
+    /// how many were queued. A list holds the triangles that met the cell at its last clip,
+    /// and cells only shrink, but the clips are computed plane by plane in floating point: a
+    /// triangle that touches the cell within a rounding can drop out of one clip and meet the
+    /// next, smaller cell (nested cubes with a moved corner, fuzz finds: a piece of a patch
+    /// was lost, so the cell passed VCell per patch with two pieces of it, which
+    /// `refine::patch_check` found from scratch). So the per-patch tests of a converged
+    /// protected run are those of the clips `refine::verify` computes
+    /// (`refine::driver::phase_loop` runs this until it queues nothing).
+    pub fn recheck_listed_cells(&mut self) -> usize {
+        let mut count = 0;
+        for q in 1..self.clipped_among_list.len() {
+            if !std::mem::replace(&mut self.clipped_among_list[q], false) || self.cells[q].is_none()
+            {
+                continue;
+            }
+            // First the BVH's candidates beyond the list alone: the clip of each triangle
+            // does not depend on the others, so when none of them meets the cell, the BVH's
+            // clip is the cached one.
+            let Some(listed) = self.meeting[q].clone() else {
+                continue;
+            };
+            self.cell_scratch.clip.skip = listed;
+            let (dt, centers) = (&self.dt, &mut self.centers);
+            let mut center = |t| cached_center(dt, centers, t);
+            let q = q as VertexId;
+            let (beyond, _) = clip_cell_of(
+                dt,
+                self.oracle,
+                q,
+                None,
+                &mut self.cell_scratch,
+                &mut center,
+            );
+            if beyond.triangles == 0 {
+                continue;
+            }
+            let (clip, list) = clip_cell_of(
+                dt,
+                self.oracle,
+                q,
+                None,
+                &mut self.cell_scratch,
+                &mut center,
+            );
+            let q = q as usize;
+            self.meeting[q] = Some(list);
+            self.meeting_inherited[q] = false;
+            self.cells[q] = Some(clip);
+            self.queues.push(Test::FCycle, q as VertexId);
+            self.queues.push(Test::VCell, q as VertexId);
+            count += 1;
+        }
+        count
     }
 
     /// The candidate list of `q`'s next clip: the triangles that met its cell at its last clip,
@@ -585,6 +649,9 @@ impl<'a> Refiner<'a> {
                 .collect();
             let jobs: Vec<(VertexId, Option<Vec<u32>>)> =
                 stale.into_iter().map(|q| (q, self.take_list(q))).collect();
+            for (q, list) in &jobs {
+                self.clipped_among_list[*q as usize] = list.is_some();
+            }
             let (dt, oracle) = (&self.dt, self.oracle);
             let table = self.clip_scratch.patch_table.clone();
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs

@@ -117,6 +117,7 @@ impl SurfaceOracle {
         cell_box: Aabb,
         scratch: &mut ClipScratch,
     ) -> CellClip {
+        let skip = std::mem::take(&mut scratch.skip);
         if !site.is_finite() {
             return CellClip {
                 empty: true,
@@ -150,6 +151,9 @@ impl SurfaceOracle {
         }
         scratch.planes = planes;
         candidates.sort_unstable();
+        if !skip.is_empty() {
+            candidates.retain(|c| skip.binary_search(&(c >> 1)).is_err());
+        }
         let clip = self.clip_candidates(site, &candidates, scratch, true);
         scratch.candidates = candidates;
         clip

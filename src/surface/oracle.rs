@@ -151,6 +151,10 @@ pub struct ClipScratch {
     pub(crate) index: super::halfspace::StampedIndex,
     /// Whether the current cell clip counts boundary cycles.
     pub(crate) count_cycles: bool,
+    /// Sorted triangle ids the next BVH clip leaves out of its candidates (then it describes
+    /// the rest only; cleared by it): `refine::state::Refiner::recheck_listed_cells` asks
+    /// whether any triangle beyond a cell's list meets it.
+    pub(crate) skip: Vec<u32>,
     /// Power weights of the next clip's sites, for a power cell or facet (feature
     /// protection, `delaunay::power_dual`): empty for a Voronoi clip (every weight 0); else
     /// the site's weight first, then one per neighbour in order (`clip_facet`: `q`, `p`, then
