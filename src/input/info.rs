@@ -145,14 +145,9 @@ pub(crate) fn inspect_with<T>(
         // What a run validates: the mesh in its working frame (`api::remesh` refuses with
         // this when the mesh passes as given).
         let frame = super::working_frame(mesh);
-        let snapped = check(
-            &super::in_frame(mesh, &frame),
-            face_lines,
-            opts,
-            Mode::FirstProblem,
-            false,
-        );
-        if let Some(e) = snapped.problems.into_iter().next() {
+        // (Through `validate`, not a second call of `check` here: the package's size.)
+        let snapped = super::validate(&super::in_frame(mesh, &frame), face_lines, opts);
+        if let Err(e) = snapped {
             let e = InputError::Snapped(Box::new(e));
             info.remeshable = false;
             info.problems.push(Problem {

@@ -522,20 +522,26 @@ impl<'a> Refiner<'a> {
         }
         let meeting = self.take_list(q);
         self.clipped_among_list[q as usize] = meeting.is_some();
+        let (clip, list) = self.clip_of(q, meeting);
+        self.meeting[q as usize] = Some(list);
+        self.meeting_inherited[q as usize] = false;
+        self.cells[q as usize] = Some(clip.clone());
+        clip
+    }
+
+    /// [`clip_cell_of`] for `q` with the refiner's buffers and circumcentre cache (one copy of
+    /// the generic clip for every caller: the package's size).
+    fn clip_of(&mut self, q: VertexId, meeting: Option<Vec<u32>>) -> (CellClip, Vec<u32>) {
         let (dt, centers) = (&self.dt, &mut self.centers);
         let mut center = |t| cached_center(dt, centers, t);
-        let (clip, list) = clip_cell_of(
-            &self.dt,
+        clip_cell_of(
+            dt,
             self.oracle,
             q,
             meeting,
             &mut self.cell_scratch,
             &mut center,
-        );
-        self.meeting[q as usize] = Some(list);
-        self.meeting_inherited[q as usize] = false;
-        self.cells[q as usize] = Some(clip.clone());
-        clip
+        )
     }
 
     /// Feature protection: clips again, among the BVH's candidates, every cached cell that was
@@ -548,7 +554,7 @@ impl<'a> Refiner<'a> {
     /// was lost, so the cell passed VCell per patch with two pieces of it, which
     /// `refine::patch_check` found from scratch). So the per-patch tests of a converged
     /// protected run are those of the clips `refine::verify` computes
-    /// (`refine::driver::phase_loop` runs this until it queues nothing).
+    /// (`refine::driver::settle_cells` runs this until it queues nothing).
     pub fn recheck_listed_cells(&mut self) -> usize {
         let mut count = 0;
         for q in 1..self.clipped_among_list.len() {
@@ -563,29 +569,10 @@ impl<'a> Refiner<'a> {
                 continue;
             };
             self.cell_scratch.clip.skip = listed;
-            let (dt, centers) = (&self.dt, &mut self.centers);
-            let mut center = |t| cached_center(dt, centers, t);
-            let q = q as VertexId;
-            let (beyond, _) = clip_cell_of(
-                dt,
-                self.oracle,
-                q,
-                None,
-                &mut self.cell_scratch,
-                &mut center,
-            );
-            if beyond.triangles == 0 {
+            if self.clip_of(q as VertexId, None).0.triangles == 0 {
                 continue;
             }
-            let (clip, list) = clip_cell_of(
-                dt,
-                self.oracle,
-                q,
-                None,
-                &mut self.cell_scratch,
-                &mut center,
-            );
-            let q = q as usize;
+            let (clip, list) = self.clip_of(q as VertexId, None);
             self.meeting[q] = Some(list);
             self.meeting_inherited[q] = false;
             self.cells[q] = Some(clip);

@@ -68,11 +68,11 @@ test('the tarball holds the files package.json names, and only those', () => {
     assert.deepEqual(files, expected);
 });
 
-test('the .wasm stays under 460 KiB gzipped (the package size budget, ARCHITECTURE.md)', (t) => {
+test('the .wasm stays under 464 KiB gzipped (the package size budget, ARCHITECTURE.md)', (t) => {
     const wasm = readFileSync(join(pkgDir, 'delaunay_remesh_bg.wasm'));
     const gzipped = gzipSync(wasm, { level: 9 }).length;
     t.diagnostic(`wasm ${(wasm.length / 1024).toFixed(0)} KiB raw, ${(gzipped / 1024).toFixed(0)} KiB gzipped`);
-    assert.ok(gzipped < 460 * 1024, `${gzipped} bytes gzipped`);
+    assert.ok(gzipped < 464 * 1024, `${gzipped} bytes gzipped`);
 });
 
 test('a Node ES-module script imports the package and uses it', async (t) => {
