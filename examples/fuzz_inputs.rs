@@ -211,6 +211,9 @@ fn run_case(bytes: &[u8], lambda: f64, features: bool) -> Verdict {
         // The one refusal that depends on the run's parameters (its size floor), made by
         // `remesh`, not `validate` (as `tests/bad_inputs.rs` takes it).
         Err(e) if e.code() == "ThinComponent" => Verdict::Fine,
+        // With features, the protection's refusals (`remesh info` names them on its
+        // protection line): they depend on the setting, not on whether G is remeshable.
+        Err(e) if features && e.code().starts_with("Protection") => Verdict::Fine,
         Err(e) => Verdict::Find("accepted_not_remeshed", e.to_string()),
         Ok(out) => {
             let r = &out.report;

@@ -273,3 +273,21 @@ fn remesh_with_features_keeps_the_obj_l_lines_unless_told_to_ignore_them() {
     let ignored = stdout(&remesh(&["info", &bad, "--ignore-lines"]));
     assert!(!ignored.contains("feature problem"), "{ignored}");
 }
+
+/// A protection the input cannot have (a thin box whose sharp edges would need more than
+/// 10 000 balls; a fuzz find) exits 2 with its code and the input's name, not the usage text
+/// of a bad command line.
+#[test]
+fn a_protection_too_dense_is_named_without_the_usage_text() {
+    let out = remesh(&[
+        &data("thin_box_protection_too_dense.obj"),
+        "-o",
+        &temp("too_dense.obj"),
+        "--features",
+    ]);
+    assert_exit(&out, 2);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("[ProtectionTooDense]"), "{err}");
+    assert!(err.contains("thin_box_protection_too_dense.obj"), "{err}");
+    assert!(!err.contains("usage:"), "{err}");
+}

@@ -484,8 +484,15 @@ fn run_remesh(args: &[String]) -> ExitCode {
     });
     let mut out = match result {
         Ok(out) => out,
-        Err(e @ Error::InvalidParameter { .. }) => {
+        // A parameter out of range is bad usage; a protection the input's features cannot
+        // have (`ProtectionFailed`, `ProtectionTooDense`, `HiddenVertex`, reported the same
+        // way) exits 2 too, but the usage text would only hide the message.
+        Err(e @ Error::InvalidParameter { .. }) if e.code().starts_with("Invalid") => {
             return usage_error(&format!("{e} [{}]", e.code()))
+        }
+        Err(e @ Error::InvalidParameter { .. }) => {
+            eprintln!("remesh: {}: {e} [{}]", args.input, e.code());
+            return ExitCode::from(2);
         }
         // An `l` line that is no edge of the mesh: named by its line, like a bad face.
         Err(e @ Error::Feature(_)) => {
