@@ -246,7 +246,7 @@ fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
 /// refinement they ask for, until no cell differs. So the per-patch tests the state passed are
 /// those of the clips `refine::verify` rebuilds. Once per delivered state, and only the BVH's
 /// candidates beyond each list are clipped first (each step of a target search paying a
-/// whole BVH clip per sample cost +19–34 % on creased models at 20k; this costs +6–11 %).
+/// whole BVH clip per sample cost +19–34 % on creased models at 20k; this costs 5–15 %).
 pub fn settle_cells(r: &mut Refiner, params: &Params, report: &mut Report) {
     let (last, order) = match report.last_phase.as_str() {
         x if x == Phase::Topology.name() => (Phase::Topology, TOPOLOGY),

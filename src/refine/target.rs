@@ -59,8 +59,9 @@
 //! that can raise the maximum ([`super::deviation::max_deviation`]; same value).
 //!
 //! Refinement only adds samples, so the search approaches N from below: the first run aims at
-//! [`FIRST_AIM`]·N ([`FIRST_AIM_PROTECTED`]·N with features) (the prediction is off by up to 3× either way: high on a CAD model such as
-//! fandisk, low on smooth dense models whose local slope is nearer `-1`), and each later step
+//! [`FIRST_AIM`]·N, [`FIRST_AIM_PROTECTED`]·N with features (the prediction is off by up to 3×
+//! either way: high on a CAD model such as fandisk, low on smooth dense models whose local
+//! slope is nearer `-1`), and each later step
 //! aims at [`AIM`]·N: the second on a guessed slope (`-1` where N is at most G's vertex count,
 //! [`SMOOTH_EXPONENT`]: G's facets then look smooth to T; `-k` where T will be finer), going at most
 //! `log((1 + TOLERANCE)·N / count) / GUESS_SAFETY` in `log N` ([`GUESS_SAFETY`]: where the

@@ -33,8 +33,8 @@
 //! within an ulp of to tell them apart. It does, exactly, when a Voronoi vertex lies on G
 //! (symmetric samples on a plane of G; fuzz finds such as `tests/data/tet_at_1e15.obj`): the
 //! new dual ends there and meets G at its end, the old one passed through it and missed by a
-//! rounding; `refine::verify` tolerates that one difference. Likewise, when the old dual crossed G exactly once,
-//! transversally, the new one can only meet G at that crossing: only the triangle of G holding
+//! rounding; `refine::verify` tolerates that one difference. Likewise, when the old dual
+//! crossed G exactly once, transversally, the new one can only meet G at that crossing: only the triangle of G holding
 //! it is asked (`SurfaceOracle::segment_hits_among`), not the BVH. The records released by an
 //! insertion are reused only after its new facets are computed, so the old records are still
 //! there to read (another 8 % of bunny's instructions, outputs again bit-identical).
