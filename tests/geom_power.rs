@@ -6,7 +6,8 @@
 
 use delaunay_remesh::delaunay::{Delaunay, INFINITE};
 use delaunay_remesh::geom::power::{
-    power_compare, power_test, power_test_exact, power_test_perturbed, WeightedPoint,
+    power_compare, power_test, power_test_double_word, power_test_exact, power_test_perturbed,
+    WeightedPoint,
 };
 use delaunay_remesh::geom::predicates::{insphere, orient3d, Sign};
 use delaunay_remesh::geom::DVec3;
@@ -163,9 +164,13 @@ fn wp(p: DVec3, w: f64) -> WeightedPoint {
     WeightedPoint::new(p, w)
 }
 
-/// Checks one case every way: filtered = exact = brute force; with zero weights = insphere.
+/// Checks one case every way: filtered = exact = brute force, the double-word stage where it
+/// answers; with zero weights = insphere.
 fn check(t: [WeightedPoint; 4], e: WeightedPoint) -> Sign {
     let expected = brute_power(t, e);
+    if let Some(s) = power_test_double_word(t[0], t[1], t[2], t[3], e) {
+        assert_eq!(s, expected, "double word {t:?} {e:?}");
+    }
     let filtered = power_test(t[0], t[1], t[2], t[3], e);
     assert_eq!(filtered, expected, "filtered {t:?} {e:?}");
     assert_eq!(
@@ -294,6 +299,52 @@ fn exactly_degenerate_inputs_agree_with_the_brute_force() {
     for z in [-1.0, 0.0, 1e-200, 1.0] {
         check(flat, wp(DVec3::new(0.5, 0.25, z), 0.125));
     }
+}
+
+/// The double-word stage decides the nearly degenerate cases the `f64` filter cannot (five
+/// points on one sphere up to their rounding, weights zero or equal, or weighted spheres
+/// orthogonal up to a rounding of the weights), always as the brute force does (`check`), and
+/// leaves exact ties to the exact path.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn the_double_word_stage_decides_near_ties_and_leaves_exact_ones() {
+    let mut rng = Rng(0x5eed);
+    let mut decided = 0;
+    let rounds = 600;
+    for round in 0..rounds {
+        let centre = DVec3::new(rng.next(), rng.next(), rng.next());
+        let radius = rng.range(0.01, 1.0);
+        let p: Vec<DVec3> = (0..5)
+            .map(|_| {
+                let v = DVec3::new(rng.next(), rng.next(), rng.next()) - 0.5;
+                centre + v.normalize() * radius
+            })
+            .collect();
+        // Weights: none, one equal weight, or `|p − c|² − r²` (each sphere orthogonal to the
+        // sphere of centre c and radius r, up to rounding: the lifted points are coplanar).
+        let w: Vec<f64> = p
+            .iter()
+            .map(|&q| match round % 3 {
+                0 => 0.0,
+                1 => 0.25,
+                _ => (q - centre).length_squared() - 0.5 * radius * radius,
+            })
+            .collect();
+        let t = [0, 1, 2, 3].map(|k| wp(p[k], w[k]));
+        let e = wp(p[4], w[4]);
+        check(t, e);
+        decided += power_test_double_word(t[0], t[1], t[2], t[3], e).is_some() as usize;
+    }
+    assert!(decided > rounds * 95 / 100, "{decided} of {rounds}");
+    // Exact ties: the corners of a cube are cospherical, and so are integer points with
+    // weights on one hyperplane of the lift.
+    let cube = [DVec3::ZERO, DVec3::Y, DVec3::X, DVec3::Z].map(|p| wp(p, 0.0));
+    let corner = wp(DVec3::ONE, 0.0);
+    assert_eq!(check(cube, corner), Sign::Zero);
+    assert_eq!(
+        power_test_double_word(cube[0], cube[1], cube[2], cube[3], corner),
+        None
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]

@@ -7,7 +7,7 @@
 //! (`orient2d`, `orient3d`, `incircle`, `insphere`), so the power test of weighted points
 //! (`geom::power`), whose lifted coordinate `|p|² − w` none of them takes, evaluates its
 //! determinant here. Only the slow path of a filtered predicate comes here; the operations
-//! allocate and favour clarity over speed (sums are Grow-Expansion per component, `O(mn)`).
+//! allocate and favour clarity over speed (sums are linear merges, each operation returns a new `Vec`).
 //!
 //! Exact as long as no product overflows or underflows: the power test keeps its inputs in
 //! the range stated in `geom::power`.
@@ -28,7 +28,7 @@ pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// `a + b` exactly when `|a| ≥ |b|` (or `a` is zero).
 #[inline]
-fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
+pub fn fast_two_sum(a: f64, b: f64) -> (f64, f64) {
     let x = a + b;
     (x, b - (x - a))
 }
@@ -99,23 +99,6 @@ impl Expansion {
         self.0.iter().sum()
     }
 
-    /// Adds one `f64` (Grow-Expansion with zero elimination).
-    fn grow(&self, b: f64) -> Expansion {
-        let mut out = Vec::with_capacity(self.0.len() + 1);
-        let mut q = b;
-        for &e in &self.0 {
-            let (sum, h) = two_sum(q, e);
-            if h != 0.0 {
-                out.push(h);
-            }
-            q = sum;
-        }
-        if q != 0.0 {
-            out.push(q);
-        }
-        Expansion(out)
-    }
-
     /// Multiplies by one `f64` (Scale-Expansion with zero elimination).
     fn scale(&self, b: f64) -> Expansion {
         let Some((&first, rest)) = self.0.split_first() else {
@@ -146,16 +129,45 @@ impl Expansion {
 }
 
 impl Expansion {
-    /// The exact sum (each component of the shorter grown into the longer).
+    /// The exact sum: the components of both merged by increasing magnitude and accumulated
+    /// by Two-Sum, zeros dropped (Shewchuk's Fast-Expansion-Sum with zero elimination,
+    /// Theorem 13, `fast_expansion_sum_zeroelim` of his `predicates.c`; linear in the
+    /// lengths). Round-to-nearest-even, as both targets use, keeps the result strongly
+    /// nonoverlapping, so its largest component carries the sign.
     fn sum(self, other: Expansion) -> Expansion {
-        let (mut acc, small) = match self.0.len() >= other.0.len() {
-            true => (self, other),
-            false => (other, self),
-        };
-        for &c in &small.0 {
-            acc = acc.grow(c);
+        let (e, f) = (&self.0, &other.0);
+        if e.is_empty() {
+            return other;
         }
-        acc
+        if f.is_empty() {
+            return self;
+        }
+        let mut out = Vec::with_capacity(e.len() + f.len());
+        let (mut i, mut j) = (0, 0);
+        let mut q = 0.0;
+        while i < e.len() || j < f.len() {
+            // The smaller in magnitude of the two heads (Shewchuk's `(f > e) == (f > -e)`).
+            let take_e = j == f.len() || (i < e.len() && (f[j] > e[i]) == (f[j] > -e[i]));
+            let next = match take_e {
+                true => {
+                    i += 1;
+                    e[i - 1]
+                }
+                false => {
+                    j += 1;
+                    f[j - 1]
+                }
+            };
+            let (sum, h) = two_sum(q, next);
+            if h != 0.0 {
+                out.push(h);
+            }
+            q = sum;
+        }
+        if q != 0.0 {
+            out.push(q);
+        }
+        Expansion(out)
     }
 }
 

@@ -7,10 +7,13 @@
 //! tetrahedralization.
 //!
 //! [`power`] has the predicates of weighted points (power test, power bisector side) for the
-//! regular triangulation of feature protection, over its own exact [`expansion`] arithmetic.
+//! regular triangulation of feature protection, over its own exact [`expansion`] arithmetic,
+//! with a [`double_word`] second stage between the `f64` filter and the exact path (shared
+//! with the in-sphere test's fallback).
 
 pub mod aabb;
 pub mod construct;
+pub mod double_word;
 pub mod expansion;
 pub mod frame;
 pub mod power;

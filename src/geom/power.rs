@@ -19,9 +19,18 @@
 //! against Shewchuk's first-stage bound for `insphere`, `(16 + 224ε)ε` times the permanent,
 //! taken three times over (the weighted lift costs two more roundings than `|p − e|²`; the
 //! permanent counts `|w_p − w_e|` beside `|p − e|²` in each lift). When the filter cannot
-//! tell, the same formula runs on exact expansions (`geom::expansion`; the `robust` crate's
-//! expansion arithmetic is private). The same formula in both, written once over a
-//! [`Ring`], so the two cannot drift apart.
+//! tell, a second stage evaluates the same formula on double-word numbers (about 106 bits,
+//! `geom::double_word`) from exact differences, against a rigorous bound of `512u²` times the
+//! permanent ([`power_test_double_word`]); only what it cannot tell either (ties and
+//! near-ties within `2^-97` of the permanent) goes exact: the `robust` crate's in-sphere test
+//! when the weights are all equal (the lifts are then `|p − e|²`), else the formula on exact
+//! expansions (`geom::expansion`; the `robust` crate's expansion arithmetic is private). The
+//! same formula in all three, written once over a [`Ring`], so they cannot drift apart. The
+//! unweighted core's in-sphere test (`predicates::insphere_filtered`) falls back to the same
+//! second stage. Why a second stage: samples on the flat faces of CAD parts are nearly
+//! cospherical so often that the adaptive exact stages were 16 % of a creased run (block s88
+//! at 20k vertices: 60k fallbacks of ~24k instructions each); the double-word stage decides
+//! all but about 600 of them for ~4k instructions.
 //!
 //! **Ties.** [`power_test_perturbed`] resolves a zero by the symbolic perturbation the
 //! Delaunay core uses (Devillers–Teillaud: each lift raised by an infinitesimal `ε_p`, larger
@@ -48,8 +57,9 @@
 //! weights that are squared radii above the size floor are far inside; `tests/geom_power.rs`
 //! checks both ends of the range against a big-integer brute force.
 
+use super::double_word::DoubleWord;
 use super::expansion::Expansion;
-use super::predicates::{lifted_tie, Sign};
+use super::predicates::{insphere, lifted_tie, Sign};
 use glam::DVec3;
 use std::ops::{Add, Mul, Sub};
 
@@ -89,6 +99,7 @@ impl WeightedPoint {
 pub trait Ring: Clone + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {}
 impl Ring for f64 {}
 impl Ring for Expansion {}
+impl Ring for DoubleWord {}
 
 /// The 4×4 lifted determinant of rows `(x, y, z, lift)`, in the order of terms of Shewchuk's
 /// `insphere` (and of `predicates::insphere_filtered`).
@@ -115,6 +126,10 @@ const POWER_FILTER: f64 = 3.0 * (16.0 + 224.0 * HALF_ULP) * HALF_ULP;
 const COMPARE_FILTER: f64 = 16.0 * HALF_ULP;
 /// Below this bound the filters defer to the exact path (underflow would void the bound).
 const FILTER_FLOOR: f64 = 1e-200;
+/// The second stage's bound on the determinant's error, times the permanent: `512 u²`,
+/// more than four times `γ₁₂` for double-word operations of relative error `8u²` (see
+/// [`power_test_double_word`]).
+const DOUBLE_WORD_FILTER: f64 = 512.0 * HALF_ULP * HALF_ULP;
 
 /// For a positively oriented tetrahedron `abcd` (`predicates::orient3d`), `Positive` iff `e`
 /// has negative power to the orthosphere of the weighted `a, b, c, d` (it conflicts with the
@@ -174,10 +189,70 @@ fn power_permanent(rows: [[f64; 4]; 4]) -> f64 {
     (dl * abc + cl * dab) + (bl * cda + al * bcd)
 }
 
-/// [`power_test`] without the filter: the determinant on exact expansions.
+/// [`power_test`] without the filter: the double-word stage, then the determinant exactly
+/// (the in-sphere test of the `robust` crate when the weights are all equal, the lifts then
+/// being `|p − e|²`; exact expansions otherwise).
 #[cold]
 #[inline(never)]
 pub fn power_test_exact(
+    a: WeightedPoint,
+    b: WeightedPoint,
+    c: WeightedPoint,
+    d: WeightedPoint,
+    e: WeightedPoint,
+) -> Sign {
+    if let Some(sign) = power_test_double_word(a, b, c, d, e) {
+        return sign;
+    }
+    if [a, b, c, d].iter().all(|p| p.weight == e.weight) {
+        return insphere(a.position, b.position, c.position, d.position, e.position);
+    }
+    power_test_expansions(a, b, c, d, e)
+}
+
+/// The second stage of [`power_test`]: the determinant of the same formula on double-word
+/// numbers (`geom::double_word`), from exact differences `p − e` and `w_p − w_e`; the sign
+/// when it is clear of the stage's error bound, `None` otherwise.
+///
+/// **The bound.** Every double-word operation returns its operands' exact result times
+/// `(1 + δ)`, `|δ| ≤ η = 8u²` (`u = 2^-53`; the published bounds are `7u²` and `3u²`), and
+/// the inputs are exact. By induction over the formula (Higham, *Accuracy and Stability of
+/// Numerical Algorithms*, §3.1), the computed value of each node is the sum of its monomials,
+/// each times a product of at most `k` factors `(1 + δ)`, where `k` counts the roundings
+/// above the monomial's leaves, adding over the two sides of a product: a lift `|q|² − Δw`
+/// has `k ≤ 4`, a 2×2 minor 2, a 3×3 minor 5, a lift times a minor 10, the determinant 12.
+/// So its error is at most `γ₁₂ = 12η / (1 − 12η) < 97u²` times the permanent, the formula
+/// on absolute values. The permanent is evaluated in `f64` from the rounded differences,
+/// within a factor `1 + 30u` of the exact one, and the leading part of the result is within
+/// `u` of its value; `512u²` covers all of it with a margin of more than four.
+///
+/// **Range.** No operation may overflow or underflow: on the range of the module docs every
+/// partial result is a multiple of `2^-1074` of magnitude below `f64::MAX`, so none does, as
+/// for the exact path; the same floor as the filter's guards the rest.
+#[inline(never)]
+pub fn power_test_double_word(
+    a: WeightedPoint,
+    b: WeightedPoint,
+    c: WeightedPoint,
+    d: WeightedPoint,
+    e: WeightedPoint,
+) -> Option<Sign> {
+    let rows = [a, b, c, d].map(|p| {
+        let [x, y, z] = [0, 1, 2].map(|k| DoubleWord::diff(p.position[k], e.position[k]));
+        let dw = DoubleWord::diff(p.weight, e.weight);
+        let squared = x.hi * x.hi + y.hi * y.hi + z.hi * z.hi;
+        (
+            [x, y, z, x * x + y * y + z * z - dw],
+            [x.hi, y.hi, z.hi, squared + dw.hi.abs()],
+        )
+    });
+    let det = lifted_det(rows.map(|r| r.0));
+    let bound = DOUBLE_WORD_FILTER * power_permanent(rows.map(|r| r.1));
+    (det.hi.abs() > bound && bound > FILTER_FLOOR && bound.is_finite()).then(|| Sign::of(det.hi))
+}
+
+/// [`power_test`] on exact expansions.
+fn power_test_expansions(
     a: WeightedPoint,
     b: WeightedPoint,
     c: WeightedPoint,

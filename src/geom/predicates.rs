@@ -13,6 +13,7 @@
 //! Ties (`Sign::Zero`) are returned as they are; the Delaunay code resolves them by symbolic
 //! perturbation (see `delaunay::perturb`).
 
+use super::power::{power_test_double_word, WeightedPoint};
 use glam::DVec3;
 
 /// The sign of an exact determinant.
@@ -187,11 +188,16 @@ fn larger(a: f64, b: f64) -> f64 {
     }
 }
 
-/// The exact fallback, kept out of line so that the filter inlines into its callers.
+/// The exact fallback, kept out of line so that the filter inlines into its callers: the
+/// power test's double-word stage with every weight zero (`geom::power`: the same determinant,
+/// about 106 bits, with a rigorous error bound), then the exact adaptive predicate. Nearly
+/// cospherical samples of a flat region of G come here; the second stage decides most of them
+/// at a tenth of the adaptive predicate's cost.
 #[cold]
 #[inline(never)]
 fn insphere_exact(a: DVec3, b: DVec3, c: DVec3, d: DVec3, e: DVec3) -> Sign {
-    insphere(a, b, c, d, e)
+    let w = [a, b, c, d, e].map(WeightedPoint::unweighted);
+    power_test_double_word(w[0], w[1], w[2], w[3], w[4]).unwrap_or_else(|| insphere(a, b, c, d, e))
 }
 
 /// Lexicographic order of points by `(x, y, z)` with `total_cmp`: a total order on finite
