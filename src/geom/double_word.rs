@@ -13,6 +13,10 @@
 //! So every operation returns the exact result of its operands times `(1 + δ)`, `|δ| ≤ 7u²`,
 //! the model under which `geom::power` bounds a whole determinant's error. The bounds hold
 //! while nothing overflows and no partial result underflows (`geom::power` states the range).
+//!
+//! In the wasm build the sum and the product are calls, not inlined: this stage runs for a
+//! few per cent of the power tests, and inlined it cost 2 KB more of the package (475,553 against
+//! 473,537 bytes gzipped).
 
 use super::expansion::{fast_two_sum, two_diff, two_product, two_sum};
 use std::ops::{Add, Mul, Neg, Sub};
@@ -38,7 +42,8 @@ impl DoubleWord {
 impl Add for DoubleWord {
     type Output = DoubleWord;
     /// `AccurateDWPlusDW`.
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline)]
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn add(self, y: DoubleWord) -> DoubleWord {
         let (sh, sl) = two_sum(self.hi, y.hi);
         let (th, tl) = two_sum(self.lo, y.lo);
@@ -70,7 +75,8 @@ impl Sub for DoubleWord {
 impl Mul for DoubleWord {
     type Output = DoubleWord;
     /// `DWTimesDW1`.
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline)]
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn mul(self, y: DoubleWord) -> DoubleWord {
         let (ch, cl1) = two_product(self.hi, y.hi);
         let cl2 = self.hi * y.lo + self.lo * y.hi;
