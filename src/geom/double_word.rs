@@ -15,8 +15,8 @@
 //! while nothing overflows and no partial result underflows (`geom::power` states the range).
 //!
 //! In the wasm build the sum and the product are calls, not inlined: this stage runs for a
-//! few per cent of the power tests, and inlined it cost 2 KB more of the package (475,553 against
-//! 473,537 bytes gzipped).
+//! few per cent of the power tests, and inlined it cost 2 KB more of the package (475,553
+//! against 473,537 bytes gzipped).
 
 use super::expansion::{fast_two_sum, two_diff, two_product, two_sum};
 use std::ops::{Add, Mul, Neg, Sub};
