@@ -6,8 +6,9 @@
 //! The `robust` crate has the same primitives but exposes only its four predicates
 //! (`orient2d`, `orient3d`, `incircle`, `insphere`), so the power test of weighted points
 //! (`geom::power`), whose lifted coordinate `|p|² − w` none of them takes, evaluates its
-//! determinant here. Only the slow path of a filtered predicate comes here; the operations
-//! allocate and favour clarity over speed (sums are linear merges, each operation returns a new `Vec`).
+//! determinant here. Only what a filtered predicate's second stage (`geom::double_word`)
+//! cannot decide comes here; the operations allocate and favour clarity over speed (sums are
+//! linear merges; each operation returns a new `Vec`).
 //!
 //! Exact as long as no product overflows or underflows: the power test keeps its inputs in
 //! the range stated in `geom::power`.
