@@ -6,6 +6,7 @@
 mod surface_support;
 
 use delaunay_remesh::delaunay::{Delaunay, VertexId};
+use delaunay_remesh::geom::power::WeightedPoint;
 use delaunay_remesh::geom::DVec3;
 use delaunay_remesh::refine::rvd::cell_candidates;
 use delaunay_remesh::refine::state::{clip_cell_of, CellScratch};
@@ -27,14 +28,26 @@ fn key(c: &CellClip) -> impl PartialEq + std::fmt::Debug {
 /// Checks every cell of the Delaunay triangulation of `points`; returns how many cells met G.
 fn check(name: &str, o: &SurfaceOracle, points: &[DVec3]) -> usize {
     let (dt, _) = Delaunay::from_points(points);
+    check_cells(name, o, &dt)
+}
+
+/// Checks every cell of `dt` (power cells when it is regular; hidden vertices have none).
+fn check_cells(name: &str, o: &SurfaceOracle, dt: &Delaunay) -> usize {
     let ids = dt.num_vertices() + 1;
-    let lists = cell_candidates(&dt, o, ids).expect("3-dimensional, unweighted");
+    let lists = cell_candidates(dt, o, ids).expect("3-dimensional");
     assert_eq!(lists.len(), ids);
     let mut scratch = CellScratch::default();
     let mut met = 0;
     for q in 1..ids as VertexId {
+        if dt.is_hidden(q) {
+            assert!(
+                lists[q as usize].is_empty(),
+                "{name}: hidden {q} has no cell"
+            );
+            continue;
+        }
         let mut center = |t| dt.dual_center(t);
-        let (bvh, meeting) = clip_cell_of(&dt, o, q, None, &mut scratch, &mut center);
+        let (bvh, meeting) = clip_cell_of(dt, o, q, None, &mut scratch, &mut center);
         let list = &lists[q as usize];
         assert!(
             list.windows(2).all(|w| w[0] < w[1]),
@@ -47,7 +60,7 @@ fn check(name: &str, o: &SurfaceOracle, points: &[DVec3]) -> usize {
             );
         }
         let (among, meeting2) =
-            clip_cell_of(&dt, o, q, Some(list.clone()), &mut scratch, &mut center);
+            clip_cell_of(dt, o, q, Some(list.clone()), &mut scratch, &mut center);
         assert_eq!(key(&bvh), key(&among), "{name}: cell {q}");
         assert_eq!(meeting, meeting2, "{name}: meeting triangles of {q}");
         met += !bvh.empty as usize;
@@ -70,6 +83,41 @@ fn lists_hold_every_triangle_meeting_a_cell() {
             let met = check(name, &o, &points);
             assert!(met > 0, "{name}: some cell meets G");
         }
+    }
+}
+
+/// Power cells: samples of G with weights, as protecting balls carry them (squared radii up
+/// to about the spacing, zero for the surface samples between them), some of them hidden
+/// by heavier neighbours; and samples at G's own vertices with weights.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn lists_hold_every_triangle_meeting_a_power_cell() {
+    let mut rng = Rng(0x5eed_0014);
+    for (name, o) in test_surfaces() {
+        let diag = o.surface().bbox.diagonal();
+        for (count, ball) in [(40, 0.05), (300, 0.02), (300, 0.005)] {
+            let points: Vec<WeightedPoint> = (0..count)
+                .map(|k| {
+                    let (p, _) = point_on(&o, &mut rng);
+                    let w = match k % 3 {
+                        0 => 0.0,
+                        _ => (ball * diag * rng.unit()).powi(2),
+                    };
+                    WeightedPoint::new(p, w)
+                })
+                .collect();
+            let (dt, _) = Delaunay::from_weighted_points(&points);
+            let met = check_cells(name, &o, &dt);
+            assert!(met > 0, "{name}: some power cell meets G");
+        }
+        let at_vertices: Vec<WeightedPoint> = o
+            .surface()
+            .positions
+            .iter()
+            .step_by(3)
+            .enumerate()
+            .map(|(k, &p)| WeightedPoint::new(p, [0.0, 1e-4 * diag * diag][k % 2]))
+            .collect();
+        check_cells(name, &o, &Delaunay::from_weighted_points(&at_vertices).0);
     }
 }
 

@@ -241,12 +241,14 @@ fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
 }
 
 /// Feature protection, on a converged state about to be delivered: the cells last clipped
-/// among a candidate list are clipped among the BVH's candidates, and where that finds other
-/// triangles FCycle and VCell run again there (`Refiner::recheck_listed_cells`), with the
-/// refinement they ask for, until no cell differs. So the per-patch tests the state passed are
-/// those of the clips `refine::verify` rebuilds. Once per delivered state, and only the BVH's
-/// candidates beyond each list are clipped first (each step of a target search paying a
-/// whole BVH clip per sample cost +19–34 % on creased models at 20k; this costs 5–15 %).
+/// among a candidate list are clipped among the candidates beyond it, from one flood of G
+/// through the power diagram (`refine::rvd`: supersets of the triangles meeting each cell, as
+/// the BVH's), and where that finds other triangles FCycle and VCell run again there
+/// (`Refiner::recheck_listed_cells`), with the refinement they ask for, until no cell differs.
+/// So the per-patch tests the state passed are those of the clips `refine::verify` rebuilds.
+/// Once per delivered state (each step of a target search paying a whole BVH clip per sample
+/// cost +19–34 % on creased models at 20k; a BVH search beyond each list, 5–15 %; the flood,
+/// 4.6–6.9 % less than that on fandisk and a CSG block).
 pub fn settle_cells(r: &mut Refiner, params: &Params, report: &mut Report) {
     let (last, order) = match report.last_phase.as_str() {
         x if x == Phase::Topology.name() => (Phase::Topology, TOPOLOGY),

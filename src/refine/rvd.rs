@@ -44,18 +44,28 @@
 //! (cell, triangle) pairs. The whole pass is 0.4–0.6 G instructions there, against about 1 G
 //! for the BVH searches it replaces. Tried: the corners' plane masks cached per (vertex of G,
 //! cell) (a vertex is in six triangles): −0.8 % of mc_genus2's run, +0.3 % of the torus's
-//! (every plane evaluated, no early exit at the rejecting one); not kept. Only for plain Delaunay triangulations (no weights) and cells
-//! not cut into patches; the protected runs keep the BVH search.
+//! (every plane evaluated, no early exit at the rejecting one); not kept.
+//!
+//! **Power cells** (feature protection). In a regular triangulation the cells are power cells
+//! and the planes power bisectors, `h(x) = d·x − d·p` through the clip's own point `p`
+//! (`HalfSpace::power_bisector`, moved from the midpoint along `d` by the weights; the
+//! tolerance grows with `|p|`, as the rounding does), and the walk descends in power. The
+//! argument is the same: a power cell is convex and the intersection of its neighbours'
+//! halfspaces, and a path in `t` leaves a cell across the facet of a neighbour's. Equal
+//! weights give the unweighted planes bit for bit. The pieces of a cell per patch of G are
+//! the clip's business; the list only has to hold every triangle meeting the cell.
 
 use crate::delaunay::{Delaunay, VertexId, INFINITE};
 use crate::geom::DVec3;
+use crate::surface::halfspace::HalfSpace;
 use crate::surface::SurfaceOracle;
 
 /// Per vertex id (`0..ids`, the infinite vertex 0 included with an empty list), the sorted
-/// triangles of G that may meet its Voronoi cell in `dt`: a superset of those meeting it (see
-/// the module docs). `None` when `dt` is not 3-dimensional or is weighted.
+/// triangles of G that may meet its Voronoi cell in `dt` (its power cell when `dt` is
+/// regular; a hidden vertex's list is empty): a superset of those meeting it (see the module
+/// docs). `None` when `dt` is not 3-dimensional.
 pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Option<Vec<Vec<u32>>> {
-    if !dt.is_3d() || dt.is_regular() || ids < 2 {
+    if !dt.is_3d() || ids < 2 {
         return None;
     }
     let surface = oracle.surface();
@@ -66,7 +76,8 @@ pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Opt
         .fold(0.0f64, f64::max);
     let scale = 1e-9 * (extent + bounds.diagonal());
     let adj = Neighbors::of(dt, ids, scale);
-    let pos = |v: VertexId| dt.position(v);
+    // The power of a point to a site (its squared distance when unweighted).
+    let power = |v: VertexId, x: DVec3| (dt.position(v) - x).length_squared() - dt.weight(v);
     let mut seen = vec![0u32; ids];
     let mut epoch = 0u32;
     let mut stack: Vec<VertexId> = Vec::new();
@@ -80,7 +91,7 @@ pub fn cell_candidates(dt: &Delaunay, oracle: &SurfaceOracle, ids: usize) -> Opt
         let tri = surface.triangles[t];
         let first = tri[0] as usize;
         if cell_of[first] == INFINITE {
-            cell_of[first] = nearest_by_walk(&adj, &pos, start, c[0]);
+            cell_of[first] = nearest_by_walk(&adj, &power, start, c[0]);
         }
         start = cell_of[first];
         epoch += 1;
@@ -176,17 +187,27 @@ impl Neighbors {
                 start[v + 1] = out as u32;
                 continue;
             }
-            let pv = dt.position(v as VertexId);
+            let (pv, wv) = (dt.position(v as VertexId), dt.weight(v as VertexId));
             for k in lo..hi {
                 let x = list[k];
                 if mark[x as usize] != v as VertexId {
                     mark[x as usize] = v as VertexId;
                     list[out] = x;
                     out += 1;
-                    let pn = dt.position(x);
+                    let (pn, wn) = (dt.position(x), dt.weight(x));
                     let d = pn - pv;
-                    let o = d.dot(0.5 * (pv + pn));
-                    planes.push([d.x, d.y, d.z, o, scale * d.length()]);
+                    let plane = match wv == wn {
+                        true => [d.x, d.y, d.z, d.dot(0.5 * (pv + pn)), scale * d.length()],
+                        false => {
+                            // The power bisector of the clip: through a point moved along `d`
+                            // by the weights, whose size the tolerance takes in too.
+                            let h = HalfSpace::power_bisector(pv, wv, pn, wn);
+                            let reach = h.point.abs().max_element();
+                            let tau = (scale + 1e-9 * reach) * d.length();
+                            [d.x, d.y, d.z, d.dot(h.point), tau]
+                        }
+                    };
+                    planes.push(plane);
                 }
             }
             start[v + 1] = out as u32;
@@ -214,17 +235,19 @@ impl Neighbors {
 /// neighbour strictly nearer `x` while there is one (the distances decrease strictly, so the
 /// walk ends; where it ends no neighbour is nearer, which in a Delaunay triangulation makes it
 /// a nearest vertex, up to the rounding of the distances: the flood's tolerance covers that).
+/// In a regular triangulation "nearer" is in power: a power cell is the intersection of the
+/// halfspaces of its site's neighbours, so a point outside it has less power to one of them.
 fn nearest_by_walk(
     adj: &Neighbors,
-    pos: &impl Fn(VertexId) -> DVec3,
+    power: &impl Fn(VertexId, DVec3) -> f64,
     mut v: VertexId,
     x: DVec3,
 ) -> VertexId {
-    let mut d = (pos(v) - x).length_squared();
+    let mut d = power(v, x);
     loop {
         let mut best = None;
         for &n in adj.row(v) {
-            let dn = (pos(n) - x).length_squared();
+            let dn = power(n, x);
             if dn < d {
                 d = dn;
                 best = Some(n);

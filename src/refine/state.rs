@@ -544,9 +544,10 @@ impl<'a> Refiner<'a> {
         )
     }
 
-    /// Feature protection: clips again, among the BVH's candidates, every cached cell that was
-    /// clipped among a candidate list; where the triangles meeting it differ, the new clip
-    /// replaces the cached one and FCycle and VCell are queued again at the sample. Returns
+    /// Feature protection: clips again, among the candidates of a flood of G (supersets, as
+    /// the BVH's), every cached cell that was clipped among a candidate list; where the
+    /// triangles meeting it differ, the new clip replaces the cached one and FCycle and VCell
+    /// are queued again at the sample. Returns
     /// how many were queued. A list holds the triangles that met the cell at its last clip,
     /// and cells only shrink, but the clips are computed plane by plane in floating point: a
     /// triangle that touches the cell within a rounding can drop out of one clip and meet the
@@ -557,19 +558,39 @@ impl<'a> Refiner<'a> {
     /// (`refine::driver::settle_cells` runs this until it queues nothing).
     pub fn recheck_listed_cells(&mut self) -> usize {
         let mut count = 0;
+        // Supersets of the triangles meeting every cell, from one flood of G through the
+        // power diagram (`refine::rvd`), instead of a BVH search per cell (whole runs with
+        // features at 20k vertices: fandisk −4.6 %, a CSG block −6.9 % instructions).
+        let floods = match self.clipped_among_list.contains(&true) {
+            true => super::rvd::cell_candidates(&self.dt, self.oracle, self.meeting.len()),
+            false => None,
+        };
         for q in 1..self.clipped_among_list.len() {
             if !std::mem::replace(&mut self.clipped_among_list[q], false) || self.cells[q].is_none()
             {
                 continue;
             }
-            // First the BVH's candidates beyond the list alone: the clip of each triangle
-            // does not depend on the others, so when none of them meets the cell, the BVH's
-            // clip is the cached one.
+            // First the candidates beyond the list alone: the clip of each triangle does not
+            // depend on the others, so when none of them meets the cell, the BVH's clip is
+            // the cached one.
             let Some(listed) = self.meeting[q].clone() else {
                 continue;
             };
-            self.cell_scratch.clip.skip = listed;
-            if self.clip_of(q as VertexId, None).0.triangles == 0 {
+            let beyond = floods.as_ref().and_then(|f| f.get(q)).map(|flood| {
+                let mut rest = flood.clone();
+                rest.retain(|t| listed.binary_search(t).is_err());
+                rest
+            });
+            let meets = match beyond {
+                Some(rest) => {
+                    !rest.is_empty() && self.clip_of(q as VertexId, Some(rest)).0.triangles > 0
+                }
+                None => {
+                    self.cell_scratch.clip.skip = listed;
+                    self.clip_of(q as VertexId, None).0.triangles > 0
+                }
+            };
+            if !meets {
                 continue;
             }
             let (clip, list) = self.clip_of(q as VertexId, None);
@@ -597,11 +618,10 @@ impl<'a> Refiner<'a> {
     /// True when enough samples would ask the BVH at their next clip (at least a quarter of
     /// them, and 512) that one pass of [`Refiner::fill_cell_lists`] costs less: in GeomRecov
     /// the cell tests run last, so this is the final batch of clips of about every sample.
+    /// Power cells and cells cut into patches too (the flood's lists are supersets there as
+    /// well; fandisk `--features`: the same output, 6.985 → 6.908 G instructions).
     pub fn wants_cell_lists(&self) -> bool {
-        self.unlisted >= 512
-            && 4 * self.unlisted >= self.dt.num_vertices()
-            && !self.dt.is_regular()
-            && self.clip_scratch.patch_table.is_none()
+        self.unlisted >= 512 && 4 * self.unlisted >= self.dt.num_vertices()
     }
 
     /// Gives every sample without a `meeting` list the candidates of its cell from one pass
