@@ -129,7 +129,7 @@ impl Located {
             arc.push(lengths);
             boundary.push(all_boundary);
         }
-        let segment_index = Index::build(&boxes);
+        let segment_index = Index::build(&boxes, &[]);
         let topology = Topology::of(ground.triangles, gp.len());
         let (patch, patch_count) = patch_labels(ground.triangles, &topology, f);
         let tri_boxes: Vec<Aabb> = ground
@@ -137,7 +137,7 @@ impl Located {
             .iter()
             .map(|t| Aabb::from_points(t.map(|v| gp[v as usize])))
             .collect();
-        let triangle_index = Index::build(&tri_boxes);
+        let triangle_index = Index::build(&tri_boxes, &[]);
         // A range query: `nearest` visits every item whose box is within the limit as long as
         // the closure admits none (returns `None`).
         let reach = 2.0 * tol;
@@ -150,7 +150,7 @@ impl Located {
                 continue;
             }
             let first = locs.len();
-            segment_index.nearest(q, reach, &mut |i| {
+            segment_index.nearest(q, reach, &[], &mut |i| {
                 let (p, k) = segments[i];
                 let line = &f.polylines[p as usize];
                 let v = &line.vertices;
@@ -181,7 +181,7 @@ impl Located {
             locs.truncate(kept);
             loc_start.push(locs.len() as u32);
             let first = patch_sets.len();
-            triangle_index.nearest(q, reach, &mut |t| {
+            triangle_index.nearest(q, reach, &[], &mut |t| {
                 let [a, b, c] = ground.triangles[t].map(|v| gp[v as usize]);
                 if triangle_distance(q, a, b, c) <= tol {
                     patch_sets.push(patch[t]);
@@ -208,14 +208,14 @@ impl Located {
                 false => Aabb::EMPTY,
             })
             .collect();
-        let vertex_index = Index::build(&vertex_boxes);
+        let vertex_index = Index::build(&vertex_boxes, &[]);
         let corner_vertex = f
             .corners
             .iter()
             .map(|&c| {
                 let pc = gp[c as usize];
                 let mut best = (u32::MAX, f64::INFINITY);
-                vertex_index.nearest(pc, f64::INFINITY, &mut |i| {
+                vertex_index.nearest(pc, f64::INFINITY, &[], &mut |i| {
                     if !used[i] {
                         return None;
                     }
@@ -307,18 +307,19 @@ impl Located {
     pub fn nearest_patch(&self, ground: &Ground, p: DVec3, candidates: &[u32]) -> u32 {
         let mut best = (f64::INFINITY, u32::MAX);
         let gp = ground.positions;
-        self.triangle_index.nearest(p, f64::INFINITY, &mut |t| {
-            let label = self.patch[t];
-            if candidates.binary_search(&label).is_err() {
-                return None;
-            }
-            let [a, b, c] = ground.triangles[t].map(|v| gp[v as usize]);
-            let d = triangle_distance(p, a, b, c);
-            if (d, label) < best {
-                best = (d, label);
-            }
-            Some(d)
-        });
+        self.triangle_index
+            .nearest(p, f64::INFINITY, &[], &mut |t| {
+                let label = self.patch[t];
+                if candidates.binary_search(&label).is_err() {
+                    return None;
+                }
+                let [a, b, c] = ground.triangles[t].map(|v| gp[v as usize]);
+                let d = triangle_distance(p, a, b, c);
+                if (d, label) < best {
+                    best = (d, label);
+                }
+                Some(d)
+            });
         best.1
     }
 }

@@ -145,7 +145,7 @@ impl<'a> Geometry<'a> {
                 Aabb::from_points([a, b])
             })
             .collect();
-        geometry.segment_index = Index::build(&boxes);
+        geometry.segment_index = Index::build(&boxes, &[]);
         let all = boxes.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
         geometry.diagonal = match all.is_empty() {
             true => 0.0,
@@ -170,7 +170,7 @@ impl<'a> Geometry<'a> {
             .iter()
             .map(|t| Aabb::from_points(t.map(|v| positions[v as usize])))
             .collect();
-        geometry.triangle_index = Index::build(&boxes);
+        geometry.triangle_index = Index::build(&boxes, &geometry.patch);
         geometry
     }
 
@@ -457,7 +457,7 @@ impl<'a> Geometry<'a> {
                 offset < c.count
             })
         };
-        bound = self.segment_index.nearest(x, bound, &mut |i| {
+        bound = self.segment_index.nearest(x, bound, &[], &mut |i| {
             let (p, k) = self.segments[i];
             if excluded(p as usize, k as usize) {
                 return None;
@@ -466,7 +466,7 @@ impl<'a> Geometry<'a> {
             Some(point_segment_distance(x, a, b))
         });
         let incident = self.incident_patches(home);
-        self.triangle_index.nearest(x, bound, &mut |t| {
+        self.triangle_index.nearest(x, bound, &incident, &mut |t| {
             if incident.binary_search(&self.patch[t]).is_ok() {
                 return None;
             }

@@ -422,7 +422,7 @@ pub fn protect_shrunk(
         .iter()
         .map(|&c| crate::geom::aabb::Aabb::from_points([c]))
         .collect();
-    let anchor_index = index::Index::build(&boxes);
+    let anchor_index = index::Index::build(&boxes, &[]);
     if homes.len() > params.max_balls {
         return Err(plain(FeatureError {
             kind: FeatureErrorKind::ProtectionTooDense,
@@ -439,7 +439,7 @@ pub fn protect_shrunk(
     for (i, home) in homes.iter().enumerate() {
         let x = centres[i];
         let bound = geo.radius_bound(home, params, sizing) * factor(home);
-        let near = anchor_index.nearest(x, bound / params.separation, &mut |j| {
+        let near = anchor_index.nearest(x, bound / params.separation, &[], &mut |j| {
             (j != i).then(|| (centres[j] - x).length())
         });
         let radius = bound.min(params.separation * near * (1.0 - 1e-9));
