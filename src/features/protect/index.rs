@@ -12,8 +12,9 @@
 //!
 //! A search's stack holds at most one entry more than the tree is deep (the entries' depths
 //! rise from the bottom, only the top two equal); it is an array on the call stack unless the
-//! tree is deeper than the midpoint splits of real models make it (then a vector that size):
-//! no allocation per query.
+//! tree is deeper than `STACK - 1` (then a vector that size): no allocation per query. The
+//! midpoint splits are deeper than their item count suggests on CAD fans and slivers (the
+//! ground triangles of a 1,560-triangle bracket: depth 80; of an 864-triangle tee: 57).
 
 use crate::geom::aabb::Aabb;
 use crate::geom::DVec3;
@@ -33,7 +34,7 @@ struct Node {
 const MANY: u32 = u32::MAX;
 
 /// The stack entries a query holds in place (trees deeper than this search on the heap).
-const STACK: usize = 48;
+const STACK: usize = 96;
 
 /// `set` with `x` added, as in [`Node::labels`].
 fn add_label(set: [u32; 2], x: u32) -> [u32; 2] {
