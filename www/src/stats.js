@@ -59,7 +59,11 @@ function runLines(output, sameInput, diagonal) {
   lines.push(`<p>Topology preserved: <span class="${word}">${word}</span>${of}</p>`);
   const h = report.quality?.hausdorffRelative;
   if (Number.isFinite(h)) {
-    lines.push(`<p>Distance to the input (Hausdorff estimate): ${(100 * h).toFixed(2)}% of the box diagonal</p>`);
+    // Two significant digits below 0.01 % (a creased part kept at 2.6e-5 of the diagonal read
+    // as "0.00%"), never an exponent.
+    const pct = 100 * h;
+    const digits = pct > 0 && pct < 0.01 ? Math.min(8, 1 - Math.floor(Math.log10(pct))) : 2;
+    lines.push(`<p>Distance to the input (Hausdorff estimate): ${pct.toFixed(digits)}% of the box diagonal</p>`);
   }
   const control = densityControl(report.density, diagonal);
   if (control) lines.push(`<p data-testid="density-control">Density set by ${control}</p>`);
