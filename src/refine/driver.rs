@@ -241,7 +241,8 @@ fn conclude(r: &mut Refiner, end: End, last: Phase, report: &mut Report) {
 }
 
 /// Feature protection, on a converged state about to be delivered: the cells last clipped
-/// among a candidate list are clipped among the candidates beyond it, from one flood of G
+/// among a `meeting` list (not a flood's: that clip is the BVH's) are clipped among the
+/// candidates beyond it, from one flood of G (when a quarter of the cells are to be checked)
 /// through the power diagram (`refine::rvd`: supersets of the triangles meeting each cell, as
 /// the BVH's), and where that finds other triangles FCycle and VCell run again there
 /// (`Refiner::recheck_listed_cells`), with the refinement they ask for, until no cell differs.

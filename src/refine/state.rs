@@ -521,7 +521,6 @@ impl<'a> Refiner<'a> {
             return c.clone();
         }
         let meeting = self.take_list(q);
-        self.clipped_among_list[q as usize] = meeting.is_some();
         let (clip, list) = self.clip_of(q, meeting);
         self.meeting[q as usize] = Some(list);
         self.meeting_inherited[q as usize] = false;
@@ -561,7 +560,10 @@ impl<'a> Refiner<'a> {
         // Supersets of the triangles meeting every cell, from one flood of G through the
         // power diagram (`refine::rvd`), instead of a BVH search per cell (whole runs with
         // features at 20k vertices: fandisk −4.6 %, a CSG block −6.9 % instructions).
-        let floods = match self.clipped_among_list.contains(&true) {
+        // Only when enough cells are to be checked that one flood costs less (as for the final
+        // batch of clips, `wants_cell_lists`): the cells clipped among a flood's lists are not.
+        let listed = self.clipped_among_list.iter().filter(|&&l| l).count();
+        let floods = match listed >= 512 && 4 * listed >= self.dt.num_vertices() {
             true => super::rvd::cell_candidates(&self.dt, self.oracle, self.meeting.len()),
             false => None,
         };
@@ -606,9 +608,16 @@ impl<'a> Refiner<'a> {
 
     /// The candidate list of `q`'s next clip: the triangles that met its cell at its last clip,
     /// else its list from the last [`Refiner::fill_cell_lists`], else `None` (the BVH search).
+    /// Marks the cell for the settle (`clipped_among_list`) when the list is a `meeting` one:
+    /// a flood's list gives the BVH's clip bit for bit (`refine::rvd`), the triangles that
+    /// met an earlier, larger cell only up to a rounding (`recheck_listed_cells`).
     fn take_list(&mut self, q: VertexId) -> Option<Vec<u32>> {
         let i = q as usize;
-        let list = self.meeting[i].take().or_else(|| self.candidates[i].take());
+        let (list, from_meeting) = match self.meeting[i].take() {
+            Some(l) => (Some(l), true),
+            None => (self.candidates[i].take(), false),
+        };
+        self.clipped_among_list[i] = from_meeting;
         if list.is_none() {
             self.unlisted = self.unlisted.saturating_sub(1);
         }
@@ -656,9 +665,6 @@ impl<'a> Refiner<'a> {
                 .collect();
             let jobs: Vec<(VertexId, Option<Vec<u32>>)> =
                 stale.into_iter().map(|q| (q, self.take_list(q))).collect();
-            for (q, list) in &jobs {
-                self.clipped_among_list[*q as usize] = list.is_some();
-            }
             let (dt, oracle) = (&self.dt, self.oracle);
             let table = self.clip_scratch.patch_table.clone();
             let done: Vec<(VertexId, CellClip, Vec<u32>)> = jobs
