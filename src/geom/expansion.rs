@@ -62,6 +62,14 @@ pub fn two_product(a: f64, b: f64) -> (f64, f64) {
     (x, alo * blo - err)
 }
 
+/// Appends a component unless it is zero (the zero elimination of every operation).
+#[inline]
+fn push_nonzero(out: &mut Vec<f64>, c: f64) {
+    if c != 0.0 {
+        out.push(c);
+    }
+}
+
 /// An exact real number as a nonoverlapping sum of `f64`s, smallest first, no zeros.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Expansion(Vec<f64>);
@@ -107,24 +115,16 @@ impl Expansion {
         };
         let mut out = Vec::with_capacity(self.0.len() * 2);
         let (mut q, h) = two_product(first, b);
-        if h != 0.0 {
-            out.push(h);
-        }
+        push_nonzero(&mut out, h);
         for &e in rest {
             let (p1, p0) = two_product(e, b);
             let (sum, h) = two_sum(q, p0);
-            if h != 0.0 {
-                out.push(h);
-            }
+            push_nonzero(&mut out, h);
             let (next, h) = fast_two_sum(p1, sum);
-            if h != 0.0 {
-                out.push(h);
-            }
+            push_nonzero(&mut out, h);
             q = next;
         }
-        if q != 0.0 {
-            out.push(q);
-        }
+        push_nonzero(&mut out, q);
         Expansion(out)
     }
 }
@@ -160,14 +160,10 @@ impl Expansion {
                 }
             };
             let (sum, h) = two_sum(q, next);
-            if h != 0.0 {
-                out.push(h);
-            }
+            push_nonzero(&mut out, h);
             q = sum;
         }
-        if q != 0.0 {
-            out.push(q);
-        }
+        push_nonzero(&mut out, q);
         Expansion(out)
     }
 }
