@@ -544,13 +544,13 @@ impl<'a> Refiner<'a> {
     }
 
     /// Feature protection: clips again, among the candidates of a flood of G (supersets, as
-    /// the BVH's), every cached cell that was clipped among a candidate list; where the
+    /// the BVH's), every cached cell that was clipped among a `meeting` list; where the
     /// triangles meeting it differ, the new clip replaces the cached one and FCycle and VCell
-    /// are queued again at the sample. Returns
-    /// how many were queued. A list holds the triangles that met the cell at its last clip,
-    /// and cells only shrink, but the clips are computed plane by plane in floating point: a
-    /// triangle that touches the cell within a rounding can drop out of one clip and meet the
-    /// next, smaller cell (nested cubes with a moved corner, fuzz finds: a piece of a patch
+    /// are queued again at the sample. Returns how many were queued. A list holds the
+    /// triangles that met the cell at its last clip, and cells only shrink, but the clips are
+    /// computed plane by plane in floating point: a triangle that touches the cell within a
+    /// rounding can drop out of one clip and meet the next, smaller cell (nested cubes with a
+    /// moved corner, fuzz finds: a piece of a patch
     /// was lost, so the cell passed VCell per patch with two pieces of it, which
     /// `refine::patch_check` found from scratch). So the per-patch tests of a converged
     /// protected run are those of the clips `refine::verify` computes
@@ -559,11 +559,11 @@ impl<'a> Refiner<'a> {
         let mut count = 0;
         // Supersets of the triangles meeting every cell, from one flood of G through the
         // power diagram (`refine::rvd`), instead of a BVH search per cell (whole runs with
-        // features at 20k vertices: fandisk −4.6 %, a CSG block −6.9 % instructions).
-        // Only when enough cells are to be checked that one flood costs less (as for the final
-        // batch of clips, `wants_cell_lists`): the cells clipped among a flood's lists are not.
-        let listed = self.clipped_among_list.iter().filter(|&&l| l).count();
-        let floods = match listed >= 512 && 4 * listed >= self.dt.num_vertices() {
+        // features at 20k vertices: fandisk −4.6 %, a CSG block −6.9 % instructions), when
+        // enough cells are to be checked that one flood costs less (as for the final batch of
+        // clips, `wants_cell_lists`; the cells clipped among a flood's lists are not).
+        let to_check = self.clipped_among_list.iter().filter(|&&l| l).count();
+        let floods = match to_check >= 512 && 4 * to_check >= self.dt.num_vertices() {
             true => super::rvd::cell_candidates(&self.dt, self.oracle, self.meeting.len()),
             false => None,
         };
