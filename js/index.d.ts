@@ -414,7 +414,7 @@ export interface DensityReport {
     targetRuns: number[];
     /** Per entry of `targetRuns`: true when that step continued the state before it, false for a run from scratch. */
     targetContinued: boolean[];
-    /** True when the distance bound could not be met above the size floor and the count came from the sizing field's size scale. */
+    /** True when the count came from the sizing field's size scale: the distance bound could not be met above the size floor, or it moved no vertex (a model flat away from its protected creases, such as a box with `features: 'auto'`). */
     targetFallback: boolean;
 }
 

@@ -16,6 +16,11 @@ wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 /// triangles): G's creases are large, so a high count asks for a δ below the size floor.
 const COARSE: &str = include_str!("data/coarse_bumpy_sphere.obj");
 
+/// The unit cube, twelve triangles: flat but at its twelve creases.
+const CUBE: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n\
+f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n\
+f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+
 fn within(out: &Remeshed, n: usize, share: f64) -> bool {
     (out.report.output_vertices as f64 / n as f64 - 1.0).abs() <= share
 }
@@ -274,4 +279,30 @@ fn a_distance_bound_converges_at_the_folded_poles_of_a_uv_sphere() {
     assert!(r.converged && r.topology.preserved, "{:#?}", r.skipped);
     assert_eq!(r.skipped.below_size_floor, 0);
     assert!(r.density.max_deviation.unwrap() <= 0.0008 * diag * (1.0 + 1e-12));
+}
+
+/// A box with its creases protected: G is flat wherever it is not protected, so no distance
+/// bound adds a vertex, and the search takes the density from the size scale (it delivered
+/// 238 vertices for 3,000 before, six distance steps at one count). `remesh_checked` verifies
+/// the output, with the balls recomputed at the settings the search protected G with.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_box_with_features_reaches_the_target_by_the_size_scale() {
+    let g = oracle(CUBE);
+    for n in [500, 3000] {
+        let params = Params {
+            target_vertices: Some(n),
+            features: true,
+            ..Params::default()
+        };
+        let out = remesh_checked(&g, &params);
+        let (r, d) = (&out.report, &out.report.density);
+        assert!(r.converged && r.topology.preserved, "{r:#?}");
+        assert!(d.target_fallback, "{d:?}");
+        assert!(
+            within(&out, n, 0.05),
+            "{} for {n} ({d:?})",
+            r.output_vertices
+        );
+    }
 }

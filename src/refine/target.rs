@@ -96,6 +96,14 @@
 //! whose stop reason is then "time limit" too (it is converged at its own settings, but the
 //! search for N was cut). Either way the closest converged state is preferred, as above.
 //!
+//! # When δ does not bite
+//! Where G is flat except at protected creases (a CAD box with features), no triangle deviates
+//! from G by more than a rounding, so no δ adds a vertex: a distance step that leaves the count
+//! where it was (within [`STALL`]) switches the search to the size scale `s` of `H` from that
+//! state, keeping its δ: the next step, at the scale predicted for the first aim (below the
+//! loose scale of the δ runs), continues it. Before, the search ran its six δ steps at one
+//! count (a unit cube with features asked for 3,000 vertices gave 238).
+//!
 //! # When δ is out of reach
 //! Near a crease of G the deviation falls only linearly with the size, so on a coarse G at a
 //! high count the δ needed can ask for triangles below the size floor (the bunny, 3,674
@@ -146,6 +154,9 @@ pub const FIRST_AIM: f64 = 0.4;
 pub const FIRST_AIM_PROTECTED: f64 = 0.25;
 /// The share later steps aim at (inside the tolerance, below the target).
 pub const AIM: f64 = 0.985;
+/// A distance step that grows the count by less than this factor has stalled (module docs,
+/// "When δ does not bite").
+pub const STALL: f64 = 1.001;
 /// How much shallower than estimated the slope may be on a step from above the band (which
 /// starts from scratch, so landing above again costs a whole run): fandisk with features at
 /// 20k vertices, from 24,729, measured 0.65 of the planned step and needed a third whole run.
@@ -387,6 +398,20 @@ pub fn remesh_to_target(
         if deadline.is_some_and(|d| clock::now() >= d) {
             timed_out = true;
             break;
+        }
+        // δ no longer moves the count: G is flat wherever it is not protected (a CAD box with
+        // its creases protected deviates by roundings), so the density has to come from `H`,
+        // from this state on (a smaller size scale under the same bound continues it).
+        let stalled = knob == Knob::Distance
+            && converged
+            && runs.len() >= 2
+            && runs[runs.len() - 2].0 == Knob::Distance
+            && count as f64 <= STALL * runs[runs.len() - 2].2 as f64;
+        if stalled {
+            knob = Knob::Scale;
+            relaxed = value;
+            x = predicted_scale(oracle, params, sizing, aimed(n, first_aim)).min(loose);
+            continue;
         }
         if knob == Knob::Distance && (floored || steps(knob) >= MAX_STEPS) {
             if !floored {

@@ -212,7 +212,8 @@ impl Scratch {
 }
 
 /// The weights of a protected run's output vertices (`refine::protection`): the protection
-/// recomputed from G and `params` at the reported size scale exactly as the run computed it
+/// recomputed from G and `params` at the run's protection settings (the reported size scale,
+/// or a target search's `target::protection_params`) exactly as the run computed it
 /// (`protect_surface` with the sizing field of G, deterministic), each ball's weight `r²` on
 /// the output vertex at its centre (positions compared exactly), 0 on the others, with the
 /// ball of each output vertex (`u32::MAX` for none). `Err` when a ball centre is no output
@@ -225,9 +226,15 @@ fn protection_weights(
 ) -> Result<(Vec<f64>, Vec<u32>, RunProtection), String> {
     let s = oracle.surface();
     let sizing = SizingField::from_surface(s);
-    let run_params = Params {
-        size_scale: out.report.density.size_scale,
-        ..params.clone()
+    // The settings the run protected G with: a target search computes its balls once, at
+    // the settings of its distance steps (`target::protection_params`), whatever size scale
+    // it ends at.
+    let run_params = match params.target_vertices {
+        Some(n) => super::target::protection_params(oracle, params, &sizing, n),
+        None => Params {
+            size_scale: out.report.density.size_scale,
+            ..params.clone()
+        },
     };
     let shrink = shrink_levels(out)?;
     let p = protect_surface_shrunk(s, &run_params, &sizing, &shrink)
@@ -258,17 +265,8 @@ fn protection_weights(
     let mut ball_at = vec![u32::MAX; out.positions.len()];
     for (k, b) in p.protection.balls.iter().enumerate() {
         let Some(&v) = at.get(&key(b.centre)) else {
-            // A target search may continue a run from a larger size scale: below 1 its balls
-            // differ, and the report gives only the last scale.
-            let target = match params.target_vertices {
-                Some(_) => {
-                    " (with targetVertices: the balls of the run's first size scale \
-                            may differ from the reported scale's when it is below 1)"
-                }
-                None => "",
-            };
             return Err(format!(
-                "the centre {} of protecting ball {k} (radius {}) is no output vertex{target}",
+                "the centre {} of protecting ball {k} (radius {}) is no output vertex",
                 b.centre, b.radius
             ));
         };
