@@ -107,6 +107,12 @@ pub struct Params {
     /// its final aim (`refine::deviation::ball_distance`). Working units.
     #[serde(skip)]
     pub ball_distance: Option<f64>,
+    /// Internal (not an option): the size scale the protecting balls are sized at when it is
+    /// not the run's own, set by a target search so that all its steps, those of the size
+    /// scale too, share the balls of its distance steps (`refine::target`, "With feature
+    /// protection").
+    #[serde(skip)]
+    pub ball_scale: Option<f64>,
 }
 
 /// Memory per sample of a run, in bytes: the Delaunay tetrahedralization (about 6.5 tetrahedra
@@ -151,6 +157,7 @@ impl Default for Params {
             feature_angle: crate::features::DEFAULT_FEATURE_ANGLE,
             feature_edges: Vec::new(),
             ball_distance: None,
+            ball_scale: None,
         }
     }
 }

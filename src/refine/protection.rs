@@ -203,7 +203,7 @@ impl Prepared {
         [
             params.feature_angle,
             params.lambda,
-            params.size_scale.min(1.0),
+            ball_scale(params),
             params.size_floor,
             params.max_radius.unwrap_or(f64::INFINITY),
             super::deviation::ball_distance(surface, params).unwrap_or(f64::INFINITY),
@@ -219,6 +219,12 @@ impl Prepared {
             .all(|(a, b)| a.to_bits() == b.to_bits());
         (same && params.feature_edges == self.edges).then_some(&self.run)
     }
+}
+
+/// `min(s, 1)` of the balls' `12λ·min(s, 1)·H`: `s` the run's size scale, or the one a target
+/// search sizes every step's balls at (`Params::ball_scale`).
+fn ball_scale(params: &Params) -> f64 {
+    params.ball_scale.unwrap_or(params.size_scale).min(1.0)
 }
 
 /// The smallest protecting ball of a run: its size floor (`Params::size_floor` times G's
@@ -245,7 +251,7 @@ pub fn protect_surface_shrunk(
     let h = &sizing.vertex;
     // 12λ·min(s, 1): a target search's loose first scales (`refine::target`, where a
     // distance bound sets the density) must not make the balls coarser than a default run's.
-    let scale = 12.0 * params.lambda * params.size_scale.min(1.0);
+    let scale = 12.0 * params.lambda * ball_scale(params);
     // Under a distance bound the balls' own triangles must keep to it too
     // (`refine::deviation`, "Protected features").
     let within = super::deviation::ball_distance(surface, params).map(|d| {

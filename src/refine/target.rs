@@ -81,7 +81,10 @@
 //! ([`protection_params`]), so `remesh_surface` computes them once, with those settings
 //! (`refine::protection::Prepared`; its failure is the typed error), and every step that starts
 //! from scratch takes them. Each such start inserts the balls in BRIO order and computes the
-//! dual table once after them and the initial sample (`Refiner::defer_duals`). Measured on a
+//! dual table once after them and the initial sample (`Refiner::defer_duals`). The steps of
+//! the size scale too (`Params::ball_scale`): before, a step from scratch at a scale below 1
+//! computed its own balls, which `refine::verify` (recomputing them from the search's
+//! settings) could not know. Measured on a
 //! CSG gear at 20k vertices (callgrind, whole process, same steps and counts): 25.4 G
 //! instructions before (protection twice 4.1 G, ball insertions with the table kept up 8.0 G,
 //! refinement 12.2 G), 13.2 G after (protection 2.0 G, balls and initial sample 0.9 G,
@@ -331,6 +334,7 @@ pub fn remesh_to_target(
                 max_distance_relative: None,
                 max_seconds,
                 ball_distance: balls,
+                ball_scale: Some(loose),
                 ..params.clone()
             },
             Knob::Scale => Params {
@@ -339,6 +343,7 @@ pub fn remesh_to_target(
                 max_distance_relative: None,
                 max_seconds,
                 ball_distance: balls,
+                ball_scale: Some(loose),
                 ..params.clone()
             },
         };
